@@ -1,0 +1,1 @@
+watercast_module(author DEPS watercast_core watercast_opensubdiv)

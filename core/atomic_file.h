@@ -1,0 +1,50 @@
+// Atomic output: write to a temporary name beside the target, rename on commit(). If the
+// object is destroyed without commit() (an error, an exception), the temporary is removed,
+// so a failed command leaves nothing behind.
+#pragma once
+#include <filesystem>
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(fs::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Where to write. Its extension equals the target's (libraries pick formats by it).
+  const fs::path& temp() const { return temp_; }
+  const fs::path& target() const { return target_; }
+  void commit();
+
+ private:
+  fs::path target_, temp_;
+  bool committed_ = false;
+};
+
+// The same for a directory (a patch folder, an author output folder). An existing target is
+// replaced only at commit().
+class AtomicDir {
+ public:
+  explicit AtomicDir(fs::path target);
+  ~AtomicDir();
+  AtomicDir(const AtomicDir&) = delete;
+  AtomicDir& operator=(const AtomicDir&) = delete;
+
+  const fs::path& temp() const { return temp_; }
+  const fs::path& target() const { return target_; }
+  void commit();
+
+ private:
+  fs::path target_, temp_;
+  bool committed_ = false;
+};
+
+// Throws a one-line Error when `dir` (the parent of an output) does not exist or is not
+// writable, before any work is done.
+void check_writable_parent(const fs::path& output);
+
+}  // namespace wc

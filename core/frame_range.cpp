@@ -1,0 +1,59 @@
+#include "core/frame_range.h"
+
+#include <cctype>
+#include <charconv>
+
+#include "core/error.h"
+
+namespace wc {
+
+namespace {
+bool parse_positive(const std::string& s, int& out) {
+  if (s.empty() || s.size() > 9) return false;
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && out >= 1;
+}
+}  // namespace
+
+FrameRange parse_frame_range(const std::string& text, const std::string& what) {
+  const auto bad = [&](const std::string& why) {
+    return UsageError(what + ": '" + text + "' " + why);
+  };
+  FrameRange r;
+  const auto dash = text.find('-');
+  if (dash == std::string::npos) {
+    if (!parse_positive(text, r.first)) throw bad("is not a frame number (frames start at 1)");
+    r.last = r.first;
+    return r;
+  }
+  if (!parse_positive(text.substr(0, dash), r.first) ||
+      !parse_positive(text.substr(dash + 1), r.last))
+    throw bad("is not a frame range A-B (frames start at 1)");
+  if (r.last < r.first) throw bad("is reversed (end before start)");
+  return r;
+}
+
+void check_frame_range(const FrameRange& r, int available, const std::string& what) {
+  if (r.last > available)
+    throw UsageError(what + ": " + std::to_string(r.first) + "-" + std::to_string(r.last) +
+                     " is past the end (" + std::to_string(available) + " frames)");
+}
+
+bool has_frame_pattern(const std::string& pattern) {
+  return pattern.find('#') != std::string::npos;
+}
+
+std::string expand_frame_pattern(const std::string& pattern, int frame) {
+  const auto end = pattern.rfind('#');
+  if (end == std::string::npos) return pattern;
+  auto begin = end;
+  while (begin > 0 && pattern[begin - 1] == '#') --begin;
+  const std::size_t width = end - begin + 1;
+  std::string num = std::to_string(frame);
+  if (num.size() < width) num.insert(0, width - num.size(), '0');
+  return pattern.substr(0, begin) + num + pattern.substr(end + 1);
+}
+
+}  // namespace wc

@@ -1,0 +1,37 @@
+// A progress reporter: draws a bar on stderr when stderr is a terminal, silent otherwise or
+// when quiet. Thread-safe update().
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+namespace wc {
+
+class Progress {
+ public:
+  Progress(std::string title, std::int64_t total);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  void update(std::int64_t n = 1);
+  void done();
+
+  // Global switch set by --quiet.
+  static void set_quiet(bool q);
+  static bool quiet();
+
+ private:
+  void draw(bool final);
+  std::string title_;
+  std::int64_t total_;
+  std::atomic<std::int64_t> count_{0};
+  bool enabled_;
+  bool finished_ = false;
+  std::mutex mu_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace wc

@@ -1,0 +1,1 @@
+watercast_module(export DEPS watercast_author OpenVDB::openvdb)

@@ -1,0 +1,1 @@
+watercast_module(render DEPS watercast_author embree)

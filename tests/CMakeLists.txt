@@ -1,0 +1,10 @@
+# Integration tests: shell scripts under tests/cli/ drive the real program, each one a CTest
+# test named cli.<script>. They get WATERCAST (the program), SHARED_DATA and SOURCE_DIR.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(t ${cli_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME cli.${n} COMMAND bash ${t})
+  set_tests_properties(cli.${n} PROPERTIES
+    ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
+    TIMEOUT 600)
+endforeach()

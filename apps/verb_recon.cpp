@@ -1,0 +1,8 @@
+// watercast recon: not built yet, so it registers nothing ("register a verb only when it works").
+#include "apps/verbs.h"
+
+namespace wc::app {
+
+void register_recon(CLI::App&) {}
+
+}  // namespace wc::app

@@ -1,0 +1,45 @@
+// Blending two overlapping water patches (thesis Section 4.1, eqs. 4.1-4.5): a linear blend
+// across the overlap, alpha = x/N (eq. 4.2), then per pixel the blend is rescaled about its
+// temporal mean so its temporal standard deviation is (1-alpha) sigma_A + alpha sigma_B
+// (eq. 4.3), which removes the damping a plain average causes (figures 4.2-4.3).
+#pragma once
+#include <array>
+#include <memory>
+
+#include "core/patch_source.h"
+
+namespace wc {
+
+enum class BlendAxis { X, Y };
+
+// b placed after a along `axis`, overlapping by `overlap` pixels (1 <= overlap <= the extent
+// of either along the axis); output width wA + wB - N (x) or height hA + hB - N (y). The
+// patches must agree in the other dimension and in fps; the output has the frame count of the
+// shorter one (the longer is cut to its first frames). Applied to height, sfs, u, v and foam
+// (foam clamped to [0, 1]). damping_correction = false gives the plain linear blend (4.1).
+PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap,
+                          bool damping_correction = true);
+
+// The per-pixel form of a corrected blend over a region, shared by blend and composite:
+// out = wa * A + wb * B + c for every channel, i.e. eq. 4.5 with
+// s = sigma_target / sigma_blend, wa = s (1 - alpha), wb = s alpha, c = mu (1 - s).
+struct BlendWeights {
+  int width = 0, height = 0;
+  // Per channel (height, sfs, u, v, foam), width x height.
+  std::array<Field, 5> wa, wb, c;
+};
+
+// Region of a source: the pixels x0..x0+w-1, y0..y0+h-1.
+struct Region {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+};
+
+// One streaming pass over frames 1..frames of a (over region ra) and b (over rb, same size as
+// ra): temporal means, standard deviations and covariance per pixel and channel, turned into
+// blend weights for the per-pixel alpha (alpha.width() x alpha.height() = region size).
+// Without the correction: wa = 1 - alpha, wb = alpha, c = 0.
+BlendWeights corrected_blend_weights(const PatchSource& a, Region ra, const PatchSource& b,
+                                     Region rb, const Field& alpha, int frames,
+                                     bool damping_correction);
+
+}  // namespace wc

@@ -1,0 +1,13 @@
+// Seamless looping in time (thesis Section 4.3, Figure 4.9): the first K frames are blended
+// over the last K with alpha = t/K, the damping corrected with per-frame spatial statistics
+// (eqs. 4.2-4.5 with x replaced by t and the statistics taken over x and y).
+#pragma once
+#include "core/patch_source.h"
+
+namespace wc {
+
+// T - K frames; playing frame 1 after frame T - K continues the motion without a jump.
+// Requires 1 <= K <= T/2.
+PatchSourcePtr make_loop(PatchSourcePtr src, int K);
+
+}  // namespace wc

@@ -1,0 +1,142 @@
+// Preprocessing before shape-from-shading (thesis Sections 3.1-3.2): crop to the water,
+// luminance in [0,1], Gaussian low-pass (separable, clamp-to-edge borders).
+#include "recon/preprocess.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+
+namespace {
+
+// Splits "a,b,c" and parses each part as a non-negative integer.
+bool parse_ints(const std::string& text, std::vector<int>& out) {
+  out.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    int v = 0;
+    if (part.empty() || part.size() > 9) return false;
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (r.ec != std::errc() || r.ptr != part.data() + part.size() || v < 0) return false;
+    out.push_back(v);
+    if (comma == std::string::npos) return true;
+    start = comma + 1;
+  }
+}
+
+std::string roi_text(const Roi& r) {
+  return std::to_string(r.x) + "," + std::to_string(r.y) + "," + std::to_string(r.w) + "," +
+         std::to_string(r.h);
+}
+
+std::vector<float> gaussian_kernel(float sigma) {
+  const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
+  std::vector<float> k(std::size_t(2 * radius + 1));
+  double sum = 0;
+  for (int i = -radius; i <= radius; ++i) {
+    const double w = std::exp(-double(i) * i / (2.0 * double(sigma) * sigma));
+    k[std::size_t(i + radius)] = float(w);
+    sum += w;
+  }
+  for (float& w : k) w = float(w / sum);
+  return k;
+}
+
+}  // namespace
+
+Roi parse_roi(const std::string& text, const std::string& flag) {
+  std::vector<int> v;
+  if (!parse_ints(text, v) || v.size() != 4)
+    throw UsageError(flag + ": '" + text + "' is not X,Y,W,H (four non-negative integers)");
+  return Roi{v[0], v[1], v[2], v[3]};
+}
+
+void check_roi(const Roi& r, int frame_w, int frame_h, const std::string& flag) {
+  const std::string frame = std::to_string(frame_w) + "x" + std::to_string(frame_h);
+  if (r.w < kMinReconSize || r.h < kMinReconSize)
+    throw UsageError(flag + ": " + roi_text(r) + " is smaller than " +
+                     std::to_string(kMinReconSize) + "x" + std::to_string(kMinReconSize) +
+                     " (the frame is " + frame + ")");
+  if (std::int64_t(r.x) + r.w > frame_w || std::int64_t(r.y) + r.h > frame_h)
+    throw UsageError(flag + ": " + roi_text(r) + " does not lie inside the " + frame + " frame");
+}
+
+Field crop(const Field& f, const Roi& r) {
+  if (r.x < 0 || r.y < 0 || r.x + r.w > f.width() || r.y + r.h > f.height())
+    throw Error("internal: crop " + roi_text(r) + " outside the field");
+  Field out(r.w, r.h);
+  for (int y = 0; y < r.h; ++y) std::copy_n(f.row(r.y + y) + r.x, r.w, out.row(y));
+  return out;
+}
+
+void clamp_unit(Field& f) {
+  float* d = f.data();
+  for (std::size_t i = 0; i < f.size(); ++i) d[i] = std::clamp(d[i], 0.0f, 1.0f);
+}
+
+Field gaussian_lowpass(const Field& f, float sigma) {
+  if (!(sigma > 0.0f) || f.empty()) return f;
+  const std::vector<float> k = gaussian_kernel(sigma);
+  const int radius = int(k.size() / 2);
+  const int w = f.width(), h = f.height();
+  Field tmp(w, h), out(w, h);
+  // Horizontal pass.
+  parallel_for(0, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = f.row(y);
+      float* dst = tmp.row(y);
+      for (int x = 0; x < w; ++x) {
+        float s = 0;
+        if (x >= radius && x + radius < w) {
+          const float* p = src + x - radius;
+          for (std::size_t i = 0; i < k.size(); ++i) s += k[i] * p[i];
+        } else {
+          for (int i = -radius; i <= radius; ++i)
+            s += k[std::size_t(i + radius)] * src[std::clamp(x + i, 0, w - 1)];
+        }
+        dst[x] = s;
+      }
+    }
+  });
+  // Vertical pass, one row of output at a time (rows of the kernel's span, clamped).
+  parallel_for(0, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* dst = out.row(y);
+      std::fill(dst, dst + w, 0.0f);
+      for (int i = -radius; i <= radius; ++i) {
+        const float wgt = k[std::size_t(i + radius)];
+        const float* src = tmp.row(std::clamp(y + i, 0, h - 1));
+        for (int x = 0; x < w; ++x) dst[x] += wgt * src[x];
+      }
+    }
+  });
+  return out;
+}
+
+std::vector<std::uint8_t> to_grey_bytes(const Field& f) {
+  std::vector<std::uint8_t> b(f.size());
+  const float* d = f.data();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    b[i] = std::uint8_t(std::lround(std::clamp(d[i], 0.0f, 1.0f) * 255.0f));
+  return b;
+}
+
+Field from_grey_bytes(const std::vector<std::uint8_t>& bytes, int width, int height) {
+  if (bytes.size() != std::size_t(width) * std::size_t(height))
+    throw Error("internal: grey bytes do not match " + std::to_string(width) + "x" +
+                std::to_string(height));
+  Field f(width, height);
+  float* d = f.data();
+  for (std::size_t i = 0; i < bytes.size(); ++i) d[i] = float(bytes[i]) / 255.0f;
+  return f;
+}
+
+}  // namespace wc

@@ -1,0 +1,131 @@
+// Preprocessing: ROI parsing and checks, crop, the Gaussian low-pass against its analytic
+// properties, and the 8-bit input frames.
+#include "recon/preprocess.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+#include "recon/video_reader.h"
+
+namespace wc {
+namespace {
+
+std::string usage_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Preprocess, ParsesRoiAndRejectsMalformedText) {
+  const Roi r = parse_roi("60,40,240,160");
+  EXPECT_EQ(r.x, 60);
+  EXPECT_EQ(r.y, 40);
+  EXPECT_EQ(r.w, 240);
+  EXPECT_EQ(r.h, 160);
+  for (const char* bad : {"", "1,2,3", "1,2,3,4,5", "a,b,c,d", "-1,0,10,10", "1.5,0,10,10",
+                          "1,,3,4", "1,2,3,4,", " 1,2,3,4"}) {
+    const std::string e = usage_error_of([&] { parse_roi(bad); });
+    EXPECT_NE(e.find("--roi"), std::string::npos) << "'" << bad << "' -> " << e;
+  }
+}
+
+TEST(Preprocess, RoiMustLieInsideTheFrameAndBeLargeEnough) {
+  check_roi(Roi{0, 0, 352, 288}, 352, 288);
+  check_roi(Roi{344, 280, 8, 8}, 352, 288);
+  for (const Roi& bad : {Roi{300, 0, 60, 10}, Roi{0, 280, 10, 10}, Roi{0, 0, 7, 100},
+                         Roi{0, 0, 100, 4}, Roi{400, 400, 10, 10}}) {
+    const std::string e = usage_error_of([&] { check_roi(bad, 352, 288); });
+    EXPECT_NE(e.find("--roi"), std::string::npos) << e;
+    EXPECT_NE(e.find("352x288"), std::string::npos) << e;
+  }
+}
+
+TEST(Preprocess, CropTakesTheRoiPixels) {
+  Field f(10, 6);
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 10; ++x) f(x, y) = float(x + 100 * y);
+  const Field c = crop(f, Roi{3, 2, 4, 3});
+  ASSERT_EQ(c.width(), 4);
+  ASSERT_EQ(c.height(), 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(c(x, y), float(x + 3 + 100 * (y + 2)));
+}
+
+TEST(Preprocess, LowpassKeepsConstantsAndSigmaZeroIsIdentity) {
+  Field f(40, 30, 0.37f);
+  const Field g = gaussian_lowpass(f, 2.0f);
+  for (std::size_t i = 0; i < g.size(); ++i) EXPECT_NEAR(g.data()[i], 0.37f, 1e-6);
+  Field n(9, 9);
+  n(4, 4) = 1;
+  const Field same = gaussian_lowpass(n, 0.0f);
+  for (std::size_t i = 0; i < n.size(); ++i) EXPECT_EQ(same.data()[i], n.data()[i]);
+}
+
+TEST(Preprocess, LowpassImpulseResponseIsAUnitGaussianOfTheGivenSigma) {
+  for (float sigma : {0.7f, 1.0f, 2.5f}) {
+    Field f(41, 41);
+    f(20, 20) = 1.0f;
+    const Field g = gaussian_lowpass(f, sigma);
+    double sum = 0, var_x = 0, var_y = 0, asym = 0;
+    for (int y = 0; y < 41; ++y)
+      for (int x = 0; x < 41; ++x) {
+        sum += g(x, y);
+        var_x += g(x, y) * (x - 20.0) * (x - 20.0);
+        var_y += g(x, y) * (y - 20.0) * (y - 20.0);
+        asym += std::abs(g(x, y) - g(40 - x, y)) + std::abs(g(x, y) - g(y, x));
+      }
+    EXPECT_NEAR(sum, 1.0, 1e-5);
+    // A sampled, truncated (3 sigma) Gaussian: variance sigma^2 within a few percent.
+    EXPECT_NEAR(var_x, sigma * sigma, 0.03 * sigma * sigma + 0.01) << sigma;
+    EXPECT_NEAR(var_y, var_x, 1e-6);
+    EXPECT_LT(asym, 1e-5);
+    // Separable: the response is the outer product of its central row and column.
+    EXPECT_NEAR(g(23, 18) * g(20, 20), g(23, 20) * g(20, 18), 1e-7);
+  }
+}
+
+TEST(Preprocess, LowpassRemovesNoiseFromARealFrame) {
+  VideoReader r(std::filesystem::path(WATERCAST_SHARED_DATA) / "video/boiling_pot_352x288.avi");
+  Field frame;
+  ASSERT_TRUE(r.read(frame));
+  Field f = crop(frame, Roi{60, 60, 240, 150});
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.05f);
+  Field noisy = f;
+  for (std::size_t i = 0; i < noisy.size(); ++i) noisy.data()[i] += noise(rng);
+  const auto mad = [](const Field& a, const Field& b) {
+    double s = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
+    return s / double(a.size());
+  };
+  const Field clean = gaussian_lowpass(f, 1.0f);
+  const Field denoised = gaussian_lowpass(noisy, 1.0f);
+  // Low-passing takes the noisy frame much closer to the low-passed clean one.
+  EXPECT_LT(mad(denoised, clean), 0.4 * mad(noisy, f));
+  EXPECT_NEAR(mean(clean), mean(f), 1e-3);  // brightness is kept
+}
+
+TEST(Preprocess, GreyBytesRoundTripAndClamp) {
+  Field f(4, 1);
+  f(0, 0) = -0.2f;
+  f(1, 0) = 0.5f;
+  f(2, 0) = 100.0f / 255.0f;
+  f(3, 0) = 1.7f;
+  const auto b = to_grey_bytes(f);
+  EXPECT_EQ(b, (std::vector<std::uint8_t>{0, 128, 100, 255}));
+  const Field g = from_grey_bytes(b, 4, 1);
+  EXPECT_FLOAT_EQ(g(2, 0), 100.0f / 255.0f);
+  Field c = f;
+  clamp_unit(c);
+  EXPECT_EQ(c(0, 0), 0.0f);
+  EXPECT_EQ(c(3, 0), 1.0f);
+}
+
+}  // namespace
+}  // namespace wc

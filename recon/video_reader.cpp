@@ -1,0 +1,190 @@
+// Video input (thesis Section 3.1) through OpenCV's VideoCapture: FFMPEG first, then any
+// backend. ffmpeg's and OpenCV's own log lines are silenced so that a failure is the one
+// "watercast: error:" line of docs/interfaces.md.
+#include "recon/video_reader.h"
+
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// OpenCV reads OPENCV_FFMPEG_LOGLEVEL when its ffmpeg backend starts (the first open), so this
+// must run before any capture is created. AV_LOG_QUIET is -8. An explicit setting wins.
+void silence_video_logs() {
+  static const bool done = [] {
+    ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)done;
+}
+
+void check_video_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path.string() + ": no such file");
+  if (fs::is_directory(path, ec)) throw Error(path.string() + ": is a folder, expected a video");
+  if (!fs::is_regular_file(path, ec)) throw Error(path.string() + ": not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw Error(path.string() + ": cannot read (" + ec.message() + ")");
+  if (size == 0) throw Error(path.string() + ": is empty (0 bytes), not a video");
+}
+
+int safe_int(double v) {
+  if (!std::isfinite(v) || v < 0 || v > 1e9) return 0;
+  return int(std::lround(v));
+}
+
+}  // namespace
+
+struct VideoReader::Impl {
+  cv::VideoCapture cap;
+  cv::Mat frame;
+};
+
+VideoReader::VideoReader(const fs::path& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  check_video_file(path);
+  silence_video_logs();
+  cv::VideoCapture& cap = impl_->cap;
+  bool ok = false;
+  try {
+    ok = cap.open(path.string(), cv::CAP_FFMPEG) && cap.isOpened();
+    if (!ok) ok = cap.open(path.string(), cv::CAP_ANY) && cap.isOpened();
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw Error(path.string() + ": not a video file, or damaged (no decoder could open it)");
+  info_.width = safe_int(cap.get(cv::CAP_PROP_FRAME_WIDTH));
+  info_.height = safe_int(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
+  info_.reported_frames = safe_int(cap.get(cv::CAP_PROP_FRAME_COUNT));
+  const double fps = cap.get(cv::CAP_PROP_FPS);
+  info_.fps = std::isfinite(fps) && fps > 0 && fps < 1e4 ? fps : 0.0;
+  info_.backend = cap.getBackendName();
+  if (info_.width <= 0 || info_.height <= 0)
+    throw Error(path.string() + ": has no picture (zero frame size)");
+}
+
+VideoReader::~VideoReader() = default;
+
+bool VideoReader::skip() {
+  bool ok = false;
+  try {
+    ok = impl_->cap.grab();
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (ok) ++position_;
+  return ok;
+}
+
+bool VideoReader::read(Field& luminance) {
+  cv::Mat& m = impl_->frame;
+  bool ok = false;
+  try {
+    ok = impl_->cap.read(m) && !m.empty();
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) return false;
+  if (m.type() != CV_8UC3 && m.type() != CV_8UC1)
+    throw Error(path_.string() + ": frame " + std::to_string(position_ + 1) +
+                " decodes to an unsupported pixel format");
+  if (m.cols != info_.width || m.rows != info_.height)
+    throw Error(path_.string() + ": frame " + std::to_string(position_ + 1) + " is " +
+                std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", the video is " +
+                std::to_string(info_.width) + "x" + std::to_string(info_.height));
+  if (m.type() == CV_8UC3) {
+    luminance = bgr_to_luminance(m.data, m.cols, m.rows, m.step[0]);
+  } else {
+    luminance = Field(m.cols, m.rows);
+    for (int y = 0; y < m.rows; ++y) {
+      const unsigned char* src = m.ptr<unsigned char>(y);
+      float* dst = luminance.row(y);
+      for (int x = 0; x < m.cols; ++x) dst[x] = float(src[x]) / 255.0f;
+    }
+  }
+  ++position_;
+  return true;
+}
+
+Field bgr_to_luminance(const unsigned char* bgr, int width, int height, std::size_t step) {
+  Field f(width, height);
+  constexpr float kb = 0.114f / 255.0f, kg = 0.587f / 255.0f, kr = 0.299f / 255.0f;
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* p = bgr + std::size_t(y) * step;
+    float* dst = f.row(y);
+    for (int x = 0; x < width; ++x, p += 3) dst[x] = kb * p[0] + kg * p[1] + kr * p[2];
+  }
+  return f;
+}
+
+int count_video_frames(const fs::path& path) {
+  VideoReader r(path);
+  while (r.skip()) {
+  }
+  return r.position();
+}
+
+namespace {
+
+std::string range_text(const FrameRange& r) {
+  return std::to_string(r.first) + "-" + std::to_string(r.last);
+}
+
+[[noreturn]] void throw_truncated(const VideoReader& reader, int claimed) {
+  throw Error(reader.path().string() + ": truncated or damaged: decoding stopped after " +
+              std::to_string(reader.position()) + " frame" + (reader.position() == 1 ? "" : "s") +
+              " (the video claims " + std::to_string(claimed) + ")");
+}
+
+// The whole stream; the container's count tells a truncated file from a complete one. Counts
+// from a duration are approximate, so a shortfall of up to 2% (at least one frame) is allowed.
+FrameRange read_all(VideoReader& reader, const std::function<void(int, const Field&)>& sink) {
+  Field lum;
+  while (reader.read(lum)) sink(reader.position(), lum);
+  const int n = reader.position();
+  const int claimed = reader.info().reported_frames;
+  const int slack = std::max(1, claimed / 50);
+  if (claimed > 0 && n < claimed - slack) throw_truncated(reader, claimed);
+  if (n == 0) throw Error(reader.path().string() + ": has no frames that can be decoded");
+  return FrameRange{1, n};
+}
+
+}  // namespace
+
+FrameRange read_video_frames(VideoReader& reader, const std::optional<FrameRange>& range,
+                             const std::function<void(int, const Field&)>& sink) {
+  if (!range) return read_all(reader, sink);
+  const FrameRange r = *range;
+  const int claimed = reader.info().reported_frames;
+  if (claimed < r.last) {
+    // The container says fewer frames (or nothing): count them by decoding to be sure.
+    const int n = count_video_frames(reader.path());
+    if (n < r.last)
+      throw UsageError("--frames: " + range_text(r) + " is past the end of " +
+                       reader.path().string() + " (" + std::to_string(n) + " frame" +
+                       (n == 1 ? "" : "s") + ")");
+  }
+  if (reader.position() >= r.first)
+    throw Error("internal: " + reader.path().string() + " was already read past frame " +
+                std::to_string(r.first));
+  while (reader.position() < r.first - 1)
+    if (!reader.skip()) throw_truncated(reader, std::max(claimed, r.last));
+  Field lum;
+  while (reader.position() < r.last) {
+    if (!reader.read(lum)) throw_truncated(reader, std::max(claimed, r.last));
+    sink(reader.position(), lum);
+  }
+  return r;
+}
+
+}  // namespace wc

@@ -1,42 +1,117 @@
 #include "core/patch_source.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace wc {
 
+void resize_frame(PatchFrame& f, int w, int h) {
+  if (f.width() != w || f.rows() != h) f = PatchFrame(w, h);
+}
+
+int stats_batch_frames(int w, int h) {
+  const double bytes = double(w) * h * kPatchChannels * sizeof(float);
+  return int(std::clamp(64.0 * 1024 * 1024 / std::max(bytes, 1.0), 1.0, 16.0));
+}
+
+PatchStats compute_patch_stats(const PatchSource& src, int first, int last) {
+  const int w = src.width(), h = src.height();
+  const int n = last - first + 1;
+  if (first < 1 || last > src.frames() || n < 1)
+    throw Error("patch statistics: frames " + std::to_string(first) + "-" + std::to_string(last) +
+                " are outside 1-" + std::to_string(src.frames()));
+  const std::size_t px = std::size_t(w) * h;
+  PatchFrame scratch0;
+  const PatchFrame shift = src.frame_view(first, scratch0);  // copy: the shift of the sums
+  std::vector<double> s1(kPatchChannels * px, 0.0), s2(kPatchChannels * px, 0.0);
+  const int batch = stats_batch_frames(w, h);
+  std::vector<PatchFrame> scratch(static_cast<std::size_t>(batch));
+  std::vector<const PatchFrame*> view(static_cast<std::size_t>(batch));
+  for (int t0 = first; t0 <= last; t0 += batch) {
+    const int nb = std::min(batch, last - t0 + 1);
+    for (int k = 0; k < nb; ++k) view[k] = &src.frame_view(t0 + k, scratch[k]);
+    parallel_for(0, h, [&](int y0, int y1) {
+      for (int c = 0; c < kPatchChannels; ++c)
+        for (int y = y0; y < y1; ++y) {
+          const float* k0 = channel(shift, c).row(y);
+          double* a1 = s1.data() + c * px + std::size_t(y) * w;
+          double* a2 = s2.data() + c * px + std::size_t(y) * w;
+          for (int k = 0; k < nb; ++k) {
+            const float* in = channel(*view[k], c).row(y);
+            for (int x = 0; x < w; ++x) {
+              const double d = double(in[x]) - double(k0[x]);
+              a1[x] += d;
+              a2[x] += d * d;
+            }
+          }
+        }
+    });
+  }
+  PatchStats s;
+  s.mean = PatchFrame(w, h);
+  s.stddev = PatchFrame(w, h);
+  parallel_for(0, h, [&](int y0, int y1) {
+    for (int c = 0; c < kPatchChannels; ++c)
+      for (int y = y0; y < y1; ++y) {
+        const float* k0 = channel(shift, c).row(y);
+        const double* a1 = s1.data() + c * px + std::size_t(y) * w;
+        const double* a2 = s2.data() + c * px + std::size_t(y) * w;
+        float* mu = channel(s.mean, c).row(y);
+        float* sd = channel(s.stddev, c).row(y);
+        for (int x = 0; x < w; ++x) {
+          const double m = a1[x] / n;
+          mu[x] = float(double(k0[x]) + m);
+          sd[x] = float(std::sqrt(std::max(0.0, a2[x] / n - m * m)));
+        }
+      }
+  });
+  return s;
+}
+
 const PatchStats& PatchSource::stats() const {
   std::call_once(stats_once_, [this] {
-    const int w = width(), h = height(), n = frames();
-    auto s = std::make_unique<PatchStats>();
-    s->mean = PatchFrame(w, h);
-    PatchFrame m2(w, h);
-    for (int t = 1; t <= n; ++t) {
-      const PatchFrame f = frame(t);
-      const Field* in[5] = {&f.height, &f.sfs, &f.u, &f.v, &f.foam};
-      Field* mean[5] = {&s->mean.height, &s->mean.sfs, &s->mean.u, &s->mean.v, &s->mean.foam};
-      Field* acc[5] = {&m2.height, &m2.sfs, &m2.u, &m2.v, &m2.foam};
-      for (int c = 0; c < 5; ++c)
-        for (std::size_t i = 0; i < in[c]->size(); ++i) {
-          const double x = in[c]->data()[i];
-          const double mu = mean[c]->data()[i];
-          const double d = x - mu;
-          const double mu2 = mu + d / t;
-          mean[c]->data()[i] = float(mu2);
-          acc[c]->data()[i] += float(d * (x - mu2));
-        }
+    const int n = frames();
+    if (n < 1) {
+      stats_ = std::make_unique<PatchStats>();
+      stats_->mean = PatchFrame(width(), height());
+      stats_->stddev = PatchFrame(width(), height());
+      return;
     }
-    s->stddev = PatchFrame(w, h);
-    Field* acc[5] = {&m2.height, &m2.sfs, &m2.u, &m2.v, &m2.foam};
-    Field* sd[5] = {&s->stddev.height, &s->stddev.sfs, &s->stddev.u, &s->stddev.v,
-                    &s->stddev.foam};
-    for (int c = 0; c < 5; ++c)
-      for (std::size_t i = 0; i < acc[c]->size(); ++i)
-        sd[c]->data()[i] = std::sqrt(std::max(0.0f, acc[c]->data()[i]) / float(std::max(n, 1)));
-    stats_ = std::move(s);
+    stats_ = std::make_unique<PatchStats>(compute_patch_stats(*this, 1, n));
   });
   return *stats_;
+}
+
+PatchFrame ComputedPatchSource::frame(int t) const {
+  PatchFrame f;
+  frame_into(t, f);
+  return f;
+}
+
+void ComputedPatchSource::check_frame(int t) const {
+  if (t < 1 || t > frames())
+    throw Error("frame " + std::to_string(t) + " out of range 1-" + std::to_string(frames()));
+}
+
+FramePool::Lease::~Lease() {
+  if (!frame_ || !pool_) return;
+  std::lock_guard<std::mutex> lock(pool_->mutex_);
+  if (pool_->free_.size() < 8) pool_->free_.push_back(std::move(frame_));
+}
+
+FramePool::Lease FramePool::acquire() const {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!free_.empty()) {
+      auto f = std::move(free_.back());
+      free_.pop_back();
+      return Lease(this, std::move(f));
+    }
+  }
+  return Lease(this, std::make_unique<PatchFrame>());
 }
 
 MemoryPatchSource::MemoryPatchSource(std::vector<PatchFrame> frames, double fps)
@@ -46,9 +121,21 @@ MemoryPatchSource::MemoryPatchSource(std::vector<PatchFrame> frames, double fps)
       throw Error("memory patch: frames differ in size");
 }
 
-PatchFrame MemoryPatchSource::frame(int t) const {
+const PatchFrame& MemoryPatchSource::stored(int t) const {
   if (t < 1 || t > frames()) throw Error("frame " + std::to_string(t) + " out of range");
   return frames_[std::size_t(t - 1)];
+}
+
+PatchFrame MemoryPatchSource::frame(int t) const {
+  return stored(t);
+}
+
+void MemoryPatchSource::frame_into(int t, PatchFrame& out) const {
+  out = stored(t);
+}
+
+const PatchFrame& MemoryPatchSource::frame_view(int t, PatchFrame&) const {
+  return stored(t);
 }
 
 }  // namespace wc

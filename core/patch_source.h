@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "core/patch.h"
 
@@ -14,6 +15,22 @@ struct PatchStats {
   PatchFrame mean, stddev;
 };
 
+// The five channels of a frame in a fixed order (height, sfs, u, v, foam), for loops over them.
+inline constexpr int kPatchChannels = 5;
+inline constexpr int kFoamChannel = 4;
+inline Field& channel(PatchFrame& f, int c) {
+  Field* const ch[kPatchChannels] = {&f.height, &f.sfs, &f.u, &f.v, &f.foam};
+  return *ch[c];
+}
+inline const Field& channel(const PatchFrame& f, int c) {
+  const Field* const ch[kPatchChannels] = {&f.height, &f.sfs, &f.u, &f.v, &f.foam};
+  return *ch[c];
+}
+
+// Makes f a w x h frame, keeping its storage when it already has that size (the values are
+// then whatever was there: callers overwrite every pixel).
+void resize_frame(PatchFrame& f, int w, int h);
+
 class PatchSource {
  public:
   virtual ~PatchSource() = default;
@@ -23,8 +40,18 @@ class PatchSource {
   virtual double fps() const = 0;
   // Frame t, 1-based.
   virtual PatchFrame frame(int t) const = 0;
+  // Frame t written into `out`, reusing out's storage when it already has the size, so a loop
+  // over frames allocates nothing. Default: out = frame(t).
+  virtual void frame_into(int t, PatchFrame& out) const { out = frame(t); }
+  // Frame t by reference: the frame itself where the source holds it (MemoryPatchSource, or an
+  // operation that passes frames through unchanged), otherwise `scratch` filled by frame_into.
+  // The reference lives as long as the source and scratch.
+  virtual const PatchFrame& frame_view(int t, PatchFrame& scratch) const {
+    frame_into(t, scratch);
+    return scratch;
+  }
 
-  // Streaming pass over all frames (Welford), computed on first use and cached.
+  // Streaming pass over all frames, computed on first use and cached.
   const PatchStats& stats() const;
 
  private:
@@ -33,6 +60,52 @@ class PatchSource {
 };
 
 using PatchSourcePtr = std::shared_ptr<const PatchSource>;
+
+// Per-pixel temporal mean and (population) standard deviation of frames first..last of src:
+// frames are read in batches (frame_view, no copy for in-memory sources), sums of the values
+// minus frame `first` are accumulated in double per pixel, rows in parallel.
+PatchStats compute_patch_stats(const PatchSource& src, int first, int last);
+
+// Frames per batch for a pass over frames of w x h: up to 16, at most about 64 MiB of them.
+int stats_batch_frames(int w, int h);
+
+// A source computed from other sources: subclasses implement frame_into; frame(t) allocates a
+// frame and fills it.
+class ComputedPatchSource : public PatchSource {
+ public:
+  PatchFrame frame(int t) const final;
+  void frame_into(int t, PatchFrame& out) const override = 0;
+
+ protected:
+  // Throws wc::Error unless 1 <= t <= frames().
+  void check_frame(int t) const;
+};
+
+// Scratch frames for an operation's inputs, reused across calls and safe to use from several
+// threads at once: acquire() hands out a frame (kept sized from its last use) and the lease
+// gives it back.
+class FramePool {
+ public:
+  class Lease {
+   public:
+    Lease(const FramePool* pool, std::unique_ptr<PatchFrame> f)
+        : pool_(pool), frame_(std::move(f)) {}
+    Lease(Lease&&) = default;
+    Lease& operator=(Lease&&) = delete;
+    ~Lease();
+    PatchFrame& operator*() const { return *frame_; }
+    PatchFrame* operator->() const { return frame_.get(); }
+
+   private:
+    const FramePool* pool_;
+    std::unique_ptr<PatchFrame> frame_;
+  };
+  Lease acquire() const;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::vector<std::unique_ptr<PatchFrame>> free_;
+};
 
 // A patch folder on disk.
 class DiskPatchSource : public PatchSource {
@@ -58,8 +131,11 @@ class MemoryPatchSource : public PatchSource {
   int frames() const override { return int(frames_.size()); }
   double fps() const override { return fps_; }
   PatchFrame frame(int t) const override;
+  void frame_into(int t, PatchFrame& out) const override;
+  const PatchFrame& frame_view(int t, PatchFrame& scratch) const override;
 
  private:
+  const PatchFrame& stored(int t) const;
   std::vector<PatchFrame> frames_;
   double fps_;
 };

@@ -1,0 +1,134 @@
+// Compositing a patch inside another (thesis Section 4.1, Figures 4.4-4.5). Gradient mode:
+// alpha from eq. 4.6, alpha = |p - e| / |c - e| with e where the ray from the centre c through
+// p leaves the placed patch, i.e. alpha = 1 - max(|dx| / ex, |dy| / ey) with d = p - c and ex,
+// ey the distances from c to the border on the side of p; then eq. 4.1 with the damping
+// correction of eqs. 4.3-4.5 (the same per-pixel weights as the blend). Additive mode (the hot
+// springs scene, Section 4.7): the placed patch's values are added to the base.
+#include "author/composite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "author/blend.h"
+#include "author/crop.h"
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+class CompositeSource final : public ComputedPatchSource {
+ public:
+  CompositeSource(PatchSourcePtr base, PatchSourcePtr inner, int x, int y, CompositeMode mode,
+                  double cx, double cy, double gain)
+      : base_(std::move(base)),
+        inner_(std::move(inner)),
+        x_(x),
+        y_(y),
+        mode_(mode),
+        cx_(cx),
+        cy_(cy),
+        gain_(float(gain)) {}
+
+  int width() const override { return base_->width(); }
+  int height() const override { return base_->height(); }
+  int frames() const override { return base_->frames(); }
+  double fps() const override { return base_->fps(); }
+
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    const BlendWeights* wt = mode_ == CompositeMode::Gradient ? &weights() : nullptr;
+    auto si = pool_.acquire();
+    base_->frame_into(t, out);
+    const PatchFrame& I = inner_->frame_view(t, *si);
+    const int iw = inner_->width(), ih = inner_->height();
+    parallel_for(0, ih, [&](int y0, int y1) {
+      for (int c = 0; c < kPatchChannels; ++c) {
+        const bool foam = c == kFoamChannel;
+        for (int y = y0; y < y1; ++y) {
+          float* o = channel(out, c).row(y_ + y) + x_;
+          const float* in = channel(I, c).row(y);
+          if (wt) {
+            const float* wa = wt->wa[c].row(y);
+            const float* wb = wt->wb[c].row(y);
+            const float* cc = wt->c[c].row(y);
+            for (int x = 0; x < iw; ++x) o[x] = wa[x] * o[x] + wb[x] * in[x] + cc[x];
+          } else {
+            for (int x = 0; x < iw; ++x) o[x] += gain_ * in[x];
+          }
+          if (foam)
+            for (int x = 0; x < iw; ++x) o[x] = std::clamp(o[x], 0.0f, 1.0f);
+        }
+      }
+    });
+  }
+
+ private:
+  const BlendWeights& weights() const {
+    std::call_once(once_, [this] {
+      const int iw = inner_->width(), ih = inner_->height();
+      weights_ =
+          corrected_blend_weights(*base_, Region{x_, y_, iw, ih}, *inner_, Region{0, 0, iw, ih},
+                                  square_gradient(iw, ih, cx_, cy_), frames(), true);
+    });
+    return weights_;
+  }
+
+  PatchSourcePtr base_, inner_;
+  int x_, y_;
+  CompositeMode mode_;
+  double cx_, cy_;
+  float gain_;
+  FramePool pool_;
+  mutable std::once_flag once_;
+  mutable BlendWeights weights_;
+};
+
+}  // namespace
+
+Field square_gradient(int w, int h, double cx, double cy) {
+  Field a(w, h);
+  const double px = cx * (w - 1), py = cy * (h - 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double dx = x - px, dy = y - py;
+      const double ex = dx >= 0 ? (w - 1) - px : px;  // distance from c to the border beyond p
+      const double ey = dy >= 0 ? (h - 1) - py : py;
+      const double rx = ex > 0 ? std::abs(dx) / ex : 0.0;
+      const double ry = ey > 0 ? std::abs(dy) / ey : 0.0;
+      a(x, y) = float(std::clamp(1.0 - std::max(rx, ry), 0.0, 1.0));
+    }
+  return a;
+}
+
+PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, int y,
+                              CompositeMode mode, double cx, double cy, double gain) {
+  if (!base || !inner) throw Error("composite: missing patch");
+  const int bw = base->width(), bh = base->height(), iw = inner->width(), ih = inner->height();
+  if (x < 0 || y < 0 || x + iw > bw || y + ih > bh)
+    throw Error("composite: the placed patch (" + std::to_string(iw) + "x" + std::to_string(ih) +
+                " at " + std::to_string(x) + "," + std::to_string(y) +
+                ") does not lie inside the base (" + std::to_string(bw) + "x" + std::to_string(bh) +
+                " px)");
+  if (std::abs(base->fps() - inner->fps()) > 1e-9 * std::max(base->fps(), inner->fps()))
+    throw Error("patches differ in fps: " + num(base->fps()) + " vs " + num(inner->fps()));
+  if (mode == CompositeMode::Gradient && (!(cx > 0 && cx < 1) || !(cy > 0 && cy < 1)))
+    throw Error("composite centre " + num(cx) + "," + num(cy) +
+                " must lie inside the placed patch (fractions in (0, 1))");
+  if (!std::isfinite(gain)) throw Error("composite gain " + num(gain) + " must be finite");
+  if (base->frames() < 1 || inner->frames() < 1) throw Error("composite: a patch has no frames");
+  const int t = std::min(base->frames(), inner->frames());
+  if (base->frames() > t) base = make_crop(base, 0, 0, bw, bh, 1, t);
+  if (inner->frames() > t) inner = make_crop(inner, 0, 0, iw, ih, 1, t);
+  return std::make_shared<CompositeSource>(std::move(base), std::move(inner), x, y, mode, cx, cy,
+                                           gain);
+}
+
+}  // namespace wc

@@ -1,0 +1,105 @@
+// Extending a patch (thesis Section 4.3, Figure 4.8): loop it, tile copies in x with the
+// damping-corrected blend (eqs. 4.1-4.5) until the width is reached, tile those rows in y the
+// same way, crop to the size asked for. Every copy plays the loop from its own random start
+// frame, so no frame shows the same motion at two places; a cyclic start is seamless because
+// the loop is.
+#include "author/extend.h"
+
+#include "author/blend.h"
+#include "author/crop.h"
+#include "author/loop.h"
+#include "core/error.h"
+
+namespace wc {
+namespace {
+
+class CyclicShiftSource final : public ComputedPatchSource {
+ public:
+  CyclicShiftSource(PatchSourcePtr src, int start) : src_(std::move(src)), start_(start) {}
+
+  int width() const override { return src_->width(); }
+  int height() const override { return src_->height(); }
+  int frames() const override { return src_->frames(); }
+  double fps() const override { return src_->fps(); }
+
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    src_->frame_into(source_frame(t), out);
+  }
+  const PatchFrame& frame_view(int t, PatchFrame& scratch) const override {
+    check_frame(t);
+    return src_->frame_view(source_frame(t), scratch);
+  }
+
+ private:
+  int source_frame(int t) const { return (start_ - 1 + t - 1) % src_->frames() + 1; }
+  PatchSourcePtr src_;
+  int start_;
+};
+
+// splitmix64: a fixed, portable sequence for the start frames (same seed, same frames).
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+};
+
+// Copies of extent `patch` overlapping by `overlap` needed to cover `target`.
+int copies_needed(int target, int patch, int overlap) {
+  if (target <= patch) return 1;
+  const int step = patch - overlap;
+  return 1 + (target - patch + step - 1) / step;
+}
+
+}  // namespace
+
+PatchSourcePtr make_cyclic_shift(PatchSourcePtr src, int start) {
+  if (!src) throw Error("cyclic shift: missing patch");
+  if (start < 1 || start > src->frames())
+    throw Error("start frame " + std::to_string(start) + " is outside the patch's frames 1-" +
+                std::to_string(src->frames()));
+  return std::make_shared<CyclicShiftSource>(std::move(src), start);
+}
+
+PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overlap,
+                           std::uint64_t seed, int loop_frames) {
+  if (!src) throw Error("extend: missing patch");
+  const int w = src->width(), h = src->height(), t = src->frames();
+  if (width < 1 || height < 1)
+    throw Error("extend size " + std::to_string(width) + "x" + std::to_string(height) +
+                " must be at least 1x1");
+  if (width > 32768 || height > 32768)
+    throw Error("extend size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is larger than 32768 px");
+  if (overlap < 1) throw Error("overlap " + std::to_string(overlap) + " must be at least 1 px");
+  if (width > w && overlap >= w)
+    throw Error("overlap " + std::to_string(overlap) + " is not narrower than the patch (" +
+                std::to_string(w) + " px)");
+  if (height > h && overlap >= h)
+    throw Error("overlap " + std::to_string(overlap) + " is not shorter than the patch (" +
+                std::to_string(h) + " px)");
+  if (loop_frames < -1)
+    throw Error("extend loop frames " + std::to_string(loop_frames) + " must be -1, 0 or more");
+  const int k = loop_frames == -1 ? std::max(1, t / 5) : loop_frames;
+  const PatchSourcePtr looped = k == 0 ? src : make_loop(src, k);
+  SplitMix64 rng{seed};
+  const int period = looped->frames();
+  auto copy = [&] {
+    return make_cyclic_shift(looped, int(rng.next() % std::uint64_t(period)) + 1);
+  };
+  const int nx = copies_needed(width, w, overlap), ny = copies_needed(height, h, overlap);
+  PatchSourcePtr all;
+  for (int r = 0; r < ny; ++r) {
+    PatchSourcePtr row = copy();
+    for (int i = 1; i < nx; ++i) row = make_blend(row, copy(), BlendAxis::X, overlap);
+    all = r == 0 ? row : make_blend(all, row, BlendAxis::Y, overlap);
+  }
+  if (all->width() == width && all->height() == height) return all;
+  return make_crop(all, 0, 0, width, height);
+}
+
+}  // namespace wc

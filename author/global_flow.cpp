@@ -1,0 +1,56 @@
+// Global flow (thesis Section 4.4): a constant vector (u, v), pixels per frame, added to every
+// grid point of the velocity field; heights, sfs and foam pass through.
+#include "author/global_flow.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+namespace {
+
+class GlobalFlowSource final : public ComputedPatchSource {
+ public:
+  GlobalFlowSource(PatchSourcePtr src, float u, float v) : src_(std::move(src)), u_(u), v_(v) {}
+
+  int width() const override { return src_->width(); }
+  int height() const override { return src_->height(); }
+  int frames() const override { return src_->frames(); }
+  double fps() const override { return src_->fps(); }
+
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    src_->frame_into(t, out);
+    const int w = out.width();
+    parallel_for(0, out.rows(), [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        float* u = out.u.row(y);
+        float* v = out.v.row(y);
+        for (int x = 0; x < w; ++x) {
+          u[x] += u_;
+          v[x] += v_;
+        }
+      }
+    });
+  }
+
+ private:
+  PatchSourcePtr src_;
+  float u_, v_;
+};
+
+}  // namespace
+
+PatchSourcePtr make_global_flow(PatchSourcePtr src, double u, double v) {
+  if (!src) throw Error("global flow: missing patch");
+  if (!std::isfinite(u) || !std::isfinite(v)) {
+    std::ostringstream s;
+    s << "global flow " << u << "," << v << " must be finite";
+    throw Error(s.str());
+  }
+  return std::make_shared<GlobalFlowSource>(std::move(src), float(u), float(v));
+}
+
+}  // namespace wc

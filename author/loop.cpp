@@ -1,0 +1,125 @@
+// Seamless looping (thesis Section 4.3, Figure 4.9). The first K frames are laid over the last
+// K and blended into them: output frame t is source frame K + t for t <= T - 2K; for the last
+// K output frames, i = t - (T - 2K) in 1..K, alpha = i/K (eq. 4.2 with x replaced by t),
+//   h = (1 - alpha) h_src(T - K + i) + alpha h_src(i)                          (eq. 4.1)
+// rescaled about its spatial mean so its spatial standard deviation is
+// (1 - alpha) sigma_A + alpha sigma_B, the statistics of each frame taken over x and y
+// (eqs. 4.3-4.5 with (x, y) replaced by t). The last output frame is source frame K, the first
+// is K + 1: played in a loop the motion continues without a jump.
+#include "author/loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+namespace {
+
+constexpr double kMaxScale = 8.0;  // as in the spatial blend: a near-cancelling blend
+
+struct FrameSums {
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+};
+
+// Spatial sums of one channel of a and b, rows in parallel, added up in row order.
+FrameSums frame_sums(const Field& a, const Field& b) {
+  const int w = a.width(), h = a.height();
+  std::vector<FrameSums> rows(static_cast<std::size_t>(h));
+  parallel_for(0, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float *ra = a.row(y), *rb = b.row(y);
+      FrameSums s;
+      for (int x = 0; x < w; ++x) {
+        const double va = ra[x], vb = rb[x];
+        s.sa += va;
+        s.sb += vb;
+        s.saa += va * va;
+        s.sbb += vb * vb;
+        s.sab += va * vb;
+      }
+      rows[y] = s;
+    }
+  });
+  FrameSums t;
+  for (const auto& s : rows) {
+    t.sa += s.sa;
+    t.sb += s.sb;
+    t.saa += s.saa;
+    t.sbb += s.sbb;
+    t.sab += s.sab;
+  }
+  return t;
+}
+
+class LoopSource final : public ComputedPatchSource {
+ public:
+  LoopSource(PatchSourcePtr src, int k) : src_(std::move(src)), k_(k) {}
+
+  int width() const override { return src_->width(); }
+  int height() const override { return src_->height(); }
+  int frames() const override { return src_->frames() - k_; }
+  double fps() const override { return src_->fps(); }
+
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    const int plain = src_->frames() - 2 * k_;
+    if (t <= plain) return src_->frame_into(k_ + t, out);
+    const int i = t - plain;
+    const double alpha = double(i) / k_;
+    auto sa = pool_.acquire();
+    auto sb = pool_.acquire();
+    const PatchFrame& A = src_->frame_view(src_->frames() - k_ + i, *sa);  // the last block
+    const PatchFrame& B = src_->frame_view(i, *sb);                        // the first block
+    const int w = width(), h = height();
+    resize_frame(out, w, h);
+    for (int c = 0; c < kPatchChannels; ++c) {
+      const Field &fa = channel(A, c), &fb = channel(B, c);
+      const FrameSums s = frame_sums(fa, fb);
+      const double n = double(w) * h;
+      const double ma = s.sa / n, mb = s.sb / n;
+      const double va = std::max(0.0, s.saa / n - ma * ma);
+      const double vb = std::max(0.0, s.sbb / n - mb * mb);
+      const double cov = s.sab / n - ma * mb;
+      const double mu = (1 - alpha) * ma + alpha * mb;
+      const double sd =
+          std::sqrt(std::max(0.0, (1 - alpha) * (1 - alpha) * va + alpha * alpha * vb +
+                                      2 * alpha * (1 - alpha) * cov));
+      const double target = (1 - alpha) * std::sqrt(va) + alpha * std::sqrt(vb);
+      const double scale = sd > 1e-12 ? std::min(target / sd, kMaxScale) : 1.0;
+      const float wa = float(scale * (1 - alpha)), wb = float(scale * alpha);
+      const float cc = float(mu * (1 - scale));
+      const bool foam = c == kFoamChannel;
+      Field& o = channel(out, c);
+      parallel_for(0, h, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const float *ra = fa.row(y), *rb = fb.row(y);
+          float* ro = o.row(y);
+          for (int x = 0; x < w; ++x) ro[x] = wa * ra[x] + wb * rb[x] + cc;
+          if (foam)
+            for (int x = 0; x < w; ++x) ro[x] = std::clamp(ro[x], 0.0f, 1.0f);
+        }
+      });
+    }
+  }
+
+ private:
+  PatchSourcePtr src_;
+  int k_;
+  FramePool pool_;
+};
+
+}  // namespace
+
+PatchSourcePtr make_loop(PatchSourcePtr src, int K) {
+  if (!src) throw Error("loop: missing patch");
+  const int t = src->frames();
+  if (K < 1) throw Error("loop overlap " + std::to_string(K) + " must be at least 1 frame");
+  if (2 * K > t)
+    throw Error("loop overlap " + std::to_string(K) + " frames is more than half the patch's " +
+                std::to_string(t) + " frames");
+  return std::make_shared<LoopSource>(std::move(src), K);
+}
+
+}  // namespace wc

@@ -1,0 +1,132 @@
+// Stretching a patch in space and time (thesis Section 4.7, the waterfall's lower section):
+// bilinear resampling in x and y, linear interpolation between frames. The first and last
+// samples of every axis stay in place: output index i maps to source coordinate
+// i (n - 1) / (n' - 1). Velocities are displacements per frame in pixels, so u scales with
+// the x stretch and v with the y stretch as applied, both divided by the time stretch.
+#include "author/stretch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+namespace {
+
+// Source sample positions of one axis: index i0[i] and weight f[i] of the next sample.
+struct AxisMap {
+  std::vector<int> i0;
+  std::vector<float> f;
+  double scale = 1.0;  // output samples per source sample, as applied
+};
+
+AxisMap axis_map(int n, int n_out, double nominal) {
+  AxisMap m;
+  m.i0.resize(static_cast<std::size_t>(n_out));
+  m.f.resize(static_cast<std::size_t>(n_out));
+  const double step = (n > 1 && n_out > 1) ? double(n - 1) / (n_out - 1) : 0.0;
+  m.scale = (n > 1 && n_out > 1) ? 1.0 / step : nominal;
+  for (int i = 0; i < n_out; ++i) {
+    const double s = std::min(i * step, double(n - 1));
+    const int k = std::min(int(std::floor(s)), std::max(n - 2, 0));
+    m.i0[i] = k;
+    m.f[i] = n > 1 ? float(s - k) : 0.0f;
+  }
+  return m;
+}
+
+class StretchSource final : public ComputedPatchSource {
+ public:
+  StretchSource(PatchSourcePtr src, int w, int h, int t, double sx, double sy, double st)
+      : src_(std::move(src)),
+        w_(w),
+        h_(h),
+        t_(t),
+        mx_(axis_map(src_->width(), w, sx)),
+        my_(axis_map(src_->height(), h, sy)),
+        mt_(axis_map(src_->frames(), t, st)) {}
+
+  int width() const override { return w_; }
+  int height() const override { return h_; }
+  int frames() const override { return t_; }
+  double fps() const override { return src_->fps(); }
+
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    const int k = mt_.i0[t - 1];
+    const float ft = mt_.f[t - 1];
+    auto s0 = pool_.acquire();
+    auto s1 = pool_.acquire();
+    const PatchFrame& A = src_->frame_view(k + 1, *s0);
+    const PatchFrame& B = ft > 0.0f ? src_->frame_view(k + 2, *s1) : A;
+    resize_frame(out, w_, h_);
+    const float ku = float(mx_.scale / mt_.scale), kv = float(my_.scale / mt_.scale);
+    const int sw = src_->width();
+    parallel_for(0, h_, [&](int y0, int y1) {
+      std::vector<float> row(static_cast<std::size_t>(sw));  // a source row, lerped in y and time
+      for (int c = 0; c < kPatchChannels; ++c) {
+        const float gain = c == 2 ? ku : c == 3 ? kv : 1.0f;
+        for (int y = y0; y < y1; ++y) {
+          const int j = my_.i0[y];
+          const int j1 = std::min(j + 1, src_->height() - 1);
+          const float fy = my_.f[y];
+          // Linear in time, then in y: one source row.
+          float* r = row.data();
+          const float *a0 = channel(A, c).row(j), *a1 = channel(A, c).row(j1);
+          const float *b0 = channel(B, c).row(j), *b1 = channel(B, c).row(j1);
+          for (int x = 0; x < sw; ++x) {
+            const float a = a0[x] + fy * (a1[x] - a0[x]);
+            const float b = b0[x] + fy * (b1[x] - b0[x]);
+            r[x] = a + ft * (b - a);
+          }
+          // Then in x.
+          float* o = channel(out, c).row(y);
+          for (int x = 0; x < w_; ++x) {
+            const int i = mx_.i0[x];
+            const int i1 = std::min(i + 1, sw - 1);
+            o[x] = gain * (r[i] + mx_.f[x] * (r[i1] - r[i]));
+          }
+        }
+      }
+    });
+  }
+
+ private:
+  PatchSourcePtr src_;
+  int w_, h_, t_;
+  AxisMap mx_, my_, mt_;
+  FramePool pool_;
+};
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+int stretched(const char* what, int n, double f, const char* unit, double limit) {
+  if (!std::isfinite(f) || f <= 0)
+    throw Error(std::string("stretch ") + what + " factor " + num(f) + " must be positive");
+  const double r = std::round(n * f);
+  if (r < 1)
+    throw Error(std::string("stretch ") + what + " factor " + num(f) + " leaves " +
+                std::to_string(int(r)) + " " + unit + " of " + std::to_string(n));
+  if (r > limit)
+    throw Error(std::string("stretch ") + what + " factor " + num(f) + " makes " + num(r) + " " +
+                unit + ", more than " + num(limit));
+  return int(r);
+}
+
+}  // namespace
+
+PatchSourcePtr make_stretch(PatchSourcePtr src, double sx, double sy, double st) {
+  if (!src) throw Error("stretch: missing patch");
+  const int w = stretched("x", src->width(), sx, "px", 32768);
+  const int h = stretched("y", src->height(), sy, "px", 32768);
+  const int t = stretched("time", src->frames(), st, "frames", 1 << 20);
+  return std::make_shared<StretchSource>(std::move(src), w, h, t, sx, sy, st);
+}
+
+}  // namespace wc

@@ -1,0 +1,151 @@
+// Shaping (thesis Section 4.6): heights displaced along the base surface's normal, velocities
+// mapped through the base's tangent frame, and eq. 4.20 — a grid position mapped onto the
+// shaped surface by bilinear interpolation of its vertices.
+#include "author/shape.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+
+Vec3d Mat3::operator*(const Vec3d& v) const {
+  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+          m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+}
+
+Mat3 Mat3::operator*(const Mat3& o) const {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      r.m[i][j] = 0;
+      for (int k = 0; k < 3; ++k) r.m[i][j] += m[i][k] * o.m[k][j];
+    }
+  return r;
+}
+
+Mat3 euler_xyz_degrees(const Vec3d& deg) {
+  const double k = M_PI / 180.0;
+  const double cx = std::cos(deg.x * k), sx = std::sin(deg.x * k);
+  const double cy = std::cos(deg.y * k), sy = std::sin(deg.y * k);
+  const double cz = std::cos(deg.z * k), sz = std::sin(deg.z * k);
+  Mat3 rx, ry, rz;
+  rx.m[1][1] = cx, rx.m[1][2] = -sx, rx.m[2][1] = sx, rx.m[2][2] = cx;
+  ry.m[0][0] = cy, ry.m[0][2] = sy, ry.m[2][0] = -sy, ry.m[2][2] = cy;
+  rz.m[0][0] = cz, rz.m[0][1] = -sz, rz.m[1][0] = sz, rz.m[1][1] = cz;
+  return rz * (ry * rx);
+}
+
+BaseGrid make_base_grid(const BaseSpec& spec, int width, int height, const std::string& what) {
+  if (width < 2 || height < 2)
+    throw Error(what + ": the patch must be at least 2×2 samples to carry a surface, got " +
+                std::to_string(width) + "×" + std::to_string(height));
+  switch (spec.kind) {
+    case BaseKind::Rectangle:
+      return make_rectangle_grid(spec, width, height, what);
+    case BaseKind::Strip:
+      return make_strip_grid(spec, width, height, what);
+    case BaseKind::Disc:
+    case BaseKind::Ring:
+      return make_polar_grid(spec, width, height, what);
+  }
+  throw Error(what + ": unknown base");
+}
+
+void shape_frame(const BaseGrid& base, const Field& height, const Field& u, const Field& v,
+                 const Field& foam, const ShapeSettings& s, ShapedGrid& out) {
+  const int W = base.width, H = base.height;
+  if (height.width() != W || height.height() != H || !height.same_size(u) || !height.same_size(v) ||
+      !height.same_size(foam))
+    throw Error("shape: the frame is " + std::to_string(height.width()) + "×" +
+                std::to_string(height.height()) + ", the base grid " + std::to_string(W) + "×" +
+                std::to_string(H));
+  out.width = W;
+  out.height = H;
+  out.wrap_x = base.wrap_x;
+  out.orientation = base.orientation;
+  const Mat3 R = s.placement.rotation();
+  const double sc = s.placement.scale;
+  out.up = normalize(R * Vec3d{0, 0, 1});
+  const std::size_t n = std::size_t(W) * H;
+  out.position.resize(n);
+  out.velocity.resize(n);
+  out.foam.resize(n);
+  const Vec3d pos0 = s.placement.position;
+  const double vel_k = s.fps * sc;
+  parallel_for(0, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* hr = height.row(y);
+      const float* ur = u.row(y);
+      const float* vr = v.row(y);
+      const float* fr = foam.row(y);
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = base.index(x, y);
+        const Vec3d local = base.point[i] + base.normal[i] * (s.height_scale * hr[x]);
+        out.position[i] = Vec3f(pos0 + R * (local * sc));
+        const Vec3d vel = base.du[i] * double(ur[x]) + base.dv[i] * double(vr[x]);
+        out.velocity[i] = Vec3f(R * (vel * vel_k));
+        out.foam[i] = std::clamp(fr[x], 0.0f, 1.0f);
+      }
+    }
+  });
+}
+
+namespace {
+
+// The four grid points around (x, y) and the weights of eqs. 4.13–4.16.
+struct Cell {
+  int x0, x1, y0, y1;
+  double w1, w3;  // ω1 = x - ⌊x⌋, ω3 = y - ⌊y⌋
+};
+
+Cell cell_at(const ShapedGrid& g, double x, double y) {
+  Cell c;
+  if (g.wrap_x) {
+    const double period = g.width;
+    x = x - period * std::floor(x / period);
+    c.x0 = std::min(int(std::floor(x)), g.width - 1);
+    c.x1 = (c.x0 + 1) % g.width;
+    c.w1 = x - c.x0;
+  } else {
+    x = std::clamp(x, 0.0, double(g.width - 1));
+    c.x0 = std::min(int(std::floor(x)), g.width - 2);
+    c.x1 = c.x0 + 1;
+    c.w1 = x - c.x0;
+  }
+  y = std::clamp(y, 0.0, double(g.height - 1));
+  c.y0 = std::min(int(std::floor(y)), g.height - 2);
+  c.y1 = c.y0 + 1;
+  c.w3 = y - c.y0;
+  return c;
+}
+
+Vec3d at(const ShapedGrid& g, int x, int y) {
+  return Vec3d(g.position[std::size_t(y) * g.width + x]);
+}
+
+}  // namespace
+
+Vec3d map_to_surface(const ShapedGrid& g, double x, double y) {
+  const Cell c = cell_at(g, x, y);
+  const double w1 = c.w1, w2 = 1 - c.w1, w3 = c.w3, w4 = 1 - c.w3;
+  // Eq. 4.20.
+  return (at(g, c.x1, c.y1) * w3 + at(g, c.x1, c.y0) * w4) * w1 +
+         (at(g, c.x0, c.y1) * w3 + at(g, c.x0, c.y0) * w4) * w2;
+}
+
+Vec3d surface_normal_at(const ShapedGrid& g, double x, double y) {
+  const double h = 0.5;
+  const double xa = g.wrap_x ? x - h : std::max(0.0, x - h);
+  const double xb = g.wrap_x ? x + h : std::min(double(g.width - 1), x + h);
+  const double ya = std::max(0.0, y - h), yb = std::min(double(g.height - 1), y + h);
+  const Vec3d tx = map_to_surface(g, xb, y) - map_to_surface(g, xa, y);
+  const Vec3d ty = map_to_surface(g, x, yb) - map_to_surface(g, x, ya);
+  const Vec3d n = cross(ty, tx) * double(g.orientation);
+  return normalize(n, g.up);
+}
+
+}  // namespace wc

@@ -12,6 +12,19 @@ struct SfsParams {
 };
 
 // Raw Tsai–Shah depth Z of a brightness image in [0,1], exactly as the iteration leaves it.
+// Throws UsageError for iterations < 1, a non-finite light or Sz = 0.
 Field sfs_tsai_shah(const Field& brightness, const SfsParams& params);
+
+// The light as the update uses it: ps, qs (after the frontal-light rule) and
+// 1/sqrt(1 + ps² + qs²).
+struct SfsLight {
+  float ps = 0.0f, qs = 0.0f, inv_norm = 1.0f;
+};
+SfsLight sfs_light(const SfsParams& params);
+
+// One Jacobi sweep: reads z_prev (iterate n−1), writes z_next (iterate n), updates the
+// per-pixel variance s in place. All fields the brightness's size; z_prev and z_next distinct.
+void sfs_iterate(const Field& brightness, const SfsLight& light, const Field& z_prev, Field& z_next,
+                 Field& s);
 
 }  // namespace wc

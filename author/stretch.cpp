@@ -56,7 +56,7 @@ class StretchSource final : public ComputedPatchSource {
   void frame_into(int t, PatchFrame& out) const override {
     check_frame(t);
     const int k = mt_.i0[t - 1];
-    const float ft = mt_.f[t - 1];
+    const float ft = mt_.f[t - 1], gt = 1.0f - ft;
     auto s0 = pool_.acquire();
     auto s1 = pool_.acquire();
     const PatchFrame& A = src_->frame_view(k + 1, *s0);
@@ -71,22 +71,23 @@ class StretchSource final : public ComputedPatchSource {
         for (int y = y0; y < y1; ++y) {
           const int j = my_.i0[y];
           const int j1 = std::min(j + 1, src_->height() - 1);
-          const float fy = my_.f[y];
+          const float fy = my_.f[y], gy = 1.0f - fy;
           // Linear in time, then in y: one source row.
           float* r = row.data();
           const float *a0 = channel(A, c).row(j), *a1 = channel(A, c).row(j1);
           const float *b0 = channel(B, c).row(j), *b1 = channel(B, c).row(j1);
           for (int x = 0; x < sw; ++x) {
-            const float a = a0[x] + fy * (a1[x] - a0[x]);
-            const float b = b0[x] + fy * (b1[x] - b0[x]);
-            r[x] = a + ft * (b - a);
+            const float a = gy * a0[x] + fy * a1[x];
+            const float b = gy * b0[x] + fy * b1[x];
+            r[x] = gt * a + ft * b;
           }
           // Then in x.
           float* o = channel(out, c).row(y);
           for (int x = 0; x < w_; ++x) {
             const int i = mx_.i0[x];
             const int i1 = std::min(i + 1, sw - 1);
-            o[x] = gain * (r[i] + mx_.f[x] * (r[i1] - r[i]));
+            const float fx = mx_.f[x];
+            o[x] = gain * ((1.0f - fx) * r[i] + fx * r[i1]);
           }
         }
       }

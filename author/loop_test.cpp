@@ -1,0 +1,105 @@
+// Looping (Section 4.3): on real water the jump from the last frame back to the first is no
+// larger than an ordinary frame-to-frame step; the blended frames keep their spatial spread.
+#include "author/loop.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "author/test_water.h"
+
+namespace wc {
+namespace {
+
+using test::error_of;
+
+double mean_abs_diff(const Field& a, const Field& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
+  return s / a.size();
+}
+
+double spatial_sd(const Field& f) {
+  double s = 0, ss = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    s += f.data()[i];
+    ss += double(f.data()[i]) * f.data()[i];
+  }
+  const double m = s / f.size();
+  return std::sqrt(std::max(0.0, ss / f.size() - m * m));
+}
+
+// Frame-to-frame mean |difference| of channel c through the loop and across its wrap, and the
+// source's own last -> first jump, against the median step of the loop.
+void check_wrap(const char* name, const PatchSourcePtr& src, int K, bool naive_jumps) {
+  auto loop = make_loop(src, K);
+  ASSERT_EQ(loop->frames(), src->frames() - K);
+  std::vector<PatchFrame> f;
+  for (int t = 1; t <= loop->frames(); ++t) f.push_back(loop->frame(t));
+  for (int c : {0, 2}) {  // height and u
+    std::vector<double> steps;
+    for (std::size_t t = 0; t + 1 < f.size(); ++t)
+      steps.push_back(mean_abs_diff(channel(f[t], c), channel(f[t + 1], c)));
+    const double wrap = mean_abs_diff(channel(f.back(), c), channel(f.front(), c));
+    const double naive =
+        mean_abs_diff(channel(src->frame(src->frames()), c), channel(src->frame(1), c));
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    std::printf(
+        "[ measure  ] %s, K = %d, %s: last->first step %.4g, median step %.4g (ratio "
+        "%.2f); the source's own last->first %.4g (ratio %.2f)\n",
+        name, K, c == 0 ? "height" : "u", wrap, median, wrap / median, naive, naive / median);
+    EXPECT_LE(wrap, 1.5 * median);
+    if (naive_jumps) {
+      EXPECT_GT(naive, 1.5 * median);  // without the loop it jumps
+    }
+    // No step anywhere in the loop stands out either.
+    EXPECT_LE(*std::max_element(steps.begin(), steps.end()), 3 * median);
+  }
+}
+
+TEST(Loop, LastFrameRunsIntoTheFirst) {
+  // The lake (10 fps) changes slowly, so cutting it without a loop is a visible jump; K = 10
+  // frames is one second. The boiling pot (25 fps) changes so fast that even the uncut
+  // source's last -> first step is near its ordinary steps.
+  check_wrap("lake", test::lake_patch(60), 10, true);
+  check_wrap("boiling pot", test::pot_patch(70, 90, 120, 96, 1, 60), 12, false);
+}
+
+TEST(Loop, PlainFramesPassThroughAndTheLastIsFrameK) {
+  auto src = test::pot_patch(70, 90, 64, 48, 1, 40);
+  const int K = 8;
+  auto loop = make_loop(src, K);
+  for (int t = 1; t <= 40 - 2 * K; ++t)
+    ASSERT_TRUE(test::same_bits(loop->frame(t), src->frame(K + t))) << t;
+  EXPECT_TRUE(test::same_bits(loop->frame(40 - K), src->frame(K)));
+}
+
+TEST(Loop, BlendedFramesKeepTheirSpatialSpread) {
+  // Eqs. 4.3-4.5 over x and y: sigma of a blended frame = (1-a) sigma_A + a sigma_B.
+  auto src = test::pot_patch(70, 90, 120, 96, 1, 60);
+  const int K = 12;
+  auto loop = make_loop(src, K);
+  for (int i : {3, 6, 9}) {
+    const double a = double(i) / K;
+    const PatchFrame o = loop->frame(60 - 2 * K + i);
+    const PatchFrame A = src->frame(60 - K + i), B = src->frame(i);
+    for (int c = 0; c < 4; ++c) {
+      const double target = (1 - a) * spatial_sd(channel(A, c)) + a * spatial_sd(channel(B, c));
+      EXPECT_NEAR(spatial_sd(channel(o, c)) / target, 1.0, 1e-3) << "frame " << i << " ch " << c;
+    }
+  }
+}
+
+TEST(Loop, RejectsBadOverlaps) {
+  auto src = test::synthetic_patch(4, 4, 10, 25, [](int, int, int, int t) { return t; });
+  EXPECT_EQ(error_of([&] { make_loop(src, 0); }), "loop overlap 0 must be at least 1 frame");
+  EXPECT_EQ(error_of([&] { make_loop(src, 6); }),
+            "loop overlap 6 frames is more than half the patch's 10 frames");
+  EXPECT_EQ(make_loop(src, 5)->frames(), 5);
+}
+
+}  // namespace
+}  // namespace wc

@@ -52,11 +52,12 @@ Json read_json_file(const std::filesystem::path& path) {
     try {
       Json again = Json::parse(text);
       (void)again;
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
+      // parse_error, or out_of_range for a number too large for a double (fuzzer found).
       std::string what = e.what();
-      const auto p = what.find("parse error");
+      const auto p = what.find("] ");
       throw Error(path.string() + ": malformed JSON (" +
-                  (p == std::string::npos ? what : what.substr(p)) + ")");
+                  (p == std::string::npos ? what : what.substr(p + 2)) + ")");
     }
     throw Error(path.string() + ": malformed JSON");
   }

@@ -43,6 +43,10 @@ TEST(JsonFile, RejectsMalformedDeepAndMissingFiles) {
             std::string::npos);
   EXPECT_NE(error_of([&] { read_json_file(dir / "deep.json"); }).find("nested deeper"),
             std::string::npos);
+  // A number too large for a double (found by the fuzzer: nlohmann throws out_of_range).
+  std::ofstream(dir / "huge.json") << "{\"width\": 3e333333333}";
+  EXPECT_NE(error_of([&] { read_json_file(dir / "huge.json"); }).find("huge.json: malformed JSON"),
+            std::string::npos);
   EXPECT_NE(error_of([&] { read_json_file(dir / "nope.json"); }).find("no such file"),
             std::string::npos);
   EXPECT_NE(error_of([&] { read_json_file(dir); }).find("is a folder"), std::string::npos);

@@ -2,8 +2,14 @@
 // damping-corrected blend (eqs. 4.1-4.5) until the width is reached, tile those rows in y the
 // same way, crop to the size asked for. Every copy plays the loop from its own random start
 // frame, so no frame shows the same motion at two places; a cyclic start is seamless because
-// the loop is.
+// the loop is. The start frames are random but drawn apart from those of the neighbouring
+// copies (best of several candidates), so two neighbours cannot start at nearly the same frame.
 #include "author/extend.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include "author/blend.h"
 #include "author/crop.h"
@@ -48,6 +54,44 @@ struct SplitMix64 {
   }
 };
 
+// Distance between two start frames on a loop of `period` frames.
+int cyclic_distance(int a, int b, int period) {
+  const int d = std::abs(a - b) % period;
+  return std::min(d, period - d);
+}
+
+// Random start frames (1-based) for nx x ny copies, row by row. Each is the best of a few
+// random candidates: the one farthest, in loop frames, from the starts of the nearest copies
+// already placed (as many as a quarter of the loop's frames, so the distance can stay several
+// frames), so copies near each other do not show nearly the same moment by chance.
+// Deterministic for a seed.
+std::vector<int> start_frames(int nx, int ny, int period, std::uint64_t seed) {
+  constexpr int kCandidates = 8;
+  const std::size_t keep = std::size_t(std::max(1, period / 4));
+  SplitMix64 rng{seed};
+  std::vector<int> s(std::size_t(nx) * ny, 0);
+  for (int r = 0; r < ny; ++r)
+    for (int i = 0; i < nx; ++i) {
+      std::vector<std::pair<int, int>> placed;  // (squared distance in copies, start - 1)
+      for (int k = 0; k < r * nx + i; ++k) {
+        const int dr = k / nx - r, di = k % nx - i;
+        placed.emplace_back(dr * dr + di * di, s[std::size_t(k)] - 1);
+      }
+      const std::size_t m = std::min(keep, placed.size());
+      std::partial_sort(placed.begin(), placed.begin() + std::ptrdiff_t(m), placed.end());
+      int best = 0, best_d = -1;
+      for (int k = 0; k < (m == 0 ? 1 : kCandidates); ++k) {
+        const int c = int(rng.next() % std::uint64_t(period));
+        int d = period;
+        for (std::size_t j = 0; j < m; ++j)
+          d = std::min(d, cyclic_distance(c, placed[j].second, period));
+        if (d > best_d) best = c, best_d = d;
+      }
+      s[std::size_t(r) * nx + i] = best + 1;
+    }
+  return s;
+}
+
 // Copies of extent `patch` overlapping by `overlap` needed to cover `target`.
 int copies_needed(int target, int patch, int overlap) {
   if (target <= patch) return 1;
@@ -86,16 +130,14 @@ PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overla
     throw Error("extend loop frames " + std::to_string(loop_frames) + " must be -1, 0 or more");
   const int k = loop_frames == -1 ? std::max(1, t / 5) : loop_frames;
   const PatchSourcePtr looped = k == 0 ? src : make_loop(src, k);
-  SplitMix64 rng{seed};
-  const int period = looped->frames();
-  auto copy = [&] {
-    return make_cyclic_shift(looped, int(rng.next() % std::uint64_t(period)) + 1);
-  };
   const int nx = copies_needed(width, w, overlap), ny = copies_needed(height, h, overlap);
+  const std::vector<int> start = start_frames(nx, ny, looped->frames(), seed);
   PatchSourcePtr all;
   for (int r = 0; r < ny; ++r) {
-    PatchSourcePtr row = copy();
-    for (int i = 1; i < nx; ++i) row = make_blend(row, copy(), BlendAxis::X, overlap);
+    PatchSourcePtr row = make_cyclic_shift(looped, start[std::size_t(r) * nx]);
+    for (int i = 1; i < nx; ++i)
+      row = make_blend(row, make_cyclic_shift(looped, start[std::size_t(r) * nx + i]), BlendAxis::X,
+                       overlap);
     all = r == 0 ? row : make_blend(all, row, BlendAxis::Y, overlap);
   }
   if (all->width() == width && all->height() == height) return all;

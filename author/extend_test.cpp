@@ -1,0 +1,150 @@
+// Extending (Section 4.3, Figure 4.8): with random start frames the copies in one frame are no
+// more alike than unrelated water; the same seed gives the same frames bit for bit.
+#include "author/extend.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "author/blend.h"
+#include "author/loop.h"
+#include "author/test_water.h"
+
+namespace wc {
+namespace {
+
+using test::error_of;
+
+constexpr int kW = 96, kH = 80, kO = 24, kStep = kW - kO;
+
+// Mean |NCC| of the heights of the copies in one row of an extension: each copy's columns
+// kO..kW-kO-1 (outside every overlap), all pairs, frames 1, 6, 11, ...
+double copies_ncc(const PatchSource& ext, int copies) {
+  double s = 0;
+  int n = 0;
+  for (int t = 1; t <= ext.frames(); t += 5) {
+    const PatchFrame f = ext.frame(t);
+    for (int i = 0; i < copies; ++i)
+      for (int j = i + 1; j < copies; ++j) {
+        s += std::abs(
+            test::ncc(f.height, i * kStep + kO, 0, f.height, j * kStep + kO, 0, kW - 2 * kO, kH));
+        ++n;
+      }
+  }
+  return s / n;
+}
+
+TEST(Extend, RandomStartsHideTheRepetition) {
+  auto src = test::pot_patch(70, 90, kW, kH, 1, 60);
+  const int copies = 4, width = copies * kW - (copies - 1) * kO;
+  // Several seeds: the level must not depend on a lucky draw.
+  std::vector<double> extended;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    auto ext = make_extend(src, width, kH, kO, seed);
+    ASSERT_EQ(ext->width(), width);
+    ASSERT_EQ(ext->height(), kH);
+    ASSERT_EQ(ext->frames(), 60 - 60 / 5);
+    extended.push_back(copies_ncc(*ext, copies));
+  }
+  const double worst = *std::max_element(extended.begin(), extended.end());
+  double mean_ext = 0;
+  for (double e : extended) mean_ext += e / extended.size();
+  // The same tiling with every copy starting at frame 1: the copies are the same water.
+  auto looped = make_loop(src, 60 / 5);
+  PatchSourcePtr naive = looped;
+  for (int i = 1; i < copies; ++i) naive = make_blend(naive, looped, BlendAxis::X, kO);
+  const double repeated = copies_ncc(*naive, copies);
+  // Unrelated water: the same place of the looped clip at every pair of moments 2 or more
+  // frames apart (lag 1 is still alike), and the pot against the lake.
+  double unrelated = 0;
+  int n = 0;
+  const int T = looped->frames();
+  for (int t = 1; t <= T; t += 4)
+    for (int d = 2; d <= T - 2; d += 2) {
+      unrelated +=
+          std::abs(test::ncc(looped->frame(t).height, kO, 0,
+                             looped->frame((t - 1 + d) % T + 1).height, kO, 0, kW - 2 * kO, kH));
+      ++n;
+    }
+  unrelated /= n;
+  double lake = 0;
+  auto lk = test::lake_patch(48);
+  for (int t = 1; t <= 48; t += 5)
+    lake += std::abs(test::ncc(looped->frame(t).height, kO, 0, lk->frame(t).height, 10, 10,
+                               kW - 2 * kO, kH)) /
+            10;
+  std::printf(
+      "[ measure  ] mean |NCC| between copies in one frame: random starts %.3f (6 "
+      "seeds, worst %.3f), all starting at frame 1 %.3f; unrelated water: same place, "
+      "other moments %.3f, pot vs lake %.3f\n",
+      mean_ext, worst, repeated, unrelated, lake);
+  EXPECT_GT(repeated, 0.95);
+  EXPECT_LT(mean_ext, unrelated + 0.02);
+  EXPECT_LT(worst, unrelated + 0.05);
+}
+
+TEST(Extend, SameSeedSameBitsOtherSeedOtherFrames) {
+  auto src = test::pot_patch(70, 90, 64, 48, 1, 30);
+  auto a = make_extend(src, 150, 100, 16, 42);
+  auto b = make_extend(src, 150, 100, 16, 42);
+  auto c = make_extend(src, 150, 100, 16, 43);
+  ASSERT_EQ(a->width(), 150);
+  ASSERT_EQ(a->height(), 100);
+  int differ = 0;
+  for (int t = 1; t <= a->frames(); ++t) {
+    const PatchFrame fa = a->frame(t);
+    ASSERT_TRUE(test::same_bits(fa, b->frame(t))) << "frame " << t;
+    differ += !test::same_bits(fa, c->frame(t));
+  }
+  EXPECT_EQ(differ, a->frames());
+}
+
+TEST(Extend, TwoDimensionalTilingKeepsTheSpread) {
+  // 2 x 2 copies: at the centre of the overlap in x of the first row and in y between the rows
+  // the temporal spread is close to the source's (the corrected blend, eqs. 4.3-4.5).
+  auto src = test::pot_patch(70, 90, 64, 48, 1, 40);
+  auto ext = make_extend(src, 2 * 64 - 16, 2 * 48 - 16, 16, 3, 8);
+  ASSERT_EQ(ext->frames(), 32);
+  const auto& so = ext->stats().stddev.height;
+  double mean_src = 0, mean_x = 0, mean_y = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) mean_src += src->stats().stddev.height(x, y) / (64 * 48);
+  for (int y = 0; y < 32; ++y) mean_x += so(56, y) / 32;
+  for (int x = 0; x < 48; ++x) mean_y += so(x, 40) / 48;
+  std::printf(
+      "[ measure  ] 2x2 extension: mean temporal sigma of the source %.4f, at the x "
+      "overlap centre %.4f, at the y overlap centre %.4f\n",
+      mean_src, mean_x, mean_y);
+  EXPECT_NEAR(mean_x / mean_src, 1.0, 0.25);
+  EXPECT_NEAR(mean_y / mean_src, 1.0, 0.25);
+}
+
+TEST(Extend, CyclicShiftWraps) {
+  auto src = test::synthetic_patch(2, 2, 5, 25, [](int, int, int, int t) { return t; });
+  auto s = make_cyclic_shift(src, 4);
+  EXPECT_EQ(s->frame(1).height(0, 0), 4);
+  EXPECT_EQ(s->frame(2).height(0, 0), 5);
+  EXPECT_EQ(s->frame(3).height(0, 0), 1);
+  EXPECT_EQ(s->frame(5).height(0, 0), 3);
+  EXPECT_EQ(error_of([&] { make_cyclic_shift(src, 6); }),
+            "start frame 6 is outside the patch's frames 1-5");
+}
+
+TEST(Extend, RejectsBadSizes) {
+  auto src = test::synthetic_patch(50, 40, 10, 25, [](int, int, int, int) { return 0; });
+  EXPECT_EQ(error_of([&] { make_extend(src, 200, 40, 50, 1); }),
+            "overlap 50 is not narrower than the patch (50 px)");
+  EXPECT_EQ(error_of([&] { make_extend(src, 50, 100, 40, 1); }),
+            "overlap 40 is not shorter than the patch (40 px)");
+  EXPECT_EQ(error_of([&] { make_extend(src, 0, 100, 10, 1); }),
+            "extend size 0x100 must be at least 1x1");
+  EXPECT_EQ(error_of([&] { make_extend(src, 100, 100, 0, 1); }), "overlap 0 must be at least 1 px");
+  EXPECT_EQ(error_of([&] { make_extend(src, 100, 100, 10, 1, 6); }),
+            "loop overlap 6 frames is more than half the patch's 10 frames");
+  // Smaller than the patch: a crop of one copy.
+  EXPECT_EQ(make_extend(src, 30, 20, 10, 1)->width(), 30);
+}
+
+}  // namespace
+}  // namespace wc

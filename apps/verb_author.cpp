@@ -1,8 +1,44 @@
-// watercast author: not built yet, so it registers nothing ("register a verb only when it works").
+// watercast author SCENE.json -o DIR [--frames A-B]: per-frame authored output of a scene
+// (docs/interfaces.md "Authored output"; docs/scenes.md, docs/authoring.md).
+#include <cstdio>
+#include <optional>
+#include <string>
+
 #include "apps/verbs.h"
+#include "author/author_run.h"
+#include "author/scene.h"
+#include "core/error.h"
+#include "core/frame_range.h"
+#include "core/progress.h"
 
 namespace wc::app {
 
-void register_author(CLI::App&) {}
+namespace {
+struct AuthorArgs {
+  std::string scene, out, frames;
+};
+}  // namespace
+
+void register_author(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "author",
+      "Author a scene: per-frame surface meshes (PLY), foam maps (EXR), object transforms");
+  static AuthorArgs a;
+  cmd->add_option("SCENE", a.scene, "Scene file (JSON, docs/scenes.md)")->required();
+  cmd->add_option("-o,--output", a.out, "Output folder (replaced only when complete)")->required();
+  cmd->add_option("--frames", a.frames,
+                  "Frame range A-B or a single frame A (default: the scene's)");
+  cmd->callback([] {
+    std::optional<FrameRange> range;
+    if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
+    if (a.out.empty()) throw UsageError("-o: expected an output folder");
+    const Scene scene = load_scene(a.scene);
+    const AuthorResult r = author_scene(scene, a.out, range);
+    if (!Progress::quiet())
+      std::fprintf(stderr, "%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n",
+                   a.out.c_str(), r.frames.first, r.frames.last, r.vertices, r.triangles,
+                   r.seconds);
+  });
+}
 
 }  // namespace wc::app

@@ -27,13 +27,19 @@ bool circle_fits(const CircularSpec& s, int w, int h) {
 }
 
 PatchFrame circular_resample(const PatchFrame& src, const CircularSpec& s) {
+  PatchFrame out;
+  circular_resample_into(src, s, out);
+  return out;
+}
+
+void circular_resample_into(const PatchFrame& src, const CircularSpec& s, PatchFrame& out) {
   if (!circle_fits(s, src.width(), src.rows()))
     throw Error("circular resampling: the disc at (" + std::to_string(s.cx) + ", " +
                 std::to_string(s.cy) + ") of radius " + std::to_string(s.radius) +
                 " does not fit the " + std::to_string(src.width()) + "×" +
                 std::to_string(src.rows()) + " patch");
   const int S = circular_segments(s), N = circular_rows(s);
-  PatchFrame out(S, N);
+  resize_frame(out, S, N);
   std::vector<double> cs(S), sn(S);
   for (int i = 0; i < S; ++i) {
     cs[i] = std::cos(2 * M_PI * i / S);
@@ -55,12 +61,11 @@ PatchFrame circular_resample(const PatchFrame& src, const CircularSpec& s) {
       }
     }
   });
-  return out;
 }
 
 namespace {
 
-class CircularSource : public PatchSource {
+class CircularSource : public ComputedPatchSource {
  public:
   CircularSource(PatchSourcePtr src, CircularSpec s) : src_(std::move(src)), s_(s) {
     if (!circle_fits(s_, src_->width(), src_->height()))
@@ -71,10 +76,15 @@ class CircularSource : public PatchSource {
   int height() const override { return circular_rows(s_); }
   int frames() const override { return src_->frames(); }
   double fps() const override { return src_->fps(); }
-  PatchFrame frame(int t) const override { return circular_resample(src_->frame(t), s_); }
+  void frame_into(int t, PatchFrame& out) const override {
+    check_frame(t);
+    FramePool::Lease scratch = pool_.acquire();
+    circular_resample_into(src_->frame_view(t, *scratch), s_, out);
+  }
 
  private:
   PatchSourcePtr src_;
+  FramePool pool_;
   CircularSpec s_;
 };
 

@@ -26,6 +26,8 @@ bool circle_fits(const CircularSpec& s, int w, int h);
 
 // One frame resampled. Throws Error when the disc does not fit the frame.
 PatchFrame circular_resample(const PatchFrame& src, const CircularSpec& s);
+// The same into `out`, reusing its storage when it has the size.
+void circular_resample_into(const PatchFrame& src, const CircularSpec& s, PatchFrame& out);
 
 // The lazy source: frame t is circular_resample(src frame t).
 PatchSourcePtr make_circular(PatchSourcePtr src, const CircularSpec& s);

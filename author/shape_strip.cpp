@@ -22,6 +22,12 @@ Vec3d catmull_rom(const Vec3d& p0, const Vec3d& p1, const Vec3d& p2, const Vec3d
          0.5;
 }
 
+// The phantom point beyond an end of the spline: quadratic extrapolation through the last
+// three points (keeps the end's curvature), linear with two.
+Vec3d before_first(const Vec3d& a, const Vec3d& b, const Vec3d* c) {
+  return c ? a * 3.0 - b * 3.0 + *c : a * 2.0 - b;
+}
+
 // The centre line as a dense polyline (64 samples per spline segment, the points themselves
 // for a polyline).
 std::vector<Vec3d> dense_line(const BaseSpec& spec) {
@@ -31,8 +37,9 @@ std::vector<Vec3d> dense_line(const BaseSpec& spec) {
   const int n = int(p.size());
   const int steps = 64;
   for (int k = 0; k + 1 < n; ++k) {
-    const Vec3d p0 = k > 0 ? p[k - 1] : p[0] * 2.0 - p[1];
-    const Vec3d p3 = k + 2 < n ? p[k + 2] : p[n - 1] * 2.0 - p[n - 2];
+    const Vec3d p0 = k > 0 ? p[k - 1] : before_first(p[0], p[1], n > 2 ? &p[2] : nullptr);
+    const Vec3d p3 =
+        k + 2 < n ? p[k + 2] : before_first(p[n - 1], p[n - 2], n > 2 ? &p[n - 3] : nullptr);
     for (int s = 0; s < steps; ++s)
       out.push_back(catmull_rom(p0, p[k], p[k + 1], p3, double(s) / steps));
   }

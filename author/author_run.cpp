@@ -1,0 +1,168 @@
+// The authoring frame loop (see author_run.h).
+#include "author/author_run.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "author/objects.h"
+#include "author/ply_writer.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/exr_io.h"
+#include "core/frame_range.h"
+#include "core/parallel.h"
+#include "core/progress.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+SurfaceAuthor::SurfaceAuthor(const Scene& scene) : scene_(scene) {
+  const PatchSource& src = *scene.surface.source;
+  base_ = make_base_grid(scene.surface.base, src.width(), src.height(),
+                         scene.file.string() + ": surface.base");
+  sub_ = std::make_unique<SurfaceSubdivider>(base_, scene.surface.subdivision);
+  sub_->prepare(mesh_);
+}
+
+const PatchFrame& SurfaceAuthor::load(int t) {
+  frame_ = &scene_.surface.source->frame_view(t, scratch_);
+  t_ = t;
+  return *frame_;
+}
+
+namespace {
+
+// Section 4.5: foam layers over the patch's own foam, "over" compositing: f += o·l·(1 - f),
+// each layer sampled at the same relative position of its own grid.
+void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, PatchFrame& scratch,
+                    Field& out) {
+  const int W = frame.width(), H = frame.rows();
+  if (out.width() != W || out.height() != H) out = Field(W, H);
+  if (s.patch_foam)
+    std::copy(frame.foam.data(), frame.foam.data() + frame.foam.size(), out.data());
+  else
+    out.fill(0.0f);
+  for (const FoamLayer& layer : s.foam_layers) {
+    const Field& lf = layer.source->frame_view(t, scratch).foam;
+    const float o = float(layer.opacity);
+    const float kx = W > 1 ? float(lf.width() - 1) / (W - 1) : 0.0f;
+    const float ky = H > 1 ? float(lf.height() - 1) / (H - 1) : 0.0f;
+    const bool same = lf.same_size(out);
+    parallel_for(0, H, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < W; ++x) {
+          const float l = same ? lf(x, y) : lf.sample(x * kx, y * ky);
+          float& f = out(x, y);
+          f = std::clamp(f + o * std::clamp(l, 0.0f, 1.0f) * (1 - f), 0.0f, 1.0f);
+        }
+    });
+  }
+}
+
+}  // namespace
+
+void SurfaceAuthor::build() {
+  if (!frame_) throw Error("internal: SurfaceAuthor::build before load");
+  composite_foam(scene_.surface, t_, *frame_, layer_scratch_, foam_);
+  shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, scene_.surface.shape, shaped_);
+  sub_->evaluate(shaped_, mesh_);
+}
+
+Field SurfaceAuthor::foam_map() const {
+  const int fw = scene_.surface.foam_width, fh = scene_.surface.foam_height;
+  if (fw == 0 || (fw == foam_.width() && fh == foam_.height())) return foam_;
+  const int W = foam_.width(), H = foam_.height();
+  Field out(fw, fh);
+  const bool wrap = base_.wrap_x;
+  parallel_for(0, fh, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      const float y = fh > 1 ? float(j) * (H - 1) / (fh - 1) : 0.0f;
+      for (int i = 0; i < fw; ++i) {
+        if (!wrap) {
+          out(i, j) = foam_.sample(fw > 1 ? float(i) * (W - 1) / (fw - 1) : 0.0f, y);
+          continue;
+        }
+        // Closed surface: s = i/fw -> column s·W, wrapping round.
+        const float x = float(i) * W / fw;
+        const int x0 = std::min(int(x), W - 1), x1 = (x0 + 1) % W;
+        const float a = x - x0;
+        out(i, j) = (1 - a) * foam_.sample(float(x0), y) + a * foam_.sample(float(x1), y);
+      }
+    }
+  });
+  return out;
+}
+
+AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
+                          std::optional<FrameRange> frames) {
+  const auto start = std::chrono::steady_clock::now();
+  FrameRange range = frames.value_or(scene.frames);
+  if (range.first < scene.frames.first || range.last > scene.frames.last)
+    throw UsageError("--frames: " + std::to_string(range.first) + "-" + std::to_string(range.last) +
+                     " is outside the scene's frames " + std::to_string(scene.frames.first) + "-" +
+                     std::to_string(scene.frames.last));
+  check_writable_parent(out_dir);
+  SurfaceAuthor sa(scene);
+  ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
+                      scene.file.string() + ": objects");
+  ObjectTrack track(scene.objects);
+  AtomicDir dir(out_dir);
+  // Objects start at the scene's first frame, so frames before the range are still advected.
+  const int first = sim.size() > 0 ? scene.frames.first : range.first;
+  Progress progress("author", range.last - first + 1);
+  for (int t = first; t <= range.last; ++t) {
+    const PatchFrame& f = sa.load(t);
+    sim.update_bend(f.u, f.v);
+    if (t >= range.first) {
+      sa.build();
+      write_surface_ply(dir.temp() / expand_frame_pattern("surface.####.ply", t), sa.mesh());
+      const Field foam = sa.foam_map();
+      write_exr(dir.temp() / expand_frame_pattern("foam.####.exr", t),
+                {{"foam", &foam, ChannelType::Float}});
+      track.add(t, sim.poses(sa.shaped()));
+    }
+    sim.advance(f.u, f.v);
+    progress.update();
+  }
+  progress.done();
+  AuthorResult r;
+  r.frames = range;
+  r.vertices = sa.subdivider().vertex_count();
+  r.triangles = sa.subdivider().triangle_count();
+  write_json_file(dir.temp() / "objects.json", track.to_json(scene.fps, range.first, range.last));
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const BaseKind k = scene.surface.base.kind;
+  const char* kind = k == BaseKind::Rectangle ? "rectangle"
+                     : k == BaseKind::Strip   ? "strip"
+                     : k == BaseKind::Disc    ? "disc"
+                                              : "ring";
+  const Field& fm = sa.foam();
+  Json info = {
+      {"format", "watercast-authored"},
+      {"version", 1},
+      {"scene", fs::absolute(scene.file).lexically_normal().string()},
+      {"fps", scene.fps},
+      {"frames", Json::array({range.first, range.last})},
+      {"surface",
+       {{"files", "surface.####.ply"},
+        {"grid", Json::array({sa.base().width, sa.base().height})},
+        {"base", kind},
+        {"closed_around", sa.base().wrap_x},
+        {"subdivision", scene.surface.subdivision},
+        {"vertices", r.vertices},
+        {"triangles", r.triangles}}},
+      {"foam",
+       {{"files", "foam.####.exr"},
+        {"channel", "foam"},
+        {"size",
+         Json::array({scene.surface.foam_width ? scene.surface.foam_width : fm.width(),
+                      scene.surface.foam_height ? scene.surface.foam_height : fm.height()})}}},
+      {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
+      {"seconds", r.seconds}};
+  write_json_file(dir.temp() / "author.json", info);
+  dir.commit();
+  return r;
+}
+
+}  // namespace wc

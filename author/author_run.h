@@ -1,0 +1,61 @@
+// The authoring frame loop (`watercast author`, docs/authoring.md): for each frame of the
+// scene, the surface's source frame (the lazy tree of operations; temporal statistics come
+// from the sources' cached streaming passes), foam layers composited, shaped onto the base,
+// refined by OpenSubdiv, written as DIR/surface.####.ply and DIR/foam.####.exr; objects
+// advected and their transforms collected into DIR/objects.json. One frame is held at a
+// time, so memory does not grow with the number of frames. The folder appears only when
+// every file is written (AtomicDir).
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "author/scene.h"
+#include "author/subdivide.h"
+#include "core/mesh.h"
+
+namespace wc {
+
+// One surface, frame by frame, in memory (also for render and export). The base grid and the
+// subdivision topology are built once; frame() re-evaluates everything that moves.
+class SurfaceAuthor {
+ public:
+  explicit SurfaceAuthor(const Scene& scene);
+  const BaseGrid& base() const { return base_; }
+  const SurfaceSubdivider& subdivider() const { return *sub_; }
+
+  // Reads frame t of the surface's source (1-based, in the source's frames).
+  const PatchFrame& load(int t);
+  // After load(t): composite the foam, shape, subdivide.
+  void build();
+  const PatchFrame& patch() const { return *frame_; }
+  const Field& foam() const { return foam_; }  // on the grid, rows from the top (t = 1)
+  const ShapedGrid& shaped() const { return shaped_; }
+  const Mesh& mesh() const { return mesh_; }
+  // The foam opacity at the scene's foam resolution (docs/authoring.md: pixel (i, j) is at
+  // s = i/(w-1) (i/w on a disc or ring), t = 1 - j/(h-1)).
+  Field foam_map() const;
+
+ private:
+  const Scene& scene_;
+  BaseGrid base_;
+  std::unique_ptr<SurfaceSubdivider> sub_;
+  PatchFrame scratch_, layer_scratch_;
+  const PatchFrame* frame_ = nullptr;
+  int t_ = 0;
+  Field foam_;
+  ShapedGrid shaped_;
+  Mesh mesh_;
+};
+
+struct AuthorResult {
+  FrameRange frames;
+  std::size_t vertices = 0, triangles = 0;
+  double seconds = 0;
+};
+
+// Writes the authored output of `frames` (default: the scene's range) into out_dir.
+AuthorResult author_scene(const Scene& scene, const std::filesystem::path& out_dir,
+                          std::optional<FrameRange> frames = std::nullopt);
+
+}  // namespace wc

@@ -1,0 +1,233 @@
+// Floating and anchored objects (thesis Sections 4.4 and 4.6, eqs. 4.11–4.20; objects.h).
+#include "author/objects.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace wc {
+
+Quat quat_mul(const Quat& a, const Quat& b) {
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+Vec3d quat_rotate(const Quat& q, const Vec3d& v) {
+  const Vec3d u{q.x, q.y, q.z};
+  const Vec3d t = cross(u, v) * 2.0;
+  return v + t * q.w + cross(u, t);
+}
+
+Quat quat_axis_angle(const Vec3d& a, double rad) {
+  const double s = std::sin(rad / 2);
+  return {std::cos(rad / 2), a.x * s, a.y * s, a.z * s};
+}
+
+Quat quat_from_to(const Vec3d& a, const Vec3d& b) {
+  const double d = std::clamp(dot(a, b), -1.0, 1.0);
+  Vec3d axis = cross(a, b);
+  if (length(axis) < 1e-12) {
+    if (d > 0) return {};
+    axis = std::fabs(a.x) < 0.9 ? cross(a, Vec3d{1, 0, 0}) : cross(a, Vec3d{0, 1, 0});
+  }
+  return quat_axis_angle(normalize(axis), std::acos(d));
+}
+
+namespace {
+
+// Bilinear interpolation of per-sample vectors (columns wrap on closed grids).
+template <typename V>
+Vec3d bilinear(const std::vector<V>& f, int W, int H, bool wrap, Vec2d p) {
+  double x = p.x, y = std::clamp(p.y, 0.0, double(H - 1));
+  int x0, x1;
+  if (wrap) {
+    x -= W * std::floor(x / W);
+    x0 = std::min(int(x), W - 1), x1 = (x0 + 1) % W;
+  } else {
+    x = std::clamp(x, 0.0, double(W - 1));
+    x0 = std::min(int(x), W - 2), x1 = x0 + 1;
+  }
+  const int y0 = std::min(int(y), H - 2), y1 = y0 + 1;
+  const double a = x - x0, b = y - y0;
+  auto at = [&](int i, int j) { return Vec3d(f[std::size_t(j) * W + i]); };
+  return (at(x0, y0) * (1 - a) + at(x1, y0) * a) * (1 - b) +
+         (at(x0, y1) * (1 - a) + at(x1, y1) * a) * b;
+}
+
+}  // namespace
+
+Vec2d grid_position_of(const ShapedGrid& rest, Vec3d world, bool& ok) {
+  const int W = rest.width, H = rest.height;
+  double best = std::numeric_limits<double>::max();
+  Vec2d p{0, 0};
+  for (int j = 0; j < H; ++j)
+    for (int i = 0; i < W; ++i) {
+      const double d = length(Vec3d(rest.position[std::size_t(j) * W + i]) - world);
+      if (d < best) best = d, p = {double(i), double(j)};
+    }
+  // Gauss–Newton on the bilinear surface P(x, y) (eq. 4.20) towards the point.
+  for (int it = 0; it < 20; ++it) {
+    const double h = 0.25;
+    const Vec3d P = map_to_surface(rest, p.x, p.y);
+    const Vec3d Px =
+        (map_to_surface(rest, p.x + h, p.y) - map_to_surface(rest, p.x - h, p.y)) / (2 * h);
+    const Vec3d Py =
+        (map_to_surface(rest, p.x, p.y + h) - map_to_surface(rest, p.x, p.y - h)) / (2 * h);
+    const Vec3d r = world - P;
+    const double a = dot(Px, Px), b = dot(Px, Py), c = dot(Py, Py);
+    const double det = a * c - b * b;
+    if (std::fabs(det) < 1e-20) break;
+    const double gx = dot(Px, r), gy = dot(Py, r);
+    const double dx = (c * gx - b * gy) / det, dy = (a * gy - b * gx) / det;
+    p.x += std::clamp(dx, -2.0, 2.0);
+    p.y += std::clamp(dy, -2.0, 2.0);
+    p.y = std::clamp(p.y, 0.0, double(H - 1));
+    if (!rest.wrap_x) p.x = std::clamp(p.x, 0.0, double(W - 1));
+    if (std::fabs(dx) + std::fabs(dy) < 1e-9) break;
+  }
+  if (rest.wrap_x) p.x -= W * std::floor(p.x / W);
+  // On the surface: the remaining offset lies along the normal, not in the surface.
+  const Vec3d P = map_to_surface(rest, p.x, p.y);
+  const Vec3d n = surface_normal_at(rest, p.x, p.y);
+  const Vec3d r = world - P;
+  const Vec3d in_plane = r - n * dot(r, n);
+  const Vec3d cell = map_to_surface(rest, std::min(p.x + 1, W - 1.0), p.y) - P;
+  ok = length(in_plane) <= 1e-3 + 0.01 * std::max(length(cell), 1e-9);
+  return p;
+}
+
+ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& base,
+                                 const ShapeSettings& shape, const std::string& what)
+    : specs_(std::move(specs)), base_(base), shape_(shape), motion_(grid_motion_of(base)) {
+  const Field zero(base.width, base.height, 0.0f);
+  shape_frame(base, zero, zero, zero, zero, shape_, rest_);
+  pos_.resize(specs_.size());
+  bend_.assign(specs_.size(), Vec3d{0, 0, 0});
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const ObjectSpec& s = specs_[k];
+    if (s.in_world) {
+      bool ok = false;
+      pos_[k] = grid_position_of(rest_, s.world, ok);
+      if (!ok)
+        throw Error(what + "[" + std::to_string(k) + "]." +
+                    (s.kind == ObjectKind::Floating ? "start_world" : "root_world") +
+                    ": the point is not on the water surface");
+    } else {
+      pos_[k] = s.grid;
+      if (s.grid.x < 0 || s.grid.y < 0 || s.grid.x > base.width - 1 || s.grid.y > base.height - 1)
+        throw Error(what + "[" + std::to_string(k) + "]." +
+                    (s.kind == ObjectKind::Floating ? "start" : "root") + ": (" +
+                    std::to_string(s.grid.x) + ", " + std::to_string(s.grid.y) +
+                    ") is outside the " + std::to_string(base.width) + "×" +
+                    std::to_string(base.height) + " grid");
+    }
+  }
+}
+
+Vec3d ObjectSimulator::world_velocity(const Field& u, const Field& v, Vec2d p) const {
+  const Vec2d vel = velocity_at(motion_, u, v, p, {0, 0});
+  const Vec3d du = bilinear(base_.du, base_.width, base_.height, base_.wrap_x, p);
+  const Vec3d dv = bilinear(base_.dv, base_.width, base_.height, base_.wrap_x, p);
+  const Vec3d local = (du * vel.x + dv * vel.y) * (shape_.fps * shape_.placement.scale);
+  return shape_.placement.rotation() * local;
+}
+
+void ObjectSimulator::update_bend(const Field& u, const Field& v) {
+  const Vec3d up = rest_.up;
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const ObjectSpec& s = specs_[k];
+    if (s.kind != ObjectKind::Anchored) continue;
+    const Vec3d w = world_velocity(u, v, pos_[k]);
+    const Vec3d wh = w - up * dot(w, up);
+    const double speed = length(wh);
+    const double angle = s.max_bend_deg * M_PI / 180 * std::tanh(speed / s.speed_ref);
+    const Vec3d target = speed > 1e-12 ? wh * (angle / speed) : Vec3d{0, 0, 0};
+    bend_[k] = first_bend_ ? target : bend_[k] + (target - bend_[k]) * s.response;
+  }
+  first_bend_ = false;
+}
+
+std::vector<ObjectPose> ObjectSimulator::poses(const ShapedGrid& g) const {
+  std::vector<ObjectPose> out(specs_.size());
+  const Vec3d z{0, 0, 1};
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const ObjectSpec& s = specs_[k];
+    ObjectPose& o = out[k];
+    o.grid = pos_[k];
+    double yaw = s.yaw_deg * M_PI / 180;
+    if (s.kind == ObjectKind::Floating) {
+      // Eq. 4.20: the grid position on the shaped surface; tilted with its normal.
+      const Vec3d n = surface_normal_at(g, pos_[k].x, pos_[k].y);
+      o.position = map_to_surface(g, pos_[k].x, pos_[k].y) + n * s.offset;
+      if (s.heading == Heading::Flow) {
+        const Vec3d w = bilinear(g.velocity, g.width, g.height, g.wrap_x, pos_[k]);
+        if (std::hypot(w.x, w.y) > 1e-9) yaw += std::atan2(w.y, w.x);
+      }
+      o.rotation = quat_mul(quat_from_to(z, n), quat_axis_angle(z, yaw));
+    } else {
+      o.position = map_to_surface(rest_, pos_[k].x, pos_[k].y);
+      const Vec3d b = bend_[k];
+      const double angle = length(b);
+      Quat tilt;
+      if (angle > 1e-12) tilt = quat_axis_angle(normalize(cross(rest_.up, b / angle)), angle);
+      o.rotation = quat_mul(quat_mul(tilt, quat_from_to(z, rest_.up)), quat_axis_angle(z, yaw));
+      o.bend_deg = angle * 180 / M_PI;
+      o.tip = o.position + quat_rotate(o.rotation, z * (s.length * s.scale));
+    }
+  }
+  return out;
+}
+
+void ObjectSimulator::advance(const Field& u, const Field& v) {
+  for (std::size_t k = 0; k < specs_.size(); ++k)
+    if (specs_[k].kind == ObjectKind::Floating)
+      pos_[k] = advect_step(motion_, u, v, pos_[k], {0, 0});  // eqs. 4.11–4.19
+}
+
+namespace {
+Json vec(const Vec3d& v) {
+  return Json::array({v.x, v.y, v.z});
+}
+}  // namespace
+
+void ObjectTrack::add(int frame, const std::vector<ObjectPose>& poses) {
+  for (std::size_t k = 0; k < specs_.size() && k < poses.size(); ++k) {
+    const ObjectPose& p = poses[k];
+    Json r = {{"frame", frame},
+              {"position", vec(p.position)},
+              {"rotation", Json::array({p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z})},
+              {"grid", Json::array({p.grid.x, p.grid.y})}};
+    if (specs_[k].kind == ObjectKind::Anchored) {
+      r["tip"] = vec(p.tip);
+      r["bend"] = p.bend_deg;
+    }
+    frames_[k].push_back(std::move(r));
+  }
+}
+
+Json ObjectTrack::to_json(double fps, int first, int last) const {
+  Json objs = Json::array();
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const ObjectSpec& s = specs_[k];
+    Json o = {{"name", s.name},
+              {"type", s.kind == ObjectKind::Floating ? "floating" : "anchored"},
+              {"model", s.model.string()},
+              {"scale", s.scale}};
+    if (s.kind == ObjectKind::Anchored) o["length"] = s.length;
+    o["frames"] = frames_[k].is_null() ? Json::array() : frames_[k];
+    objs.push_back(std::move(o));
+  }
+  return {{"format", "watercast-objects"},
+          {"version", 1},
+          {"fps", fps},
+          {"frames", Json::array({first, last})},
+          {"axes",
+           "world z up; rotation is a unit quaternion [w, x, y, z] turning the model's "
+           "axes (+z up, +x forward) into the world; position is the model's origin"},
+          {"objects", objs}};
+}
+
+}  // namespace wc

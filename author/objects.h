@@ -1,0 +1,110 @@
+// Objects in the water (thesis Section 4.4, eqs. 4.11–4.19; Section 4.6, eq. 4.20; the lake
+// with reeds and the stream with rubber ducks of Section 4.7).
+// Floating objects are advected through the surface's velocity field on its grid (advect.h),
+// placed on the shaped surface by eq. 4.20 (so they ride its height) and tilted with its
+// normal. Anchored objects (reeds) keep their root where they were placed, on the surface at
+// rest, and bend with the local water velocity w (world units per second), see
+// docs/authoring.md: the target tilt is max_bend · tanh(|w_h| / speed_ref) towards the
+// horizontal part w_h of w, approached each frame by the fraction `response` (a stalk's lag).
+// Transforms: position of the model's origin and a unit quaternion [w, x, y, z] turning the
+// model's axes (+z up, +x forward) into the world's (z up).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "author/advect.h"
+#include "author/shape.h"
+#include "core/json_io.h"
+
+namespace wc {
+
+enum class ObjectKind { Floating, Anchored };
+enum class Heading { Fixed, Flow };
+
+struct ObjectSpec {
+  std::string name;
+  ObjectKind kind = ObjectKind::Floating;
+  std::filesystem::path model;  // OBJ file (absolute)
+  // Start (floating) or root (anchored): grid position in the surface's pixels, or a world
+  // point (x, y, z) projected onto the surface at rest when `in_world`.
+  Vec2d grid{0, 0};
+  bool in_world = false;
+  Vec3d world{0, 0, 0};
+  double scale = 1.0;
+  double yaw_deg = 0.0;  // about +z; with Heading::Flow added to the flow's direction
+  Heading heading = Heading::Fixed;
+  double offset = 0.0;  // floating: raise the origin along the normal (world units)
+  // Anchored: stalk length (world units, before scale), the largest tilt, the speed at which
+  // the tilt reaches tanh(1) ≈ 76% of it, and the per-frame response in (0, 1].
+  double length = 1.0;
+  double max_bend_deg = 45.0;
+  double speed_ref = 0.5;
+  double response = 0.5;
+};
+
+struct Quat {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+Quat quat_mul(const Quat& a, const Quat& b);
+Vec3d quat_rotate(const Quat& q, const Vec3d& v);
+Quat quat_axis_angle(const Vec3d& unit_axis, double radians);
+// The shortest rotation taking unit vector a to unit vector b.
+Quat quat_from_to(const Vec3d& a, const Vec3d& b);
+
+struct ObjectPose {
+  Vec2d grid;      // position on the grid
+  Vec3d position;  // world
+  Quat rotation;
+  Vec3d tip{0, 0, 0};   // anchored: the stalk's tip
+  double bend_deg = 0;  // anchored: current tilt
+};
+
+// The objects of one surface over the frames.
+class ObjectSimulator {
+ public:
+  // Resolves world start points against the surface at rest; throws Error naming
+  // `what`[i] (e.g. "scene.json: objects[2].start_world") when one is off the surface.
+  ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& base, const ShapeSettings& shape,
+                  const std::string& what);
+  const std::vector<ObjectSpec>& specs() const { return specs_; }
+  std::size_t size() const { return specs_.size(); }
+
+  // Frame t's velocities (u, v on the grid; the global flow already in them) update the
+  // reeds' bend for frame t. Call once per frame, before pose() and advance().
+  void update_bend(const Field& u, const Field& v);
+  // Poses on frame t's shaped surface.
+  std::vector<ObjectPose> poses(const ShapedGrid& g) const;
+  // Moves the floating objects from frame t to t+1 (eqs. 4.11–4.19).
+  void advance(const Field& u, const Field& v);
+
+ private:
+  Vec3d world_velocity(const Field& u, const Field& v, Vec2d p) const;
+  std::vector<ObjectSpec> specs_;
+  const BaseGrid& base_;
+  ShapeSettings shape_;
+  GridMotion motion_;
+  ShapedGrid rest_;          // the surface at rest (heights 0), for anchored roots
+  std::vector<Vec2d> pos_;   // grid positions
+  std::vector<Vec3d> bend_;  // anchored: current tilt vector (radians, horizontal)
+  bool first_bend_ = true;
+};
+
+// Grid position of a world point on the placed base at rest (nearest sample, then
+// Gauss–Newton on the bilinear surface); `ok` false when it is off the surface.
+Vec2d grid_position_of(const ShapedGrid& rest, Vec3d world, bool& ok);
+
+// Accumulates the poses per frame and writes DIR/objects.json (docs/scenes.md).
+class ObjectTrack {
+ public:
+  explicit ObjectTrack(const std::vector<ObjectSpec>& specs)
+      : specs_(specs), frames_(specs.size()) {}
+  void add(int frame, const std::vector<ObjectPose>& poses);
+  Json to_json(double fps, int first, int last) const;
+
+ private:
+  std::vector<ObjectSpec> specs_;
+  std::vector<Json> frames_;  // per object: array of frame records
+};
+
+}  // namespace wc

@@ -1,0 +1,380 @@
+// Scene files (docs/scenes.md): the top level, the surface (thesis Section 4.6 shaping, Section
+// 4.5 foam layers), objects (Section 4.4), and the settings render and export read.
+#include "author/scene.h"
+
+#include <cmath>
+#include <set>
+#include <system_error>
+
+#include "author/operations.h"
+#include "author/subdivide.h"
+#include "core/error.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Vec3d vec3(const JsonView& v) {
+  if (v.size() != 3) v.fail("expected [x, y, z]");
+  return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number(),
+          v.at(std::size_t(2)).number()};
+}
+
+Vec2d vec2(const JsonView& v) {
+  if (v.size() != 2) v.fail("expected [x, y]");
+  return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number()};
+}
+
+Vec3d color(const JsonView& v) {
+  if (v.size() != 3) v.fail("expected [r, g, b]");
+  return {v.at(std::size_t(0)).number(0, 1e6), v.at(std::size_t(1)).number(0, 1e6),
+          v.at(std::size_t(2)).number(0, 1e6)};
+}
+
+// [w, h] of positive integers.
+void size2(const JsonView& v, int& w, int& h) {
+  if (v.size() != 2) v.fail("expected [width, height]");
+  w = v.at(std::size_t(0)).integer(1, 1 << 15);
+  h = v.at(std::size_t(1)).integer(1, 1 << 15);
+}
+
+fs::path existing_file(const JsonView& v, const fs::path& dir) {
+  const fs::path p = dir / v.string();
+  std::error_code ec;
+  if (!fs::exists(p, ec)) v.fail("no such file " + p.string());
+  if (!fs::is_regular_file(p, ec)) v.fail(p.string() + " is not a file");
+  return fs::absolute(p, ec).lexically_normal();
+}
+
+std::vector<std::array<double, 2>> profile(const JsonView& v) {
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec2d p = vec2(v.at(k));
+    if (p.x < 0 || p.x > 1) v.at(k).fail("the radius fraction must lie in [0, 1]");
+    if (k > 0 && !(p.x > out.back()[0])) v.at(k).fail("radius fractions must increase");
+    out.push_back({p.x, p.y});
+  }
+  return out;
+}
+
+BaseSpec parse_base(const JsonView& b, int W, int H) {
+  BaseSpec s;
+  const std::string type = b.at("type").string();
+  if (type == "rectangle") {
+    b.allow_keys({"type", "size", "pixel_size"});
+    s.kind = BaseKind::Rectangle;
+    if (b.has("size") && b.has("pixel_size"))
+      b.at("pixel_size").fail("give size or pixel_size, not both");
+    if (b.has("size")) {
+      const Vec2d sz = vec2(b.at("size"));
+      if (!(sz.x > 0 && sz.y > 0)) b.at("size").fail("expected two positive numbers");
+      s.size_x = sz.x, s.size_y = sz.y;
+    } else {
+      const double px = b.has("pixel_size") ? b.at("pixel_size").number(1e-9, 1e9) : 0.01;
+      s.size_x = px * (W - 1), s.size_y = px * (H - 1);
+    }
+  } else if (type == "strip") {
+    b.allow_keys({"type", "path", "curve", "width"});
+    s.kind = BaseKind::Strip;
+    const JsonView p = b.at("path");
+    if (p.size() < 2) p.fail("expected at least two points");
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const JsonView q = p.at(k);
+      if (q.size() == 2) {
+        const Vec2d v = vec2(q);
+        s.path.push_back({v.x, v.y, 0});
+      } else if (q.size() == 3) {
+        s.path.push_back(vec3(q));
+      } else {
+        q.fail("expected [x, y] or [x, y, z]");
+      }
+    }
+    const std::string curve = b.string_or("curve", "catmull-rom");
+    if (curve != "catmull-rom" && curve != "polyline")
+      b.at("curve").fail("expected \"catmull-rom\" or \"polyline\"");
+    s.curve = curve == "polyline" ? CurveKind::Polyline : CurveKind::CatmullRom;
+    if (b.has("width")) {
+      s.width = b.at("width").number(1e-9, 1e9);
+    } else {  // keep the patch's aspect ratio
+      double L = 0;
+      for (std::size_t k = 1; k < s.path.size(); ++k) L += length(s.path[k] - s.path[k - 1]);
+      s.width = L * (H - 1) / (W - 1);
+    }
+  } else if (type == "disc") {
+    b.allow_keys({"type", "radius", "profile"});
+    s.kind = BaseKind::Disc;
+    s.outer_radius = b.at("radius").number(1e-9, 1e9);
+    if (b.has("profile")) s.profile = profile(b.at("profile"));
+  } else if (type == "ring") {
+    b.allow_keys({"type", "inner_radius", "outer_radius", "profile"});
+    s.kind = BaseKind::Ring;
+    s.inner_radius = b.at("inner_radius").number(1e-9, 1e9);
+    s.outer_radius = b.at("outer_radius").number(1e-9, 1e9);
+    if (!(s.outer_radius > s.inner_radius))
+      b.at("outer_radius").fail("expected more than inner_radius");
+    if (b.has("profile")) s.profile = profile(b.at("profile"));
+  } else {
+    b.at("type").fail("unknown base '" + type + "' (rectangle, strip, disc, ring)");
+  }
+  return s;
+}
+
+void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
+  v.allow_keys(
+      {"source", "base", "height_scale", "position", "rotation", "scale", "subdivision", "foam"});
+  SurfaceSettings& s = sc.surface;
+  s.source = sources.ref(v.at("source"));
+  const int W = s.source->width(), H = s.source->height();
+  if (W < 2 || H < 2) v.at("source").fail("the surface needs at least 2×2 samples");
+  if (v.has("base")) {
+    s.base = parse_base(v.at("base"), W, H);
+  } else {
+    s.base.size_x = 0.01 * (W - 1), s.base.size_y = 0.01 * (H - 1);
+  }
+  s.shape.height_scale = v.has("height_scale") ? v.at("height_scale").number(-1e6, 1e6) : 0.05;
+  if (v.has("position")) s.shape.placement.position = vec3(v.at("position"));
+  if (v.has("rotation")) s.shape.placement.rotation_deg = vec3(v.at("rotation"));
+  if (v.has("scale")) s.shape.placement.scale = v.at("scale").number(1e-9, 1e9);
+  s.subdivision =
+      v.has("subdivision") ? v.at("subdivision").integer(0, SurfaceSubdivider::kMaxLevel) : 1;
+  if (v.has("foam")) {
+    const JsonView f = v.at("foam");
+    f.allow_keys({"from_patch", "layers", "resolution"});
+    s.patch_foam = f.boolean_or("from_patch", true);
+    if (f.has("resolution")) size2(f.at("resolution"), s.foam_width, s.foam_height);
+    if (f.has("layers")) {
+      const JsonView layers = f.at("layers");
+      for (std::size_t k = 0; k < layers.size(); ++k) {
+        const JsonView l = layers.at(k);
+        l.allow_keys({"source", "opacity"});
+        FoamLayer layer;
+        layer.source = sources.ref(l.at("source"));
+        if (std::fabs(layer.source->fps() - s.source->fps()) > 1e-9)
+          l.at("source").fail("runs at " + std::to_string(layer.source->fps()) +
+                              " fps, the surface at " + std::to_string(s.source->fps()) +
+                              " (layers must share the surface's frame rate)");
+        layer.opacity = l.has("opacity") ? l.at("opacity").number(0, 1) : 1.0;
+        s.foam_layers.push_back(layer);
+      }
+    }
+  }
+}
+
+ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, const Scene& sc) {
+  ObjectSpec s;
+  const std::string type = o.at("type").string();
+  if (type == "floating") {
+    o.allow_keys(
+        {"name", "type", "model", "start", "start_world", "scale", "yaw", "heading", "offset"});
+    s.kind = ObjectKind::Floating;
+  } else if (type == "anchored") {
+    o.allow_keys({"name", "type", "model", "root", "root_world", "scale", "yaw", "length",
+                  "max_bend", "speed_ref", "response"});
+    s.kind = ObjectKind::Anchored;
+  } else {
+    o.at("type").fail("unknown object type '" + type + "' (floating, anchored)");
+  }
+  s.name = o.has("name") ? o.at("name").string() : type + std::to_string(k + 1);
+  s.model = existing_file(o.at("model"), dir);
+  const char* at = s.kind == ObjectKind::Floating ? "start" : "root";
+  const std::string at_world = std::string(at) + "_world";
+  if (o.has(at) == o.has(at_world)) o.fail("give one of " + std::string(at) + " or " + at_world);
+  if (o.has(at)) {
+    const JsonView g = o.at(at);
+    s.grid = vec2(g);
+    const int W = sc.surface.source->width(), H = sc.surface.source->height();
+    if (s.grid.x < 0 || s.grid.y < 0 || s.grid.x > W - 1 || s.grid.y > H - 1)
+      g.fail("outside the surface's " + std::to_string(W) + "×" + std::to_string(H) + " grid");
+  } else {
+    s.in_world = true;
+    const JsonView w = o.at(at_world);
+    if (w.size() == 2) {
+      const Vec2d p = vec2(w);
+      s.world = {p.x, p.y, sc.surface.shape.placement.position.z};
+    } else {
+      s.world = vec3(w);
+    }
+  }
+  s.scale = o.has("scale") ? o.at("scale").number(1e-9, 1e9) : 1.0;
+  s.yaw_deg = o.has("yaw") ? o.at("yaw").number(-360, 360) : 0.0;
+  if (s.kind == ObjectKind::Floating) {
+    const std::string h = o.string_or("heading", "fixed");
+    if (h != "fixed" && h != "flow") o.at("heading").fail("expected \"fixed\" or \"flow\"");
+    s.heading = h == "flow" ? Heading::Flow : Heading::Fixed;
+    s.offset = o.has("offset") ? o.at("offset").number(-1e6, 1e6) : 0.0;
+  } else {
+    s.length = o.has("length") ? o.at("length").number(1e-9, 1e9) : 1.0;
+    s.max_bend_deg = o.has("max_bend") ? o.at("max_bend").number(0, 90) : 45.0;
+    s.speed_ref = o.has("speed_ref") ? o.at("speed_ref").number(1e-9, 1e9) : 0.5;
+    s.response = o.has("response") ? o.at("response").number(1e-6, 1) : 0.5;
+  }
+  return s;
+}
+
+void parse_camera(const JsonView& v, CameraSettings& c) {
+  v.allow_keys({"position", "look_at", "up", "fov", "aperture", "focus_distance"});
+  if (v.has("position")) c.position = vec3(v.at("position"));
+  if (v.has("look_at")) c.look_at = vec3(v.at("look_at"));
+  if (v.has("up")) c.up = vec3(v.at("up"));
+  if (length(c.position - c.look_at) < 1e-12) v.at("look_at").fail("equals the camera position");
+  if (length(cross(c.look_at - c.position, c.up)) < 1e-12)
+    v.at("up").fail("must not be parallel to the viewing direction");
+  if (v.has("fov")) c.fov_deg = v.at("fov").number(1, 179);
+  if (v.has("aperture")) c.aperture = v.at("aperture").number(0, 1e6);
+  if (v.has("focus_distance")) c.focus_distance = v.at("focus_distance").number(0, 1e9);
+}
+
+LightSettings parse_light(const JsonView& v) {
+  v.allow_keys({"type", "direction", "position", "color", "intensity", "angle"});
+  LightSettings l;
+  l.type = v.string_or("type", "sun");
+  if (l.type != "sun" && l.type != "point") v.at("type").fail("expected \"sun\" or \"point\"");
+  if (v.has("direction")) {
+    l.direction = vec3(v.at("direction"));
+    if (length(l.direction) < 1e-12) v.at("direction").fail("must not be zero");
+  }
+  if (v.has("position")) l.position = vec3(v.at("position"));
+  if (v.has("color")) l.color = color(v.at("color"));
+  if (v.has("intensity")) l.intensity = v.at("intensity").number(0, 1e9);
+  if (v.has("angle")) l.angle_deg = v.at("angle").number(0, 90);
+  return l;
+}
+
+void parse_environment(const JsonView& v, const fs::path& dir, EnvironmentSettings& e) {
+  v.allow_keys({"sky_zenith", "sky_horizon", "hdri", "hdri_strength", "hdri_rotation", "ground",
+                "ground_color", "ground_depth", "water_ior", "water_color", "water_absorption",
+                "foam_color"});
+  if (v.has("sky_zenith")) e.sky_zenith = color(v.at("sky_zenith"));
+  if (v.has("sky_horizon")) e.sky_horizon = color(v.at("sky_horizon"));
+  if (v.has("hdri")) e.hdri = existing_file(v.at("hdri"), dir);
+  if (v.has("hdri_strength")) e.hdri_strength = v.at("hdri_strength").number(0, 1e6);
+  if (v.has("hdri_rotation")) e.hdri_rotation_deg = v.at("hdri_rotation").number(-360, 360);
+  e.ground = v.boolean_or("ground", e.ground);
+  if (v.has("ground_color")) e.ground_color = color(v.at("ground_color"));
+  if (v.has("ground_depth")) e.ground_depth = v.at("ground_depth").number(0, 1e6);
+  if (v.has("water_ior")) e.water_ior = v.at("water_ior").number(1, 3);
+  if (v.has("water_color")) e.water_color = color(v.at("water_color"));
+  if (v.has("water_absorption")) e.water_absorption = color(v.at("water_absorption"));
+  if (v.has("foam_color")) e.foam_color = color(v.at("foam_color"));
+}
+
+void parse_render(const JsonView& v, RenderSettings& r) {
+  v.allow_keys({"resolution", "spp", "style", "max_depth", "seed", "exposure"});
+  if (v.has("resolution")) size2(v.at("resolution"), r.width, r.height);
+  if (v.has("spp")) r.spp = v.at("spp").integer(1, 1 << 20);
+  if (v.has("style")) {
+    r.style = v.at("style").string();
+    static const std::set<std::string> styles = {"photoreal", "clay",     "toon",     "normals",
+                                                 "height",    "velocity", "wireframe"};
+    if (!styles.count(r.style))
+      v.at("style").fail("unknown style '" + r.style +
+                         "' (photoreal, clay, toon, normals, height, velocity, wireframe)");
+  }
+  if (v.has("max_depth")) r.max_depth = v.at("max_depth").integer(1, 64);
+  if (v.has("seed")) r.seed = std::uint64_t(v.at("seed").integer(0, 2147483647));
+  if (v.has("exposure")) r.exposure = v.at("exposure").number(-20, 20);
+}
+
+void parse_export(const JsonView& v, ExportSettings& e) {
+  v.allow_keys({"targets", "vdb_voxel_size", "vdb_depth", "exr_resolution"});
+  if (v.has("targets")) {
+    const JsonView t = v.at("targets");
+    static const std::set<std::string> known = {"pov", "blender", "vdb", "exr"};
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const std::string s = t.at(k).string();
+      if (!known.count(s))
+        t.at(k).fail("unknown export target '" + s + "' (pov, blender, vdb, exr)");
+      e.targets.push_back(s);
+    }
+  }
+  if (v.has("vdb_voxel_size")) e.vdb_voxel_size = v.at("vdb_voxel_size").number(1e-6, 1e6);
+  if (v.has("vdb_depth")) e.vdb_depth = v.at("vdb_depth").number(1e-6, 1e6);
+  if (v.has("exr_resolution")) size2(v.at("exr_resolution"), e.exr_width, e.exr_height);
+}
+
+}  // namespace
+
+Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
+  const JsonView v(j, file.string());
+  v.allow_keys({"format", "version", "name", "fps", "frames", "sources", "surface", "global_flow",
+                "objects", "camera", "lights", "environment", "render", "export"});
+  if (v.has("format") && v.at("format").string() != "watercast-scene")
+    v.at("format").fail("expected \"watercast-scene\"");
+  if (v.has("version")) v.at("version").integer(1, 1);
+  Scene sc;
+  sc.file = file;
+  sc.dir = dir;
+  sc.name = v.has("name") ? v.at("name").string() : file.stem().string();
+  std::unique_ptr<JsonView> sources_view;
+  if (v.has("sources")) sources_view = std::make_unique<JsonView>(v.at("sources"));
+  SourceBuilder sources(sources_view.get(), dir);
+  sources.build_all();
+  parse_surface(v.at("surface"), sources, sc);
+  sc.sources = sources.all();
+  if (v.has("global_flow")) {
+    sc.global_flow = vec2(v.at("global_flow"));
+    if (sc.global_flow.x != 0 || sc.global_flow.y != 0)
+      sc.surface.source = make_global_flow(sc.surface.source, sc.global_flow.x, sc.global_flow.y);
+  }
+  const PatchSource& src = *sc.surface.source;
+  sc.fps = src.fps();
+  if (v.has("fps")) {
+    const double fps = v.at("fps").number(1e-3, 1e4);
+    if (std::fabs(fps - src.fps()) > 1e-9)
+      v.at("fps").fail("the scene says " + std::to_string(fps) + " but surface.source runs at " +
+                       std::to_string(src.fps()) + " fps");
+  }
+  sc.frames = {1, src.frames()};
+  if (src.frames() < 1) v.at("surface").at("source").fail("has no frames");
+  if (v.has("frames")) {
+    const JsonView f = v.at("frames");
+    try {
+      sc.frames = parse_frame_range(f.string(), "frames");
+    } catch (const UsageError& e) {
+      f.fail(std::string(e.what()).substr(std::string("frames: ").size()));
+    }
+    if (sc.frames.last > src.frames())
+      f.fail(std::to_string(sc.frames.first) + "-" + std::to_string(sc.frames.last) +
+             " is past the end of surface.source (" + std::to_string(src.frames()) + " frames)");
+  }
+  for (std::size_t k = 0; k < sc.surface.foam_layers.size(); ++k)
+    if (sc.surface.foam_layers[k].source->frames() < sc.frames.last)
+      v.at("surface").at("foam").at("layers").at(k).at("source").fail(
+          "has " + std::to_string(sc.surface.foam_layers[k].source->frames()) +
+          " frames, the scene needs " + std::to_string(sc.frames.last));
+  // The base is built here once so a base that cannot carry the grid fails at load time.
+  (void)make_base_grid(sc.surface.base, src.width(), src.height(),
+                       file.string() + ": surface.base");
+  if (v.has("objects")) {
+    const JsonView objs = v.at("objects");
+    std::set<std::string> names;
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      ObjectSpec o = parse_object(objs.at(k), k, dir, sc);
+      if (!names.insert(o.name).second)
+        objs.at(k).at("name").fail("'" + o.name + "' is used twice");
+      sc.objects.push_back(std::move(o));
+    }
+  }
+  if (v.has("camera")) parse_camera(v.at("camera"), sc.camera);
+  if (v.has("lights")) {
+    const JsonView l = v.at("lights");
+    for (std::size_t k = 0; k < l.size(); ++k) sc.lights.push_back(parse_light(l.at(k)));
+  } else {
+    sc.lights.push_back(LightSettings{});
+  }
+  if (v.has("environment")) parse_environment(v.at("environment"), dir, sc.environment);
+  if (v.has("render")) parse_render(v.at("render"), sc.render);
+  if (v.has("export")) parse_export(v.at("export"), sc.export_settings);
+  return sc;
+}
+
+Scene load_scene(const fs::path& file) {
+  const Json j = read_json_file(file);
+  fs::path dir = file.parent_path();
+  if (dir.empty()) dir = ".";
+  return parse_scene(j, file, dir);
+}
+
+}  // namespace wc

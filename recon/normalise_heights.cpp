@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <string>
 
 #include "core/error.h"
@@ -28,16 +29,40 @@ struct ValueBounds {
   std::int64_t count = 0;  // finite values
 };
 
+// Calls body(frame) for every frame, in parallel over frames, then merge(local) once per
+// chunk of frames under a lock; Local is the chunk's private accumulator.
+template <typename Local, typename Body, typename Merge>
+void over_frames(const std::vector<Field>& frames, const Local& init, const Body& body,
+                 const Merge& merge) {
+  std::mutex m;
+  parallel_for(
+      0, int(frames.size()),
+      [&](int f0, int f1) {
+        Local local = init;
+        for (int f = f0; f < f1; ++f) body(frames[std::size_t(f)], local);
+        std::lock_guard<std::mutex> lock(m);
+        merge(local);
+      },
+      4);
+}
+
 ValueBounds finite_bounds(const std::vector<Field>& frames) {
   ValueBounds b;
-  for (const Field& f : frames)
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const float v = f.data()[i];
-      if (!std::isfinite(v)) continue;
-      b.lo = std::min(b.lo, v);
-      b.hi = std::max(b.hi, v);
-      ++b.count;
-    }
+  over_frames(
+      frames, ValueBounds{},
+      [](const Field& f, ValueBounds& l) {
+        float lo = l.lo, hi = l.hi;
+        std::int64_t n = 0;
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          const float v = f.data()[i];
+          if (!std::isfinite(v)) continue;
+          lo = std::min(lo, v), hi = std::max(hi, v), ++n;
+        }
+        l.lo = lo, l.hi = hi, l.count += n;
+      },
+      [&](const ValueBounds& l) {
+        b.lo = std::min(b.lo, l.lo), b.hi = std::max(b.hi, l.hi), b.count += l.count;
+      });
   return b;
 }
 
@@ -57,34 +82,48 @@ std::vector<float> values_at_ranks(const std::vector<Field>& frames, const Value
   if (b.hi == b.lo) return std::vector<float>(ranks.size(), b.lo);
   const Binning bins{b.lo, double(kBins) / (double(b.hi) - b.lo)};
   std::vector<std::int64_t> hist(kBins, 0);
-  for (const Field& f : frames)
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const float v = f.data()[i];
-      if (std::isfinite(v)) ++hist[bins.bin(v)];
-    }
+  over_frames(
+      frames, std::vector<std::int64_t>(),
+      [&](const Field& f, std::vector<std::int64_t>& l) {
+        if (l.empty()) l.assign(kBins, 0);
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          const float v = f.data()[i];
+          if (std::isfinite(v)) ++l[std::size_t(bins.bin(v))];
+        }
+      },
+      [&](const std::vector<std::int64_t>& l) {
+        for (std::size_t i = 0; i < l.size(); ++i) hist[i] += l[i];
+      });
   // The bin holding each rank, and the rank's position inside that bin.
   std::vector<int> bin_of(ranks.size());
   std::vector<std::int64_t> offset(ranks.size());
   std::int64_t below = 0;
   int bin = 0;
   for (std::size_t k = 0; k < ranks.size(); ++k) {
-    while (below + hist[bin] <= ranks[k]) below += hist[bin++];
+    while (below + hist[std::size_t(bin)] <= ranks[k]) below += hist[std::size_t(bin++)];
     bin_of[k] = bin;
     offset[k] = ranks[k] - below;
   }
   // One more pass collects the values of those (at most ranks.size()) bins.
   std::vector<int> wanted(bin_of);
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
-  std::vector<std::vector<float>> inside(wanted.size());
-  for (std::size_t k = 0; k < wanted.size(); ++k) inside[k].reserve(std::size_t(hist[wanted[k]]));
-  for (const Field& f : frames)
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      const float v = f.data()[i];
-      if (!std::isfinite(v)) continue;
-      const int bv = bins.bin(v);
-      for (std::size_t k = 0; k < wanted.size(); ++k)
-        if (bv == wanted[k]) inside[k].push_back(v);
-    }
+  using Buckets = std::vector<std::vector<float>>;
+  Buckets inside(wanted.size());
+  over_frames(
+      frames, Buckets(wanted.size()),
+      [&](const Field& f, Buckets& l) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          const float v = f.data()[i];
+          if (!std::isfinite(v)) continue;
+          const int bv = bins.bin(v);
+          for (std::size_t k = 0; k < wanted.size(); ++k)
+            if (bv == wanted[k]) l[k].push_back(v);
+        }
+      },
+      [&](const Buckets& l) {
+        for (std::size_t k = 0; k < l.size(); ++k)
+          inside[k].insert(inside[k].end(), l[k].begin(), l[k].end());
+      });
   std::vector<float> out;
   for (std::size_t k = 0; k < ranks.size(); ++k) {
     std::vector<float>& vals =

@@ -18,6 +18,10 @@
 #include "core/error.h"
 #include "core/parallel.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace wc {
 
 namespace {
@@ -46,23 +50,91 @@ SfsLight sfs_light(const SfsParams& params) {
   return l;
 }
 
-// One pixel's update given its gradient (p, q), brightness e, and its (Z, S) of iterate n−1.
-static inline void update_pixel(float p, float q, float e, const SfsLight& l, float z_prev,
-                                float& s, float& z_next) {
-  const float pq = 1.0f + p * p + q * q;
-  const float root = std::sqrt(pq);
-  const float dot = 1.0f + p * l.ps + q * l.qs;
-  const float r = std::max(0.0f, dot * l.inv_norm / root);
-  const float f = e - r;
-  const float dfdz =
-      -((l.ps + l.qs) * l.inv_norm / root - (p + q) * dot * l.inv_norm / (pq * root));
-  const float denom = kWn + s * dfdz * dfdz;
-  const float k = s * dfdz / denom;
-  // (1 − K·df/dZ)·S of eq. A.5 equals S·Wn / (Wn + S·(df/dZ)²); the second form avoids the
-  // cancellation of 1 − K·df/dZ (K·df/dZ is within ~1e-5 of 1) in single precision.
-  s = s * kWn / denom;
-  z_next = z_prev - k * f;
+namespace {
+
+inline float sqrt_of(float v) {
+  return std::sqrt(v);
 }
+inline float max_of(float a, float b) {
+  return std::max(a, b);
+}
+
+#if defined(__SSE2__)
+// Four floats. GCC can't vectorise std::sqrt without -fno-math-errno (it keeps a scalar errno
+// path, ~5× slower), hence this small explicit type: _mm_sqrt_ps is the IEEE square root.
+struct F4 {
+  __m128 v;
+  friend F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
+  friend F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
+  friend F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
+  friend F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
+  friend F4 sqrt_of(F4 a) { return {_mm_sqrt_ps(a.v)}; }
+  // max_of(0, NaN) is 0 like std::max(0.0f, NaN): _mm_max_ps returns its second operand then.
+  friend F4 max_of(F4 a, F4 b) { return {_mm_max_ps(b.v, a.v)}; }
+  static F4 splat(float f) { return {_mm_set1_ps(f)}; }
+  static F4 load(const float* p) { return {_mm_loadu_ps(p)}; }
+  void store(float* p) const { _mm_storeu_ps(p, v); }
+};
+constexpr int kLanes = 4;
+#endif
+
+// The update of one pixel, written once for a scalar T = float and for T = F4 (four pixels
+// in an SSE register). Every operation is an IEEE one (+ − × ÷ √ max), so both give the same
+// bits. Inputs: gradient (p, q), brightness e, iterate n−1's z and s; outputs z_next and s.
+template <typename T>
+struct PixelMath {
+  T ps, qs, inv_norm, ps_plus_qs, one, zero, wn;
+  void update(T p, T q, T e, T z, T& s, T& z_next) const {
+    const T pq = one + p * p + q * q;
+    const T inv_root = one / sqrt_of(pq);  // 1/√(1+p²+q²); 1/(1+p²+q²)^1.5 = inv_root³
+    const T dot = one + p * ps + q * qs;
+    const T r = max_of(zero, dot * inv_norm * inv_root);
+    const T f = e - r;
+    const T dfdz = zero - (ps_plus_qs * inv_norm * inv_root -
+                           (p + q) * dot * inv_norm * inv_root * inv_root * inv_root);
+    const T inv_denom = one / (wn + s * dfdz * dfdz);
+    const T k = s * dfdz * inv_denom;
+    // (1 − K·df/dZ)·S of eq. A.5 equals S·Wn / (Wn + S·(df/dZ)²); the second form avoids the
+    // cancellation of 1 − K·df/dZ (K·df/dZ is within ~1e-5 of 1) in single precision.
+    s = s * wn * inv_denom;
+    z_next = z - k * f;
+  }
+};
+
+template <typename T>
+PixelMath<T> pixel_math(const SfsLight& l, T (*make)(float)) {
+  return {make(l.ps), make(l.qs), make(l.inv_norm), make(l.ps + l.qs),
+          make(1.0f), make(0.0f), make(kWn)};
+}
+
+// One row of the sweep: pixels [x0, w) with p = z[x] − z[x−1] and q = z[x] − up[x], or, when
+// `flat`, p = q = 0 (the first row and column). No allocation.
+template <bool flat>
+void sweep_row(int x0, int w, const float* e, const float* z, const float* up, float* zn, float* s,
+               const SfsLight& l) {
+  int x = x0;
+#if defined(__SSE2__)
+  const PixelMath<F4> m4 = pixel_math<F4>(l, F4::splat);
+  const F4 zero = F4::splat(0.0f);
+  for (; x + kLanes <= w; x += kLanes) {
+    const F4 zc = F4::load(z + x);
+    const F4 p = flat ? zero : zc - F4::load(z + x - 1);
+    const F4 q = flat ? zero : zc - F4::load(up + x);
+    F4 sv = F4::load(s + x), out;
+    m4.update(p, q, F4::load(e + x), zc, sv, out);
+    sv.store(s + x);
+    out.store(zn + x);
+  }
+#endif
+  const PixelMath<float> m1 = pixel_math<float>(l, [](float f) { return f; });
+  for (; x < w; ++x) {
+    const float p = flat ? 0.0f : z[x] - z[x - 1];
+    const float q = flat ? 0.0f : z[x] - up[x];
+    m1.update(p, q, e[x], z[x], s[x], zn[x]);
+  }
+}
+
+}  // namespace
 
 void sfs_iterate(const Field& brightness, const SfsLight& light, const Field& z_prev, Field& z_next,
                  Field& s) {
@@ -74,28 +146,40 @@ void sfs_iterate(const Field& brightness, const SfsLight& light, const Field& z_
       float* zn = z_next.row(y);
       float* sr = s.row(y);
       if (y == 0) {
-        for (int x = 0; x < w; ++x) update_pixel(0.0f, 0.0f, e[x], light, z[x], sr[x], zn[x]);
+        sweep_row<true>(0, w, e, z, z, zn, sr, light);
         continue;
       }
-      const float* up = z_prev.row(y - 1);
-      update_pixel(0.0f, 0.0f, e[0], light, z[0], sr[0], zn[0]);
-      for (int x = 1; x < w; ++x)
-        update_pixel(z[x] - z[x - 1], z[x] - up[x], e[x], light, z[x], sr[x], zn[x]);
+      sweep_row<true>(0, std::min(w, 1), e, z, z, zn, sr, light);
+      sweep_row<false>(1, w, e, z, z_prev.row(y - 1), zn, sr, light);
     }
   });
 }
 
-Field sfs_tsai_shah(const Field& brightness, const SfsParams& params) {
+static void ensure_size(Field& f, int w, int h) {
+  if (f.width() != w || f.height() != h) f = Field(w, h);
+}
+
+void sfs_tsai_shah(const Field& brightness, const SfsParams& params, Field& z, SfsWorkspace& ws) {
   if (params.iterations < 1)
     throw UsageError("iterations " + std::to_string(params.iterations) +
                      ": expected a positive integer");
   const SfsLight light = sfs_light(params);
   const int w = brightness.width(), h = brightness.height();
-  Field z(w, h, 0.0f), zn(w, h, 0.0f), s(w, h, kInitialS);
+  ensure_size(z, w, h);
+  ensure_size(ws.z_next, w, h);
+  ensure_size(ws.s, w, h);
+  z.fill(0.0f);
+  ws.s.fill(kInitialS);
   for (int n = 0; n < params.iterations; ++n) {
-    sfs_iterate(brightness, light, z, zn, s);
-    std::swap(z, zn);
+    sfs_iterate(brightness, light, z, ws.z_next, ws.s);
+    std::swap(z, ws.z_next);  // buffers only: no copy, no allocation
   }
+}
+
+Field sfs_tsai_shah(const Field& brightness, const SfsParams& params) {
+  Field z;
+  SfsWorkspace ws;
+  sfs_tsai_shah(brightness, params, z, ws);
   return z;
 }
 

@@ -15,6 +15,13 @@ struct SfsParams {
 // Throws UsageError for iterations < 1, a non-finite light or Sz = 0.
 Field sfs_tsai_shah(const Field& brightness, const SfsParams& params);
 
+// The same into `z`, reusing `z` and the workspace's buffers when they already have the
+// image's size: a video's frames then cost no allocation (fresh pages are expensive).
+struct SfsWorkspace {
+  Field z_next, s;
+};
+void sfs_tsai_shah(const Field& brightness, const SfsParams& params, Field& z, SfsWorkspace& ws);
+
 // The light as the update uses it: ps, qs (after the frontal-light rule) and
 // 1/sqrt(1 + ps² + qs²).
 struct SfsLight {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -80,6 +81,34 @@ TEST(SfsTsaiShah, SecondIterationByHandWithNonZeroGradient) {
   EXPECT_NEAR(z(1, 0), want.z, 1e-4 * std::max(1.0, std::abs(want.z)));
 }
 
+TEST(SfsTsaiShah, WholeImageMatchesHandSweepInJacobiOrder) {
+  // A 13×6 image (wide enough for the 4-pixel vector path and its scalar tail), 3 sweeps by
+  // hand in double, each reading only the previous sweep.
+  const int w = 13, h = 6;
+  Field e(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) e(x, y) = float(0.5 + 0.45 * std::sin(0.9 * x + 1.7 * y));
+  const double ps = -0.25 / 0.97, qs = 0.1 / 0.97;
+  std::vector<HandPixel> cur(std::size_t(w * h), HandPixel{0, 0.01}), next = cur;
+  for (int it = 0; it < 3; ++it) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto at = [&](int i, int j) { return cur[std::size_t(j * w + i)]; };
+        const bool edge = x == 0 || y == 0;
+        const double p = edge ? 0 : at(x, y).z - at(x - 1, y).z;
+        const double q = edge ? 0 : at(x, y).z - at(x, y - 1).z;
+        next[std::size_t(y * w + x)] = hand_update(p, q, e(x, y), ps, qs, at(x, y).z, at(x, y).s);
+      }
+    cur = next;
+  }
+  const Field z = sfs_tsai_shah(e, {3, -0.25f, 0.1f, 0.97f});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double want = cur[std::size_t(y * w + x)].z;
+      ASSERT_NEAR(z(x, y), want, 2e-4 * std::max(1.0, std::abs(want))) << x << "," << y;
+    }
+}
+
 TEST(SfsTsaiShah, FrontalLightIsNudged) {
   // With Sx = Sy = 0 the update uses Sx = Sy = 0.01, so the depth moves.
   const Field z = sfs_tsai_shah(small_image(), {1, 0.0f, 0.0f, 1.0f});
@@ -107,6 +136,32 @@ TEST(SfsTsaiShah, RejectsBadParameters) {
   EXPECT_THROW(sfs_tsai_shah(small_image(), {-2, 0, 0, 1}), UsageError);
   EXPECT_THROW(sfs_tsai_shah(small_image(), {2, 1, 0, 0}), UsageError);
   EXPECT_THROW(sfs_tsai_shah(small_image(), {2, NAN, 0, 1}), UsageError);
+}
+
+TEST(SfsTsaiShah, FastEnoughForEveryVideoFrame) {
+  // 352×288 (the thesis's patch size), 2 iterations: well under 1 ms a frame in Release.
+  Field e(352, 288);
+  for (int y = 0; y < 288; ++y)
+    for (int x = 0; x < 352; ++x) e(x, y) = 0.5f + 0.4f * std::sin(0.05f * x) * std::cos(0.07f * y);
+  Field z;
+  SfsWorkspace ws;
+  sfs_tsai_shah(e, {2, 0, 0, 1}, z, ws);  // warm up the thread pool and the buffers
+  const int frames = 200;
+  const auto t0 = std::chrono::steady_clock::now();
+  double checksum = 0;
+  for (int i = 0; i < frames; ++i) {
+    sfs_tsai_shah(e, {2, 0, 0, 1}, z, ws);
+    checksum += z(100, 100);
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+      frames;
+  std::printf("sfs_tsai_shah 352x288, 2 iterations, reused buffers: %.3f ms a frame\n", ms);
+  EXPECT_TRUE(std::isfinite(checksum));
+  // The reused-buffer form gives the same result as the allocating one.
+  const Field fresh = sfs_tsai_shah(e, {2, 0, 0, 1});
+  for (std::size_t i = 0; i < z.size(); i += 97) ASSERT_EQ(z.data()[i], fresh.data()[i]);
+  EXPECT_LT(ms, 25.0);  // a loose bound that also holds under sanitizers
 }
 
 // --- Mozart ---------------------------------------------------------------------------------

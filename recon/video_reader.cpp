@@ -146,45 +146,57 @@ std::string range_text(const FrameRange& r) {
               " (the video claims " + std::to_string(claimed) + ")");
 }
 
-// The whole stream; the container's count tells a truncated file from a complete one. Counts
-// from a duration are approximate, so a shortfall of up to 2% (at least one frame) is allowed.
-FrameRange read_all(VideoReader& reader, const std::function<void(int, const Field&)>& sink) {
-  Field lum;
-  while (reader.read(lum)) sink(reader.position(), lum);
-  const int n = reader.position();
-  const int claimed = reader.info().reported_frames;
-  const int slack = std::max(1, claimed / 50);
-  if (claimed > 0 && n < claimed - slack) throw_truncated(reader, claimed);
-  if (n == 0) throw Error(reader.path().string() + ": has no frames that can be decoded");
-  return FrameRange{1, n};
+}  // namespace
+
+VideoFrames::VideoFrames(VideoReader& reader, const std::optional<FrameRange>& range)
+    : reader_(reader), wanted_(range) {
+  if (reader_.position() != 0)
+    throw Error("internal: " + reader_.path().string() + " was already read");
+  if (!wanted_) return;
+  const FrameRange r = *wanted_;
+  first_ = r.first;
+  const int claimed = reader_.info().reported_frames;
+  if (claimed < r.last) {
+    // The container says fewer frames (or nothing): count them by decoding to be sure.
+    const int n = count_video_frames(reader_.path());
+    if (n < r.last)
+      throw UsageError("--frames: " + range_text(r) + " is past the end of " +
+                       reader_.path().string() + " (" + std::to_string(n) + " frame" +
+                       (n == 1 ? "" : "s") + ")");
+  }
+  while (reader_.position() < r.first - 1)
+    if (!reader_.skip()) throw_truncated(reader_, std::max(claimed, r.last));
 }
 
-}  // namespace
+bool VideoFrames::next(Field& luminance, int& frame) {
+  if (done_) return false;
+  const int claimed = reader_.info().reported_frames;
+  if (wanted_) {
+    if (reader_.position() >= wanted_->last) {
+      done_ = true;
+      return false;
+    }
+    if (!reader_.read(luminance)) throw_truncated(reader_, std::max(claimed, wanted_->last));
+  } else if (!reader_.read(luminance)) {
+    // The end of the whole stream. Counts from a duration are approximate, so a shortfall of
+    // up to 2% (at least one frame) is allowed; more is a truncated or damaged file.
+    done_ = true;
+    const int n = reader_.position();
+    if (claimed > 0 && n < claimed - std::max(1, claimed / 50)) throw_truncated(reader_, claimed);
+    if (n == 0) throw Error(reader_.path().string() + ": has no frames that can be decoded");
+    return false;
+  }
+  frame = last_read_ = reader_.position();
+  return true;
+}
 
 FrameRange read_video_frames(VideoReader& reader, const std::optional<FrameRange>& range,
                              const std::function<void(int, const Field&)>& sink) {
-  if (!range) return read_all(reader, sink);
-  const FrameRange r = *range;
-  const int claimed = reader.info().reported_frames;
-  if (claimed < r.last) {
-    // The container says fewer frames (or nothing): count them by decoding to be sure.
-    const int n = count_video_frames(reader.path());
-    if (n < r.last)
-      throw UsageError("--frames: " + range_text(r) + " is past the end of " +
-                       reader.path().string() + " (" + std::to_string(n) + " frame" +
-                       (n == 1 ? "" : "s") + ")");
-  }
-  if (reader.position() >= r.first)
-    throw Error("internal: " + reader.path().string() + " was already read past frame " +
-                std::to_string(r.first));
-  while (reader.position() < r.first - 1)
-    if (!reader.skip()) throw_truncated(reader, std::max(claimed, r.last));
+  VideoFrames frames(reader, range);
   Field lum;
-  while (reader.position() < r.last) {
-    if (!reader.read(lum)) throw_truncated(reader, std::max(claimed, r.last));
-    sink(reader.position(), lum);
-  }
-  return r;
+  int t = 0;
+  while (frames.next(lum, t)) sink(t, lum);
+  return frames.range();
 }
 
 }  // namespace wc

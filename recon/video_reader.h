@@ -3,6 +3,7 @@
 // time as luminance in [0,1] (Rec. 601 weights of the decoded RGB, / 255), so no stage holds
 // the decoded clip in colour.
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -57,13 +58,29 @@ Field bgr_to_luminance(const unsigned char* bgr, int width, int height, std::siz
 // approximate or missing).
 int count_video_frames(const std::filesystem::path& path);
 
-// Reads frames of the video in order, calling sink(t, luminance) for each frame number t.
-// With a range, frames first..last (1-based, inclusive): earlier frames are decoded and
-// skipped; a range past the end is a UsageError naming --frames with the frame count, a
-// stream that stops before the frames it claims is an Error naming the file and the number
-// of frames decoded. Without a range, every frame to the end of the stream; a stream that
-// ends well before its container's count is reported as truncated the same way.
-// Returns the range actually read.
+// Frames of a video in order, pulled one at a time. With a range, frames first..last (1-based,
+// inclusive): earlier frames are decoded and skipped; a range past the end is a UsageError
+// naming --frames with the frame count (counted by decoding when the container's count is
+// short or missing), a stream that stops before the frames it claims is an Error naming the
+// file and the number of frames decoded. Without a range, every frame to the end of the
+// stream; a stream that ends well before its container's count is reported as truncated the
+// same way.
+class VideoFrames {
+ public:
+  VideoFrames(VideoReader& reader, const std::optional<FrameRange>& range);
+  // The next frame's luminance and its frame number in the video; false when done.
+  bool next(Field& luminance, int& frame);
+  // The frames read so far (the whole range once next() has returned false).
+  FrameRange range() const { return FrameRange{first_, std::max(first_, last_read_)}; }
+
+ private:
+  VideoReader& reader_;
+  std::optional<FrameRange> wanted_;
+  int first_ = 1, last_read_ = 0;
+  bool done_ = false;
+};
+
+// The same with a callback: sink(t, luminance) for each frame t. Returns the range read.
 FrameRange read_video_frames(VideoReader& reader, const std::optional<FrameRange>& range,
                              const std::function<void(int, const Field&)>& sink);
 

@@ -1,0 +1,436 @@
+// The reconstruction pipeline of thesis Chapter 3 (Figure 3.1), read as ../shared/docs/method.md:
+//   decode -> crop (ROI) or rectify (homography, beyond the thesis) -> luminance in [0,1] ->
+//   Gaussian low-pass -> Tsai-Shah SFS per frame (Appendix A) -> clip-wide robust rescale of
+//   the raw depths to [0,1] (0.5/99.5 percentiles) -> eq. 3.8 -> optional eq. 3.9 ->
+//   velocities and rebuilt heights (eqs. 3.10-3.45) and their error (eq. 3.46) -> foam
+//   (Section 4.5) -> patch folder (docs/formats.md) through PatchWriter (atomic).
+// Memory: one decoded colour frame at a time; the clip is kept only as single-channel floats
+// (raw then normalised SFS heights, low-passed luminance) plus the 8-bit processed input.
+#include "recon/recon_pipeline.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <initializer_list>
+#include <memory>
+#include <system_error>
+#include <utility>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/parallel.h"
+#include "core/progress.h"
+#include "recon/normalise_heights.h"
+#include "recon/video_reader.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// A float parameter as the number it was written as (0.001, not 0.0010000000474974513).
+double tidy(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", double(v));
+  return std::strtod(buf, nullptr);
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+// Crop or rectification of each decoded frame, fixed for the clip.
+struct FrameGeometry {
+  std::optional<Roi> roi;
+  std::optional<RectifyMap> map;
+  int width = 0, height = 0;
+
+  Field apply(const Field& frame) const {
+    if (map) {
+      Field f = rectify_frame(frame, *map);
+      clamp_unit(f);
+      return f;
+    }
+    if (roi) return crop(frame, *roi);
+    return frame;
+  }
+};
+
+FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video) {
+  const VideoInfo& vi = video.info();
+  if (vi.width < kMinReconSize || vi.height < kMinReconSize)
+    throw Error(video.path().string() + ": frames are " + size_text(vi.width, vi.height) +
+                "; recon needs at least " + size_text(kMinReconSize, kMinReconSize) + " pixels");
+  FrameGeometry g;
+  g.width = vi.width;
+  g.height = vi.height;
+  if (opt.roi) {
+    check_roi(*opt.roi, vi.width, vi.height, "--roi");
+    g.roi = opt.roi;
+    g.width = opt.roi->w;
+    g.height = opt.roi->h;
+  }
+  if (opt.rectify) {
+    check_rectify_quad(opt.rectify->quad, vi.width, vi.height, "--rectify");
+    g.map = make_rectify_map(*opt.rectify);
+    g.width = opt.rectify->width;
+    g.height = opt.rectify->height;
+  }
+  return g;
+}
+
+void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
+  const cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path.string(), m, {cv::IMWRITE_PNG_COMPRESSION, 1});
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw Error(path.string() + ": cannot write the input frame");
+}
+
+// The clip as the later stages need it: raw SFS depths, low-passed luminance, 8-bit input.
+struct DecodedClip {
+  FrameRange range;
+  std::vector<Field> heights;                    // raw Tsai-Shah depths, then normalised in place
+  std::vector<Field> brightness;                 // low-passed luminance
+  std::vector<std::vector<std::uint8_t>> input;  // processed input before the low-pass
+};
+
+// One frame on its way through decode_clip.
+struct FrameJob {
+  Field luminance, lowpassed, depth;
+  std::vector<std::uint8_t> input;
+  double decode_s = 0, sfs_s = 0;
+};
+using FrameJobPtr = std::shared_ptr<FrameJob>;
+
+// Decoding is sequential; crop/rectify, low-pass and SFS of one frame overlap the decoding of
+// the next (a TBB pipeline, at most a few frames in flight). Stage times are per-frame sums.
+DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                        ReconTimings& tm) {
+  DecodedClip clip;
+  VideoFrames frames(video, opt.frames);
+  const int expected = opt.frames ? opt.frames->count() : video.info().reported_frames;
+  Progress bar("recon: decode + SFS", expected);
+  tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
+  const auto decode = [&](tbb::flow_control& fc) -> FrameJobPtr {
+    const auto t0 = Clock::now();
+    auto job = std::make_shared<FrameJob>();
+    int t = 0;
+    if (!frames.next(job->luminance, t)) {
+      fc.stop();
+      return nullptr;
+    }
+    job->decode_s = seconds_since(t0);
+    return job;
+  };
+  const auto process = [&](FrameJobPtr job) -> FrameJobPtr {
+    auto t0 = Clock::now();
+    const Field f = geo.apply(job->luminance);
+    job->luminance = Field();
+    job->input = to_grey_bytes(f);
+    job->lowpassed = gaussian_lowpass(f, opt.sigma);
+    job->decode_s += seconds_since(t0);
+    t0 = Clock::now();
+    sfs_tsai_shah(job->lowpassed, opt.sfs, job->depth, workspaces.local());
+    job->sfs_s = seconds_since(t0);
+    return job;
+  };
+  const auto collect = [&](FrameJobPtr job) {
+    clip.input.push_back(std::move(job->input));
+    clip.brightness.push_back(std::move(job->lowpassed));
+    clip.heights.push_back(std::move(job->depth));
+    tm.decode += job->decode_s;
+    tm.sfs += job->sfs_s;
+    bar.update(1);
+  };
+  tbb::parallel_pipeline(
+      std::size_t(2 * std::max(1, thread_count())),
+      tbb::make_filter<void, FrameJobPtr>(tbb::filter_mode::serial_in_order, decode) &
+          tbb::make_filter<FrameJobPtr, FrameJobPtr>(tbb::filter_mode::parallel, process) &
+          tbb::make_filter<FrameJobPtr, void>(tbb::filter_mode::serial_in_order, collect));
+  bar.done();
+  clip.range = frames.range();
+  const int n = int(clip.heights.size());
+  if (n < 2)
+    throw Error(video.path().string() + ": has " + (n == 1 ? "only 1 frame" : "no frames") +
+                "; recon needs at least 2");
+  return clip;
+}
+
+HeightRange normalise_clip(std::vector<Field>& heights, const ReconOptions& opt) {
+  const HeightRange r = robust_range(heights, opt.range_lo_percent, opt.range_hi_percent);
+  for (Field& h : heights) {
+    rescale_to_unit(h, r);
+    remove_frame_mean(h);  // eq. 3.8
+  }
+  if (opt.temporal_mean) remove_temporal_mean(heights);  // eq. 3.9
+  return r;
+}
+
+Field load_foam_mask(const ReconOptions& opt, int w, int h) {
+  if (opt.foam_mask.empty()) return Field();
+  Field m = read_grey_image(opt.foam_mask);
+  if (m.width() != w || m.height() != h)
+    throw UsageError("--foam-mask: " + opt.foam_mask.string() + " is " +
+                     size_text(m.width(), m.height()) + ", the patch is " + size_text(w, h) +
+                     " (draw it over the processed first frame, input.0001.png)");
+  return m;
+}
+
+ClipVelocity velocities(const DecodedClip& clip, ReconMethod method, const ReconOptions& opt,
+                        const std::string& title) {
+  Progress bar(title, int(clip.heights.size()));
+  ClipVelocity v =
+      reconstruct_velocities(clip.heights, clip.brightness, method,
+                             flow_params_for(method, opt.flow), [&](int) { bar.update(1); });
+  bar.done();
+  const std::size_t n = clip.heights.size();
+  if (v.height.size() != n || v.u.size() != n || v.v.size() != n || v.ed.size() != n)
+    throw Error("internal: " + recon_method_name(method) + " returned " +
+                std::to_string(v.height.size()) + " frames for " + std::to_string(n));
+  return v;
+}
+
+void check_finite(const Field& f, const char* channel, int t) {
+  const auto bad = first_non_finite(f);
+  if (bad >= 0)
+    throw Error("frame " + std::to_string(t) + ": channel " + channel +
+                " has a non-finite value at pixel (" + std::to_string(bad % f.width()) + "," +
+                std::to_string(bad / f.width()) + ")");
+}
+
+double mean_speed(const Field& u, const Field& v) {
+  double s = 0;
+  for (std::size_t i = 0; i < u.size(); ++i) s += std::hypot(u.data()[i], v.data()[i]);
+  return u.size() ? s / double(u.size()) : 0.0;
+}
+
+// Foam and the frame EXRs, several frames at once (each EXR is compressed on one thread).
+// Frees the clip's fields as they are written. Returns the mean speed over the clip.
+double write_frames(DecodedClip& clip, ClipVelocity& vel, const ReconOptions& opt,
+                    const Field& mask, const fs::path& temp_dir) {
+  const int n = int(clip.heights.size());
+  const int w = clip.heights[0].width(), h = clip.heights[0].height();
+  std::vector<double> speed(std::size_t(n), 0.0);
+  Progress bar("recon: write", n);
+  parallel_for(
+      0, n,
+      [&](int i0, int i1) {
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t k = std::size_t(i);
+          PatchFrame f;
+          f.height = std::move(vel.height[k]);
+          f.sfs = std::move(clip.heights[k]);
+          f.u = std::move(vel.u[k]);
+          f.v = std::move(vel.v[k]);
+          f.foam = extract_foam(from_grey_bytes(clip.input[k], w, h), opt.foam, mask);
+          const std::initializer_list<std::pair<const Field*, const char*>> channels = {
+              {&f.height, "height"},
+              {&f.sfs, "sfs"},
+              {&f.u, "vel.u"},
+              {&f.v, "vel.v"},
+              {&f.foam, "foam"}};
+          for (const auto& [c, name] : channels) {
+            if (c->width() != w || c->height() != h)
+              throw Error("internal: frame " + std::to_string(i + 1) + " channel " + name + " is " +
+                          size_text(c->width(), c->height()));
+            check_finite(*c, name, i + 1);
+          }
+          speed[k] = mean_speed(f.u, f.v);
+          write_patch_frame(patch_frame_path(temp_dir, i + 1), f);
+          if (opt.write_inputs)
+            write_grey_png(temp_dir / expand_frame_pattern("input.####.png", i + 1), clip.input[k],
+                           w, h);
+          clip.input[k] = {};
+          bar.update(1);
+        }
+      },
+      1);
+  bar.done();
+  double s = 0;
+  for (double v : speed) s += v / n;
+  return s;
+}
+
+Json source_json(const ReconOptions& opt, const VideoReader& video, const FrameRange& r) {
+  Json s = Json::object();
+  s["video"] = opt.video.string();
+  s["video_size"] = {video.info().width, video.info().height};
+  s["video_frames"] = video.info().reported_frames;
+  s["frames"] = {r.first, r.last};
+  s["roi"] = opt.roi ? Json{opt.roi->x, opt.roi->y, opt.roi->w, opt.roi->h} : Json();
+  if (opt.rectify) {
+    Json pts = Json::array();
+    for (const Point2& p : opt.rectify->quad) pts.push_back({p.x, p.y});
+    s["rectify"] = {{"points", pts}, {"size", {opt.rectify->width, opt.rectify->height}}};
+  } else {
+    s["rectify"] = Json();
+  }
+  return s;
+}
+
+Json parameters_json(const ReconOptions& opt, const HeightRange& range) {
+  const MassFlowParams f = flow_params_for(opt.method, opt.flow);
+  Json p = Json::object();
+  p["sigma"] = tidy(opt.sigma);
+  p["sfs_iterations"] = opt.sfs.iterations;
+  p["light"] = {tidy(opt.sfs.sx), tidy(opt.sfs.sy), tidy(opt.sfs.sz)};
+  p["height_percentiles"] = {opt.range_lo_percent, opt.range_hi_percent};
+  p["raw_depth_range"] = {range.lo, range.hi};
+  p["temporal_mean"] = opt.temporal_mean;
+  p["alpha"] = tidy(f.alpha);
+  p["beta"] = tidy(f.beta);
+  p["epsilon"] = tidy(f.epsilon);
+  p["max_iterations"] = f.max_iterations;
+  p["base_depth"] = tidy(f.base_depth);
+  p["min_depth"] = tidy(f.min_depth);
+  p["brightness_term"] = f.brightness;
+  p["advection"] = f.advection;
+  p["solver"] = f.solver == FlowSolverKind::Jacobi ? "jacobi" : "fast";
+  p["foam_threshold"] = tidy(opt.foam.threshold);
+  p["foam_mask"] = opt.foam_mask.empty() ? Json() : Json(opt.foam_mask.string());
+  return p;
+}
+
+Json timings_json(const ReconTimings& t) {
+  return {{"decode", t.decode},     {"sfs", t.sfs},         {"normalise", t.normalise},
+          {"velocity", t.velocity}, {"compare", t.compare}, {"write", t.write},
+          {"total", t.total}};
+}
+
+}  // namespace
+
+MassFlowParams flow_params_for(ReconMethod method, MassFlowParams p) {
+  switch (method) {
+    case ReconMethod::Advection:
+    case ReconMethod::Multilayer:
+      p.brightness = false;
+      p.advection = true;
+      break;
+    case ReconMethod::Basic:
+    case ReconMethod::HornSchunck:
+    case ReconMethod::Nakajima:
+      p.brightness = true;
+      p.advection = false;
+      break;
+  }
+  return p;
+}
+
+void check_recon_options(const ReconOptions& o) {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (o.video.empty()) throw UsageError("VIDEO: no video given");
+  if (o.output.empty()) throw UsageError("-o: no output patch folder given");
+  if (o.roi && o.rectify)
+    throw UsageError(
+        "--rectify: cannot be combined with --roi (the quad already selects the region; give "
+        "its points in full-frame coordinates)");
+  if (o.frames && o.frames->count() < 2)
+    throw UsageError("--frames: " + std::to_string(o.frames->first) +
+                     " is a single frame; recon needs at least 2");
+  if (!finite(o.sigma) || o.sigma < 0 || o.sigma > 50)
+    throw UsageError("--sigma: " + number_text(o.sigma) + " is not in 0..50");
+  if (o.sfs.iterations < 1 || o.sfs.iterations > 100000)
+    throw UsageError("--sfs-iterations: " + std::to_string(o.sfs.iterations) +
+                     " is not in 1..100000");
+  if (!finite(o.sfs.sx) || !finite(o.sfs.sy) || !finite(o.sfs.sz) || o.sfs.sz == 0)
+    throw UsageError("--light: Sx, Sy, Sz must be finite and Sz non-zero (ps = Sx/Sz)");
+  if (!finite(o.foam.threshold) || o.foam.threshold < 0 || o.foam.threshold >= 1)
+    throw UsageError("--foam-threshold: " + number_text(o.foam.threshold) + " is not in [0,1)");
+  const MassFlowParams& f = o.flow;
+  if (!finite(f.alpha) || f.alpha <= 0) throw UsageError("--alpha: must be positive");
+  if (!finite(f.beta) || f.beta < 0) throw UsageError("--beta: must be 0 or more");
+  if (!finite(f.epsilon) || f.epsilon <= 0) throw UsageError("--epsilon: must be positive");
+  if (f.max_iterations < 1) throw UsageError("--max-iterations: must be at least 1");
+  if (!finite(f.base_depth) || f.base_depth <= 0)
+    throw UsageError("--base-depth: must be positive");
+  if (!(o.range_lo_percent >= 0 && o.range_lo_percent < o.range_hi_percent &&
+        o.range_hi_percent <= 100))
+    throw UsageError("height percentiles must satisfy 0 <= lo < hi <= 100");
+}
+
+ReconReport run_recon(const ReconOptions& opt) {
+  const auto t0 = Clock::now();
+  check_recon_options(opt);
+  check_writable_parent(opt.output);
+  ReconReport rep;
+  ReconTimings& tm = rep.timings;
+
+  VideoReader video(opt.video);
+  const FrameGeometry geo = make_geometry(opt, video);
+  const Field mask = load_foam_mask(opt, geo.width, geo.height);
+  PatchWriter writer(opt.output, geo.width, geo.height);
+
+  DecodedClip clip = decode_clip(video, geo, opt, tm);
+  const int n = int(clip.heights.size());
+
+  auto t = Clock::now();
+  const HeightRange range = normalise_clip(clip.heights, opt);
+  tm.normalise = seconds_since(t);
+
+  t = Clock::now();
+  const std::string name = recon_method_name(opt.method);
+  ClipVelocity vel = velocities(clip, opt.method, opt, "recon: velocity (" + name + ")");
+  tm.velocity = seconds_since(t);
+
+  PatchInfo& info = rep.info;
+  if (opt.compare) {
+    t = Clock::now();
+    Json by_method = Json::object();
+    by_method[name] = vel.ed;
+    for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
+      if (m == opt.method) continue;
+      const std::string other = recon_method_name(m);
+      by_method[other] = velocities(clip, m, opt, "recon: compare (" + other + ")").ed;
+    }
+    info.extra_metrics["ed_per_frame_by_method"] = by_method;
+    tm.compare = seconds_since(t);
+  }
+  clip.brightness = {};  // the flow is done; free before writing
+
+  t = Clock::now();
+  const double speed = write_frames(clip, vel, opt, mask, writer.temp_dir());
+  tm.write = seconds_since(t);
+
+  info.frames = n;
+  info.fps = video.info().fps > 0 ? video.info().fps : 25.0;
+  info.source = source_json(opt, video, clip.range);
+  info.method = name;
+  info.parameters = parameters_json(opt, range);
+  info.ed_per_frame = vel.ed;
+  info.extra_metrics["mean_speed"] = speed;
+  info.extra_metrics["velocity"] = vel.stats;
+  tm.total = seconds_since(t0);
+  info.extra_metrics["stage_seconds"] = timings_json(tm);
+  info.seconds = tm.total;
+  writer.finish(info);
+  info.width = geo.width;
+  info.height = geo.height;
+  return rep;
+}
+
+}  // namespace wc

@@ -320,6 +320,7 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   }
   const PatchSource& src = *sc.surface.source;
   sc.fps = src.fps();
+  sc.surface.shape.fps = sc.fps;  // velocities: pixels per frame -> per second
   if (v.has("fps")) {
     const double fps = v.at("fps").number(1e-3, 1e4);
     if (std::fabs(fps - src.fps()) > 1e-9)

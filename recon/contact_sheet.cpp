@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <system_error>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "core/error.h"
 #include "core/frame_range.h"
 #include "recon/normalise_heights.h"
@@ -280,6 +283,39 @@ RgbImage draw_contact_sheet(const ContactSheetData& d) {
   return img;
 }
 
+namespace {
+
+// Points file descriptor 2 at /dev/null for its lifetime (restored even when a read throws).
+class SilencedStderr {
+ public:
+  SilencedStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+    if (null >= 0) ::close(null);
+  }
+  ~SilencedStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  SilencedStderr(const SilencedStderr&) = delete;
+  SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
+
+Field read_grey_image_quietly(const fs::path& path) {
+  SilencedStderr quiet;
+  return read_grey_image(path);
+}
+
 fs::path patch_input_path(const fs::path& dir, int frame) {
   return dir / expand_frame_pattern("input.####.png", frame);
 }
@@ -322,7 +358,7 @@ ContactSheetData load_contact_sheet_data(const PatchReader& patch, int frame) {
   const fs::path in = patch_input_path(patch.dir(), frame);
   std::error_code ec;
   if (fs::exists(in, ec)) {
-    d.input = read_grey_image(in);
+    d.input = read_grey_image_quietly(in);
     if (!d.input.same_size(d.sfs))
       throw Error(in.string() + ": is " + std::to_string(d.input.width()) + "x" +
                   std::to_string(d.input.height()) + ", the patch is " +

@@ -58,6 +58,12 @@ ContactSheetData load_contact_sheet_data(const PatchReader& patch, int frame);
 // Path of the optional input luminance image of a frame: DIR/input.####.png.
 std::filesystem::path patch_input_path(const std::filesystem::path& dir, int frame);
 
+// read_grey_image (core/image_io.h) with stderr silenced meanwhile: libpng, through
+// OpenImageIO 2.4, prints its own "libpng error: ..." line for a corrupt PNG before the read
+// fails, and a failed command may print one line only. (Used by `sfs` too; core/image_io.cpp
+// would be the better home.)
+Field read_grey_image_quietly(const std::filesystem::path& path);
+
 // Text in the sheet's built-in 5×7 bitmap font (upper case, digits, " .,-:()/=%_+?"; lower
 // case drawn as upper case, anything else as '?'), each glyph 6·scale px wide.
 void draw_text(RgbImage& img, int x, int y, const std::string& text, int scale, Rgb8 colour);

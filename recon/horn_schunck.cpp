@@ -2,8 +2,9 @@
 // coarse-to-fine form with warping (Meinhardt-Llopis, Sánchez & Kondermann, IPOL 2013).
 //
 // Energy (images in 0..255 units): ∫ (I2(x + w) − I1(x))² + α² (|∇u|² + |∇v|²) dx.
-// Single scale (scales = 1): the classic method, linearised once around w = 0 with the 2×2×2
-// cube derivatives (3.11–3.13): Ex u + Ey v + Et = 0 (3.10).
+// Single scale (scales = 1): linearised with the 2×2×2 cube derivatives (3.11–3.13) of I1 and
+// I2(x + w0), Ex (u − u0) + Ey (v − v0) + Et = 0 (3.10); one linearisation at w0 = 0 is the
+// classic method, `warps` > 1 re-linearises around the current flow.
 // Multi-scale: at each level of a Gaussian pyramid (zoom η, σ = 0.6·sqrt(1/η² − 1)), `warps`
 // times: warp I2 and its gradient by the current flow w0 (bicubic), linearise
 //   I2(x + w) ≈ I2w + ∇I2w·(w − w0)   →   a = I2x_w, b = I2y_w, c = I2w − a u0 − b v0 − I1,
@@ -11,8 +12,10 @@
 // is below ε or max_iterations; then bring the flow to the finer level (×1/η).
 // Pixels displaced outside the image have no data term (smoothness fills them in).
 //
-// The solver (shared with Nakajima et al.) works on the Euler–Lagrange equations 3.35–3.36
-// with w_z = 0; γ = 0 is Horn–Schunck, whose per-pixel closed form is the classic update
+// The solver (shared with Nakajima et al.) works on the Euler–Lagrange equations 3.21–3.22
+// with w_z = 0 discretised as 3.35–3.36, except that u_xx, v_yy are the full second
+// differences 2(ũ − u), 2(ṽ − v) (docs/recon_flow.md); γ = 0 is Horn–Schunck, whose per-pixel
+// closed form is the classic update
 //   u = ū − a (a ū + b v̄ + c) / (α² + a² + b²),  v = v̄ − b (a ū + b v̄ + c) / (α² + a² + b²).
 #include "recon/horn_schunck.h"
 
@@ -51,11 +54,11 @@ void from_split(const float* in, const SplitLayout& L, Field& f) {
   }
 }
 
-// Per-pixel constants of the closed-form update (3.38–3.39): with D = α² + γ² + a² + b²,
+// Per-pixel constants of the closed-form update (3.38–3.39): with D = α² + 2γ² + a² + b²,
 // p = a/√D, q = b/√D, s = c/√D and the smoothing target (m, n) (ū, v̄ for Horn–Schunck),
 //   t = p m + q n + s,  u* = m − p t,  v* = n − q t,   u ← u + ω (u* − u).
 struct Weights {
-  float wa, wg, omega;  // α²/(α² + γ²), γ²/(α² + γ²), SOR factor
+  float wa, wg, omega;  // α²/(α² + 2γ²), γ²/(α² + 2γ²), SOR factor
 };
 
 // The system in split rows, reused across warpings (no allocation once sized).
@@ -101,13 +104,13 @@ void relax_interior(int k0, int k1, float* u, float* v, const Neighbours& U, con
         k6 * (vl1[k] + vr1[k] + vc0[k] + vc2[k]) + k12 * (vl0[k] + vr0[k] + vl2[k] + vr2[k]);
     float m = ub, n = vb;
     if constexpr (kDiv) {
-      // Eqs. 3.29–3.32: ũ, ṽ and the mixed differences (row 0 is y − 1, row 2 is y + 1).
-      const float ut = 0.5f * (ul1[k] + ur1[k]);
-      const float vt = 0.5f * (vc0[k] + vc2[k]);
+      // 2ũ, 2ṽ (3.29–3.30) and the mixed differences 3.31–3.32 (row 0 is y − 1, row 2 y + 1).
+      const float ut2 = ul1[k] + ur1[k];
+      const float vt2 = vc0[k] + vc2[k];
       const float vyx = 0.25f * (vr2[k] + vl0[k] - vr0[k] - vl2[k]);
       const float uxy = 0.25f * (ur2[k] + ul0[k] - ur0[k] - ul2[k]);
-      m = wa * ub + wg * (ut + vyx);
-      n = wa * vb + wg * (vt + uxy);
+      m = wa * ub + wg * (ut2 + vyx);
+      n = wa * vb + wg * (vt2 + uxy);
     }
     float uk = u[k], vk = v[k];
     change[k] = relax(m, n, p[k], q[k], s[k], om, uk, vk);
@@ -134,8 +137,8 @@ float relax_border_pixel(SplitSystem& S, int x, int y) {
   };
   float m = avg(S.u), n = avg(S.v);
   if constexpr (kDiv) {
-    const float ut = 0.5f * (at(S.u, x - 1, y) + at(S.u, x + 1, y));
-    const float vt = 0.5f * (at(S.v, x, y - 1) + at(S.v, x, y + 1));
+    const float ut2 = at(S.u, x - 1, y) + at(S.u, x + 1, y);
+    const float vt2 = at(S.v, x, y - 1) + at(S.v, x, y + 1);
     // g(x') = D_y v(x', y), f(y') = D_x u(x, y'): clamped central differences.
     auto g = [&](int xi) { return 0.5f * (at(S.v, xi, y + 1) - at(S.v, xi, y - 1)); };
     auto f = [&](int yi) { return 0.5f * (at(S.u, x + 1, yi) - at(S.u, x - 1, yi)); };
@@ -146,8 +149,8 @@ float relax_border_pixel(SplitSystem& S, int x, int y) {
       return 0.5f * (d(i + 1) - d(i - 1));
     };
     const float vyx = adjoint(x, L.w, g), uxy = adjoint(y, L.h, f);
-    m = S.w.wa * m + S.w.wg * (ut + vyx);
-    n = S.w.wa * n + S.w.wg * (vt + uxy);
+    m = S.w.wa * m + S.w.wg * (ut2 + vyx);
+    n = S.w.wa * n + S.w.wg * (vt2 + uxy);
   }
   const std::size_t i = L.index(x, y);
   return relax(m, n, S.p[i], S.q[i], S.s[i], S.w.omega, S.u[i], S.v[i]);
@@ -246,11 +249,6 @@ void check_solver_params(const FlowSolverParams& p) {
     throw UsageError("alpha must be a positive number (got " + std::to_string(p.alpha) + ")");
   if (!(p.gamma >= 0.0f) || !std::isfinite(p.gamma))
     throw UsageError("gamma must be >= 0 (got " + std::to_string(p.gamma) + ")");
-  // Eqs. 3.35–3.36 approximate u_xx by ũ − u (half the second difference) but u_xy in full:
-  // the discrete energy is convex only for γ² < 4α²/3 (docs/recon_flow.md).
-  if (3.0f * p.gamma * p.gamma >= 4.0f * p.alpha * p.alpha)
-    throw UsageError("gamma (" + std::to_string(p.gamma) + ") must be below 1.1547 × alpha (" +
-                     std::to_string(p.alpha) + "): the discrete energy is otherwise not convex");
   if (!(p.omega > 0.0f && p.omega < 2.0f))
     throw UsageError("SOR factor omega must lie in (0, 2) (got " + std::to_string(p.omega) + ")");
   if (!(p.epsilon >= 0.0f)) throw UsageError("epsilon must be >= 0");
@@ -273,7 +271,7 @@ FlowSolverReport solve_with(SplitSystem& S, const BrightnessTerm& term, const Fl
   for (auto* buf : {&S.u, &S.v, &S.p, &S.q, &S.s}) buf->resize(n);
   S.row_change.assign(std::size_t(h), 0.0);
   const float a2 = P.alpha * P.alpha, g2 = P.gamma * P.gamma;
-  S.w = Weights{a2 / (a2 + g2), g2 / (a2 + g2), P.omega};
+  S.w = Weights{a2 / (a2 + 2.0f * g2), g2 / (a2 + 2.0f * g2), P.omega};
   const SplitLayout& L = S.L;
   parallel_for(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -285,7 +283,7 @@ FlowSolverReport solve_with(SplitSystem& S, const BrightnessTerm& term, const Fl
       for (int x = 0; x < w; ++x) {
         const std::size_t i = L.index(x, y);
         const float a = ta[x], b = tb[x];
-        const float r = 1.0f / std::sqrt(a2 + g2 + a * a + b * b);
+        const float r = 1.0f / std::sqrt(a2 + 2.0f * g2 + a * a + b * b);
         S.p[i] = a * r, S.q[i] = b * r, S.s[i] = tc[x] * r;
         S.u[i] = ur[x], S.v[i] = vr[x];
       }

@@ -57,13 +57,18 @@ struct FlowSolverReport {
 };
 
 // Minimises, starting from (u, v) (a warm start; zero for a cold one), the discrete energy
-// whose Euler–Lagrange equations are, per pixel (thesis eqs. 3.35–3.36 with w_z = 0, β = γ):
-//   (a² + α² + γ²) u + a b v = α² ū + γ² (ũ + v_yx) − a c
-//   a b u + (b² + α² + γ²) v = α² v̄ + γ² (ṽ + u_xy) − b c
-// ū, v̄ the 1/6–1/12 averages (3.25–3.26), ũ, ṽ, u_xy, v_yx as 3.29–3.32, borders copying
-// the nearest pixel. Each pixel's 2×2 system is solved in closed form (3.38–3.39), relaxed by
-// ω (SOR) in a four-colour order (column and row parity), rows in parallel: deterministic
-// for any thread count.
+//   ½Σ(a u + b v + c)² + α²·(Horn–Schunck smoothness, 3.23–3.26)
+//     + γ²·[½Σ(Δx⁺u)² + ½Σ(Δy⁺v)² + Σ D_x u · D_y v]   (≈ ½γ²(u_x + v_y)², Nakajima et al.)
+// (Δ⁺ forward differences inside the image, D central differences, borders copying the
+// nearest pixel), whose per-pixel equations are (thesis eqs. 3.35–3.36 with w_z = 0, β = γ,
+// the second differences u_xx = 2(ũ − u), v_yy = 2(ṽ − v) taken in full):
+//   (a² + α² + 2γ²) u + a b v = α² ū + γ² (2ũ + v_yx) − a c
+//   a b u + (b² + α² + 2γ²) v = α² v̄ + γ² (2ṽ + u_xy) − b c
+// ū, v̄ the 1/6–1/12 averages (3.25–3.26), ũ, ṽ, u_xy, v_yx as 3.29–3.32 (at the border the
+// mixed terms are the adjoints of the clamped differences, keeping the system symmetric). Each
+// pixel's 2×2 system is solved in closed form (as 3.38–3.39), relaxed by ω (SOR) in a
+// four-colour order (column and row parity), rows in parallel: deterministic for any thread
+// count. The energy is convex for every α > 0, γ >= 0, so SOR converges for ω in (0, 2).
 FlowSolverReport solve_flow_system(const BrightnessTerm& term, const FlowSolverParams& p, Field& u,
                                    Field& v);
 

@@ -3,11 +3,13 @@
 // Euler–Lagrange (thesis eqs. 3.19–3.22 with w_z = 0, β = γ):
 //   Ex (Ex u + Ey v + Et) − α² ∇²u − γ² (u_xx + v_yx) = 0,
 //   Ey (Ex u + Ey v + Et) − α² ∇²v − γ² (u_xy + v_yy) = 0.
-// With ∇²u ≈ ū − u (3.23, 3.25), u_xx ≈ ũ − u (3.27, 3.29) and the mixed differences 3.31–3.32
-// these become the per-pixel system 3.35–3.36 without the w_z terms,
-//   (Ex² + α² + γ²) u + Ex Ey v = α² ū + γ² (ũ + v_yx) − Ex Et,
-//   Ex Ey u + (Ey² + α² + γ²) v = α² v̄ + γ² (ṽ + u_xy) − Ey Et,
-// solved per pixel in closed form (3.38–3.39) inside an SOR sweep (solve_flow_system in
+// With ∇²u ≈ ū − u (3.23, 3.25: Horn–Schunck's scale absorbed into α), the second differences
+// u_xx ≈ u(x−1) + u(x+1) − 2u = 2(ũ − u) (3.29; the thesis's 3.27 takes half of it, which
+// turns the penalty into ¼u_x² + ¼v_y² + u_x v_y, not a divergence: docs/recon_flow.md) and
+// the mixed differences 3.31–3.32, the per-pixel system is 3.35–3.36 without the w_z terms,
+//   (Ex² + α² + 2γ²) u + Ex Ey v = α² ū + γ² (2ũ + v_yx) − Ex Et,
+//   Ex Ey u + (Ey² + α² + 2γ²) v = α² v̄ + γ² (2ṽ + u_xy) − Ey Et,
+// solved per pixel in closed form (as 3.38–3.39) inside an SOR sweep (solve_flow_system in
 // recon/horn_schunck.cpp). The momentum part of Nakajima et al. is not modelled (see
 // docs/recon_flow.md). Optionally coarse-to-fine with warping, exactly as horn_schunck.
 #include "recon/nakajima.h"
@@ -42,9 +44,6 @@ void validate(const NakajimaParams& p) {
   validate(as_horn_schunck(p));
   if (!(p.gamma >= 0.0f) || !std::isfinite(p.gamma))
     throw UsageError("--gamma must be >= 0 (got " + std::to_string(p.gamma) + ")");
-  if (3.0f * p.gamma * p.gamma >= 4.0f * p.alpha * p.alpha)
-    throw UsageError("--gamma (" + std::to_string(p.gamma) + ") must be below 1.1547 × --alpha (" +
-                     std::to_string(p.alpha) + "): the discrete energy is otherwise not convex");
 }
 
 FlowField nakajima_flow(const Field& e0, const Field& e1, const NakajimaParams& params) {

@@ -1,8 +1,9 @@
 // Continuity-constrained optical flow in 2D after Nakajima et al. (the thesis's second
 // baseline, Section 2.3.2 and 3.6): Horn–Schunck plus a penalty on the 2D divergence,
 //   E(u, v) = ∫ (Ex u + Ey v + Et)² + α² (|∇u|² + |∇v|²) + γ² (u_x + v_y)² dx dy,
-// solved through the thesis's Euler–Lagrange equations 3.35–3.36 with w_z = 0 (β = γ). The
-// reading and its derivation are in docs/recon_flow.md.
+// solved through the thesis's Euler–Lagrange equations 3.21–3.22 with w_z = 0 (β = γ),
+// discretised as 3.35–3.36 with full second differences. The reading and its derivation are
+// in docs/recon_flow.md.
 #pragma once
 #include "core/field.h"
 #include "core/flo_io.h"
@@ -15,7 +16,7 @@ namespace wc {
 // HornSchunckParams (the thesis's α = β = 1 for brightness in [0,1] is α = γ = 255 here).
 struct NakajimaParams {
   float alpha = 7.0f;  // smoothness weight
-  float gamma = 7.0f;  // continuity (divergence) weight; must stay below 1.1547·alpha
+  float gamma = 7.0f;  // continuity (divergence) weight, >= 0
   int scales = 1;      // 1 = single scale; 0 = coarse-to-fine as horn_schunck (auto levels)
   float zoom = 0.5f;
   int warps = 1;              // linearisations per scale

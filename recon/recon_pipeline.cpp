@@ -10,6 +10,9 @@
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_pipeline.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -48,6 +51,15 @@ double tidy(float v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.7g", double(v));
   return std::strtod(buf, nullptr);
+}
+
+// Gives the pages of freed memory back to the system. The clip's fields are large, aligned
+// and interleaved with per-frame temporaries, so the allocator keeps many freed holes that
+// would otherwise count towards the peak resident memory of the next stage.
+void release_free_memory() {
+#ifdef __GLIBC__
+  ::malloc_trim(0);
+#endif
 }
 
 std::string number_text(double v) {
@@ -386,6 +398,7 @@ ReconReport run_recon(const ReconOptions& opt) {
   PatchWriter writer(opt.output, geo.width, geo.height);
 
   DecodedClip clip = decode_clip(video, geo, opt, tm);
+  release_free_memory();
   const int n = int(clip.heights.size());
 
   auto t = Clock::now();
@@ -411,6 +424,7 @@ ReconReport run_recon(const ReconOptions& opt) {
     tm.compare = seconds_since(t);
   }
   clip.brightness = {};  // the flow is done; free before writing
+  release_free_memory();
 
   t = Clock::now();
   const double speed = write_frames(clip, vel, opt, mask, writer.temp_dir());

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <system_error>
 
 #include "author/operations.h"
@@ -15,6 +16,12 @@ namespace wc {
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 Vec3d vec3(const JsonView& v) {
   if (v.size() != 3) v.fail("expected [x, y, z]");
@@ -152,8 +159,8 @@ void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
         FoamLayer layer;
         layer.source = sources.ref(l.at("source"));
         if (std::fabs(layer.source->fps() - s.source->fps()) > 1e-9)
-          l.at("source").fail("runs at " + std::to_string(layer.source->fps()) +
-                              " fps, the surface at " + std::to_string(s.source->fps()) +
+          l.at("source").fail("runs at " + fmt(layer.source->fps()) + " fps, the surface at " +
+                              fmt(s.source->fps()) +
                               " (layers must share the surface's frame rate)");
         layer.opacity = l.has("opacity") ? l.at("opacity").number(0, 1) : 1.0;
         s.foam_layers.push_back(layer);
@@ -324,8 +331,8 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   if (v.has("fps")) {
     const double fps = v.at("fps").number(1e-3, 1e4);
     if (std::fabs(fps - src.fps()) > 1e-9)
-      v.at("fps").fail("the scene says " + std::to_string(fps) + " but surface.source runs at " +
-                       std::to_string(src.fps()) + " fps");
+      v.at("fps").fail("the scene says " + fmt(fps) + " but surface.source runs at " +
+                       fmt(src.fps()) + " fps");
   }
   sc.frames = {1, src.frames()};
   if (src.frames() < 1) v.at("surface").at("source").fail("has no frames");

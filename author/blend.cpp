@@ -33,8 +33,11 @@ struct CrossSums {
   explicit CrossSums(std::size_t n) : sa(n), sb(n), saa(n), sbb(n), sab(n) {}
 };
 
+// Adds one frame of a and b to the sums of region rows y0..y1. The reads are short pieces of
+// long rows, which the hardware prefetcher follows poorly: rows are fetched 4 ahead.
 void accumulate(const PatchFrame& A, Region ra, const PatchFrame& B, Region rb,
                 const PatchFrame& A0, const PatchFrame& B0, CrossSums& s, int y0, int y1) {
+  constexpr int kAhead = 4;
   const std::size_t px = std::size_t(ra.w) * ra.h;
   for (int c = 0; c < kPatchChannels; ++c)
     for (int y = y0; y < y1; ++y) {
@@ -42,6 +45,14 @@ void accumulate(const PatchFrame& A, Region ra, const PatchFrame& B, Region rb,
       const float* b = channel(B, c).row(rb.y0 + y) + rb.x0;
       const float* a0 = channel(A0, c).row(ra.y0 + y) + ra.x0;
       const float* b0 = channel(B0, c).row(rb.y0 + y) + rb.x0;
+      if (y + kAhead < y1) {
+        const float* na = channel(A, c).row(ra.y0 + y + kAhead) + ra.x0;
+        const float* nb = channel(B, c).row(rb.y0 + y + kAhead) + rb.x0;
+        for (int x = 0; x < ra.w; x += 16) {
+          __builtin_prefetch(na + x);
+          __builtin_prefetch(nb + x);
+        }
+      }
       const std::size_t o = c * px + std::size_t(y) * ra.w;
       double *sa = &s.sa[o], *sb = &s.sb[o], *saa = &s.saa[o], *sbb = &s.sbb[o], *sab = &s.sab[o];
       for (int x = 0; x < ra.w; ++x) {
@@ -195,9 +206,12 @@ BlendWeights corrected_blend_weights(const PatchSource& a, Region ra, const Patc
       va[k] = &a.frame_view(t0 + k, scratch_a[k]);
       vb[k] = &b.frame_view(t0 + k, scratch_b[k]);
     }
-    parallel_for(0, h, [&](int y0, int y1) {
-      for (int k = 0; k < nb; ++k) accumulate(*va[k], ra, *vb[k], rb, A0, B0, s, y0, y1);
-    });
+    parallel_for(  // chunks of 32 rows: longer runs down each plane
+        0, h,
+        [&](int y0, int y1) {
+          for (int k = 0; k < nb; ++k) accumulate(*va[k], ra, *vb[k], rb, A0, B0, s, y0, y1);
+        },
+        32);
   }
   // Eqs. 4.3-4.5 folded into per-pixel weights.
   const double n = frames;

@@ -33,22 +33,24 @@ PatchStats compute_patch_stats(const PatchSource& src, int first, int last) {
   for (int t0 = first; t0 <= last; t0 += batch) {
     const int nb = std::min(batch, last - t0 + 1);
     for (int k = 0; k < nb; ++k) view[k] = &src.frame_view(t0 + k, scratch[k]);
-    parallel_for(0, h, [&](int y0, int y1) {
-      for (int c = 0; c < kPatchChannels; ++c)
-        for (int y = y0; y < y1; ++y) {
-          const float* k0 = channel(shift, c).row(y);
-          double* a1 = s1.data() + c * px + std::size_t(y) * w;
-          double* a2 = s2.data() + c * px + std::size_t(y) * w;
-          for (int k = 0; k < nb; ++k) {
-            const float* in = channel(*view[k], c).row(y);
-            for (int x = 0; x < w; ++x) {
-              const double d = double(in[x]) - double(k0[x]);
-              a1[x] += d;
-              a2[x] += d * d;
-            }
-          }
-        }
-    });
+    parallel_for(  // frame by frame down each plane, in chunks of 32 rows
+        0, h,
+        [&](int y0, int y1) {
+          for (int k = 0; k < nb; ++k)
+            for (int c = 0; c < kPatchChannels; ++c)
+              for (int y = y0; y < y1; ++y) {
+                const float* k0 = channel(shift, c).row(y);
+                const float* in = channel(*view[k], c).row(y);
+                double* a1 = s1.data() + c * px + std::size_t(y) * w;
+                double* a2 = s2.data() + c * px + std::size_t(y) * w;
+                for (int x = 0; x < w; ++x) {
+                  const double d = double(in[x]) - double(k0[x]);
+                  a1[x] += d;
+                  a2[x] += d * d;
+                }
+              }
+        },
+        32);
   }
   PatchStats s;
   s.mean = PatchFrame(w, h);

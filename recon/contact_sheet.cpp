@@ -149,11 +149,16 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-void draw_label(RgbImage& img, const SheetLayout& L, int panel, const std::string& text) {
-  const int x0 = L.panel_x(panel), y0 = L.panel_y() - L.label_h;
-  fill_rect(img, x0, y0, L.panel_w, L.label_h, kBand);
-  const int scale = text_width(text, 2) + 8 <= L.panel_w ? 2 : 1;
-  draw_text(img, x0 + 4, y0 + (L.label_h - 7 * scale) / 2, text, scale, kText);
+// The five labels, all in one text size: large when every one fits its band.
+void draw_labels(RgbImage& img, const SheetLayout& L, const std::string (&text)[kSheetPanels]) {
+  int scale = 2;
+  for (const std::string& t : text)
+    if (text_width(t, 2) + 8 > L.panel_w) scale = 1;
+  for (int i = 0; i < kSheetPanels; ++i) {
+    const int x0 = L.panel_x(i), y0 = L.panel_y() - L.label_h;
+    fill_rect(img, x0, y0, L.panel_w, L.label_h, kBand);
+    draw_text(img, x0 + 4, y0 + (L.label_h - 7 * scale) / 2, text[i], scale, kText);
+  }
 }
 
 // --- The ED plot. -------------------------------------------------------------------------------
@@ -263,22 +268,21 @@ RgbImage draw_contact_sheet(const ContactSheetData& d) {
   fill_rect(img, 0, 0, L.width, L.height, kBackground);
   const HeightRange r = robust_range({d.sfs}, 1.0, 99.0);
   const int y0 = L.panel_y();
-  if (!d.input.empty()) {
+  if (!d.input.empty())
     blit_grey(img, d.input, 0.0f, 1.0f, L.panel_x(0), y0, L.scale);
-    draw_label(img, L, 0, "INPUT " + std::to_string(d.frame) + "/" + std::to_string(d.frames));
-  } else {
+  else
     blit_grey(img, d.sfs, r.lo, r.hi, L.panel_x(0), y0, L.scale);
-    draw_label(img, L, 0, "NO INPUT STORED: SFS");
-  }
   blit_grey(img, d.sfs, r.lo, r.hi, L.panel_x(1), y0, L.scale);
-  draw_label(img, L, 1, "SFS " + fmt("%.3g", r.lo) + " TO " + fmt("%.3g", r.hi));
   blit_grey(img, d.height, r.lo, r.hi, L.panel_x(2), y0, L.scale);
-  draw_label(img, L, 2, "REBUILT HEIGHT");
   const float vmax = max_flow_radius(d.u, d.v);
   blit_rgb(img, flow_to_color(d.u, d.v, vmax), L.panel_x(3), y0, L.scale);
-  draw_label(img, L, 3, "VELOCITY MAX " + fmt("%.3g", vmax) + " PX/FR");
   blit_grey(img, d.foam, 0.0f, 1.0f, L.panel_x(4), y0, L.scale);
-  draw_label(img, L, 4, "FOAM");
+  const std::string frame = std::to_string(d.frame) + "/" + std::to_string(d.frames);
+  const std::string labels[kSheetPanels] = {
+      d.input.empty() ? "NO INPUT STORED: SFS " + frame : "INPUT " + frame,
+      "SFS " + fmt("%.3g", r.lo) + " TO " + fmt("%.3g", r.hi), "REBUILT HEIGHT (SAME RANGE)",
+      "VELOCITY MAX " + fmt("%.3g", vmax) + " PX/FR", "FOAM"};
+  draw_labels(img, L, labels);
   draw_ed_plot(img, L, d);
   return img;
 }

@@ -198,6 +198,40 @@ double pearson(const Field& a, const Field& b, const Field* mask) {
   return cov / std::sqrt(va * vb);
 }
 
+// The reflectance map of method.md, R(p, q) with p = D(x) − D(x−1), q = D(y) − D(y−1), at
+// pixel (x, y) of a depth map D (0 on the first row and column).
+Field render_reflectance(const Field& d, double ps, double qs) {
+  Field r(d.width(), d.height(), 0.0f);
+  const double norm_s = std::sqrt(1 + ps * ps + qs * qs);
+  for (int y = 1; y < d.height(); ++y)
+    for (int x = 1; x < d.width(); ++x) {
+      const double p = d(x, y) - d(x - 1, y), q = d(x, y) - d(x, y - 1);
+      r(x, y) =
+          float(std::max(0.0, (1 + p * ps + q * qs) / (std::sqrt(1 + p * p + q * q) * norm_s)));
+    }
+  return r;
+}
+
+TEST(SfsTsaiShah, MozartImagesFollowTheReflectanceMapWithZAsDepth) {
+  // The sign conventions: rendering the true depth with R(p, q) (light as lights.txt gives
+  // it, ps = Sx/Sz along columns, qs = Sy/Sz along rows) reproduces each oblique image on the
+  // bust; rendering the negated depth (Z as height instead of depth) clearly does not.
+  const Field depth = read_exr(kMozart + "depth.exr").channels.at("Y");
+  Field negated = depth;
+  for (std::size_t i = 0; i < negated.size(); ++i) negated.data()[i] = -negated.data()[i];
+  for (const MozartImage& m : mozart_lights()) {
+    if (m.sx == 0 && m.sy == 0) continue;  // frontal: R is even in (p, q)
+    const Field e = read_grey_image(kMozart + m.file);
+    const double ps = m.sx / m.sz, qs = m.sy / m.sz;
+    const double r_depth = pearson(render_reflectance(depth, ps, qs), e, &depth);
+    const double r_negated = pearson(render_reflectance(negated, ps, qs), e, &depth);
+    std::printf("%s: rendered depth r = %.3f, rendered -depth r = %.3f\n", m.file.c_str(), r_depth,
+                r_negated);
+    EXPECT_GT(r_depth, 0.94) << m.file;
+    EXPECT_GT(r_depth - r_negated, 0.25) << m.file;
+  }
+}
+
 // Tsai–Shah's first step is a per-pixel Newton step about p = q = 0, where
 // df/dZ = −(ps + qs)/|(ps,qs,1)|: Z¹ = (E − R₀)·|(ps,qs,1)|/(ps + qs). On the bust the shading
 // E − R₀ is dominated by the darkening of steep slopes (the bust's rim, where depth is low),

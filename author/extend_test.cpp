@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <thread>
 
 #include "author/blend.h"
 #include "author/loop.h"
@@ -118,6 +119,24 @@ TEST(Extend, TwoDimensionalTilingKeepsTheSpread) {
       mean_src, mean_x, mean_y);
   EXPECT_NEAR(mean_x / mean_src, 1.0, 0.25);
   EXPECT_NEAR(mean_y / mean_src, 1.0, 0.25);
+}
+
+TEST(Extend, FramesFromSeveralThreadsAtOnce) {
+  // A renderer may ask for frames in parallel: the lazily computed blend weights and the
+  // scratch frames are shared safely, and the frames are those of a sequential run.
+  auto src = test::pot_patch(70, 90, 64, 48, 1, 30);
+  auto shared = make_extend(src, 150, 90, 16, 5);
+  auto reference = make_extend(src, 150, 90, 16, 5);
+  const int n = shared->frames();
+  std::vector<PatchFrame> got(static_cast<std::size_t>(n));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int t = 1 + k; t <= n; t += 4) got[std::size_t(t - 1)] = shared->frame(t);
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 1; t <= n; ++t)
+    EXPECT_TRUE(test::same_bits(got[std::size_t(t - 1)], reference->frame(t))) << t;
 }
 
 TEST(Extend, CyclicShiftWraps) {

@@ -2,6 +2,7 @@
 #include "author/ply_writer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace wc {
 
@@ -68,35 +70,48 @@ void write_surface_ply(const std::filesystem::path& path, const Mesh& m) {
     if (!f) throw Error(path.string() + ": cannot write");
     const std::string h = header(nv, nf);
     bool ok = std::fwrite(h.data(), 1, h.size(), f.get()) == h.size();
-    // Vertices and faces are packed into a buffer in blocks and written in large pieces.
-    constexpr std::size_t kBlock = 1 << 16;
+    // Vertices and faces are packed into a buffer in blocks (in parallel) and written in
+    // large pieces.
+    constexpr std::size_t kBlock = 1 << 17;
     std::vector<unsigned char> buf(kBlock * 48);
     for (std::size_t b = 0; ok && b < nv; b += kBlock) {
       const std::size_t e = std::min(nv, b + kBlock);
-      unsigned char* p = buf.data();
-      for (std::size_t i = b; i < e; ++i) {
-        const float v[12] = {m.position[i].x, m.position[i].y, m.position[i].z, m.normal[i].x,
-                             m.normal[i].y,   m.normal[i].z,   m.st[i].x,       m.st[i].y,
-                             m.velocity[i].x, m.velocity[i].y, m.velocity[i].z, m.foam[i]};
-        for (float x : v) put_le(p, x), p += 4;
-      }
-      ok = std::fwrite(buf.data(), 1, std::size_t(p - buf.data()), f.get()) ==
-           std::size_t(p - buf.data());
+      parallel_for(
+          0, int(e - b),
+          [&](int i0, int i1) {
+            for (int k = i0; k < i1; ++k) {
+              const std::size_t i = b + std::size_t(k);
+              const float v[12] = {m.position[i].x, m.position[i].y, m.position[i].z, m.normal[i].x,
+                                   m.normal[i].y,   m.normal[i].z,   m.st[i].x,       m.st[i].y,
+                                   m.velocity[i].x, m.velocity[i].y, m.velocity[i].z, m.foam[i]};
+              unsigned char* p = buf.data() + std::size_t(k) * 48;
+              for (float x : v) put_le(p, x), p += 4;
+            }
+          },
+          4096);
+      const std::size_t bytes = (e - b) * 48;
+      ok = std::fwrite(buf.data(), 1, bytes, f.get()) == bytes;
     }
     for (std::size_t b = 0; ok && b < nf; b += kBlock) {
       const std::size_t e = std::min(nf, b + kBlock);
-      unsigned char* p = buf.data();
-      for (std::size_t i = b; i < e; ++i) {
-        *p++ = 3;
-        for (int k : m.triangles[i]) {
-          if (k < 0 || std::size_t(k) >= nv)
-            throw Error(path.string() + ": triangle " + std::to_string(i) +
-                        " has a vertex index out of range");
-          put_le(p, std::int32_t(k)), p += 4;
-        }
-      }
-      ok = std::fwrite(buf.data(), 1, std::size_t(p - buf.data()), f.get()) ==
-           std::size_t(p - buf.data());
+      std::atomic<bool> in_range{true};
+      parallel_for(
+          0, int(e - b),
+          [&](int i0, int i1) {
+            for (int k = i0; k < i1; ++k) {
+              const auto& tri = m.triangles[b + std::size_t(k)];
+              unsigned char* p = buf.data() + std::size_t(k) * 13;
+              *p++ = 3;
+              for (int idx : tri) {
+                if (idx < 0 || std::size_t(idx) >= nv) in_range = false;
+                put_le(p, std::int32_t(idx)), p += 4;
+              }
+            }
+          },
+          4096);
+      if (!in_range) throw Error(path.string() + ": a triangle has a vertex index out of range");
+      const std::size_t bytes = (e - b) * 13;
+      ok = std::fwrite(buf.data(), 1, bytes, f.get()) == bytes;
     }
     if (!ok || std::fflush(f.get()) != 0)
       throw Error(path.string() + ": cannot write (disk full?)");

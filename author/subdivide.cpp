@@ -53,36 +53,46 @@ Cage build_cage(const BaseGrid& b) {
     i %= W;
     return b.centre_row ? (j == 0 ? 0 : 1 + (j - 1) * W + i) : j * W + i;
   };
-  // (s,t) per grid column (W+1 of them when the grid closes round) and row; t = 1 at row 0.
+  // (s,t) per grid column and row: W+1 columns when the grid closes round (the seam has s = 0
+  // on one side, 1 on the other); t = 1 at row 0. A disc's centre takes row 0's values, one
+  // per fan triangle, at s = (i + 1/2)/W.
   const int Wc = b.wrap_x ? W + 1 : W;
   const double sden = b.wrap_x ? W : W - 1;
-  std::map<std::pair<int, int>, int> value_of;  // (column, row) -> value; row -1: disc centre
-  auto fid = [&](int i, int j, double s, double t) {
-    auto [it, fresh] = value_of.emplace(std::make_pair(i, j), int(c.fvar_values.size()));
-    if (fresh) c.fvar_values.push_back(Pv2{{float(s), float(t)}});
-    return it->second;
-  };
-  auto fvar = [&](int i, int j) { return fid(i, j, i / sden, 1.0 - double(j) / (H - 1)); };
+  c.fvar_values.resize(std::size_t(Wc) * H);
+  for (int j = 0; j < H; ++j)
+    for (int i = 0; i < Wc; ++i) {
+      const bool centre = b.centre_row && j == 0;
+      c.fvar_values[std::size_t(j) * Wc + i] =
+          Pv2{{float(centre ? std::min(i + 0.5, double(W)) / sden : i / sden),
+               float(1.0 - double(j) / (H - 1))}};
+    }
+  auto fvar = [&](int i, int j) { return j * Wc + i; };
   const int columns = b.wrap_x ? W : W - 1;
-  (void)Wc;
+  const std::size_t faces = std::size_t(columns) * (H - 1);
+  c.face_sizes.reserve(faces);
+  c.face_verts.reserve(faces * 4);
+  c.fvar_index.reserve(faces * 4);
   for (int j = 0; j + 1 < H; ++j)
     for (int i = 0; i < columns; ++i) {
-      std::vector<std::pair<int, int>> corners;  // (vertex, fvar value), counter-clockwise
+      std::array<std::pair<int, int>, 4> corners;  // (vertex, fvar value), counter-clockwise
+      int n = 4;
       if (b.centre_row && j == 0) {
-        corners = {{vid(i, 0), fid(i, -1, (i + 0.5) / sden, 1.0)},
-                   {vid(i, 1), fvar(i, 1)},
-                   {vid(i + 1, 1), fvar(i + 1, 1)}};
+        corners = {{{vid(i, 0), fvar(i, 0)},
+                    {vid(i, 1), fvar(i, 1)},
+                    {vid(i + 1, 1), fvar(i + 1, 1)},
+                    {0, 0}}};
+        n = 3;
       } else {
-        corners = {{vid(i, j), fvar(i, j)},
-                   {vid(i, j + 1), fvar(i, j + 1)},
-                   {vid(i + 1, j + 1), fvar(i + 1, j + 1)},
-                   {vid(i + 1, j), fvar(i + 1, j)}};
+        corners = {{{vid(i, j), fvar(i, j)},
+                    {vid(i, j + 1), fvar(i, j + 1)},
+                    {vid(i + 1, j + 1), fvar(i + 1, j + 1)},
+                    {vid(i + 1, j), fvar(i + 1, j)}}};
       }
-      if (b.orientation < 0) std::reverse(corners.begin(), corners.end());
-      c.face_sizes.push_back(int(corners.size()));
-      for (auto [v, f] : corners) {
-        c.face_verts.push_back(v);
-        c.fvar_index.push_back(f);
+      if (b.orientation < 0) std::reverse(corners.begin(), corners.begin() + n);
+      c.face_sizes.push_back(n);
+      for (int k = 0; k < n; ++k) {
+        c.face_verts.push_back(corners[k].first);
+        c.fvar_index.push_back(corners[k].second);
       }
     }
   return c;
@@ -187,6 +197,8 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
     }
     return it->second;
   };
+  m.tris.reserve(std::size_t(last.GetNumFaces()) * 2);
+  m.tris_ref.reserve(std::size_t(last.GetNumFaces()) * 2);
   for (int f = 0; f < last.GetNumFaces(); ++f) {
     const auto fvs = last.GetFaceVertices(f);
     const auto fvals = last.GetFaceFVarValues(f, 0);
@@ -295,13 +307,13 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
       0, nv,
       [&](int v0, int v1) {
         for (int v = v0; v < v1; ++v) {
-          Vec3d n{0, 0, 0};
+          Vec3f n{0, 0, 0};
           for (int k = m.vtri_offset[v]; k < m.vtri_offset[v + 1]; ++k) {
             const auto& t = m.tris_ref[m.vtri[k]];
-            const Vec3d a(p3(t[0])), b(p3(t[1])), c(p3(t[2]));
-            n += cross(b - a, c - a);
+            const Vec3f a = p3(t[0]);
+            n += cross(p3(t[1]) - a, p3(t[2]) - a);
           }
-          m.normal[v] = Vec3f(normalize(n, g.up));
+          m.normal[v] = normalize(n, Vec3f(g.up));
         }
       },
       4096);

@@ -261,6 +261,9 @@ TEST(SfsTsaiShah, MozartCorrelatesWithTrueDepth) {
   for (const MozartImage& m : lights) {
     const Field e = read_grey_image(kMozart + m.file);
     ASSERT_TRUE(e.same_size(depth));
+    // Z¹ = (E − R₀)/((ps + qs)·c): the brightness itself, scaled by 1/(ps + qs).
+    std::printf("| %s | brightness E itself | | | %+.3f | %+.3f |\n", m.file.c_str(),
+                pearson(e, depth, &depth), pearson(e, depth, nullptr));
     const SfsLight l = sfs_light({1, m.sx, m.sy, m.sz});
     const bool frontal = m.sx == 0 && m.sy == 0;
     const double sign = l.ps + l.qs > 0 ? 1.0 : -1.0;

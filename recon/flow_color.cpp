@@ -44,6 +44,7 @@ bool flow_unknown(float u, float v) {
 }
 
 Rgb8 flow_color(float fx, float fy) {
+  if (!std::isfinite(fx) || !std::isfinite(fy)) return {0, 0, 0};  // unknown: black
   const Wheel& wheel = flow_color_wheel();
   const float rad = std::sqrt(fx * fx + fy * fy);
   // + 0.0f turns −0 into +0, so flow (1, ±0) both land on colour 0 (a = −1).

@@ -22,7 +22,8 @@ constexpr int kFlowWheelColours = 55;
 const std::array<std::array<int, 3>, kFlowWheelColours>& flow_color_wheel();
 
 // Colour of a flow vector already divided by the maximum radius (length 1 = full
-// saturation). Flow (1,0) is red, (0,1) orange-yellow, (−1,0) cyan-blue, (0,−1) violet.
+// saturation). Flow (1,0) is red, (0,1) orange-yellow, (−1,0) cyan-blue, (0,−1) violet;
+// a non-finite component gives black.
 Rgb8 flow_color(float fx, float fy);
 
 // True for the benchmark's "unknown" vectors (|u| or |v| > 1e9, or not finite).

@@ -52,6 +52,7 @@ TEST(FlowColor, KnownAngles) {
 
 TEST(FlowColor, SaturationAndOutOfRange) {
   EXPECT_EQ(flow_color(0, 0), (Rgb8{255, 255, 255}));  // zero flow is white
+  EXPECT_EQ(flow_color(NAN, 0), (Rgb8{0, 0, 0}));
   // Half length: halfway to white. Red (255,0,0) → (255, 127, 127).
   EXPECT_EQ(flow_color(0.5f, 0), (Rgb8{255, 127, 127}));
   // Beyond the radius: the hue at 75 %.

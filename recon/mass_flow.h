@@ -10,6 +10,17 @@ enum class FlowSolverKind {
   Fast     // a faster solver reaching the same minimiser (see mass_flow_solver.cpp)
 };
 
+// How eqs. 3.27-3.34 are discretised (docs/recon_mass.md):
+//   Energy - the per-pixel equations are the exact gradient of one convex discrete energy: the
+//            thesis's stencils in the interior with u_xx = 2(ũ - u) (the standard second
+//            difference; eq. 3.27's ũ - u is half of it), and past the border the terms that
+//            differentiate the mass residual (u_xy, v_yx, w_zx, w_zy) take the adjoint
+//            (odd-reflected) difference. The default.
+//   Thesis - eqs. 3.27-3.34 literally (u_xx = ũ - u, every neighbour past the border copied):
+//            not the gradient of any convex energy, and its exact solution drifts (a spurious
+//            push on the uniform velocity from the borders). For comparison with the thesis.
+enum class FlowDiscretisation { Energy, Thesis };
+
 struct MassFlowParams {
   float alpha = 1.0f;          // smoothness weight
   float beta = 1.0f;           // mass-conservation weight
@@ -20,12 +31,14 @@ struct MassFlowParams {
   bool brightness = true;      // brightness-constancy term (basic method); off for the extension
   bool advection = false;      // advection terms in w_z (extension, eq. 3.41)
   FlowSolverKind solver = FlowSolverKind::Fast;
+  FlowDiscretisation discretisation = FlowDiscretisation::Energy;
 };
 
 struct FlowResult {
-  Field u, v;               // pixels per frame
-  int iterations = 0;       // sweeps (or equivalent work units) used
-  double last_change = 0;   // largest change of the last sweep
+  Field u, v;              // pixels per frame
+  int iterations = 0;      // sweeps (or equivalent work units) used
+  double last_change = 0;  // largest change of the last sweep
+  int cycles = 0;          // multigrid V-cycles (Fast solver); 0 for Jacobi
 };
 
 // Velocity between frames t and t+1. e0, e1: brightness (may be empty when
@@ -40,5 +53,34 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
 
 // Eq. 3.46: mean absolute difference.
 double height_error(const Field& sfs, const Field& model);
+
+// Brightness derivatives of eqs. 3.11-3.13: each the average of four first differences along
+// the edges of the 2x2x2 cube (x..x+1, y..y+1, t..t+1); neighbours past the border copy the
+// nearest pixel.
+struct BrightnessDerivatives {
+  Field ex, ey, et;
+};
+BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1);
+
+// Central differences (f(x+1) - f(x-1)) / 2, borders copying the nearest pixel.
+Field central_dx(const Field& f);
+Field central_dy(const Field& f);
+// The same central difference with the value past the border taken as -f (odd reflection):
+// adjoint_dx = -Dxᵀ for the copy-nearest Dx above. Used where the Euler-Lagrange equations
+// differentiate the mass residual (w_zx, w_zy, u_xy, v_yx), so the per-pixel equations are the
+// exact gradient of one convex energy (docs/recon_mass.md).
+Field adjoint_dx(const Field& f);
+Field adjoint_dy(const Field& f);
+
+// The quantities of eq. 3.37 at one pixel, and its solution by the thesis's closed form
+// (eqs. 3.38-3.39).
+struct PixelTerms {
+  float ex = 0, ey = 0, et = 0;
+  float ubar = 0, vbar = 0, utilde = 0, vtilde = 0, uxy = 0, vyx = 0, wzx = 0, wzy = 0;
+};
+struct PixelVelocity {
+  float u = 0, v = 0;
+};
+PixelVelocity closed_form_update(const PixelTerms& t, float alpha, float beta);
 
 }  // namespace wc

@@ -17,7 +17,7 @@ struct HornSchunckParams {
   float zoom = 0.5f;          // scale factor between levels
   int warps = 10;             // linearisations per scale; scales = 1 with warps = 1 is HS 1981
   float epsilon = 1e-3f;      // inner-iteration stop: RMS change of a sweep below this (pixels)
-  int max_iterations = 20;    // inner SOR sweeps per linearisation (warm-started each time);
+  int max_iterations = 10;    // inner SOR sweeps per linearisation (warm-started each time);
                               // a cold single linearisation (warps = 1) needs ~500-2000
   float omega = 1.8f;         // SOR relaxation factor, in (0, 2)
   float presmoothing = 0.8f;  // σ (pixels) of a Gaussian applied to both frames first; 0 = off

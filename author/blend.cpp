@@ -194,22 +194,14 @@ BlendWeights corrected_blend_weights(const PatchSource& a, Region ra, const Patc
   CrossSums s(kPatchChannels * px);
   PatchFrame sa0, sb0;
   const PatchFrame A0 = a.frame_view(1, sa0), B0 = b.frame_view(1, sb0);
-  const int batch = std::max(1, std::min(stats_batch_frames(a.width(), a.height()),
-                                         stats_batch_frames(b.width(), b.height())));
-  std::vector<PatchFrame> scratch_a(static_cast<std::size_t>(batch)),
-      scratch_b(static_cast<std::size_t>(batch));
-  std::vector<const PatchFrame*> va(static_cast<std::size_t>(batch)),
-      vb(static_cast<std::size_t>(batch));
-  for (int t0 = 1; t0 <= frames; t0 += batch) {
-    const int nb = std::min(batch, frames - t0 + 1);
-    for (int k = 0; k < nb; ++k) {
-      va[k] = &a.frame_view(t0 + k, scratch_a[k]);
-      vb[k] = &b.frame_view(t0 + k, scratch_b[k]);
-    }
+  FrameBatch batch({&a, &b});
+  for (int t0 = 1, nb = 0; t0 <= frames; t0 += nb) {
+    nb = batch.fill(t0, frames);
     parallel_for(  // chunks of 32 rows: longer runs down each plane
         0, h,
         [&](int y0, int y1) {
-          for (int k = 0; k < nb; ++k) accumulate(*va[k], ra, *vb[k], rb, A0, B0, s, y0, y1);
+          for (int k = 0; k < nb; ++k)
+            accumulate(batch.at(0, k), ra, batch.at(1, k), rb, A0, B0, s, y0, y1);
         },
         32);
   }

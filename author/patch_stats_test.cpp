@@ -70,9 +70,19 @@ TEST(PatchStats, ComputedOnceAndCached) {
 }
 
 TEST(PatchStats, BatchesStayWithinMemory) {
-  EXPECT_EQ(stats_batch_frames(352, 288), 16);
-  EXPECT_EQ(stats_batch_frames(4096, 4096), 1);
-  EXPECT_GE(stats_batch_frames(1, 1), 1);
+  // Frames held in memory come by reference, 16 at a time; computed frames stop the batch at
+  // the budget.
+  auto held = test::synthetic_patch(64, 64, 40, 25, [](int, int x, int, int t) { return x + t; });
+  auto computed = make_crop(held, 0, 0, 60, 60);
+  FrameBatch a({held.get()});
+  EXPECT_EQ(a.fill(1, 40), 16);
+  EXPECT_EQ(a.fill(33, 40), 8);
+  EXPECT_EQ(a.at(0, 7).height(3, 0), 3 + 40);
+  const std::size_t frame_bytes = 60 * 60 * kPatchChannels * sizeof(float);
+  FrameBatch b({held.get(), computed.get()}, 3 * frame_bytes);
+  EXPECT_EQ(b.fill(1, 40), 3);
+  EXPECT_EQ(b.at(1, 2).height(5, 5), 5 + 3);
+  EXPECT_EQ(b.at(0, 2).height(5, 5), 5 + 3);
 }
 
 TEST(PatchStats, FramePoolReusesFrames) {

@@ -12,9 +12,26 @@ void resize_frame(PatchFrame& f, int w, int h) {
   if (f.width() != w || f.rows() != h) f = PatchFrame(w, h);
 }
 
-int stats_batch_frames(int w, int h) {
-  const double bytes = double(w) * h * kPatchChannels * sizeof(float);
-  return int(std::clamp(64.0 * 1024 * 1024 / std::max(bytes, 1.0), 1.0, 16.0));
+FrameBatch::FrameBatch(std::vector<const PatchSource*> sources, std::size_t budget)
+    : sources_(std::move(sources)),
+      budget_(budget),
+      scratch_(sources_.size() * kMax),
+      view_(sources_.size() * kMax, nullptr) {}
+
+int FrameBatch::fill(int t0, int last) {
+  std::size_t used = 0;
+  int n = 0;
+  while (n < kMax && t0 + n <= last && (n == 0 || used < budget_)) {
+    for (std::size_t s = 0; s < sources_.size(); ++s) {
+      PatchFrame& scratch = scratch_[s * kMax + n];
+      const PatchFrame& f = sources_[s]->frame_view(t0 + n, scratch);
+      view_[s * kMax + n] = &f;
+      if (&f == &scratch)
+        used += std::size_t(f.width()) * f.rows() * kPatchChannels * sizeof(float);
+    }
+    ++n;
+  }
+  return n;
 }
 
 PatchStats compute_patch_stats(const PatchSource& src, int first, int last) {
@@ -27,12 +44,9 @@ PatchStats compute_patch_stats(const PatchSource& src, int first, int last) {
   PatchFrame scratch0;
   const PatchFrame shift = src.frame_view(first, scratch0);  // copy: the shift of the sums
   std::vector<double> s1(kPatchChannels * px, 0.0), s2(kPatchChannels * px, 0.0);
-  const int batch = stats_batch_frames(w, h);
-  std::vector<PatchFrame> scratch(static_cast<std::size_t>(batch));
-  std::vector<const PatchFrame*> view(static_cast<std::size_t>(batch));
-  for (int t0 = first; t0 <= last; t0 += batch) {
-    const int nb = std::min(batch, last - t0 + 1);
-    for (int k = 0; k < nb; ++k) view[k] = &src.frame_view(t0 + k, scratch[k]);
+  FrameBatch batch({&src});
+  for (int t0 = first, nb = 0; t0 <= last; t0 += nb) {
+    nb = batch.fill(t0, last);
     parallel_for(  // frame by frame down each plane, in chunks of 32 rows
         0, h,
         [&](int y0, int y1) {
@@ -40,7 +54,7 @@ PatchStats compute_patch_stats(const PatchSource& src, int first, int last) {
             for (int c = 0; c < kPatchChannels; ++c)
               for (int y = y0; y < y1; ++y) {
                 const float* k0 = channel(shift, c).row(y);
-                const float* in = channel(*view[k], c).row(y);
+                const float* in = channel(batch.at(0, k), c).row(y);
                 double* a1 = s1.data() + c * px + std::size_t(y) * w;
                 double* a2 = s2.data() + c * px + std::size_t(y) * w;
                 for (int x = 0; x < w; ++x) {

@@ -66,8 +66,25 @@ using PatchSourcePtr = std::shared_ptr<const PatchSource>;
 // minus frame `first` are accumulated in double per pixel, rows in parallel.
 PatchStats compute_patch_stats(const PatchSource& src, int first, int last);
 
-// Frames per batch for a pass over frames of w x h: up to 16, at most about 64 MiB of them.
-int stats_batch_frames(int w, int h);
+// Consecutive frames of one or more sources, by reference, for a streaming pass: up to kMax
+// frames each, fewer once the frames that had to be computed into scratch (not held by their
+// sources, see frame_view) take `budget` bytes, so a pass over computed sources stays within
+// memory while one over in-memory frames reads them in long batches without copies.
+class FrameBatch {
+ public:
+  static constexpr int kMax = 16;
+  FrameBatch(std::vector<const PatchSource*> sources, std::size_t budget = std::size_t(32) << 20);
+  // Fetches frames t0, t0+1, ... (at most `last`) of every source; returns how many.
+  int fill(int t0, int last);
+  // Frame t0 + k of source s from the last fill.
+  const PatchFrame& at(int s, int k) const { return *view_[std::size_t(s) * kMax + k]; }
+
+ private:
+  std::vector<const PatchSource*> sources_;
+  std::size_t budget_;
+  std::vector<PatchFrame> scratch_;  // kMax per source, never reallocated
+  std::vector<const PatchFrame*> view_;
+};
 
 // A source computed from other sources: subclasses implement frame_into; frame(t) allocates a
 // frame and fills it.

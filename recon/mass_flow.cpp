@@ -162,7 +162,8 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
 
   // Pass 1: c = h_t / d (w_z of eq. 3.17, the constant part of eq. 3.41), d = max(H0 + h0,
   // min_depth); with advection a = Dx h0 / d, b = Dy h0 / d.
-  thread_local Field c;
+  thread_local Field c_storage;  // named here: the workers below see the caller's buffer
+  Field& c = c_storage;
   ensure(c);
   parallel_for(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {

@@ -103,6 +103,11 @@ class DenseLevel {
       }
       (j < n_ ? u : v).data()[j % n_] = 0.0f;
     }
+    // The matrix is probed in float: an exactly singular system (no brightness, no advection:
+    // uniform velocities cost nothing) shows pivots of ~1e-7 of the largest, which must count
+    // as zero, or rounding in g is amplified into a uniform velocity. Genuine small pivots
+    // (P of the weak terms, relative to the coarse stencil weights) are far above 1e-5.
+    solver_.setThreshold(1e-5);
     solver_.compute(a);
   }
   void solve(const Field& gu, const Field& gv, Field& u, Field& v) const {

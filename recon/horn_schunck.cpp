@@ -6,7 +6,8 @@
 // I2(x + w0), Ex (u − u0) + Ey (v − v0) + Et = 0 (3.10); one linearisation at w0 = 0 is the
 // classic method, `warps` > 1 re-linearises around the current flow.
 // Multi-scale: at each level of a Gaussian pyramid (zoom η, σ = 0.6·sqrt(1/η² − 1)), `warps`
-// times: warp I2 and its gradient by the current flow w0 (bicubic), linearise
+// times: warp I2 by the current flow w0 (bicubic, with the interpolant's exact gradient),
+// linearise
 //   I2(x + w) ≈ I2w + ∇I2w·(w − w0)   →   a = I2x_w, b = I2y_w, c = I2w − a u0 − b v0 − I1,
 // and solve the resulting Horn–Schunck system by SOR from w0 until the RMS change of a sweep
 // is below ε or max_iterations; then bring the flow to the finer level (×1/η).
@@ -295,27 +296,6 @@ FlowSolverReport solve_with(SplitSystem& S, const BrightnessTerm& term, const Fl
   return rep;
 }
 
-// Centred differences (I(x+1) − I(x−1))/2, one-sided at the borders.
-void gradient(const Field& f, Field& fx, Field& fy) {
-  const int w = f.width(), h = f.height();
-  fx = Field(w, h);
-  fy = Field(w, h);
-  parallel_for(0, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* up = f.row(std::max(y - 1, 0));
-      const float* dn = f.row(std::min(y + 1, h - 1));
-      const float ky = (y == 0 || y == h - 1) && h > 1 ? 1.0f : 0.5f;
-      const float* r = f.row(y);
-      for (int x = 0; x < w; ++x) {
-        const int xl = std::max(x - 1, 0), xr = std::min(x + 1, w - 1);
-        const float kx = (xr - xl) == 2 ? 0.5f : (xr > xl ? 1.0f : 0.0f);
-        fx(x, y) = kx * (r[xr] - r[xl]);
-        fy(x, y) = (h > 1 ? ky : 0.0f) * (dn[x] - up[x]);
-      }
-    }
-  });
-}
-
 Field scaled(const Field& f, float k) {
   Field out = f;
   for (std::size_t i = 0; i < out.size(); ++i) out.data()[i] *= k;
@@ -345,20 +325,17 @@ void linearise_around(BrightnessTerm& t, const Field& c0, const Field& inside,
   });
 }
 
-// One level of the coarse-to-fine method: `warps` linearisations around the current flow,
-// with the warped gradient of I2 (IPOL 2013): a = I2x(x + w0), b = I2y(x + w0),
+// One level of the coarse-to-fine method: `warps` linearisations around the current flow w0,
+// with a = I2x(x + w0), b = I2y(x + w0) the exact derivatives of the interpolated I2 (IPOL
+// 2013 warps a finite-difference gradient instead: docs/recon_flow.md) and
 // c0 = I2(x + w0) − I1(x).
 void solve_level(const Field& i1, const Field& i2, const HornSchunckParams& P,
                  const FlowSolverParams& S, SplitSystem& ws, FlowField& flow) {
-  Field i2x, i2y;
-  gradient(i2, i2x, i2y);
   const int w = i1.width(), h = i1.height();
   BrightnessTerm t{Field(w, h), Field(w, h), Field(w, h)};
   Field i2w(w, h), inside(w, h);
-  const Field* src[3] = {&i2, &i2x, &i2y};
-  Field* dst[3] = {&i2w, &t.a, &t.b};
   for (int k = 0; k < P.warps; ++k) {
-    warp_by_flow(src, dst, flow.u, flow.v, P.interpolation, &inside);
+    warp_with_gradient(i2, flow.u, flow.v, P.interpolation, i2w, t.a, t.b, &inside);
     for (std::size_t i = 0; i < i2w.size(); ++i) i2w.data()[i] -= i1.data()[i];
     linearise_around(t, i2w, inside, flow);
     solve_with(ws, t, S, flow.u, flow.v);

@@ -15,6 +15,8 @@
 #include "core/image_io.h"
 #include "core/parallel.h"
 #include "recon/flow_metrics.h"
+#include "recon/image_pyramid.h"
+#include "recon/warp.h"
 
 namespace wc {
 namespace {
@@ -239,6 +241,60 @@ TEST(HornSchunck, TinyImagesWork) {
     EXPECT_EQ(first_non_finite(f.u), -1);
     EXPECT_EQ(first_non_finite(f.v), -1);
   }
+}
+
+// Keys' cubic reproduces quadratics exactly, so on a quadratic the warp returns the function
+// and its gradient exactly (away from the clamped border).
+TEST(Warp, BicubicIsExactOnQuadratics) {
+  auto q = [](double x, double y) { return 1.0 + 2.0 * x - 3.0 * y + 0.05 * x * x - 0.04 * x * y; };
+  Field f(24, 20), u(24, 20, 0.37f), v(24, 20, -0.81f);
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 24; ++x) f(x, y) = float(q(x, y));
+  Field val, gx, gy, inside;
+  warp_with_gradient(f, u, v, Interpolation::Bicubic, val, gx, gy, &inside);
+  for (int y = 3; y < 16; ++y)
+    for (int x = 3; x < 20; ++x) {
+      const double px = x + 0.37, py = y - 0.81;
+      EXPECT_NEAR(val(x, y), q(px, py), 2e-4);
+      EXPECT_NEAR(gx(x, y), 2.0 + 0.1 * px - 0.04 * py, 2e-4);
+      EXPECT_NEAR(gy(x, y), -3.0 - 0.04 * px, 2e-4);
+      EXPECT_NEAR(sample_bicubic(f, float(px), float(py)), q(px, py), 2e-4);
+    }
+  EXPECT_EQ(inside(0, 0), 0.0f);  // y − 0.81 < 0: outside
+  EXPECT_EQ(inside(5, 5), 1.0f);
+  EXPECT_EQ(inside(23, 10), 0.0f);  // x + 0.37 > W − 1
+  // warp_by_flow gives the same values.
+  Field w1;
+  const Field* src[1] = {&f};
+  Field* dst[1] = {&w1};
+  warp_by_flow(src, dst, u, v, Interpolation::Bicubic);
+  for (std::size_t i = 0; i < w1.size(); ++i) EXPECT_FLOAT_EQ(w1.data()[i], val.data()[i]);
+}
+
+TEST(Pyramid, SizesSmoothingAndProlongation) {
+  const auto s = pyramid_sizes(584, 388, 0.5f, 0);
+  const std::vector<std::pair<int, int>> expect{
+      {584, 388}, {292, 194}, {146, 97}, {73, 49}, {37, 25}};
+  EXPECT_EQ(s, expect);  // down to a smaller side of at least 16 px
+  EXPECT_EQ(pyramid_sizes(584, 388, 0.5f, 2).size(), 2u);
+  EXPECT_EQ(pyramid_sizes(584, 388, 0.5f, 1).size(), 1u);
+  EXPECT_NEAR(pyramid_sigma(0.5f), 0.6 * std::sqrt(3.0), 1e-6);
+  // A Gaussian keeps a constant and a linear ramp (away from the border) unchanged.
+  Field ramp(40, 30);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) ramp(x, y) = 0.5f * x + 0.25f * y;
+  const Field b = gaussian_blur(ramp, 1.5f);
+  for (int y = 6; y < 24; ++y)
+    for (int x = 6; x < 34; ++x) EXPECT_NEAR(b(x, y), ramp(x, y), 1e-4);
+  const Field d = downsample(ramp, 0.5f, 20, 15);  // pixel i sits at 2i + 0.5
+  for (int y = 3; y < 12; ++y)
+    for (int x = 3; x < 17; ++x)
+      EXPECT_NEAR(d(x, y), 0.5f * (2 * x + 0.5f) + 0.25f * (2 * y + 0.5f), 1e-4);
+  // A constant coarse flow doubles when brought to twice the size.
+  const FlowField up = upsample_flow({Field(20, 15, 1.25f), Field(20, 15, -0.5f)}, 40, 30);
+  EXPECT_EQ(up.u.width(), 40);
+  EXPECT_FLOAT_EQ(up.u(7, 9), 2.5f);
+  EXPECT_FLOAT_EQ(up.v(39, 29), -1.0f);
 }
 
 }  // namespace

@@ -21,4 +21,9 @@ float sample(const Field& f, float x, float y, Interpolation interp);
 void warp_by_flow(std::span<const Field* const> src, std::span<Field* const> dst, const Field& u,
                   const Field& v, Interpolation interp, Field* inside = nullptr);
 
+// value(x, y) = I(p), (gx, gy)(x, y) = ∇I(p) at p = (x + u, y + v): the interpolant and its
+// exact derivatives (for bicubic, of the Keys kernel) from one set of taps.
+void warp_with_gradient(const Field& src, const Field& u, const Field& v, Interpolation interp,
+                        Field& value, Field& gx, Field& gy, Field* inside = nullptr);
+
 }  // namespace wc

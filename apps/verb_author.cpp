@@ -9,7 +9,6 @@
 #include "author/scene.h"
 #include "core/error.h"
 #include "core/frame_range.h"
-#include "core/progress.h"
 
 namespace wc::app {
 
@@ -34,10 +33,8 @@ void register_author(CLI::App& app) {
     if (a.out.empty()) throw UsageError("-o: expected an output folder");
     const Scene scene = load_scene(a.scene);
     const AuthorResult r = author_scene(scene, a.out, range);
-    if (!Progress::quiet())
-      std::fprintf(stderr, "%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n",
-                   a.out.c_str(), r.frames.first, r.frames.last, r.vertices, r.triangles,
-                   r.seconds);
+    std::printf("%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n", a.out.c_str(),
+                r.frames.first, r.frames.last, r.vertices, r.triangles, r.seconds);
   });
 }
 

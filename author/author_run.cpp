@@ -3,6 +3,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <thread>
+#include <utility>
 
 #include "author/objects.h"
 #include "author/ply_writer.h"
@@ -69,6 +72,13 @@ void SurfaceAuthor::build() {
   sub_->evaluate(shaped_, mesh_);
 }
 
+void SurfaceAuthor::swap_mesh(Mesh& other) {
+  if (other.vertex_count() != sub_->vertex_count() ||
+      other.triangles.size() != sub_->triangle_count())
+    throw Error("internal: SurfaceAuthor::swap_mesh with a mesh not prepared for this surface");
+  std::swap(mesh_, other);
+}
+
 Field SurfaceAuthor::foam_map() const {
   const int fw = scene_.surface.foam_width, fh = scene_.surface.foam_height;
   if (fw == 0 || (fw == foam_.width() && fh == foam_.height())) return foam_;
@@ -94,6 +104,48 @@ Field SurfaceAuthor::foam_map() const {
   return out;
 }
 
+namespace {
+
+// Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
+class FrameWriter {
+ public:
+  FrameWriter(const SurfaceSubdivider& sub, fs::path dir) : dir_(std::move(dir)) {
+    sub.prepare(mesh_);
+  }
+  ~FrameWriter() {
+    if (thread_.joinable()) thread_.join();
+  }
+  // Takes frame t's mesh (giving back the buffer of the frame before) and foam map.
+  void submit(int t, SurfaceAuthor& sa, Field foam) {
+    wait();
+    sa.swap_mesh(mesh_);
+    foam_ = std::move(foam);
+    thread_ = std::thread([this, t] {
+      try {
+        write_surface_ply(dir_ / expand_frame_pattern("surface.####.ply", t), mesh_);
+        write_exr(dir_ / expand_frame_pattern("foam.####.exr", t),
+                  {{"foam", &foam_, ChannelType::Float}});
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+    });
+  }
+  // Waits for the frame in flight; rethrows its error.
+  void wait() {
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  fs::path dir_;
+  Mesh mesh_;
+  Field foam_;
+  std::thread thread_;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                           std::optional<FrameRange> frames) {
   const auto start = std::chrono::steady_clock::now();
@@ -102,12 +154,14 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
     throw UsageError("--frames: " + std::to_string(range.first) + "-" + std::to_string(range.last) +
                      " is outside the scene's frames " + std::to_string(scene.frames.first) + "-" +
                      std::to_string(scene.frames.last));
-  check_writable_parent(out_dir);
+  const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();  // "out/"
+  check_writable_parent(out);
   SurfaceAuthor sa(scene);
   ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
                       scene.file.string() + ": objects");
   ObjectTrack track(scene.objects);
-  AtomicDir dir(out_dir);
+  AtomicDir dir(out);
+  FrameWriter writer(sa.subdivider(), dir.temp());
   // Objects start at the scene's first frame, so frames before the range are still advected.
   const int first = sim.size() > 0 ? scene.frames.first : range.first;
   Progress progress("author", range.last - first + 1);
@@ -116,15 +170,13 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
     sim.update_bend(f.u, f.v);
     if (t >= range.first) {
       sa.build();
-      write_surface_ply(dir.temp() / expand_frame_pattern("surface.####.ply", t), sa.mesh());
-      const Field foam = sa.foam_map();
-      write_exr(dir.temp() / expand_frame_pattern("foam.####.exr", t),
-                {{"foam", &foam, ChannelType::Float}});
       track.add(t, sim.poses(sa.shaped()));
+      writer.submit(t, sa, sa.foam_map());
     }
     sim.advance(f.u, f.v);
     progress.update();
   }
+  writer.wait();
   progress.done();
   AuthorResult r;
   r.frames = range;

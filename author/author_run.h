@@ -17,7 +17,8 @@
 namespace wc {
 
 // One surface, frame by frame, in memory (also for render and export). The base grid and the
-// subdivision topology are built once; frame() re-evaluates everything that moves.
+// subdivision topology are built once; load() and build() re-evaluate everything that moves.
+// The scene must outlive it.
 class SurfaceAuthor {
  public:
   explicit SurfaceAuthor(const Scene& scene);
@@ -32,6 +33,9 @@ class SurfaceAuthor {
   const Field& foam() const { return foam_; }  // on the grid, rows from the top (t = 1)
   const ShapedGrid& shaped() const { return shaped_; }
   const Mesh& mesh() const { return mesh_; }
+  // Exchanges the mesh with `other`, which must be prepared for this surface
+  // (subdivider().prepare), so a writer can hold one frame while the next is built.
+  void swap_mesh(Mesh& other);
   // The foam opacity at the scene's foam resolution (docs/authoring.md: pixel (i, j) is at
   // s = i/(w-1) (i/w on a disc or ring), t = 1 - j/(h-1)).
   Field foam_map() const;

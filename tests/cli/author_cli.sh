@@ -58,12 +58,15 @@ grep -q '"frames": \[' "$T/out/objects.json" && grep -q '"rotation"' "$T/out/obj
 no_leftovers "$T"
 
 # --frames: only those frames; the folder is replaced as a whole.
-"$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 2-3 --quiet && ok "--frames 2-3" || bad "--frames 2-3"
+"$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 2-3 --quiet >/dev/null && ok "--frames 2-3" || bad "--frames 2-3"
 n=$(ls "$T/out" | grep -c '^surface\.')
 [ "$n" = 2 ] && [ -f "$T/out/surface.0002.ply" ] && [ ! -f "$T/out/surface.0001.ply" ] &&
   ok "2 frames after replacing" || bad "$n surface files after --frames 2-3"
-"$WATERCAST" author "$T/scene.json" -o "$T/single" --frames 4 --quiet && [ -f "$T/single/surface.0004.ply" ] &&
+"$WATERCAST" author "$T/scene.json" -o "$T/single" --frames 4 --quiet >/dev/null && [ -f "$T/single/surface.0004.ply" ] &&
   ok "--frames 4" || bad "--frames 4"
+
+"$WATERCAST" author "$T/scene.json" -o "$T/slash/" --frames 1 --quiet >/dev/null && [ -f "$T/slash/surface.0001.ply" ] &&
+  ok "-o DIR/ (trailing slash)" || bad "-o DIR/"
 
 expect_error 2 "--frames" -- "$WATERCAST" author "$T/scene.json" -o "$T/out_bad" --frames 3-x
 expect_error 2 "--frames" -- "$WATERCAST" author "$T/scene.json" -o "$T/out_bad" --frames 0

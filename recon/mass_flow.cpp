@@ -65,32 +65,6 @@ Field central_dy(const Field& f) {
   return d;
 }
 
-Field adjoint_dx(const Field& f) {
-  const int w = f.width(), h = f.height();
-  Field d(w, h);
-  for (int y = 0; y < h; ++y) {
-    const float* r = f.row(y);
-    float* o = d.row(y);
-    for (int x = 0; x < w; ++x) {
-      const float left = x > 0 ? r[x - 1] : -r[0], right = x + 1 < w ? r[x + 1] : -r[w - 1];
-      o[x] = 0.5f * (right - left);
-    }
-  }
-  return d;
-}
-
-Field adjoint_dy(const Field& f) {
-  const int w = f.width(), h = f.height();
-  Field d(w, h);
-  for (int y = 0; y < h; ++y) {
-    const float *up = f.row(std::max(y - 1, 0)), *dn = f.row(std::min(y + 1, h - 1));
-    const float su = y > 0 ? 1.0f : -1.0f, sd = y + 1 < h ? 1.0f : -1.0f;
-    float* o = d.row(y);
-    for (int x = 0; x < w; ++x) o[x] = 0.5f * (sd * dn[x] - su * up[x]);
-  }
-  return d;
-}
-
 PixelVelocity closed_form_update(const PixelTerms& t, float alpha, float beta) {
   const double a2 = double(alpha) * alpha, b2 = double(beta) * beta, s = a2 + b2;
   const double ex = t.ex, ey = t.ey, et = t.et;

@@ -65,12 +65,6 @@ BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1);
 // Central differences (f(x+1) - f(x-1)) / 2, borders copying the nearest pixel.
 Field central_dx(const Field& f);
 Field central_dy(const Field& f);
-// The same central difference with the value past the border taken as -f (odd reflection):
-// adjoint_dx = -Dxᵀ for the copy-nearest Dx above. Used where the Euler-Lagrange equations
-// differentiate the mass residual (w_zx, w_zy, u_xy, v_yx), so the per-pixel equations are the
-// exact gradient of one convex energy (docs/recon_mass.md).
-Field adjoint_dx(const Field& f);
-Field adjoint_dy(const Field& f);
 
 // The quantities of eq. 3.37 at one pixel, and its solution by the thesis's closed form
 // (eqs. 3.38-3.39).

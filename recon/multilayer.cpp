@@ -1,0 +1,162 @@
+// Multi-layer optimisation (thesis Section 3.4, eqs. 3.43-3.45; method.md):
+//   target_0(t) = h_SFS(t); for layer i: velocities (u_i, v_i)(t) from target_i by the
+//   mass-conserving flow, rebuilt heights rec_i(t) from them (eq. 3.40), residual
+//   target_i - rec_i, halved -> target_{i+1}. The result sums the layers brought back to full
+//   resolution: h = Σ rec_i (3.43), u = Σ 2^i u_i, v = Σ 2^i v_i (3.44-3.45; a velocity in
+//   pixels per frame of a level 2^i times coarser is 2^i times larger in full-resolution
+//   pixels). The pyramid stops when a layer no longer lowers the mean ED (eq. 3.46) of the
+//   summed heights to the SFS heights (the thesis: "until the residual surfaces begin to
+//   increase"), at max_layers, or when a level would be smaller than min_side.
+// Residual layers: their heights are small offsets (residuals) and they are treated like any
+// height field, depth d = H0 + rec_i (docs/recon_mass.md), so their continuity equation is
+// linearised about the base depth H0; rec_i(1) = target_i(1), which is 0 for i >= 1 as every
+// layer rebuilds its first frame exactly.
+#include "recon/multilayer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "core/error.h"
+#include "core/parallel.h"
+
+namespace wc {
+
+namespace {
+
+void check_clip(const std::vector<Field>& frames, const char* what) {
+  if (frames.size() < 2)
+    throw Error(std::string("mass flow: ") + what + ": at least 2 frames are needed, got " +
+                std::to_string(frames.size()));
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    if (frames[t].empty() || !frames[t].same_size(frames[0]))
+      throw Error(std::string("mass flow: ") + what + ": frame " + std::to_string(t + 1) +
+                  " is empty or differs in size from frame 1");
+}
+
+// a += s * b.
+void add_scaled(Field& a, const Field& b, float s) {
+  for (std::size_t i = 0; i < a.size(); ++i) a.data()[i] += s * b.data()[i];
+}
+
+Field difference(const Field& a, const Field& b) {
+  Field d(a.width(), a.height());
+  for (std::size_t i = 0; i < a.size(); ++i) d.data()[i] = a.data()[i] - b.data()[i];
+  return d;
+}
+
+// Field f of level `level` brought to level 0 through the pyramid's sizes.
+Field to_full(Field f, int level, const std::vector<std::pair<int, int>>& sizes) {
+  for (int l = level; l > 0; --l)
+    f = upsample(f, sizes[std::size_t(l - 1)].first, sizes[std::size_t(l - 1)].second);
+  return f;
+}
+
+}  // namespace
+
+LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>& brightness,
+                      const MassFlowParams& params, const std::function<void(int)>& progress) {
+  check_clip(target, "heights");
+  if (params.brightness) {
+    check_clip(brightness, "brightness");
+    if (brightness.size() != target.size() || !brightness[0].same_size(target[0]))
+      throw Error("mass flow: the brightness frames do not match the height frames (" +
+                  std::to_string(brightness.size()) + " vs " + std::to_string(target.size()) +
+                  " frames)");
+  }
+  const std::size_t pairs = target.size() - 1;
+  LayerFlow L;
+  L.rebuilt.reserve(target.size());
+  L.rebuilt.push_back(target[0]);
+  FlowResult prev;
+  const Field none;
+  for (std::size_t t = 0; t < pairs; ++t) {
+    const Field& e0 = params.brightness ? brightness[t] : none;
+    const Field& e1 = params.brightness ? brightness[t + 1] : none;
+    FlowResult f = solve_mass_flow(e0, e1, target[t], target[t + 1], params, t ? &prev : nullptr);
+    L.rebuilt.push_back(rebuild_height_step(L.rebuilt.back(), f.u, f.v, params));
+    L.iterations.push_back(f.iterations);
+    L.u.push_back(f.u);
+    L.v.push_back(f.v);
+    prev = std::move(f);
+    if (progress) progress(int(t) + 1);
+  }
+  return L;
+}
+
+Field halve(const Field& f) {
+  const int w = f.width(), h = f.height(), cw = (w + 1) / 2, ch = (h + 1) / 2;
+  Field c(cw, ch);
+  for (int j = 0; j < ch; ++j) {
+    const float *r0 = f.row(2 * j), *r1 = f.row(std::min(2 * j + 1, h - 1));
+    for (int i = 0; i < cw; ++i) {
+      const int x0 = 2 * i, x1 = std::min(2 * i + 1, w - 1);
+      c(i, j) = 0.25f * (r0[x0] + r0[x1] + r1[x0] + r1[x1]);
+    }
+  }
+  return c;
+}
+
+Field upsample(const Field& coarse, int w, int h) {
+  if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
+    throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
+                std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
+                std::to_string(h));
+  Field f(w, h);
+  parallel_for(0, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x)
+        f(x, y) = coarse.sample(0.5f * float(x) - 0.25f, 0.5f * float(y) - 0.25f);
+  });
+  return f;
+}
+
+MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowParams& params,
+                                 const MultilayerParams& ml,
+                                 const std::function<void(int)>& progress) {
+  check_clip(sfs, "heights");
+  if (ml.max_layers < 1 || ml.min_side < 1)
+    throw Error("multilayer: max_layers and min_side must be at least 1");
+  const std::size_t frames = sfs.size();
+  const int w = sfs[0].width(), h = sfs[0].height();
+  std::vector<std::pair<int, int>> sizes{{w, h}};
+  MultilayerResult r;
+  r.height.assign(frames, Field(w, h));
+  r.u.assign(frames - 1, Field(w, h));
+  r.v.assign(frames - 1, Field(w, h));
+  std::vector<Field> target = sfs;
+  double best = std::numeric_limits<double>::infinity();
+  for (int layer = 0; layer < ml.max_layers; ++layer) {
+    const LayerFlow L = solve_layer(target, {}, params, layer == 0 ? progress : nullptr);
+    // The candidate sum with this layer, at full resolution.
+    const float scale = std::ldexp(1.0f, layer);
+    std::vector<Field> height = r.height, u = r.u, v = r.v;
+    double ed = 0;
+    for (std::size_t t = 0; t < frames; ++t) {
+      add_scaled(height[t], to_full(L.rebuilt[t], layer, sizes), 1.0f);
+      if (t > 0) ed += height_error(sfs[t], height[t]);
+      if (t + 1 < frames) {
+        add_scaled(u[t], to_full(L.u[t], layer, sizes), scale);
+        add_scaled(v[t], to_full(L.v[t], layer, sizes), scale);
+      }
+    }
+    ed /= double(frames - 1);
+    r.residual.push_back(ed);
+    if (layer > 0 && !(ed < best)) break;  // the residual stopped shrinking: drop this layer
+    best = ed;
+    r.height = std::move(height);
+    r.u = std::move(u);
+    r.v = std::move(v);
+    r.iterations.push_back(L.iterations);
+    r.layers = layer + 1;
+    // The next level: the residual surfaces halved.
+    const int nw = (sizes.back().first + 1) / 2, nh = (sizes.back().second + 1) / 2;
+    if (std::min(nw, nh) < ml.min_side) break;
+    sizes.emplace_back(nw, nh);
+    for (std::size_t t = 0; t < frames; ++t) target[t] = halve(difference(target[t], L.rebuilt[t]));
+  }
+  return r;
+}
+
+}  // namespace wc

@@ -1,0 +1,58 @@
+// Multi-layer optimisation (thesis Section 3.4, eqs. 3.43-3.45, read as
+// ../shared/docs/method.md and docs/recon_mass.md): velocities are recovered from the SFS
+// heights and from a pyramid of residual surfaces at halving resolutions; the layers' rebuilt
+// heights and velocities are summed after upsampling.
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "core/field.h"
+#include "recon/mass_flow.h"
+
+namespace wc {
+
+// One layer over a clip: the velocity of every frame pair, solved with solve_mass_flow
+// (each pair warm-started from the previous one), and the heights rebuilt from it by eq. 3.40:
+// rebuilt[0] = target[0], rebuilt[t+1] = rebuild_height_step(rebuilt[t], u[t], v[t]).
+struct LayerFlow {
+  std::vector<Field> u, v;      // T - 1 frame pairs: the flow from t to t+1
+  std::vector<Field> rebuilt;   // T frames
+  std::vector<int> iterations;  // solver work per frame pair (FlowResult::iterations)
+};
+
+// target: T >= 2 height frames of one size; brightness: T frames when params.brightness,
+// else ignored. progress(t) is called after pair t (1-based frame t to t+1) is solved.
+LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>& brightness,
+                      const MassFlowParams& params, const std::function<void(int)>& progress = {});
+
+// The ×½ pyramid step: each 2x2 cell's mean (a last odd row / column alone), size ceil(w/2)
+// x ceil(h/2).
+Field halve(const Field& f);
+// Back to w x h (w, h: the size halve() came from): bilinear at the cells' centres (fine
+// pixel x at coarse coordinate x/2 - 1/4), borders clamped.
+Field upsample(const Field& coarse, int w, int h);
+
+struct MultilayerParams {
+  int max_layers = 6;  // layers tried at most
+  int min_side = 8;    // no layer smaller than this in either direction
+};
+
+struct MultilayerResult {
+  std::vector<Field> height;     // T frames: Σ of the layers' rebuilt heights (eq. 3.43)
+  std::vector<Field> u, v;       // T - 1 pairs: Σ of the layers' velocities (eqs. 3.44-3.45)
+  int layers = 0;                // layers kept
+  std::vector<double> residual;  // mean ED (eq. 3.46) to the SFS heights after each layer tried
+  std::vector<std::vector<int>> iterations;  // per layer kept, per frame pair
+};
+
+// Layer 0 targets the SFS heights; layer i+1 targets halve(target_i - rebuilt_i). A layer is
+// kept while it lowers the clip's mean ED of the summed heights to the SFS heights; the
+// first that does not (or max_layers, or min_side) ends the pyramid. Velocities of a layer
+// at 1/2^i resolution are multiplied by 2^i as they are brought to full resolution. Every
+// layer uses `params` (the advection method: brightness off, advection on), with depth
+// d = H0 + its own (residual) heights. progress(t) is called for the pairs of layer 0.
+MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowParams& params,
+                                 const MultilayerParams& ml = {},
+                                 const std::function<void(int)>& progress = {});
+
+}  // namespace wc

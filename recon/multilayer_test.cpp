@@ -1,0 +1,127 @@
+// Multi-layer optimisation (thesis Section 3.4, eqs. 3.43-3.45): the pyramid's resampling,
+// the doubling of velocities from a half-resolution layer, and on real footage (the boiling
+// pot) the layers lowering the error of the rebuilt heights.
+#include "recon/multilayer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/error.h"
+#include "recon/normalise_heights.h"
+#include "recon/preprocess.h"
+#include "recon/sfs_tsai_shah.h"
+#include "recon/video_reader.h"
+
+namespace wc {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Field make_field(int w, int h, auto f) {
+  Field out(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) out(x, y) = float(f(double(x), double(y)));
+  return out;
+}
+
+TEST(Multilayer, HalveAndUpsampleAreCellAligned) {
+  for (auto [w, h] : {std::pair{16, 12}, std::pair{17, 11}}) {
+    const Field ramp = make_field(w, h, [](double x, double y) { return 0.3 * x - 0.1 * y + 2; });
+    const Field half = halve(ramp);
+    EXPECT_EQ(half.width(), (w + 1) / 2);
+    EXPECT_EQ(half.height(), (h + 1) / 2);
+    // A cell's mean is the ramp at the cell's centre (2i + 1/2, 2j + 1/2).
+    EXPECT_NEAR(half(2, 3), 0.3 * 4.5 - 0.1 * 6.5 + 2, 1e-5);
+    // Bilinear at the cell centres reproduces a linear function away from the border.
+    const Field back = upsample(half, w, h);
+    for (int y = 1; y < h - 2; ++y)
+      for (int x = 1; x < w - 2; ++x) EXPECT_NEAR(back(x, y), ramp(x, y), 1e-4) << x << "," << y;
+  }
+  EXPECT_THROW(upsample(Field(5, 5), 12, 10), Error);
+}
+
+// The same smooth standing wave reconstructed at full and at half resolution: the half-
+// resolution velocity, in its own pixels per frame, is half the full-resolution one, so
+// bringing it up doubles it.
+TEST(Multilayer, HalfResolutionVelocitiesDouble) {
+  const int n = 96;
+  const double k = 2 * kPi / n;
+  auto wave = [&](double t) {
+    return make_field(n, n, [&](double x, double y) {
+      return 0.04 * std::cos(0.4 * t) * std::cos(k * (x + 0.5)) * std::cos(k * (y + 0.5));
+    });
+  };
+  MassFlowParams p;
+  p.brightness = false;
+  p.advection = true;
+  p.epsilon = 1e-5f;
+  const std::vector<Field> full{wave(1), wave(2)};
+  const std::vector<Field> half{halve(full[0]), halve(full[1])};
+  const LayerFlow lf = solve_layer(full, {}, p), lh = solve_layer(half, {}, p);
+  const Field up_u = upsample(lh.u[0], n, n), up_v = upsample(lh.v[0], n, n);
+  double diff = 0, norm = 0, diff_unscaled = 0;
+  for (int y = 12; y < n - 12; ++y)
+    for (int x = 12; x < n - 12; ++x) {
+      diff +=
+          std::pow(2 * up_u(x, y) - lf.u[0](x, y), 2) + std::pow(2 * up_v(x, y) - lf.v[0](x, y), 2);
+      diff_unscaled +=
+          std::pow(up_u(x, y) - lf.u[0](x, y), 2) + std::pow(up_v(x, y) - lf.v[0](x, y), 2);
+      norm += std::pow(lf.u[0](x, y), 2) + std::pow(lf.v[0](x, y), 2);
+    }
+  const double rel = std::sqrt(diff / norm), rel_unscaled = std::sqrt(diff_unscaled / norm);
+  std::printf(
+      "[wave 96x96 vs 48x48] |2 up(u_half) - u_full| / |u_full| = %.4f (without the "
+      "factor 2: %.4f)\n",
+      rel, rel_unscaled);
+  EXPECT_LT(rel, 0.05);
+  EXPECT_GT(rel_unscaled, 0.4);
+}
+
+// Boiling pot, frames 1-8, 120x80 at 120,80, SFS normalised as the recon pipeline does.
+std::vector<Field> pot_heights(int frames) {
+  VideoReader reader(WATERCAST_SHARED_DATA "/video/boiling_pot_352x288.avi");
+  std::vector<Field> h;
+  Field lum;
+  while (int(h.size()) < frames && reader.read(lum))
+    h.push_back(sfs_tsai_shah(gaussian_lowpass(crop(lum, {120, 80, 120, 80}), 1.0f), SfsParams{}));
+  const HeightRange r = robust_range(h);
+  for (Field& f : h) {
+    rescale_to_unit(f, r);
+    remove_frame_mean(f);
+  }
+  return h;
+}
+
+TEST(Multilayer, ResidualLayersLowerTheErrorOnRealFootage) {
+  const std::vector<Field> sfs = pot_heights(8);
+  MassFlowParams p;
+  p.brightness = false;
+  p.advection = true;
+  const LayerFlow single = solve_layer(sfs, {}, p);
+  double single_ed = 0;
+  for (std::size_t t = 1; t < sfs.size(); ++t) single_ed += height_error(sfs[t], single.rebuilt[t]);
+  single_ed /= double(sfs.size() - 1);
+  const MultilayerResult m = multilayer_flow(sfs, p);
+  std::printf(
+      "[boiling pot 120x80, 8 frames] one layer: mean ED %.4f; multilayer: %d layers, "
+      "mean ED after each layer tried:",
+      single_ed, m.layers);
+  for (double r : m.residual) std::printf(" %.4f", r);
+  std::printf("\n");
+  ASSERT_GE(m.layers, 2);
+  EXPECT_NEAR(m.residual[0], single_ed, 1e-9);  // layer 0 is the single-layer method
+  for (int i = 1; i < m.layers; ++i)
+    EXPECT_LT(m.residual[std::size_t(i)], m.residual[std::size_t(i - 1)]);
+  if (int(m.residual.size()) > m.layers)  // the layer that stopped the pyramid did not help
+    EXPECT_GE(m.residual.back(), m.residual[std::size_t(m.layers - 1)]);
+  EXPECT_LT(m.residual[std::size_t(m.layers - 1)], 0.9 * single_ed);
+  ASSERT_EQ(m.height.size(), sfs.size());
+  ASSERT_EQ(m.u.size(), sfs.size() - 1);
+  EXPECT_LT(height_error(sfs[0], m.height[0]), 1e-6);  // frame 1 is the SFS frame
+}
+
+}  // namespace
+}  // namespace wc

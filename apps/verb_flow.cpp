@@ -28,7 +28,8 @@ struct FlowOptions {
   std::string frame1, frame2, output, truth;
   std::string method = "horn-schunck";
   // Kept as text so that every bad value gets our own one-line message naming the flag.
-  std::string alpha, gamma, scales, warps, iterations, epsilon, presmoothing, interpolation;
+  std::string alpha, gamma, scales, warps, iterations, cold_iterations, epsilon, presmoothing,
+      interpolation;
 };
 
 // A whole string as one finite float, or a UsageError naming the flag.
@@ -60,6 +61,8 @@ HornSchunckParams parse_params(const FlowOptions& o, float& gamma) {
   if (!o.scales.empty()) p.scales = parse_int("--scales", o.scales, 1, 64);
   if (!o.warps.empty()) p.warps = parse_int("--warps", o.warps, 1, 10000);
   if (!o.iterations.empty()) p.max_iterations = parse_int("--iterations", o.iterations, 1, 1000000);
+  if (!o.cold_iterations.empty())
+    p.cold_start_iterations = parse_int("--cold-iterations", o.cold_iterations, 1, 1000000);
   if (!o.epsilon.empty())
     p.epsilon = parse_float("--epsilon", o.epsilon, 0, false, "a number >= 0");
   if (!o.presmoothing.empty())
@@ -141,6 +144,8 @@ void register_flow(CLI::App& app) {
   cmd->add_option("--warps", o.warps,
                   "Linearisations per scale (default 10; --scales 1 --warps 1 is HS 1981)");
   cmd->add_option("--iterations", o.iterations, "SOR sweeps per linearisation (default 20)");
+  cmd->add_option("--cold-iterations", o.cold_iterations,
+                  "SOR sweep cap of the first linearisation, from zero flow (default 1000)");
   cmd->add_option("--epsilon", o.epsilon,
                   "Stop a linearisation's sweeps when their RMS change (px) is below this "
                   "(default 0.001)");

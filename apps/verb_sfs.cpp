@@ -70,7 +70,7 @@ void run_sfs(const SfsOptions& o) {
   params.iterations = parse_iterations(o.iterations);
   parse_light(o.light, params);
   const std::filesystem::path out(o.output);
-  if (out.extension() != ".exr")
+  if (out.extension() != ".exr" && out.extension() != ".EXR")
     throw UsageError("-o '" + o.output + "': expected an .exr file name");
   check_writable_parent(out);
   const Field e = read_grey_image_quietly(o.image);

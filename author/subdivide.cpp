@@ -197,25 +197,37 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
     }
     return it->second;
   };
-  m.tris.reserve(std::size_t(last.GetNumFaces()) * 2);
-  m.tris_ref.reserve(std::size_t(last.GetNumFaces()) * 2);
-  for (int f = 0; f < last.GetNumFaces(); ++f) {
-    const auto fvs = last.GetFaceVertices(f);
-    const auto fvals = last.GetFaceFVarValues(f, 0);
-    int o[4], r[4];
-    for (int k = 0; k < fvs.size(); ++k) {
-      r[k] = fvs[k];
-      o[k] = out_index(fvs[k], fvals[k]);
-    }
-    m.tris.push_back({o[0], o[1], o[2]});
-    m.tris_ref.push_back({r[0], r[1], r[2]});
-    if (fvs.size() == 4) {
-      m.tris.push_back({o[0], o[2], o[3]});
-      m.tris_ref.push_back({r[0], r[2], r[3]});
-    } else if (fvs.size() != 3) {
-      throw Error("subdivision: unexpected face of " + std::to_string(fvs.size()) + " vertices");
-    }
+  // Triangles per face (quads split (0,1,2), (0,2,3)); the faces are read in parallel, the
+  // output indices assigned in order.
+  const int nf = last.GetNumFaces();
+  std::vector<std::size_t> first_tri(std::size_t(nf) + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    const int n = last.GetFaceVertices(f).size();
+    if (n != 3 && n != 4)
+      throw Error("subdivision: unexpected face of " + std::to_string(n) + " vertices");
+    first_tri[f + 1] = first_tri[f] + std::size_t(n - 2);
   }
+  m.tris_ref.resize(first_tri[nf]);
+  std::vector<std::array<int, 3>> tri_val(first_tri[nf]);
+  parallel_for(
+      0, nf,
+      [&](int f0, int f1) {
+        for (int f = f0; f < f1; ++f) {
+          const auto fvs = last.GetFaceVertices(f);
+          const auto fvals = last.GetFaceFVarValues(f, 0);
+          const std::size_t t = first_tri[f];
+          m.tris_ref[t] = {fvs[0], fvs[1], fvs[2]};
+          tri_val[t] = {fvals[0], fvals[1], fvals[2]};
+          if (fvs.size() == 4) {
+            m.tris_ref[t + 1] = {fvs[0], fvs[2], fvs[3]};
+            tri_val[t + 1] = {fvals[0], fvals[2], fvals[3]};
+          }
+        }
+      },
+      4096);
+  m.tris.resize(m.tris_ref.size());
+  for (std::size_t t = 0; t < m.tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) m.tris[t][k] = out_index(m.tris_ref[t][k], tri_val[t][k]);
   // Vertex -> triangles, for the normals.
   m.vtri_offset.assign(nv + 1, 0);
   for (const auto& t : m.tris_ref)

@@ -23,7 +23,10 @@ std::string unique_suffix() {
 fs::path temp_name(const fs::path& target, bool keep_ext) {
   fs::path parent = target.parent_path();
   if (parent.empty()) parent = ".";
-  std::string name = "." + target.stem().string() + ".tmp-" + unique_suffix();
+  std::string name = ".";
+  name += target.stem().string();
+  name += ".tmp-";
+  name += unique_suffix();
   if (keep_ext) name += target.extension().string();
   return parent / name;
 }

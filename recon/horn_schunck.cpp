@@ -10,7 +10,8 @@
 // linearise
 //   I2(x + w) ≈ I2w + ∇I2w·(w − w0)   →   a = I2x_w, b = I2y_w, c = I2w − a u0 − b v0 − I1,
 // and solve the resulting Horn–Schunck system by SOR from w0 until the RMS change of a sweep
-// is below ε or max_iterations; then bring the flow to the finer level (×1/η).
+// is below ε or max_iterations (cold_start_iterations for the first linearisation, from zero
+// flow); then bring the flow to the finer level (×1/η).
 // Pixels displaced outside the image have no data term (smoothness fills them in).
 //
 // The solver (shared with Nakajima et al.) works on the Euler–Lagrange equations 3.21–3.22
@@ -329,8 +330,10 @@ void linearise_around(BrightnessTerm& t, const Field& c0, const Field& inside,
 // with a = I2x(x + w0), b = I2y(x + w0) the exact derivatives of the interpolated I2 (IPOL
 // 2013 warps a finite-difference gradient instead: docs/recon_flow.md) and
 // c0 = I2(x + w0) − I1(x).
+// `first` is the stopping rule of the first linearisation (a cold start needs more sweeps).
 void solve_level(const Field& i1, const Field& i2, const HornSchunckParams& P,
-                 const FlowSolverParams& S, SplitSystem& ws, FlowField& flow) {
+                 const FlowSolverParams& first, const FlowSolverParams& S, SplitSystem& ws,
+                 FlowField& flow) {
   const int w = i1.width(), h = i1.height();
   BrightnessTerm t{Field(w, h), Field(w, h), Field(w, h)};
   Field i2w(w, h), inside(w, h);
@@ -338,24 +341,24 @@ void solve_level(const Field& i1, const Field& i2, const HornSchunckParams& P,
     warp_with_gradient(i2, flow.u, flow.v, P.interpolation, i2w, t.a, t.b, &inside);
     for (std::size_t i = 0; i < i2w.size(); ++i) i2w.data()[i] -= i1.data()[i];
     linearise_around(t, i2w, inside, flow);
-    solve_with(ws, t, S, flow.u, flow.v);
+    solve_with(ws, t, k == 0 ? first : S, flow.u, flow.v);
   }
 }
 
 // The single-scale method: the cube derivatives (3.11–3.13) of I1 and I2(x + w0), linearised
 // around w0; with one warping (w0 = 0) this is exactly Horn & Schunck (1981).
 void solve_single_scale(const Field& i1, const Field& i2, const HornSchunckParams& P,
-                        const FlowSolverParams& S, FlowField& flow) {
+                        const FlowSolverParams& first, const FlowSolverParams& S, FlowField& flow) {
   const int w = i1.width(), h = i1.height();
   SplitSystem ws;
-  Field i2w(w, h), inside(w, h), ct(w, h);
+  Field i2w(w, h), inside(w, h);
   const Field* src[1] = {&i2};
   Field* dst[1] = {&i2w};
   for (int k = 0; k < P.warps; ++k) {
     warp_by_flow(src, dst, flow.u, flow.v, P.interpolation, &inside);
     BrightnessTerm t = cube_derivatives(i1, i2w);
     linearise_around(t, t.c, inside, flow);
-    solve_with(ws, t, S, flow.u, flow.v);
+    solve_with(ws, t, k == 0 ? first : S, flow.u, flow.v);
   }
 }
 
@@ -400,6 +403,9 @@ void validate(const HornSchunckParams& p) {
   if (!(p.epsilon >= 0.0f)) throw UsageError("--epsilon must be >= 0");
   if (p.max_iterations < 1)
     throw UsageError("--iterations must be >= 1 (got " + std::to_string(p.max_iterations) + ")");
+  if (p.cold_start_iterations < 1)
+    throw UsageError("--cold-iterations must be >= 1 (got " +
+                     std::to_string(p.cold_start_iterations) + ")");
   if (!(p.presmoothing >= 0.0f) || !std::isfinite(p.presmoothing))
     throw UsageError("--presmoothing must be >= 0");
   if (!(p.omega > 0.0f && p.omega < 2.0f))
@@ -421,12 +427,14 @@ FlowField horn_schunck_with_divergence(const Field& frame1, const Field& frame2,
   S.epsilon = P.epsilon;
   S.max_iterations = P.max_iterations;
   check_solver_params(S);
+  FlowSolverParams cold = S;  // the first linearisation, from zero flow
+  cold.max_iterations = std::max(P.max_iterations, P.cold_start_iterations);
   // Brightness in [0,1] → 0..255, the units of α; then the pre-smoothing.
   const Field i1 = gaussian_blur(scaled(frame1, 255.0f), P.presmoothing);
   const Field i2 = gaussian_blur(scaled(frame2, 255.0f), P.presmoothing);
   if (P.scales == 1) {
     FlowField flow{Field(w, h), Field(w, h)};
-    solve_single_scale(i1, i2, P, S, flow);
+    solve_single_scale(i1, i2, P, cold, S, flow);
     return flow;
   }
   const auto sizes = pyramid_sizes(w, h, P.zoom, P.scales);
@@ -440,7 +448,8 @@ FlowField horn_schunck_with_divergence(const Field& frame1, const Field& frame2,
   for (int l = int(sizes.size()) - 1; l >= 0; --l) {
     const auto [lw, lh] = sizes[std::size_t(l)];
     flow = flow.u.empty() ? FlowField{Field(lw, lh), Field(lw, lh)} : upsample_flow(flow, lw, lh);
-    solve_level(p1[std::size_t(l)], p2[std::size_t(l)], P, S, ws, flow);
+    const bool coarsest = l == int(sizes.size()) - 1;
+    solve_level(p1[std::size_t(l)], p2[std::size_t(l)], P, coarsest ? cold : S, S, ws, flow);
   }
   return flow;
 }

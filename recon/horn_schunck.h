@@ -12,14 +12,15 @@
 namespace wc {
 
 struct HornSchunckParams {
-  float alpha = 7.0f;         // smoothness (images in 0..255 units, as IPOL)
-  int scales = 0;             // 0 = as many as the image allows (down to ~16 px); 1 = single-scale
-  float zoom = 0.5f;          // scale factor between levels
-  int warps = 10;             // linearisations per scale; scales = 1 with warps = 1 is HS 1981
-  float epsilon = 1e-3f;      // inner-iteration stop: RMS change of a sweep below this (pixels)
-  int max_iterations = 10;    // inner SOR sweeps per linearisation (warm-started each time);
-                              // a cold single linearisation (warps = 1) needs ~500-2000
-  float omega = 1.8f;         // SOR relaxation factor, in (0, 2)
+  float alpha = 7.0f;       // smoothness (images in 0..255 units, as IPOL)
+  int scales = 0;           // 0 = as many as the image allows (down to ~16 px); 1 = single-scale
+  float zoom = 0.5f;        // scale factor between levels
+  int warps = 10;           // linearisations per scale; scales = 1 with warps = 1 is HS 1981
+  float epsilon = 1e-3f;    // inner-iteration stop: RMS change of a sweep below this (pixels)
+  int max_iterations = 10;  // inner SOR sweeps per linearisation, each warm-started
+  int cold_start_iterations = 1000;  // sweep cap of the first linearisation, from zero flow
+                                     // (coarsest level; all of HS 1981 at scales = warps = 1)
+  float omega = 1.8f;                // SOR relaxation factor, in (0, 2)
   float presmoothing = 0.8f;  // σ (pixels) of a Gaussian applied to both frames first; 0 = off
   Interpolation interpolation = Interpolation::Bicubic;  // warping of image 2
 };

@@ -136,8 +136,8 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
 
   // Pass 1: c = h_t / d (w_z of eq. 3.17, the constant part of eq. 3.41), d = max(H0 + h0,
   // min_depth); with advection a = Dx h0 / d, b = Dy h0 / d.
-  thread_local Field c_storage;  // named here: the workers below see the caller's buffer
-  Field& c = c_storage;
+  ScopedThreadBuffer<Field> c_buffer;  // taken here: the workers below use the caller's
+  Field& c = c_buffer.get();
   ensure(c);
   parallel_for(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -539,7 +539,8 @@ void from_split(const Field& in, Field& out) {
 
 FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
                            const MassFlowParams& params, const FlowResult* warm) {
-  thread_local FlowSystem s;  // storage reused by the frames of a clip
+  ScopedThreadBuffer<FlowSystem> buffer;  // storage reused by the frames of a clip
+  FlowSystem& s = buffer.get();
   build_flow_system(e0, e1, h0, h1, params, s);
   FlowResult r;
   if (warm && warm->u.same_size(h0) && warm->v.same_size(h0)) {

@@ -279,11 +279,6 @@ class MultigridWorkspace {
   }
 };
 
-MultigridWorkspace& thread_multigrid_workspace() {
-  thread_local MultigridWorkspace ws;
-  return ws;
-}
-
 SolveStats solve_jacobi(const FlowSystem& s, Field& u, Field& v, double epsilon, int max_sweeps) {
   check_shape(s, u, v);
   Field un(s.width, s.height), vn(s.width, s.height);
@@ -385,7 +380,8 @@ SolveStats conjugate_gradients(const MultigridParams& p, MultigridWorkspace& ws)
 SolveStats solve_multigrid(const FlowSystem& s, Field& u, Field& v, const MultigridParams& p,
                            MultigridWorkspace* workspace) {
   check_shape(s, u, v);
-  MultigridWorkspace& ws = workspace ? *workspace : thread_multigrid_workspace();
+  ScopedThreadBuffer<MultigridWorkspace> buffer;
+  MultigridWorkspace& ws = workspace ? *workspace : buffer.get();
   ws.build(s, p);
   ws.work = 0;
   to_split(u, ws.u);

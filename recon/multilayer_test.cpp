@@ -113,10 +113,12 @@ TEST(Multilayer, ResidualLayersLowerTheErrorOnRealFootage) {
   std::printf("\n");
   ASSERT_GE(m.layers, 2);
   EXPECT_NEAR(m.residual[0], single_ed, 1e-9);  // layer 0 is the single-layer method
-  for (int i = 1; i < m.layers; ++i)
+  for (int i = 1; i < m.layers; ++i) {
     EXPECT_LT(m.residual[std::size_t(i)], m.residual[std::size_t(i - 1)]);
-  if (int(m.residual.size()) > m.layers)  // the layer that stopped the pyramid did not help
+  }
+  if (int(m.residual.size()) > m.layers) {  // the layer that stopped the pyramid did not help
     EXPECT_GE(m.residual.back(), m.residual[std::size_t(m.layers - 1)]);
+  }
   EXPECT_LT(m.residual[std::size_t(m.layers - 1)], 0.9 * single_ed);
   ASSERT_EQ(m.height.size(), sfs.size());
   ASSERT_EQ(m.u.size(), sfs.size() - 1);

@@ -32,6 +32,7 @@ HornSchunckParams as_horn_schunck(const NakajimaParams& p) {
   h.warps = p.warps;
   h.epsilon = p.epsilon;
   h.max_iterations = p.max_iterations;
+  h.cold_start_iterations = p.max_iterations;
   h.omega = p.omega;
   h.presmoothing = p.presmoothing;
   h.interpolation = p.interpolation;

@@ -167,6 +167,7 @@ TEST(Nakajima, GammaZeroIsHornSchunck) {
   HornSchunckParams hp;
   hp.scales = np.scales, hp.warps = np.warps, hp.epsilon = np.epsilon;
   hp.max_iterations = np.max_iterations, hp.omega = np.omega, hp.presmoothing = np.presmoothing;
+  hp.cold_start_iterations = np.max_iterations;
   const FlowField f = nakajima_flow(a, b, np), g = horn_schunck(a, b, hp);
   for (std::size_t i = 0; i < f.u.size(); ++i) {
     ASSERT_EQ(f.u.data()[i], g.u.data()[i]);

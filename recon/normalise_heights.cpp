@@ -135,10 +135,10 @@ std::vector<float> values_at_ranks(const std::vector<Field>& frames, const Value
   return out;
 }
 
-// Percentile P (0..100) by linear interpolation between neighbouring order statistics.
-float percentile_from(const std::vector<float>& at, double pos) {
+// Linear interpolation between neighbouring order statistics at fractional rank `pos`.
+float interpolate(float at_floor, float at_next, double pos) {
   const double frac = pos - std::floor(pos);
-  return float(at[0] + frac * (double(at[1]) - at[0]));
+  return float(at_floor + frac * (double(at_next) - at_floor));
 }
 
 }  // namespace
@@ -155,15 +155,14 @@ HeightRange robust_range(const std::vector<Field>& frames, double lo_percent, do
     return std::min<std::int64_t>(std::int64_t(std::floor(pos)) + next, b.count - 1);
   };
   std::vector<std::int64_t> ranks = {rank(plo, 0), rank(plo, 1), rank(phi, 0), rank(phi, 1)};
-  std::sort(ranks.begin(), ranks.end());
-  const std::vector<std::int64_t> sorted = ranks;
-  const std::vector<float> vals = values_at_ranks(frames, b, sorted);
+  std::sort(ranks.begin(), ranks.end());  // values_at_ranks wants them ascending
+  const std::vector<float> vals = values_at_ranks(frames, b, ranks);
   const auto value_of = [&](std::int64_t r) {
-    return vals[std::size_t(std::lower_bound(sorted.begin(), sorted.end(), r) - sorted.begin())];
+    return vals[std::size_t(std::lower_bound(ranks.begin(), ranks.end(), r) - ranks.begin())];
   };
   HeightRange out;
-  out.lo = percentile_from({value_of(rank(plo, 0)), value_of(rank(plo, 1))}, plo);
-  out.hi = percentile_from({value_of(rank(phi, 0)), value_of(rank(phi, 1))}, phi);
+  out.lo = interpolate(value_of(rank(plo, 0)), value_of(rank(plo, 1)), plo);
+  out.hi = interpolate(value_of(rank(phi, 0)), value_of(rank(phi, 1)), phi);
   return out;
 }
 

@@ -131,6 +131,10 @@ struct DecodedClip {
   std::vector<std::vector<std::uint8_t>> input;  // processed input before the low-pass
 };
 
+bool needs_brightness(ReconMethod m) {
+  return m == ReconMethod::Basic || m == ReconMethod::HornSchunck || m == ReconMethod::Nakajima;
+}
+
 // One frame on its way through decode_clip.
 struct FrameJob {
   Field luminance, lowpassed, depth;
@@ -148,6 +152,8 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
   const int expected = opt.frames ? opt.frames->count() : video.info().reported_frames;
   Progress bar("recon: decode + SFS", expected);
   tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
+  // Only the brightness-based methods read the low-passed luminance after SFS.
+  const bool keep_brightness = opt.compare || needs_brightness(opt.method);
   const auto decode = [&](tbb::flow_control& fc) -> FrameJobPtr {
     const auto t0 = Clock::now();
     auto job = std::make_shared<FrameJob>();
@@ -173,7 +179,7 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
   };
   const auto collect = [&](FrameJobPtr job) {
     clip.input.push_back(std::move(job->input));
-    clip.brightness.push_back(std::move(job->lowpassed));
+    if (keep_brightness) clip.brightness.push_back(std::move(job->lowpassed));
     clip.heights.push_back(std::move(job->depth));
     tm.decode += job->decode_s;
     tm.sfs += job->sfs_s;

@@ -52,12 +52,13 @@ TEST(VelocityClip, RejectsBadInput) {
 struct Clip {
   std::vector<Field> brightness, sfs;
 };
-Clip load_pot(int n) {
+Clip load_pot(int n, bool full_frame = false) {
   VideoReader reader(WATERCAST_SHARED_DATA "/video/boiling_pot_352x288.avi");
   Clip c;
   Field lum;
   while (int(c.sfs.size()) < n && reader.read(lum)) {
-    c.brightness.push_back(gaussian_lowpass(crop(lum, {60, 40, 240, 160}), 1.0f));
+    c.brightness.push_back(
+        gaussian_lowpass(full_frame ? lum : crop(lum, {60, 40, 240, 160}), 1.0f));
     c.sfs.push_back(sfs_tsai_shah(c.brightness.back(), SfsParams{}));
   }
   const HeightRange r = robust_range(c.sfs);
@@ -142,6 +143,21 @@ TEST(VelocityClip, BaselinesRebuildHeightsToo) {
     check_shape(c, clip);
     std::printf("[boiling pot 240x160, 4 frames] %-12s mean ED %.4f, mean speed %.3f px/frame\n",
                 recon_method_name(m).c_str(), c.stats.at("mean_ed").get<double>(), mean_speed(c));
+  }
+}
+
+// Time of the velocity stage (solve + heights rebuilt + ED) per frame at the full 352x288,
+// printed for docs/recon_mass.md (no assertion: the machine is shared).
+TEST(VelocityClip, FullFrameTimings) {
+  const Clip clip = load_pot(11, true);
+  for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
+    const ClipVelocity c = reconstruct_velocities(clip.sfs, clip.brightness, m, MassFlowParams{});
+    const double ms = 1e3 * c.stats.at("seconds").get<double>() / 10;
+    std::printf(
+        "[boiling pot 352x288, 11 frames] %-10s %.1f ms/frame (velocity stage), mean "
+        "ED %.4f, layers %d\n",
+        recon_method_name(m).c_str(), ms, c.stats.at("mean_ed").get<double>(),
+        c.stats.at("layers").get<int>());
   }
 }
 

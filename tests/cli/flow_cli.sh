@@ -73,6 +73,7 @@ expect_error 2 "--alpha" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --alpha 0
 expect_error 2 "--alpha" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --alpha nan
 expect_error 2 "--alpha" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --alpha seven
 expect_error 2 "--iterations" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --iterations 0
+expect_error 2 "--cold-iterations" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --cold-iterations x
 expect_error 2 "--epsilon" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --epsilon -1
 expect_error 2 "--presmoothing" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --presmoothing -0.5
 expect_error 2 "--interpolation" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --interpolation cubic

@@ -342,12 +342,20 @@ SolveStats conjugate_gradients(const MultigridParams& p, MultigridWorkspace& ws)
   ws.vcycle(0, ws.du, ws.dv, ws.ru, ws.rv, p, false);
   ++st.cycles;
   double rho = dot(ws.ru, ws.du, ws.rv, ws.dv);
+  // rho = r·Mr and pq = p·Ap are >= 0 in exact arithmetic (A and the V-cycle M are symmetric
+  // positive semi-definite). Once the residual is at float rounding level they are rounding
+  // noise of either sign (measured on an 8x8 residual layer of the waterfall clip: rho0
+  // 4.3e-5, then rho -4.2e-12): that is convergence. A sign flip at a size that is not
+  // negligible next to rho0 is a real breakdown.
+  const double rho0 = rho, noise = 1e-4 * std::abs(rho0);
   ws.pu = ws.du;
   ws.pv = ws.dv;
   while (rho != 0) {
+    if (!(rho > 0) && std::abs(rho) <= noise) break;
     flow_operator(s, ws.pu, ws.pv, nullptr, nullptr, ws.qu, ws.qv, S);
     ws.work += 1;
     const double pq = dot(ws.pu, ws.qu, ws.pv, ws.qv);
+    if (!(pq > 0) && std::abs(rho) <= noise) break;
     if (!(pq > 0) || !(rho > 0)) diverged("conjugate-gradient", st.cycles, pq);
     const float alpha = float(rho / pq);
     std::uint32_t c = 0;

@@ -15,6 +15,7 @@ namespace wc::app {
 namespace {
 struct AuthorArgs {
   std::string scene, out, frames;
+  bool resume = false;
 };
 }  // namespace
 
@@ -27,12 +28,15 @@ void register_author(CLI::App& app) {
   cmd->add_option("-o,--output", a.out, "Output folder (replaced only when complete)")->required();
   cmd->add_option("--frames", a.frames,
                   "Frame range A-B or a single frame A (default: the scene's)");
+  cmd->add_flag("--resume", a.resume,
+                "Continue an interrupted run (killed) of the same command from its complete "
+                "frames; refused if the scene changed");
   cmd->callback([] {
     std::optional<FrameRange> range;
     if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
     if (a.out.empty()) throw UsageError("-o: expected an output folder");
     const Scene scene = load_scene(a.scene);
-    const AuthorResult r = author_scene(scene, a.out, range);
+    const AuthorResult r = author_scene(scene, a.out, range, a.resume);
     std::printf("%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n", a.out.c_str(),
                 r.frames.first, r.frames.last, r.vertices, r.triangles, r.seconds);
   });

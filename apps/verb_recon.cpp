@@ -25,7 +25,7 @@ struct ReconFlags {
   std::string video, output, roi, frames, method = "multilayer", foam_threshold, foam_mask;
   std::string rectify, rectify_size, sigma, sfs_iterations, light, temporal_mean = "on";
   std::string alpha, beta, epsilon, max_iterations, base_depth, min_depth, solver;
-  bool compare = false, no_inputs = false;
+  bool compare = false, no_inputs = false, resume = false;
 };
 
 double parse_number(const std::string& flag, const std::string& text) {
@@ -105,6 +105,7 @@ ReconOptions to_options(const ReconFlags& f) {
   }
   o.compare = f.compare;
   o.write_inputs = !f.no_inputs;
+  o.resume = f.resume;
   check_recon_options(o);
   return o;
 }
@@ -143,6 +144,9 @@ void register_recon(CLI::App& app) {
                 "Also run basic, advection and multilayer and record each "
                 "one's ED curve");
   cmd->add_flag("--no-inputs", f.no_inputs, "Do not write input.####.png");
+  cmd->add_flag("--resume", f.resume,
+                "Continue an interrupted run (killed) of the same command from its checkpoint "
+                "and complete frames; refused if the video or a flag changed");
   cmd->callback([] {
     const ReconOptions o = to_options(f);
     const ReconReport r = run_recon(o);

@@ -14,7 +14,9 @@
 #include "core/exr_io.h"
 #include "core/frame_range.h"
 #include "core/parallel.h"
+#include "core/patch_source.h"
 #include "core/progress.h"
+#include "core/resume_dir.h"
 
 namespace wc {
 
@@ -65,11 +67,11 @@ void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, Pa
 
 }  // namespace
 
-void SurfaceAuthor::build() {
+void SurfaceAuthor::build(bool subdivide) {
   if (!frame_) throw Error("internal: SurfaceAuthor::build before load");
   composite_foam(scene_.surface, t_, *frame_, layer_scratch_, foam_);
   shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, scene_.surface.shape, shaped_);
-  sub_->evaluate(shaped_, mesh_);
+  if (subdivide) sub_->evaluate(shaped_, mesh_);
 }
 
 void SurfaceAuthor::swap_mesh(Mesh& other) {
@@ -106,6 +108,27 @@ Field SurfaceAuthor::foam_map() const {
 
 namespace {
 
+std::string surface_name(int t) {
+  return expand_frame_pattern("surface.####.ply", t);
+}
+std::string foam_name(int t) {
+  return expand_frame_pattern("foam.####.exr", t);
+}
+
+// What the output depends on, for --resume: the scene file's bytes, the range, the named
+// patch folders' patch.json and the program.
+Json resume_key(const Scene& scene, const FrameRange& range) {
+  Json patches = Json::object();
+  for (const auto& [name, src] : scene.sources)
+    if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
+      patches[name] = text_hash(patch_info_to_json(disk->info()).dump());
+  return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
+          {"scene_content", file_hash(scene.file)},
+          {"frames", Json::array({range.first, range.last})},
+          {"patches", patches},
+          {"program", program_identity()}};
+}
+
 // Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
 class FrameWriter {
  public:
@@ -122,9 +145,12 @@ class FrameWriter {
     foam_ = std::move(foam);
     thread_ = std::thread([this, t] {
       try {
-        write_surface_ply(dir_ / expand_frame_pattern("surface.####.ply", t), mesh_);
-        write_exr(dir_ / expand_frame_pattern("foam.####.exr", t),
-                  {{"foam", &foam_, ChannelType::Float}});
+        // Each file is renamed into place when complete; the PLY last, so a frame whose PLY
+        // exists is complete (a resumed run checks both).
+        AtomicFile foam(dir_ / foam_name(t));
+        write_exr(foam.temp(), {{"foam", &foam_, ChannelType::Float}});
+        foam.commit();
+        write_surface_ply(dir_ / surface_name(t), mesh_);
       } catch (...) {
         error_ = std::current_exception();
       }
@@ -147,7 +173,7 @@ class FrameWriter {
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
-                          std::optional<FrameRange> frames) {
+                          std::optional<FrameRange> frames, bool resume) {
   const auto start = std::chrono::steady_clock::now();
   FrameRange range = frames.value_or(scene.frames);
   if (range.first < scene.frames.first || range.last > scene.frames.last)
@@ -160,18 +186,27 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
                       scene.file.string() + ": objects");
   ObjectTrack track(scene.objects);
-  AtomicDir dir(out);
-  FrameWriter writer(sa.subdivider(), dir.temp());
+  ResumableDir dir(out, "author", resume_key(scene, range), resume);
+  FrameWriter writer(sa.subdivider(), dir.dir());
   // Objects start at the scene's first frame, so frames before the range are still advected.
-  const int first = sim.size() > 0 ? scene.frames.first : range.first;
+  const bool objects = sim.size() > 0;
+  const int first = objects ? scene.frames.first : range.first;
   Progress progress("author", range.last - first + 1);
   for (int t = first; t <= range.last; ++t) {
+    // A frame an interrupted run completed is not written again; its object poses are
+    // (objects.json is recomputed whole: the motion is deterministic).
+    const bool done =
+        t >= range.first && dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
+    if (done && !objects) {
+      progress.update();
+      continue;
+    }
     const PatchFrame& f = sa.load(t);
     sim.update_bend(f.u, f.v);
     if (t >= range.first) {
-      sa.build();
+      sa.build(!done);
       track.add(t, sim.poses(sa.shaped()));
-      writer.submit(t, sa, sa.foam_map());
+      if (!done) writer.submit(t, sa, sa.foam_map());
     }
     sim.advance(f.u, f.v);
     progress.update();
@@ -182,14 +217,15 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   r.frames = range;
   r.vertices = sa.subdivider().vertex_count();
   r.triangles = sa.subdivider().triangle_count();
-  write_json_file(dir.temp() / "objects.json", track.to_json(scene.fps, range.first, range.last));
+  write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, range.first, range.last));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const BaseKind k = scene.surface.base.kind;
   const char* kind = k == BaseKind::Rectangle ? "rectangle"
                      : k == BaseKind::Strip   ? "strip"
                      : k == BaseKind::Disc    ? "disc"
                                               : "ring";
-  const Field& fm = sa.foam();
+  // The grid's foam is the surface source's size (also when a resumed run built no frame).
+  const PatchSource& src = *scene.surface.source;
   Json info = {
       {"format", "watercast-authored"},
       {"version", 1},
@@ -208,11 +244,11 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
        {{"files", "foam.####.exr"},
         {"channel", "foam"},
         {"size",
-         Json::array({scene.surface.foam_width ? scene.surface.foam_width : fm.width(),
-                      scene.surface.foam_height ? scene.surface.foam_height : fm.height()})}}},
+         Json::array({scene.surface.foam_width ? scene.surface.foam_width : src.width(),
+                      scene.surface.foam_height ? scene.surface.foam_height : src.height()})}}},
       {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
       {"seconds", r.seconds}};
-  write_json_file(dir.temp() / "author.json", info);
+  write_json_file(dir.dir() / "author.json", info);
   dir.commit();
   return r;
 }

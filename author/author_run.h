@@ -4,7 +4,7 @@
 // refined by OpenSubdiv, written as DIR/surface.####.ply and DIR/foam.####.exr; objects
 // advected and their transforms collected into DIR/objects.json. One frame is held at a
 // time, so memory does not grow with the number of frames. The folder appears only when
-// every file is written (AtomicDir).
+// every file is written (ResumableDir: built as .DIR.partial, resumable after a kill).
 #pragma once
 #include <filesystem>
 #include <memory>
@@ -27,8 +27,9 @@ class SurfaceAuthor {
 
   // Reads frame t of the surface's source (1-based, in the source's frames).
   const PatchFrame& load(int t);
-  // After load(t): composite the foam, shape, subdivide.
-  void build();
+  // After load(t): composite the foam, shape, and (unless subdivide is false: a frame whose
+  // files a resumed run already has, whose shaped grid only places the objects) subdivide.
+  void build(bool subdivide = true);
   const PatchFrame& patch() const { return *frame_; }
   const Field& foam() const { return foam_; }  // on the grid, rows from the top (t = 1)
   const ShapedGrid& shaped() const { return shaped_; }
@@ -58,8 +59,11 @@ struct AuthorResult {
   double seconds = 0;
 };
 
-// Writes the authored output of `frames` (default: the scene's range) into out_dir.
+// Writes the authored output of `frames` (default: the scene's range) into out_dir. With
+// resume, the complete frame files of an interrupted run of the same scene, range and
+// program are kept (docs/reliability.md "Resume"); the output is bit-identical to an
+// uninterrupted run's (but for author.json's seconds).
 AuthorResult author_scene(const Scene& scene, const std::filesystem::path& out_dir,
-                          std::optional<FrameRange> frames = std::nullopt);
+                          std::optional<FrameRange> frames = std::nullopt, bool resume = false);
 
 }  // namespace wc

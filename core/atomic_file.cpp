@@ -85,24 +85,28 @@ AtomicDir::~AtomicDir() {
   }
 }
 
-void AtomicDir::commit() {
+void rename_dir_into_place(const fs::path& from, const fs::path& target) {
   std::error_code ec;
-  if (fs::exists(target_, ec)) {
+  if (fs::exists(target, ec)) {
     // Move the old one aside first so the new one appears in one rename.
-    fs::path old = temp_name(target_, false);
-    fs::rename(target_, old, ec);
-    if (ec) throw Error(target_.string() + ": cannot replace (" + ec.message() + ")");
-    fs::rename(temp_, target_, ec);
+    fs::path old = temp_name(target, false);
+    fs::rename(target, old, ec);
+    if (ec) throw Error(target.string() + ": cannot replace (" + ec.message() + ")");
+    fs::rename(from, target, ec);
     if (ec) {
       std::error_code ec2;
-      fs::rename(old, target_, ec2);
-      throw Error(target_.string() + ": cannot write (" + ec.message() + ")");
+      fs::rename(old, target, ec2);
+      throw Error(target.string() + ": cannot write (" + ec.message() + ")");
     }
     fs::remove_all(old, ec);
   } else {
-    fs::rename(temp_, target_, ec);
-    if (ec) throw Error(target_.string() + ": cannot write (" + ec.message() + ")");
+    fs::rename(from, target, ec);
+    if (ec) throw Error(target.string() + ": cannot write (" + ec.message() + ")");
   }
+}
+
+void AtomicDir::commit() {
+  rename_dir_into_place(temp_, target_);
   committed_ = true;
 }
 

@@ -43,6 +43,10 @@ class AtomicDir {
   bool committed_ = false;
 };
 
+// Renames the folder `from` to `target`; an existing target is first moved aside under a
+// hidden name (and removed after), so the new folder appears in one rename.
+void rename_dir_into_place(const fs::path& from, const fs::path& target);
+
 // Throws a one-line Error when `dir` (the parent of an output) does not exist or is not
 // writable, before any work is done.
 void check_writable_parent(const fs::path& output);

@@ -3,7 +3,8 @@
 //   Gaussian low-pass -> Tsai-Shah SFS per frame (Appendix A) -> clip-wide robust rescale of
 //   the raw depths to [0,1] (0.5/99.5 percentiles) -> eq. 3.8 -> optional eq. 3.9 ->
 //   velocities and rebuilt heights (eqs. 3.10-3.45) and their error (eq. 3.46) -> foam
-//   (Section 4.5) -> patch folder (docs/formats.md) through PatchWriter (atomic).
+//   (Section 4.5) -> patch folder (docs/formats.md), built as a resumable partial folder
+//   (core/resume_dir.h; the clip-wide stages are checkpointed before the frames are written).
 // Memory: one decoded colour frame at a time; the clip is kept only as single-channel floats
 // (raw then normalised SFS heights, low-passed luminance) plus the 8-bit processed input.
 #include "recon/recon_pipeline.h"
@@ -31,7 +32,9 @@
 #include "core/image_io.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "core/resume_dir.h"
 #include "recon/normalise_heights.h"
+#include "recon/recon_checkpoint.h"
 #include "recon/video_reader.h"
 
 namespace wc {
@@ -247,12 +250,18 @@ double mean_speed(const Field& u, const Field& v) {
   return u.size() ? s / double(u.size()) : 0.0;
 }
 
+std::string input_name(int t) {
+  return expand_frame_pattern("input.####.png", t);
+}
+
 // Foam and the frame EXRs, several frames at once (each EXR is compressed on one thread).
-// Frees the clip's fields as they are written. Returns the mean speed over the clip.
-double write_frames(DecodedClip& clip, ClipVelocity& vel, const ReconOptions& opt,
-                    const Field& mask, const fs::path& temp_dir) {
-  const int n = int(clip.heights.size());
-  const int w = clip.heights[0].width(), h = clip.heights[0].height();
+// Frees the clip's fields as they are written. A frame whose files a resumed run already
+// has (the PNG is written first, the EXR last) is skipped. Returns the mean speed over the
+// clip.
+double write_frames(ReconCheckpoint& st, const ReconOptions& opt, const Field& mask,
+                    const ResumableDir& out) {
+  const int n = st.frames();
+  const int w = st.width, h = st.height;
   std::vector<double> speed(std::size_t(n), 0.0);
   Progress bar("recon: write", n);
   parallel_for(
@@ -261,11 +270,19 @@ double write_frames(DecodedClip& clip, ClipVelocity& vel, const ReconOptions& op
         for (int i = i0; i < i1; ++i) {
           const std::size_t k = std::size_t(i);
           PatchFrame f;
-          f.height = std::move(vel.height[k]);
-          f.sfs = std::move(clip.heights[k]);
-          f.u = std::move(vel.u[k]);
-          f.v = std::move(vel.v[k]);
-          f.foam = extract_foam(from_grey_bytes(clip.input[k], w, h), opt.foam, mask);
+          f.height = std::move(st.rebuilt[k]);
+          f.sfs = std::move(st.sfs[k]);
+          f.u = std::move(st.u[k]);
+          f.v = std::move(st.v[k]);
+          speed[k] = mean_speed(f.u, f.v);
+          const fs::path exr = patch_frame_path(out.dir(), i + 1);
+          if (out.resumed() && out.has(exr.filename().string()) &&
+              (!opt.write_inputs || out.has(input_name(i + 1)))) {
+            st.input[k] = {};
+            bar.update(1);
+            continue;
+          }
+          f.foam = extract_foam(from_grey_bytes(st.input[k], w, h), opt.foam, mask);
           const std::initializer_list<std::pair<const Field*, const char*>> channels = {
               {&f.height, "height"},
               {&f.sfs, "sfs"},
@@ -278,12 +295,13 @@ double write_frames(DecodedClip& clip, ClipVelocity& vel, const ReconOptions& op
                           size_text(c->width(), c->height()));
             check_finite(*c, name, i + 1);
           }
-          speed[k] = mean_speed(f.u, f.v);
-          write_patch_frame(patch_frame_path(temp_dir, i + 1), f);
-          if (opt.write_inputs)
-            write_grey_png(temp_dir / expand_frame_pattern("input.####.png", i + 1), clip.input[k],
-                           w, h);
-          clip.input[k] = {};
+          if (opt.write_inputs) {
+            AtomicFile png(out.dir() / input_name(i + 1));
+            write_grey_png(png.temp(), st.input[k], w, h);
+            png.commit();
+          }
+          write_patch_frame(exr, f);
+          st.input[k] = {};
           bar.update(1);
         }
       },
@@ -338,6 +356,52 @@ Json timings_json(const ReconTimings& t) {
   return {{"decode", t.decode},     {"sfs", t.sfs},         {"normalise", t.normalise},
           {"velocity", t.velocity}, {"compare", t.compare}, {"write", t.write},
           {"total", t.total}};
+}
+
+// Decode + SFS, the clip-wide normalisation, the velocities and --compare: everything the
+// write stage needs, as the checkpoint a resumed run reads back.
+ReconCheckpoint clip_stages(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                            const std::string& name, ReconTimings& tm) {
+  DecodedClip clip = decode_clip(video, geo, opt, tm);
+  release_free_memory();
+
+  auto t = Clock::now();
+  const HeightRange range = normalise_clip(clip.heights, opt);
+  tm.normalise = seconds_since(t);
+
+  t = Clock::now();
+  ClipVelocity vel = velocities(clip, opt.method, opt, "recon: velocity (" + name + ")");
+  tm.velocity = seconds_since(t);
+
+  ReconCheckpoint st;
+  st.meta["ed_per_frame_by_method"] = Json();
+  if (opt.compare) {
+    t = Clock::now();
+    Json by_method = Json::object();
+    by_method[name] = vel.ed;
+    for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
+      if (m == opt.method) continue;
+      const std::string other = recon_method_name(m);
+      by_method[other] = velocities(clip, m, opt, "recon: compare (" + other + ")").ed;
+    }
+    st.meta["ed_per_frame_by_method"] = by_method;
+    tm.compare = seconds_since(t);
+  }
+  clip.brightness = {};  // the flow is done; free before writing
+  release_free_memory();
+
+  st.width = geo.width;
+  st.height = geo.height;
+  st.sfs = std::move(clip.heights);
+  st.input = std::move(clip.input);
+  st.rebuilt = std::move(vel.height);
+  st.u = std::move(vel.u);
+  st.v = std::move(vel.v);
+  st.ed = std::move(vel.ed);
+  st.meta["frames"] = {clip.range.first, clip.range.last};
+  st.meta["raw_depth_range"] = {range.lo, range.hi};
+  st.meta["velocity"] = vel.stats;
+  return st;
 }
 
 }  // namespace
@@ -401,55 +465,50 @@ ReconReport run_recon(const ReconOptions& opt) {
   VideoReader video(opt.video);
   const FrameGeometry geo = make_geometry(opt, video);
   const Field mask = load_foam_mask(opt, geo.width, geo.height);
-  PatchWriter writer(opt.output, geo.width, geo.height);
-
-  DecodedClip clip = decode_clip(video, geo, opt, tm);
-  release_free_memory();
-  const int n = int(clip.heights.size());
-
-  auto t = Clock::now();
-  const HeightRange range = normalise_clip(clip.heights, opt);
-  tm.normalise = seconds_since(t);
-
-  t = Clock::now();
+  ResumableDir out(opt.output, "recon", recon_resume_key(opt), opt.resume);
   const std::string name = recon_method_name(opt.method);
-  ClipVelocity vel = velocities(clip, opt.method, opt, "recon: velocity (" + name + ")");
-  tm.velocity = seconds_since(t);
+
+  // The clip-wide stages, or their checkpoint from an interrupted run.
+  ReconCheckpoint st;
+  double earlier = 0;  // seconds the interrupted run spent up to its checkpoint
+  if (out.resumed() && read_recon_checkpoint(out.state_path("clip"), st) && st.width == geo.width &&
+      st.height == geo.height && restore_recon_timings(st.meta, tm)) {
+    earlier = tm.total;
+  } else {
+    st = clip_stages(video, geo, opt, name, tm);
+    tm.total = seconds_since(t0);
+    st.meta["stage_seconds"] = timings_json(tm);
+    write_recon_checkpoint(out.state_path("clip"), st);
+  }
+  const int n = st.frames();
+  const FrameRange range{st.meta.at("frames").at(0).get<int>(),
+                         st.meta.at("frames").at(1).get<int>()};
+  const HeightRange hr{st.meta.at("raw_depth_range").at(0).get<float>(),
+                       st.meta.at("raw_depth_range").at(1).get<float>()};
 
   PatchInfo& info = rep.info;
-  if (opt.compare) {
-    t = Clock::now();
-    Json by_method = Json::object();
-    by_method[name] = vel.ed;
-    for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
-      if (m == opt.method) continue;
-      const std::string other = recon_method_name(m);
-      by_method[other] = velocities(clip, m, opt, "recon: compare (" + other + ")").ed;
-    }
-    info.extra_metrics["ed_per_frame_by_method"] = by_method;
-    tm.compare = seconds_since(t);
-  }
-  clip.brightness = {};  // the flow is done; free before writing
-  release_free_memory();
+  if (!st.meta.at("ed_per_frame_by_method").is_null())
+    info.extra_metrics["ed_per_frame_by_method"] = st.meta.at("ed_per_frame_by_method");
+  info.ed_per_frame = st.ed;
+  info.extra_metrics["velocity"] = st.meta.at("velocity");
 
-  t = Clock::now();
-  const double speed = write_frames(clip, vel, opt, mask, writer.temp_dir());
+  auto t = Clock::now();
+  const double speed = write_frames(st, opt, mask, out);
   tm.write = seconds_since(t);
 
-  info.frames = n;
-  info.fps = video.info().fps > 0 ? video.info().fps : 25.0;
-  info.source = source_json(opt, video, clip.range);
-  info.method = name;
-  info.parameters = parameters_json(opt, range);
-  info.ed_per_frame = vel.ed;
-  info.extra_metrics["mean_speed"] = speed;
-  info.extra_metrics["velocity"] = vel.stats;
-  tm.total = seconds_since(t0);
-  info.extra_metrics["stage_seconds"] = timings_json(tm);
-  info.seconds = tm.total;
-  writer.finish(info);
   info.width = geo.width;
   info.height = geo.height;
+  info.frames = n;
+  info.fps = video.info().fps > 0 ? video.info().fps : 25.0;
+  info.source = source_json(opt, video, range);
+  info.method = name;
+  info.parameters = parameters_json(opt, hr);
+  info.extra_metrics["mean_speed"] = speed;
+  tm.total = earlier + seconds_since(t0);
+  info.extra_metrics["stage_seconds"] = timings_json(tm);
+  info.seconds = tm.total;
+  write_json_file(out.dir() / "patch.json", patch_info_to_json(info));
+  out.commit();
   return rep;
 }
 

@@ -37,6 +37,7 @@ struct ReconOptions {
   std::filesystem::path foam_mask;           // optional mask image (empty = none)
   bool compare = false;                      // also run basic, advection, multilayer for ED
   bool write_inputs = true;                  // input.####.png beside each frame
+  bool resume = false;  // keep a killed run's work (docs/reliability.md "Resume")
 };
 
 // Where the time went (seconds, wall clock).
@@ -62,7 +63,10 @@ MassFlowParams flow_params_for(ReconMethod method, MassFlowParams base);
 // Checks what can be checked before the video is opened (UsageError naming the flag).
 void check_recon_options(const ReconOptions& opt);
 
-// Runs everything and writes the patch; on any error nothing is left at opt.output.
+// Runs everything and writes the patch; on any error nothing is left at opt.output. The
+// patch is built as .PATCH.partial (core/resume_dir.h) with a checkpoint of the clip-wide
+// stages; with opt.resume a killed run's checkpoint and complete frames are reused, and the
+// patch is bit-identical to an uninterrupted run's (but for the timings in patch.json).
 ReconReport run_recon(const ReconOptions& opt);
 
 }  // namespace wc

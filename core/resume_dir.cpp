@@ -1,0 +1,200 @@
+#include "core/resume_dir.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace wc {
+
+namespace {
+
+constexpr const char* kManifest = ".resume.json";
+
+bool is_hidden(const fs::path& p) {
+  const std::string n = p.filename().string();
+  return !n.empty() && n[0] == '.';
+}
+
+// Removes every entry of dir; with keep_state, the `.resume.*` files stay (only other hidden
+// files, the temporaries of an interrupted run, go).
+void clear_dir(const fs::path& dir, bool hidden_only, bool keep_state) {
+  std::error_code ec;
+  std::vector<fs::path> doomed;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (hidden_only && !is_hidden(e.path())) continue;
+    if (keep_state && n.rfind(".resume.", 0) == 0) continue;
+    doomed.push_back(e.path());
+  }
+  if (ec) throw Error(dir.string() + ": cannot read (" + ec.message() + ")");
+  for (const fs::path& p : doomed) {
+    fs::remove_all(p, ec);
+    if (ec) throw Error(p.string() + ": cannot remove (" + ec.message() + ")");
+  }
+}
+
+std::uint64_t fnv1a(std::uint64_t h, const char* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= std::uint8_t(p[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ull;
+
+std::string hex64(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// The first top-level key whose value differs (for the error message).
+std::string first_difference(const Json& a, const Json& b) {
+  if (a.is_object() && b.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || b.at(it.key()) != it.value()) return it.key();
+    for (auto it = b.begin(); it != b.end(); ++it)
+      if (!a.contains(it.key())) return it.key();
+  }
+  return "inputs";
+}
+
+}  // namespace
+
+fs::path partial_dir_for(const fs::path& target) {
+  fs::path parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  return parent / ("." + target.filename().string() + ".partial");
+}
+
+Json file_identity(const fs::path& file) {
+  std::error_code ec;
+  Json j = Json::object();
+  j["path"] = fs::absolute(file, ec).lexically_normal().string();
+  const auto size = fs::file_size(file, ec);
+  j["bytes"] = ec ? Json() : Json(std::uint64_t(size));
+  const auto mtime = fs::last_write_time(file, ec);
+  j["mtime_ns"] = ec ? Json()
+                     : Json(std::int64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                             mtime.time_since_epoch())
+                                             .count()));
+  return j;
+}
+
+Json program_identity() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return Json();
+  return file_identity(exe);
+}
+
+std::string file_hash(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot read");
+  std::uint64_t h = kFnvBasis;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    h = fnv1a(h, buf, std::size_t(in.gcount()));
+  }
+  return hex64(h);
+}
+
+std::string text_hash(const std::string& text) {
+  return hex64(fnv1a(kFnvBasis, text.data(), text.size()));
+}
+
+ResumableDir::ResumableDir(fs::path target, const std::string& command, const Json& key,
+                           bool resume)
+    : target_(std::move(target)) {
+  if (target_.filename().empty()) target_ = target_.parent_path();
+  check_writable_parent(target_);
+  std::error_code ec;
+  if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
+    throw Error(target_.string() + ": exists and is not a folder");
+  dir_ = partial_dir_for(target_);
+  if (fs::exists(fs::symlink_status(dir_, ec)) && !fs::is_directory(fs::symlink_status(dir_, ec)))
+    fs::remove(dir_, ec);
+  fs::create_directory(dir_, ec);
+  if (ec) throw Error(target_.string() + ": cannot create output folder (" + ec.message() + ")");
+  lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_fd_ < 0)
+    throw Error(dir_.string() + ": cannot open the output folder (" +
+                std::error_code(errno, std::generic_category()).message() + ")");
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    release();
+    throw Error(target_.string() + ": another watercast is writing it (" + dir_.string() + ")");
+  }
+  try {
+    const Json manifest = {{"format", "watercast-resume"},
+                           {"version", 1},
+                           {"command", command},
+                           {"key", Json::parse(key.dump())}};
+    const fs::path mpath = dir_ / kManifest;
+    bool usable = false;
+    if (resume && fs::is_regular_file(mpath, ec)) {
+      Json old;
+      try {
+        old = read_json_file(mpath);
+      } catch (const Error&) {
+        old = Json();  // unreadable: start over
+      }
+      usable = old.is_object() && old.value("format", "") == "watercast-resume" &&
+               old.value("version", 0) == 1 && old.value("command", "") == command &&
+               old.contains("key");
+      if (usable && old.at("key") != manifest.at("key"))
+        throw Error("--resume: " + target_.string() +
+                    ": the inputs changed since the interrupted run (" +
+                    first_difference(old.at("key"), manifest.at("key")) +
+                    "); run without --resume to start over");
+    }
+    if (usable) {
+      resumed_ = true;
+      clear_dir(dir_, true, true);  // the interrupted run's temporaries
+    } else {
+      clear_dir(dir_, false, false);
+      write_json_file(mpath, manifest);
+    }
+  } catch (...) {
+    // A refused resume keeps the interrupted run's files for a resume with the right inputs.
+    release();
+    throw;
+  }
+}
+
+void ResumableDir::release() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // also drops the lock
+  lock_fd_ = -1;
+}
+
+ResumableDir::~ResumableDir() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  release();
+}
+
+bool ResumableDir::has(const std::string& name) const {
+  std::error_code ec;
+  return fs::is_regular_file(dir_ / name, ec);
+}
+
+void ResumableDir::commit() {
+  clear_dir(dir_, true, false);
+  rename_dir_into_place(dir_, target_);
+  committed_ = true;
+  release();
+}
+
+}  // namespace wc

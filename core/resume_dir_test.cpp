@@ -1,0 +1,142 @@
+#include "core/resume_dir.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+
+#include "core/error.h"
+
+namespace wc {
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("wc_resume_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand()));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+void touch(const fs::path& p, const std::string& text = "x") {
+  std::ofstream(p) << text;
+}
+
+const Json kKey = {{"scene", "a.json"}, {"frames", {1, 10}}};
+
+TEST(ResumableDir, BuildsAtAFixedPartialNameAndCommits) {
+  TempDir d;
+  const fs::path target = d.path / "out";
+  EXPECT_EQ(partial_dir_for(target), d.path / ".out.partial");
+  {
+    ResumableDir dir(target, "author", kKey, false);
+    EXPECT_EQ(dir.dir(), d.path / ".out.partial");
+    EXPECT_FALSE(dir.resumed());
+    touch(dir.dir() / "frame.0001.exr");
+    touch(dir.state_path("clip"));
+    EXPECT_TRUE(dir.has("frame.0001.exr"));
+    EXPECT_FALSE(fs::exists(target));
+    dir.commit();
+  }
+  EXPECT_TRUE(fs::exists(target / "frame.0001.exr"));
+  EXPECT_FALSE(fs::exists(target / ".resume.clip"));  // state and manifest removed
+  EXPECT_FALSE(fs::exists(target / ".resume.json"));
+  EXPECT_FALSE(fs::exists(d.path / ".out.partial"));
+}
+
+TEST(ResumableDir, AnErrorLeavesNothing) {
+  TempDir d;
+  {
+    ResumableDir dir(d.path / "out", "author", kKey, false);
+    touch(dir.dir() / "frame.0001.exr");
+  }
+  EXPECT_TRUE(fs::is_empty(d.path));
+}
+
+// A killed run: the folder stays (simulated by copying it before the destructor removes it).
+fs::path killed_run(const fs::path& target, const Json& key) {
+  const fs::path saved = target.parent_path() / "saved";
+  ResumableDir dir(target, "author", key, false);
+  touch(dir.dir() / "frame.0001.exr", "done");
+  touch(dir.dir() / ".frame.0002.tmp-1-2-3.exr", "half");
+  fs::copy(dir.dir(), saved, fs::copy_options::recursive);
+  return saved;
+}
+
+TEST(ResumableDir, ResumeKeepsCompleteFilesAndDropsTemporaries) {
+  TempDir d;
+  const fs::path target = d.path / "out";
+  fs::rename(killed_run(target, kKey), partial_dir_for(target));
+  ResumableDir dir(target, "author", kKey, true);
+  EXPECT_TRUE(dir.resumed());
+  EXPECT_TRUE(dir.has("frame.0001.exr"));
+  EXPECT_FALSE(fs::exists(dir.dir() / ".frame.0002.tmp-1-2-3.exr"));
+}
+
+TEST(ResumableDir, WithoutResumeAStalePartialIsDiscarded) {
+  TempDir d;
+  const fs::path target = d.path / "out";
+  fs::rename(killed_run(target, kKey), partial_dir_for(target));
+  ResumableDir dir(target, "author", kKey, false);
+  EXPECT_FALSE(dir.resumed());
+  EXPECT_FALSE(dir.has("frame.0001.exr"));
+}
+
+TEST(ResumableDir, ChangedInputsAreRefusedAndThePartialKept) {
+  TempDir d;
+  const fs::path target = d.path / "out";
+  fs::rename(killed_run(target, kKey), partial_dir_for(target));
+  Json other = kKey;
+  other["frames"] = {1, 9};
+  try {
+    ResumableDir dir(target, "author", other, true);
+    FAIL() << "expected a refusal";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 1);
+    EXPECT_NE(std::string(e.what()).find("(frames)"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(partial_dir_for(target) / "frame.0001.exr"));
+  // Another command's partial folder is not resumed either: it starts over.
+  ResumableDir dir(target, "recon", kKey, true);
+  EXPECT_FALSE(dir.resumed());
+}
+
+TEST(ResumableDir, NothingToResumeJustRuns) {
+  TempDir d;
+  ResumableDir dir(d.path / "out", "author", kKey, true);
+  EXPECT_FALSE(dir.resumed());
+  dir.commit();
+  EXPECT_TRUE(fs::is_directory(d.path / "out"));
+}
+
+TEST(ResumableDir, TwoRunsCannotShareTheOutput) {
+  TempDir d;
+  ResumableDir first(d.path / "out", "author", kKey, false);
+  EXPECT_THROW(ResumableDir(d.path / "out", "author", kKey, false), Error);
+  EXPECT_TRUE(fs::is_directory(first.dir()));
+}
+
+TEST(ResumableDir, ReplacesAnExistingTargetOnlyAtCommit) {
+  TempDir d;
+  const fs::path target = d.path / "out";
+  fs::create_directory(target);
+  touch(target / "old");
+  ResumableDir dir(target, "author", kKey, false);
+  touch(dir.dir() / "new");
+  EXPECT_TRUE(fs::exists(target / "old"));
+  dir.commit();
+  EXPECT_FALSE(fs::exists(target / "old"));
+  EXPECT_TRUE(fs::exists(target / "new"));
+}
+
+TEST(ResumeHash, IsStable) {
+  EXPECT_EQ(text_hash(""), "cbf29ce484222325");
+  EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace wc

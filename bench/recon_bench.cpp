@@ -7,6 +7,7 @@
 // Run: <build>/bin/recon_bench [--benchmark_filter=...]; WATERCAST_BENCH_FRAMES
 // sets the frames per run (default 50).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <opencv2/video/tracking.hpp>
@@ -30,6 +31,14 @@ int bench_frames() {
   return n >= 2 ? n : 50;
 }
 
+// CPU seconds of the whole process (every thread), user + system.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
 fs::path bench_dir() {
   return fs::temp_directory_path() / ("wc_recon_bench_" + std::to_string(::getpid()));
 }
@@ -43,6 +52,7 @@ void BM_Recon(benchmark::State& state, wc::ReconMethod method) {
   o.method = method;
   fs::create_directories(bench_dir());
   wc::ReconTimings sum;
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     const wc::ReconReport r = wc::run_recon(o);
     const wc::ReconTimings& t = r.timings;
@@ -52,8 +62,12 @@ void BM_Recon(benchmark::State& state, wc::ReconMethod method) {
     sum.velocity += t.velocity;
     sum.write += t.write;
   }
+  const double cpu = process_cpu_seconds() - cpu0;
   const double frames = double(n) * double(state.iterations());
   state.counters["frames/s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  // CPU time of all threads per frame: on a loaded machine the wall-clock rate says little;
+  // 2000 / cpu_ms is the rate two otherwise idle cores would give at perfect parallelism.
+  state.counters["cpu_ms"] = 1e3 * cpu / frames;
   // Milliseconds per frame of each stage.
   state.counters["decode_ms"] = 1e3 * sum.decode / frames;
   state.counters["sfs_ms"] = 1e3 * sum.sfs / frames;
@@ -78,14 +92,16 @@ void BM_Farneback(benchmark::State& state) {
     frames.push_back(m);
   });
   cv::Mat flow;
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state)
     for (int t = 0; t + 1 < n; ++t) {
       cv::calcOpticalFlowFarneback(frames[std::size_t(t)], frames[std::size_t(t + 1)], flow, 0.5, 3,
                                    15, 3, 5, 1.2, 0);
       benchmark::DoNotOptimize(flow.data);
     }
-  state.counters["frames/s"] =
-      benchmark::Counter(double(n - 1) * double(state.iterations()), benchmark::Counter::kIsRate);
+  const double pairs = double(n - 1) * double(state.iterations());
+  state.counters["frames/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] = 1e3 * (process_cpu_seconds() - cpu0) / pairs;
 }
 
 BENCHMARK_CAPTURE(BM_Recon, basic, wc::ReconMethod::Basic)

@@ -19,7 +19,9 @@ void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOu
   const int w = channels[0].field->width(), h = channels[0].field->height();
   if (w <= 0 || h <= 0) throw Error(path.string() + ": empty image");
   Imf::Header header(w, h);
-  header.compression() = Imf::ZIP_COMPRESSION;
+  // RLE: lossless and cheap. On recon's float frames (352x288, 5 channels) ZIP saved 2 % of
+  // the size for ~55 ms of CPU a frame against ~6 ms (docs/recon.md, speed).
+  header.compression() = Imf::RLE_COMPRESSION;
   Imf::FrameBuffer fb;
   std::vector<std::vector<half>> halves;
   halves.reserve(channels.size());

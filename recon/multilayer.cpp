@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <utility>
 
 #include "core/error.h"
@@ -65,22 +66,43 @@ LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>
                   std::to_string(brightness.size()) + " vs " + std::to_string(target.size()) +
                   " frames)");
   }
-  const std::size_t pairs = target.size() - 1;
+  const int pairs = int(target.size()) - 1;
+  // Each frame pair's solve starts from the previous pair's velocity (a warm start: the same
+  // minimiser, fewer iterations). The pairs are cut into runs of kWarmRun, each run warm-started
+  // along itself and cold-started at its first pair, and the runs are solved in parallel: at
+  // 352x288 one frame is too small to keep two cores busy with row-parallel sweeps alone. The
+  // runs do not depend on the thread count, so neither does the result.
+  constexpr int kWarmRun = 16;
+  const int runs = (pairs + kWarmRun - 1) / kWarmRun;
+  std::vector<FlowResult> flow(static_cast<std::size_t>(pairs));
+  std::mutex progress_mutex;
+  int done = 0;
+  const Field none;
+  parallel_for(
+      0, runs,
+      [&](int r0, int r1) {
+        for (int r = r0; r < r1; ++r)
+          for (int t = r * kWarmRun; t < std::min(pairs, (r + 1) * kWarmRun); ++t) {
+            const std::size_t k = std::size_t(t);
+            const Field& e0 = params.brightness ? brightness[k] : none;
+            const Field& e1 = params.brightness ? brightness[k + 1] : none;
+            const FlowResult* warm = t % kWarmRun ? &flow[k - 1] : nullptr;
+            flow[k] = solve_mass_flow(e0, e1, target[k], target[k + 1], params, warm);
+            if (progress) {
+              const std::lock_guard<std::mutex> lock(progress_mutex);
+              progress(++done);
+            }
+          }
+      },
+      1);
   LayerFlow L;
   L.rebuilt.reserve(target.size());
   L.rebuilt.push_back(target[0]);
-  FlowResult prev;
-  const Field none;
-  for (std::size_t t = 0; t < pairs; ++t) {
-    const Field& e0 = params.brightness ? brightness[t] : none;
-    const Field& e1 = params.brightness ? brightness[t + 1] : none;
-    FlowResult f = solve_mass_flow(e0, e1, target[t], target[t + 1], params, t ? &prev : nullptr);
+  for (FlowResult& f : flow) {
     L.rebuilt.push_back(rebuild_height_step(L.rebuilt.back(), f.u, f.v, params));
     L.iterations.push_back(f.iterations);
-    L.u.push_back(f.u);
-    L.v.push_back(f.v);
-    prev = std::move(f);
-    if (progress) progress(int(t) + 1);
+    L.u.push_back(std::move(f.u));
+    L.v.push_back(std::move(f.v));
   }
   return L;
 }
@@ -121,40 +143,58 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
   const std::size_t frames = sfs.size();
   const int w = sfs[0].width(), h = sfs[0].height();
   std::vector<std::pair<int, int>> sizes{{w, h}};
+  // Memory: the sums are layer 0's own fields (moved, not copied), a candidate layer is judged
+  // one frame at a time (one temporary height frame), and the next level's targets are the
+  // halved residuals (a quarter of the size): with 250 frames at 352x288 this keeps the peak
+  // at about one layer's heights and velocities beyond the clip (docs/recon.md).
   MultilayerResult r;
-  r.height.assign(frames, Field(w, h));
-  r.u.assign(frames - 1, Field(w, h));
-  r.v.assign(frames - 1, Field(w, h));
-  std::vector<Field> target = sfs;
+  std::vector<Field> target;  // level >= 1: the halved residuals (level 0 reads sfs)
   double best = std::numeric_limits<double>::infinity();
   for (int layer = 0; layer < ml.max_layers; ++layer) {
-    const LayerFlow L = solve_layer(target, {}, params, layer == 0 ? progress : nullptr);
-    // The candidate sum with this layer, at full resolution.
+    LayerFlow L =
+        solve_layer(layer == 0 ? sfs : target, {}, params, layer == 0 ? progress : nullptr);
+    // The candidate sum with this layer, at full resolution: its mean ED first.
     const float scale = std::ldexp(1.0f, layer);
-    std::vector<Field> height = r.height, u = r.u, v = r.v;
     double ed = 0;
-    for (std::size_t t = 0; t < frames; ++t) {
-      add_scaled(height[t], to_full(L.rebuilt[t], layer, sizes), 1.0f);
-      if (t > 0) ed += height_error(sfs[t], height[t]);
-      if (t + 1 < frames) {
-        add_scaled(u[t], to_full(L.u[t], layer, sizes), scale);
-        add_scaled(v[t], to_full(L.v[t], layer, sizes), scale);
+    for (std::size_t t = 1; t < frames; ++t) {
+      if (layer == 0) {
+        ed += height_error(sfs[t], L.rebuilt[t]);
+      } else {
+        Field height = r.height[t];
+        add_scaled(height, to_full(L.rebuilt[t], layer, sizes), 1.0f);
+        ed += height_error(sfs[t], height);
       }
     }
     ed /= double(frames - 1);
     r.residual.push_back(ed);
     if (layer > 0 && !(ed < best)) break;  // the residual stopped shrinking: drop this layer
     best = ed;
-    r.height = std::move(height);
-    r.u = std::move(u);
-    r.v = std::move(v);
     r.iterations.push_back(L.iterations);
     r.layers = layer + 1;
-    // The next level: the residual surfaces halved.
+    // The next level's targets: the residual surfaces halved (before this layer's fields are
+    // moved into the sums).
     const int nw = (sizes.back().first + 1) / 2, nh = (sizes.back().second + 1) / 2;
-    if (std::min(nw, nh) < ml.min_side) break;
+    const bool last = std::min(nw, nh) < ml.min_side || layer + 1 == ml.max_layers;
+    if (!last) {
+      target.resize(frames);
+      for (std::size_t t = 0; t < frames; ++t)
+        target[t] = halve(difference(layer == 0 ? sfs[t] : target[t], L.rebuilt[t]));
+    }
+    if (layer == 0) {
+      r.height = std::move(L.rebuilt);
+      r.u = std::move(L.u);
+      r.v = std::move(L.v);
+    } else {
+      for (std::size_t t = 0; t < frames; ++t) {
+        add_scaled(r.height[t], to_full(std::move(L.rebuilt[t]), layer, sizes), 1.0f);
+        if (t + 1 < frames) {
+          add_scaled(r.u[t], to_full(std::move(L.u[t]), layer, sizes), scale);
+          add_scaled(r.v[t], to_full(std::move(L.v[t]), layer, sizes), scale);
+        }
+      }
+    }
+    if (last) break;
     sizes.emplace_back(nw, nh);
-    for (std::size_t t = 0; t < frames; ++t) target[t] = halve(difference(target[t], L.rebuilt[t]));
   }
   return r;
 }

@@ -21,7 +21,8 @@ struct LayerFlow {
 };
 
 // target: T >= 2 height frames of one size; brightness: T frames when params.brightness,
-// else ignored. progress(t) is called after pair t (1-based frame t to t+1) is solved.
+// else ignored. progress(n) is called (serialised, from any thread) each time a pair is solved,
+// n = pairs solved so far (the pairs are solved in parallel runs, see multilayer.cpp).
 LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>& brightness,
                       const MassFlowParams& params, const std::function<void(int)>& progress = {});
 

@@ -67,13 +67,17 @@ LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>
                   " frames)");
   }
   const int pairs = int(target.size()) - 1;
-  // Each frame pair's solve starts from the previous pair's velocity (a warm start: the same
-  // minimiser, fewer iterations). The pairs are cut into runs of kWarmRun, each run warm-started
-  // along itself and cold-started at its first pair, and the runs are solved in parallel: at
-  // 352x288 one frame is too small to keep two cores busy with row-parallel sweeps alone. The
-  // runs do not depend on the thread count, so neither does the result.
-  constexpr int kWarmRun = 16;
-  const int runs = (pairs + kWarmRun - 1) / kWarmRun;
+  // The pairs are cut into runs, each run warm-started along itself (a pair starts from the
+  // previous pair's velocity) and cold-started (zero velocity) at its first pair, and the runs
+  // are solved in parallel: at 352x288 one frame is too small to keep two cores busy with
+  // row-parallel sweeps alone. Warm starts reach the same minimiser; they pay for the thesis's
+  // slow Jacobi iteration, but not for the fast solver: on the boiling pot a warm-started pair
+  // took more multigrid work than a cold one (basic: 36 fine-level work units against 31;
+  // multilayer layers 1-4: 31/26/26/21 against 26/21/16/6; docs/recon.md, speed), the velocity
+  // of boiling water changes too much between frames. So the fast solver cold-starts every
+  // pair (runs of 1). The runs do not depend on the thread count, so neither does the result.
+  const int run = params.solver == FlowSolverKind::Jacobi ? 16 : 1;
+  const int runs = (pairs + run - 1) / run;
   std::vector<FlowResult> flow(static_cast<std::size_t>(pairs));
   std::mutex progress_mutex;
   int done = 0;
@@ -82,11 +86,11 @@ LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>
       0, runs,
       [&](int r0, int r1) {
         for (int r = r0; r < r1; ++r)
-          for (int t = r * kWarmRun; t < std::min(pairs, (r + 1) * kWarmRun); ++t) {
+          for (int t = r * run; t < std::min(pairs, (r + 1) * run); ++t) {
             const std::size_t k = std::size_t(t);
             const Field& e0 = params.brightness ? brightness[k] : none;
             const Field& e1 = params.brightness ? brightness[k + 1] : none;
-            const FlowResult* warm = t % kWarmRun ? &flow[k - 1] : nullptr;
+            const FlowResult* warm = t % run ? &flow[k - 1] : nullptr;
             flow[k] = solve_mass_flow(e0, e1, target[k], target[k + 1], params, warm);
             if (progress) {
               const std::lock_guard<std::mutex> lock(progress_mutex);

@@ -12,8 +12,9 @@
 namespace wc {
 
 // One layer over a clip: the velocity of every frame pair, solved with solve_mass_flow
-// (each pair warm-started from the previous one), and the heights rebuilt from it by eq. 3.40:
-// rebuilt[0] = target[0], rebuilt[t+1] = rebuild_height_step(rebuilt[t], u[t], v[t]).
+// (the fast solver cold-starts every pair, Jacobi warm-starts runs of 16), and the heights rebuilt
+// from it by eq. 3.40: rebuilt[0] = target[0], rebuilt[t+1] = rebuild_height_step(rebuilt[t], u[t],
+// v[t]).
 struct LayerFlow {
   std::vector<Field> u, v;      // T - 1 frame pairs: the flow from t to t+1
   std::vector<Field> rebuilt;   // T frames

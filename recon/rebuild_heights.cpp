@@ -24,18 +24,33 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
     throw Error("rebuild heights: base_depth and min_depth must be positive");
   const int w = h.width(), ht = h.height();
   const float h0 = params.base_depth, dmin = params.min_depth;
-  Field d(w, ht);
-  for (std::size_t i = 0; i < h.size(); ++i) d.data()[i] = std::max(h0 + h.data()[i], dmin);
-  const Field ux = central_dx(u), vy = central_dy(v);
+  // One pass, no temporaries: d, u_x and v_y are formed where they are read (the same float
+  // operations as a depth field, central_dx / central_dy and Field::sample).
+  const auto depth = [&](int x, int y) { return std::max(h0 + h(x, y), dmin); };
   Field out(w, ht);
   parallel_for(0, ht, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float *pu = u.row(y), *pv = v.row(y), *pd = d.row(y);
-      const float *dux = ux.row(y), *dvy = vy.row(y);
+      const float *pu = u.row(y), *pv = v.row(y), *ph = h.row(y);
+      const float *vn = v.row(std::max(y - 1, 0)), *vs = v.row(std::min(y + 1, ht - 1));
       float* o = out.row(y);
       for (int x = 0; x < w; ++x) {
-        const float dt = params.advection ? d.sample(float(x) - pu[x], float(y) - pv[x]) : pd[x];
-        o[x] = std::max(dt - dt * (dux[x] + dvy[x]), dmin) - h0;
+        const float ux = 0.5f * (pu[std::min(x + 1, w - 1)] - pu[std::max(x - 1, 0)]);
+        const float vy = 0.5f * (vs[x] - vn[x]);
+        float dt;
+        if (params.advection) {
+          // Bilinear sample of d at (x - u, y - v), clamp-to-edge (Field::sample).
+          const float sx = std::clamp(float(x) - pu[x], 0.0f, float(w - 1));
+          const float sy = std::clamp(float(y) - pv[x], 0.0f, float(ht - 1));
+          const int x0 = std::min(int(sx), w - 1), y0s = std::min(int(sy), ht - 1);
+          const int x1 = std::min(x0 + 1, w - 1), y1s = std::min(y0s + 1, ht - 1);
+          const float fx = sx - float(x0), fy = sy - float(y0s);
+          const float a = depth(x0, y0s) * (1 - fx) + depth(x1, y0s) * fx;
+          const float b = depth(x0, y1s) * (1 - fx) + depth(x1, y1s) * fx;
+          dt = a * (1 - fy) + b * fy;
+        } else {
+          dt = std::max(h0 + ph[x], dmin);
+        }
+        o[x] = std::max(dt - dt * (ux + vy), dmin) - h0;
       }
     }
   });

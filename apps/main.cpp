@@ -49,6 +49,16 @@ int main(int argc, char** argv) {
   wc::app::register_author(app);
 
   try {
+    // An empty value ("--frames ''", "--truth=") is an error, not the option left out.
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a.size() > 2 && a.rfind("--", 0) == 0 && a.back() == '=')
+        throw wc::UsageError(a.substr(0, a.size() - 1) + ": empty value");
+      if (a.empty())
+        throw wc::UsageError(i > 1 && argv[i - 1][0] == '-'
+                                 ? std::string(argv[i - 1]) + ": empty value"
+                                 : "argument " + std::to_string(i) + " is empty");
+    }
     // The first word that is not an option must be a verb (CLI11 would call it an extra).
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];

@@ -36,6 +36,7 @@ void register_author(CLI::App& app) {
     if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
     if (a.out.empty()) throw UsageError("-o: expected an output folder");
     const Scene scene = load_scene(a.scene);
+    check_output_spares_inputs(scene, a.out);
     const AuthorResult r = author_scene(scene, a.out, range, a.resume);
     std::printf("%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n", a.out.c_str(),
                 r.frames.first, r.frames.last, r.vertices, r.triangles, r.seconds);

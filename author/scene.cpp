@@ -10,6 +10,8 @@
 #include "author/operations.h"
 #include "author/subdivide.h"
 #include "core/error.h"
+#include "core/limits.h"
+#include "core/paths.h"
 
 namespace wc {
 
@@ -301,6 +303,22 @@ void parse_export(const JsonView& v, ExportSettings& e) {
   if (v.has("exr_resolution")) size2(v.at("exr_resolution"), e.exr_width, e.exr_height);
 }
 
+// Refuses a subdivision level or foam map size whose output would not fit in memory.
+void check_surface_memory(const JsonView& surface, const BaseGrid& g, const SurfaceSettings& s) {
+  const double k = std::ldexp(1.0, s.subdivision);
+  const double vertices = (k * (g.width - 1) + 1) * (k * (g.height - 1) + 1);
+  std::string need = memory_shortfall(vertices * kSubdividedBytesPerVertex);
+  if (!need.empty())
+    (surface.has("subdivision") ? surface.at("subdivision") : surface)
+        .fail("level " + std::to_string(s.subdivision) + " of a " + std::to_string(g.width) +
+              "x" + std::to_string(g.height) + " grid " + need);
+  // foam.####.exr: the map and its copy on the writer thread, in floats.
+  need = memory_shortfall(double(s.foam_width) * s.foam_height * 2 * sizeof(float));
+  if (!need.empty())
+    surface.at("foam").at("resolution").fail("a " + std::to_string(s.foam_width) + "x" +
+                                             std::to_string(s.foam_height) + " foam map " + need);
+}
+
 }  // namespace
 
 Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
@@ -320,6 +338,8 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   sources.build_all();
   parse_surface(v.at("surface"), sources, sc);
   sc.sources = sources.all();
+  sc.inputs = sources.patch_dirs();
+  sc.inputs.push_back(file);
   if (v.has("global_flow")) {
     sc.global_flow = vec2(v.at("global_flow"));
     if (sc.global_flow.x != 0 || sc.global_flow.y != 0)
@@ -353,8 +373,9 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
           "has " + std::to_string(sc.surface.foam_layers[k].source->frames()) +
           " frames, the scene needs " + std::to_string(sc.frames.last));
   // The base is built here once so a base that cannot carry the grid fails at load time.
-  (void)make_base_grid(sc.surface.base, src.width(), src.height(),
-                       file.string() + ": surface.base");
+  const BaseGrid grid =
+      make_base_grid(sc.surface.base, src.width(), src.height(), file.string() + ": surface.base");
+  check_surface_memory(v.at("surface"), grid, sc.surface);
   if (v.has("objects")) {
     const JsonView objs = v.at("objects");
     std::set<std::string> names;
@@ -362,6 +383,7 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
       ObjectSpec o = parse_object(objs.at(k), k, dir, sc);
       if (!names.insert(o.name).second)
         objs.at(k).at("name").fail("'" + o.name + "' is used twice");
+      sc.inputs.push_back(o.model);
       sc.objects.push_back(std::move(o));
     }
   }
@@ -375,7 +397,12 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   if (v.has("environment")) parse_environment(v.at("environment"), dir, sc.environment);
   if (v.has("render")) parse_render(v.at("render"), sc.render);
   if (v.has("export")) parse_export(v.at("export"), sc.export_settings);
+  if (!sc.environment.hdri.empty()) sc.inputs.push_back(sc.environment.hdri);
   return sc;
+}
+
+void check_output_spares_inputs(const Scene& scene, const fs::path& out) {
+  for (const fs::path& in : scene.inputs) check_output_spares_input(out, in);
 }
 
 Scene load_scene(const fs::path& file) {

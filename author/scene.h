@@ -20,6 +20,15 @@
 
 namespace wc {
 
+// Memory estimates (core/limits.h) checked when a scene loads. A source's frame: five float
+// channels for the frame, a scratch copy, the cached mean and standard deviation, and the
+// double sums of the statistics pass (24 floats a pixel).
+inline constexpr double kSourceBytesPerPixel = 24 * sizeof(float);
+// A vertex of the subdivided surface: the mesh twice (built and being written: 12 floats a
+// vertex, 2 triangles of 3 indices) and OpenSubdiv's refined topology and primvars; measured
+// ~510 bytes (peak RSS of level 4 on a 100x100 patch, 2.5M vertices), with a margin.
+inline constexpr double kSubdividedBytesPerVertex = 560;
+
 struct FoamLayer {
   PatchSourcePtr source;  // its foam channel, sampled at the surface's (s,t)
   double opacity = 1.0;
@@ -98,7 +107,12 @@ struct Scene {
   EnvironmentSettings environment;
   RenderSettings render;
   ExportSettings export_settings;
+  std::vector<std::filesystem::path> inputs;  // every file and patch folder it reads
 };
+
+// Throws when writing (replacing) the output folder `out` would delete or overwrite one of
+// the scene's inputs (a patch, the scene file, a model): "-o p/lake: is or contains...".
+void check_output_spares_inputs(const Scene& scene, const std::filesystem::path& out);
 
 // Reads and checks a scene file; opens (lazily) every patch it names. Errors: wc::Error
 // naming "<file>: <field path>: <what>".
@@ -117,10 +131,14 @@ class SourceBuilder {
   PatchSourcePtr ref(const JsonView& v);
   PatchSourcePtr named(const std::string& name, const JsonView& where);
   const std::map<std::string, PatchSourcePtr>& all() const { return built_; }
+  const std::vector<std::filesystem::path>& patch_dirs() const { return patch_dirs_; }
   void build_all();
 
  private:
-  PatchSourcePtr build(const JsonView& def);
+  PatchSourcePtr build(const JsonView& def);     // build_op and a memory check
+  PatchSourcePtr build_op(const JsonView& def);  // the operation itself
+  PatchSourcePtr open(const JsonView& path_view);  // a patch folder, remembered
+  std::vector<std::filesystem::path> patch_dirs_;
   std::unique_ptr<JsonView> sources_;
   std::filesystem::path dir_;
   std::map<std::string, PatchSourcePtr> built_;

@@ -9,6 +9,7 @@
 #include "author/operations.h"
 #include "author/scene.h"
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace wc {
 
@@ -86,6 +87,14 @@ PatchSourcePtr guarded(const JsonView& def, F make) {
   }
 }
 
+// A frame of every source may be computed and cached with its statistics: refused, before
+// any is (and before an operation that makes large frames is built), when that would not
+// fit in memory (an extend to 32768x32768...).
+void check_frame_memory(const JsonView& def, double w, double h) {
+  const std::string need = memory_shortfall(w * h * kSourceBytesPerPixel);
+  if (!need.empty()) def.fail("a " + num(w) + "x" + num(h) + " frame " + need);
+}
+
 Vec2d pair_of(const JsonView& v) {
   if (v.size() != 2) v.fail("expected [x, y]");
   return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number()};
@@ -93,13 +102,25 @@ Vec2d pair_of(const JsonView& v) {
 
 }  // namespace
 
+PatchSourcePtr SourceBuilder::open(const JsonView& path_view) {
+  PatchSourcePtr s = open_patch(path_view, dir_);
+  patch_dirs_.push_back(dir_ / path_view.string());
+  return s;
+}
+
 PatchSourcePtr SourceBuilder::build(const JsonView& def) {
-  if (def.raw().is_string()) return open_patch(def, dir_);  // shorthand: a patch path
+  PatchSourcePtr s = build_op(def);
+  check_frame_memory(def, s->width(), s->height());
+  return s;
+}
+
+PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
+  if (def.raw().is_string()) return open(def);  // shorthand: a patch path
   def.expect_object();
   const std::string op = def.at("op").string();
   if (op == "patch") {
     def.allow_keys({"op", "path"});
-    return open_patch(def.at("path"), dir_);
+    return open(def.at("path"));
   }
   if (op == "crop") {
     def.allow_keys({"op", "input", "x", "y", "width", "height", "first_frame", "frames"});
@@ -119,6 +140,7 @@ PatchSourcePtr SourceBuilder::build(const JsonView& def) {
     const double sx = def.has("x") ? def.at("x").number(1e-3, 1e3) : 1.0;
     const double sy = def.has("y") ? def.at("y").number(1e-3, 1e3) : 1.0;
     const double st = def.has("time") ? def.at("time").number(1e-3, 1e3) : 1.0;
+    check_frame_memory(def, std::round(in->width() * sx), std::round(in->height() * sy));
     return guarded(def, [&] { return make_stretch(in, sx, sy, st); });
   }
   if (op == "loop") {
@@ -133,6 +155,7 @@ PatchSourcePtr SourceBuilder::build(const JsonView& def) {
     PatchSourcePtr in = ref(def.at("input"));
     const int w = def.at("width").integer(1, 1 << 15);
     const int h = def.at("height").integer(1, 1 << 15);
+    check_frame_memory(def, w, h);
     const int limit = std::min(in->width(), in->height()) - 1;
     if (limit < 1) def.at("input").fail("too small to tile");
     const int ov = def.at("overlap").integer(1, limit);

@@ -3,6 +3,9 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cctype>
+#include <string>
 #include <system_error>
 
 #include "core/atomic_file.h"
@@ -16,8 +19,22 @@ Field read_grey_image(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error(path.string() + ": is a folder, expected an image");
-  auto in = OIIO::ImageInput::open(path.string());
+  // The reader is picked by the file's extension (or its contents) but not opened yet:
+  // OpenImageIO's FFmpeg reader would take a video as an image, and crashes closing some
+  // (a 2x2 AVI: found by the bad-input matrix), so movies are refused before it opens them.
+  auto in = OIIO::ImageInput::create(path.string(), /*do_open=*/false);
   if (!in) {
+    OIIO::geterror();
+    throw Error(path.string() + ": not a readable image");
+  }
+  std::string format = in->format_name();
+  std::transform(format.begin(), format.end(), format.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (format.find("ffmpeg") != std::string::npos || format.find("movie") != std::string::npos)
+    throw Error(path.string() + ": is a video, expected an image (recon reads videos)");
+  OIIO::ImageSpec opened;
+  if (!in->open(path.string(), opened)) {
+    in->geterror();
     OIIO::geterror();
     throw Error(path.string() + ": not a readable image");
   }
@@ -45,6 +62,11 @@ Field read_grey_image(const std::filesystem::path& path) {
       const float* p = &buf[(std::size_t(y) * w + x) * nc];
       f(x, y) = nc >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
     }
+  // Float images (EXR, TIFF...) may hold NaN or Inf: refused, the pixel named.
+  const auto bad = first_non_finite(f);
+  if (bad >= 0)
+    throw Error(path.string() + ": non-finite value at pixel (" + std::to_string(bad % w) + "," +
+                std::to_string(bad / w) + ")");
   return f;
 }
 
@@ -64,7 +86,11 @@ void write_rgb_image(const std::filesystem::path& path, const RgbImage& img) {
 
 void write_float_exr(const std::filesystem::path& path, const Field& f, const char* channel) {
   AtomicFile out(path);
-  write_exr(out.temp(), {{channel, &f, ChannelType::Float}});
+  try {
+    write_exr(out.temp(), {{channel, &f, ChannelType::Float}});
+  } catch (const Error&) {  // names the temporary: name the output instead
+    throw Error(path.string() + ": cannot write EXR");
+  }
   out.commit();
 }
 

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/exr_io.h"
 #include "core/frame_range.h"
+#include "core/limits.h"
 
 namespace wc {
 
@@ -105,6 +106,10 @@ PatchReader::PatchReader(const fs::path& dir) : dir_(dir) {
     throw Error(dir.string() + ": not a patch folder (expected a folder with patch.json)");
   const fs::path meta = dir / "patch.json";
   info_ = patch_info_from_json(read_json_file(meta), meta.string());
+  // A frame and its EXR read buffer, before any is read (patch.json may claim 32768x32768).
+  check_memory(meta.string() + ": a " + std::to_string(info_.width) + "x" +
+                   std::to_string(info_.height) + " frame",
+               double(info_.width) * info_.height * kPatchFrameBytesPerPixel);
   for (int t : {1, info_.frames})
     if (!fs::is_regular_file(patch_frame_path(dir, t), ec))
       throw Error(patch_frame_path(dir, t).string() + ": missing (patch.json says " +

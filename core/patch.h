@@ -22,6 +22,10 @@ struct PatchFrame {
   int rows() const { return height.height(); }
 };
 
+// Bytes a reader needs per pixel of a frame: five float channels, twice (the frame and the
+// buffer it is read into).
+inline constexpr double kPatchFrameBytesPerPixel = 2 * 5 * sizeof(float);
+
 struct PatchInfo {
   int width = 0, height = 0, frames = 0;
   double fps = 25.0;

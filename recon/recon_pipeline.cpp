@@ -30,6 +30,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/limits.h"
+#include "core/paths.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
@@ -92,6 +94,33 @@ struct FrameGeometry {
   }
 };
 
+// The clip is held whole (heights, luminance, input bytes, velocities and heights of every
+// frame, and the solver's work per frame): refused before decoding when that would not fit
+// (core/limits.h). The frame count is --frames' or the container's (unknown: not checked).
+// Per pixel and frame: SFS heights, luminance, velocity u, v and rebuilt heights (floats),
+// the 8-bit input, and the flow solver's per-frame fields (measured peak ~32 bytes).
+constexpr double kReconBytesPerPixelFrame = 32;
+
+void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {
+  const int reported = video.info().reported_frames;
+  int n = opt.frames ? opt.frames->count() : reported;
+  if (reported > 0 && n > reported) n = reported;  // a range past the end is refused later
+  if (n <= 0) return;
+  const double bytes = double(g.width) * g.height * (kReconBytesPerPixelFrame * n + 256.0);
+  const std::string need = memory_shortfall(bytes);
+  if (need.empty()) return;
+  const std::string what =
+      "recon of " + std::to_string(n) + " frames at " + size_text(g.width, g.height) + " " + need;
+  if (opt.rectify)
+    throw UsageError("--rectify-size " + std::to_string(g.width) + "," + std::to_string(g.height) +
+                     ": " + what);
+  if (opt.roi)
+    throw UsageError("--roi " + std::to_string(opt.roi->x) + "," + std::to_string(opt.roi->y) +
+                     "," + std::to_string(opt.roi->w) + "," + std::to_string(opt.roi->h) + ": " +
+                     what);
+  throw Error(video.path().string() + ": " + what + "; give fewer --frames or a smaller --roi");
+}
+
 FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video) {
   const VideoInfo& vi = video.info();
   if (vi.width < kMinReconSize || vi.height < kMinReconSize)
@@ -112,6 +141,7 @@ FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video) {
     g.width = opt.rectify->width;
     g.height = opt.rectify->height;
   }
+  check_clip_memory(opt, video, g);
   return g;
 }
 
@@ -427,6 +457,8 @@ void check_recon_options(const ReconOptions& o) {
   const auto finite = [](double v) { return std::isfinite(v); };
   if (o.video.empty()) throw UsageError("VIDEO: no video given");
   if (o.output.empty()) throw UsageError("-o: no output patch folder given");
+  check_output_spares_input(o.output, o.video);
+  if (!o.foam_mask.empty()) check_output_spares_input(o.output, o.foam_mask);
   if (o.roi && o.rectify)
     throw UsageError(
         "--rectify: cannot be combined with --roi (the quad already selects the region; give "

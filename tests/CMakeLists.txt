@@ -8,3 +8,14 @@ foreach(t ${cli_tests})
     ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
     TIMEOUT 600)
 endforeach()
+
+# The bad-input matrix (tests/bad_input/*.sh, docs/reliability.md): each script a CTest test
+# bad_input.<script>, with the same environment as the CLI tests.
+file(GLOB bad_input_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.sh)
+foreach(t ${bad_input_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME bad_input.${n} COMMAND bash ${t})
+  set_tests_properties(bad_input.${n} PROPERTIES
+    ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
+    TIMEOUT 900)
+endforeach()

@@ -88,6 +88,31 @@ std::vector<Tap> taps(int fine, int coarse, bool split) {
   return t;
 }
 
+// The row taps inverted for the restriction c = Pᵀ f: coarse position c gathers w[k] f[q[k]]
+// for k < n, in increasing q (the order a scatter over q would add them, so the sums are the
+// same floats); a gather has no store-to-load chains and runs ~2x faster than the scatter.
+struct Gather {
+  static constexpr int kMax = 8;
+  int n = 0;
+  int q[kMax];
+  float w[kMax];
+};
+std::vector<Gather> invert_taps(const std::vector<Tap>& t, int coarse) {
+  std::vector<Gather> g(static_cast<std::size_t>(coarse));
+  const auto add = [&](int c, int q, float w) {
+    Gather& e = g[std::size_t(c)];
+    if (e.n == Gather::kMax) throw Error("internal: multigrid restriction with too many taps");
+    e.q[e.n] = q;
+    e.w[e.n] = w;
+    ++e.n;
+  };
+  for (std::size_t q = 0; q < t.size(); ++q) {
+    add(t[q].i0, int(q), t[q].w0);
+    add(t[q].i1, int(q), t[q].w1);
+  }
+  return g;
+}
+
 // Dense solve of the coarsest level: the matrix probed column by column.
 class DenseLevel {
  public:
@@ -137,6 +162,7 @@ struct MultigridLevel {
   FlowSystem sys;
   Field eu, ev, gu, gv, ru, rv, tmp;
   std::vector<Tap> tx, ty;
+  std::vector<Gather> gx;  // tx inverted: the fine positions each coarse position gathers
   double weight = 1;
 };
 
@@ -161,6 +187,7 @@ class MultigridWorkspace {
       L.weight = double(w) * h / (double(fine.width) * fine.height);
       if (w * h <= std::max(p.coarsest_pixels, 1) || (w == 1 && h == 1)) break;
       L.tx = taps(w, (w + 1) / 2, true);
+      L.gx = invert_taps(L.tx, (w + 1) / 2);
       L.ty = taps(h, (h + 1) / 2, false);
       ensure(L.tmp, (w + 1) / 2, h);
     }
@@ -232,16 +259,16 @@ class MultigridWorkspace {
 
   // c = Pᵀ f / 4 (P: bilinear prolongation from the coarser level).
   static void restrict_transpose(MultigridLevel& L, const Field& f, Field& c) {
-    const int w = f.width(), h = f.height(), cw = L.tmp.width(), ch = (h + 1) / 2;
+    const int h = f.height(), cw = L.tmp.width(), ch = (h + 1) / 2;
     parallel_for(0, h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         const float* in = f.row(y);
         float* t = L.tmp.row(y);
-        std::fill(t, t + cw, 0.0f);
-        for (int q = 0; q < w; ++q) {
-          const Tap& k = L.tx[std::size_t(q)];
-          t[k.i0] += k.w0 * in[q];
-          t[k.i1] += k.w1 * in[q];
+        for (int i = 0; i < cw; ++i) {
+          const Gather& g = L.gx[std::size_t(i)];
+          float sum = 0.0f;
+          for (int k = 0; k < g.n; ++k) sum += g.w[k] * in[g.q[k]];
+          t[i] = sum;
         }
       }
     });

@@ -18,6 +18,7 @@
 #include <limits>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -39,6 +40,14 @@ void check_clip(const std::vector<Field>& frames, const char* what) {
 // a += s * b.
 void add_scaled(Field& a, const Field& b, float s) {
   for (std::size_t i = 0; i < a.size(); ++i) a.data()[i] += s * b.data()[i];
+}
+
+// Eq. 3.46 for the heights a + b (the sum add_scaled forms), without forming it.
+double height_error_of_sum(const Field& sfs, const Field& a, const Field& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < sfs.size(); ++i)
+    sum += std::abs(double(sfs.data()[i]) - double(a.data()[i] + 1.0f * b.data()[i]));
+  return sum / double(sfs.size());
 }
 
 Field difference(const Field& a, const Field& b) {
@@ -129,11 +138,37 @@ Field upsample(const Field& coarse, int w, int h) {
     throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
                 std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
                 std::to_string(h));
+  // Separable, with the taps of Field::sample (clamped, x0 = floor, fx = x - x0) computed once
+  // per column and row: the rows are interpolated first and then combined, the same float
+  // operations in the same order as coarse.sample(x/2 - 1/4, y/2 - 1/4).
+  struct Tap {
+    int i0, i1;
+    float f;
+  };
+  const auto taps = [](int fine, int n) {
+    std::vector<Tap> t(static_cast<std::size_t>(fine));
+    for (int i = 0; i < fine; ++i) {
+      const float c = std::clamp(0.5f * float(i) - 0.25f, 0.0f, float(n - 1));
+      const int i0 = std::min(int(c), n - 1);
+      t[std::size_t(i)] = {i0, std::min(i0 + 1, n - 1), c - float(i0)};
+    }
+    return t;
+  };
+  const std::vector<Tap> tx = taps(w, coarse.width()), ty = taps(h, coarse.height());
   Field f(w, h);
   parallel_for(0, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x)
-        f(x, y) = coarse.sample(0.5f * float(x) - 0.25f, 0.5f * float(y) - 0.25f);
+    std::vector<float> a(static_cast<std::size_t>(w)), b(static_cast<std::size_t>(w));
+    for (int y = y0; y < y1; ++y) {
+      const Tap& k = ty[std::size_t(y)];
+      const float *c0 = coarse.row(k.i0), *c1 = coarse.row(k.i1);
+      for (int x = 0; x < w; ++x) {
+        const Tap& t = tx[std::size_t(x)];
+        a[std::size_t(x)] = c0[t.i0] * (1 - t.f) + c0[t.i1] * t.f;
+        b[std::size_t(x)] = c1[t.i0] * (1 - t.f) + c1[t.i1] * t.f;
+      }
+      float* o = f.row(y);
+      for (int x = 0; x < w; ++x) o[x] = a[std::size_t(x)] * (1 - k.f) + b[std::size_t(x)] * k.f;
+    }
   });
   return f;
 }
@@ -164,9 +199,7 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
       if (layer == 0) {
         ed += height_error(sfs[t], L.rebuilt[t]);
       } else {
-        Field height = r.height[t];
-        add_scaled(height, to_full(L.rebuilt[t], layer, sizes), 1.0f);
-        ed += height_error(sfs[t], height);
+        ed += height_error_of_sum(sfs[t], r.height[t], to_full(L.rebuilt[t], layer, sizes));
       }
     }
     ed /= double(frames - 1);

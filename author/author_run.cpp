@@ -122,8 +122,11 @@ Json resume_key(const Scene& scene, const FrameRange& range) {
   for (const auto& [name, src] : scene.sources)
     if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
       patches[name] = text_hash(patch_info_to_json(disk->info()).dump());
+  // A scene parsed from JSON in memory (tests) has no file to hash.
+  std::error_code ec;
+  const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
   return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
-          {"scene_content", file_hash(scene.file)},
+          {"scene_content", content},
           {"frames", Json::array({range.first, range.last})},
           {"patches", patches},
           {"program", program_identity()}};

@@ -131,7 +131,8 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
   if (lock_fd_ < 0)
     throw Error(dir_.string() + ": cannot open the output folder (" +
                 std::error_code(errno, std::generic_category()).message() + ")");
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+  // A file system without locks (ENOLCK, EINVAL) is used unlocked.
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
     release();
     throw Error(target_.string() + ": another watercast is writing it (" + dir_.string() + ")");
   }

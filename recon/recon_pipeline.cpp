@@ -384,8 +384,8 @@ Json parameters_json(const ReconOptions& opt, const HeightRange& range) {
 
 Json timings_json(const ReconTimings& t) {
   return {{"decode", t.decode},     {"sfs", t.sfs},         {"normalise", t.normalise},
-          {"velocity", t.velocity}, {"compare", t.compare}, {"write", t.write},
-          {"total", t.total}};
+          {"velocity", t.velocity}, {"compare", t.compare}, {"checkpoint", t.checkpoint},
+          {"write", t.write},       {"total", t.total}};
 }
 
 // Decode + SFS, the clip-wide normalisation, the velocities and --compare: everything the
@@ -510,7 +510,9 @@ ReconReport run_recon(const ReconOptions& opt) {
     st = clip_stages(video, geo, opt, name, tm);
     tm.total = seconds_since(t0);
     st.meta["stage_seconds"] = timings_json(tm);
+    const auto tc = Clock::now();
     write_recon_checkpoint(out.state_path("clip"), st);
+    tm.checkpoint = seconds_since(tc);
   }
   const int n = st.frames();
   const FrameRange range{st.meta.at("frames").at(0).get<int>(),

@@ -48,6 +48,7 @@ struct ReconTimings {
   double velocity = 0;  // the chosen method, heights rebuilt from the velocities
   double compare = 0;   // the other methods of --compare
   double write = 0;     // foam and the frame EXRs
+  double checkpoint = 0;  // saving the clip-wide stages for --resume (0 in a resumed run)
   double total = 0;
 };
 

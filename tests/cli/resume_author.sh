@@ -2,7 +2,8 @@
 # middle leaves only complete files (and hidden temporaries) in .OUT.partial; rerun with
 # --resume it gives output identical to an uninterrupted run (every file compared with cmp;
 # author.json after removing its wall-clock "seconds"). A scene with temporal statistics
-# (loop, blend), random start frames (extend) and objects (a floating duck, an anchored reed).
+# (loop, blend), random start frames (extend) and objects (a floating duck, an anchored reed),
+# and the same without objects.
 # Also: --resume after the scene changed is refused and keeps the partial folder; --resume
 # with nothing to resume just runs; a run without --resume discards a stale partial folder.
 . "$(dirname "$0")/lib.bash"
@@ -34,7 +35,7 @@ n=$(frame_files "$T/ref")
 [ "$n" = 40 ] && ok "40 frames" || bad "$n frames in the reference"
 
 # Killed in the middle (polled: retried when the run was too quick to catch).
-if kill_midway "$T/out" 40 frame_files -- "$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 3-42 --quiet; then
+if kill_midway "$T/out" 40 'surface.*.ply' -- "$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 3-42 --quiet; then
   ok "killed with $KILLED_AT of 40 frames written"
   check_partial "$T/out" "$T/ref"
   "$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 3-42 --quiet --resume >/dev/null 2>"$T/err" &&
@@ -46,8 +47,22 @@ else
   bad "could not kill the run mid-way"
 fi
 
+# A scene without objects: the resumed run skips the done frames without reading them.
+sed 's/"objects": \[.*/"objects": []/; /"root": \[50, 30\]/d' "$T/scene.json" >"$T/plain.json"
+"$WATERCAST" author "$T/plain.json" -o "$T/plain_ref" --frames 3-42 --quiet >/dev/null 2>"$T/err" ||
+  bad "plain reference: $(cat "$T/err")"
+if kill_midway "$T/plain" 40 'surface.*.ply' -- "$WATERCAST" author "$T/plain.json" -o "$T/plain" --frames 3-42 --quiet; then
+  check_partial "$T/plain" "$T/plain_ref"
+  "$WATERCAST" author "$T/plain.json" -o "$T/plain" --frames 3-42 --quiet --resume >/dev/null 2>"$T/err" ||
+    bad "plain --resume: $(cat "$T/err")"
+  same_output "$T/plain_ref" "$T/plain"
+  kept_check "$T/plain"
+else
+  bad "could not kill the run without objects mid-way"
+fi
+
 # --resume after the scene changed: refused (exit 1, one line), the partial folder kept.
-if kill_midway "$T/chg" 40 frame_files -- "$WATERCAST" author "$T/scene.json" -o "$T/chg" --frames 3-42 --quiet; then
+if kill_midway "$T/chg" 40 'surface.*.ply' -- "$WATERCAST" author "$T/scene.json" -o "$T/chg" --frames 3-42 --quiet; then
   sed 's/"seed": 7/"seed": 8/' "$T/scene.json" >"$T/scene2.json" && cp "$T/scene2.json" "$T/scene.json"
   expect_error 1 "inputs changed since the interrupted run (scene_content)" -- "$WATERCAST" author "$T/scene.json" -o "$T/chg" --frames 3-42 --quiet --resume
   [ -d "$(partial "$T/chg")" ] && ok "the refused resume keeps the partial folder" || bad "partial folder gone"

@@ -3,16 +3,27 @@
 # partial OUT: the folder a run of OUT builds (core/resume_dir.h).
 partial() { echo "$(dirname "$1")/.$(basename "$1").partial"; }
 
-# kill_midway OUT N COUNT -- program args...: runs the program (not a shell function: the
-# kill must reach the process itself) in the background and kills it
-# with kill -9 as soon as COUNT (a function: COUNT DIR prints how many frame files DIR has)
-# finds at least a third but not all of the N frames in OUT's partial folder. Retried (up to
-# 5 runs) when the run finishes before it is caught. Sets KILLED_AT to the frames found after
-# the kill and KEPT to one complete frame file's inode (a resumed run must not rewrite it).
+# count_files DIR GLOB: sets COUNT to the number of files DIR/GLOB (no process started, so
+# polling does not steal the CPU from the run it watches).
+count_files() {
+  local had f
+  had=$(shopt -p nullglob)
+  shopt -s nullglob
+  f=("$1"/$2)
+  COUNT=${#f[@]}
+  eval "$had"
+}
+
+# kill_midway OUT N GLOB -- program args...: runs the program (not a shell function: the
+# kill must reach the process itself) in the background and kills it with kill -9 as soon as
+# at least a third but not all of the N frame files GLOB are in OUT's partial folder. Retried
+# (up to 5 runs) when the run finishes before it is caught. Sets KILLED_AT to the frames
+# found after the kill and KEPT to one complete frame file's inode (a resumed run must not
+# rewrite it).
 kill_midway() {
-  local out=$1 n=$2 count=$3
+  local out=$1 n=$2 glob=$3
   shift 4
-  local p try c pid min=$((n / 3))
+  local p try pid min=$((n / 3))
   [ "$min" -ge 1 ] || min=1
   p=$(partial "$out")
   for try in 1 2 3 4 5; do
@@ -20,17 +31,18 @@ kill_midway() {
     "$@" >/dev/null 2>&1 &
     pid=$!
     while kill -0 "$pid" 2>/dev/null; do
-      c=$("$count" "$p")
-      if [ "$c" -ge "$min" ] && [ "$c" -lt "$n" ]; then
+      count_files "$p" "$glob"
+      if [ "$COUNT" -ge "$min" ] && [ "$COUNT" -lt "$n" ]; then
         kill -9 "$pid"
         wait "$pid" 2>/dev/null
-        KILLED_AT=$("$count" "$p")
-        KEPT_FILE=$(ls "$p" | grep -v '^\.' | head -1)
+        count_files "$p" "$glob"
+        KILLED_AT=$COUNT
+        KEPT_FILE=$(cd "$p" && ls $glob | head -1)
         KEPT=$(stat -c %i "$p/$KEPT_FILE")
         [ ! -e "$out" ] && return 0
         break  # finished between the count and the kill
       fi
-      sleep 0.01
+      sleep 0.02
     done
     wait "$pid" 2>/dev/null
   done

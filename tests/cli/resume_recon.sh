@@ -9,17 +9,17 @@
 . "$(dirname "$0")/resume_lib.bash"
 
 video="$SHARED_DATA/video/lake_ripples_100x100.mp4"
-args=(--frames 1-48 --compare)
+args=(--frames 1-36 --compare)
 frame_files() { ls "$1" 2>/dev/null | grep -c '^frame\.[0-9]*\.exr$'; }
 recon=("$WATERCAST" --quiet recon)  # an array, not a function: kill -9 must reach the program
 
 "${recon[@]}" "$video" -o "$T/ref" "${args[@]}" 2>"$T/err" && ok "uninterrupted run" ||
   { bad "reference run: $(cat "$T/err")"; finish; }
 n=$(frame_files "$T/ref")
-[ "$n" = 48 ] && ok "48 frames" || bad "$n frames in the reference"
+[ "$n" = 36 ] && ok "36 frames" || bad "$n frames in the reference"
 
-if kill_midway "$T/out" 48 frame_files -- "${recon[@]}" "$video" -o "$T/out" "${args[@]}"; then
-  ok "killed with $KILLED_AT of 48 frames written"
+if kill_midway "$T/out" 36 'frame.*.exr' -- "${recon[@]}" "$video" -o "$T/out" "${args[@]}"; then
+  ok "killed with $KILLED_AT of 36 frames written"
   [ -f "$(partial "$T/out")/.resume.clip" ] && ok "checkpoint of the clip-wide stages" ||
     bad "no checkpoint in the partial folder"
   check_partial "$T/out" "$T/ref"
@@ -50,7 +50,7 @@ else
 fi
 
 # Changed inputs: refused (exit 1, one line), the partial folder kept.
-if kill_midway "$T/chg" 48 frame_files -- "${recon[@]}" "$video" -o "$T/chg" "${args[@]}"; then
+if kill_midway "$T/chg" 36 'frame.*.exr' -- "${recon[@]}" "$video" -o "$T/chg" "${args[@]}"; then
   expect_error 1 "(sigma)" -- "${recon[@]}" "$video" -o "$T/chg" "${args[@]}" --sigma 1.5 --resume
   expect_error 1 "(method)" -- "${recon[@]}" "$video" -o "$T/chg" "${args[@]}" --method basic --resume
   cp "$video" "$T/other.mp4"

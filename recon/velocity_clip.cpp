@@ -6,8 +6,9 @@
 //   horn-schunck, nakajima - the baselines of Section 3.6 (velocities from the brightness
 //                frames only), heights rebuilt by eq. 3.40.
 // Heights: frame 1 is the SFS frame, later frames are rebuilt frame by frame; ED (eq. 3.46)
-// per frame against the SFS heights. Each frame's solve starts from the previous frame's
-// velocity. The velocity of the last frame repeats the one before (docs/formats.md).
+// per frame against the SFS heights. The fast solver starts each frame pair from zero velocity,
+// Jacobi from the previous pair's (recon/multilayer.cpp, solve_layer). The velocity of the last
+// frame repeats the one before (docs/formats.md).
 #include "recon/velocity_clip.h"
 
 #include <chrono>

@@ -259,16 +259,34 @@ class MultigridWorkspace {
 
   // c = Pᵀ f / 4 (P: bilinear prolongation from the coarser level).
   static void restrict_transpose(MultigridLevel& L, const Field& f, Field& c) {
-    const int h = f.height(), cw = L.tmp.width(), ch = (h + 1) / 2;
+    const int w = f.width(), h = f.height(), cw = L.tmp.width(), ch = (h + 1) / 2;
+    // Coarse column i (natural) gathers the fine columns 2i-1..2i+2 with weights ¼ ¾ ¾ ¼; away
+    // from the borders (1 <= i <= (w-3)/2) that is written out, in the gather's order (fine
+    // positions increasing: even columns 2i, 2i+2, then odd 2i-1, 2i+1), so the sums are the
+    // same floats, and the loops over even and odd i vectorise. The border columns gather.
+    const int ne = (w + 1) / 2, cne = (cw + 1) / 2, lo = 1, hi = (w - 3) / 2;
+    const int je0 = (lo + 1) / 2, je1 = hi >= 0 ? hi / 2 + 1 : 0;  // even i = 2j interior
+    const int jo0 = 0, jo1 = hi >= 1 ? (hi - 1) / 2 + 1 : 0;       // odd i = 2j + 1 interior
     parallel_for(0, h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
-        const float* in = f.row(y);
-        float* t = L.tmp.row(y);
+        const float* __restrict in = f.row(y);
+        const float* __restrict od = in + ne;
+        float* __restrict t = L.tmp.row(y);
         for (int i = 0; i < cw; ++i) {
-          const Gather& g = L.gx[std::size_t(i)];
+          if (i >= lo && i <= hi) continue;
+          const int p = split_pos(i, cw);
+          const Gather& g = L.gx[std::size_t(p)];
           float sum = 0.0f;
           for (int k = 0; k < g.n; ++k) sum += g.w[k] * in[g.q[k]];
-          t[i] = sum;
+          t[p] = sum;
+        }
+        for (int j = je0; j < je1; ++j) {
+          const int i = 2 * j;
+          t[j] = 0.75f * in[i] + 0.25f * in[i + 1] + 0.25f * od[i - 1] + 0.75f * od[i];
+        }
+        for (int j = jo0; j < jo1; ++j) {
+          const int i = 2 * j + 1;
+          t[cne + j] = 0.75f * in[i] + 0.25f * in[i + 1] + 0.25f * od[i - 1] + 0.75f * od[i];
         }
       }
     });

@@ -15,11 +15,18 @@ need_tools() {
   command -v ffmpeg >/dev/null || { echo "skipped: ffmpeg is not installed"; exit 0; }
 }
 
-# Runs a case and then checks that the scratch folder holds no temporary or partial output.
-# bad_case CODE PATTERN -- command...
+# Runs a case (expect_error) and then checks that nothing new appeared in the scratch folder:
+# no output, no temporary, no partial folder. bad_case CODE PATTERN -- command...
+listing() { find "$T" -mindepth 1 ! -name .stdout ! -name .stderr | sort; }
 bad_case() {
+  local before after
+  before=$(listing)
   expect_error "$@"
-  no_leftovers "$T"
+  after=$(listing)
+  if [ "$before" != "$after" ]; then
+    bad "$* : left behind: $(comm -13 <(echo "$before") <(echo "$after") | head -3 | tr '\n' ' ')"
+    comm -13 <(echo "$before") <(echo "$after") | xargs -r rm -rf
+  fi
 }
 
 # The damaged videos of scripts/make-bad-videos in $T/v, and a folder $T/v/dir.mp4.

@@ -2,16 +2,21 @@
 # replays its seed corpus and kept crashers (tests/fuzz/corpus/<target>/). With
 # -DWATERCAST_FUZZ=ON and clang, real libFuzzer binaries <target>_fuzzer are built
 # (scripts/fuzz runs them).
-set(fuzz_targets patch_json patch_frame)
+# Targets and the libraries each needs (scene_json: the scene parser in author/).
+set(fuzz_targets patch_json patch_frame scene_json)
+set(fuzz_libs_patch_json watercast_core)
+set(fuzz_libs_patch_frame watercast_core)
+set(fuzz_libs_scene_json watercast_author watercast_core)
 foreach(t ${fuzz_targets})
   if(WATERCAST_FUZZ)
     add_executable(${t}_fuzzer ${t}_fuzz.cpp)
     target_compile_options(${t}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${t}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${t}_fuzzer PRIVATE watercast_core)
+    target_link_libraries(${t}_fuzzer PRIVATE ${fuzz_libs_${t}})
+    target_include_directories(${t}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
   endif()
   add_executable(${t}_replay ${t}_fuzz.cpp replay_main.cpp)
-  target_link_libraries(${t}_replay PRIVATE watercast_core)
+  target_link_libraries(${t}_replay PRIVATE ${fuzz_libs_${t}})
   target_include_directories(${t}_replay PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME fuzz_replay.${t} COMMAND ${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
 endforeach()

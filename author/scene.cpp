@@ -310,13 +310,15 @@ void check_surface_memory(const JsonView& surface, const BaseGrid& g, const Surf
   std::string need = memory_shortfall(vertices * kSubdividedBytesPerVertex);
   if (!need.empty())
     (surface.has("subdivision") ? surface.at("subdivision") : surface)
-        .fail("level " + std::to_string(s.subdivision) + " of a " + std::to_string(g.width) +
-              "x" + std::to_string(g.height) + " grid " + need);
+        .fail("level " + std::to_string(s.subdivision) + " of a " + std::to_string(g.width) + "x" +
+              std::to_string(g.height) + " grid " + need);
   // foam.####.exr: the map and its copy on the writer thread, in floats.
   need = memory_shortfall(double(s.foam_width) * s.foam_height * 2 * sizeof(float));
   if (!need.empty())
-    surface.at("foam").at("resolution").fail("a " + std::to_string(s.foam_width) + "x" +
-                                             std::to_string(s.foam_height) + " foam map " + need);
+    surface.at("foam")
+        .at("resolution")
+        .fail("a " + std::to_string(s.foam_width) + "x" + std::to_string(s.foam_height) +
+              " foam map " + need);
 }
 
 }  // namespace

@@ -135,8 +135,8 @@ class SourceBuilder {
   void build_all();
 
  private:
-  PatchSourcePtr build(const JsonView& def);     // build_op and a memory check
-  PatchSourcePtr build_op(const JsonView& def);  // the operation itself
+  PatchSourcePtr build(const JsonView& def);       // build_op and a memory check
+  PatchSourcePtr build_op(const JsonView& def);    // the operation itself
   PatchSourcePtr open(const JsonView& path_view);  // a patch folder, remembered
   std::vector<std::filesystem::path> patch_dirs_;
   std::unique_ptr<JsonView> sources_;

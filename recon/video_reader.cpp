@@ -58,7 +58,9 @@ VideoReader::VideoReader(const fs::path& path) : path_(path), impl_(std::make_un
   bool ok = false;
   try {
     ok = cap.open(path.string(), cv::CAP_FFMPEG) && cap.isOpened();
-    if (!ok) ok = cap.open(path.string(), cv::CAP_ANY) && cap.isOpened();
+    // Then the other file backend. Not CAP_ANY: that also probes the camera backends
+    // (dc1394 enumerates USB devices and leaks them, which LeakSanitizer reports).
+    if (!ok) ok = cap.open(path.string(), cv::CAP_GSTREAMER) && cap.isOpened();
   } catch (const cv::Exception&) {
     ok = false;
   }

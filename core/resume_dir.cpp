@@ -74,7 +74,10 @@ std::string first_difference(const Json& a, const Json& b) {
 fs::path partial_dir_for(const fs::path& target) {
   fs::path parent = target.parent_path();
   if (parent.empty()) parent = ".";
-  return parent / ("." + target.filename().string() + ".partial");
+  std::string name = ".";  // appended, not operator+: GCC 12's -Wrestrict misfires on that
+  name += target.filename().string();
+  name += ".partial";
+  return parent / name;
 }
 
 Json file_identity(const fs::path& file) {

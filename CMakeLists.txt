@@ -15,6 +15,26 @@ option(WATERCAST_TSAN "Build with ThreadSanitizer" OFF)
 option(WATERCAST_TESTS "Build the tests" ON)
 option(WATERCAST_BENCH "Build the benchmarks" ON)
 option(WATERCAST_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# AVX2 (without FMA, so every float result is the same as the SSE2 build's) for the mass-flow
+# stencils, when the build machine runs AVX2 code: ~15 % off recon's velocity stage. The
+# binary then needs an AVX2 CPU, like the machine that built it (docs/recon.md, speed).
+option(WATERCAST_AVX2 "Compile the flow stencils for AVX2 when the build machine has it" ON)
+if(WATERCAST_AVX2)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx2)
+  check_cxx_source_runs("
+    #include <immintrin.h>
+    int main() {
+      if (!__builtin_cpu_supports(\"avx2\")) return 1;
+      volatile float a[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+      __m256 v = _mm256_loadu_ps((const float*)a);
+      v = _mm256_add_ps(v, v);
+      float o[8];
+      _mm256_storeu_ps(o, v);
+      return o[7] == 16.0f ? 0 : 1;
+    }" WATERCAST_HAVE_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(WATERCAST_SANITIZE)

@@ -25,6 +25,7 @@ struct ReconFlags {
   std::string video, output, roi, frames, method = "multilayer", foam_threshold, foam_mask;
   std::string rectify, rectify_size, sigma, sfs_iterations, light, temporal_mean = "on";
   std::string alpha, beta, epsilon, max_iterations, base_depth, min_depth, solver;
+  std::string frame_compression;
   bool compare = false, no_inputs = false, resume = false;
 };
 
@@ -105,6 +106,8 @@ ReconOptions to_options(const ReconFlags& f) {
   }
   o.compare = f.compare;
   o.write_inputs = !f.no_inputs;
+  if (!f.frame_compression.empty())
+    o.frame_compression = parse_exr_compression(f.frame_compression, "--frame-compression");
   o.resume = f.resume;
   check_recon_options(o);
   return o;
@@ -144,6 +147,8 @@ void register_recon(CLI::App& app) {
                 "Also run basic, advection and multilayer and record each "
                 "one's ED curve");
   cmd->add_flag("--no-inputs", f.no_inputs, "Do not write input.####.png");
+  cmd->add_option("--frame-compression", f.frame_compression,
+                  "none (default: fastest) | rle (17 % smaller) | zip: of frame.####.exr");
   cmd->add_flag("--resume", f.resume,
                 "Continue an interrupted run (killed) of the same command from its checkpoint "
                 "and complete frames; refused if the video or a flag changed");

@@ -14,14 +14,34 @@
 
 namespace wc {
 
-void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels) {
+ExrCompression parse_exr_compression(const std::string& name, const std::string& what) {
+  if (name == "none") return ExrCompression::None;
+  if (name == "rle") return ExrCompression::Rle;
+  if (name == "zip") return ExrCompression::Zip;
+  throw UsageError(what + ": " + name + " is not one of none, rle, zip");
+}
+
+std::string exr_compression_name(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::None:
+      return "none";
+    case ExrCompression::Rle:
+      return "rle";
+    case ExrCompression::Zip:
+      return "zip";
+  }
+  return "none";
+}
+
+void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels,
+               ExrCompression compression) {
   if (channels.empty()) throw Error(path.string() + ": no channels to write");
   const int w = channels[0].field->width(), h = channels[0].field->height();
   if (w <= 0 || h <= 0) throw Error(path.string() + ": empty image");
   Imf::Header header(w, h);
-  // RLE: lossless and cheap. On recon's float frames (352x288, 5 channels) ZIP saved 2 % of
-  // the size for ~55 ms of CPU a frame against ~6 ms (docs/recon.md, speed).
-  header.compression() = Imf::RLE_COMPRESSION;
+  header.compression() = compression == ExrCompression::None  ? Imf::NO_COMPRESSION
+                         : compression == ExrCompression::Rle ? Imf::RLE_COMPRESSION
+                                                              : Imf::ZIP_COMPRESSION;
   Imf::FrameBuffer fb;
   std::vector<std::vector<half>> halves;
   halves.reserve(channels.size());

@@ -17,14 +17,23 @@ struct ExrChannelOut {
   ChannelType type = ChannelType::Float;
 };
 
-// Writes the channels (all the same size) to `path` (ZIP compression). Not atomic by itself:
-// callers write to an AtomicFile's temp().
-void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels);
+// Lossless EXR compressions offered for written files. Measured on recon's 352x288 patch
+// frames (5 channels): RLE is 17 % smaller than none (mostly the foam channel) for ~3 ms of
+// CPU a frame; ZIP 2 % smaller than RLE at ten times its CPU (docs/recon.md, speed).
+enum class ExrCompression { None, Rle, Zip };
+// "none", "rle", "zip" (a UsageError names `what` otherwise), and back.
+ExrCompression parse_exr_compression(const std::string& name, const std::string& what);
+std::string exr_compression_name(ExrCompression c);
+
+// Writes the channels (all the same size) to `path`. Not atomic by itself: callers write to an
+// AtomicFile's temp().
+void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels,
+               ExrCompression compression = ExrCompression::Rle);
 
 struct ExrImage {
   int width = 0, height = 0;
-  std::map<std::string, Field> channels;        // every channel converted to float
-  std::map<std::string, ChannelType> types;     // the stored type of each
+  std::map<std::string, Field> channels;     // every channel converted to float
+  std::map<std::string, ChannelType> types;  // the stored type of each
 };
 
 // Reads every channel. Throws Error naming the file when it is missing or not an EXR.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "core/error.h"
 
@@ -29,7 +31,9 @@ float Field::sample(float x, float y) const {
   return a * (1 - fy) + b * fy;
 }
 
-void Field::fill(float v) { std::fill(data_.begin(), data_.end(), v); }
+void Field::fill(float v) {
+  std::fill(data_.begin(), data_.end(), v);
+}
 
 double mean(const Field& f) {
   if (f.empty()) return 0.0;
@@ -39,8 +43,22 @@ double mean(const Field& f) {
 }
 
 std::int64_t first_non_finite(const Field& f) {
-  for (std::size_t i = 0; i < f.size(); ++i)
-    if (!std::isfinite(f.data()[i])) return std::int64_t(i);
+  // Blocks scanned without an early exit (the exponent test on the bits vectorises; a loop
+  // that may leave early does not), the first bad block then searched.
+  constexpr std::size_t kBlock = 1024;
+  const float* d = f.data();
+  for (std::size_t b = 0; b < f.size(); b += kBlock) {
+    const std::size_t e = std::min(f.size(), b + kBlock);
+    std::uint32_t bad = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      std::uint32_t bits;
+      std::memcpy(&bits, d + i, sizeof bits);
+      bad |= std::uint32_t((bits & 0x7f800000u) == 0x7f800000u);
+    }
+    if (!bad) continue;
+    for (std::size_t i = b; i < e; ++i)
+      if (!std::isfinite(d[i])) return std::int64_t(i);
+  }
   return -1;
 }
 

@@ -6,6 +6,8 @@
 #include <new>
 #include <vector>
 
+#include "core/field_memory.h"
+
 namespace wc {
 
 template <typename T, std::size_t Align = 64>
@@ -18,10 +20,10 @@ struct AlignedAllocator {
   struct rebind {
     using other = AlignedAllocator<U, Align>;
   };
-  T* allocate(std::size_t n) {
-    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(Align)));
-  }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(Align)); }
+  static_assert(Align <= 64, "field memory is 64-byte aligned");
+  // Large buffers come from the field pool (core/field_memory.h), small ones from new.
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_field_memory(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { free_field_memory(p, n * sizeof(T)); }
   bool operator==(const AlignedAllocator&) const { return true; }
   bool operator!=(const AlignedAllocator&) const { return false; }
 };

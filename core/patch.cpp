@@ -16,10 +16,10 @@ Json patch_info_to_json(const PatchInfo& info) {
   Json metrics = info.extra_metrics.is_object() ? info.extra_metrics : Json::object();
   metrics["ed_per_frame"] = info.ed_per_frame;
   metrics["seconds"] = info.seconds;
-  return Json{{"format", "watercast-patch"}, {"version", 1},
-              {"width", info.width},         {"height", info.height},
-              {"frames", info.frames},       {"fps", info.fps},
-              {"source", info.source},       {"method", info.method},
+  return Json{{"format", "watercast-patch"},   {"version", 1},
+              {"width", info.width},           {"height", info.height},
+              {"frames", info.frames},         {"fps", info.fps},
+              {"source", info.source},         {"method", info.method},
               {"parameters", info.parameters}, {"metrics", metrics}};
 }
 
@@ -64,13 +64,15 @@ fs::path patch_frame_path(const fs::path& dir, int frame) {
   return dir / expand_frame_pattern("frame.####.exr", frame);
 }
 
-void write_patch_frame(const fs::path& path, const PatchFrame& f) {
+void write_patch_frame(const fs::path& path, const PatchFrame& f, ExrCompression compression) {
   AtomicFile out(path);
-  write_exr(out.temp(), {{"height", &f.height, ChannelType::Float},
-                         {"sfs", &f.sfs, ChannelType::Float},
-                         {"vel.u", &f.u, ChannelType::Float},
-                         {"vel.v", &f.v, ChannelType::Float},
-                         {"foam", &f.foam, ChannelType::Half}});
+  write_exr(out.temp(),
+            {{"height", &f.height, ChannelType::Float},
+             {"sfs", &f.sfs, ChannelType::Float},
+             {"vel.u", &f.u, ChannelType::Float},
+             {"vel.v", &f.v, ChannelType::Float},
+             {"foam", &f.foam, ChannelType::Half}},
+            compression);
   out.commit();
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/exr_io.h"
 #include "core/field.h"
 #include "core/json_io.h"
 
@@ -29,11 +30,11 @@ inline constexpr double kPatchFrameBytesPerPixel = 2 * 5 * sizeof(float);
 struct PatchInfo {
   int width = 0, height = 0, frames = 0;
   double fps = 25.0;
-  Json source = Json::object();      // where the patch came from (video, roi, frames...)
-  std::string method;                // basic | advection | multilayer | horn-schunck | ...
-  Json parameters = Json::object();  // every parameter the method used
-  std::vector<double> ed_per_frame;  // eq. 3.46, one per frame
-  double seconds = 0.0;              // wall time of the reconstruction
+  Json source = Json::object();         // where the patch came from (video, roi, frames...)
+  std::string method;                   // basic | advection | multilayer | horn-schunck | ...
+  Json parameters = Json::object();     // every parameter the method used
+  std::vector<double> ed_per_frame;     // eq. 3.46, one per frame
+  double seconds = 0.0;                 // wall time of the reconstruction
   Json extra_metrics = Json::object();  // further metrics (kept on round trip)
 };
 
@@ -43,8 +44,11 @@ PatchInfo patch_info_from_json(const Json& j, const std::string& file);
 
 std::filesystem::path patch_frame_path(const std::filesystem::path& dir, int frame);
 
-// Writes one frame's EXR (float height, sfs, vel.u, vel.v; half foam) atomically.
-void write_patch_frame(const std::filesystem::path& path, const PatchFrame& f);
+// Writes one frame's EXR (float height, sfs, vel.u, vel.v; half foam) atomically. Patch frames
+// are working data read back by author and view: uncompressed by default, the fastest to
+// write and to read (RLE would make them 17 % smaller for ~40 % of recon's write stage).
+void write_patch_frame(const std::filesystem::path& path, const PatchFrame& f,
+                       ExrCompression compression = ExrCompression::None);
 // Reads and checks one frame: size as expected, all five channels, every value finite.
 PatchFrame read_patch_frame(const std::filesystem::path& path, int width, int height);
 

@@ -537,6 +537,10 @@ void from_split(const Field& in, Field& out) {
   }
 }
 
+namespace {
+constexpr float kFastStepFactor = 10.0f;
+}  // namespace
+
 FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
                            const MassFlowParams& params, const FlowResult* warm) {
   ScopedThreadBuffer<FlowSystem> buffer;  // storage reused by the frames of a clip
@@ -555,7 +559,13 @@ FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, co
     st = solve_jacobi(s, r.u, r.v, params.epsilon, params.max_iterations);
   } else {
     MultigridParams mg;
-    mg.epsilon = params.epsilon;
+    // The stopping rule of the fast solver: a preconditioned CG step below 10 epsilon. One
+    // CG iteration contracts the error ~4x (docs/recon_mass.md), so its step bounds the
+    // remaining error (~step / 3): stopping at 0.01 leaves ~0.003 px/frame, near the float
+    // floor of ~1e-3 of this system and >100x closer to the minimiser than the thesis's
+    // Jacobi stopped at epsilon (whose change per sweep says nothing of its error: 0.7 px
+    // RMS on the pot); MassFlowSolvers.FastIsCloserToTheMinimiserThanThesisJacobi checks it.
+    mg.epsilon = kFastStepFactor * params.epsilon;
     mg.max_cycles = std::min(params.max_iterations, 200);
     mg.krylov = params.discretisation == FlowDiscretisation::Energy;
     st = solve_multigrid(s, r.u, r.v, mg);

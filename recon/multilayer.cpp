@@ -37,30 +37,116 @@ void check_clip(const std::vector<Field>& frames, const char* what) {
                   " is empty or differs in size from frame 1");
 }
 
-// a += s * b.
-void add_scaled(Field& a, const Field& b, float s) {
-  for (std::size_t i = 0; i < a.size(); ++i) a.data()[i] += s * b.data()[i];
+// halve(a - b) without forming the difference: the same float operations (each 2x2 cell
+// averages the four differences in the same order).
+Field halve_difference(const Field& a, const Field& b) {
+  const int w = a.width(), h = a.height(), cw = (w + 1) / 2, ch = (h + 1) / 2;
+  Field c(cw, ch);
+  for (int j = 0; j < ch; ++j) {
+    const int y0 = 2 * j, y1 = std::min(2 * j + 1, h - 1);
+    const float *a0 = a.row(y0), *a1 = a.row(y1), *b0 = b.row(y0), *b1 = b.row(y1);
+    for (int i = 0; i < cw; ++i) {
+      const int x0 = 2 * i, x1 = std::min(2 * i + 1, w - 1);
+      c(i, j) =
+          0.25f * ((a0[x0] - b0[x0]) + (a0[x1] - b0[x1]) + (a1[x0] - b1[x0]) + (a1[x1] - b1[x1]));
+    }
+  }
+  return c;
 }
 
-// Eq. 3.46 for the heights a + b (the sum add_scaled forms), without forming it.
-double height_error_of_sum(const Field& sfs, const Field& a, const Field& b) {
+// Bilinear taps of Field::sample (clamped, x0 = floor, fx = x - x0) from a fine axis of
+// `fine` samples onto a coarse one of n cells (coordinate i/2 - 1/4), computed once per axis.
+struct Tap {
+  int i0, i1;
+  float f;
+};
+std::vector<Tap> upsample_taps(int fine, int n) {
+  std::vector<Tap> t(static_cast<std::size_t>(fine));
+  for (int i = 0; i < fine; ++i) {
+    const float c = std::clamp(0.5f * float(i) - 0.25f, 0.0f, float(n - 1));
+    const int i0 = std::min(int(c), n - 1);
+    t[std::size_t(i)] = {i0, std::min(i0 + 1, n - 1), c - float(i0)};
+  }
+  return t;
+}
+
+// The rows of upsample(coarse, w, h), one at a time: separable, the rows interpolated first
+// and then combined, the same float operations in the same order as
+// coarse.sample(x/2 - 1/4, y/2 - 1/4).
+class RowUpsampler {
+ public:
+  RowUpsampler(const Field& coarse, int w, int h)
+      : coarse_(coarse),
+        tx_(upsample_taps(w, coarse.width())),
+        ty_(upsample_taps(h, coarse.height())),
+        a_(std::size_t(w)),
+        b_(std::size_t(w)) {
+    if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
+      throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
+                  std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
+                  std::to_string(h));
+  }
+  void row(int y, float* o) {
+    const int w = int(tx_.size());
+    const Tap& k = ty_[std::size_t(y)];
+    const float *c0 = coarse_.row(k.i0), *c1 = coarse_.row(k.i1);
+    for (int x = 0; x < w; ++x) {
+      const Tap& t = tx_[std::size_t(x)];
+      a_[std::size_t(x)] = c0[t.i0] * (1 - t.f) + c0[t.i1] * t.f;
+      b_[std::size_t(x)] = c1[t.i0] * (1 - t.f) + c1[t.i1] * t.f;
+    }
+    for (int x = 0; x < w; ++x) o[x] = a_[std::size_t(x)] * (1 - k.f) + b_[std::size_t(x)] * k.f;
+  }
+
+ private:
+  const Field& coarse_;
+  std::vector<Tap> tx_, ty_;
+  std::vector<float> a_, b_;
+};
+
+// Field f of level `level` >= 1 brought to level 0 through the pyramid's sizes, handed to
+// fn(y, row) one full-resolution row at a time, in row order: the intermediate levels (a
+// quarter of the size and less) are formed, the full-resolution field is not (it would be a
+// fresh frame-sized buffer per frame, field and layer).
+template <class Fn>
+void for_full_rows(const Field& f, int level, const std::vector<std::pair<int, int>>& sizes,
+                   Fn&& fn) {
+  Field mid;
+  const Field* src = &f;
+  for (int l = level; l > 1; --l) {
+    mid = upsample(*src, sizes[std::size_t(l - 1)].first, sizes[std::size_t(l - 1)].second);
+    src = &mid;
+  }
+  const int w = sizes[0].first, h = sizes[0].second;
+  RowUpsampler up(*src, w, h);
+  std::vector<float> row(static_cast<std::size_t>(w));
+  for (int y = 0; y < h; ++y) {
+    up.row(y, row.data());
+    fn(y, row.data());
+  }
+}
+
+// Eq. 3.46 for the heights a + up(b) (b at `level`), without forming either: the same sum in
+// the same order as height_error(sfs, a + up(b)).
+double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int level,
+                           const std::vector<std::pair<int, int>>& sizes) {
   double sum = 0;
-  for (std::size_t i = 0; i < sfs.size(); ++i)
-    sum += std::abs(double(sfs.data()[i]) - double(a.data()[i] + 1.0f * b.data()[i]));
+  const int w = sfs.width();
+  for_full_rows(b, level, sizes, [&](int y, const float* r) {
+    const float *s = sfs.row(y), *p = a.row(y);
+    for (int x = 0; x < w; ++x) sum += std::abs(double(s[x]) - double(p[x] + 1.0f * r[x]));
+  });
   return sum / double(sfs.size());
 }
 
-Field difference(const Field& a, const Field& b) {
-  Field d(a.width(), a.height());
-  for (std::size_t i = 0; i < a.size(); ++i) d.data()[i] = a.data()[i] - b.data()[i];
-  return d;
-}
-
-// Field f of level `level` brought to level 0 through the pyramid's sizes.
-Field to_full(Field f, int level, const std::vector<std::pair<int, int>>& sizes) {
-  for (int l = level; l > 0; --l)
-    f = upsample(f, sizes[std::size_t(l - 1)].first, sizes[std::size_t(l - 1)].second);
-  return f;
+// a += s * up(b) (b at `level`).
+void add_scaled_full(Field& a, const Field& b, float s, int level,
+                     const std::vector<std::pair<int, int>>& sizes) {
+  const int w = a.width();
+  for_full_rows(b, level, sizes, [&](int y, const float* r) {
+    float* o = a.row(y);
+    for (int x = 0; x < w; ++x) o[x] += s * r[x];
+  });
 }
 
 }  // namespace
@@ -134,41 +220,11 @@ Field halve(const Field& f) {
 }
 
 Field upsample(const Field& coarse, int w, int h) {
-  if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
-    throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
-                std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
-                std::to_string(h));
-  // Separable, with the taps of Field::sample (clamped, x0 = floor, fx = x - x0) computed once
-  // per column and row: the rows are interpolated first and then combined, the same float
-  // operations in the same order as coarse.sample(x/2 - 1/4, y/2 - 1/4).
-  struct Tap {
-    int i0, i1;
-    float f;
-  };
-  const auto taps = [](int fine, int n) {
-    std::vector<Tap> t(static_cast<std::size_t>(fine));
-    for (int i = 0; i < fine; ++i) {
-      const float c = std::clamp(0.5f * float(i) - 0.25f, 0.0f, float(n - 1));
-      const int i0 = std::min(int(c), n - 1);
-      t[std::size_t(i)] = {i0, std::min(i0 + 1, n - 1), c - float(i0)};
-    }
-    return t;
-  };
-  const std::vector<Tap> tx = taps(w, coarse.width()), ty = taps(h, coarse.height());
+  RowUpsampler check(coarse, w, h);  // validates the sizes
   Field f(w, h);
   parallel_for(0, h, [&](int y0, int y1) {
-    std::vector<float> a(static_cast<std::size_t>(w)), b(static_cast<std::size_t>(w));
-    for (int y = y0; y < y1; ++y) {
-      const Tap& k = ty[std::size_t(y)];
-      const float *c0 = coarse.row(k.i0), *c1 = coarse.row(k.i1);
-      for (int x = 0; x < w; ++x) {
-        const Tap& t = tx[std::size_t(x)];
-        a[std::size_t(x)] = c0[t.i0] * (1 - t.f) + c0[t.i1] * t.f;
-        b[std::size_t(x)] = c1[t.i0] * (1 - t.f) + c1[t.i1] * t.f;
-      }
-      float* o = f.row(y);
-      for (int x = 0; x < w; ++x) o[x] = a[std::size_t(x)] * (1 - k.f) + b[std::size_t(x)] * k.f;
-    }
+    RowUpsampler up(coarse, w, h);
+    for (int y = y0; y < y1; ++y) up.row(y, f.row(y));
   });
   return f;
 }
@@ -194,14 +250,22 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
         solve_layer(layer == 0 ? sfs : target, {}, params, layer == 0 ? progress : nullptr);
     // The candidate sum with this layer, at full resolution: its mean ED first.
     const float scale = std::ldexp(1.0f, layer);
+    // Frames in parallel, each one's sum in index order, added up in frame order: the same
+    // value whatever the thread count.
+    std::vector<double> ed_t(frames, 0.0);
+    parallel_for(
+        1, int(frames),
+        [&](int t0, int t1) {
+          for (int t = t0; t < t1; ++t) {
+            const std::size_t k = std::size_t(t);
+            ed_t[k] = layer == 0
+                          ? height_error(sfs[k], L.rebuilt[k])
+                          : height_error_of_sum(sfs[k], r.height[k], L.rebuilt[k], layer, sizes);
+          }
+        },
+        1);
     double ed = 0;
-    for (std::size_t t = 1; t < frames; ++t) {
-      if (layer == 0) {
-        ed += height_error(sfs[t], L.rebuilt[t]);
-      } else {
-        ed += height_error_of_sum(sfs[t], r.height[t], to_full(L.rebuilt[t], layer, sizes));
-      }
-    }
+    for (std::size_t t = 1; t < frames; ++t) ed += ed_t[t];
     ed /= double(frames - 1);
     r.residual.push_back(ed);
     if (layer > 0 && !(ed < best)) break;  // the residual stopped shrinking: drop this layer
@@ -214,21 +278,37 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
     const bool last = std::min(nw, nh) < ml.min_side || layer + 1 == ml.max_layers;
     if (!last) {
       target.resize(frames);
-      for (std::size_t t = 0; t < frames; ++t)
-        target[t] = halve(difference(layer == 0 ? sfs[t] : target[t], L.rebuilt[t]));
+      parallel_for(
+          0, int(frames),
+          [&](int t0, int t1) {
+            for (int t = t0; t < t1; ++t) {
+              const std::size_t k = std::size_t(t);
+              target[k] = halve_difference(layer == 0 ? sfs[k] : target[k], L.rebuilt[k]);
+            }
+          },
+          1);
     }
     if (layer == 0) {
       r.height = std::move(L.rebuilt);
       r.u = std::move(L.u);
       r.v = std::move(L.v);
     } else {
-      for (std::size_t t = 0; t < frames; ++t) {
-        add_scaled(r.height[t], to_full(std::move(L.rebuilt[t]), layer, sizes), 1.0f);
-        if (t + 1 < frames) {
-          add_scaled(r.u[t], to_full(std::move(L.u[t]), layer, sizes), scale);
-          add_scaled(r.v[t], to_full(std::move(L.v[t]), layer, sizes), scale);
-        }
-      }
+      parallel_for(
+          0, int(frames),
+          [&](int t0, int t1) {
+            for (int t = t0; t < t1; ++t) {
+              const std::size_t k = std::size_t(t);
+              add_scaled_full(r.height[k], L.rebuilt[k], 1.0f, layer, sizes);
+              L.rebuilt[k] = Field();
+              if (k + 1 < frames) {
+                add_scaled_full(r.u[k], L.u[k], scale, layer, sizes);
+                add_scaled_full(r.v[k], L.v[k], scale, layer, sizes);
+                L.u[k] = Field();
+                L.v[k] = Field();
+              }
+            }
+          },
+          1);
     }
     if (last) break;
     sizes.emplace_back(nw, nh);

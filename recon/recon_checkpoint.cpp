@@ -157,6 +157,7 @@ Json recon_resume_key(const ReconOptions& o) {
   k["foam_mask"] = o.foam_mask.empty() ? Json() : file_identity(o.foam_mask);
   k["compare"] = o.compare;
   k["write_inputs"] = o.write_inputs;
+  k["frame_compression"] = exr_compression_name(o.frame_compression);
   k["program"] = program_identity();
   return k;
 }

@@ -31,8 +31,8 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/limits.h"
-#include "core/paths.h"
 #include "core/parallel.h"
+#include "core/paths.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
 #include "recon/normalise_heights.h"
@@ -58,10 +58,12 @@ double tidy(float v) {
   return std::strtod(buf, nullptr);
 }
 
-// Gives the pages of freed memory back to the system. The clip's fields are large, aligned
-// and interleaved with per-frame temporaries, so the allocator keeps many freed holes that
-// would otherwise count towards the peak resident memory of the next stage.
+// Gives the pages of freed memory (the field pool's kept buffers and the heap's) back to the
+// system. The clip's fields are large and interleaved with per-frame temporaries, so the
+// allocators keep many freed holes that would otherwise count towards the peak resident
+// memory of the next stage.
 void release_free_memory() {
+  release_field_memory();
 #ifdef __GLIBC__
   ::malloc_trim(0);
 #endif
@@ -149,7 +151,11 @@ void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes
   const cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
   bool ok = false;
   try {
-    ok = cv::imwrite(path.string(), m, {cv::IMWRITE_PNG_COMPRESSION, 1});
+    // Huffman coding only: on the pot's frames 27 % less CPU than zlib level 1's default
+    // strategy, and 16 % smaller (the PNG filters already remove what matching would find).
+    ok = cv::imwrite(path.string(), m,
+                     {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                      cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
   } catch (const cv::Exception&) {
     ok = false;
   }
@@ -276,7 +282,12 @@ void check_finite(const Field& f, const char* channel, int t) {
 
 double mean_speed(const Field& u, const Field& v) {
   double s = 0;
-  for (std::size_t i = 0; i < u.size(); ++i) s += std::hypot(u.data()[i], v.data()[i]);
+  // sqrt of the squares in double: the values are pixels per frame, far from overflow, and
+  // std::hypot's care for it cost ~3 % of the write stage.
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double a = u.data()[i], b = v.data()[i];
+    s += std::sqrt(a * a + b * b);
+  }
   return u.size() ? s / double(u.size()) : 0.0;
 }
 
@@ -330,7 +341,7 @@ double write_frames(ReconCheckpoint& st, const ReconOptions& opt, const Field& m
             write_grey_png(png.temp(), st.input[k], w, h);
             png.commit();
           }
-          write_patch_frame(exr, f);
+          write_patch_frame(exr, f, opt.frame_compression);
           st.input[k] = {};
           bar.update(1);
         }
@@ -379,6 +390,7 @@ Json parameters_json(const ReconOptions& opt, const HeightRange& range) {
   p["solver"] = f.solver == FlowSolverKind::Jacobi ? "jacobi" : "fast";
   p["foam_threshold"] = tidy(opt.foam.threshold);
   p["foam_mask"] = opt.foam_mask.empty() ? Json() : Json(opt.foam_mask.string());
+  p["frame_compression"] = exr_compression_name(opt.frame_compression);
   return p;
 }
 
@@ -543,6 +555,8 @@ ReconReport run_recon(const ReconOptions& opt) {
   info.seconds = tm.total;
   write_json_file(out.dir() / "patch.json", patch_info_to_json(info));
   out.commit();
+  st = ReconCheckpoint();
+  release_free_memory();
   return rep;
 }
 

@@ -22,32 +22,33 @@ namespace wc {
 
 struct ReconOptions {
   std::filesystem::path video;
-  std::filesystem::path output;              // the patch folder
-  std::optional<FrameRange> frames;          // all frames when empty
-  std::optional<Roi> roi;                    // crop (cannot be combined with rectify)
-  std::optional<Rectification> rectify;      // oblique-camera rectification
-  float sigma = 1.0f;                        // Gaussian low-pass before SFS (0 = none)
-  SfsParams sfs;                             // iterations, light
-  double range_lo_percent = 0.5;             // clip-wide robust rescale of the raw depths
+  std::filesystem::path output;          // the patch folder
+  std::optional<FrameRange> frames;      // all frames when empty
+  std::optional<Roi> roi;                // crop (cannot be combined with rectify)
+  std::optional<Rectification> rectify;  // oblique-camera rectification
+  float sigma = 1.0f;                    // Gaussian low-pass before SFS (0 = none)
+  SfsParams sfs;                         // iterations, light
+  double range_lo_percent = 0.5;         // clip-wide robust rescale of the raw depths
   double range_hi_percent = 99.5;
-  bool temporal_mean = true;                 // eq. 3.9 (off for waterfalls)
+  bool temporal_mean = true;  // eq. 3.9 (off for waterfalls)
   ReconMethod method = ReconMethod::Multilayer;
-  MassFlowParams flow;                       // alpha, beta, epsilon, base depth, solver...
-  FoamParams foam;                           // threshold
-  std::filesystem::path foam_mask;           // optional mask image (empty = none)
-  bool compare = false;                      // also run basic, advection, multilayer for ED
-  bool write_inputs = true;                  // input.####.png beside each frame
+  MassFlowParams flow;              // alpha, beta, epsilon, base depth, solver...
+  FoamParams foam;                  // threshold
+  std::filesystem::path foam_mask;  // optional mask image (empty = none)
+  bool compare = false;             // also run basic, advection, multilayer for ED
+  bool write_inputs = true;         // input.####.png beside each frame
+  ExrCompression frame_compression = ExrCompression::None;  // of frame.####.exr
   bool resume = false;  // keep a killed run's work (docs/reliability.md "Resume")
 };
 
 // Where the time went (seconds, wall clock).
 struct ReconTimings {
-  double decode = 0;   // decode, crop/rectify, luminance, low-pass, input PNGs
-  double sfs = 0;      // Tsai-Shah per frame
+  double decode = 0;  // decode, crop/rectify, luminance, low-pass, input PNGs
+  double sfs = 0;     // Tsai-Shah per frame
   double normalise = 0;
-  double velocity = 0;  // the chosen method, heights rebuilt from the velocities
-  double compare = 0;   // the other methods of --compare
-  double write = 0;     // foam and the frame EXRs
+  double velocity = 0;    // the chosen method, heights rebuilt from the velocities
+  double compare = 0;     // the other methods of --compare
+  double write = 0;       // foam and the frame EXRs
   double checkpoint = 0;  // saving the clip-wide stages for --resume (0 in a resumed run)
   double total = 0;
 };

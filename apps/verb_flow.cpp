@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "apps/flag_parse.h"
 #include "apps/verbs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -31,29 +32,6 @@ struct FlowOptions {
   std::string alpha, gamma, scales, warps, iterations, cold_iterations, epsilon, presmoothing,
       interpolation;
 };
-
-// A whole string as one finite float, or a UsageError naming the flag.
-float parse_float(const std::string& flag, const std::string& s, float min, bool min_open,
-                  const char* what) {
-  float out = 0;
-  const char* end = s.data() + s.size();
-  const char* begin = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
-  auto [ptr, ec] = std::from_chars(begin, end, out);
-  const bool ok = !s.empty() && ec == std::errc() && ptr == end && std::isfinite(out) &&
-                  (min_open ? out > min : out >= min);
-  if (!ok) throw UsageError(flag + " '" + s + "': expected " + what);
-  return out;
-}
-
-int parse_int(const std::string& flag, const std::string& s, int min, int max) {
-  int out = 0;
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, out);
-  if (s.empty() || ec != std::errc() || ptr != end || out < min || out > max)
-    throw UsageError(flag + " '" + s + "': expected a whole number from " + std::to_string(min) +
-                     " to " + std::to_string(max));
-  return out;
-}
 
 HornSchunckParams parse_params(const FlowOptions& o, float& gamma) {
   HornSchunckParams p;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/flag_parse.h"
 #include "apps/verbs.h"
 #include "core/error.h"
 #include "core/frame_range.h"
@@ -28,40 +29,6 @@ struct ReconFlags {
   std::string frame_compression;
   bool compare = false, no_inputs = false, resume = false;
 };
-
-double parse_number(const std::string& flag, const std::string& text) {
-  double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() ||
-      !std::isfinite(v))
-    throw UsageError(flag + ": '" + text + "' is not a number");
-  return v;
-}
-
-int parse_int(const std::string& flag, const std::string& text) {
-  int v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw UsageError(flag + ": '" + text + "' is not an integer");
-  return v;
-}
-
-void parse_light(const std::string& text, SfsParams& p) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    v.push_back(parse_number(
-        "--light",
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 3) throw UsageError("--light: '" + text + "' is not Sx,Sy,Sz");
-  p.sx = float(v[0]);
-  p.sy = float(v[1]);
-  p.sz = float(v[2]);
-}
 
 ReconOptions to_options(const ReconFlags& f) {
   ReconOptions o;
@@ -85,7 +52,7 @@ ReconOptions to_options(const ReconFlags& f) {
   o.foam_mask = f.foam_mask;
   if (!f.sigma.empty()) o.sigma = float(parse_number("--sigma", f.sigma));
   if (!f.sfs_iterations.empty()) o.sfs.iterations = parse_int("--sfs-iterations", f.sfs_iterations);
-  if (!f.light.empty()) parse_light(f.light, o.sfs);
+  if (!f.light.empty()) parse_light("--light", f.light, o.sfs);
   if (f.temporal_mean != "on" && f.temporal_mean != "off")
     throw UsageError("--temporal-mean: '" + f.temporal_mean + "' is not on or off");
   o.temporal_mean = f.temporal_mean == "on";

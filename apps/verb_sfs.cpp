@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/flag_parse.h"
 #include "apps/verbs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -27,48 +28,10 @@ struct SfsOptions {
   std::string image, output, iterations = "2", light = "0,0,1";
 };
 
-// A whole string as one finite float, or false.
-bool parse_float(const std::string& s, float& out) {
-  if (s.empty()) return false;
-  const char* end = s.data() + s.size();
-  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
-  auto [ptr, ec] = std::from_chars(begin, end, out);
-  return ec == std::errc() && ptr == end && std::isfinite(out);
-}
-
-int parse_iterations(const std::string& text) {
-  int n = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, n);
-  if (text.empty() || ec != std::errc() || ptr != end || n < 1 || n > kMaxIterations)
-    throw UsageError("--iterations '" + text + "': expected a whole number from 1 to " +
-                     std::to_string(kMaxIterations));
-  return n;
-}
-
-void parse_light(const std::string& text, SfsParams& p) {
-  std::vector<std::string> parts(1);
-  for (char c : text) {
-    if (c == ',')
-      parts.emplace_back();
-    else
-      parts.back() += c;
-  }
-  float v[3];
-  if (parts.size() != 3 || !parse_float(parts[0], v[0]) || !parse_float(parts[1], v[1]) ||
-      !parse_float(parts[2], v[2]))
-    throw UsageError("--light '" + text + "': expected three numbers Sx,Sy,Sz");
-  if (v[0] == 0 && v[1] == 0 && v[2] == 0)
-    throw UsageError("--light '" + text + "': the light direction must not be zero");
-  if (v[2] == 0)
-    throw UsageError("--light '" + text + "': Sz must not be 0 (ps = Sx/Sz, qs = Sy/Sz)");
-  p.sx = v[0], p.sy = v[1], p.sz = v[2];
-}
-
 void run_sfs(const SfsOptions& o) {
   SfsParams params;
-  params.iterations = parse_iterations(o.iterations);
-  parse_light(o.light, params);
+  params.iterations = parse_int("--iterations", o.iterations, 1, kMaxIterations);
+  parse_light("--light", o.light, params);
   const std::filesystem::path out(o.output);
   if (out.extension() != ".exr" && out.extension() != ".EXR")
     throw UsageError("-o '" + o.output + "': expected an .exr file name");

@@ -10,8 +10,11 @@
 
 #include "core/json_io.h"
 #include "core/patch.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc::test {
+
+using test_support::TempDir;
 
 namespace fs = std::filesystem;
 
@@ -43,22 +46,6 @@ inline void write_wave_patch(const fs::path& dir, int w, int h, int frames, doub
 }
 
 // A scratch folder removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path write(const std::string& rel, const std::string& text) const {
-    const fs::path p = path / rel;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-};
-
 // A minimal OBJ model (a unit square) for objects.
 inline void write_obj(const fs::path& p) {
   fs::create_directories(p.parent_path());

@@ -13,9 +13,12 @@
 #include <vector>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
+
+using test_support::TempDir;
 
 namespace fs = std::filesystem;
 
@@ -33,19 +36,10 @@ Mesh small_mesh() {
   return m;
 }
 
-struct TempDir {
-  fs::path p;
-  TempDir() {
-    p = fs::temp_directory_path() / ("ply_test_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-  }
-  ~TempDir() { fs::remove_all(p); }
-};
-
 TEST(Ply, HeaderAndBinaryBodyAreExactlyTheFixedFormat) {
-  TempDir d;
+  TempDir d("ply_test");
   const Mesh m = small_mesh();
-  const fs::path file = d.p / "surface.0001.ply";
+  const fs::path file = d.path / "surface.0001.ply";
   write_surface_ply(file, m);
   std::ifstream in(file, std::ios::binary);
   std::vector<std::string> header;
@@ -94,10 +88,10 @@ TEST(Ply, HeaderAndBinaryBodyAreExactlyTheFixedFormat) {
 }
 
 TEST(Ply, ReaderRoundTripsAndRejectsOtherFiles) {
-  TempDir d;
+  TempDir d("ply_test");
   const Mesh m = small_mesh();
-  write_surface_ply(d.p / "a.ply", m);
-  const Mesh r = read_surface_ply(d.p / "a.ply");
+  write_surface_ply(d.path / "a.ply", m);
+  const Mesh r = read_surface_ply(d.path / "a.ply");
   ASSERT_EQ(r.vertex_count(), 4u);
   EXPECT_EQ(r.triangles, m.triangles);
   for (int i = 0; i < 4; ++i) {
@@ -105,18 +99,18 @@ TEST(Ply, ReaderRoundTripsAndRejectsOtherFiles) {
     EXPECT_EQ(r.velocity[i].x, m.velocity[i].x);
     EXPECT_EQ(r.foam[i], m.foam[i]);
   }
-  std::ofstream(d.p / "ascii.ply") << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n";
-  EXPECT_THROW(read_surface_ply(d.p / "ascii.ply"), Error);
-  EXPECT_THROW(read_surface_ply(d.p / "none.ply"), Error);
+  std::ofstream(d.path / "ascii.ply") << "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n";
+  EXPECT_THROW(read_surface_ply(d.path / "ascii.ply"), Error);
+  EXPECT_THROW(read_surface_ply(d.path / "none.ply"), Error);
 }
 
 TEST(Ply, FailedWriteLeavesNothing) {
-  TempDir d;
+  TempDir d("ply_test");
   Mesh m = small_mesh();
   m.triangles.push_back({0, 1, 7});  // index out of range
-  EXPECT_THROW(write_surface_ply(d.p / "bad.ply", m), Error);
-  EXPECT_TRUE(fs::is_empty(d.p));
-  EXPECT_THROW(write_surface_ply(d.p / "no" / "such" / "x.ply", small_mesh()), Error);
+  EXPECT_THROW(write_surface_ply(d.path / "bad.ply", m), Error);
+  EXPECT_TRUE(fs::is_empty(d.path));
+  EXPECT_THROW(write_surface_ply(d.path / "no" / "such" / "x.ply", small_mesh()), Error);
 }
 
 }  // namespace

@@ -5,27 +5,15 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("wc_atomic_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::size_t count() const {
-    std::size_t n = 0;
-    for (auto& e : fs::directory_iterator(path)) (void)e, ++n;
-    return n;
-  }
-};
+using test_support::TempDir;
 
 TEST(AtomicFile, AppearsOnlyOnCommit) {
-  TempDir d;
+  TempDir d("wc_atomic");
   const fs::path target = d.path / "out.exr";
   {
     AtomicFile f(target);
@@ -39,7 +27,7 @@ TEST(AtomicFile, AppearsOnlyOnCommit) {
 }
 
 TEST(AtomicFile, LeavesNothingWhenAbandoned) {
-  TempDir d;
+  TempDir d("wc_atomic");
   const fs::path target = d.path / "out.txt";
   try {
     AtomicFile f(target);
@@ -52,7 +40,7 @@ TEST(AtomicFile, LeavesNothingWhenAbandoned) {
 }
 
 TEST(AtomicFile, KeepsTheOldFileUntilCommit) {
-  TempDir d;
+  TempDir d("wc_atomic");
   const fs::path target = d.path / "keep.txt";
   std::ofstream(target) << "old";
   {
@@ -66,12 +54,12 @@ TEST(AtomicFile, KeepsTheOldFileUntilCommit) {
 }
 
 TEST(AtomicFile, RejectsMissingOutputFolder) {
-  TempDir d;
+  TempDir d("wc_atomic");
   EXPECT_THROW(AtomicFile(d.path / "nope" / "x.exr"), Error);
 }
 
 TEST(AtomicDir, ReplacesAWholeFolderOrNothing) {
-  TempDir d;
+  TempDir d("wc_atomic");
   const fs::path target = d.path / "patch";
   {
     AtomicDir dir(target);

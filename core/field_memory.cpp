@@ -10,16 +10,26 @@
 #include <new>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define WATERCAST_FIELD_POOL 0
+// AddressSanitizer: the pool stays on (so sanitized tests run the allocator the release build
+// runs) and tells ASan what is in use: chunks start poisoned, a buffer is unpoisoned for its
+// requested bytes only (the rest of its pages, and a guard of at least kAsanGuard bytes, stay
+// poisoned, so an overrun is reported), a freed or kept buffer is poisoned again (use after
+// free), and a mapping is unpoisoned before it is unmapped (the address may be reused by
+// others).
+#if defined(__SANITIZE_ADDRESS__)
+#define WATERCAST_ASAN 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define WATERCAST_FIELD_POOL 0
+#if __has_feature(address_sanitizer)
+#define WATERCAST_ASAN 1
 #endif
 #endif
-#ifndef WATERCAST_FIELD_POOL
-#define WATERCAST_FIELD_POOL 1
+#ifdef WATERCAST_ASAN
+#include <sanitizer/asan_interface.h>
+#define WC_POISON(p, n) ASAN_POISON_MEMORY_REGION(p, n)
+#define WC_UNPOISON(p, n) ASAN_UNPOISON_MEMORY_REGION(p, n)
+#else
+#define WC_POISON(p, n) ((void)(p), (void)(n))
+#define WC_UNPOISON(p, n) ((void)(p), (void)(n))
 #endif
 
 namespace wc {
@@ -35,15 +45,23 @@ void plain_delete(void* p) noexcept {
   ::operator delete(p, std::align_val_t(kAlign));
 }
 
-#if WATERCAST_FIELD_POOL
-
 constexpr std::size_t kPage = std::size_t(4) << 10;
 constexpr std::size_t kHuge = std::size_t(2) << 20;
 constexpr std::size_t kChunk = std::size_t(32) << 20;
 constexpr std::size_t kOwnMin = kChunk / 4;  // buffers this large get a mapping of their own
+#ifdef WATERCAST_ASAN
+constexpr std::size_t kAsanGuard = 64;
+#else
+constexpr std::size_t kAsanGuard = 0;
+#endif
 
 std::size_t round_up(std::size_t n, std::size_t a) {
   return (n + a - 1) / a * a;
+}
+
+// The pages a request of `bytes` occupies (with the sanitizer's guard).
+std::size_t pages_for(std::size_t bytes) {
+  return round_up(bytes + kAsanGuard, kPage);
 }
 
 // A private anonymous mapping of `bytes` starting on a 2 MiB boundary, advised for huge pages
@@ -58,7 +76,13 @@ char* map_aligned(std::size_t bytes) {
   if (base + span > end) ::munmap(reinterpret_cast<void*>(end), base + span - end);
   char* a = reinterpret_cast<char*>(start);
   ::madvise(a, bytes, MADV_HUGEPAGE);
+  WC_POISON(a, bytes);
   return a;
+}
+
+void unmap(char* p, std::size_t bytes) {
+  WC_UNPOISON(p, bytes);
+  ::munmap(p, bytes);
 }
 
 struct Chunk {
@@ -71,7 +95,7 @@ struct Chunk {
 class Pool {
  public:
   void* allocate(std::size_t bytes) {
-    const std::size_t n = round_up(bytes, kPage);
+    const std::size_t n = pages_for(bytes);
     const std::lock_guard<std::mutex> lock(mutex_);
     std::vector<char*>& kept = kept_[n];
     char* p = nullptr;
@@ -85,23 +109,25 @@ class Pool {
       if (!p) throw std::bad_alloc();
     }
     stats_.live += n;
+    WC_UNPOISON(p, bytes);
     return p;
   }
 
   void free(void* q, std::size_t bytes) noexcept {
     char* p = static_cast<char*>(q);
-    const std::size_t n = round_up(bytes, kPage);
+    const std::size_t n = pages_for(bytes);
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto it = chunk_at(p);
     Chunk& c = it->second;
     stats_.live -= n;
     --c.live;
     if (c.own) {
-      ::munmap(p, c.size);
+      unmap(p, c.size);
       stats_.mapped -= c.size;
       chunks_.erase(it);
       return;
     }
+    WC_POISON(p, n);
     try {
       kept_[n].push_back(p);
       stats_.kept += n;
@@ -116,7 +142,7 @@ class Pool {
     // of the others give their pages back and stay reusable (as zero pages).
     for (auto it = chunks_.begin(); it != chunks_.end();) {
       if (it->second.live == 0 && !it->second.own) {
-        ::munmap(it->first, it->second.size);
+        unmap(it->first, it->second.size);
         stats_.mapped -= it->second.size;
         if (current_ == it->first) current_ = nullptr;
         it = chunks_.erase(it);
@@ -192,39 +218,25 @@ Pool& pool() {
   return *p;
 }
 
-#endif  // WATERCAST_FIELD_POOL
-
 }  // namespace
 
 void* allocate_field_memory(std::size_t bytes) {
-#if WATERCAST_FIELD_POOL
   if (bytes >= kFieldPoolMinBytes) return pool().allocate(bytes);
-#endif
   return plain_new(bytes);
 }
 
 void free_field_memory(void* p, std::size_t bytes) noexcept {
   if (!p) return;
-#if WATERCAST_FIELD_POOL
   if (bytes >= kFieldPoolMinBytes) return pool().free(p, bytes);
-#else
-  (void)bytes;
-#endif
   plain_delete(p);
 }
 
 void release_field_memory() noexcept {
-#if WATERCAST_FIELD_POOL
   pool().release();
-#endif
 }
 
 FieldMemoryStats field_memory_stats() noexcept {
-#if WATERCAST_FIELD_POOL
   return pool().stats();
-#else
-  return {};
-#endif
 }
 
 }  // namespace wc

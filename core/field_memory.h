@@ -13,8 +13,9 @@
 // release_field_memory() gives the kept buffers back (chunks with no live buffer are unmapped,
 // kept buffers in the others are returned with MADV_DONTNEED): the stages call it where
 // malloc_trim was called, so the pool never raises the peak by more than one stage's
-// temporaries. Under AddressSanitizer or ThreadSanitizer the pool is off (plain aligned new),
-// so the sanitizers still see every buffer.
+// temporaries. Under AddressSanitizer the pool stays on and poisons what is not in use (the
+// pages past a buffer's requested bytes, a guard after it, freed and kept buffers), so
+// overruns and uses after free are still reported, in the allocator the release build runs.
 #pragma once
 #include <cstddef>
 

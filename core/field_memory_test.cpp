@@ -11,18 +11,15 @@
 namespace wc {
 namespace {
 
-bool pool_on() {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  return false;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
 #else
-  return true;
+constexpr bool kAsan = false;
 #endif
-}
 
 // A freed large buffer is handed to the next request of the same size; buffers are aligned,
 // distinct while alive, and keep what is written to them.
 TEST(FieldMemory, ReusesFreedBuffersOfTheSameSize) {
-  if (!pool_on()) GTEST_SKIP() << "the pool is off under the sanitizers";
   release_field_memory();
   const std::size_t n = 352 * 288 * sizeof(float);
   void* a = allocate_field_memory(n);
@@ -51,7 +48,6 @@ TEST(FieldMemory, ReusesFreedBuffersOfTheSameSize) {
 // Buffers past a quarter chunk have mappings of their own, returned when freed; small ones
 // come from new. Fields built on the pool behave as before.
 TEST(FieldMemory, LargeBuffersAreUnmappedAndFieldsWork) {
-  if (!pool_on()) GTEST_SKIP() << "the pool is off under the sanitizers";
   release_field_memory();
   const std::size_t before = field_memory_stats().mapped;
   const std::size_t big = std::size_t(40) << 20;
@@ -72,6 +68,28 @@ TEST(FieldMemory, LargeBuffersAreUnmappedAndFieldsWork) {
   frames.clear();
   release_field_memory();
   EXPECT_EQ(field_memory_stats().live, 0u);
+}
+
+// Under AddressSanitizer, writing one float past a pooled field, or into a freed one, is
+// reported (the pool poisons the slack, the guard and freed buffers).
+TEST(FieldMemory, AsanSeesOverrunsAndUseAfterFree) {
+  if (!kAsan) GTEST_SKIP() << "needs the AddressSanitizer build";
+  const std::size_t n = 352 * 288 * sizeof(float);  // exactly 99 pages: no slack, only the guard
+  EXPECT_DEATH(
+      {
+        float* p = static_cast<float*>(allocate_field_memory(n));
+        volatile float* q = p;
+        q[352 * 288] = 1.0f;
+      },
+      "AddressSanitizer");
+  EXPECT_DEATH(
+      {
+        float* p = static_cast<float*>(allocate_field_memory(n));
+        free_field_memory(p, n);
+        volatile float* q = p;
+        q[0] = 1.0f;
+      },
+      "AddressSanitizer");
 }
 
 }  // namespace

@@ -5,20 +5,14 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "tests/support/errors.h"
 
 namespace fs = std::filesystem;
 
 namespace wc {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::error_of;
 
 TEST(JsonView, ErrorsNameFileAndFieldPath) {
   const Json j = Json::parse(R"({"layers": [{"overlap": 50}, {"overlap": "wide"}], "fps": 25})");
@@ -27,8 +21,7 @@ TEST(JsonView, ErrorsNameFileAndFieldPath) {
   EXPECT_EQ(error_of([&] { v.at("layers").at(1).at("overlap").number(); }),
             "scenes/river.json: layers[1].overlap: expected a number");
   EXPECT_EQ(error_of([&] { v.at("layers").at(2); }), "scenes/river.json: layers[2]: missing");
-  EXPECT_EQ(error_of([&] { v.allow_keys({"layers"}); }),
-            "scenes/river.json: fps: unknown key");
+  EXPECT_EQ(error_of([&] { v.allow_keys({"layers"}); }), "scenes/river.json: fps: unknown key");
   EXPECT_EQ(error_of([&] { v.at("fps").number(30, 60); }),
             "scenes/river.json: fps: expected a number in [30, 60], got 25");
   EXPECT_EQ(v.number_or("missing", 4.5), 4.5);

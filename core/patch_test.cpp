@@ -9,22 +9,15 @@
 #include <fstream>
 #include <random>
 
+#include <half.h>
 #include "core/error.h"
 #include "core/exr_io.h"
-#include <half.h>
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("wc_patch_" + std::to_string(::getpid()) + "_" + std::to_string(rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test_support::TempDir;
 
 PatchFrame random_frame(int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
@@ -41,7 +34,7 @@ bool bit_equal(const Field& a, const Field& b) {
 }
 
 TEST(PatchFrame, ExrRoundTripIsBitExactWithTheRightChannels) {
-  TempDir d;
+  TempDir d("wc_patch");
   const PatchFrame f = random_frame(37, 23, 1);
   const fs::path p = d.path / "frame.0001.exr";
   write_patch_frame(p, f);
@@ -66,7 +59,7 @@ TEST(PatchFrame, ExrRoundTripIsBitExactWithTheRightChannels) {
 }
 
 TEST(PatchFrame, RejectsWrongSizeAndNonFiniteValues) {
-  TempDir d;
+  TempDir d("wc_patch");
   PatchFrame f = random_frame(8, 6, 2);
   write_patch_frame(d.path / "a.exr", f);
   EXPECT_THROW(read_patch_frame(d.path / "a.exr", 8, 7), Error);
@@ -126,8 +119,12 @@ void expect_rejected(const std::string& text, const std::string& field) {
 
 TEST(PatchInfo, RejectsEachBadField) {
   const auto base = [] {
-    return Json{{"format", "watercast-patch"}, {"version", 1}, {"width", 4},
-                {"height", 3}, {"frames", 2}, {"fps", 25.0}};
+    return Json{{"format", "watercast-patch"},
+                {"version", 1},
+                {"width", 4},
+                {"height", 3},
+                {"frames", 2},
+                {"fps", 25.0}};
   };
   Json j = base();
   j["width"] = "wide";
@@ -163,7 +160,7 @@ TEST(PatchInfo, RejectsEachBadField) {
 }
 
 TEST(Patch, WriterIsAtomicAndReaderReadsFramesLazily) {
-  TempDir d;
+  TempDir d("wc_patch");
   const fs::path dir = d.path / "pot";
   {
     PatchWriter w(dir, 9, 5);
@@ -190,7 +187,7 @@ TEST(Patch, WriterIsAtomicAndReaderReadsFramesLazily) {
 }
 
 TEST(Patch, WriterRefusesNonFiniteFrames) {
-  TempDir d;
+  TempDir d("wc_patch");
   PatchWriter w(d.path / "p", 4, 4);
   PatchFrame f = random_frame(4, 4, 3);
   f.height(1, 2) = INFINITY;

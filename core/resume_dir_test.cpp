@@ -8,19 +8,12 @@
 #include <optional>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("wc_resume_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test_support::TempDir;
 
 void touch(const fs::path& p, const std::string& text = "x") {
   std::ofstream(p) << text;
@@ -29,7 +22,7 @@ void touch(const fs::path& p, const std::string& text = "x") {
 const Json kKey = {{"scene", "a.json"}, {"frames", {1, 10}}};
 
 TEST(ResumableDir, BuildsAtAFixedPartialNameAndCommits) {
-  TempDir d;
+  TempDir d("wc_resume");
   const fs::path target = d.path / "out";
   EXPECT_EQ(partial_dir_for(target), d.path / ".out.partial");
   {
@@ -49,7 +42,7 @@ TEST(ResumableDir, BuildsAtAFixedPartialNameAndCommits) {
 }
 
 TEST(ResumableDir, AnErrorLeavesNothing) {
-  TempDir d;
+  TempDir d("wc_resume");
   {
     ResumableDir dir(d.path / "out", "author", kKey, false);
     touch(dir.dir() / "frame.0001.exr");
@@ -68,7 +61,7 @@ fs::path killed_run(const fs::path& target, const Json& key) {
 }
 
 TEST(ResumableDir, ResumeKeepsCompleteFilesAndDropsTemporaries) {
-  TempDir d;
+  TempDir d("wc_resume");
   const fs::path target = d.path / "out";
   fs::rename(killed_run(target, kKey), partial_dir_for(target));
   ResumableDir dir(target, "author", kKey, true);
@@ -78,7 +71,7 @@ TEST(ResumableDir, ResumeKeepsCompleteFilesAndDropsTemporaries) {
 }
 
 TEST(ResumableDir, WithoutResumeAStalePartialIsDiscarded) {
-  TempDir d;
+  TempDir d("wc_resume");
   const fs::path target = d.path / "out";
   fs::rename(killed_run(target, kKey), partial_dir_for(target));
   ResumableDir dir(target, "author", kKey, false);
@@ -87,7 +80,7 @@ TEST(ResumableDir, WithoutResumeAStalePartialIsDiscarded) {
 }
 
 TEST(ResumableDir, ChangedInputsAreRefusedAndThePartialKept) {
-  TempDir d;
+  TempDir d("wc_resume");
   const fs::path target = d.path / "out";
   fs::rename(killed_run(target, kKey), partial_dir_for(target));
   Json other = kKey;
@@ -106,7 +99,7 @@ TEST(ResumableDir, ChangedInputsAreRefusedAndThePartialKept) {
 }
 
 TEST(ResumableDir, NothingToResumeJustRuns) {
-  TempDir d;
+  TempDir d("wc_resume");
   ResumableDir dir(d.path / "out", "author", kKey, true);
   EXPECT_FALSE(dir.resumed());
   dir.commit();
@@ -114,14 +107,14 @@ TEST(ResumableDir, NothingToResumeJustRuns) {
 }
 
 TEST(ResumableDir, TwoRunsCannotShareTheOutput) {
-  TempDir d;
+  TempDir d("wc_resume");
   ResumableDir first(d.path / "out", "author", kKey, false);
   EXPECT_THROW(ResumableDir(d.path / "out", "author", kKey, false), Error);
   EXPECT_TRUE(fs::is_directory(first.dir()));
 }
 
 TEST(ResumableDir, ReplacesAnExistingTargetOnlyAtCommit) {
-  TempDir d;
+  TempDir d("wc_resume");
   const fs::path target = d.path / "out";
   fs::create_directory(target);
   touch(target / "old");

@@ -14,18 +14,13 @@
 #include "recon/preprocess.h"
 #include "recon/sfs_tsai_shah.h"
 #include "recon/video_reader.h"
+#include "tests/support/fields.h"
 
 namespace wc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-Field make_field(int w, int h, auto f) {
-  Field out(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) out(x, y) = float(f(double(x), double(y)));
-  return out;
-}
+using test_support::kPi;
+using test_support::make_field;
 
 TEST(Multilayer, HalveAndUpsampleAreCellAligned) {
   for (auto [w, h] : {std::pair{16, 12}, std::pair{17, 11}}) {

@@ -9,18 +9,12 @@
 
 #include "core/error.h"
 #include "recon/video_reader.h"
+#include "tests/support/errors.h"
 
 namespace wc {
 namespace {
 
-std::string usage_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::error_of;
 
 TEST(Preprocess, ParsesRoiAndRejectsMalformedText) {
   const Roi r = parse_roi("60,40,240,160");
@@ -30,7 +24,7 @@ TEST(Preprocess, ParsesRoiAndRejectsMalformedText) {
   EXPECT_EQ(r.h, 160);
   for (const char* bad : {"", "1,2,3", "1,2,3,4,5", "a,b,c,d", "-1,0,10,10", "1.5,0,10,10",
                           "1,,3,4", "1,2,3,4,", " 1,2,3,4"}) {
-    const std::string e = usage_error_of([&] { parse_roi(bad); });
+    const std::string e = error_of<UsageError>([&] { parse_roi(bad); });
     EXPECT_NE(e.find("--roi"), std::string::npos) << "'" << bad << "' -> " << e;
   }
 }
@@ -40,7 +34,7 @@ TEST(Preprocess, RoiMustLieInsideTheFrameAndBeLargeEnough) {
   check_roi(Roi{344, 280, 8, 8}, 352, 288);
   for (const Roi& bad : {Roi{300, 0, 60, 10}, Roi{0, 280, 10, 10}, Roi{0, 0, 7, 100},
                          Roi{0, 0, 100, 4}, Roi{400, 400, 10, 10}}) {
-    const std::string e = usage_error_of([&] { check_roi(bad, 352, 288); });
+    const std::string e = error_of<UsageError>([&] { check_roi(bad, 352, 288); });
     EXPECT_NE(e.find("--roi"), std::string::npos) << e;
     EXPECT_NE(e.find("352x288"), std::string::npos) << e;
   }

@@ -10,18 +10,13 @@
 
 #include "core/error.h"
 #include "recon/mass_flow.h"
+#include "tests/support/fields.h"
 
 namespace wc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-Field make_field(int w, int h, auto f) {
-  Field out(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) out(x, y) = float(f(double(x), double(y)));
-  return out;
-}
+using test_support::kPi;
+using test_support::make_field;
 
 double max_abs_diff(const Field& a, const Field& b, int margin) {
   double m = 0;

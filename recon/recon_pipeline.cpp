@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <memory>
+#include <mutex>
 #include <system_error>
 #include <utility>
 
@@ -180,7 +181,33 @@ struct FrameJob {
   std::vector<std::uint8_t> input;
   double decode_s = 0, sfs_s = 0;
 };
-using FrameJobPtr = std::shared_ptr<FrameJob>;
+
+// The jobs in flight, owned here rather than by the pipeline's tokens: a pipeline cancelled by
+// an exception (a truncated video) may drop the tokens it holds without destroying them (seen
+// as a leaked FrameJob under LeakSanitizer). A finished job is handed out again.
+class FrameJobs {
+ public:
+  FrameJob* get() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.empty()) {
+      all_.push_back(std::make_unique<FrameJob>());
+      return all_.back().get();
+    }
+    FrameJob* j = free_.back();
+    free_.pop_back();
+    return j;
+  }
+  void put(FrameJob* j) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    *j = FrameJob();
+    free_.push_back(j);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<FrameJob>> all_;
+  std::vector<FrameJob*> free_;
+};
 
 // Decoding is sequential; crop/rectify, low-pass and SFS of one frame overlap the decoding of
 // the next (a TBB pipeline, at most a few frames in flight). Stage times are per-frame sums.
@@ -193,18 +220,20 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
   tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
   // Only the brightness-based methods read the low-passed luminance after SFS.
   const bool keep_brightness = opt.compare || needs_brightness(opt.method);
-  const auto decode = [&](tbb::flow_control& fc) -> FrameJobPtr {
+  FrameJobs jobs;
+  const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
     const auto t0 = Clock::now();
-    auto job = std::make_shared<FrameJob>();
+    FrameJob* job = jobs.get();
     int t = 0;
     if (!frames.next(job->luminance, t)) {
+      jobs.put(job);
       fc.stop();
       return nullptr;
     }
     job->decode_s = seconds_since(t0);
     return job;
   };
-  const auto process = [&](FrameJobPtr job) -> FrameJobPtr {
+  const auto process = [&](FrameJob* job) -> FrameJob* {
     auto t0 = Clock::now();
     const Field f = geo.apply(job->luminance);
     job->luminance = Field();
@@ -216,19 +245,20 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
     job->sfs_s = seconds_since(t0);
     return job;
   };
-  const auto collect = [&](FrameJobPtr job) {
+  const auto collect = [&](FrameJob* job) {
     clip.input.push_back(std::move(job->input));
     if (keep_brightness) clip.brightness.push_back(std::move(job->lowpassed));
     clip.heights.push_back(std::move(job->depth));
     tm.decode += job->decode_s;
     tm.sfs += job->sfs_s;
+    jobs.put(job);
     bar.update(1);
   };
   tbb::parallel_pipeline(
       std::size_t(2 * std::max(1, thread_count())),
-      tbb::make_filter<void, FrameJobPtr>(tbb::filter_mode::serial_in_order, decode) &
-          tbb::make_filter<FrameJobPtr, FrameJobPtr>(tbb::filter_mode::parallel, process) &
-          tbb::make_filter<FrameJobPtr, void>(tbb::filter_mode::serial_in_order, collect));
+      tbb::make_filter<void, FrameJob*>(tbb::filter_mode::serial_in_order, decode) &
+          tbb::make_filter<FrameJob*, FrameJob*>(tbb::filter_mode::parallel, process) &
+          tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect));
   bar.done();
   clip.range = frames.range();
   const int n = int(clip.heights.size());

@@ -15,31 +15,16 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/patch.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
+using test_support::TempDir;
+
 namespace fs = std::filesystem;
 
 const fs::path kVideo = fs::path(WATERCAST_SHARED_DATA) / "video";
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    static int n = 0;
-    dir = fs::temp_directory_path() /
-          ("wc_recon_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  // Entries of the folder (a failed run must leave none).
-  int entries() const {
-    return int(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
-  }
-};
 
 double mean_of(const std::vector<double>& v, std::size_t from = 1) {
   if (v.size() <= from) return 0;
@@ -81,8 +66,8 @@ class EveryClip : public ::testing::TestWithParam<Clip> {};
 
 TEST_P(EveryClip, ReconstructsFiniteMovingWaterAndEdOrdersAsFigure311) {
   const Clip& c = GetParam();
-  TempDir tmp;
-  const fs::path out = tmp.dir / "patch";
+  TempDir tmp("wc_recon_test");
+  const fs::path out = tmp.path / "patch";
   const ReconReport rep = run_recon(options_for(c, out));
 
   PatchReader patch(out);
@@ -129,10 +114,10 @@ INSTANTIATE_TEST_SUITE_P(RealClips, EveryClip, ::testing::ValuesIn(kClips), [](c
 });
 
 TEST(ReconPipeline, PatchJsonRecordsSourceParametersAndMetrics) {
-  TempDir tmp;
+  TempDir tmp("wc_recon_test");
   ReconOptions o;
   o.video = kVideo / "lake_ripples_100x100.mp4";
-  o.output = tmp.dir / "lake";
+  o.output = tmp.path / "lake";
   o.frames = FrameRange{5, 10};
   o.method = ReconMethod::Basic;
   o.sigma = 1.5f;
@@ -172,10 +157,10 @@ TEST(ReconPipeline, PatchJsonRecordsSourceParametersAndMetrics) {
 }
 
 TEST(ReconPipeline, RectifiedPatchHasTheGridSize) {
-  TempDir tmp;
+  TempDir tmp("wc_recon_test");
   ReconOptions o;
   o.video = kVideo / "river_boats_320x240.mp4";
-  o.output = tmp.dir / "river";
+  o.output = tmp.path / "river";
   o.frames = FrameRange{1, 4};
   o.method = ReconMethod::Basic;
   o.rectify =
@@ -188,10 +173,10 @@ TEST(ReconPipeline, RectifiedPatchHasTheGridSize) {
 }
 
 TEST(ReconPipeline, FailuresLeaveNothingBehind) {
-  TempDir tmp;
+  TempDir tmp("wc_recon_test");
   // A truncated copy: decoding stops part-way, after frames were already
   // processed.
-  const fs::path src = kVideo / "boiling_pot_352x288.avi", cut = tmp.dir / "cut.avi";
+  const fs::path src = kVideo / "boiling_pot_352x288.avi", cut = tmp.path / "cut.avi";
   {
     std::ifstream in(src, std::ios::binary);
     std::vector<char> buf(fs::file_size(src) / 4);
@@ -200,7 +185,7 @@ TEST(ReconPipeline, FailuresLeaveNothingBehind) {
   }
   ReconOptions o;
   o.video = cut;
-  o.output = tmp.dir / "patch";
+  o.output = tmp.path / "patch";
   o.roi = Roi{56, 72, 64, 64};
   o.method = ReconMethod::Basic;
   try {
@@ -209,7 +194,7 @@ TEST(ReconPipeline, FailuresLeaveNothingBehind) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(tmp.entries(), 1) << "only the cut video may remain";
+  EXPECT_EQ(int(tmp.count()), 1) << "only the cut video may remain";
 
   const auto usage = [&](ReconOptions bad, const char* flag) {
     try {
@@ -218,11 +203,11 @@ TEST(ReconPipeline, FailuresLeaveNothingBehind) {
     } catch (const UsageError& e) {
       EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
     }
-    EXPECT_EQ(tmp.entries(), 1);
+    EXPECT_EQ(int(tmp.count()), 1);
   };
   ReconOptions ok;
   ok.video = kVideo / "lake_ripples_100x100.mp4";
-  ok.output = tmp.dir / "patch";
+  ok.output = tmp.path / "patch";
   ReconOptions b = ok;
   b.frames = FrameRange{3, 3};
   usage(b, "--frames");
@@ -238,14 +223,14 @@ TEST(ReconPipeline, FailuresLeaveNothingBehind) {
   b.roi = Roi{0, 0, 50, 50};
   usage(b, "--rectify");
   b = ok;
-  b.foam_mask = tmp.dir / "cut.avi";
+  b.foam_mask = tmp.path / "cut.avi";
   try {
     run_recon(b);
     ADD_FAILURE() << "a video as foam mask was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("cut.avi"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(tmp.entries(), 1);
+  EXPECT_EQ(int(tmp.count()), 1);
 }
 
 }  // namespace

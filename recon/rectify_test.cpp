@@ -7,18 +7,12 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "tests/support/errors.h"
 
 namespace wc {
 namespace {
 
-std::string usage_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::error_of;
 
 // A checkerboard with soft edges (squares of 16 grid units), defined everywhere, so the
 // oblique view can be rendered exactly (no resampling of its own).
@@ -85,7 +79,7 @@ TEST(Rectify, ObliqueCheckerboardIsRectifiedBack) {
 
 TEST(Rectify, RejectsNonConvexAnticlockwiseDegenerateAndOutsideQuads) {
   const auto rejects = [](const std::array<Point2, 4>& q, const char* says) {
-    const std::string e = usage_error_of([&] { check_rectify_quad(q, 352, 288); });
+    const std::string e = error_of<UsageError>([&] { check_rectify_quad(q, 352, 288); });
     EXPECT_NE(e.find("--rectify"), std::string::npos) << e;
     EXPECT_NE(e.find(says), std::string::npos) << e;
   };
@@ -114,11 +108,11 @@ TEST(Rectify, ParsesPointsAndSize) {
   EXPECT_EQ(h, 120);
   for (const char* bad :
        {"", "1,2,3,4,5,6,7", "1,2,3,4,5,6,7,8,9", "a,2,3,4,5,6,7,8", "1,2,3,4,5,6,7,nan"}) {
-    const std::string e = usage_error_of([&] { parse_rectify_points(bad); });
+    const std::string e = error_of<UsageError>([&] { parse_rectify_points(bad); });
     EXPECT_NE(e.find("--rectify"), std::string::npos) << bad;
   }
   for (const char* bad : {"", "200", "200,120,3", "4,100", "200.5,100", "x,y"}) {
-    const std::string e = usage_error_of([&] { parse_rectify_size(bad, w, h); });
+    const std::string e = error_of<UsageError>([&] { parse_rectify_size(bad, w, h); });
     EXPECT_NE(e.find("--rectify-size"), std::string::npos) << bad;
   }
 }

@@ -9,35 +9,19 @@
 #include <vector>
 
 #include "core/error.h"
+#include "tests/support/errors.h"
+#include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
+using test_support::error_of;
+
+using test_support::TempDir;
+
 namespace fs = std::filesystem;
 
 const fs::path kVideo = fs::path(WATERCAST_SHARED_DATA) / "video";
-
-struct TempDir {
-  fs::path dir;
-  TempDir() {
-    dir = fs::temp_directory_path() / ("wc_video_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
-std::string error_of(const std::function<void()>& f, int* code = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (code) *code = e.exit_code();
-    return e.what();
-  }
-  return "";
-}
 
 void copy_prefix(const fs::path& from, const fs::path& to, std::size_t bytes) {
   std::ifstream in(from, std::ios::binary);
@@ -131,16 +115,17 @@ TEST(VideoReader, RangePastTheEndIsAUsageErrorWithTheCount) {
 }
 
 TEST(VideoReader, RejectsMissingFolderEmptyAndNonVideoFiles) {
-  TempDir tmp;
-  const fs::path empty = tmp.dir / "empty.mp4", text = tmp.dir / "notes.mp4";
+  TempDir tmp("wc_video_test");
+  const fs::path empty = tmp.path / "empty.mp4", text = tmp.path / "notes.mp4";
   std::ofstream(empty).close();
   std::ofstream(text) << "this is not a video\n";
   struct Case {
     fs::path path;
     const char* says;
   };
-  for (const Case& c : {Case{tmp.dir / "missing.mp4", "no such file"}, Case{tmp.dir, "is a folder"},
-                        Case{empty, "empty"}, Case{text, "not a video"}}) {
+  for (const Case& c :
+       {Case{tmp.path / "missing.mp4", "no such file"}, Case{tmp.path, "is a folder"},
+        Case{empty, "empty"}, Case{text, "not a video"}}) {
     int code = 0;
     const std::string e = error_of([&] { VideoReader r(c.path); }, &code);
     EXPECT_EQ(code, 1) << c.path;
@@ -150,9 +135,9 @@ TEST(VideoReader, RejectsMissingFolderEmptyAndNonVideoFiles) {
 }
 
 TEST(VideoReader, TruncatedFileSaysHowManyFramesWereRead) {
-  TempDir tmp;
+  TempDir tmp("wc_video_test");
   const fs::path src = kVideo / "boiling_pot_352x288.avi";
-  const fs::path cut = tmp.dir / "cut.avi";
+  const fs::path cut = tmp.path / "cut.avi";
   copy_prefix(src, cut, fs::file_size(src) / 3);
   VideoReader r(cut);
   EXPECT_EQ(r.info().reported_frames, 250);  // the AVI header still claims the whole clip

@@ -8,6 +8,10 @@
 #include <ImfOutputFile.h>
 #include <half.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <optional>
 #include <system_error>
 
 #include "core/error.h"
@@ -69,26 +73,97 @@ void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOu
   }
 }
 
-ExrImage read_exr(const std::filesystem::path& path) {
+namespace {
+
+// The data window of a single-part EXR as its header states it, read without OpenEXR, whose
+// InputFile sizes buffers from the header before we could look: an attribute of an unknown
+// type claiming 2 GB in a 300-byte file made it allocate (and, under ASan, fill) 2 GB (found
+// by the patch_frame fuzzer: 5 exec/s). Layout: magic 76 2f 31 01, int32 version flags, then
+// attributes (name NUL, type NUL, int32 size, value) up to an empty name. An attribute larger
+// than the file is an Error; nullopt when the bytes do not parse otherwise (OpenEXR then says
+// why).
+struct Box {
+  long long w, h;
+};
+std::optional<Box> header_data_window(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> b(std::size_t(std::min<std::uintmax_t>(file_size, std::uintmax_t(1) << 16)));
+  in.read(b.data(), std::streamsize(b.size()));
+  const std::size_t n = std::size_t(in.gcount());
+  const auto u8 = [&](std::size_t i) { return static_cast<unsigned char>(b[i]); };
+  const auto i32 = [&](std::size_t i) {
+    return std::int32_t(std::uint32_t(u8(i)) | std::uint32_t(u8(i + 1)) << 8 |
+                        std::uint32_t(u8(i + 2)) << 16 | std::uint32_t(u8(i + 3)) << 24);
+  };
+  if (n < 8 || u8(0) != 0x76 || u8(1) != 0x2f || u8(2) != 0x31 || u8(3) != 0x01)
+    return std::nullopt;
+  if (i32(4) & 0x1000) return std::nullopt;  // multi-part: left to OpenEXR
+  std::size_t p = 8;
+  const auto cstr = [&](std::string& out) {
+    out.clear();
+    while (p < n && b[p] != '\0' && out.size() < 256) out += b[p++];
+    if (p >= n || b[p] != '\0') return false;
+    ++p;
+    return true;
+  };
+  std::string name, type;
+  std::optional<Box> window;
+  while (cstr(name) && !name.empty()) {
+    if (!cstr(type) || p + 4 > n) return std::nullopt;
+    const std::int32_t size = i32(p);
+    p += 4;
+    if (size < 0 || p + std::uintmax_t(size) > file_size)
+      throw Error(path.string() + ": damaged EXR header (attribute " + name + " claims " +
+                  std::to_string(size) + " bytes, the file has " + std::to_string(file_size) + ")");
+    if (p + std::size_t(size) > n) return std::nullopt;  // a header past 64 KiB: OpenEXR's
+    if (name == "dataWindow" && type == "box2i" && size == 16)
+      window = Box{(long long)i32(p + 8) - i32(p) + 1, (long long)i32(p + 12) - i32(p + 4) + 1};
+    p += std::size_t(size);
+  }
+  return window;
+}
+
+void check_reasonable(const std::filesystem::path& path, long long w64, long long h64) {
+  if (w64 <= 0 || h64 <= 0 || w64 > 65536 || h64 > 65536 || w64 * h64 > (1ll << 28))
+    throw Error(path.string() + ": unreasonable EXR size " + std::to_string(w64) + "x" +
+                std::to_string(h64));
+}
+
+}  // namespace
+
+ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error(path.string() + ": is a folder, expected an EXR file");
+  if (const std::optional<Box> box = header_data_window(path)) {
+    check_reasonable(path, box->w, box->h);
+    if (options.check_size) options.check_size(int(box->w), int(box->h));
+  }
   ExrImage img;
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const long long w64 = (long long)dw.max.x - dw.min.x + 1;
     const long long h64 = (long long)dw.max.y - dw.min.y + 1;
-    if (w64 <= 0 || h64 <= 0 || w64 > 65536 || h64 > 65536 || w64 * h64 > (1ll << 28))
-      throw Error(path.string() + ": unreasonable EXR size " + std::to_string(w64) + "x" +
-                  std::to_string(h64));
+    check_reasonable(path, w64, h64);
     img.width = int(w64);
     img.height = int(h64);
+    if (options.check_size) options.check_size(img.width, img.height);
+    const auto wanted = [&](const char* name) {
+      if (options.channels.empty()) return true;
+      for (const std::string& c : options.channels)
+        if (c == name) return true;
+      return false;
+    };
     Imf::FrameBuffer fb;
     const std::size_t row_bytes = sizeof(float) * std::size_t(img.width);
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
       const Imf::Channel& ch = it.channel();
+      if (!wanted(it.name())) continue;
       if (ch.xSampling != 1 || ch.ySampling != 1)
         throw Error(path.string() + ": channel " + it.name() + " is subsampled");
       auto& f = img.channels[it.name()] = Field(img.width, img.height);

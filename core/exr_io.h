@@ -1,6 +1,7 @@
 // OpenEXR reading and writing of named float/half channels of one W×H image.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,7 +37,17 @@ struct ExrImage {
   std::map<std::string, ChannelType> types;  // the stored type of each
 };
 
-// Reads every channel. Throws Error naming the file when it is missing or not an EXR.
-ExrImage read_exr(const std::filesystem::path& path);
+// What to read: `check_size(w, h)`, when given, runs on the header's size before any pixel
+// memory is taken (a reader that knows the size refuses a hostile header claiming 16384^2
+// pixels without allocating for it); `channels`, when not empty, names the channels to read
+// (the others are skipped, not allocated; a named one that is missing is simply absent).
+struct ExrReadOptions {
+  std::function<void(int width, int height)> check_size;
+  std::vector<std::string> channels;
+};
+
+// Reads every channel (or those named). Throws Error naming the file when it is missing or not
+// an EXR.
+ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& options = {});
 
 }  // namespace wc

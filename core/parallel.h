@@ -3,14 +3,36 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <functional>
+
+// ThreadSanitizer cannot see the synchronisation inside Debian's uninstrumented libtbb: every
+// parallel_for reports races on TBB's own task objects (start_for, blocked_range), which would
+// bury a real race in our bodies. Built with TSan, parallel_for therefore runs its chunks on
+// plain std::threads it starts and joins (synchronisation TSan sees), so what it reports is
+// about our code (docs/reliability.md, ThreadSanitizer).
+#if defined(__SANITIZE_THREAD__)
+#define WATERCAST_TSAN_PARALLEL 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define WATERCAST_TSAN_PARALLEL 1
+#endif
+#endif
+
 namespace wc {
+
+// The ThreadSanitizer build's parallel_for (core/parallel.cpp).
+void parallel_for_threads(int begin, int end, int grain, const std::function<void(int, int)>& body);
 
 // Calls body(begin, end) over disjoint chunks of [begin, end), in parallel.
 template <typename Body>
 void parallel_for(int begin, int end, const Body& body, int grain = 8) {
   if (end <= begin) return;
+#ifdef WATERCAST_TSAN_PARALLEL
+  parallel_for_threads(begin, end, grain, body);
+#else
   tbb::parallel_for(tbb::blocked_range<int>(begin, end, grain),
                     [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+#endif
 }
 
 // Limits the worker threads for the rest of the process (0 = all cores).

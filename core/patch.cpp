@@ -77,11 +77,14 @@ void write_patch_frame(const fs::path& path, const PatchFrame& f, ExrCompression
 }
 
 PatchFrame read_patch_frame(const fs::path& path, int width, int height) {
-  ExrImage img = read_exr(path);
-  if (img.width != width || img.height != height)
-    throw Error(path.string() + ": frame is " + std::to_string(img.width) + "x" +
-                std::to_string(img.height) + ", patch.json says " + std::to_string(width) + "x" +
-                std::to_string(height));
+  ExrReadOptions read;
+  read.check_size = [&](int w, int h) {  // before any pixel memory is taken
+    if (w != width || h != height)
+      throw Error(path.string() + ": frame is " + std::to_string(w) + "x" + std::to_string(h) +
+                  ", patch.json says " + std::to_string(width) + "x" + std::to_string(height));
+  };
+  read.channels = {"height", "sfs", "vel.u", "vel.v", "foam"};
+  ExrImage img = read_exr(path, read);
   PatchFrame f;
   const auto take = [&](const char* name, Field& dst) {
     auto it = img.channels.find(name);

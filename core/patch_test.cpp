@@ -12,6 +12,7 @@
 #include <half.h>
 #include "core/error.h"
 #include "core/exr_io.h"
+#include "core/field_memory.h"
 #include "tests/support/temp_dir.h"
 
 namespace wc {
@@ -75,6 +76,44 @@ TEST(PatchFrame, RejectsWrongSizeAndNonFiniteValues) {
   std::ofstream(d.path / "c.exr") << "not an exr";
   EXPECT_THROW(read_patch_frame(d.path / "c.exr", 8, 6), Error);
   EXPECT_THROW(read_patch_frame(d.path / "missing.exr", 8, 6), Error);
+}
+
+// A frame of the wrong size is refused from its header, before its pixels take memory; a header
+// whose attribute claims more bytes than the file holds is refused before OpenEXR reads it.
+TEST(PatchFrame, RefusesWrongSizesAndDamagedHeadersBeforeTakingMemory) {
+  TempDir d("wc_patch");
+  const PatchFrame big(1024, 1024);  // 5 channels of 4 MiB: the pool would map a chunk
+  write_patch_frame(d.path / "big.exr", big);
+  release_field_memory();
+  const FieldMemoryStats before = field_memory_stats();
+  try {
+    read_patch_frame(d.path / "big.exr", 16, 12);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("frame is 1024x1024, patch.json says 16x12"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(field_memory_stats().mapped, before.mapped);
+  EXPECT_EQ(field_memory_stats().live, before.live);
+
+  // Magic, version 2, then an attribute "junk" of type "blob" claiming 2^31 - 1 bytes.
+  const unsigned char head[] = {0x76, 0x2f, 0x31, 0x01, 2, 0, 0, 0};
+  std::ofstream out(d.path / "damaged.exr", std::ios::binary);
+  out.write(reinterpret_cast<const char*>(head), sizeof head);
+  out << "junk" << '\0' << "blob" << '\0';
+  const unsigned char size[] = {0xff, 0xff, 0xff, 0x7f};
+  out.write(reinterpret_cast<const char*>(size), sizeof size);
+  out << "0123456789";
+  out.close();
+  try {
+    read_patch_frame(d.path / "damaged.exr", 16, 12);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged EXR header (attribute junk claims 2147483647"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PatchInfo, JsonRoundTrip) {

@@ -221,13 +221,12 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
   // Only the brightness-based methods read the low-passed luminance after SFS.
   const bool keep_brightness = opt.compare || needs_brightness(opt.method);
   FrameJobs jobs;
-  const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
+  const auto next_job = [&]() -> FrameJob* {  // the next decoded frame, or nullptr at the end
     const auto t0 = Clock::now();
     FrameJob* job = jobs.get();
     int t = 0;
     if (!frames.next(job->luminance, t)) {
       jobs.put(job);
-      fc.stop();
       return nullptr;
     }
     job->decode_s = seconds_since(t0);
@@ -254,11 +253,40 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
     jobs.put(job);
     bar.update(1);
   };
+  const int in_flight = 2 * std::max(1, thread_count());
+#ifdef WATERCAST_TSAN_PARALLEL
+  // ThreadSanitizer build (core/parallel.h): the same stages without TBB's pipeline, whose
+  // ordering happens inside the uninstrumented libtbb: batches decoded in order here,
+  // processed by parallel_for (std::threads under TSan), collected in order.
+  for (bool more = true; more;) {
+    std::vector<FrameJob*> batch;
+    while (more && int(batch.size()) < in_flight) {
+      FrameJob* job = next_job();
+      if (job)
+        batch.push_back(job);
+      else
+        more = false;
+    }
+    parallel_for(
+        0, int(batch.size()),
+        [&](int i0, int i1) {
+          for (int i = i0; i < i1; ++i) process(batch[std::size_t(i)]);
+        },
+        1);
+    for (FrameJob* job : batch) collect(job);
+  }
+#else
+  const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
+    FrameJob* job = next_job();
+    if (!job) fc.stop();
+    return job;
+  };
   tbb::parallel_pipeline(
-      std::size_t(2 * std::max(1, thread_count())),
+      std::size_t(in_flight),
       tbb::make_filter<void, FrameJob*>(tbb::filter_mode::serial_in_order, decode) &
           tbb::make_filter<FrameJob*, FrameJob*>(tbb::filter_mode::parallel, process) &
           tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect));
+#endif
   bar.done();
   clip.range = frames.range();
   const int n = int(clip.heights.size());

@@ -13,11 +13,13 @@
 #include "core/error.h"
 #include "core/exr_io.h"
 #include "core/field_memory.h"
+#include "tests/support/errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace wc {
 namespace {
 
+using test_support::error_of;
 using test_support::TempDir;
 
 PatchFrame random_frame(int w, int h, unsigned seed) {
@@ -86,14 +88,8 @@ TEST(PatchFrame, RefusesWrongSizesAndDamagedHeadersBeforeTakingMemory) {
   write_patch_frame(d.path / "big.exr", big);
   release_field_memory();
   const FieldMemoryStats before = field_memory_stats();
-  try {
-    read_patch_frame(d.path / "big.exr", 16, 12);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("frame is 1024x1024, patch.json says 16x12"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string wrong = error_of([&] { read_patch_frame(d.path / "big.exr", 16, 12); });
+  EXPECT_NE(wrong.find("frame is 1024x1024, patch.json says 16x12"), std::string::npos) << wrong;
   EXPECT_EQ(field_memory_stats().mapped, before.mapped);
   EXPECT_EQ(field_memory_stats().live, before.live);
 
@@ -106,14 +102,9 @@ TEST(PatchFrame, RefusesWrongSizesAndDamagedHeadersBeforeTakingMemory) {
   out.write(reinterpret_cast<const char*>(size), sizeof size);
   out << "0123456789";
   out.close();
-  try {
-    read_patch_frame(d.path / "damaged.exr", 16, 12);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("damaged EXR header (attribute junk claims 2147483647"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string damaged = error_of([&] { read_patch_frame(d.path / "damaged.exr", 16, 12); });
+  EXPECT_NE(damaged.find("damaged EXR header (attribute junk claims 2147483647"), std::string::npos)
+      << damaged;
 }
 
 TEST(PatchInfo, JsonRoundTrip) {

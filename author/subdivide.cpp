@@ -4,7 +4,6 @@
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
@@ -297,7 +296,7 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   }
   // Refine level by level; positions and the other primvars in parallel.
   Far::PrimvarRefiner pr(*m.refiner);
-  tbb::parallel_invoke(
+  parallel_invoke(
       [&] {
         for (int l = 1; l <= m.level; ++l) {
           Pv3* d = m.pos.data() + m.level_offset[l];

@@ -2,6 +2,7 @@
 #pragma once
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <functional>
 
@@ -32,6 +33,22 @@ void parallel_for(int begin, int end, const Body& body, int grain = 8) {
 #else
   tbb::parallel_for(tbb::blocked_range<int>(begin, end, grain),
                     [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+#endif
+}
+
+// Runs a() and b() in parallel and returns when both have finished; the first exception is
+// rethrown. Under ThreadSanitizer the two run on this thread and one std::thread.
+template <typename A, typename B>
+void parallel_invoke(const A& a, const B& b) {
+#ifdef WATERCAST_TSAN_PARALLEL
+  parallel_for_threads(0, 2, 1, [&](int i, int) {
+    if (i == 0)
+      a();
+    else
+      b();
+  });
+#else
+  tbb::parallel_invoke(a, b);
 #endif
 }
 

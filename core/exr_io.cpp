@@ -126,10 +126,13 @@ std::optional<Box> header_data_window(const std::filesystem::path& path) {
   return window;
 }
 
-void check_reasonable(const std::filesystem::path& path, long long w64, long long h64) {
+// The size limits every EXR read obeys, then the caller's own (options.check_size).
+void check_window(const std::filesystem::path& path, long long w64, long long h64,
+                  const ExrReadOptions& options) {
   if (w64 <= 0 || h64 <= 0 || w64 > 65536 || h64 > 65536 || w64 * h64 > (1ll << 28))
     throw Error(path.string() + ": unreasonable EXR size " + std::to_string(w64) + "x" +
                 std::to_string(h64));
+  if (options.check_size) options.check_size(int(w64), int(h64));
 }
 
 }  // namespace
@@ -139,20 +142,19 @@ ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& optio
   if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error(path.string() + ": is a folder, expected an EXR file");
-  if (const std::optional<Box> box = header_data_window(path)) {
-    check_reasonable(path, box->w, box->h);
-    if (options.check_size) options.check_size(int(box->w), int(box->h));
-  }
+  // Checked before OpenEXR sizes anything; again below only where OpenEXR's window differs
+  // (a header the pre-parse left to OpenEXR).
+  const std::optional<Box> box = header_data_window(path);
+  if (box) check_window(path, box->w, box->h, options);
   ExrImage img;
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const long long w64 = (long long)dw.max.x - dw.min.x + 1;
     const long long h64 = (long long)dw.max.y - dw.min.y + 1;
-    check_reasonable(path, w64, h64);
+    if (!box || box->w != w64 || box->h != h64) check_window(path, w64, h64, options);
     img.width = int(w64);
     img.height = int(h64);
-    if (options.check_size) options.check_size(img.width, img.height);
     const auto wanted = [&](const char* name) {
       if (options.channels.empty()) return true;
       for (const std::string& c : options.channels)

@@ -55,12 +55,12 @@ Field halve_difference(const Field& a, const Field& b) {
 }
 
 // Bilinear taps of Field::sample (clamped, x0 = floor, fx = x - x0) from a fine axis of
-// `fine` samples onto a coarse one of n cells (coordinate i/2 - 1/4), computed once per axis.
+// `fine` samples onto a coarse one of n cells (coordinate i/2 - 1/4).
 struct Tap {
   int i0, i1;
   float f;
 };
-std::vector<Tap> upsample_taps(int fine, int n) {
+std::vector<Tap> axis_taps(int fine, int n) {
   std::vector<Tap> t(static_cast<std::size_t>(fine));
   for (int i = 0; i < fine; ++i) {
     const float c = std::clamp(0.5f * float(i) - 0.25f, 0.0f, float(n - 1));
@@ -70,28 +70,31 @@ std::vector<Tap> upsample_taps(int fine, int n) {
   return t;
 }
 
+// The taps of upsample(coarse, w, h) along both axes, built once and shared by the threads.
+struct UpsampleTaps {
+  std::vector<Tap> x, y;
+};
+UpsampleTaps upsample_taps(const Field& coarse, int w, int h) {
+  if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
+    throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
+                std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
+                std::to_string(h));
+  return {axis_taps(w, coarse.width()), axis_taps(h, coarse.height())};
+}
+
 // The rows of upsample(coarse, w, h), one at a time: separable, the rows interpolated first
 // and then combined, the same float operations in the same order as
-// coarse.sample(x/2 - 1/4, y/2 - 1/4).
+// coarse.sample(x/2 - 1/4, y/2 - 1/4). One per thread (it holds two rows of scratch).
 class RowUpsampler {
  public:
-  RowUpsampler(const Field& coarse, int w, int h)
-      : coarse_(coarse),
-        tx_(upsample_taps(w, coarse.width())),
-        ty_(upsample_taps(h, coarse.height())),
-        a_(std::size_t(w)),
-        b_(std::size_t(w)) {
-    if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
-      throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
-                  std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
-                  std::to_string(h));
-  }
+  RowUpsampler(const Field& coarse, const UpsampleTaps& taps)
+      : coarse_(coarse), taps_(taps), a_(taps.x.size()), b_(taps.x.size()) {}
   void row(int y, float* o) {
-    const int w = int(tx_.size());
-    const Tap& k = ty_[std::size_t(y)];
+    const int w = int(taps_.x.size());
+    const Tap& k = taps_.y[std::size_t(y)];
     const float *c0 = coarse_.row(k.i0), *c1 = coarse_.row(k.i1);
     for (int x = 0; x < w; ++x) {
-      const Tap& t = tx_[std::size_t(x)];
+      const Tap& t = taps_.x[std::size_t(x)];
       a_[std::size_t(x)] = c0[t.i0] * (1 - t.f) + c0[t.i1] * t.f;
       b_[std::size_t(x)] = c1[t.i0] * (1 - t.f) + c1[t.i1] * t.f;
     }
@@ -100,7 +103,7 @@ class RowUpsampler {
 
  private:
   const Field& coarse_;
-  std::vector<Tap> tx_, ty_;
+  const UpsampleTaps& taps_;
   std::vector<float> a_, b_;
 };
 
@@ -118,7 +121,8 @@ void for_full_rows(const Field& f, int level, const std::vector<std::pair<int, i
     src = &mid;
   }
   const int w = sizes[0].first, h = sizes[0].second;
-  RowUpsampler up(*src, w, h);
+  const UpsampleTaps taps = upsample_taps(*src, w, h);
+  RowUpsampler up(*src, taps);
   std::vector<float> row(static_cast<std::size_t>(w));
   for (int y = 0; y < h; ++y) {
     up.row(y, row.data());
@@ -220,10 +224,10 @@ Field halve(const Field& f) {
 }
 
 Field upsample(const Field& coarse, int w, int h) {
-  RowUpsampler check(coarse, w, h);  // validates the sizes
+  const UpsampleTaps taps = upsample_taps(coarse, w, h);  // validates the sizes
   Field f(w, h);
   parallel_for(0, h, [&](int y0, int y1) {
-    RowUpsampler up(coarse, w, h);
+    RowUpsampler up(coarse, taps);
     for (int y = y0; y < y1; ++y) up.row(y, f.row(y));
   });
   return f;

@@ -34,6 +34,11 @@ TEST(Multilayer, HalveAndUpsampleAreCellAligned) {
     const Field back = upsample(half, w, h);
     for (int y = 1; y < h - 2; ++y)
       for (int x = 1; x < w - 2; ++x) EXPECT_NEAR(back(x, y), ramp(x, y), 1e-4) << x << "," << y;
+    // Exactly (bit for bit) Field::sample at (x/2 - 1/4, y/2 - 1/4), borders included.
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        ASSERT_EQ(back(x, y), half.sample(0.5f * float(x) - 0.25f, 0.5f * float(y) - 0.25f))
+            << x << "," << y;
   }
   EXPECT_THROW(upsample(Field(5, 5), 12, 10), Error);
 }

@@ -106,7 +106,8 @@ std::vector<float> values_at_ranks(const std::vector<Field>& frames, const Value
   }
   // One more pass collects the values of those (at most ranks.size()) bins.
   std::vector<int> wanted(bin_of);
-  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  // (resize rather than erase: GCC 12 at -O1 warns of a 0-byte memmove in erase's inlined move)
+  wanted.resize(std::size_t(std::unique(wanted.begin(), wanted.end()) - wanted.begin()));
   using Buckets = std::vector<std::vector<float>>;
   Buckets inside(wanted.size());
   over_frames(

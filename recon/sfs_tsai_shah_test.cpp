@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -138,30 +137,23 @@ TEST(SfsTsaiShah, RejectsBadParameters) {
   EXPECT_THROW(sfs_tsai_shah(small_image(), {2, NAN, 0, 1}), UsageError);
 }
 
-TEST(SfsTsaiShah, FastEnoughForEveryVideoFrame) {
-  // 352×288 (the thesis's patch size), 2 iterations: well under 1 ms a frame in Release.
+TEST(SfsTsaiShah, ReusedBuffersGiveTheSameResultAsAFreshCall) {
+  // 352x288 (the thesis's patch size), 2 iterations, the form recon calls once per frame with
+  // a per-thread workspace. Its speed is a benchmark's business (bench/recon_bench.cpp,
+  // sfs_ms; docs/recon.md section 6), not this test's.
   Field e(352, 288);
   for (int y = 0; y < 288; ++y)
     for (int x = 0; x < 352; ++x) e(x, y) = 0.5f + 0.4f * std::sin(0.05f * x) * std::cos(0.07f * y);
   Field z;
   SfsWorkspace ws;
-  sfs_tsai_shah(e, {2, 0, 0, 1}, z, ws);  // warm up the thread pool and the buffers
-  const int frames = 200;
-  const auto t0 = std::chrono::steady_clock::now();
-  double checksum = 0;
-  for (int i = 0; i < frames; ++i) {
-    sfs_tsai_shah(e, {2, 0, 0, 1}, z, ws);
-    checksum += z(100, 100);
-  }
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-      frames;
-  std::printf("sfs_tsai_shah 352x288, 2 iterations, reused buffers: %.3f ms a frame\n", ms);
-  EXPECT_TRUE(std::isfinite(checksum));
-  // The reused-buffer form gives the same result as the allocating one.
+  for (int i = 0; i < 3; ++i) sfs_tsai_shah(e, {2, 0, 0, 1}, z, ws);
   const Field fresh = sfs_tsai_shah(e, {2, 0, 0, 1});
-  for (std::size_t i = 0; i < z.size(); i += 97) ASSERT_EQ(z.data()[i], fresh.data()[i]);
-  EXPECT_LT(ms, 25.0);  // a loose bound that also holds under sanitizers
+  ASSERT_EQ(z.width(), fresh.width());
+  ASSERT_EQ(z.height(), fresh.height());
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(z.data()[i])) << i;
+    ASSERT_EQ(z.data()[i], fresh.data()[i]) << i;
+  }
 }
 
 // --- Mozart ---------------------------------------------------------------------------------

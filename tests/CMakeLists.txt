@@ -1,3 +1,6 @@
+# COST: a fresh clone has no timings yet, and ctest -j starts the costliest tests first; the
+# scripts (tens of seconds to two minutes each, most of the suite's time) are given rough
+# costs so they do not end up last, leaving one core idle at the end of CI.
 # Integration tests: shell scripts under tests/cli/ drive the real program, each one a CTest
 # test named cli.<script>. They get WATERCAST (the program), SHARED_DATA and SOURCE_DIR.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -6,7 +9,7 @@ foreach(t ${cli_tests})
   add_test(NAME cli.${n} COMMAND bash ${t})
   set_tests_properties(cli.${n} PROPERTIES
     ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
-    TIMEOUT 600)
+    TIMEOUT 600 COST 40)
 endforeach()
 
 # The bad-input matrix (tests/bad_input/*.sh, docs/reliability.md): each script a CTest test
@@ -17,5 +20,5 @@ foreach(t ${bad_input_tests})
   add_test(NAME bad_input.${n} COMMAND bash ${t})
   set_tests_properties(bad_input.${n} PROPERTIES
     ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
-    TIMEOUT 900)
+    TIMEOUT 900 COST 100)
 endforeach()

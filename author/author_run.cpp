@@ -1,7 +1,6 @@
 // The authoring frame loop (see author_run.h).
 #include "author/author_run.h"
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <thread>
@@ -177,7 +176,7 @@ class FrameWriter {
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                           std::optional<FrameRange> frames, bool resume) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch start;
   FrameRange range = frames.value_or(scene.frames);
   if (range.first < scene.frames.first || range.last > scene.frames.last)
     throw UsageError("--frames: " + std::to_string(range.first) + "-" + std::to_string(range.last) +
@@ -221,7 +220,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   r.vertices = sa.subdivider().vertex_count();
   r.triangles = sa.subdivider().triangle_count();
   write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, range.first, range.last));
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.seconds = start.seconds();
   const BaseKind k = scene.surface.base.kind;
   const char* kind = k == BaseKind::Rectangle ? "rectangle"
                      : k == BaseKind::Strip   ? "strip"

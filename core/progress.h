@@ -9,6 +9,20 @@
 
 namespace wc {
 
+// Wall-clock seconds since construction or the last restart(), for the stage times that
+// reports give.
+class Stopwatch {
+ public:
+  Stopwatch() : t0_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  void restart() { t0_ = std::chrono::steady_clock::now(); }
+
+ private:
+  std::chrono::steady_clock::time_point t0_;
+};
+
 class Progress {
  public:
   Progress(std::string title, std::int64_t total);

@@ -5,39 +5,35 @@
 //   velocities and rebuilt heights (eqs. 3.10-3.45) and their error (eq. 3.46) -> foam
 //   (Section 4.5) -> patch folder (docs/formats.md), built as a resumable partial folder
 //   (core/resume_dir.h; the clip-wide stages are checkpointed before the frames are written).
+// The decode stage (through SFS) is recon/recon_decode.cpp; this file does the rest.
 // Memory: one decoded colour frame at a time; the clip is kept only as single-channel floats
 // (raw then normalised SFS heights, low-passed luminance) plus the 8-bit processed input.
 #include "recon/recon_pipeline.h"
 
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_pipeline.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
-#include <memory>
-#include <mutex>
 #include <system_error>
 #include <utility>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
-#include "core/limits.h"
 #include "core/parallel.h"
 #include "core/paths.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
 #include "recon/normalise_heights.h"
 #include "recon/recon_checkpoint.h"
+#include "recon/recon_decode.h"
 #include "recon/video_reader.h"
 
 namespace wc {
@@ -45,12 +41,6 @@ namespace wc {
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // A float parameter as the number it was written as (0.001, not 0.0010000000474974513).
 double tidy(float v) {
@@ -80,74 +70,6 @@ std::string size_text(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
-// Crop or rectification of each decoded frame, fixed for the clip.
-struct FrameGeometry {
-  std::optional<Roi> roi;
-  std::optional<RectifyMap> map;
-  int width = 0, height = 0;
-
-  Field apply(const Field& frame) const {
-    if (map) {
-      Field f = rectify_frame(frame, *map);
-      clamp_unit(f);
-      return f;
-    }
-    if (roi) return crop(frame, *roi);
-    return frame;
-  }
-};
-
-// The clip is held whole (heights, luminance, input bytes, velocities and heights of every
-// frame, and the solver's work per frame): refused before decoding when that would not fit
-// (core/limits.h). The frame count is --frames' or the container's (unknown: not checked).
-// Per pixel and frame: SFS heights, luminance, velocity u, v and rebuilt heights (floats),
-// the 8-bit input, and the flow solver's per-frame fields (measured peak ~32 bytes).
-constexpr double kReconBytesPerPixelFrame = 32;
-
-void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {
-  const int reported = video.info().reported_frames;
-  int n = opt.frames ? opt.frames->count() : reported;
-  if (reported > 0 && n > reported) n = reported;  // a range past the end is refused later
-  if (n <= 0) return;
-  const double bytes = double(g.width) * g.height * (kReconBytesPerPixelFrame * n + 256.0);
-  const std::string need = memory_shortfall(bytes);
-  if (need.empty()) return;
-  const std::string what =
-      "recon of " + std::to_string(n) + " frames at " + size_text(g.width, g.height) + " " + need;
-  if (opt.rectify)
-    throw UsageError("--rectify-size " + std::to_string(g.width) + "," + std::to_string(g.height) +
-                     ": " + what);
-  if (opt.roi)
-    throw UsageError("--roi " + std::to_string(opt.roi->x) + "," + std::to_string(opt.roi->y) +
-                     "," + std::to_string(opt.roi->w) + "," + std::to_string(opt.roi->h) + ": " +
-                     what);
-  throw Error(video.path().string() + ": " + what + "; give fewer --frames or a smaller --roi");
-}
-
-FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video) {
-  const VideoInfo& vi = video.info();
-  if (vi.width < kMinReconSize || vi.height < kMinReconSize)
-    throw Error(video.path().string() + ": frames are " + size_text(vi.width, vi.height) +
-                "; recon needs at least " + size_text(kMinReconSize, kMinReconSize) + " pixels");
-  FrameGeometry g;
-  g.width = vi.width;
-  g.height = vi.height;
-  if (opt.roi) {
-    check_roi(*opt.roi, vi.width, vi.height, "--roi");
-    g.roi = opt.roi;
-    g.width = opt.roi->w;
-    g.height = opt.roi->h;
-  }
-  if (opt.rectify) {
-    check_rectify_quad(opt.rectify->quad, vi.width, vi.height, "--rectify");
-    g.map = make_rectify_map(*opt.rectify);
-    g.width = opt.rectify->width;
-    g.height = opt.rectify->height;
-  }
-  check_clip_memory(opt, video, g);
-  return g;
-}
-
 void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
   const cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
   bool ok = false;
@@ -161,139 +83,6 @@ void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes
     ok = false;
   }
   if (!ok) throw Error(path.string() + ": cannot write the input frame");
-}
-
-// The clip as the later stages need it: raw SFS depths, low-passed luminance, 8-bit input.
-struct DecodedClip {
-  FrameRange range;
-  std::vector<Field> heights;                    // raw Tsai-Shah depths, then normalised in place
-  std::vector<Field> brightness;                 // low-passed luminance
-  std::vector<std::vector<std::uint8_t>> input;  // processed input before the low-pass
-};
-
-bool needs_brightness(ReconMethod m) {
-  return m == ReconMethod::Basic || m == ReconMethod::HornSchunck || m == ReconMethod::Nakajima;
-}
-
-// One frame on its way through decode_clip.
-struct FrameJob {
-  Field luminance, lowpassed, depth;
-  std::vector<std::uint8_t> input;
-  double decode_s = 0, sfs_s = 0;
-};
-
-// The jobs in flight, owned here rather than by the pipeline's tokens: a pipeline cancelled by
-// an exception (a truncated video) may drop the tokens it holds without destroying them (seen
-// as a leaked FrameJob under LeakSanitizer). A finished job is handed out again.
-class FrameJobs {
- public:
-  FrameJob* get() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (free_.empty()) {
-      all_.push_back(std::make_unique<FrameJob>());
-      return all_.back().get();
-    }
-    FrameJob* j = free_.back();
-    free_.pop_back();
-    return j;
-  }
-  void put(FrameJob* j) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    *j = FrameJob();
-    free_.push_back(j);
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<FrameJob>> all_;
-  std::vector<FrameJob*> free_;
-};
-
-// Decoding is sequential; crop/rectify, low-pass and SFS of one frame overlap the decoding of
-// the next (a TBB pipeline, at most a few frames in flight). Stage times are per-frame sums.
-DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
-                        ReconTimings& tm) {
-  DecodedClip clip;
-  VideoFrames frames(video, opt.frames);
-  const int expected = opt.frames ? opt.frames->count() : video.info().reported_frames;
-  Progress bar("recon: decode + SFS", expected);
-  tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
-  // Only the brightness-based methods read the low-passed luminance after SFS.
-  const bool keep_brightness = opt.compare || needs_brightness(opt.method);
-  FrameJobs jobs;
-  const auto next_job = [&]() -> FrameJob* {  // the next decoded frame, or nullptr at the end
-    const auto t0 = Clock::now();
-    FrameJob* job = jobs.get();
-    int t = 0;
-    if (!frames.next(job->luminance, t)) {
-      jobs.put(job);
-      return nullptr;
-    }
-    job->decode_s = seconds_since(t0);
-    return job;
-  };
-  const auto process = [&](FrameJob* job) -> FrameJob* {
-    auto t0 = Clock::now();
-    const Field f = geo.apply(job->luminance);
-    job->luminance = Field();
-    job->input = to_grey_bytes(f);
-    job->lowpassed = gaussian_lowpass(f, opt.sigma);
-    job->decode_s += seconds_since(t0);
-    t0 = Clock::now();
-    sfs_tsai_shah(job->lowpassed, opt.sfs, job->depth, workspaces.local());
-    job->sfs_s = seconds_since(t0);
-    return job;
-  };
-  const auto collect = [&](FrameJob* job) {
-    clip.input.push_back(std::move(job->input));
-    if (keep_brightness) clip.brightness.push_back(std::move(job->lowpassed));
-    clip.heights.push_back(std::move(job->depth));
-    tm.decode += job->decode_s;
-    tm.sfs += job->sfs_s;
-    jobs.put(job);
-    bar.update(1);
-  };
-  const int in_flight = 2 * std::max(1, thread_count());
-#ifdef WATERCAST_TSAN_PARALLEL
-  // ThreadSanitizer build (core/parallel.h): the same stages without TBB's pipeline, whose
-  // ordering happens inside the uninstrumented libtbb: batches decoded in order here,
-  // processed by parallel_for (std::threads under TSan), collected in order.
-  for (bool more = true; more;) {
-    std::vector<FrameJob*> batch;
-    while (more && int(batch.size()) < in_flight) {
-      FrameJob* job = next_job();
-      if (job)
-        batch.push_back(job);
-      else
-        more = false;
-    }
-    parallel_for(
-        0, int(batch.size()),
-        [&](int i0, int i1) {
-          for (int i = i0; i < i1; ++i) process(batch[std::size_t(i)]);
-        },
-        1);
-    for (FrameJob* job : batch) collect(job);
-  }
-#else
-  const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
-    FrameJob* job = next_job();
-    if (!job) fc.stop();
-    return job;
-  };
-  tbb::parallel_pipeline(
-      std::size_t(in_flight),
-      tbb::make_filter<void, FrameJob*>(tbb::filter_mode::serial_in_order, decode) &
-          tbb::make_filter<FrameJob*, FrameJob*>(tbb::filter_mode::parallel, process) &
-          tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect));
-#endif
-  bar.done();
-  clip.range = frames.range();
-  const int n = int(clip.heights.size());
-  if (n < 2)
-    throw Error(video.path().string() + ": has " + (n == 1 ? "only 1 frame" : "no frames") +
-                "; recon needs at least 2");
-  return clip;
 }
 
 HeightRange normalise_clip(std::vector<Field>& heights, const ReconOptions& opt) {
@@ -465,18 +254,18 @@ ReconCheckpoint clip_stages(VideoReader& video, const FrameGeometry& geo, const 
   DecodedClip clip = decode_clip(video, geo, opt, tm);
   release_free_memory();
 
-  auto t = Clock::now();
+  Stopwatch t;
   const HeightRange range = normalise_clip(clip.heights, opt);
-  tm.normalise = seconds_since(t);
+  tm.normalise = t.seconds();
 
-  t = Clock::now();
+  t.restart();
   ClipVelocity vel = velocities(clip, opt.method, opt, "recon: velocity (" + name + ")");
-  tm.velocity = seconds_since(t);
+  tm.velocity = t.seconds();
 
   ReconCheckpoint st;
   st.meta["ed_per_frame_by_method"] = Json();
   if (opt.compare) {
-    t = Clock::now();
+    t.restart();
     Json by_method = Json::object();
     by_method[name] = vel.ed;
     for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
@@ -485,7 +274,7 @@ ReconCheckpoint clip_stages(VideoReader& video, const FrameGeometry& geo, const 
       by_method[other] = velocities(clip, m, opt, "recon: compare (" + other + ")").ed;
     }
     st.meta["ed_per_frame_by_method"] = by_method;
-    tm.compare = seconds_since(t);
+    tm.compare = t.seconds();
   }
   clip.brightness = {};  // the flow is done; free before writing
   release_free_memory();
@@ -558,7 +347,7 @@ void check_recon_options(const ReconOptions& o) {
 }
 
 ReconReport run_recon(const ReconOptions& opt) {
-  const auto t0 = Clock::now();
+  const Stopwatch t0;
   check_recon_options(opt);
   check_writable_parent(opt.output);
   ReconReport rep;
@@ -578,11 +367,11 @@ ReconReport run_recon(const ReconOptions& opt) {
     earlier = tm.total;
   } else {
     st = clip_stages(video, geo, opt, name, tm);
-    tm.total = seconds_since(t0);
+    tm.total = t0.seconds();
     st.meta["stage_seconds"] = timings_json(tm);
-    const auto tc = Clock::now();
+    const Stopwatch tc;
     write_recon_checkpoint(out.state_path("clip"), st);
-    tm.checkpoint = seconds_since(tc);
+    tm.checkpoint = tc.seconds();
   }
   const int n = st.frames();
   const FrameRange range{st.meta.at("frames").at(0).get<int>(),
@@ -596,9 +385,9 @@ ReconReport run_recon(const ReconOptions& opt) {
   info.ed_per_frame = st.ed;
   info.extra_metrics["velocity"] = st.meta.at("velocity");
 
-  auto t = Clock::now();
+  Stopwatch t;
   const double speed = write_frames(st, opt, mask, out);
-  tm.write = seconds_since(t);
+  tm.write = t.seconds();
 
   info.width = geo.width;
   info.height = geo.height;
@@ -608,7 +397,7 @@ ReconReport run_recon(const ReconOptions& opt) {
   info.method = name;
   info.parameters = parameters_json(opt, hr);
   info.extra_metrics["mean_speed"] = speed;
-  tm.total = earlier + seconds_since(t0);
+  tm.total = earlier + t0.seconds();
   info.extra_metrics["stage_seconds"] = timings_json(tm);
   info.seconds = tm.total;
   write_json_file(out.dir() / "patch.json", patch_info_to_json(info));

@@ -11,11 +11,11 @@
 // frame repeats the one before (docs/formats.md).
 #include "recon/velocity_clip.h"
 
-#include <chrono>
 #include <numeric>
 #include <utility>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "recon/horn_schunck.h"
 #include "recon/multilayer.h"
 #include "recon/nakajima.h"
@@ -107,7 +107,7 @@ ClipVelocity reconstruct_velocities(const std::vector<Field>& sfs,
                                 method == ReconMethod::HornSchunck ||
                                 method == ReconMethod::Nakajima;
   check_inputs(sfs, brightness, needs_brightness);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch t0;
   // The method decides the terms: basic has brightness and no advection, the extension the
   // reverse (Section 3.4).
   MassFlowParams p = params;
@@ -154,7 +154,7 @@ ClipVelocity reconstruct_velocities(const std::vector<Field>& sfs,
   stats["discretisation"] =
       params.discretisation == FlowDiscretisation::Energy ? "energy" : "thesis";
   stats["mean_ed"] = std::accumulate(c.ed.begin() + 1, c.ed.end(), 0.0) / double(c.ed.size() - 1);
-  stats["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats["seconds"] = t0.seconds();
   c.stats = std::move(stats);
   return c;
 }

@@ -1,0 +1,214 @@
+// Decode, crop or rectify, luminance, low-pass and Tsai-Shah SFS per frame (recon_decode.h).
+#include "recon/recon_decode.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+
+#include <algorithm>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/parallel.h"
+#include "core/progress.h"
+
+namespace wc {
+
+namespace {
+
+std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+// The clip is held whole (heights, luminance, input bytes, velocities and heights of every
+// frame, and the solver's work per frame): refused before decoding when that would not fit
+// (core/limits.h). The frame count is --frames' or the container's (unknown: not checked).
+// Per pixel and frame: SFS heights, luminance, velocity u, v and rebuilt heights (floats),
+// the 8-bit input, and the flow solver's per-frame fields (measured peak ~32 bytes).
+constexpr double kReconBytesPerPixelFrame = 32;
+
+void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {
+  const int reported = video.info().reported_frames;
+  int n = opt.frames ? opt.frames->count() : reported;
+  if (reported > 0 && n > reported) n = reported;  // a range past the end is refused later
+  if (n <= 0) return;
+  const double bytes = double(g.width) * g.height * (kReconBytesPerPixelFrame * n + 256.0);
+  const std::string need = memory_shortfall(bytes);
+  if (need.empty()) return;
+  const std::string what =
+      "recon of " + std::to_string(n) + " frames at " + size_text(g.width, g.height) + " " + need;
+  if (opt.rectify)
+    throw UsageError("--rectify-size " + std::to_string(g.width) + "," + std::to_string(g.height) +
+                     ": " + what);
+  if (opt.roi)
+    throw UsageError("--roi " + std::to_string(opt.roi->x) + "," + std::to_string(opt.roi->y) +
+                     "," + std::to_string(opt.roi->w) + "," + std::to_string(opt.roi->h) + ": " +
+                     what);
+  throw Error(video.path().string() + ": " + what + "; give fewer --frames or a smaller --roi");
+}
+
+// One frame on its way through decode_clip.
+struct FrameJob {
+  Field luminance, lowpassed, depth;
+  std::vector<std::uint8_t> input;
+  double decode_s = 0, sfs_s = 0;
+};
+
+// The jobs in flight, owned here rather than by the pipeline's tokens: a pipeline cancelled by
+// an exception (a truncated video) may drop the tokens it holds without destroying them (seen
+// as a leaked FrameJob under LeakSanitizer). A finished job is handed out again.
+class FrameJobs {
+ public:
+  FrameJob* get() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.empty()) {
+      all_.push_back(std::make_unique<FrameJob>());
+      return all_.back().get();
+    }
+    FrameJob* j = free_.back();
+    free_.pop_back();
+    return j;
+  }
+  void put(FrameJob* j) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    *j = FrameJob();
+    free_.push_back(j);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<FrameJob>> all_;
+  std::vector<FrameJob*> free_;
+};
+
+}  // namespace
+
+Field FrameGeometry::apply(const Field& frame) const {
+  if (map) {
+    Field f = rectify_frame(frame, *map);
+    clamp_unit(f);
+    return f;
+  }
+  if (roi) return crop(frame, *roi);
+  return frame;
+}
+
+FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video) {
+  const VideoInfo& vi = video.info();
+  if (vi.width < kMinReconSize || vi.height < kMinReconSize)
+    throw Error(video.path().string() + ": frames are " + size_text(vi.width, vi.height) +
+                "; recon needs at least " + size_text(kMinReconSize, kMinReconSize) + " pixels");
+  FrameGeometry g;
+  g.width = vi.width;
+  g.height = vi.height;
+  if (opt.roi) {
+    check_roi(*opt.roi, vi.width, vi.height, "--roi");
+    g.roi = opt.roi;
+    g.width = opt.roi->w;
+    g.height = opt.roi->h;
+  }
+  if (opt.rectify) {
+    check_rectify_quad(opt.rectify->quad, vi.width, vi.height, "--rectify");
+    g.map = make_rectify_map(*opt.rectify);
+    g.width = opt.rectify->width;
+    g.height = opt.rectify->height;
+  }
+  check_clip_memory(opt, video, g);
+  return g;
+}
+
+bool needs_brightness(ReconMethod m) {
+  return m == ReconMethod::Basic || m == ReconMethod::HornSchunck || m == ReconMethod::Nakajima;
+}
+
+// Decoding is sequential; crop/rectify, low-pass and SFS of one frame overlap the decoding of
+// the next (a TBB pipeline, at most a few frames in flight). Stage times are per-frame sums.
+DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                        ReconTimings& tm) {
+  DecodedClip clip;
+  VideoFrames frames(video, opt.frames);
+  const int expected = opt.frames ? opt.frames->count() : video.info().reported_frames;
+  Progress bar("recon: decode + SFS", expected);
+  tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
+  // Only the brightness-based methods read the low-passed luminance after SFS.
+  const bool keep_brightness = opt.compare || needs_brightness(opt.method);
+  FrameJobs jobs;
+  const auto next_job = [&]() -> FrameJob* {  // the next decoded frame, or nullptr at the end
+    const Stopwatch t0;
+    FrameJob* job = jobs.get();
+    int t = 0;
+    if (!frames.next(job->luminance, t)) {
+      jobs.put(job);
+      return nullptr;
+    }
+    job->decode_s = t0.seconds();
+    return job;
+  };
+  const auto process = [&](FrameJob* job) -> FrameJob* {
+    Stopwatch t0;
+    const Field f = geo.apply(job->luminance);
+    job->luminance = Field();
+    job->input = to_grey_bytes(f);
+    job->lowpassed = gaussian_lowpass(f, opt.sigma);
+    job->decode_s += t0.seconds();
+    t0.restart();
+    sfs_tsai_shah(job->lowpassed, opt.sfs, job->depth, workspaces.local());
+    job->sfs_s = t0.seconds();
+    return job;
+  };
+  const auto collect = [&](FrameJob* job) {
+    clip.input.push_back(std::move(job->input));
+    if (keep_brightness) clip.brightness.push_back(std::move(job->lowpassed));
+    clip.heights.push_back(std::move(job->depth));
+    tm.decode += job->decode_s;
+    tm.sfs += job->sfs_s;
+    jobs.put(job);
+    bar.update(1);
+  };
+  const int in_flight = 2 * std::max(1, thread_count());
+#ifdef WATERCAST_TSAN_PARALLEL
+  // ThreadSanitizer build (core/parallel.h): the same stages without TBB's pipeline, whose
+  // ordering happens inside the uninstrumented libtbb: batches decoded in order here,
+  // processed by parallel_for (std::threads under TSan), collected in order.
+  for (bool more = true; more;) {
+    std::vector<FrameJob*> batch;
+    while (more && int(batch.size()) < in_flight) {
+      FrameJob* job = next_job();
+      if (job)
+        batch.push_back(job);
+      else
+        more = false;
+    }
+    parallel_for(
+        0, int(batch.size()),
+        [&](int i0, int i1) {
+          for (int i = i0; i < i1; ++i) process(batch[std::size_t(i)]);
+        },
+        1);
+    for (FrameJob* job : batch) collect(job);
+  }
+#else
+  const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
+    FrameJob* job = next_job();
+    if (!job) fc.stop();
+    return job;
+  };
+  tbb::parallel_pipeline(
+      std::size_t(in_flight),
+      tbb::make_filter<void, FrameJob*>(tbb::filter_mode::serial_in_order, decode) &
+          tbb::make_filter<FrameJob*, FrameJob*>(tbb::filter_mode::parallel, process) &
+          tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect));
+#endif
+  bar.done();
+  clip.range = frames.range();
+  const int n = int(clip.heights.size());
+  if (n < 2)
+    throw Error(video.path().string() + ": has " + (n == 1 ? "only 1 frame" : "no frames") +
+                "; recon needs at least 2");
+  return clip;
+}
+
+}  // namespace wc

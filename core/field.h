@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <string>
 #include <vector>
 
 #include "core/field_memory.h"
@@ -62,5 +63,10 @@ class Field {
 double mean(const Field& f);
 // Index of the first non-finite value, or -1 when all are finite.
 std::int64_t first_non_finite(const Field& f);
+
+// "WxH", the way error messages give a size.
+inline std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
 
 }  // namespace wc

@@ -12,12 +12,12 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
 
+#include "core/progress.h"
 #include "recon/mass_flow_solver.h"
 #include "recon/normalise_heights.h"
 #include "recon/preprocess.h"
@@ -74,10 +74,6 @@ double max_distance(const Field& a, const Field& b, const Field& c, const Field&
     m = std::max({m, std::abs(double(a.data()[i]) - c.data()[i]),
                   std::abs(double(b.data()[i]) - d.data()[i])});
   return m;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 TEST(BrightnessDerivatives, CubeAveragesOnALinearRamp) {
@@ -408,16 +404,16 @@ TEST(MassFlowSolvers, FastIsCloserToTheMinimiserThanThesisJacobi) {
     const double tight_step = jacobi_sweep(s, ut, vt, u1, v1);
     EXPECT_LT(tight_step, 1e-6);
 
-    auto t0 = std::chrono::steady_clock::now();
+    Stopwatch t0;
     p.solver = FlowSolverKind::Jacobi;
     const FlowResult j = solve_mass_flow(clip.brightness[0], clip.brightness[1], clip.heights[0],
                                          clip.heights[1], p);
-    const double tj = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
+    const double tj = t0.seconds();
+    t0.restart();
     p.solver = FlowSolverKind::Fast;
     const FlowResult f = solve_mass_flow(clip.brightness[0], clip.brightness[1], clip.heights[0],
                                          clip.heights[1], p);
-    const double tf = seconds_since(t0);
+    const double tf = t0.seconds();
     const double dj = rms_distance(j.u, j.v, ut, vt), df = rms_distance(f.u, f.v, ut, vt);
     const double mj = max_distance(j.u, j.v, ut, vt), mf = max_distance(f.u, f.v, ut, vt);
     std::printf(

@@ -19,10 +19,6 @@ namespace wc {
 
 namespace {
 
-std::string size_text(int w, int h) {
-  return std::to_string(w) + "x" + std::to_string(h);
-}
-
 // The clip is held whole (heights, luminance, input bytes, velocities and heights of every
 // frame, and the solver's work per frame): refused before decoding when that would not fit
 // (core/limits.h). The frame count is --frames' or the container's (unknown: not checked).

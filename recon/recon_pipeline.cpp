@@ -66,10 +66,6 @@ std::string number_text(double v) {
   return buf;
 }
 
-std::string size_text(int w, int h) {
-  return std::to_string(w) + "x" + std::to_string(h);
-}
-
 void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
   const cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
   bool ok = false;

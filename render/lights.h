@@ -1,0 +1,62 @@
+// Light sources (one file each: light_sun.cpp, light_point.cpp, light_sky.cpp,
+// light_hdri.cpp) and the set of them a scene has (light_set.cpp). Each file lists the scene
+// keys it reads at its top. Every light answers one sample() for next-event estimation; the
+// ones a ray can hit by escaping the scene (the sun's cone, the sky, the HDRI) also answer
+// eval_escaped() and pdf() so the integrator can weight BSDF-sampled rays by MIS. A future
+// caustics mode plugs in as another consumer of the same interface.
+#pragma once
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "render/rgb.h"
+
+namespace wc {
+
+struct Scene;
+
+struct LightSample {
+  Vec3f wi;  // unit direction from the shading point towards the light
+  float distance = std::numeric_limits<float>::infinity();  // to the light (inf: at infinity)
+  Rgb L;            // radiance arriving along -wi (point light: intensity / distance^2)
+  float pdf = 0.f;  // solid-angle density of wi, including the light's selection probability;
+                    // for a delta light the selection probability alone
+  bool delta = false;  // point light, or a sun of zero angle: no MIS with BSDF sampling
+};
+
+class Light {
+ public:
+  virtual ~Light() = default;
+  virtual LightSample sample(const Vec3f& p, Vec2f u) const = 0;  // pdf without selection
+  // Radiance a ray leaving the scene in direction wi receives from this light (0 for a point).
+  virtual Rgb eval_escaped(const Vec3f& wi) const { (void)wi; return {}; }
+  // Solid-angle density with which sample() picks wi (0 for delta lights).
+  virtual float pdf(const Vec3f& wi) const { (void)wi; return 0.f; }
+  virtual bool is_delta() const = 0;
+  // Rough total power weight for light selection (e.g. irradiance for a sun, mean radiance x
+  // 4 pi for an environment); must be > 0 for a light that emits anything.
+  virtual float power() const = 0;
+};
+
+// Every light of a scene: scene.lights (sun, point) and the environment (the sky gradient, or
+// the HDRI when environment.hdri is set), chosen for NEE in proportion to power().
+class LightSet {
+ public:
+  // Throws wc::Error naming the file for a missing or unreadable HDRI.
+  explicit LightSet(const Scene& scene);
+  LightSet(std::vector<std::unique_ptr<Light>> lights);  // tests
+  bool empty() const { return lights_.empty(); }
+  // Picks one light with u_select and samples it; pdf includes the selection probability.
+  LightSample sample(const Vec3f& p, float u_select, Vec2f u) const;
+  // What a ray escaping the scene along wi sees: the sum of every light's eval_escaped().
+  Rgb escaped(const Vec3f& wi) const;
+  // The density with which sample() would have produced wi (selection included), for MIS.
+  float pdf(const Vec3f& wi) const;
+  const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
+
+ private:
+  std::vector<std::unique_ptr<Light>> lights_;
+  std::vector<float> cdf_;  // selection by power
+};
+
+}  // namespace wc

@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
   wc::app::register_recon(app);
   wc::app::register_view(app);
   wc::app::register_author(app);
+  wc::app::register_render(app);
+  wc::app::register_export(app);
+  wc::app::register_farm(app);
 
   try {
     // An empty value ("--frames ''", "--truth=") is an error, not the option left out.

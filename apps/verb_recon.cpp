@@ -91,7 +91,8 @@ void register_recon(CLI::App& app) {
   cmd->add_option("--roi", f.roi, "Crop X,Y,W,H (pixels; W,H >= 8)");
   cmd->add_option("--frames", f.frames, "Frame range A-B (1-based, inclusive), default all");
   cmd->add_option("--method", f.method,
-                  "basic | advection | multilayer (default) | horn-schunck | nakajima");
+                  "basic | advection | multilayer (default) | multilayer-sum (eqs. 3.44-3.45 "
+                  "literally) | horn-schunck | nakajima");
   cmd->add_option("--foam-threshold", f.foam_threshold, "Foam luminance threshold (0.5)");
   cmd->add_option("--foam-mask", f.foam_mask, "Image (patch size): foam only where > 0.5");
   cmd->add_option("--rectify", f.rectify,

@@ -10,5 +10,8 @@ void register_flow(CLI::App& app);
 void register_recon(CLI::App& app);
 void register_view(CLI::App& app);
 void register_author(CLI::App& app);
+void register_render(CLI::App& app);
+void register_export(CLI::App& app);
+void register_farm(CLI::App& app);
 
 }  // namespace wc::app

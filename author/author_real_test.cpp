@@ -3,10 +3,15 @@
 // foam by the thesis's threshold rule, Section 4.5) stands in for a reconstruction. The
 // properties checked are the ones that must hold for any real patch: meshes with no flipped
 // or degenerate triangles and unit normals, (s,t) and foam in [0,1], circular resampling that
-// keeps each velocity's length, objects that stay on the grid and drift with the flow.
+// keeps each velocity's length, objects that stay on the grid and drift with the flow: with a
+// global flow G added (Section 4.4), every frame the duck moves by G plus the real water's
+// velocity sampled bilinearly where it is (eqs. 4.11-4.19), from an independent replay of the
+// path on the patch without the global flow.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 #include <opencv2/videoio.hpp>
@@ -86,12 +91,15 @@ void check_mesh_sane(const Mesh& m, const Vec3d& up) {
 
 TEST(AuthorReal, RiverBendFromRealFootage) {
   const PatchSourcePtr src = lake();
-  if (!src) GTEST_SKIP() << "lake_ripples_100x100.mp4 not readable";
+  ASSERT_TRUE(src) << "cannot read " WATERCAST_SHARED_DATA
+                      "/video/lake_ripples_100x100.mp4 (the shared data set)";
   Scene s;
   s.file = "real.json";
   s.fps = 10;
   const PatchSourcePtr looped = make_loop(src, 3);
-  s.surface.source = make_blend(looped, make_cyclic_shift(looped, 4), BlendAxis::X, 30);
+  const PatchSourcePtr water = make_blend(looped, make_cyclic_shift(looped, 4), BlendAxis::X, 30);
+  const double gx = 1.5, gy = 0.25;  // the global flow, px/frame
+  s.surface.source = make_global_flow(water, gx, gy);
   s.frames = {1, s.surface.source->frames()};
   s.surface.base.kind = BaseKind::Strip;
   for (int k = 0; k <= 12; ++k)
@@ -108,7 +116,8 @@ TEST(AuthorReal, RiverBendFromRealFootage) {
   duck.grid = {20, 50};
   s.objects.push_back(duck);
   ObjectSimulator sim(s.objects, sa.base(), s.surface.shape, "objects");
-  double du = 0;
+  const double w = sa.base().width, h = sa.base().height;
+  double drift_x = 0, drift_y = 0, local_x = 0, local_y = 0;
   int steps = 0;
   for (int t = 1; t <= s.frames.last; ++t) {
     const PatchFrame& f = sa.load(t);
@@ -117,30 +126,37 @@ TEST(AuthorReal, RiverBendFromRealFootage) {
     const Vec2d before = sim.poses(sa.shaped())[0].grid;
     sim.advance(f.u, f.v);
     const ObjectPose after = sim.poses(sa.shaped())[0];
-    EXPECT_GE(after.grid.x, 0);
-    EXPECT_LE(after.grid.x, sa.base().width - 1);
-    EXPECT_GE(after.grid.y, 0);
-    EXPECT_LE(after.grid.y, sa.base().height - 1);
-    du += after.grid.x - before.x;
+    // The replay: the water's own velocity at the duck (bilinear), plus G, clamped to the grid.
+    const PatchFrame l = water->frame(t);
+    const double lu = l.u.sample(float(before.x), float(before.y));
+    const double lv = l.v.sample(float(before.x), float(before.y));
+    const double ex = std::clamp(before.x + lu + gx, 0.0, w - 1);
+    const double ey = std::clamp(before.y + lv + gy, 0.0, h - 1);
+    EXPECT_NEAR(after.grid.x, ex, 1e-5) << "frame " << t;
+    EXPECT_NEAR(after.grid.y, ey, 1e-5) << "frame " << t;
+    ASSERT_LT(ex, w - 1) << "the duck reached the grid's end: the replay would test the clamp";
+    drift_x += after.grid.x - before.x, drift_y += after.grid.y - before.y;
+    local_x += lu, local_y += lv;
     ++steps;
     // Eq. 4.20: the object is on the shaped surface.
     const Vec3d on = map_to_surface(sa.shaped(), after.grid.x, after.grid.y);
     EXPECT_LT(length(on - after.position), 1e-9);
   }
-  // The duck's mean drift in x equals the mean u it met (bounded by the field's range).
-  double umin = 1e9, umax = -1e9;
-  for (int t = 1; t <= s.frames.last; ++t) {
-    const PatchFrame f = s.surface.source->frame(t);
-    for (std::size_t i = 0; i < f.u.size(); ++i)
-      umin = std::min(umin, double(f.u.data()[i])), umax = std::max(umax, double(f.u.data()[i]));
-  }
-  EXPECT_GE(du / steps, umin);
-  EXPECT_LE(du / steps, umax);
+  // Mean drift = G + the mean velocity of the water the duck met; the real water moves it
+  // (otherwise the replay would only test G).
+  std::printf(
+      "[ measure  ] duck: mean drift (%.3f, %.3f) px/frame = global flow (%.2f, %.2f) + water "
+      "met (%.3f, %.3f)\n",
+      drift_x / steps, drift_y / steps, gx, gy, local_x / steps, local_y / steps);
+  EXPECT_NEAR(drift_x / steps, gx + local_x / steps, 1e-5);
+  EXPECT_NEAR(drift_y / steps, gy + local_y / steps, 1e-5);
+  EXPECT_GT(std::hypot(local_x, local_y) / steps, 0.01);
 }
 
 TEST(AuthorReal, CircularResamplingKeepsEachVelocitysLength) {
   const PatchSourcePtr src = lake();
-  if (!src) GTEST_SKIP() << "lake_ripples_100x100.mp4 not readable";
+  ASSERT_TRUE(src) << "cannot read " WATERCAST_SHARED_DATA
+                      "/video/lake_ripples_100x100.mp4 (the shared data set)";
   CircularSpec cs;
   cs.cx = 49.5, cs.cy = 49.5, cs.radius = 45, cs.segments = 180;
   const PatchFrame rect = src->frame(5);

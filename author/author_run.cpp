@@ -6,6 +6,8 @@
 #include <thread>
 #include <utility>
 
+#include "author/foam_layer.h"
+#include "author/loop.h"
 #include "author/objects.h"
 #include "author/ply_writer.h"
 #include "core/atomic_file.h"
@@ -38,7 +40,8 @@ const PatchFrame& SurfaceAuthor::load(int t) {
 namespace {
 
 // Section 4.5: foam layers over the patch's own foam, "over" compositing: f += o·l·(1 - f),
-// each layer sampled at the same relative position of its own grid.
+// each layer tiled and looped to the grid's size and frames (author/foam_layer.h; a layer of
+// another size, from a scene built in code, is sampled at the same relative position).
 void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, PatchFrame& scratch,
                     Field& out) {
   const int W = frame.width(), H = frame.rows();
@@ -48,7 +51,7 @@ void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, Pa
   else
     out.fill(0.0f);
   for (const FoamLayer& layer : s.foam_layers) {
-    const Field& lf = layer.source->frame_view(t, scratch).foam;
+    const Field& lf = layer.source->frame_view(foam_layer_frame(*layer.source, t), scratch).foam;
     const float o = float(layer.opacity);
     const float kx = W > 1 ? float(lf.width() - 1) / (W - 1) : 0.0f;
     const float ky = H > 1 ? float(lf.height() - 1) / (H - 1) : 0.0f;
@@ -172,6 +175,26 @@ class FrameWriter {
   std::exception_ptr error_;
 };
 
+// Every named loop source: the source frames it loops, its overlap and seam cost (an
+// automatic choice, author/loop_points.h, or the scene's own numbers).
+Json loops_json(const Scene& scene) {
+  Json loops = Json::array();
+  for (const auto& [name, src] : scene.sources)
+    if (const LoopChoice* c = chosen_loop_of(*src)) {
+      Json l = {{"source", name},
+                {"overlap", c->overlap},
+                {"source_frames", Json::array({c->start, c->start + c->length - 1})},
+                {"frames", c->length - c->overlap},
+                {"automatic", c->automatic}};
+      if (c->automatic) {  // in median frame-to-frame distances (author/loop_points.h)
+        l["seam_cost"] = c->cost;
+        l["seam_distance"] = c->distance;
+      }
+      loops.push_back(std::move(l));
+    }
+  return loops;
+}
+
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
@@ -206,8 +229,11 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
     const PatchFrame& f = sa.load(t);
     sim.update_bend(f.u, f.v);
     if (t >= range.first) {
-      sa.build(!done);
-      track.add(t, sim.poses(sa.shaped()));
+      // Floating objects sit on the written (subdivided) mesh, so a resumed frame with
+      // floating objects is subdivided again (but not written).
+      const bool on_mesh = sim.has_floating();
+      sa.build(!done || on_mesh);
+      track.add(t, on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped()));
       if (!done) writer.submit(t, sa, sa.foam_map());
     }
     sim.advance(f.u, f.v);
@@ -250,6 +276,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                       scene.surface.foam_height ? scene.surface.foam_height : src.height()})}}},
       {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
       {"seconds", r.seconds}};
+  info["loops"] = loops_json(scene);
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();
   return r;

@@ -5,16 +5,48 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "author/crop.h"
 #include "author/extend.h"
 #include "author/test_water.h"
+#include "tests/support/tolerances.h"
 
 namespace wc {
 namespace {
 
 using test::error_of;
+using test_support::kDampingCorrectionSlack;
+
+// Worst |sigma_out / target - 1| over every pixel of the overlap of a corrected blend of a and
+// b (eq. 4.3: target = (1-alpha) sigma_A + alpha sigma_B, alpha = i/N across the overlap),
+// and worst |mu_out - mu_target| / target (eq. 4.5 keeps the linear blend's mean), from
+// independent statistics passes over the three sources.
+struct OverlapError {
+  double sigma = 0, mean = 0;
+};
+OverlapError corrected_overlap_error(const PatchSource& out, const PatchSource& a,
+                                     const PatchSource& b, BlendAxis axis, int N) {
+  const bool x = axis == BlendAxis::X;
+  const auto &so = out.stats().stddev.height, &mo = out.stats().mean.height;
+  const auto &sa = a.stats().stddev.height, &ma = a.stats().mean.height;
+  const auto &sb = b.stats().stddev.height, &mb = b.stats().mean.height;
+  const int across = x ? out.height() : out.width(), lead = (x ? a.width() : a.height()) - N;
+  OverlapError e;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < across; ++j) {
+      const double al = double(i) / N;
+      const int xo = x ? lead + i : j, yo = x ? j : lead + i;
+      const int xa = xo, ya = yo, xb = x ? i : j, yb = x ? j : i;
+      const double target = (1 - al) * sa(xa, ya) + al * sb(xb, yb);
+      const double mean = (1 - al) * ma(xa, ya) + al * mb(xb, yb);
+      e.sigma = std::max(e.sigma, std::abs(so(xo, yo) / target - 1));
+      e.mean = std::max(e.mean, std::abs(mo(xo, yo) - mean) / target);
+    }
+  return e;
+}
 
 // Mean over the rows of the temporal standard deviation of column x, divided by the target
 // (1-alpha) sigma_A + alpha sigma_B of eq. 4.3, from independent stats passes.
@@ -91,15 +123,18 @@ TEST(Blend, CorrectionRemovesDampingOnRealWater) {
       "[ measure  ] real water, x blend, overlap centre: sigma/target linear %.3f, "
       "corrected %.3f\n",
       rl, rc);
-  EXPECT_NEAR(rc, 1.0, 0.05);
+  EXPECT_NEAR(rc, 1.0, kDampingCorrectionSlack);
   EXPECT_LT(rl, 0.9);  // measurably damped
-  // Every pixel of the centre column, not just on average.
-  const auto& so = cor->stats().stddev.height;
-  for (int y = 0; y < cor->height(); ++y) {
-    const double target =
-        0.5 * a->stats().stddev.height(120 - N / 2, y) + 0.5 * b->stats().stddev.height(N / 2, y);
-    EXPECT_NEAR(so(xo, y) / target, 1.0, 0.05) << "row " << y;
-  }
+  // Every pixel of the overlap, every alpha, not just on average.
+  const OverlapError e = corrected_overlap_error(*cor, *a, *b, BlendAxis::X, N);
+  const OverlapError el = corrected_overlap_error(*lin, *a, *b, BlendAxis::X, N);
+  std::printf(
+      "[ measure  ] every overlap pixel: worst |sigma/target - 1| corrected %.2g (linear %.3f), "
+      "worst mean error %.2g sigma\n",
+      e.sigma, el.sigma, e.mean);
+  EXPECT_LE(e.sigma, kDampingCorrectionSlack);
+  EXPECT_LE(e.mean, kDampingCorrectionSlack);
+  EXPECT_GT(el.sigma, 0.1);  // the measure sees the damping
 }
 
 TEST(Blend, TilingWaterWithItselfOffsetInTime) {
@@ -120,8 +155,14 @@ TEST(Blend, TilingWaterWithItselfOffsetInTime) {
       "[ measure  ] real water tiled with itself (30 frames apart), y blend centre: "
       "sigma/target linear %.3f, corrected %.3f\n",
       rl, rc);
-  EXPECT_NEAR(rc, 1.0, 0.05);
+  EXPECT_NEAR(rc, 1.0, kDampingCorrectionSlack);
   EXPECT_LT(rl, 0.9);
+  // Every pixel of the y overlap (every row, every alpha).
+  const OverlapError e = corrected_overlap_error(*cor, *a, *b, BlendAxis::Y, N);
+  std::printf("[ measure  ] every y-overlap pixel: worst |sigma/target - 1| %.2g, mean %.2g\n",
+              e.sigma, e.mean);
+  EXPECT_LE(e.sigma, kDampingCorrectionSlack);
+  EXPECT_LE(e.mean, kDampingCorrectionSlack);
 }
 
 // Column profile of a field: p(x) = mean over the rows of F(x, y).

@@ -3,7 +3,9 @@
 // p leaves the placed patch, i.e. alpha = 1 - max(|dx| / ex, |dy| / ey) with d = p - c and ex,
 // ey the distances from c to the border on the side of p; then eq. 4.1 with the damping
 // correction of eqs. 4.3-4.5 (the same per-pixel weights as the blend). Additive mode (the hot
-// springs scene, Section 4.7): the placed patch's values are added to the base.
+// springs scene, Section 4.7): the placed patch's values are added to the base, weighted by
+// the same square gradient (min(1, alpha / blend)), so the addition fades in from zero at the
+// footprint's border instead of starting with a step.
 #include "author/composite.h"
 
 #include <algorithm>
@@ -27,7 +29,7 @@ std::string num(double v) {
 class CompositeSource final : public ComputedPatchSource {
  public:
   CompositeSource(PatchSourcePtr base, PatchSourcePtr inner, int x, int y, CompositeMode mode,
-                  double cx, double cy, double gain)
+                  double cx, double cy, double gain, double blend)
       : base_(std::move(base)),
         inner_(std::move(inner)),
         x_(x),
@@ -35,7 +37,11 @@ class CompositeSource final : public ComputedPatchSource {
         mode_(mode),
         cx_(cx),
         cy_(cy),
-        gain_(float(gain)) {}
+        gain_(float(gain)),
+        blend_(blend) {
+    if (mode_ == CompositeMode::Additive)
+      fade_ = composite_weight(inner_->width(), inner_->height(), cx_, cy_, blend_);
+  }
 
   int width() const override { return base_->width(); }
   int height() const override { return base_->height(); }
@@ -61,7 +67,8 @@ class CompositeSource final : public ComputedPatchSource {
             const float* cc = wt->c[c].row(y);
             for (int x = 0; x < iw; ++x) o[x] = wa[x] * o[x] + wb[x] * in[x] + cc[x];
           } else {
-            for (int x = 0; x < iw; ++x) o[x] += gain_ * in[x];
+            const float* w = fade_.row(y);
+            for (int x = 0; x < iw; ++x) o[x] += gain_ * w[x] * in[x];
           }
           if (foam)
             for (int x = 0; x < iw; ++x) o[x] = std::clamp(o[x], 0.0f, 1.0f);
@@ -76,7 +83,7 @@ class CompositeSource final : public ComputedPatchSource {
       const int iw = inner_->width(), ih = inner_->height();
       weights_ =
           corrected_blend_weights(*base_, Region{x_, y_, iw, ih}, *inner_, Region{0, 0, iw, ih},
-                                  square_gradient(iw, ih, cx_, cy_), frames(), true);
+                                  composite_weight(iw, ih, cx_, cy_, blend_), frames(), true);
     });
     return weights_;
   }
@@ -86,6 +93,8 @@ class CompositeSource final : public ComputedPatchSource {
   CompositeMode mode_;
   double cx_, cy_;
   float gain_;
+  double blend_;
+  Field fade_;  // additive: the weight of the added patch
   FramePool pool_;
   mutable std::once_flag once_;
   mutable BlendWeights weights_;
@@ -108,8 +117,16 @@ Field square_gradient(int w, int h, double cx, double cy) {
   return a;
 }
 
+Field composite_weight(int w, int h, double cx, double cy, double blend) {
+  Field a = square_gradient(w, h, cx, cy);
+  if (blend < 1)
+    for (std::size_t k = 0; k < a.size(); ++k)
+      a.data()[k] = std::min(1.0f, float(a.data()[k] / blend));
+  return a;
+}
+
 PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, int y,
-                              CompositeMode mode, double cx, double cy, double gain) {
+                              CompositeMode mode, double cx, double cy, double gain, double blend) {
   if (!base || !inner) throw Error("composite: missing patch");
   const int bw = base->width(), bh = base->height(), iw = inner->width(), ih = inner->height();
   if (x < 0 || y < 0 || x + iw > bw || y + ih > bh)
@@ -119,16 +136,20 @@ PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, 
                 " px)");
   if (std::abs(base->fps() - inner->fps()) > 1e-9 * std::max(base->fps(), inner->fps()))
     throw Error("patches differ in fps: " + num(base->fps()) + " vs " + num(inner->fps()));
-  if (mode == CompositeMode::Gradient && (!(cx > 0 && cx < 1) || !(cy > 0 && cy < 1)))
+  if (!(cx > 0 && cx < 1) || !(cy > 0 && cy < 1))
     throw Error("composite centre " + num(cx) + "," + num(cy) +
                 " must lie inside the placed patch (fractions in (0, 1))");
   if (!std::isfinite(gain)) throw Error("composite gain " + num(gain) + " must be finite");
+  if (!(blend > 0 && blend <= 1))
+    throw Error("composite blend " + num(blend) +
+                " must lie in (0, 1] (a fraction of the way "
+                "from the border to the centre)");
   if (base->frames() < 1 || inner->frames() < 1) throw Error("composite: a patch has no frames");
   const int t = std::min(base->frames(), inner->frames());
   if (base->frames() > t) base = make_crop(base, 0, 0, bw, bh, 1, t);
   if (inner->frames() > t) inner = make_crop(inner, 0, 0, iw, ih, 1, t);
   return std::make_shared<CompositeSource>(std::move(base), std::move(inner), x, y, mode, cx, cy,
-                                           gain);
+                                           gain, blend);
 }
 
 }  // namespace wc

@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "author/crop.h"
+#include "author/extend.h"
 #include "author/test_water.h"
 
 namespace wc {
@@ -41,7 +44,42 @@ TEST(Composite, AdditiveAdds) {
   auto inner = test::synthetic_patch(4, 3, 3, 25, [](int c, int x, int y, int t) {
     return c == 4 ? 0.7 : 0.5 * x - y + 10.0 * t;
   });
-  auto o = make_composite(base, inner, 5, 6, CompositeMode::Additive, 0.5, 0.5, 2.0);
+  // 5x5 placed at (5, 4), centre pixel (2, 2): weights 0 on the border, 1/2 on the ring
+  // inside it, 1 at the centre (eq. 4.6); with blend 0.5 the inner ring is already 1.
+  auto inner5 = test::synthetic_patch(5, 5, 3, 25, [](int c, int x, int y, int t) {
+    return c == 4 ? 0.7 : 0.5 * x - y + 10.0 * t;
+  });
+  for (double blend : {1.0, 0.5}) {
+    auto o = make_composite(base, inner5, 5, 4, CompositeMode::Additive, 0.5, 0.5, 2.0, blend);
+    ASSERT_EQ(o->width(), 12);
+    ASSERT_EQ(o->height(), 10);
+    for (int t = 1; t <= 3; ++t) {
+      const PatchFrame f = o->frame(t);
+      for (int c = 0; c < kPatchChannels; ++c)
+        for (int y = 0; y < 10; ++y)
+          for (int x = 0; x < 12; ++x) {
+            const int ix = x - 5, iy = y - 4;
+            const bool in = ix >= 0 && ix < 5 && iy >= 0 && iy < 5;
+            const int ring = in ? std::max(std::abs(ix - 2), std::abs(iy - 2)) : 2;
+            const double w = std::min(1.0, (1.0 - ring / 2.0) / blend);
+            const double b = c == 4 ? 0.6 : x + 20.0 * y + t;
+            const double i = c == 4 ? 0.7 : 0.5 * ix - iy + 10.0 * t;
+            double expect = b + 2.0 * w * i;
+            if (c == 4) expect = std::min(expect, 1.0);  // foam stays an opacity
+            ASSERT_NEAR(channel(f, c)(x, y), float(expect), 1e-5) << c << " " << x << "," << y;
+          }
+    }
+  }
+}
+
+TEST(Composite, AdditiveWithoutFadeAtTheCentre) {
+  auto base = test::synthetic_patch(
+      12, 10, 3, 25, [](int c, int x, int y, int t) { return c == 4 ? 0.6 : x + 20.0 * y + t; });
+  auto inner = test::synthetic_patch(4, 3, 3, 25, [](int c, int x, int y, int t) {
+    return c == 4 ? 0.7 : 0.5 * x - y + 10.0 * t;
+  });
+  // A tiny blend width: every pixel but the border gets the full gain.
+  auto o = make_composite(base, inner, 5, 6, CompositeMode::Additive, 0.5, 0.5, 2.0, 0.01);
   ASSERT_EQ(o->width(), 12);
   ASSERT_EQ(o->height(), 10);
   for (int t = 1; t <= 3; ++t) {
@@ -49,7 +87,7 @@ TEST(Composite, AdditiveAdds) {
     for (int c = 0; c < kPatchChannels; ++c)
       for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 12; ++x) {
-          const bool in = x >= 5 && x < 9 && y >= 6 && y < 9;
+          const bool in = x > 5 && x < 8 && y == 7;  // inside the border
           const double b = c == 4 ? 0.6 : x + 20.0 * y + t;
           const double i = c == 4 ? 0.7 : 0.5 * (x - 5) - (y - 6) + 10.0 * t;
           double expect = in ? b + 2.0 * i : b;
@@ -114,7 +152,78 @@ TEST(Composite, RejectsBadPlacements) {
   EXPECT_EQ(error_of([&] { make_composite(base, inner, 0, 0, CompositeMode::Gradient, 1.0); }),
             "composite centre 1,0.5 must lie inside the placed patch (fractions in (0, 1))");
   EXPECT_EQ(error_of([&] { make_composite(base, inner, 0, 0, CompositeMode::Additive, 1.0); }),
-            "");  // the centre is not used when adding
+            "composite centre 1,0.5 must lie inside the placed patch (fractions in (0, 1))");
+  EXPECT_EQ(
+      error_of([&] { make_composite(base, inner, 0, 0, CompositeMode::Additive, 0.5, 0.5, 1, 0); }),
+      "composite blend 0 must lie in (0, 1] (a fraction of the way from the border to the "
+      "centre)");
+}
+
+// The hot springs (scenes/hot_springs.json): flowing water added (gain 0.6) onto the lake
+// extended to 240 x 180. The height step across the footprint's border, over the median
+// step of the whole frame: a weight that starts at 1 (a plain sum) leaves a visible square.
+double border_step_ratio(const PatchSource& o, int x0, int y0, int w, int h) {
+  double ratio = 0;
+  for (int t = 1; t <= o.frames(); ++t) {
+    const PatchFrame f = o.frame(t);
+    const Field& z = f.height;
+    std::vector<float> steps;
+    for (int y = 0; y < z.height(); ++y)
+      for (int x = 0; x + 1 < z.width(); ++x) steps.push_back(std::abs(z(x + 1, y) - z(x, y)));
+    for (int y = 0; y + 1 < z.height(); ++y)
+      for (int x = 0; x < z.width(); ++x) steps.push_back(std::abs(z(x, y + 1) - z(x, y)));
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    const double median = steps[steps.size() / 2];
+    double border = 0;
+    int n = 0;
+    for (int y = y0; y < y0 + h; ++y) {  // left and right edges: outside -> first inside pixel
+      border +=
+          std::abs(z(x0 + 1, y) - z(x0 - 1, y)) / 2 + std::abs(z(x0 + w - 2, y) - z(x0 + w, y)) / 2;
+      n += 2;
+    }
+    for (int x = x0; x < x0 + w; ++x) {
+      border +=
+          std::abs(z(x, y0 + 1) - z(x, y0 - 1)) / 2 + std::abs(z(x, y0 + h - 2) - z(x, y0 + h)) / 2;
+      n += 2;
+    }
+    ratio += border / n / median;
+  }
+  return ratio / o.frames();
+}
+
+TEST(Composite, AdditiveFootprintHasNoEdge) {
+  const int frames = 20;
+  auto lake = test::lake_patch(frames);
+  auto flowing =
+      test::real_patch("video/flowing_water_100x100.mp4", 20, 20, 60, 60, 1, frames, 10.0);
+  auto big = make_extend(lake, 240, 180, 30, 11);
+  // The plain sum (what additive was): a step of the added patch's size at the border.
+  auto plain = std::make_shared<MemoryPatchSource>(
+      [&] {
+        std::vector<PatchFrame> out;
+        for (int t = 1; t <= big->frames(); ++t) {
+          PatchFrame f = big->frame(t);
+          const PatchFrame i = flowing->frame(t);
+          for (int y = 0; y < 60; ++y)
+            for (int x = 0; x < 60; ++x) f.height(40 + x, 30 + y) += 0.6f * i.height(x, y);
+          out.push_back(std::move(f));
+        }
+        return out;
+      }(),
+      10.0);
+  auto faded = make_composite(big, flowing, 40, 30, CompositeMode::Additive, 0.5, 0.5, 0.6);
+  auto narrow = make_composite(big, flowing, 40, 30, CompositeMode::Additive, 0.5, 0.5, 0.6, 0.25);
+  const double r_plain = border_step_ratio(*plain, 40, 30, 60, 60);
+  const double r_base = border_step_ratio(*big, 40, 30, 60, 60);
+  const double r_faded = border_step_ratio(*faded, 40, 30, 60, 60);
+  const double r_narrow = border_step_ratio(*narrow, 40, 30, 60, 60);
+  std::printf(
+      "[ measure  ] hot springs additive: border step / median step: plain sum %.2f, faded "
+      "(blend 1) %.2f, blend 0.25 %.2f, the base alone %.2f\n",
+      r_plain, r_faded, r_narrow, r_base);
+  EXPECT_GT(r_plain, 1.5);  // the measure sees the square
+  EXPECT_LE(r_faded, 1.3);
+  EXPECT_LE(r_narrow, 1.3);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "author/blend.h"
 #include "author/crop.h"
+#include "author/extend_tiles.h"
 #include "author/loop.h"
 #include "core/error.h"
 
@@ -131,7 +132,16 @@ PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overla
   const int k = loop_frames == -1 ? std::max(1, t / 5) : loop_frames;
   const PatchSourcePtr looped = k == 0 ? src : make_loop(src, k);
   const int nx = copies_needed(width, w, overlap), ny = copies_needed(height, h, overlap);
-  const std::vector<int> start = start_frames(nx, ny, looped->frames(), seed);
+  std::vector<int> start = start_frames(nx, ny, looped->frames(), seed);
+  // The copies' overlaps do not meet (the usual case): evaluated directly, in time linear in
+  // the output (extend_tiles.h); otherwise the tree of blends, which reads blended columns.
+  if ((nx == 1 || w >= 2 * overlap) && (ny == 1 || h >= 2 * overlap))
+    return make_tiled_extension(looped, width, height, overlap, nx, ny, std::move(start));
+  return make_extend_blend_tree(looped, width, height, overlap, nx, ny, start);
+}
+
+PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int height, int overlap,
+                                      int nx, int ny, const std::vector<int>& start) {
   PatchSourcePtr all;
   for (int r = 0; r < ny; ++r) {
     PatchSourcePtr row = make_cyclic_shift(looped, start[std::size_t(r) * nx]);

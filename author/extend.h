@@ -4,6 +4,7 @@
 // frame shows the same motion twice.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "core/patch_source.h"
 
@@ -15,6 +16,15 @@ namespace wc {
 // looping (e.g. the output of make_loop).
 PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overlap,
                            std::uint64_t seed, int loop_frames = -1);
+
+// The extension as the tree of blends of fig. 4.8: in each row of copies
+// row = blend(blend(c1, c2), c3)..., the rows blended in turn, cropped from the top left;
+// copy (r, i) is `looped` from frame start[r * nx + i]. make_extend uses it when a copy's two
+// overlaps meet (overlap > half the patch); it is also the reference the direct evaluation is
+// tested against. Its cost grows with the cube of the side (every blend's statistics pass
+// computes the blends before it).
+PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int height, int overlap,
+                                      int nx, int ny, const std::vector<int>& start);
 
 // src played from frame `start` (1-based) onwards, wrapping round to frame 1 after the last:
 // frame t is src frame ((start - 1 + t - 1) mod T) + 1. For a looping source this is seamless.

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "author/blend.h"
 #include "author/loop.h"
 #include "author/test_water.h"
+#include "tests/support/tolerances.h"
 
 namespace wc {
 namespace {
@@ -102,23 +104,40 @@ TEST(Extend, SameSeedSameBitsOtherSeedOtherFrames) {
 }
 
 TEST(Extend, TwoDimensionalTilingKeepsTheSpread) {
-  // 2 x 2 copies: at the centre of the overlap in x of the first row and in y between the rows
-  // the temporal spread is close to the source's (the corrected blend, eqs. 4.3-4.5).
+  // 2 x 2 copies of the looped source L (64x48, overlap 16, loop overlap 8 frames), each a
+  // cyclic shift of L, so each copy's temporal sigma is L's. The corrected blend (eqs.
+  // 4.3-4.5) then gives, exactly: in the first row's x overlap (columns 48..63, rows 0..31,
+  // alpha = (x-48)/16) sigma = (1-alpha) sigma_L(x, y) + alpha sigma_L(x-48, y); in the y
+  // overlap left of the x overlap (rows 32..47, columns 0..47, alpha = (y-32)/16)
+  // sigma = (1-alpha) sigma_L(x, y) + alpha sigma_L(x, y-32).
   auto src = test::pot_patch(70, 90, 64, 48, 1, 40);
   auto ext = make_extend(src, 2 * 64 - 16, 2 * 48 - 16, 16, 3, 8);
   ASSERT_EQ(ext->frames(), 32);
+  auto looped = make_loop(src, 8);
   const auto& so = ext->stats().stddev.height;
-  double mean_src = 0, mean_x = 0, mean_y = 0;
+  const auto& sl = looped->stats().stddev.height;
+  double worst_x = 0, worst_y = 0, mean_src = 0, mean_x = 0, mean_y = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 48; x < 64; ++x) {
+      const double al = (x - 48) / 16.0, want = (1 - al) * sl(x, y) + al * sl(x - 48, y);
+      worst_x = std::max(worst_x, std::abs(so(x, y) / want - 1));
+    }
+  for (int y = 32; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const double al = (y - 32) / 16.0, want = (1 - al) * sl(x, y) + al * sl(x, y - 32);
+      worst_y = std::max(worst_y, std::abs(so(x, y) / want - 1));
+    }
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) mean_src += src->stats().stddev.height(x, y) / (64 * 48);
   for (int y = 0; y < 32; ++y) mean_x += so(56, y) / 32;
   for (int x = 0; x < 48; ++x) mean_y += so(x, 40) / 48;
   std::printf(
       "[ measure  ] 2x2 extension: mean temporal sigma of the source %.4f, at the x "
-      "overlap centre %.4f, at the y overlap centre %.4f\n",
-      mean_src, mean_x, mean_y);
-  EXPECT_NEAR(mean_x / mean_src, 1.0, 0.25);
-  EXPECT_NEAR(mean_y / mean_src, 1.0, 0.25);
+      "overlap centre %.4f, at the y overlap centre %.4f; worst |sigma/eq. 4.3 - 1| over the "
+      "x overlap %.2g, the y overlap %.2g\n",
+      mean_src, mean_x, mean_y, worst_x, worst_y);
+  EXPECT_LE(worst_x, test_support::kDampingCorrectionSlack);
+  EXPECT_LE(worst_y, test_support::kDampingCorrectionSlack);
 }
 
 TEST(Extend, FramesFromSeveralThreadsAtOnce) {

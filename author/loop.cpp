@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "author/crop.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -55,7 +56,9 @@ FrameSums frame_sums(const Field& a, const Field& b) {
 
 class LoopSource final : public ComputedPatchSource {
  public:
-  LoopSource(PatchSourcePtr src, int k) : src_(std::move(src)), k_(k) {}
+  LoopSource(PatchSourcePtr src, int k, LoopChoice c = {})
+      : src_(std::move(src)), k_(k), choice_(c) {}
+  const LoopChoice& choice() const { return choice_; }
 
   int width() const override { return src_->width(); }
   int height() const override { return src_->height(); }
@@ -107,6 +110,7 @@ class LoopSource final : public ComputedPatchSource {
  private:
   PatchSourcePtr src_;
   int k_;
+  LoopChoice choice_;
   FramePool pool_;
 };
 
@@ -119,7 +123,30 @@ PatchSourcePtr make_loop(PatchSourcePtr src, int K) {
   if (2 * K > t)
     throw Error("loop overlap " + std::to_string(K) + " frames is more than half the patch's " +
                 std::to_string(t) + " frames");
-  return std::make_shared<LoopSource>(std::move(src), K);
+  LoopChoice c;
+  c.length = t;
+  c.overlap = K;
+  return std::make_shared<LoopSource>(std::move(src), K, c);
+}
+
+PatchSourcePtr make_chosen_loop(PatchSourcePtr src, const LoopChoice& c) {
+  if (!src) throw Error("loop: missing patch");
+  const int t = src->frames();
+  if (c.start < 1 || c.length < 2 || c.start + c.length - 1 > t)
+    throw Error("loop frames " + std::to_string(c.start) + "-" +
+                std::to_string(c.start + c.length - 1) + " are outside the patch's frames 1-" +
+                std::to_string(t));
+  if (c.overlap < 1 || 2 * c.overlap > c.length)
+    throw Error("loop overlap " + std::to_string(c.overlap) + " frames is more than half the " +
+                std::to_string(c.length) + " frames looped");
+  if (c.start != 1 || c.length != t)
+    src = make_crop(src, 0, 0, src->width(), src->height(), c.start, c.length);
+  return std::make_shared<LoopSource>(std::move(src), c.overlap, c);
+}
+
+const LoopChoice* chosen_loop_of(const PatchSource& s) {
+  const auto* l = dynamic_cast<const LoopSource*>(&s);
+  return l ? &l->choice() : nullptr;
 }
 
 }  // namespace wc

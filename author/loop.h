@@ -2,6 +2,7 @@
 // over the last K with alpha = t/K, the damping corrected with per-frame spatial statistics
 // (eqs. 4.2-4.5 with x replaced by t and the statistics taken over x and y).
 #pragma once
+#include "author/loop_points.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -9,5 +10,11 @@ namespace wc {
 // T - K frames; playing frame 1 after frame T - K continues the motion without a jump.
 // Requires 1 <= K <= T/2.
 PatchSourcePtr make_loop(PatchSourcePtr src, int K);
+
+// The loop over source frames c.start..c.start+c.length-1 with overlap c.overlap (a choice of
+// choose_loop, or a manual one), which it remembers for chosen_loop_of.
+PatchSourcePtr make_chosen_loop(PatchSourcePtr src, const LoopChoice& c);
+// The choice a loop source was made with (null for any other source).
+const LoopChoice* chosen_loop_of(const PatchSource& s);
 
 }  // namespace wc

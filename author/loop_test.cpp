@@ -93,6 +93,60 @@ TEST(Loop, BlendedFramesKeepTheirSpatialSpread) {
   }
 }
 
+// The steps through a loop's blended frames (the entry from the plain frames, every step
+// between blended frames, and the wrap back to frame 1), mean |dh| over the median step of
+// the source itself; `correct` false is a plain crossfade (1 - a) A + a B.
+struct SeamSteps {
+  double worst = 0, smallest = 1e30;
+};
+SeamSteps seam_steps(const PatchSourcePtr& src, int K, bool correct) {
+  const int T = src->frames();
+  std::vector<double> own;
+  for (int t = 1; t < T; ++t)
+    own.push_back(mean_abs_diff(src->frame(t).height, src->frame(t + 1).height));
+  std::nth_element(own.begin(), own.begin() + own.size() / 2, own.end());
+  const double median = own[own.size() / 2];
+  auto loop = make_loop(src, K);
+  auto out = [&](int t) {
+    if (correct || t <= T - 2 * K) return loop->frame(t).height;
+    const int i = t - (T - 2 * K);
+    const double a = double(i) / K;
+    Field h = src->frame(T - K + i).height;
+    const Field b = src->frame(i).height;
+    for (std::size_t k = 0; k < h.size(); ++k)
+      h.data()[k] = float((1 - a) * h.data()[k] + a * b.data()[k]);
+    return h;
+  };
+  SeamSteps s;
+  Field prev = out(T - 2 * K);
+  for (int t = T - 2 * K + 1; t <= T - K + 1; ++t) {
+    const Field cur = out(t <= T - K ? t : 1);  // the last step is the wrap
+    const double r = mean_abs_diff(prev, cur) / median;
+    s.worst = std::max(s.worst, r);
+    s.smallest = std::min(s.smallest, r);
+    prev = cur;
+  }
+  return s;
+}
+
+TEST(Loop, BlendedTransitionsOverTheWholeClip) {
+  // Not only the wrap (by construction a source step): every step through the blend, with the
+  // loop over the whole clip (frames 1-60). The lake's frames 1 -> 2 are a skip (2.4x the
+  // median step) that every such blend inherits; loops placed by the seam search
+  // (loop_points_test.cpp) avoid it. The plain crossfade's steps are smaller where it damps
+  // the waves (its frames lose spatial spread, Loop.BlendedFramesKeepTheirSpatialSpread).
+  auto lake = test::lake_patch(60);
+  for (int K : {4, 6, 8, 10, 12}) {
+    const SeamSteps c = seam_steps(lake, K, true), x = seam_steps(lake, K, false);
+    std::printf(
+        "[ measure  ] lake loop over frames 1-60, K = %d: steps through the blend / median "
+        "source step: corrected %.2f..%.2f, plain crossfade %.2f..%.2f\n",
+        K, c.smallest, c.worst, x.smallest, x.worst);
+    EXPECT_LE(c.worst, 2.5) << K;     // no worse than the clip's own skip
+    EXPECT_GE(c.smallest, 0.8) << K;  // the corrected blend does not slow the water down
+  }
+}
+
 TEST(Loop, RejectsBadOverlaps) {
   auto src = test::synthetic_patch(4, 4, 10, 25, [](int, int, int, int t) { return t; });
   EXPECT_EQ(error_of([&] { make_loop(src, 0); }), "loop overlap 0 must be at least 1 frame");

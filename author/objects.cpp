@@ -99,6 +99,43 @@ Vec2d grid_position_of(const ShapedGrid& rest, Vec3d world, bool& ok) {
   return p;
 }
 
+void spring_from_response(double response, double fps, double& natural_frequency_hz,
+                          double& damping_ratio) {
+  // b += r (b* - b) each frame is the lag db/dt = (b* - b)/tau with exp(-dt/tau) = 1 - r; a
+  // critically damped spring with omega = 1/tau has the same time constant. r = 1 (no lag)
+  // is capped at tau = a tenth of a frame.
+  const double keep = std::max(1.0 - response, 1e-6);
+  const double tau = std::max(1.0 / (fps * -std::log(keep)), 0.1 / fps);
+  natural_frequency_hz = 1.0 / (2 * M_PI * tau);
+  damping_ratio = 1.0;
+}
+
+namespace {
+
+// The damped spring b'' = w^2 (b* - b) - 2 z w b' over dt seconds, the target moving linearly
+// from b0 to b1 over the step; RK4 in sub-steps of at most 0.05/w seconds, so the result is
+// the spring's motion (independent of the frame rate) to far below a degree.
+void spring_step(Vec3d& b, Vec3d& r, const Vec3d& b0, const Vec3d& b1, double dt, double w,
+                 double z) {
+  const int n = std::max(1, int(std::ceil(dt * w / 0.05)));
+  const double h = dt / n;
+  auto acc = [&](const Vec3d& p, const Vec3d& q, double tau) {
+    const Vec3d target = b0 + (b1 - b0) * (tau / dt);
+    return (target - p) * (w * w) - q * (2 * z * w);
+  };
+  for (int k = 0; k < n; ++k) {
+    const double t0 = k * h;
+    const Vec3d k1b = r, k1r = acc(b, r, t0);
+    const Vec3d k2b = r + k1r * (h / 2), k2r = acc(b + k1b * (h / 2), k2b, t0 + h / 2);
+    const Vec3d k3b = r + k2r * (h / 2), k3r = acc(b + k2b * (h / 2), k3b, t0 + h / 2);
+    const Vec3d k4b = r + k3r * h, k4r = acc(b + k3b * h, k4b, t0 + h);
+    b += (k1b + k2b * 2.0 + k3b * 2.0 + k4b) * (h / 6);
+    r += (k1r + k2r * 2.0 + k3r * 2.0 + k4r) * (h / 6);
+  }
+}
+
+}  // namespace
+
 ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& base,
                                  const ShapeSettings& shape, const std::string& what)
     : specs_(std::move(specs)), base_(base), shape_(shape), motion_(grid_motion_of(base)) {
@@ -106,7 +143,14 @@ ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& 
   shape_frame(base, zero, zero, zero, zero, shape_, rest_);
   pos_.resize(specs_.size());
   bend_.assign(specs_.size(), Vec3d{0, 0, 0});
+  bend_rate_.assign(specs_.size(), Vec3d{0, 0, 0});
+  bend_target_.assign(specs_.size(), Vec3d{0, 0, 0});
+  flow_.assign(specs_.size(), Vec3d{0, 0, 0});
+  yaw_.assign(specs_.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t k = 0; k < specs_.size(); ++k) {
+    ObjectSpec& sp = specs_[k];
+    if (sp.kind == ObjectKind::Anchored && sp.response > 0)
+      spring_from_response(sp.response, shape_.fps, sp.natural_frequency_hz, sp.damping_ratio);
     const ObjectSpec& s = specs_[k];
     if (s.in_world) {
       bool ok = false;
@@ -137,20 +181,62 @@ Vec3d ObjectSimulator::world_velocity(const Field& u, const Field& v, Vec2d p) c
 
 void ObjectSimulator::update_bend(const Field& u, const Field& v) {
   const Vec3d up = rest_.up;
+  const double dt = 1.0 / shape_.fps;
   for (std::size_t k = 0; k < specs_.size(); ++k) {
     const ObjectSpec& s = specs_[k];
-    if (s.kind != ObjectKind::Anchored) continue;
     const Vec3d w = world_velocity(u, v, pos_[k]);
     const Vec3d wh = w - up * dot(w, up);
+    if (s.kind == ObjectKind::Floating) {
+      if (s.heading != Heading::Flow) continue;
+      // Exponential smoothing in seconds, then the turn-rate limit.
+      const double a = first_bend_ || s.heading_smoothing_s <= 0
+                           ? 1.0
+                           : 1 - std::exp(-dt / s.heading_smoothing_s);
+      flow_[k] = flow_[k] + (wh - flow_[k]) * a;
+      const Vec3d f = quat_rotate(quat_from_to(up, {0, 0, 1}), flow_[k]);  // in the xy plane
+      if (std::hypot(f.x, f.y) <= 1e-9) continue;
+      const double target = std::atan2(f.y, f.x);
+      if (std::isnan(yaw_[k])) {
+        yaw_[k] = target;
+        continue;
+      }
+      const double turn = std::remainder(target - yaw_[k], 2 * M_PI);
+      const double most = s.max_turn_rate_deg * M_PI / 180 * dt;
+      yaw_[k] = std::remainder(yaw_[k] + std::clamp(turn, -most, most), 2 * M_PI);
+      continue;
+    }
     const double speed = length(wh);
     const double angle = s.max_bend_deg * M_PI / 180 * std::tanh(speed / s.speed_ref);
     const Vec3d target = speed > 1e-12 ? wh * (angle / speed) : Vec3d{0, 0, 0};
-    bend_[k] = first_bend_ ? target : bend_[k] + (target - bend_[k]) * s.response;
+    if (first_bend_) {
+      bend_[k] = target;  // at rest in the first frame's flow
+    } else {
+      spring_step(bend_[k], bend_rate_[k], bend_target_[k], target, dt,
+                  2 * M_PI * s.natural_frequency_hz, s.damping_ratio);
+      bend_[k] = bend_[k] - up * dot(bend_[k], up);  // stays horizontal
+    }
+    bend_target_[k] = target;
   }
   first_bend_ = false;
 }
 
+bool ObjectSimulator::has_floating() const {
+  for (const ObjectSpec& s : specs_)
+    if (s.kind == ObjectKind::Floating) return true;
+  return false;
+}
+
 std::vector<ObjectPose> ObjectSimulator::poses(const ShapedGrid& g) const {
+  return poses_on(g, nullptr);
+}
+
+std::vector<ObjectPose> ObjectSimulator::poses(const ShapedGrid& g, const Mesh& written) const {
+  if (!locator_ || locator_->triangle_count() != written.triangles.size())
+    locator_ = std::make_unique<SurfaceLocator>(written, g.width, g.height, g.wrap_x);
+  return poses_on(g, &written);
+}
+
+std::vector<ObjectPose> ObjectSimulator::poses_on(const ShapedGrid& g, const Mesh* written) const {
   std::vector<ObjectPose> out(specs_.size());
   const Vec3d z{0, 0, 1};
   for (std::size_t k = 0; k < specs_.size(); ++k) {
@@ -159,13 +245,19 @@ std::vector<ObjectPose> ObjectSimulator::poses(const ShapedGrid& g) const {
     o.grid = pos_[k];
     double yaw = s.yaw_deg * M_PI / 180;
     if (s.kind == ObjectKind::Floating) {
-      // Eq. 4.20: the grid position on the shaped surface; tilted with its normal.
-      const Vec3d n = surface_normal_at(g, pos_[k].x, pos_[k].y);
-      o.position = map_to_surface(g, pos_[k].x, pos_[k].y) + n * s.offset;
-      if (s.heading == Heading::Flow) {
-        const Vec3d w = bilinear(g.velocity, g.width, g.height, g.wrap_x, pos_[k]);
-        if (std::hypot(w.x, w.y) > 1e-9) yaw += std::atan2(w.y, w.x);
+      // Eq. 4.20: the grid position on the shaped surface (on the written mesh when given);
+      // tilted with its normal.
+      const MeshPoint mp = written ? locator_->locate(*written, pos_[k].x, pos_[k].y) : MeshPoint{};
+      Vec3d n, p;
+      if (mp.triangle >= 0) {
+        n = normalize(interpolate(written->normal, *written, mp), g.up);
+        p = interpolate(written->position, *written, mp);
+      } else {
+        n = surface_normal_at(g, pos_[k].x, pos_[k].y);
+        p = map_to_surface(g, pos_[k].x, pos_[k].y);
       }
+      o.position = p + n * s.offset;
+      if (s.heading == Heading::Flow && !std::isnan(yaw_[k])) yaw += yaw_[k];
       o.rotation = quat_mul(quat_from_to(z, n), quat_axis_angle(z, yaw));
     } else {
       o.position = map_to_surface(rest_, pos_[k].x, pos_[k].y);

@@ -5,16 +5,22 @@
 // normal. Anchored objects (reeds) keep their root where they were placed, on the surface at
 // rest, and bend with the local water velocity w (world units per second), see
 // docs/authoring.md: the target tilt is max_bend · tanh(|w_h| / speed_ref) towards the
-// horizontal part w_h of w, approached each frame by the fraction `response` (a stalk's lag).
+// horizontal part w_h of w, and the tilt follows it as a damped spring (natural frequency in
+// Hz, damping ratio), integrated in seconds, so the motion is the same at any frame rate.
+// Floating objects with `heading: flow` face a smoothed velocity (time constant in seconds)
+// and turn at most max_turn_rate degrees a second. Given the written mesh, floating objects
+// sit on it (surface_locator.h), not on the bilinear grid.
 // Transforms: position of the model's origin and a unit quaternion [w, x, y, z] turning the
 // model's axes (+z up, +x forward) into the world's (z up).
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "author/advect.h"
 #include "author/shape.h"
+#include "author/surface_locator.h"
 #include "core/json_io.h"
 
 namespace wc {
@@ -35,13 +41,27 @@ struct ObjectSpec {
   double yaw_deg = 0.0;  // about +z; with Heading::Flow added to the flow's direction
   Heading heading = Heading::Fixed;
   double offset = 0.0;  // floating: raise the origin along the normal (world units)
+  // Floating, Heading::Flow: the velocity's time constant of exponential smoothing
+  // (seconds; 0: none) and the largest turn (degrees a second).
+  double heading_smoothing_s = 0.5;
+  double max_turn_rate_deg = 90.0;
   // Anchored: stalk length (world units, before scale), the largest tilt, the speed at which
-  // the tilt reaches tanh(1) ≈ 76% of it, and the per-frame response in (0, 1].
+  // the tilt reaches tanh(1) ≈ 76% of it, and the tilt's damped spring: natural frequency
+  // (Hz) and damping ratio (1: critical).
   double length = 1.0;
   double max_bend_deg = 45.0;
   double speed_ref = 0.5;
-  double response = 0.5;
+  double natural_frequency_hz = 1.0;
+  double damping_ratio = 0.7;
+  // Deprecated per-frame lag in (0, 1] (0: not given). When given it becomes a critically
+  // damped spring with the same time constant at the scene's fps: tau = -1/(fps ln(1 - r)).
+  double response = 0.0;
 };
+
+// The spring a deprecated per-frame `response` stands for at `fps` (natural frequency
+// 1/(2π tau), damping ratio 1).
+void spring_from_response(double response, double fps, double& natural_frequency_hz,
+                          double& damping_ratio);
 
 struct Quat {
   double w = 1, x = 0, y = 0, z = 0;
@@ -71,15 +91,22 @@ class ObjectSimulator {
   std::size_t size() const { return specs_.size(); }
 
   // Frame t's velocities (u, v on the grid; the global flow already in them) update the
-  // reeds' bend for frame t. Call once per frame, before pose() and advance().
+  // reeds' bend (the spring advanced by one frame, 1/fps seconds) and the floating objects'
+  // smoothed headings for frame t. Call once per frame, before poses() and advance().
   void update_bend(const Field& u, const Field& v);
-  // Poses on frame t's shaped surface.
+  // Poses on frame t's shaped surface: floating objects on the bilinear grid (eq. 4.20).
   std::vector<ObjectPose> poses(const ShapedGrid& g) const;
+  // Poses on frame t's written mesh (SurfaceAuthor::mesh(): the subdivided surface): floating
+  // objects at the point of the mesh's triangles at their grid position, tilted with its
+  // interpolated normals. The mesh's (s, t) and triangles must stay those of the first call.
+  std::vector<ObjectPose> poses(const ShapedGrid& g, const Mesh& written) const;
+  bool has_floating() const;
   // Moves the floating objects from frame t to t+1 (eqs. 4.11–4.19).
   void advance(const Field& u, const Field& v);
 
  private:
   Vec3d world_velocity(const Field& u, const Field& v, Vec2d p) const;
+  std::vector<ObjectPose> poses_on(const ShapedGrid& g, const Mesh* written) const;
   std::vector<ObjectSpec> specs_;
   const BaseGrid& base_;
   ShapeSettings shape_;
@@ -87,7 +114,11 @@ class ObjectSimulator {
   ShapedGrid rest_;          // the surface at rest (heights 0), for anchored roots
   std::vector<Vec2d> pos_;   // grid positions
   std::vector<Vec3d> bend_;  // anchored: current tilt vector (radians, horizontal)
+  std::vector<Vec3d> bend_rate_, bend_target_;  // anchored: its rate (1/s), last target
+  std::vector<Vec3d> flow_;                     // floating: smoothed world velocity
+  std::vector<double> yaw_;                     // floating: flow heading (radians)
   bool first_bend_ = true;
+  mutable std::unique_ptr<SurfaceLocator> locator_;
 };
 
 // Grid position of a world point on the placed base at rest (nearest sample, then

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "author/foam_layer.h"
 #include "author/operations.h"
 #include "author/subdivide.h"
 #include "core/error.h"
@@ -151,7 +152,7 @@ void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
   if (v.has("foam")) {
     const JsonView f = v.at("foam");
     f.allow_keys({"from_patch", "layers", "resolution"});
-    s.patch_foam = f.boolean_or("from_patch", true);
+    s.patch_foam = f.boolean_or("from_patch", false);
     if (f.has("resolution")) size2(f.at("resolution"), s.foam_width, s.foam_height);
     if (f.has("layers")) {
       const JsonView layers = f.at("layers");
@@ -165,6 +166,13 @@ void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
                               fmt(s.source->fps()) +
                               " (layers must share the surface's frame rate)");
         layer.opacity = l.has("opacity") ? l.at("opacity").number(0, 1) : 1.0;
+        // Tiled and looped like the surface, not stretched (author/foam_layer.h).
+        try {
+          layer.source =
+              tile_foam_layer(layer.source, W, H, s.source->frames(), std::uint64_t(k + 1));
+        } catch (const Error& e) {
+          l.at("source").fail(e.what());
+        }
         s.foam_layers.push_back(layer);
       }
     }
@@ -175,12 +183,12 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
   ObjectSpec s;
   const std::string type = o.at("type").string();
   if (type == "floating") {
-    o.allow_keys(
-        {"name", "type", "model", "start", "start_world", "scale", "yaw", "heading", "offset"});
+    o.allow_keys({"name", "type", "model", "start", "start_world", "scale", "yaw", "heading",
+                  "offset", "heading_smoothing", "max_turn_rate"});
     s.kind = ObjectKind::Floating;
   } else if (type == "anchored") {
     o.allow_keys({"name", "type", "model", "root", "root_world", "scale", "yaw", "length",
-                  "max_bend", "speed_ref", "response"});
+                  "max_bend", "speed_ref", "natural_frequency", "damping_ratio", "response"});
     s.kind = ObjectKind::Anchored;
   } else {
     o.at("type").fail("unknown object type '" + type + "' (floating, anchored)");
@@ -213,11 +221,20 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
     if (h != "fixed" && h != "flow") o.at("heading").fail("expected \"fixed\" or \"flow\"");
     s.heading = h == "flow" ? Heading::Flow : Heading::Fixed;
     s.offset = o.has("offset") ? o.at("offset").number(-1e6, 1e6) : 0.0;
+    if (o.has("heading_smoothing")) s.heading_smoothing_s = o.at("heading_smoothing").number(0, 1e3);
+    if (o.has("max_turn_rate")) s.max_turn_rate_deg = o.at("max_turn_rate").number(1e-3, 1e5);
   } else {
     s.length = o.has("length") ? o.at("length").number(1e-9, 1e9) : 1.0;
     s.max_bend_deg = o.has("max_bend") ? o.at("max_bend").number(0, 90) : 45.0;
     s.speed_ref = o.has("speed_ref") ? o.at("speed_ref").number(1e-9, 1e9) : 0.5;
-    s.response = o.has("response") ? o.at("response").number(1e-6, 1) : 0.5;
+    // `response` (per frame) is deprecated: it stands for a critically damped spring.
+    if (o.has("response") && (o.has("natural_frequency") || o.has("damping_ratio")))
+      o.at("response").fail(
+          "deprecated per-frame lag; give natural_frequency and damping_ratio instead, not both");
+    if (o.has("response")) s.response = o.at("response").number(1e-6, 1);
+    if (o.has("natural_frequency"))
+      s.natural_frequency_hz = o.at("natural_frequency").number(1e-3, 1e3);
+    if (o.has("damping_ratio")) s.damping_ratio = o.at("damping_ratio").number(0.01, 100);
   }
   return s;
 }
@@ -269,25 +286,9 @@ void parse_environment(const JsonView& v, const fs::path& dir, EnvironmentSettin
   if (v.has("foam_color")) e.foam_color = color(v.at("foam_color"));
 }
 
-void parse_render(const JsonView& v, RenderSettings& r) {
-  v.allow_keys({"resolution", "spp", "style", "max_depth", "seed", "exposure"});
-  if (v.has("resolution")) size2(v.at("resolution"), r.width, r.height);
-  if (v.has("spp")) r.spp = v.at("spp").integer(1, 1 << 20);
-  if (v.has("style")) {
-    r.style = v.at("style").string();
-    static const std::set<std::string> styles = {"photoreal", "clay",     "toon",     "normals",
-                                                 "height",    "velocity", "wireframe"};
-    if (!styles.count(r.style))
-      v.at("style").fail("unknown style '" + r.style +
-                         "' (photoreal, clay, toon, normals, height, velocity, wireframe)");
-  }
-  if (v.has("max_depth")) r.max_depth = v.at("max_depth").integer(1, 64);
-  if (v.has("seed")) r.seed = std::uint64_t(v.at("seed").integer(0, 2147483647));
-  if (v.has("exposure")) r.exposure = v.at("exposure").number(-20, 20);
-}
-
 void parse_export(const JsonView& v, ExportSettings& e) {
-  v.allow_keys({"targets", "vdb_voxel_size", "vdb_depth", "exr_resolution"});
+  v.allow_keys({"targets", "vdb_voxel_size", "vdb_depth", "vdb_max_voxels", "exr_resolution",
+                "pov_surface"});
   if (v.has("targets")) {
     const JsonView t = v.at("targets");
     static const std::set<std::string> known = {"pov", "blender", "vdb", "exr"};
@@ -301,6 +302,12 @@ void parse_export(const JsonView& v, ExportSettings& e) {
   if (v.has("vdb_voxel_size")) e.vdb_voxel_size = v.at("vdb_voxel_size").number(1e-6, 1e6);
   if (v.has("vdb_depth")) e.vdb_depth = v.at("vdb_depth").number(1e-6, 1e6);
   if (v.has("exr_resolution")) size2(v.at("exr_resolution"), e.exr_width, e.exr_height);
+  if (v.has("vdb_max_voxels")) e.vdb_max_voxels = v.at("vdb_max_voxels").number(1, 1e12);
+  if (v.has("pov_surface")) {
+    e.pov_surface = v.at("pov_surface").string();
+    if (e.pov_surface != "mesh2" && e.pov_surface != "height_field")
+      v.at("pov_surface").fail("expected \"mesh2\" or \"height_field\"");
+  }
 }
 
 // Refuses a subdivision level or foam map size whose output would not fit in memory.
@@ -326,7 +333,7 @@ void check_surface_memory(const JsonView& surface, const BaseGrid& g, const Surf
 Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   const JsonView v(j, file.string());
   v.allow_keys({"format", "version", "name", "fps", "frames", "sources", "surface", "global_flow",
-                "objects", "camera", "lights", "environment", "render", "export"});
+                "objects", "camera", "lights", "environment", "render", "set", "export"});
   if (v.has("format") && v.at("format").string() != "watercast-scene")
     v.at("format").fail("expected \"watercast-scene\"");
   if (v.has("version")) v.at("version").integer(1, 1);
@@ -369,11 +376,6 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
       f.fail(std::to_string(sc.frames.first) + "-" + std::to_string(sc.frames.last) +
              " is past the end of surface.source (" + std::to_string(src.frames()) + " frames)");
   }
-  for (std::size_t k = 0; k < sc.surface.foam_layers.size(); ++k)
-    if (sc.surface.foam_layers[k].source->frames() < sc.frames.last)
-      v.at("surface").at("foam").at("layers").at(k).at("source").fail(
-          "has " + std::to_string(sc.surface.foam_layers[k].source->frames()) +
-          " frames, the scene needs " + std::to_string(sc.frames.last));
   // The base is built here once so a base that cannot carry the grid fails at load time.
   const BaseGrid grid =
       make_base_grid(sc.surface.base, src.width(), src.height(), file.string() + ": surface.base");
@@ -397,7 +399,14 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
     sc.lights.push_back(LightSettings{});
   }
   if (v.has("environment")) parse_environment(v.at("environment"), dir, sc.environment);
-  if (v.has("render")) parse_render(v.at("render"), sc.render);
+  if (v.has("render")) {
+    v.at("render").expect_object();
+    sc.render = v.at("render").raw();
+  }
+  if (v.has("set")) {
+    v.at("set").expect_array();
+    sc.set = v.at("set").raw();
+  }
   if (v.has("export")) parse_export(v.at("export"), sc.export_settings);
   if (!sc.environment.hdri.empty()) sc.inputs.push_back(sc.environment.hdri);
   return sc;

@@ -39,7 +39,7 @@ struct SurfaceSettings {
   BaseSpec base;
   ShapeSettings shape;  // height_scale, fps, placement
   int subdivision = 1;
-  bool patch_foam = true;  // use the source's own foam channel
+  bool patch_foam = false;  // use the source's own foam channel (opt-in: foam.from_patch)
   std::vector<FoamLayer> foam_layers;
   int foam_width = 0, foam_height = 0;  // foam.####.exr size; 0: the grid's
 };
@@ -76,20 +76,13 @@ struct EnvironmentSettings {
   Vec3d foam_color{0.95, 0.95, 0.95};
 };
 
-struct RenderSettings {
-  int width = 960, height = 540;
-  int spp = 16;
-  std::string style = "photoreal";  // photoreal clay toon normals height velocity wireframe
-  int max_depth = 8;
-  std::uint64_t seed = 0;
-  double exposure = 0.0;  // stops
-};
-
 struct ExportSettings {
   std::vector<std::string> targets;   // pov blender vdb exr
   double vdb_voxel_size = 0.05;       // world units
   double vdb_depth = 1.0;             // water column below the surface (world units)
   int exr_width = 0, exr_height = 0;  // height/velocity maps; 0: the grid's
+  double vdb_max_voxels = 1e8;        // narrow-band voxels a frame may have (docs/export.md)
+  std::string pov_surface = "mesh2";  // mesh2 | height_field (a rectangle's height field)
 };
 
 struct Scene {
@@ -105,7 +98,10 @@ struct Scene {
   CameraSettings camera;
   std::vector<LightSettings> lights;
   EnvironmentSettings environment;
-  RenderSettings render;
+  // The `render` and `set` sections as written (null when absent), checked by render/
+  // (render/render_settings.h) against its own tables: render/ owns their keys.
+  Json render;
+  Json set;
   ExportSettings export_settings;
   std::vector<std::filesystem::path> inputs;  // every file and patch folder it reads
 };

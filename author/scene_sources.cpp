@@ -2,6 +2,7 @@
 // (thesis Chapter 4: blend 4.1–4.5, composite 4.6, loop and extend Section 4.3, crop and
 // stretch Section 4.7, global flow Section 4.4, circular resampling 4.21–4.26), each checked
 // field by field before the operation is made, so an error names the field at fault.
+#include <algorithm>
 #include <cmath>
 #include <system_error>
 
@@ -144,11 +145,33 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
     return guarded(def, [&] { return make_stretch(in, sx, sy, st); });
   }
   if (op == "loop") {
-    def.allow_keys({"op", "input", "overlap"});
+    def.allow_keys({"op", "input", "overlap", "min_frames"});
     PatchSourcePtr in = ref(def.at("input"));
-    if (in->frames() < 2) def.at("input").fail("a loop needs at least 2 frames");
-    const int k = def.at("overlap").integer(1, in->frames() / 2);
-    return guarded(def, [&] { return make_loop(in, k); });
+    const int T = in->frames();
+    if (T < 2) def.at("input").fail("a loop needs at least 2 frames");
+    const JsonView ov = def.at("overlap");
+    if (!ov.raw().is_string() && !ov.raw().is_array()) {
+      if (def.has("min_frames"))
+        def.at("min_frames").fail("only with an automatic overlap (\"auto\" or [min, max])");
+      const int k = ov.integer(1, T / 2);
+      return guarded(def, [&] { return make_loop(in, k); });
+    }
+    // Automatic loop points (author/loop_points.h): the seam of least cost.
+    LoopSearch q;
+    if (ov.raw().is_string()) {
+      if (ov.string() != "auto") ov.fail("expected a number of frames, \"auto\" or [min, max]");
+      q.min_overlap = std::max(1, int(std::lround(T / 10.0)));
+      q.max_overlap = std::max(q.min_overlap, T / 4);
+    } else {
+      if (ov.size() != 2) ov.fail("expected [min, max] frames");
+      q.min_overlap = ov.at(std::size_t(0)).integer(1, T / 2);
+      q.max_overlap = ov.at(std::size_t(1)).integer(q.min_overlap, T / 2);
+    }
+    q.min_frames = def.has("min_frames") ? def.at("min_frames").integer(1, T - 1) : (T + 1) / 2;
+    return guarded(def, [&] {
+      const FrameDistances d(*in);
+      return make_chosen_loop(in, choose_loop(d, q));
+    });
   }
   if (op == "extend") {
     def.allow_keys({"op", "input", "width", "height", "overlap", "seed", "loop_frames"});
@@ -205,7 +228,7 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
     return acc;
   }
   if (op == "composite") {
-    def.allow_keys({"op", "base", "inner", "x", "y", "mode", "centre", "gain"});
+    def.allow_keys({"op", "base", "inner", "x", "y", "mode", "centre", "gain", "blend"});
     PatchSourcePtr base = ref(def.at("base"));
     PatchSourcePtr inner = ref(def.at("inner"));
     same_fps(def.at("inner"), *inner, *base, "base");
@@ -225,9 +248,11 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
         def.at("centre").fail("expected fractions of the inner patch in (0, 1)");
     }
     const double gain = def.has("gain") ? def.at("gain").number(-100, 100) : 1.0;
+    const double blend = def.has("blend") ? def.at("blend").number(0.01, 1) : 1.0;
     const CompositeMode mode =
         mode_s == "gradient" ? CompositeMode::Gradient : CompositeMode::Additive;
-    return guarded(def, [&] { return make_composite(base, inner, x, y, mode, c.x, c.y, gain); });
+    return guarded(def,
+                   [&] { return make_composite(base, inner, x, y, mode, c.x, c.y, gain, blend); });
   }
   if (op == "global_flow") {
     def.allow_keys({"op", "input", "flow"});

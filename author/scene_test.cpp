@@ -107,8 +107,7 @@ TEST(Scene, EveryFeatureParses) {
   EXPECT_EQ(s.objects[1].name, "anchored2");
   EXPECT_TRUE(s.objects[1].model.is_absolute());
   EXPECT_EQ(s.lights.size(), 2u);
-  EXPECT_EQ(s.render.style, "clay");
-  EXPECT_EQ(s.render.width, 320);
+  EXPECT_EQ(s.render.at("style"), "clay");  // kept as data; render/ checks it
   EXPECT_EQ(s.export_settings.targets.size(), 2u);
   // The global flow is in the surface's velocities: frame velocity = blend + 0.25.
   const PatchFrame f = s.surface.source->frame(3);
@@ -168,8 +167,7 @@ TEST(Scene, MistakesNameTheField) {
       {"/camera/up", R"([0, 2, -1])", "camera.up: must not be parallel"},
       {"/lights/0/type", R"("laser")", "lights[0].type: expected \"sun\" or \"point\""},
       {"/environment/hdri", R"("sky.exr")", "environment.hdri: no such file"},
-      {"/render/style", R"("oil")", "render.style: unknown style 'oil'"},
-      {"/render/resolution", R"([320])", "render.resolution: expected [width, height]"},
+      {"/render", R"(7)", "render: expected an object"},
       {"/export/targets/1", R"("fbx")", "export.targets[1]: unknown export target 'fbx'"},
   };
   for (const BadCase& c : cases) {

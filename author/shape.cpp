@@ -55,6 +55,24 @@ BaseGrid make_base_grid(const BaseSpec& spec, int width, int height, const std::
   throw Error(what + ": unknown base");
 }
 
+int seam_closure_columns(int width) {
+  return std::max(1, width / 8);
+}
+
+double seam_closure_weight(int x, int width) {
+  const int m = seam_closure_columns(width);
+  if (x < m) return 0.5 * (1.0 - double(x) / m);
+  const int d = width - 1 - x;
+  if (d < m) return -0.5 * (1.0 - double(d) / m);
+  return 0.0;
+}
+
+double seam_excess(const float* r, int width) {
+  const int W = width;
+  const double ordinary = 0.5 * ((double(r[1]) - r[0]) + (double(r[W - 1]) - r[W - 2]));
+  return (double(r[0]) - r[W - 1]) - ordinary;
+}
+
 void shape_frame(const BaseGrid& base, const Field& height, const Field& u, const Field& v,
                  const Field& foam, const ShapeSettings& s, ShapedGrid& out) {
   const int W = base.width, H = base.height;
@@ -76,17 +94,24 @@ void shape_frame(const BaseGrid& base, const Field& height, const Field& u, cons
   out.foam.resize(n);
   const Vec3d pos0 = s.placement.position;
   const double vel_k = s.fps * sc;
+  // A surface closed round in θ: the seam closure (shape.h) on height and velocity.
+  const bool close = base.wrap_x && W >= 4;
+  std::vector<double> seam_w(close ? std::size_t(W) : 0);
+  for (int x = 0; close && x < W; ++x) seam_w[std::size_t(x)] = seam_closure_weight(x, W);
   parallel_for(0, H, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* hr = height.row(y);
       const float* ur = u.row(y);
       const float* vr = v.row(y);
       const float* fr = foam.row(y);
+      const double eh = close ? seam_excess(hr, W) : 0.0, eu = close ? seam_excess(ur, W) : 0.0,
+                   ev = close ? seam_excess(vr, W) : 0.0;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = base.index(x, y);
-        const Vec3d local = base.point[i] + base.normal[i] * (s.height_scale * hr[x]);
+        const double w = close ? seam_w[std::size_t(x)] : 0.0;
+        const Vec3d local = base.point[i] + base.normal[i] * (s.height_scale * (hr[x] - eh * w));
         out.position[i] = Vec3f(pos0 + R * (local * sc));
-        const Vec3d vel = base.du[i] * double(ur[x]) + base.dv[i] * double(vr[x]);
+        const Vec3d vel = base.du[i] * (ur[x] - eu * w) + base.dv[i] * (vr[x] - ev * w);
         out.velocity[i] = Vec3f(R * (vel * vel_k));
         out.foam[i] = std::clamp(fr[x], 0.0f, 1.0f);
       }

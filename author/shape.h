@@ -101,9 +101,22 @@ struct ShapedGrid {
   std::vector<float> foam;
 };
 
-// The fields must be base.width × base.height.
+// The fields must be base.width × base.height. On a disc or ring (closed round in θ) each row
+// of height and velocity gets the seam closure: the source need not repeat across its width
+// (a band made by `extend`), so column W-1 may meet column 0 with a step that is not one of
+// the water's own. The excess e of that step over the mean of its two neighbouring steps is
+// taken out by a linear ramp over the m = max(1, W/8) columns either side of θ = 0,
+// h'(x) = h(x) - e·w(x), w = ½(1 - x/m) after the seam, -½(1 - (W-1-x)/m) before it: the
+// step across θ = 0 becomes the ordinary one, the ramp's slope is e/(2m), and a row that
+// already closes (a disc cut by `circular`) is left as it is (e ≈ 0). Foam is not changed.
 void shape_frame(const BaseGrid& base, const Field& height, const Field& u, const Field& v,
                  const Field& foam, const ShapeSettings& s, ShapedGrid& out);
+
+// The seam closure's ramp width and weight at column x of a W-wide closed row, and the excess
+// of a row's step across θ = 0 (shape_frame).
+int seam_closure_columns(int width);
+double seam_closure_weight(int x, int width);
+double seam_excess(const float* row, int width);
 
 // Eq. 4.20: the point of the shaped surface at grid position (x, y): bilinear interpolation of
 // the four surrounding grid vertices (columns wrap on a disc or ring, otherwise x, y are

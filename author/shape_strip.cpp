@@ -1,8 +1,12 @@
-// The curved strip base (thesis Section 4.6, Figure 4.11: a river bend): a centre line through
-// the user's points, drawn as a polyline or a uniform Catmull–Rom spline, and a width. Grid
-// column i lies at arc length i/(W-1)·L along the line, row j at offset (j/(H-1) - 1/2)·width
-// along the horizontal across-vector A = T × z (row 0 on the left of the travel direction);
-// the normal is A × T (up for a level line, tilted for a slide that descends).
+// The curved strip base (thesis Section 4.6, Figure 4.11: a river bend, a slide): a centre line
+// through the user's points, drawn as a polyline or a uniform Catmull–Rom spline, and a width.
+// Grid column i lies at arc length i/(W-1)·L along the line (the spline's arc length
+// integrated from its analytic derivative and inverted by Newton's method), row j at offset
+// (j/(H-1) - 1/2)·width along the across-vector A. The tangent T is the spline's analytic
+// derivative; A starts horizontal, A = T × z (row 0 on the left of the travel direction), and
+// is carried along the line by the rotation-minimising frame of the double reflection method
+// (Wang, Jüttler, Zheng, Liu 2008), so it never twists about the line; the normal is A × T (up
+// for a level line, tilted for a slide that descends).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -15,65 +19,119 @@ namespace wc {
 
 namespace {
 
-Vec3d catmull_rom(const Vec3d& p0, const Vec3d& p1, const Vec3d& p2, const Vec3d& p3, double t) {
-  const double t2 = t * t, t3 = t2 * t;
-  return (p1 * 2.0 + (p2 - p0) * t + (p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3) * t2 +
-          (p1 * 3.0 - p0 - p2 * 3.0 + p3) * t3) *
-         0.5;
-}
-
 // The phantom point beyond an end of the spline: quadratic extrapolation through the last
 // three points (keeps the end's curvature), linear with two.
-Vec3d before_first(const Vec3d& a, const Vec3d& b, const Vec3d* c) {
+Vec3d beyond(const Vec3d& a, const Vec3d& b, const Vec3d* c) {
   return c ? a * 3.0 - b * 3.0 + *c : a * 2.0 - b;
 }
 
-// The centre line as a dense polyline (64 samples per spline segment, the points themselves
-// for a polyline).
-std::vector<Vec3d> dense_line(const BaseSpec& spec) {
-  const std::vector<Vec3d>& p = spec.path;
-  if (spec.curve == CurveKind::Polyline) return p;
-  std::vector<Vec3d> out;
-  const int n = int(p.size());
-  const int steps = 64;
-  for (int k = 0; k + 1 < n; ++k) {
-    const Vec3d p0 = k > 0 ? p[k - 1] : before_first(p[0], p[1], n > 2 ? &p[2] : nullptr);
-    const Vec3d p3 =
-        k + 2 < n ? p[k + 2] : before_first(p[n - 1], p[n - 2], n > 2 ? &p[n - 3] : nullptr);
-    for (int s = 0; s < steps; ++s)
-      out.push_back(catmull_rom(p0, p[k], p[k + 1], p3, double(s) / steps));
+// The centre line as a function of a parameter u in [0, segments]: position and derivative.
+class CentreLine {
+ public:
+  explicit CentreLine(const BaseSpec& spec) : spline_(spec.curve == CurveKind::CatmullRom) {
+    for (const Vec3d& p : spec.path)  // repeated points make no segment
+      if (pts_.empty() || length(p - pts_.back()) > 1e-12) pts_.push_back(p);
   }
-  out.push_back(p.back());
-  return out;
-}
+  int segments() const { return int(pts_.size()) - 1; }
 
-// Arc-length parametrised polyline.
-struct ArcLine {
-  std::vector<Vec3d> pts;
-  std::vector<double> len;  // cumulative
-  double total() const { return len.back(); }
-  Vec3d at(double s) const {
-    s = std::clamp(s, 0.0, total());
-    const auto it = std::upper_bound(len.begin(), len.end(), s);
-    std::size_t k = std::size_t(std::max<std::ptrdiff_t>(1, it - len.begin())) - 1;
-    k = std::min(k, pts.size() - 2);
-    const double seg = len[k + 1] - len[k];
-    const double f = seg > 0 ? (s - len[k]) / seg : 0.0;
-    return pts[k] * (1 - f) + pts[k + 1] * f;
+  void eval(double u, Vec3d& pos, Vec3d& deriv) const {
+    const int n = segments();
+    const int k = std::clamp(int(std::floor(u)), 0, n - 1);
+    const double t = u - k;
+    const Vec3d &p1 = pts_[k], &p2 = pts_[k + 1];
+    if (!spline_) {
+      pos = p1 + (p2 - p1) * t;
+      deriv = p2 - p1;
+      return;
+    }
+    const int m = int(pts_.size());
+    const Vec3d p0 = k > 0 ? pts_[k - 1] : beyond(pts_[0], pts_[1], m > 2 ? &pts_[2] : nullptr);
+    const Vec3d p3 =
+        k + 2 < m ? pts_[k + 2] : beyond(pts_[m - 1], pts_[m - 2], m > 2 ? &pts_[m - 3] : nullptr);
+    // Uniform Catmull–Rom: C(t) = ½ (2p1 + (p2-p0) t + (2p0-5p1+4p2-p3) t² + (-p0+3p1-3p2+p3) t³).
+    const Vec3d b = p2 - p0, c = p0 * 2.0 - p1 * 5.0 + p2 * 4.0 - p3,
+                d = p1 * 3.0 - p0 - p2 * 3.0 + p3;
+    pos = (p1 * 2.0 + b * t + c * (t * t) + d * (t * t * t)) * 0.5;
+    deriv = (b + c * (2 * t) + d * (3 * t * t)) * 0.5;
   }
+  double speed(double u) const {
+    Vec3d p, d;
+    eval(u, p, d);
+    return length(d);
+  }
+  // ∫_a^b |C'(u)| du by 5-point Gauss–Legendre (a and b within one segment).
+  double arc(double a, double b) const {
+    static const double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                0.9061798459386640};
+    static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                0.2369268850561891, 0.2369268850561891};
+    const double h = 0.5 * (b - a), m = 0.5 * (a + b);
+    double s = 0;
+    for (int k = 0; k < 5; ++k) s += w[k] * speed(m + h * x[k]);
+    return s * h;
+  }
+
+ private:
+  bool spline_;
+  std::vector<Vec3d> pts_;
 };
 
-ArcLine arc_line(std::vector<Vec3d> pts) {
-  ArcLine a;
-  a.len.push_back(0);
-  a.pts.push_back(pts[0]);
-  for (std::size_t k = 1; k < pts.size(); ++k) {
-    const double d = length(pts[k] - a.pts.back());
-    if (d <= 1e-12) continue;  // repeated points
-    a.pts.push_back(pts[k]);
-    a.len.push_back(a.len.back() + d);
+// Arc length of the centre line: a table at kSub sub-intervals per segment, inverted by
+// Newton's method inside the sub-interval.
+class ArcLength {
+ public:
+  static constexpr int kSub = 64;
+  explicit ArcLength(const CentreLine& c) : c_(c) {
+    const int n = c.segments() * kSub;
+    s_.assign(std::size_t(n) + 1, 0.0);
+    for (int k = 0; k < n; ++k) s_[k + 1] = s_[k] + c.arc(double(k) / kSub, double(k + 1) / kSub);
   }
-  return a;
+  double total() const { return s_.back(); }
+  // The parameter at arc length s.
+  double param(double s) const {
+    s = std::clamp(s, 0.0, total());
+    const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+    const int k = std::clamp(int(it - s_.begin()) - 1, 0, int(s_.size()) - 2);
+    const double u0 = double(k) / kSub, u1 = double(k + 1) / kSub;
+    const double seg = s_[k + 1] - s_[k];
+    double u = seg > 0 ? u0 + (u1 - u0) * (s - s_[k]) / seg : u0;
+    for (int it2 = 0; it2 < 8; ++it2) {
+      const double f = s_[k] + c_.arc(u0, u) - s;
+      const double v = c_.speed(u);
+      if (v <= 1e-300) break;
+      const double du = f / v;
+      u = std::clamp(u - du, u0, u1);
+      if (std::abs(du) < 1e-14) break;
+    }
+    return u;
+  }
+
+ private:
+  const CentreLine& c_;
+  std::vector<double> s_;
+};
+
+// One double-reflection step of the rotation-minimising frame: the across-vector r at x0 with
+// tangent t0 carried to x1 with tangent t1.
+Vec3d reflect_frame(const Vec3d& x0, const Vec3d& t0, const Vec3d& r0, const Vec3d& x1,
+                    const Vec3d& t1) {
+  const Vec3d v1 = x1 - x0;
+  const double c1 = dot(v1, v1);
+  if (c1 <= 1e-300) return r0;
+  const Vec3d rl = r0 - v1 * (2.0 / c1 * dot(v1, r0));
+  const Vec3d tl = t0 - v1 * (2.0 / c1 * dot(v1, t0));
+  const Vec3d v2 = t1 - tl;
+  const double c2 = dot(v2, v2);
+  const Vec3d r1 = c2 <= 1e-300 ? rl : rl - v2 * (2.0 / c2 * dot(v2, rl));
+  return normalize(r1 - t1 * dot(r1, t1), rl);  // re-orthogonalised against rounding
+}
+
+// The first across-vector: horizontal, on the right of the travel direction (T × z), or, for
+// a line that starts vertically, -y turned into the normal plane.
+Vec3d first_across(const Vec3d& t) {
+  Vec3d a = cross(t, Vec3d{0, 0, 1});
+  if (length(a) < 1e-6) a = Vec3d{0, -1, 0} - t * dot(Vec3d{0, -1, 0}, t);
+  return normalize(a, {0, -1, 0});
 }
 
 }  // namespace
@@ -82,13 +140,30 @@ BaseGrid make_strip_grid(const BaseSpec& spec, int width, int height, const std:
   if (spec.path.size() < 2) throw Error(what + ".path: expected at least two points");
   if (!(spec.width > 0) || !std::isfinite(spec.width))
     throw Error(what + ".width: expected a positive number");
-  const ArcLine line = arc_line(dense_line(spec));
-  if (line.pts.size() < 2 || line.total() <= 0)
+  const CentreLine line(spec);
+  if (line.segments() < 1)
     throw Error(what + ".path: the points do not make a line of positive length");
-  const double L = line.total();
-  // A polyline turns its corners over one strip width so the inner edge does not fold; a
-  // spline is already smooth.
-  const double window = spec.curve == CurveKind::Polyline ? spec.width : L * 1e-4;
+  const ArcLength arc(line);
+  const double L = arc.total();
+  if (!(L > 0) || !std::isfinite(L))
+    throw Error(what + ".path: the points do not make a line of positive length");
+
+  // Centre and unit tangent per column. A polyline turns its corners over one strip width (the
+  // tangent is the chord over that window), so the inner edge does not fold.
+  std::vector<Vec3d> centre(width), tangent(width);
+  const bool poly = spec.curve == CurveKind::Polyline;
+  for (int i = 0; i < width; ++i) {
+    const double s = L * i / (width - 1);
+    Vec3d d;
+    line.eval(arc.param(s), centre[i], d);
+    if (poly) {
+      Vec3d pa, pb, dd;
+      line.eval(arc.param(s - 0.5 * spec.width), pa, dd);
+      line.eval(arc.param(s + 0.5 * spec.width), pb, dd);
+      d = pb - pa;
+    }
+    tangent[i] = normalize(d, i > 0 ? tangent[i - 1] : Vec3d{1, 0, 0});
+  }
 
   BaseGrid g;
   g.kind = BaseKind::Strip;
@@ -100,20 +175,13 @@ BaseGrid make_strip_grid(const BaseSpec& spec, int width, int height, const std:
   g.normal.resize(n);
   g.du.resize(n);
   g.dv.resize(n);
-  Vec3d prev_across{0, -1, 0};
+  Vec3d a = first_across(tangent[0]);
   for (int i = 0; i < width; ++i) {
-    const double s = L * i / (width - 1);
-    const Vec3d c = line.at(s);
-    const Vec3d t = normalize(line.at(s + 0.5 * window) - line.at(s - 0.5 * window), {1, 0, 0});
-    Vec3d a = cross(t, Vec3d{0, 0, 1});
-    if (length(a) < 1e-3)  // a vertical stretch (a fall): keep the previous across-vector
-      a = prev_across - t * dot(prev_across, t);
-    a = normalize(a, prev_across);
-    prev_across = a;
-    const Vec3d nrm = normalize(cross(a, t));
+    if (i > 0) a = reflect_frame(centre[i - 1], tangent[i - 1], a, centre[i], tangent[i]);
+    const Vec3d nrm = normalize(cross(a, tangent[i]));
     for (int j = 0; j < height; ++j) {
       const std::size_t k = g.index(i, j);
-      g.point[k] = c + a * ((double(j) / (height - 1) - 0.5) * spec.width);
+      g.point[k] = centre[i] + a * ((double(j) / (height - 1) - 0.5) * spec.width);
       g.normal[k] = nrm;
     }
   }

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
 #include "author/test_water.h"
 
 namespace wc {
@@ -76,6 +81,51 @@ TEST(Stretch, ShrinkingKeepsRealWaterSmooth) {
   // A sample that falls on a source pixel and frame is that pixel: output x = 0 on x = 0,
   // output frame 10 on source frame 20.
   EXPECT_FLOAT_EQ(s->frame(10).height(0, 0), src->frame(20).height(0, 0));
+  // Smoothness: the Laplacian energy E = mean (5-point Laplacian)^2. On the output grid the
+  // stencil spans kx, ky source pixels (the sample spacing, 119/59 and 95/47), so a smooth
+  // resampling has the energy of that wider stencil applied to the source itself, E_k (bilinear
+  // samples at x +- kx, y +- ky of every source pixel); the bilinear weights (a convex
+  // combination) and the linear blend of frames only lower it. Steps or jaggies from a wrong
+  // sample position or weight add energy above E_k. Measured over all frames; the bound allows
+  // 5 % for the output sampling fewer, other positions than E_k's every pixel.
+  const auto energy = [](const PatchSource& p, double kx, double ky) {
+    double e = 0;
+    long n = 0;
+    for (int t = 1; t <= p.frames(); ++t) {
+      const Field& h = p.frame(t).height;
+      for (int y = int(std::ceil(ky)); y + ky < h.height() - 1; ++y)
+        for (int x = int(std::ceil(kx)); x + kx < h.width() - 1; ++x, ++n) {
+          const float fx = float(x), fy = float(y), ax = float(kx), ay = float(ky);
+          const double l = h.sample(fx - ax, fy) + h.sample(fx + ax, fy) + h.sample(fx, fy - ay) +
+                           h.sample(fx, fy + ay) - 4.0 * h(x, y);
+          e += l * l;
+        }
+    }
+    return e / double(n);
+  };
+  const double kx = 119.0 / 59, ky = 95.0 / 47, ek = energy(*src, kx, ky);
+  const double ratio = energy(*s, 1, 1) / ek;
+  std::printf("[ measure  ] Laplacian energy out / source's at the output spacing: %.3f\n", ratio);
+  EXPECT_LE(ratio, 1.05);
+  // The measure sees roughness: shrunk in space only (frames stay the source's), the bound
+  // holds, and the same output with every other column sampled one source pixel off (a
+  // sample-position error) breaks it.
+  auto space = make_stretch(src, 0.5, 0.5, 1.0);
+  const double space_ratio = energy(*space, 1, 1) / ek;
+  EXPECT_LE(space_ratio, 1.05);
+  std::vector<PatchFrame> jagged;
+  for (int t = 1; t <= space->frames(); ++t) {
+    PatchFrame f = space->frame(t);
+    const Field& g = src->frame(t).height;
+    for (int y = 0; y < f.rows(); ++y)
+      for (int x = 1; x < f.width(); x += 2)
+        f.height(x, y) = g.sample(float(x * kx + 1), float(y * ky));
+    jagged.push_back(std::move(f));
+  }
+  const double jag = energy(MemoryPatchSource(std::move(jagged), 25.0), 1, 1) / ek;
+  std::printf("[ measure  ] space only %.3f; every other column off by 1 px: %.3f\n", space_ratio,
+              jag);
+  EXPECT_GT(jag, 1.05);
 }
 
 TEST(Stretch, RejectsBadFactors) {

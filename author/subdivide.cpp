@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "author/subdivide_prefilter.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -37,63 +38,92 @@ using Pv2 = Primvar<2>;  // s, t
 using Pv3 = Primvar<3>;  // position
 using Pv4 = Primvar<4>;  // velocity, foam
 
-// The cage of a W×H grid: faces, vertex indices, face-varying (s,t) values.
+// The cage of a W×H grid: faces, vertex indices, face-varying (s,t) values. Row j keeps the
+// grid's columns 0, k_j, 2k_j, ... (k_j = 1 but on a disc, see disc_row_steps).
 struct Cage {
   int vertices = 0;
+  std::vector<int> row_step, row_start;  // per grid row
   std::vector<int> face_sizes, face_verts, fvar_index;
   std::vector<Pv2> fvar_values;
 };
 
+// A disc without a pole fan: row j (radius j rows) keeps every k_j-th column, k_j the largest
+// divisor of k_{j-1} (of W for row 1) with W/k_j >= 2π j segments (at most one row spacing of
+// arc a segment) and at least 3, so the rings near the centre have fewer segments and the
+// cage's faces stay about square instead of one-pixel slivers; the outer rings keep every
+// column. (A W with no suitable divisor, a prime, keeps every column.)
+std::vector<int> disc_row_steps(int W, int H) {
+  std::vector<int> k(std::size_t(H), 1);
+  int prev = W;
+  for (int j = 1; j < H; ++j) {
+    const double need = std::max(3.0, 2 * M_PI * j);
+    int step = 1;
+    for (int d = prev; d >= 1; --d)
+      if (prev % d == 0 && W / d >= need) {
+        step = d;
+        break;
+      }
+    k[std::size_t(j)] = prev = step;
+  }
+  k[0] = H > 1 ? k[1] : 1;
+  return k;
+}
+
 Cage build_cage(const BaseGrid& b) {
   const int W = b.width, H = b.height;
   Cage c;
-  c.vertices = b.centre_row ? 1 + W * (H - 1) : W * H;
+  c.row_step = b.centre_row ? disc_row_steps(W, H) : std::vector<int>(std::size_t(H), 1);
+  c.row_start.assign(std::size_t(H), 0);
+  int next = b.centre_row ? 1 : 0;
+  for (int j = b.centre_row ? 1 : 0; j < H; ++j) {
+    c.row_start[std::size_t(j)] = next;
+    next += W / c.row_step[std::size_t(j)];
+  }
+  c.vertices = next;
   auto vid = [&](int i, int j) {
     i %= W;
-    return b.centre_row ? (j == 0 ? 0 : 1 + (j - 1) * W + i) : j * W + i;
+    return b.centre_row && j == 0 ? 0
+                                  : c.row_start[std::size_t(j)] + i / c.row_step[std::size_t(j)];
   };
   // (s,t) per grid column and row: W+1 columns when the grid closes round (the seam has s = 0
   // on one side, 1 on the other); t = 1 at row 0. A disc's centre takes row 0's values, one
-  // per fan triangle, at s = (i + 1/2)/W.
+  // per fan triangle, at the middle of its segment, s = (i + k_1/2)/W.
   const int Wc = b.wrap_x ? W + 1 : W;
   const double sden = b.wrap_x ? W : W - 1;
+  const double half = 0.5 * c.row_step[0];
   c.fvar_values.resize(std::size_t(Wc) * H);
   for (int j = 0; j < H; ++j)
     for (int i = 0; i < Wc; ++i) {
       const bool centre = b.centre_row && j == 0;
       c.fvar_values[std::size_t(j) * Wc + i] =
-          Pv2{{float(centre ? std::min(i + 0.5, double(W)) / sden : i / sden),
+          Pv2{{float(centre ? std::min(i + half, double(W)) / sden : i / sden),
                float(1.0 - double(j) / (H - 1))}};
     }
   auto fvar = [&](int i, int j) { return j * Wc + i; };
   const int columns = b.wrap_x ? W : W - 1;
-  const std::size_t faces = std::size_t(columns) * (H - 1);
-  c.face_sizes.reserve(faces);
-  c.face_verts.reserve(faces * 4);
-  c.fvar_index.reserve(faces * 4);
-  for (int j = 0; j + 1 < H; ++j)
-    for (int i = 0; i < columns; ++i) {
-      std::array<std::pair<int, int>, 4> corners;  // (vertex, fvar value), counter-clockwise
-      int n = 4;
+  std::vector<std::pair<int, int>> corners;  // (vertex, fvar value), counter-clockwise
+  for (int j = 0; j + 1 < H; ++j) {
+    const int ka = c.row_step[std::size_t(j)], kb = c.row_step[std::size_t(j + 1)];
+    for (int i = 0; i < columns; i += ka) {
+      corners.clear();
       if (b.centre_row && j == 0) {
-        corners = {{{vid(i, 0), fvar(i, 0)},
-                    {vid(i, 1), fvar(i, 1)},
-                    {vid(i + 1, 1), fvar(i + 1, 1)},
-                    {0, 0}}};
-        n = 3;
+        corners = {
+            {vid(i, 0), fvar(i, 0)}, {vid(i, 1), fvar(i, 1)}, {vid(i + kb, 1), fvar(i + kb, 1)}};
       } else {
-        corners = {{{vid(i, j), fvar(i, j)},
-                    {vid(i, j + 1), fvar(i, j + 1)},
-                    {vid(i + 1, j + 1), fvar(i + 1, j + 1)},
-                    {vid(i + 1, j), fvar(i + 1, j)}}};
+        // Row j's segment i..i+ka over row j+1's kb-steps: a quad, or a polygon where the
+        // outer row has more segments.
+        corners.push_back({vid(i, j), fvar(i, j)});
+        for (int o = i; o <= i + ka; o += kb) corners.push_back({vid(o, j + 1), fvar(o, j + 1)});
+        corners.push_back({vid(i + ka, j), fvar(i + ka, j)});
       }
-      if (b.orientation < 0) std::reverse(corners.begin(), corners.begin() + n);
-      c.face_sizes.push_back(n);
-      for (int k = 0; k < n; ++k) {
-        c.face_verts.push_back(corners[k].first);
-        c.fvar_index.push_back(corners[k].second);
+      if (b.orientation < 0) std::reverse(corners.begin(), corners.end());
+      c.face_sizes.push_back(int(corners.size()));
+      for (const auto& [v, fv] : corners) {
+        c.face_verts.push_back(v);
+        c.fvar_index.push_back(fv);
       }
     }
+  }
   return c;
 }
 
@@ -102,10 +132,11 @@ Cage build_cage(const BaseGrid& b) {
 struct SurfaceSubdivider::Impl {
   int level = 1;
   int W = 0, H = 0;
-  bool centre_row = false;
+  bool centre_row = false, wrap_x = false;
   std::unique_ptr<Far::TopologyRefiner> refiner;
   int cage_vertices = 0;
-  std::vector<int> level_offset;  // first vertex of each level in the primvar buffers
+  std::vector<int> row_step, row_start;  // the cage's rows (build_cage)
+  std::vector<int> level_offset;         // first vertex of each level in the primvar buffers
   int refined_vertices = 0;
   // Output vertex o is refined vertex src[o] (the first refined_vertices are the identity).
   std::vector<int> src;
@@ -115,7 +146,9 @@ struct SurfaceSubdivider::Impl {
   std::vector<int> vtri_offset, vtri;        // refined vertex -> incident triangles (CSR)
   std::vector<Pv3> pos;                      // all levels
   std::vector<Pv4> attr;                     // all levels
-  std::vector<Vec3f> normal;                 // refined vertices
+  std::vector<Pv3> pos_limit;                // the last level's vertices on the limit surface
+  std::vector<Pv4> attr_limit;
+  std::vector<Vec3f> normal;  // refined vertices
 };
 
 SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(new Impl) {
@@ -127,8 +160,11 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   m.W = base.width;
   m.H = base.height;
   m.centre_row = base.centre_row;
+  m.wrap_x = base.wrap_x;
   const Cage cage = build_cage(base);
   m.cage_vertices = cage.vertices;
+  m.row_step = cage.row_step;
+  m.row_start = cage.row_start;
 
   Far::TopologyDescriptor desc;
   desc.numVertices = cage.vertices;
@@ -146,7 +182,11 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   m.refiner.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
   if (!m.refiner) throw Error("subdivision: OpenSubdiv rejected the surface's cage");
-  if (level > 0) m.refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  if (level > 0) {
+    Far::TopologyRefiner::UniformOptions uniform(level);
+    uniform.fullTopologyInLastLevel = true;  // PrimvarRefiner::Limit needs it
+    m.refiner->RefineUniform(uniform);
+  }
 
   // Primvar buffers for every level, and (s,t) refined once (face-varying, bilinear).
   int total = 0;
@@ -177,6 +217,10 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   const Far::TopologyLevel& last = m.refiner->GetLevel(level);
   const int nv = last.GetNumVertices();
   m.refined_vertices = nv;
+  if (level > 0) {
+    m.pos_limit.resize(nv);
+    m.attr_limit.resize(nv);
+  }
   m.src.resize(nv);
   m.st.resize(nv);
   std::vector<int> owner(nv, -1);
@@ -196,14 +240,14 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
     }
     return it->second;
   };
-  // Triangles per face (quads split (0,1,2), (0,2,3)); the faces are read in parallel, the
-  // output indices assigned in order.
+  // Triangles per face, a fan from its first corner (quads split (0,1,2), (0,2,3); at level 0
+  // a disc's transition polygons); the faces are read in parallel, the output indices
+  // assigned in order.
   const int nf = last.GetNumFaces();
   std::vector<std::size_t> first_tri(std::size_t(nf) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     const int n = last.GetFaceVertices(f).size();
-    if (n != 3 && n != 4)
-      throw Error("subdivision: unexpected face of " + std::to_string(n) + " vertices");
+    if (n < 3) throw Error("subdivision: unexpected face of " + std::to_string(n) + " vertices");
     first_tri[f + 1] = first_tri[f] + std::size_t(n - 2);
   }
   m.tris_ref.resize(first_tri[nf]);
@@ -214,12 +258,21 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
         for (int f = f0; f < f1; ++f) {
           const auto fvs = last.GetFaceVertices(f);
           const auto fvals = last.GetFaceFVarValues(f, 0);
-          const std::size_t t = first_tri[f];
-          m.tris_ref[t] = {fvs[0], fvs[1], fvs[2]};
-          tri_val[t] = {fvals[0], fvals[1], fvals[2]};
-          if (fvs.size() == 4) {
-            m.tris_ref[t + 1] = {fvs[0], fvs[2], fvs[3]};
-            tri_val[t + 1] = {fvals[0], fvals[2], fvals[3]};
+          std::size_t t = first_tri[f];
+          const int n = fvs.size();
+          auto tri = [&](int a, int b, int c) {
+            m.tris_ref[t] = {fvs[a], fvs[b], fvs[c]};
+            tri_val[t++] = {fvals[a], fvals[b], fvals[c]};
+          };
+          if (n <= 4) {
+            for (int k = 1; k + 1 < n; ++k) tri(0, k, k + 1);
+          } else {
+            // A disc's transition polygon (build_cage): corners 0 and n-1 on the inner ring,
+            // 1..n-2 on the outer; each inner corner fans over its half of the outer ones.
+            const int mid = (n - 1) / 2;
+            for (int k = 1; k < mid; ++k) tri(0, k, k + 1);
+            for (int k = mid; k + 1 <= n - 2; ++k) tri(n - 1, k, k + 1);
+            tri(0, mid, n - 1);
           }
         }
       },
@@ -260,6 +313,29 @@ void SurfaceSubdivider::prepare(Mesh& out) const {
   out.triangles = impl_->tris;
 }
 
+void SurfaceSubdivider::prefilter_cage(float* values, int components) {
+  // The cage's grid lines (subdivide_prefilter.h): rows round (closed on a disc or ring), then
+  // columns. On a disc the columns are filtered from the first row that keeps every column
+  // out (that row kept as it is): the centre and the rings with fewer segments are irregular
+  // (their limit is near, not at, the grid's values).
+  const Impl& m = *impl_;
+  const int W = m.W, H = m.H, first = m.centre_row ? 1 : 0;
+  const bool wrap = m.wrap_x;
+  auto row = [&](int j) { return values + std::size_t(m.row_start[std::size_t(j)]) * components; };
+  parallel_for(first, H, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      bspline_prefilter_line(row(j), components, W / m.row_step[std::size_t(j)], components, wrap);
+  });
+  int full = first;
+  while (full < H && m.row_step[std::size_t(full)] != 1) ++full;
+  if (full >= H) return;
+  parallel_for(0, W, [&](int i0, int i1) {
+    for (int i = i0; i < i1; ++i)
+      bspline_prefilter_line(row(full) + std::size_t(i) * components, std::size_t(components) * W,
+                             H - full, components, false);
+  });
+}
+
 void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   Impl& m = *impl_;
   if (g.width != m.W || g.height != m.H)
@@ -281,20 +357,30 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   };
   const int first_row = m.centre_row ? 1 : 0;
   parallel_for(first_row, H, [&](int j0, int j1) {
-    for (int j = j0; j < j1; ++j)
-      for (int i = 0; i < W; ++i) {
-        const int c = m.centre_row ? 1 + (j - 1) * W + i : j * W + i;
+    for (int j = j0; j < j1; ++j) {
+      const int k = m.row_step[std::size_t(j)];
+      for (int i = 0; i < W; i += k) {
+        const int c = m.row_start[std::size_t(j)] + i / k;
         m.pos[c].Clear();
         m.attr[c].Clear();
         load(c, std::size_t(j) * W + i, 1.0);
       }
+    }
   });
   if (m.centre_row) {
     m.pos[0].Clear();
     m.attr[0].Clear();
     for (int i = 0; i < W; ++i) load(0, std::size_t(i), 1.0 / W);
   }
-  // Refine level by level; positions and the other primvars in parallel.
+  // Level 0 writes the cage itself: it is the authored grid, on the limit surface of its
+  // prefiltered self by construction, so neither step is needed.
+  const bool limit = m.level > 0;
+  if (limit) {
+    prefilter_cage(m.pos.data()->v, 3);
+    prefilter_cage(m.attr.data()->v, 4);
+  }
+  // Refine level by level, then evaluate the last level's vertices on the limit surface;
+  // positions and the other primvars in parallel.
   Far::PrimvarRefiner pr(*m.refiner);
   parallel_invoke(
       [&] {
@@ -302,15 +388,19 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
           Pv3* d = m.pos.data() + m.level_offset[l];
           pr.Interpolate(l, m.pos.data() + m.level_offset[l - 1], d);
         }
+        Pv3* lim = m.pos_limit.data();
+        if (limit) pr.Limit(m.pos.data() + m.level_offset[m.level], lim);
       },
       [&] {
         for (int l = 1; l <= m.level; ++l) {
           Pv4* d = m.attr.data() + m.level_offset[l];
           pr.Interpolate(l, m.attr.data() + m.level_offset[l - 1], d);
         }
+        Pv4* lim = m.attr_limit.data();
+        if (limit) pr.Limit(m.attr.data() + m.level_offset[m.level], lim);
       });
-  const Pv3* P = m.pos.data() + m.level_offset[m.level];
-  const Pv4* A = m.attr.data() + m.level_offset[m.level];
+  const Pv3* P = limit ? m.pos_limit.data() : m.pos.data();
+  const Pv4* A = limit ? m.attr_limit.data() : m.attr.data();
   auto p3 = [&](int v) { return Vec3f{P[v].v[0], P[v].v[1], P[v].v[2]}; };
   // Area-weighted vertex normals of the refined triangles.
   const int nv = m.refined_vertices;

@@ -1,12 +1,16 @@
 // The shaped grid as a Catmull–Clark subdivision surface (OpenSubdiv): the W×H grid is a quad
-// cage (closed around on a disc or ring, a fan of triangles round a disc's centre), refined
-// uniformly `level` times with boundary interpolation "edge and corner"; Far::PrimvarRefiner
-// refines position, velocity and foam as vertex primvars and (s,t) as a bilinear face-varying
-// primvar (so a disc's or ring's seam at s = 0 / 1 is exact), the refined quads are split into
-// triangles, and vertex normals are the area-weighted normals of the refined triangles.
+// cage (closed around on a disc or ring; a disc's rings near the centre keep fewer columns, so
+// its centre is no fan of slivers), refined uniformly `level` times with boundary
+// interpolation "edge and corner". Each frame the cage's values are prefiltered with the
+// inverse B-spline filter (subdivide_prefilter.h) and the last level's vertices are evaluated
+// on the limit surface, so the written surface passes through the grid's heights, velocities
+// and foam. Far::PrimvarRefiner refines position, velocity and foam as vertex primvars and
+// (s,t) as a bilinear face-varying primvar (so a disc's or ring's seam at s = 0 / 1 is exact),
+// the refined faces are split into triangles, and vertex normals are the area-weighted normals
+// of the refined triangles.
 // The topology is built once per scene; each frame only re-evaluates the primvars.
 // Counts for an open W×H cage at level l: vertices (2^l (W-1) + 1)(2^l (H-1) + 1), triangles
-// 2·4^l (W-1)(H-1).
+// 2·4^l (W-1)(H-1) (a disc: fewer, see docs/authoring.md).
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -38,6 +42,9 @@ class SurfaceSubdivider {
   void evaluate(const ShapedGrid& grid, Mesh& out);
 
  private:
+  // Replaces the cage's values (components floats a vertex) by the control values whose
+  // limit surface passes through them (subdivide_prefilter.h).
+  void prefilter_cage(float* values, int components);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

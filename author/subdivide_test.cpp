@@ -168,7 +168,8 @@ TEST(Subdivide, DiscIsClosedRoundWithASeamInSt) {
   Fields f(W, H);
   for (int level = 0; level <= 2; ++level) {
     SurfaceSubdivider sub(b, level);
-    EXPECT_EQ(sub.cage_vertex_count(), std::size_t(1 + W * (H - 1)));
+    // Row 1 (radius 1 row) keeps every 3rd column (8 ≥ 2π segments), rows 2-5 all 24.
+    EXPECT_EQ(sub.cage_vertex_count(), std::size_t(1 + 8 + W * (H - 2)));
     Mesh m;
     sub.prepare(m);
     sub.evaluate(shaped(b, f), m);

@@ -1,7 +1,9 @@
 // Authoring one 1024×1024 frame: blend two 520×1024 patches (overlap 16, damping corrected,
 // eqs. 4.1–4.5), shape onto a rectangle (Section 4.6), Catmull–Clark level 1 (OpenSubdiv:
 // 4.2 M vertices, 8.4 M triangles), write the PLY and the foam EXR. The reference is
-// Blender's Ocean modifier at the same grid, 1.27 s a frame (256×256 in 55 ms).
+// Blender's Ocean modifier at the same grid (1024x1024 cells), measured at start-up by running
+// scripts/blender_ocean_bench.py in Blender (`blender -b --python`, the program named by
+// $WATERCAST_BLENDER, default blender); without Blender the comparison is left out and said so.
 // Run: build/bin/author_bench [--benchmark_filter=AuthorFrame]
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -10,8 +12,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "author/author_run.h"
 #include "author/blend.h"
@@ -82,6 +86,47 @@ Context& ctx() {
   return c;
 }
 
+// Blender's Ocean modifier on a 1024x1024 grid: seconds a frame (median of 5), measured by
+// scripts/blender_ocean_bench.py once per run; 0 when Blender cannot be run (said on stderr).
+double blender_ocean_seconds() {
+  static const double seconds = [] {
+    // __FILE__ may be relative to the object's folder (BUILD/bench; ccache rewrites paths),
+    // and this program is BUILD/bin/author_bench.
+    fs::path source(__FILE__);
+    if (source.is_relative())
+      source = fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "bench" / source;
+    const fs::path script = fs::weakly_canonical(source).parent_path().parent_path() / "scripts" /
+                            "blender_ocean_bench.py";
+    const char* env = std::getenv("WATERCAST_BLENDER");
+    const std::string cmd = std::string(env && *env ? env : "blender") +
+                            " -b --factory-startup --python '" + script.string() +
+                            "' -- 1024 5 2>&1";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    double s = 0;
+    long vertices = 0;
+    if (p) {
+      char line[512];
+      while (std::fgets(line, sizeof line, p))
+        if (std::sscanf(
+                line,
+                "WATERCAST_OCEAN grid=%*d vertices=%ld resolution=%*d frames=%*d median_s=%lf",
+                &vertices, &s) == 2)
+          break;
+      while (std::fgets(line, sizeof line, p)) {
+      }
+      ::pclose(p);
+    }
+    if (s > 0)
+      std::fprintf(stderr,
+                   "Blender Ocean modifier, 1024x1024 (%ld vertices): %.3f s a frame (%s)\n",
+                   vertices, s, script.c_str());
+    else
+      std::fprintf(stderr, "Blender Ocean not measured: `%s` gave no timing\n", cmd.c_str());
+    return s;
+  }();
+  return seconds;
+}
+
 // User + system CPU seconds of the whole process (all threads).
 double process_cpu_seconds() {
   rusage u;
@@ -92,6 +137,7 @@ double process_cpu_seconds() {
 
 void BM_AuthorFrame(benchmark::State& state) {
   Context& c = ctx();
+  const double blender = blender_ocean_seconds();  // Blender runs once, before the timing
   int t = 0;
   const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
@@ -102,8 +148,12 @@ void BM_AuthorFrame(benchmark::State& state) {
     const wc::Field foam = c.author->foam_map();
     wc::write_exr(c.dir / "foam.exr", {{"foam", &foam, wc::ChannelType::Float}});
   }
-  state.counters["vs Blender Ocean 1.27 s"] =
-      benchmark::Counter(1.27 * double(state.iterations()), benchmark::Counter::kIsRate);
+  // Blender's seconds a frame over ours: > 1 means faster than Blender's Ocean.
+  if (blender > 0) {
+    state.counters["Blender Ocean s/frame"] = blender;
+    state.counters["x Blender Ocean speed"] =
+        benchmark::Counter(blender * double(state.iterations()), benchmark::Counter::kIsRate);
+  }
   state.counters["process CPU s/frame"] = (process_cpu_seconds() - cpu0) / state.iterations();
 }
 BENCHMARK(BM_AuthorFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);

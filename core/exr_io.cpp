@@ -130,8 +130,7 @@ std::optional<Box> header_data_window(const std::filesystem::path& path) {
 void check_window(const std::filesystem::path& path, long long w64, long long h64,
                   const ExrReadOptions& options) {
   if (w64 <= 0 || h64 <= 0 || w64 > 65536 || h64 > 65536 || w64 * h64 > (1ll << 28))
-    throw Error(path.string() + ": unreasonable EXR size " + std::to_string(w64) + "x" +
-                std::to_string(h64));
+    throw Error(path.string() + ": unreasonable EXR size " + size_text(w64, h64));
   if (options.check_size) options.check_size(int(w64), int(h64));
 }
 

@@ -65,8 +65,11 @@ double mean(const Field& f);
 std::int64_t first_non_finite(const Field& f);
 
 // "WxH", the way error messages give a size.
-inline std::string size_text(int w, int h) {
+inline std::string size_text(std::int64_t w, std::int64_t h) {
   return std::to_string(w) + "x" + std::to_string(h);
+}
+inline std::string size_text(const Field& f) {
+  return size_text(f.width(), f.height());
 }
 
 }  // namespace wc

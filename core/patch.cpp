@@ -80,8 +80,8 @@ PatchFrame read_patch_frame(const fs::path& path, int width, int height) {
   ExrReadOptions read;
   read.check_size = [&](int w, int h) {  // before any pixel memory is taken
     if (w != width || h != height)
-      throw Error(path.string() + ": frame is " + std::to_string(w) + "x" + std::to_string(h) +
-                  ", patch.json says " + std::to_string(width) + "x" + std::to_string(height));
+      throw Error(path.string() + ": frame is " + size_text(w, h) + ", patch.json says " +
+                  size_text(width, height));
   };
   read.channels = {"height", "sfs", "vel.u", "vel.v", "foam"};
   ExrImage img = read_exr(path, read);
@@ -112,8 +112,7 @@ PatchReader::PatchReader(const fs::path& dir) : dir_(dir) {
   const fs::path meta = dir / "patch.json";
   info_ = patch_info_from_json(read_json_file(meta), meta.string());
   // A frame and its EXR read buffer, before any is read (patch.json may claim 32768x32768).
-  check_memory(meta.string() + ": a " + std::to_string(info_.width) + "x" +
-                   std::to_string(info_.height) + " frame",
+  check_memory(meta.string() + ": a " + size_text(info_.width, info_.height) + " frame",
                double(info_.width) * info_.height * kPatchFrameBytesPerPixel);
   for (int t : {1, info_.frames})
     if (!fs::is_regular_file(patch_frame_path(dir, t), ec))

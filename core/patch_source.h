@@ -51,7 +51,8 @@ class PatchSource {
     return scratch;
   }
 
-  // Streaming pass over all frames, computed on first use and cached.
+  // Mean and standard deviation of every pixel over all frames: one streaming pass of shifted
+  // sums (compute_patch_stats), computed on first use and cached.
   const PatchStats& stats() const;
 
  private:

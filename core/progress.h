@@ -1,5 +1,6 @@
 // A progress reporter: draws a bar on stderr when stderr is a terminal, silent otherwise or
-// when quiet. Thread-safe update().
+// when quiet. update() is thread-safe and lock-free unless a redraw is due (at most every
+// 100 ms, and each update once the count reaches the total).
 #pragma once
 #include <atomic>
 #include <chrono>
@@ -32,6 +33,7 @@ class Progress {
 
   void update(std::int64_t n = 1);
   void done();
+  std::int64_t count() const { return count_.load(std::memory_order_relaxed); }
 
   // Global switch set by --quiet.
   static void set_quiet(bool q);
@@ -43,9 +45,12 @@ class Progress {
   std::int64_t total_;
   std::atomic<std::int64_t> count_{0};
   bool enabled_;
-  bool finished_ = false;
-  std::mutex mu_;
-  std::chrono::steady_clock::time_point start_, last_draw_;
+  bool finished_ = false;  // under mu_
+  std::mutex mu_;          // serialises the draws (and done())
+  std::chrono::steady_clock::time_point start_;
+  // The last draw, in steady_clock ticks since start_: read without the lock to skip the
+  // mutex when no redraw is due, written under it.
+  std::atomic<std::chrono::steady_clock::rep> last_draw_{0};
 };
 
 }  // namespace wc

@@ -364,9 +364,8 @@ ContactSheetData load_contact_sheet_data(const PatchReader& patch, int frame) {
   if (fs::exists(in, ec)) {
     d.input = read_grey_image_quietly(in);
     if (!d.input.same_size(d.sfs))
-      throw Error(in.string() + ": is " + std::to_string(d.input.width()) + "x" +
-                  std::to_string(d.input.height()) + ", the patch is " +
-                  std::to_string(info.width) + "x" + std::to_string(info.height));
+      throw Error(in.string() + ": is " + size_text(d.input) + ", the patch is " +
+                  size_text(info.width, info.height));
   }
   d.ed = load_ed_curves(patch);
   return d;

@@ -16,7 +16,7 @@
 #include "core/field.h"
 #include "core/image_io.h"
 #include "core/patch.h"
-#include "recon/flow_color.h"
+#include "core/flow_color.h"
 
 namespace wc {
 

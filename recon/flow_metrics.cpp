@@ -20,9 +20,7 @@ bool flow_known(float u, float v) {
 
 FlowErrors flow_errors(const FlowField& flow, const FlowField& truth) {
   if (!flow.u.same_size(flow.v) || !truth.u.same_size(truth.v) || !flow.u.same_size(truth.u))
-    throw Error("flow is " + std::to_string(flow.u.width()) + "x" +
-                std::to_string(flow.u.height()) + " but the ground truth is " +
-                std::to_string(truth.u.width()) + "x" + std::to_string(truth.u.height()));
+    throw Error("flow is " + size_text(flow.u) + " but the ground truth is " + size_text(truth.u));
   double epe = 0, ang = 0;
   long long n = 0;
   for (std::size_t i = 0; i < flow.u.size(); ++i) {

@@ -19,9 +19,7 @@ Field extract_foam(const Field& brightness, const FoamParams& p, const Field& ma
     throw UsageError("foam threshold " + std::to_string(t) + ": expected a value in [0,1]");
   const bool masked = !mask.empty();
   if (masked && !mask.same_size(brightness))
-    throw Error("foam mask is " + std::to_string(mask.width()) + "x" +
-                std::to_string(mask.height()) + ", the frames are " +
-                std::to_string(brightness.width()) + "x" + std::to_string(brightness.height()));
+    throw Error("foam mask is " + size_text(mask) + ", the frames are " + size_text(brightness));
   // T = 1 leaves no luminance above it in [0,1]; brighter float input counts as full foam.
   const float inv = t < 1.0f ? 1.0f / (1.0f - t) : 0.0f;
   Field out(brightness.width(), brightness.height(), 0.0f);

@@ -28,6 +28,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "recon/derivatives.h"
 #include "recon/image_pyramid.h"
 
 namespace wc {
@@ -373,22 +374,8 @@ FlowSolverReport solve_flow_system(const BrightnessTerm& term, const FlowSolverP
 BrightnessTerm cube_derivatives(const Field& e0, const Field& e1) {
   if (!e0.same_size(e1) || e0.empty())
     throw Error("cube_derivatives: frames differ in size or are empty");
-  const int w = e0.width(), h = e0.height();
-  BrightnessTerm t{Field(w, h), Field(w, h), Field(w, h)};
-  parallel_for(0, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const int y2 = std::min(y + 1, h - 1);
-      for (int x = 0; x < w; ++x) {
-        const int x2 = std::min(x + 1, w - 1);
-        // E(x, y, t) corners: a = (x, y), b = (x + 1, y), c = (x, y + 1), d = (x + 1, y + 1).
-        const float a0 = e0(x, y), b0 = e0(x2, y), c0 = e0(x, y2), d0 = e0(x2, y2);
-        const float a1 = e1(x, y), b1 = e1(x2, y), c1 = e1(x, y2), d1 = e1(x2, y2);
-        t.a(x, y) = 0.25f * ((b0 - a0) + (d0 - c0) + (b1 - a1) + (d1 - c1));  // 3.11
-        t.b(x, y) = 0.25f * ((c0 - a0) + (d0 - b0) + (c1 - a1) + (d1 - b1));  // 3.12
-        t.c(x, y) = 0.25f * ((a1 - a0) + (b1 - b0) + (c1 - c0) + (d1 - d0));  // 3.13
-      }
-    }
-  });
+  BrightnessTerm t;
+  cube_derivative_fields(e0, e1, t.a, t.b, t.c);  // 3.11-3.13
   return t;
 }
 
@@ -416,9 +403,8 @@ FlowField horn_schunck_with_divergence(const Field& frame1, const Field& frame2,
                                        const HornSchunckParams& P, float gamma) {
   validate(P);
   if (frame1.empty() || !frame1.same_size(frame2))
-    throw Error("horn_schunck: frames are empty or differ in size (" +
-                std::to_string(frame1.width()) + "x" + std::to_string(frame1.height()) + " and " +
-                std::to_string(frame2.width()) + "x" + std::to_string(frame2.height()) + ")");
+    throw Error("horn_schunck: frames are empty or differ in size (" + size_text(frame1) + " and " +
+                size_text(frame2) + ")");
   const int w = frame1.width(), h = frame1.height();
   FlowSolverParams S;
   S.alpha = P.alpha;

@@ -18,6 +18,8 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/thread_buffer.h"
+#include "recon/derivatives.h"
 #include "recon/mass_flow_solver.h"
 
 namespace wc {
@@ -25,43 +27,8 @@ namespace wc {
 BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1) {
   if (e0.empty() || !e0.same_size(e1))
     throw Error("mass flow: the two brightness frames must be non-empty and the same size");
-  const int w = e0.width(), h = e0.height();
-  BrightnessDerivatives d{Field(w, h), Field(w, h), Field(w, h)};
-  parallel_for(0, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const int yp = std::min(y + 1, h - 1);
-      const float *a0 = e0.row(y), *b0 = e0.row(yp), *a1 = e1.row(y), *b1 = e1.row(yp);
-      for (int x = 0; x < w; ++x) {
-        const int xp = std::min(x + 1, w - 1);
-        // Corners of the cube: a = row y, b = row y+1; 0 = frame t, 1 = frame t+1.
-        d.ex(x, y) = 0.25f * (a0[xp] - a0[x] + b0[xp] - b0[x] + a1[xp] - a1[x] + b1[xp] - b1[x]);
-        d.ey(x, y) = 0.25f * (b0[x] - a0[x] + b0[xp] - a0[xp] + b1[x] - a1[x] + b1[xp] - a1[xp]);
-        d.et(x, y) = 0.25f * (a1[x] - a0[x] + a1[xp] - a0[xp] + b1[x] - b0[x] + b1[xp] - b0[xp]);
-      }
-    }
-  });
-  return d;
-}
-
-Field central_dx(const Field& f) {
-  const int w = f.width(), h = f.height();
-  Field d(w, h);
-  for (int y = 0; y < h; ++y) {
-    const float* r = f.row(y);
-    float* o = d.row(y);
-    for (int x = 0; x < w; ++x) o[x] = 0.5f * (r[std::min(x + 1, w - 1)] - r[std::max(x - 1, 0)]);
-  }
-  return d;
-}
-
-Field central_dy(const Field& f) {
-  const int w = f.width(), h = f.height();
-  Field d(w, h);
-  for (int y = 0; y < h; ++y) {
-    const float *up = f.row(std::max(y - 1, 0)), *dn = f.row(std::min(y + 1, h - 1));
-    float* o = d.row(y);
-    for (int x = 0; x < w; ++x) o[x] = 0.5f * (dn[x] - up[x]);
-  }
+  BrightnessDerivatives d;
+  cube_derivative_fields(e0, e1, d.ex, d.ey, d.et);
   return d;
 }
 
@@ -148,8 +115,8 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
         const float inv_d = 1.0f / std::max(base + r0[x], dmin);
         pc[x] = (r1[x] - r0[x]) * inv_d;
         if (params.advection) {
-          s.a(x, y) = 0.5f * (r0[std::min(x + 1, w - 1)] - r0[std::max(x - 1, 0)]) * inv_d;
-          s.b(x, y) = 0.5f * (dn[x] - up[x]) * inv_d;
+          s.a(x, y) = central_dx_at(r0, x, w) * inv_d;
+          s.b(x, y) = central_dy_at(up, dn, x) * inv_d;
         }
       }
     }
@@ -179,12 +146,7 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
           // Eqs. 3.11-3.13 on the cube x..x+1, y..y+1, t..t+1.
           const int yp = std::min(y + 1, h - 1);
           const float *a0 = e0.row(y), *b0 = e0.row(yp), *a1 = e1.row(y), *b1 = e1.row(yp);
-          const float ex =
-              0.25f * (a0[xp] - a0[x] + b0[xp] - b0[x] + a1[xp] - a1[x] + b1[xp] - b1[x]);
-          const float ey =
-              0.25f * (b0[x] - a0[x] + b0[xp] - a0[xp] + b1[x] - a1[x] + b1[xp] - a1[xp]);
-          const float et =
-              0.25f * (a1[x] - a0[x] + a1[xp] - a0[xp] + b1[x] - b0[x] + b1[xp] - b0[xp]);
+          const auto [ex, ey, et] = cube_derivatives_at(a0, b0, a1, b1, x, xp);
           p11 += ex * ex;
           p12 += ex * ey;
           p22 += ey * ey;

@@ -2,6 +2,7 @@
 // eqs. 3.10-3.40, Appendix B), read as ../shared/docs/method.md.
 #pragma once
 #include "core/field.h"
+#include "recon/derivatives.h"  // central_dx, central_dy (users of this header read them)
 
 namespace wc {
 
@@ -54,17 +55,11 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
 // Eq. 3.46: mean absolute difference.
 double height_error(const Field& sfs, const Field& model);
 
-// Brightness derivatives of eqs. 3.11-3.13: each the average of four first differences along
-// the edges of the 2x2x2 cube (x..x+1, y..y+1, t..t+1); neighbours past the border copy the
-// nearest pixel.
+// Brightness derivatives of eqs. 3.11-3.13 as fields (the stencil: recon/derivatives.h).
 struct BrightnessDerivatives {
   Field ex, ey, et;
 };
 BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1);
-
-// Central differences (f(x+1) - f(x-1)) / 2, borders copying the nearest pixel.
-Field central_dx(const Field& f);
-Field central_dy(const Field& f);
 
 // The quantities of eq. 3.37 at one pixel, and its solution by the thesis's closed form
 // (eqs. 3.38-3.39).

@@ -26,6 +26,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/thread_buffer.h"
 
 namespace wc {
 

@@ -17,8 +17,6 @@
 // whose pixels are H fine pixels wide (s1 = s2 = 1 on the image itself), so velocities are in
 // fine pixels on every level.
 #pragma once
-#include <memory>
-
 #include "core/field.h"
 #include "recon/mass_flow.h"
 
@@ -98,40 +96,6 @@ struct MultigridParams {
 
 // Buffers of the level hierarchy, kept between solves of the same size.
 class MultigridWorkspace;
-
-// A per-thread buffer (kept between calls, so a clip's frames allocate nothing after the
-// first) that stays correct under nested parallelism: a thread that re-enters while its
-// buffer is in use (TBB may run another task on a thread waiting in parallel_for) gets a
-// fresh one for that call.
-template <typename T>
-class ScopedThreadBuffer {
- public:
-  ScopedThreadBuffer() : slot_(slot()), took_(!slot_.busy) {
-    if (took_)
-      slot_.busy = true;
-    else
-      own_ = std::make_unique<T>();
-  }
-  ~ScopedThreadBuffer() {
-    if (took_) slot_.busy = false;
-  }
-  ScopedThreadBuffer(const ScopedThreadBuffer&) = delete;
-  ScopedThreadBuffer& operator=(const ScopedThreadBuffer&) = delete;
-  T& get() { return took_ ? slot_.value : *own_; }
-
- private:
-  struct Slot {
-    T value;
-    bool busy = false;
-  };
-  static Slot& slot() {
-    thread_local Slot s;
-    return s;
-  }
-  Slot& slot_;
-  bool took_;
-  std::unique_ptr<T> own_;
-};
 
 // Multigrid from (u, v) (workspace: null for this thread's buffer): conjugate gradients
 // preconditioned by one symmetric V-cycle (forward colour order before the correction, reverse

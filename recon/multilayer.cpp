@@ -1,12 +1,14 @@
 // Multi-layer optimisation (thesis Section 3.4, eqs. 3.43-3.45; method.md):
 //   target_0(t) = h_SFS(t); for layer i: velocities (u_i, v_i)(t) from target_i by the
 //   mass-conserving flow, rebuilt heights rec_i(t) from them (eq. 3.40), residual
-//   target_i - rec_i, halved -> target_{i+1}. The result sums the layers brought back to full
-//   resolution: h = Σ rec_i (3.43), u = Σ 2^i u_i, v = Σ 2^i v_i (3.44-3.45; a velocity in
-//   pixels per frame of a level 2^i times coarser is 2^i times larger in full-resolution
-//   pixels). The pyramid stops when a layer no longer lowers the mean ED (eq. 3.46) of the
-//   summed heights to the SFS heights (the thesis: "until the residual surfaces begin to
-//   increase"), at max_layers, or when a level would be smaller than min_side.
+//   target_i - rec_i, halved -> target_{i+1}. The result brings the layers back to full
+//   resolution: h = Σ rec_i (3.43); the velocity from X_i = 2^i up(u_i) (a velocity in pixels per
+//   frame of a level 2^i times coarser is 2^i times larger in full-resolution pixels): the
+//   transport velocity Σ c_i X_i / Σ c_i, c_i = 16^-i (default; multilayer.h, issue 13), or the
+//   thesis's sum Σ X_i (3.44-3.45, LayerVelocity::Sum). The pyramid stops when a layer no longer
+//   lowers the mean ED (eq. 3.46) of the summed heights to the SFS heights (the thesis: "until the
+//   residual surfaces begin to increase"), at max_layers, or when a level would be smaller than
+//   min_side.
 // Residual layers: their heights are small offsets (residuals) and they are treated like any
 // height field, depth d = H0 + rec_i (docs/recon_mass.md), so their continuity equation is
 // linearised about the base depth H0; rec_i(1) = target_i(1), which is 0 for i >= 1 as every
@@ -76,9 +78,7 @@ struct UpsampleTaps {
 };
 UpsampleTaps upsample_taps(const Field& coarse, int w, int h) {
   if ((w + 1) / 2 != coarse.width() || (h + 1) / 2 != coarse.height())
-    throw Error("multilayer: cannot upsample " + std::to_string(coarse.width()) + "x" +
-                std::to_string(coarse.height()) + " to " + std::to_string(w) + "x" +
-                std::to_string(h));
+    throw Error("multilayer: cannot upsample " + size_text(coarse) + " to " + size_text(w, h));
   return {axis_taps(w, coarse.width()), axis_taps(h, coarse.height())};
 }
 
@@ -143,13 +143,13 @@ double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int
   return sum / double(sfs.size());
 }
 
-// a += s * up(b) (b at `level`).
-void add_scaled_full(Field& a, const Field& b, float s, int level,
+// a = k * a + s * up(b) (b at `level`); k = 1 is a += s * up(b) exactly.
+void add_scaled_full(Field& a, float k, const Field& b, float s, int level,
                      const std::vector<std::pair<int, int>>& sizes) {
   const int w = a.width();
   for_full_rows(b, level, sizes, [&](int y, const float* r) {
     float* o = a.row(y);
-    for (int x = 0; x < w; ++x) o[x] += s * r[x];
+    for (int x = 0; x < w; ++x) o[x] = k * o[x] + s * r[x];
   });
 }
 
@@ -249,6 +249,7 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
   MultilayerResult r;
   std::vector<Field> target;  // level >= 1: the halved residuals (level 0 reads sfs)
   double best = std::numeric_limits<double>::infinity();
+  double weight_sum = 0;  // Σ c_i over the layers kept (LayerVelocity::Transport)
   for (int layer = 0; layer < ml.max_layers; ++layer) {
     LayerFlow L =
         solve_layer(layer == 0 ? sfs : target, {}, params, layer == 0 ? progress : nullptr);
@@ -292,6 +293,14 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
           },
           1);
     }
+    // The velocity update U = k U + s up(u_i): Sum adds 2^i up(u_i) (eqs. 3.44-3.45); Transport
+    // keeps the weighted mean Σ c_i 2^i up(u_i) / Σ c_i, c_i = 16^-i (multilayer.h).
+    const double c = std::ldexp(1.0, -4 * layer);
+    const float keep =
+        ml.velocity == LayerVelocity::Sum ? 1.0f : float(weight_sum / (weight_sum + c));
+    const float s =
+        ml.velocity == LayerVelocity::Sum ? scale : float(c * double(scale) / (weight_sum + c));
+    weight_sum += c;
     if (layer == 0) {
       r.height = std::move(L.rebuilt);
       r.u = std::move(L.u);
@@ -302,11 +311,11 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
           [&](int t0, int t1) {
             for (int t = t0; t < t1; ++t) {
               const std::size_t k = std::size_t(t);
-              add_scaled_full(r.height[k], L.rebuilt[k], 1.0f, layer, sizes);
+              add_scaled_full(r.height[k], 1.0f, L.rebuilt[k], 1.0f, layer, sizes);
               L.rebuilt[k] = Field();
               if (k + 1 < frames) {
-                add_scaled_full(r.u[k], L.u[k], scale, layer, sizes);
-                add_scaled_full(r.v[k], L.v[k], scale, layer, sizes);
+                add_scaled_full(r.u[k], keep, L.u[k], s, layer, sizes);
+                add_scaled_full(r.v[k], keep, L.v[k], s, layer, sizes);
                 L.u[k] = Field();
                 L.v[k] = Field();
               }

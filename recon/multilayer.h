@@ -34,14 +34,28 @@ Field halve(const Field& f);
 // pixel x at coarse coordinate x/2 - 1/4), borders clamped.
 Field upsample(const Field& coarse, int w, int h);
 
+// How the layers' velocities become the patch's one velocity (docs/recon_mass.md, "Multi-layer"):
+//   Transport - the water's transport velocity: every layer is the same water, so one velocity
+//               U should minimise the sum of the layers' energies; with each layer's energy a
+//               quadratic about its own minimiser 2^i up(u_i) and its Hessian taken by its
+//               per-pixel diagonal (α² + γβ²; the data part is ~1 % of it or less), that is the
+//               weighted mean U = Σ c_i 2^i up(u_i) / Σ c_i, c_i = 16^-i (a coarse pixel covers
+//               4^i fine ones, and the energy of U = 2^i u is 4^-i that of u). The default.
+//   Sum       - eqs. 3.44-3.45 literally, U = Σ 2^i up(u_i): every residual layer moves with
+//               the same water, so the sum multiplies the speed (×2.4 on a translation). Kept
+//               for comparison with the thesis's Figure 3.11 (`--method multilayer-sum`).
+// Heights are the sum of the layers' rebuilt heights (eq. 3.43) either way.
+enum class LayerVelocity { Transport, Sum };
+
 struct MultilayerParams {
   int max_layers = 6;  // layers tried at most
   int min_side = 8;    // no layer smaller than this in either direction
+  LayerVelocity velocity = LayerVelocity::Transport;
 };
 
 struct MultilayerResult {
   std::vector<Field> height;     // T frames: Σ of the layers' rebuilt heights (eq. 3.43)
-  std::vector<Field> u, v;       // T - 1 pairs: Σ of the layers' velocities (eqs. 3.44-3.45)
+  std::vector<Field> u, v;       // T - 1 pairs: the layers' velocities combined (LayerVelocity)
   int layers = 0;                // layers kept
   std::vector<double> residual;  // mean ED (eq. 3.46) to the SFS heights after each layer tried
   std::vector<std::vector<int>> iterations;  // per layer kept, per frame pair
@@ -50,7 +64,8 @@ struct MultilayerResult {
 // Layer 0 targets the SFS heights; layer i+1 targets halve(target_i - rebuilt_i). A layer is
 // kept while it lowers the clip's mean ED of the summed heights to the SFS heights; the
 // first that does not (or max_layers, or min_side) ends the pyramid. Velocities of a layer
-// at 1/2^i resolution are multiplied by 2^i as they are brought to full resolution. Every
+// at 1/2^i resolution are multiplied by 2^i as they are brought to full resolution, then
+// combined as ml.velocity says. Every
 // layer uses `params` (the advection method: brightness off, advection on), with depth
 // d = H0 + its own (residual) heights. progress(t) is called for the pairs of layer 0.
 MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowParams& params,

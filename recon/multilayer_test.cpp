@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -21,6 +22,14 @@ namespace {
 
 using test_support::kPi;
 using test_support::make_field;
+
+// Mass flow on heights alone, with advection: the configuration the multilayer method uses.
+MassFlowParams heights_only() {
+  MassFlowParams p;
+  p.brightness = false;
+  p.advection = true;
+  return p;
+}
 
 TEST(Multilayer, HalveAndUpsampleAreCellAligned) {
   for (auto [w, h] : {std::pair{16, 12}, std::pair{17, 11}}) {
@@ -54,9 +63,7 @@ TEST(Multilayer, HalfResolutionVelocitiesDouble) {
       return 0.04 * std::cos(0.4 * t) * std::cos(k * (x + 0.5)) * std::cos(k * (y + 0.5));
     });
   };
-  MassFlowParams p;
-  p.brightness = false;
-  p.advection = true;
+  MassFlowParams p = heights_only();
   p.epsilon = 1e-5f;
   const std::vector<Field> full{wave(1), wave(2)};
   const std::vector<Field> half{halve(full[0]), halve(full[1])};
@@ -97,9 +104,7 @@ std::vector<Field> pot_heights(int frames) {
 
 TEST(Multilayer, ResidualLayersLowerTheErrorOnRealFootage) {
   const std::vector<Field> sfs = pot_heights(8);
-  MassFlowParams p;
-  p.brightness = false;
-  p.advection = true;
+  const MassFlowParams p = heights_only();
   const LayerFlow single = solve_layer(sfs, {}, p);
   double single_ed = 0;
   for (std::size_t t = 1; t < sfs.size(); ++t) single_ed += height_error(sfs[t], single.rebuilt[t]);
@@ -123,6 +128,62 @@ TEST(Multilayer, ResidualLayersLowerTheErrorOnRealFootage) {
   ASSERT_EQ(m.height.size(), sfs.size());
   ASSERT_EQ(m.u.size(), sfs.size() - 1);
   EXPECT_LT(height_error(sfs[0], m.height[0]), 1e-6);  // frame 1 is the SFS frame
+}
+
+TEST(Multilayer, TransportVelocityIsTheWeightedMeanOfTheLayers) {
+  // Two layers: Sum stores U0 + X1 (X1 = 2 up(u1), eqs. 3.44-3.45), Transport the weighted mean
+  // (U0 + X1/16) / (1 + 1/16) (multilayer.h); both store the same heights (eq. 3.43).
+  const std::vector<Field> sfs = pot_heights(6);
+  const MassFlowParams p = heights_only();
+  const LayerFlow single = solve_layer(sfs, {}, p);
+  MultilayerParams ml;
+  ml.max_layers = 2;
+  ml.velocity = LayerVelocity::Sum;
+  const MultilayerResult sum = multilayer_flow(sfs, p, ml);
+  ml.velocity = LayerVelocity::Transport;
+  const MultilayerResult tr = multilayer_flow(sfs, p, ml);
+  ASSERT_EQ(sum.layers, 2);
+  ASSERT_EQ(tr.layers, 2);
+  for (std::size_t t = 0; t < sfs.size(); ++t)
+    for (std::size_t i = 0; i < sfs[t].size(); ++i)
+      ASSERT_EQ(sum.height[t].data()[i], tr.height[t].data()[i]) << t << " " << i;
+  double max_diff = 0, mean_x1 = 0, mean_u0 = 0;
+  for (std::size_t t = 0; t + 1 < sfs.size(); ++t)
+    for (std::size_t i = 0; i < sfs[t].size(); ++i) {
+      const double u0 = single.u[t].data()[i], x1 = sum.u[t].data()[i] - u0;
+      const double want = (u0 + x1 / 16) / (1 + 1.0 / 16);
+      max_diff = std::max(max_diff, std::abs(tr.u[t].data()[i] - want));
+      mean_x1 += std::abs(x1), mean_u0 += std::abs(u0);
+    }
+  EXPECT_LT(max_diff, 1e-5);
+  // The residual layer's velocity is of the order of the water's, so the sum is far off.
+  EXPECT_GT(mean_x1, 0.2 * mean_u0);
+  // The weights' premise: the data part of a pixel's Hessian, β²(a² + b²) with a = Dx h / d,
+  // b = Dy h / d, is about 1 % of its smoothness part α² + 2β² (energy discretisation, γ = 2)
+  // or less: on the pot's SFS heights 1.04 % in the worst frame, on the first residual level
+  // 0.12 %. Asserted < 2 %.
+  const auto data_part = [&](const Field& h) {
+    const Field dx = central_dx(h), dy = central_dy(h);
+    double s = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const double d = std::max(p.base_depth + h.data()[i], p.min_depth);
+      s += (double(dx.data()[i]) * dx.data()[i] + double(dy.data()[i]) * dy.data()[i]) / (d * d);
+    }
+    return double(p.beta) * p.beta * s / double(h.size());
+  };
+  const double smooth = double(p.alpha) * p.alpha + 2.0 * p.beta * p.beta;
+  double worst0 = 0, worst1 = 0;
+  for (std::size_t t = 0; t < sfs.size(); ++t) {
+    Field r = sfs[t];
+    for (std::size_t i = 0; i < r.size(); ++i) r.data()[i] -= single.rebuilt[t].data()[i];
+    worst0 = std::max(worst0, data_part(sfs[t]) / smooth);
+    worst1 = std::max(worst1, data_part(halve(r)) / smooth);
+  }
+  std::printf(
+      "data part / smoothness part of the Hessian: SFS heights %.2e, residual level 1 %.2e\n",
+      worst0, worst1);
+  EXPECT_LT(worst0, 0.02);
+  EXPECT_LT(worst1, 0.02);
 }
 
 }  // namespace

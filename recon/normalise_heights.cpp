@@ -195,9 +195,8 @@ void remove_temporal_mean(std::vector<Field>& frames) {
   const int w = frames[0].width(), h = frames[0].height();
   for (const Field& f : frames)
     if (f.width() != w || f.height() != h)
-      throw Error("temporal mean: frames differ in size (" + std::to_string(f.width()) + "x" +
-                  std::to_string(f.height()) + " vs " + std::to_string(w) + "x" +
-                  std::to_string(h) + ")");
+      throw Error("temporal mean: frames differ in size (" + size_text(f) + " vs " +
+                  size_text(w, h) + ")");
   const double inv_t = 1.0 / double(frames.size());
   parallel_for(0, h, [&](int y0, int y1) {
     std::vector<double> sum(std::size_t(w), 0.0);

@@ -60,11 +60,10 @@ Roi parse_roi(const std::string& text, const std::string& flag) {
 }
 
 void check_roi(const Roi& r, int frame_w, int frame_h, const std::string& flag) {
-  const std::string frame = std::to_string(frame_w) + "x" + std::to_string(frame_h);
+  const std::string frame = size_text(frame_w, frame_h);
   if (r.w < kMinReconSize || r.h < kMinReconSize)
     throw UsageError(flag + ": " + roi_text(r) + " is smaller than " +
-                     std::to_string(kMinReconSize) + "x" + std::to_string(kMinReconSize) +
-                     " (the frame is " + frame + ")");
+                     size_text(kMinReconSize, kMinReconSize) + " (the frame is " + frame + ")");
   if (std::int64_t(r.x) + r.w > frame_w || std::int64_t(r.y) + r.h > frame_h)
     throw UsageError(flag + ": " + roi_text(r) + " does not lie inside the " + frame + " frame");
 }
@@ -131,8 +130,7 @@ std::vector<std::uint8_t> to_grey_bytes(const Field& f) {
 
 Field from_grey_bytes(const std::vector<std::uint8_t>& bytes, int width, int height) {
   if (bytes.size() != std::size_t(width) * std::size_t(height))
-    throw Error("internal: grey bytes do not match " + std::to_string(width) + "x" +
-                std::to_string(height));
+    throw Error("internal: grey bytes do not match " + size_text(width, height));
   Field f(width, height);
   float* d = f.data();
   for (std::size_t i = 0; i < bytes.size(); ++i) d[i] = float(bytes[i]) / 255.0f;

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "recon/derivatives.h"
 #include "recon/mass_flow.h"
 
 namespace wc {
@@ -25,7 +26,7 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
   const int w = h.width(), ht = h.height();
   const float h0 = params.base_depth, dmin = params.min_depth;
   // One pass, no temporaries: d, u_x and v_y are formed where they are read (the same float
-  // operations as a depth field, central_dx / central_dy and Field::sample).
+  // operations as a depth field, central_dx_at / central_dy_at and Field::sample).
   const auto depth = [&](int x, int y) { return std::max(h0 + h(x, y), dmin); };
   Field out(w, ht);
   parallel_for(0, ht, [&](int y0, int y1) {
@@ -34,8 +35,8 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
       const float *vn = v.row(std::max(y - 1, 0)), *vs = v.row(std::min(y + 1, ht - 1));
       float* o = out.row(y);
       for (int x = 0; x < w; ++x) {
-        const float ux = 0.5f * (pu[std::min(x + 1, w - 1)] - pu[std::max(x - 1, 0)]);
-        const float vy = 0.5f * (vs[x] - vn[x]);
+        const float ux = central_dx_at(pu, x, w);
+        const float vy = central_dy_at(vn, vs, x);
         float dt;
         if (params.advection) {
           // Bilinear sample of d at (x - u, y - v), clamp-to-edge (Field::sample).

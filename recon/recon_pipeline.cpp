@@ -295,6 +295,7 @@ MassFlowParams flow_params_for(ReconMethod method, MassFlowParams p) {
   switch (method) {
     case ReconMethod::Advection:
     case ReconMethod::Multilayer:
+    case ReconMethod::MultilayerSum:
       p.brightness = false;
       p.advection = true;
       break;

@@ -16,6 +16,7 @@
 #include "core/image_io.h"
 #include "core/patch.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/tolerances.h"
 
 namespace wc {
 namespace {
@@ -103,7 +104,7 @@ TEST_P(EveryClip, ReconstructsFiniteMovingWaterAndEdOrdersAsFigure311) {
       "|u|+|v| %.3f)\n",
       c.file, basic, advection, multilayer, speed);
   EXPECT_LT(multilayer, advection) << c.file;
-  EXPECT_LE(advection, basic * 1.05 + 1e-4) << c.file;
+  EXPECT_LE(advection, basic * (1 + test_support::kAdvectionVsBasicSlack)) << c.file;
   EXPECT_NEAR(mean_of(info.ed_per_frame), multilayer, 1e-9);
   EXPECT_GT(rep.timings.total, 0);
 }

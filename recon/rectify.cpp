@@ -89,8 +89,7 @@ void check_rectify_quad(const std::array<Point2, 4>& q, int frame_w, int frame_h
   for (int i = 0; i < 4; ++i)
     if (q[i].x < 0 || q[i].y < 0 || q[i].x > frame_w - 1 || q[i].y > frame_h - 1)
       throw UsageError(flag + ": point " + std::to_string(i + 1) + " " + point_text(q[i]) +
-                       " lies outside the " + std::to_string(frame_w) + "x" +
-                       std::to_string(frame_h) + " frame");
+                       " lies outside the " + size_text(frame_w, frame_h) + " frame");
   int cw = 0, ccw = 0;
   for (int i = 0; i < 4; ++i) {
     const double t = turn(q[i], q[(i + 1) % 4], q[(i + 2) % 4]);

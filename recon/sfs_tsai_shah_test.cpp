@@ -224,14 +224,16 @@ TEST(SfsTsaiShah, MozartImagesFollowTheReflectanceMapWithZAsDepth) {
   }
 }
 
-// Tsai–Shah's first step is a per-pixel Newton step about p = q = 0, where
-// df/dZ = −(ps + qs)/|(ps,qs,1)|: Z¹ = (E − R₀)·|(ps,qs,1)|/(ps + qs). On the bust the shading
-// E − R₀ is dominated by the darkening of steep slopes (the bust's rim, where depth is low),
-// so Z correlates with depth with the sign of ps + qs (docs/recon_sfs.md); few iterations
-// change that little, because S, and with it the gain K, shrinks with every update.
-// The floors below are a little under the correlations measured (the table in
-// docs/recon_sfs.md), taken with that sign: s·r on the bust and −s·r over all pixels, where
-// s = sign(ps + qs) (+ for the frontal light after the 0.01 rule).
+// The sign, derived (not chosen to fit): Tsai–Shah's first step is a per-pixel Newton step
+// about p = q = 0, where df/dZ = −(ps + qs)/|(ps,qs,1)|, so Z¹ = (E − R₀)·|(ps,qs,1)|/(ps + qs)
+// is affine in E with slope sign s = sign(ps + qs), and r(Z¹, depth) = s·r(E, depth) exactly.
+// On the bust r(E, depth) > 0 (its middle faces the camera and is bright, its steep rim is dark
+// and low: a property of the data, asserted), so the correct sign of r(Z, depth) is s: + for
+// the frontal light (after the 0.01 rule) and lights 05-07, − for lights 00-04 (ps + qs < 0);
+// a sign error in the update (Z + K·f) would flip it. Few iterations keep the sign, because S,
+// and with it the gain K, shrinks with every update. The floors below are a little under the
+// correlations measured (the table in docs/recon_sfs.md): s·r on the bust and −s·r over all
+// pixels (the dark background, depth 0, lies below the bust's rim).
 struct Floor {
   int iterations;
   double frontal_bust, frontal_all, oblique_bust, oblique_all;
@@ -254,11 +256,17 @@ TEST(SfsTsaiShah, MozartCorrelatesWithTrueDepth) {
     const Field e = read_grey_image(kMozart + m.file);
     ASSERT_TRUE(e.same_size(depth));
     // Z¹ = (E − R₀)/((ps + qs)·c): the brightness itself, scaled by 1/(ps + qs).
-    std::printf("| %s | brightness E itself | | | %+.3f | %+.3f |\n", m.file.c_str(),
-                pearson(e, depth, &depth), pearson(e, depth, nullptr));
+    const double r_e = pearson(e, depth, &depth);
+    std::printf("| %s | brightness E itself | | | %+.3f | %+.3f |\n", m.file.c_str(), r_e,
+                pearson(e, depth, nullptr));
+    EXPECT_GT(r_e, 0.3) << m.file;
     const SfsLight l = sfs_light({1, m.sx, m.sy, m.sz});
     const bool frontal = m.sx == 0 && m.sy == 0;
-    const double sign = l.ps + l.qs > 0 ? 1.0 : -1.0;
+    // ps + qs from lights.txt by hand (Sz > 0): the sign of Sx + Sy (0.01 + 0.01 if frontal).
+    const double sign = (frontal ? 0.02 : double(m.sx) + double(m.sy)) > 0 ? 1.0 : -1.0;
+    EXPECT_EQ(sign, l.ps + l.qs > 0 ? 1.0 : -1.0) << m.file;
+    EXPECT_NEAR(pearson(sfs_tsai_shah(e, {1, m.sx, m.sy, m.sz}), depth, &depth), sign * r_e, 1e-4)
+        << m.file << ": r(Z1, depth) = sign(ps + qs) r(E, depth) exactly";
     for (const Floor& fl : kFloors) {
       const Field z = sfs_tsai_shah(e, {fl.iterations, m.sx, m.sy, m.sz});
       const double r_bust = pearson(z, depth, &depth), r_all = pearson(z, depth, nullptr);

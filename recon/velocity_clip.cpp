@@ -2,7 +2,9 @@
 //   basic      - brightness + smoothness + mass conservation (eqs. 3.35-3.39), heights by 3.40;
 //   advection  - no brightness term, w_z with advection (eq. 3.41), heights by 3.40 with the
 //                advection term (semi-Lagrangian);
-//   multilayer - the advection method on the residual pyramid (eqs. 3.43-3.45);
+//   multilayer - the advection method on the residual pyramid (eq. 3.43), one transport
+//                velocity for the layers (recon/multilayer.h, LayerVelocity::Transport);
+//   multilayer-sum - the same with the layers' velocities summed, eqs. 3.44-3.45 literally;
 //   horn-schunck, nakajima - the baselines of Section 3.6 (velocities from the brightness
 //                frames only), heights rebuilt by eq. 3.40.
 // Heights: frame 1 is the SFS frame, later frames are rebuilt frame by frame; ED (eq. 3.46)
@@ -31,6 +33,7 @@ struct MethodName {
 constexpr MethodName kMethods[] = {{ReconMethod::Basic, "basic"},
                                    {ReconMethod::Advection, "advection"},
                                    {ReconMethod::Multilayer, "multilayer"},
+                                   {ReconMethod::MultilayerSum, "multilayer-sum"},
                                    {ReconMethod::HornSchunck, "horn-schunck"},
                                    {ReconMethod::Nakajima, "nakajima"}};
 
@@ -89,8 +92,9 @@ Json iterations_json(const std::vector<int>& it) {
 ReconMethod parse_recon_method(const std::string& name) {
   for (const MethodName& m : kMethods)
     if (name == m.name) return m.method;
-  throw UsageError("--method: unknown method '" + name +
-                   "' (expected basic, advection, multilayer, horn-schunck or nakajima)");
+  throw UsageError(
+      "--method: unknown method '" + name +
+      "' (expected basic, advection, multilayer, multilayer-sum, horn-schunck or nakajima)");
 }
 
 std::string recon_method_name(ReconMethod m) {
@@ -112,13 +116,17 @@ ClipVelocity reconstruct_velocities(const std::vector<Field>& sfs,
   // reverse (Section 3.4).
   MassFlowParams p = params;
   p.brightness = method == ReconMethod::Basic;
-  p.advection = method == ReconMethod::Advection || method == ReconMethod::Multilayer;
+  const bool multilayer = method == ReconMethod::Multilayer || method == ReconMethod::MultilayerSum;
+  p.advection = method == ReconMethod::Advection || multilayer;
 
   ClipVelocity c;
   Json stats = Json::object();
   std::vector<Field> u, v;
-  if (method == ReconMethod::Multilayer) {
-    MultilayerResult m = multilayer_flow(sfs, p, MultilayerParams{}, progress);
+  if (multilayer) {
+    MultilayerParams ml;
+    ml.velocity =
+        method == ReconMethod::MultilayerSum ? LayerVelocity::Sum : LayerVelocity::Transport;
+    MultilayerResult m = multilayer_flow(sfs, p, ml, progress);
     c.height = std::move(m.height);
     u = std::move(m.u);
     v = std::move(m.v);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,18 +13,22 @@
 #include <vector>
 
 #include "core/error.h"
+#include "recon/horn_schunck.h"
+#include "recon/nakajima.h"
 #include "recon/normalise_heights.h"
 #include "recon/preprocess.h"
 #include "recon/sfs_tsai_shah.h"
 #include "recon/video_reader.h"
+#include "tests/support/tolerances.h"
 
 namespace wc {
 namespace {
 
 TEST(VelocityClip, MethodNamesRoundTrip) {
   for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer,
-                        ReconMethod::HornSchunck, ReconMethod::Nakajima})
+                        ReconMethod::MultilayerSum, ReconMethod::HornSchunck, ReconMethod::Nakajima})
     EXPECT_EQ(parse_recon_method(recon_method_name(m)), m);
+  EXPECT_EQ(recon_method_name(ReconMethod::MultilayerSum), "multilayer-sum");
   EXPECT_EQ(recon_method_name(ReconMethod::HornSchunck), "horn-schunck");
   try {
     parse_recon_method("bogus");
@@ -75,6 +80,15 @@ double mean_speed(const ClipVelocity& c) {
     for (std::size_t i = 0; i < c.u[t].size(); ++i, ++n)
       s += std::hypot(c.u[t].data()[i], c.v[t].data()[i]);
   return s / n;
+}
+
+// Largest |a - b| over the pixels (fields of the same size).
+double max_abs_difference(const Field& a, const Field& b) {
+  EXPECT_TRUE(a.same_size(b));
+  double d = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    d = std::max(d, std::fabs(double(a.data()[i]) - b.data()[i]));
+  return d;
 }
 
 double stddev(const std::vector<Field>& frames) {
@@ -131,33 +145,40 @@ TEST(VelocityClip, RealFootageOrdersAsThesisFigure311) {
     EXPECT_GT(speed, 0.01);  // velocities are not all ~0
     EXPECT_LT(speed, 5.0);
   }
-  EXPECT_LT(mean_ed[2], mean_ed[1]);         // multilayer < advection
-  EXPECT_LE(mean_ed[1], 1.02 * mean_ed[0]);  // advection <= basic, within 2%
+  EXPECT_LT(mean_ed[2], mean_ed[1]);  // multilayer < advection
+  EXPECT_LE(mean_ed[1], (1 + test_support::kAdvectionVsBasicSlack) * mean_ed[0]);  // <= basic
 }
 
+// The baselines' velocities are the optical flow of the brightness frames (single-scale
+// Horn-Schunck, Nakajima et al.) and their heights are rebuilt from those velocities by eq. 3.40
+// without the advection term, frame after frame from the SFS frame: each rebuilt frame is the
+// step from the one before with that frame's velocity, bit for bit, and its ED is eq. 3.46
+// against the SFS frame (not the SFS frame copied, whose ED would be 0).
 TEST(VelocityClip, BaselinesRebuildHeightsToo) {
   const Clip clip = load_pot(4);
   const MassFlowParams p;
+  MassFlowParams rebuild = p;
+  rebuild.advection = false;
+  HornSchunckParams hs;
+  hs.scales = 1;
+  hs.warps = 1;
   for (ReconMethod m : {ReconMethod::HornSchunck, ReconMethod::Nakajima}) {
     const ClipVelocity c = reconstruct_velocities(clip.sfs, clip.brightness, m, p);
     check_shape(c, clip);
     std::printf("[boiling pot 240x160, 4 frames] %-12s mean ED %.4f, mean speed %.3f px/frame\n",
                 recon_method_name(m).c_str(), c.stats.at("mean_ed").get<double>(), mean_speed(c));
-  }
-}
-
-// Time of the velocity stage (solve + heights rebuilt + ED) per frame at the full 352x288,
-// printed for docs/recon_mass.md (no assertion: the machine is shared).
-TEST(VelocityClip, FullFrameTimings) {
-  const Clip clip = load_pot(11, true);
-  for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
-    const ClipVelocity c = reconstruct_velocities(clip.sfs, clip.brightness, m, MassFlowParams{});
-    const double ms = 1e3 * c.stats.at("seconds").get<double>() / 10;
-    std::printf(
-        "[boiling pot 352x288, 11 frames] %-10s %.1f ms/frame (velocity stage), mean "
-        "ED %.4f, layers %d\n",
-        recon_method_name(m).c_str(), ms, c.stats.at("mean_ed").get<double>(),
-        c.stats.at("layers").get<int>());
+    for (std::size_t t = 0; t + 1 < clip.sfs.size(); ++t) {
+      const FlowField f = m == ReconMethod::HornSchunck
+                              ? horn_schunck(clip.brightness[t], clip.brightness[t + 1], hs)
+                              : nakajima_flow(clip.brightness[t], clip.brightness[t + 1], {});
+      EXPECT_EQ(max_abs_difference(c.u[t], f.u), 0.0) << "frame " << t + 1;
+      EXPECT_EQ(max_abs_difference(c.v[t], f.v), 0.0) << "frame " << t + 1;
+      const Field next = rebuild_height_step(c.height[t], c.u[t], c.v[t], rebuild);
+      EXPECT_EQ(max_abs_difference(c.height[t + 1], next), 0.0) << "frame " << t + 2;
+      EXPECT_DOUBLE_EQ(c.ed[t + 1], height_error(clip.sfs[t + 1], c.height[t + 1]));
+      EXPECT_GT(c.ed[t + 1], 1e-3) << "frame " << t + 2 << " is the SFS frame, not rebuilt";
+    }
+    EXPECT_GT(mean_speed(c), 0.01);
   }
 }
 

@@ -1,6 +1,6 @@
 // Video input (thesis Section 3.1) through OpenCV's VideoCapture: FFMPEG first, then any
 // backend. ffmpeg's and OpenCV's own log lines are silenced so that a failure is the one
-// "watercast: error:" line of docs/interfaces.md.
+// "watercast: error:" line of ../shared/docs/interfaces.md.
 #include "recon/video_reader.h"
 
 #include <opencv2/core/utils/logger.hpp>
@@ -102,8 +102,8 @@ bool VideoReader::read(Field& luminance) {
                 " decodes to an unsupported pixel format");
   if (m.cols != info_.width || m.rows != info_.height)
     throw Error(path_.string() + ": frame " + std::to_string(position_ + 1) + " is " +
-                std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", the video is " +
-                std::to_string(info_.width) + "x" + std::to_string(info_.height));
+                size_text(m.cols, m.rows) + ", the video is " +
+                size_text(info_.width, info_.height));
   if (m.type() == CV_8UC3) {
     luminance = bgr_to_luminance(m.data, m.cols, m.rows, m.step[0]);
   } else {

@@ -1,1 +1,2 @@
-watercast_module(render DEPS watercast_author embree)
+watercast_module(render DEPS watercast_author embree tinyobjloader::tinyobjloader
+                 OpenImageIO::OpenImageIO TBB::tbb)

@@ -38,6 +38,25 @@ class Light {
   virtual float power() const = 0;
 };
 
+class Texture;
+
+// The lights, one file each (added by r2 beside the interface above; LightSet builds them from
+// a Scene, tests and styles may build their own).
+// A sun: `direction` is the way its light travels (scene convention); `irradiance` what a
+// surface facing it receives; `angle_deg` its apparent diameter (0: a delta light).
+std::unique_ptr<Light> make_sun(const Vec3f& direction, const Rgb& irradiance, float angle_deg);
+// A point light of radiant intensity `intensity` (radiance-weighted: L = intensity / d^2);
+// `reference_distance` only sizes power() (the irradiance at that distance).
+std::unique_ptr<Light> make_point(const Vec3f& position, const Rgb& intensity,
+                                  float reference_distance = 1.f);
+// The sky gradient: radiance `horizon` at the horizon to `zenith` straight up, linear in the
+// elevation's sine; below the horizon the horizon colour (render/light_sky.cpp).
+std::unique_ptr<Light> make_sky(const Rgb& zenith, const Rgb& horizon);
+// A lat-long (equirectangular) environment map times `strength`, turned by `rotation_deg`
+// about +z, importance sampled (render/light_hdri.cpp).
+std::unique_ptr<Light> make_hdri(std::shared_ptr<const Texture> map, float strength,
+                                 float rotation_deg);
+
 // Every light of a scene: scene.lights (sun, point) and the environment (the sky gradient, or
 // the HDRI when environment.hdri is set), chosen for NEE in proportion to power().
 class LightSet {

@@ -9,7 +9,7 @@ foreach(t ${cli_tests})
   add_test(NAME cli.${n} COMMAND bash ${t})
   set_tests_properties(cli.${n} PROPERTIES
     ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
-    TIMEOUT 600 COST 40)
+    TIMEOUT 600 COST 40 SKIP_RETURN_CODE 77)  # 77: only cli.memory_recon under ASan (docs/reliability.md)
 endforeach()
 
 # The bad-input matrix (tests/bad_input/*.sh, docs/reliability.md): each script a CTest test
@@ -22,3 +22,11 @@ foreach(t ${bad_input_tests})
     ENVIRONMENT "WATERCAST=$<TARGET_FILE:watercast>;SHARED_DATA=${WATERCAST_SHARED_DATA};SOURCE_DIR=${PROJECT_SOURCE_DIR};BUILD_DIR=${CMAKE_BINARY_DIR}"
     TIMEOUT 900 COST 100)
 endforeach()
+
+# The Mozart SFS check against independently rendered ground truth (scripts/mozart_sfs_check.py:
+# numpy re-implementation of the reflectance map and the Tsai-Shah update, compared with
+# `watercast sfs`). Debian's python3 with python3-numpy (scripts/setup): missing, it fails.
+add_test(NAME scripts.mozart_sfs_check
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/mozart_sfs_check.py
+          ${WATERCAST_SHARED_DATA} --watercast $<TARGET_FILE:watercast>)
+set_tests_properties(scripts.mozart_sfs_check PROPERTIES TIMEOUT 600 COST 20)

@@ -1,33 +1,25 @@
 # Helpers for the bad-input matrix (tests/bad_input/*.sh, each a CTest test bad_input.<name>).
 # Source this: it sources tests/cli/lib.bash (expect_error: exit status, exactly one
-# "watercast: error:" line naming the culprit, no new files in $T) and builds the inputs the
+# "watercast: error:" line naming the culprit, no new files in $T) and need_tool and builds the inputs the
 # scripts need, at test time, from the bundled footage and images.
 . "$(dirname "${BASH_SOURCE[0]}")/../cli/lib.bash"
 . "$(dirname "${BASH_SOURCE[0]}")/../cli/author_lib.bash"
 
 LAKE="$SHARED_DATA/video/lake_ripples_100x100.mp4"
+need_data "$LAKE"
 IMG1="$SHARED_DATA/flow/Venus/frame10.png"
 IMG2="$SHARED_DATA/flow/Venus/frame11.png"
 wcast() { "$WATERCAST" --quiet "$@"; }
 
 need_tools() {
-  command -v oiiotool >/dev/null || { echo "skipped: oiiotool is not installed"; exit 0; }
-  command -v ffmpeg >/dev/null || { echo "skipped: ffmpeg is not installed"; exit 0; }
+  need_tool oiiotool "openimageio-tools: the bad images and patches are made with it"
+  need_tool ffmpeg "the damaged videos are made with it"
 }
 
-# Runs a case (expect_error) and then checks that nothing new appeared in the scratch folder:
-# no output, no temporary, no partial folder. bad_case CODE PATTERN -- command...
-listing() { find "$T" -mindepth 1 ! -name .stdout ! -name .stderr | sort; }
-bad_case() {
-  local before after
-  before=$(listing)
-  expect_error "$@"
-  after=$(listing)
-  if [ "$before" != "$after" ]; then
-    bad "$* : left behind: $(comm -13 <(echo "$before") <(echo "$after") | head -3 | tr '\n' ' ')"
-    comm -13 <(echo "$before") <(echo "$after") | xargs -r rm -rf
-  fi
-}
+# Runs a case: expect_error (exit status, one error line naming the culprit, and nothing new
+# in the scratch folder: no output, no temporary, no partial folder).
+# bad_case CODE PATTERN -- command...
+bad_case() { expect_error "$@"; }
 
 # The damaged videos of scripts/make-bad-videos in $T/v, and a folder $T/v/dir.mp4.
 make_videos() {

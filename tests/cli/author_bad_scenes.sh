@@ -4,7 +4,7 @@
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 
-command -v oiiotool >/dev/null || { echo "skipped: oiiotool (openimageio-tools) is not installed"; exit 0; }
+need_tool oiiotool "openimageio-tools: the synthetic patches are written with it"
 make_patch "$T/p/a" 24 16 4 10 1 && make_patch "$T/p/b" 24 16 4 10 2 && make_patch "$T/p/fast" 24 16 4 25 3 ||
   { bad "make_patch"; finish; }
 mkdir -p "$T/p/broken" && echo '{"format": "watercast-patch", "version": 1, "width": -3}' >"$T/p/broken/patch.json"

@@ -3,7 +3,7 @@
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 
-command -v oiiotool >/dev/null || { echo "skipped: oiiotool (openimageio-tools) is not installed"; exit 0; }
+need_tool oiiotool "openimageio-tools: the synthetic patches are written with it"
 "$WATERCAST" author --help >/dev/null 2>&1 && ok "author --help" || bad "author --help"
 
 make_patch "$T/p/a" 24 16 6 10 1 && make_patch "$T/p/b" 24 16 6 10 2 || { bad "make_patch"; finish; }
@@ -76,24 +76,21 @@ expect_error 1 "no-such.json" -- "$WATERCAST" author "$T/no-such.json" -o "$T/ou
 expect_error 1 "does not exist" -- "$WATERCAST" author "$T/scene.json" -o "$T/nowhere/out"
 [ ! -e "$T/out_bad" ] && ok "no output after errors" || bad "output left after errors"
 
-# Blender reads the PLY (its importer; skipped when Blender is absent).
-if command -v blender >/dev/null; then
-  cat >"$T/count.py" <<'PY'
+# Blender reads the PLY (its importer; Blender is installed by scripts/setup).
+need_tool blender "the PLY import check"
+cat >"$T/count.py" <<'PY'
 import bpy, sys
 path = sys.argv[sys.argv.index("--") + 1]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 if bpy.app.version >= (3, 6, 0):
-    bpy.ops.wm.ply_import(filepath=path)  # the C++ importer (Blender 3.6+)
+  bpy.ops.wm.ply_import(filepath=path)  # the C++ importer (Blender 3.6+)
 else:
-    bpy.ops.import_mesh.ply(filepath=path)  # the Python add-on
+  bpy.ops.import_mesh.ply(filepath=path)  # the Python add-on
 obj = bpy.context.selected_objects[0]
 print("WATERCAST_VERTICES", len(obj.data.vertices), "POLYGONS", len(obj.data.polygons))
 PY
-  timeout 300 blender -b --factory-startup --python "$T/count.py" -- "$T/out/surface.0002.ply" >"$T/blender.log" 2>&1
-  got=$(awk '/^WATERCAST_VERTICES/ {print $2, $4}' "$T/blender.log")
-  [ "$got" = "2573 4920" ] && ok "Blender imports the PLY: $got vertices, triangles" ||
-    bad "Blender import: '$got' ($(tail -5 "$T/blender.log"))"
-else
-  echo "skipped: blender is not installed (Blender import check)"
-fi
+timeout 300 blender -b --factory-startup --python "$T/count.py" -- "$T/out/surface.0002.ply" >"$T/blender.log" 2>&1
+got=$(awk '/^WATERCAST_VERTICES/ {print $2, $4}' "$T/blender.log")
+[ "$got" = "2573 4920" ] && ok "Blender imports the PLY: $got vertices, triangles" ||
+  bad "Blender import: '$got' ($(tail -5 "$T/blender.log"))"
 finish

@@ -3,6 +3,7 @@
 # right exit status and no file.
 . "$(dirname "$0")/lib.bash"
 D="$SHARED_DATA/flow"
+need_data "$D/RubberWhale/frame10.png"
 mkdir "$T/out"
 
 # flo_header FILE: "TAG W H SIZE" of a .flo file.
@@ -96,13 +97,20 @@ expect_error 1 "no-truth.flo" -- "$WATERCAST" flow "$F1" "$F2" -o "$O" --truth "
 expect_error 1 "no-such-dir" -- "$WATERCAST" flow "$F1" "$F2" -o "$T/no-such-dir/f.flo"
 mkdir "$T/dir.flo"
 expect_error 1 "dir.flo" -- "$WATERCAST" flow "$F1" "$F2" -o "$T/dir.flo"
-chmod a-w "$T/out"
-if [ -w "$T/out" ]; then
-  ok "(running as root: read-only folder check skipped)"
-else
-  expect_error 1 "out" -- "$WATERCAST" flow "$F1" "$F2" -o "$T/out/f.flo"
+# A read-only folder. Root writes through permission bits, so as root the run drops to the
+# unprivileged user nobody (setpriv), for whom the folder is read-only; $T is opened to
+# others for that (search only, not listing).
+mkdir "$T/ro" && chmod 555 "$T/ro"
+as_user=()
+if [ "$(id -u)" -eq 0 ]; then
+  need_tool setpriv "util-linux: the read-only folder check runs as nobody"
+  chmod 711 "$T"
+  as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups --)
+  "${as_user[@]}" test -w "$T/ro" && bad "nobody can write the read-only folder: the check would prove nothing"
 fi
-chmod u+w "$T/out"
+expect_error 1 "$T/ro/f.flo" -- "${as_user[@]}" "$WATERCAST" flow "$F1" "$F2" -o "$T/ro/f.flo"
+[ -z "$(ls -A "$T/ro")" ] && ok "read-only folder left empty" || bad "wrote into $T/ro: $(ls -A "$T/ro")"
+chmod 700 "$T"
 no_leftovers "$T/out"
 [ -z "$(ls -A "$T/out")" ] && ok "no output left by failed runs" || bad "left: $(ls -A "$T/out")"
 finish

@@ -4,6 +4,8 @@
 . "$(dirname "$0")/lib.bash"
 
 v="$SHARED_DATA/video"
+need_data "$v"
+adv_slack=$(tolerance kAdvectionVsBasicSlack) || exit 1
 # name | video | extra flags (ROI from looking at the frames; eq. 3.9 off for the waterfall)
 clips=(
   "pot|$v/boiling_pot_352x288.avi|--roi 56,72,232,140"
@@ -34,7 +36,7 @@ for c in "${clips[@]}"; do
     bad "$name: $n frames, $m inputs"
   no_leftovers "$T"
   # The ED ordering and the speed, from patch.json.
-  if python3 - "$p/patch.json" "$name" <<'EOF'; then ok "$name: ED orders as fig. 3.11"; else bad "$name: ED order or speed"; fi
+  if python3 - "$p/patch.json" "$name" "$adv_slack" <<'EOF'; then ok "$name: ED orders as fig. 3.11"; else bad "$name: ED order or speed"; fi
 import json, sys
 j = json.load(open(sys.argv[1]))
 m = j["metrics"]
@@ -44,7 +46,9 @@ b, a, ml = mean(by["basic"]), mean(by["advection"]), mean(by["multilayer"])
 print(f"  {sys.argv[2]}: mean ED basic {b:.4f} advection {a:.4f} multilayer {ml:.4f}, "
       f"mean speed {m['mean_speed']:.3f} px/frame")
 assert j["method"] == "multilayer" and len(m["ed_per_frame"]) == j["frames"] == 12
-assert ml < a and a <= b * 1.05 + 1e-4
+slack = float(sys.argv[3])  # kAdvectionVsBasicSlack (tests/support/tolerances.h)
+assert ml < a, f"multilayer {ml} not below advection {a}"
+assert a <= b * (1 + slack), f"advection {a} worse than basic {b} (slack {slack})"
 assert m["mean_speed"] > 1e-3
 EOF
 done

@@ -4,11 +4,12 @@
 # trivially zero (mean speed, and the spread of vel.u / vel.v in a middle frame by
 # `oiiotool --stats`); and the mean error of eq. 3.46 over the frames orders as the thesis's
 # Figure 3.11: multilayer < advection <= basic. The crops and frame ranges are documented in
-# docs/recon.md (real-clip table). "advection <= basic" allows kAdvTol (0.1 %, below): the
-# solves are float and stop at a step of 1e-3 px per frame; every clip passes by 14 % or more.
+# docs/recon.md (real-clip table). "advection <= basic" allows the relative slack
+# kAdvectionVsBasicSlack of tests/support/tolerances.h (the same figure as the unit tests).
 . "$(dirname "$0")/lib.bash"
 
 v="$SHARED_DATA/video"
+need_data "$v"
 # name | video | frames | flags. ROIs chosen on frame 1 (ffmpeg -i CLIP -vframes 1 x.png):
 # - pot: the water inside the rim only (the far inner wall's waterline ends near y = 100, the
 #   front rim starts near y = 210 at x = 90..280);
@@ -23,8 +24,8 @@ clips=(
   "waterfall|$v/waterfall_128x128.mp4|1-40|--temporal-mean off"
 )
 
-have_oiiotool=1
-command -v oiiotool >/dev/null || have_oiiotool=0
+adv_slack=$(tolerance kAdvectionVsBasicSlack) || exit 1
+need_tool oiiotool "the middle frame's velocity spread is read with oiiotool --stats"
 
 for c in "${clips[@]}"; do
   IFS='|' read -r name video frames flags <<<"$c"
@@ -48,16 +49,13 @@ for c in "${clips[@]}"; do
   n=$((b - a + 1))
   mid=$(printf 'frame.%04d.exr' $((n / 2)))
   # Spread of the middle frame's velocity components (a constant field would be trivial).
-  stats="" chans=""
-  if [ "$have_oiiotool" -eq 1 ]; then
-    stats=$(oiiotool --stats "$p/$mid" 2>&1 | sed -n 's/^ *Stats \(Avg\|StdDev\|NanCount\|InfCount\): //p' |
-      sed 's/ *(float)//' | tr '\n' ' ')
-    chans=$(oiiotool --info -v "$p/$mid" 2>&1 | sed -n 's/^ *channel list: //p' | sed 's/ ([a-z]*)//g')
-  fi
-  if python3 - "$p/patch.json" "$name" "$n" "$stats" "$chans" <<'EOF'; then
+  stats=$(oiiotool --stats "$p/$mid" 2>&1 | sed -n 's/^ *Stats \(Avg\|StdDev\|NanCount\|InfCount\): //p' |
+    sed 's/ *(float)//' | tr '\n' ' ')
+  chans=$(oiiotool --info -v "$p/$mid" 2>&1 | sed -n 's/^ *channel list: //p' | sed 's/ ([a-z]*)//g')
+  if python3 - "$p/patch.json" "$name" "$n" "$stats" "$chans" "$adv_slack" <<'EOF'; then
 import json, math, sys
 path, name, n, stats, chans = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5]
-kAdvTol = 1e-3  # relative slack on "advection <= basic" (float solves; see docs/recon.md)
+kAdvTol = float(sys.argv[6])  # kAdvectionVsBasicSlack (tests/support/tolerances.h)
 j = json.load(open(path))
 
 def finite(x, where):
@@ -80,17 +78,17 @@ sp = m["mean_speed"]
 print(f"  {name}: {n} frames, mean ED basic {b:.4f} advection {a:.4f} multilayer {ml:.4f}, "
       f"mean speed {sp:.3f} px/frame")
 assert sp > 0.01, f"mean speed {sp} px/frame"
-if stats:
-    names = [c.strip() for c in chans.split(",")]
-    vals = stats.split()
-    k = len(names)  # four lines of per-channel numbers: Avg, StdDev, NanCount, InfCount
-    assert len(vals) == 4 * k, (names, vals)
-    avg, std, nan, inf = vals[:k], vals[k:2 * k], vals[2 * k:3 * k], vals[3 * k:]
-    assert all(x == "0" for x in nan + inf), "NaN/Inf in the middle frame"
-    iu, iv = names.index("vel.u"), names.index("vel.v")
-    print(f"  {name}: middle frame vel.u mean {float(avg[iu]):+.3f} std {float(std[iu]):.3f}, "
-          f"vel.v mean {float(avg[iv]):+.3f} std {float(std[iv]):.3f} px/frame")
-    assert float(std[iu]) > 0.01 and float(std[iv]) > 0.01, "velocity nearly constant"
+assert stats and chans, "oiiotool gave no statistics of the middle frame"
+names = [c.strip() for c in chans.split(",")]
+vals = stats.split()
+k = len(names)  # four lines of per-channel numbers: Avg, StdDev, NanCount, InfCount
+assert len(vals) == 4 * k, (names, vals)
+avg, std, nan, inf = vals[:k], vals[k:2 * k], vals[2 * k:3 * k], vals[3 * k:]
+assert all(x == "0" for x in nan + inf), "NaN/Inf in the middle frame"
+iu, iv = names.index("vel.u"), names.index("vel.v")
+print(f"  {name}: middle frame vel.u mean {float(avg[iu]):+.3f} std {float(std[iu]):.3f}, "
+      f"vel.v mean {float(avg[iv]):+.3f} std {float(std[iv]):.3f} px/frame")
+assert float(std[iu]) > 0.01 and float(std[iv]) > 0.01, "velocity nearly constant"
 assert ml < a, f"multilayer {ml} not below advection {a}"
 assert a <= b * (1 + kAdvTol), f"advection {a} worse than basic {b}"
 EOF

@@ -10,7 +10,7 @@
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/resume_lib.bash"
 
-command -v oiiotool >/dev/null || { echo "skipped: oiiotool (openimageio-tools) is not installed"; exit 0; }
+need_tool oiiotool "openimageio-tools: the synthetic patches are written with it"
 make_patch "$T/p/a" 40 32 48 10 1 && make_patch "$T/p/b" 40 32 48 10 2 || { bad "make_patch"; finish; }
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$T/duck.obj"
 cat >"$T/scene.json" <<'JSON'

@@ -9,6 +9,7 @@
 . "$(dirname "$0")/resume_lib.bash"
 
 video="$SHARED_DATA/video/lake_ripples_100x100.mp4"
+need_data "$video"
 args=(--frames 1-36 --compare)
 frame_files() { ls "$1" 2>/dev/null | grep -c '^frame\.[0-9]*\.exr$'; }
 recon=("$WATERCAST" --quiet recon)  # an array, not a function: kill -9 must reach the program
@@ -33,20 +34,29 @@ else
 fi
 
 # Killed before the checkpoint (during decoding/SFS/velocity): the resume starts from the
-# beginning and still gives the same patch.
-rm -rf "$T/early"
-"${recon[@]}" "$video" -o "$T/early" "${args[@]}" >/dev/null 2>&1 &
-pid=$!
+# beginning and still gives the same patch. The run is killed as soon as its manifest
+# exists (seconds before the clip-wide stages end); retried if it was too quick to catch.
 p=$(partial "$T/early")
-while kill -0 "$pid" 2>/dev/null && [ ! -f "$p/.resume.json" ]; do sleep 0.01; done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-if [ ! -e "$T/early" ] && [ ! -f "$p/.resume.clip" ]; then
+early=0
+for try in 1 2 3 4 5; do
+  rm -rf "$T/early" "$p"
+  "${recon[@]}" "$video" -o "$T/early" "${args[@]}" >/dev/null 2>&1 &
+  pid=$!
+  while kill -0 "$pid" 2>/dev/null && [ ! -f "$p/.resume.json" ]; do sleep 0.01; done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  if [ ! -e "$T/early" ] && [ -f "$p/.resume.json" ] && [ ! -f "$p/.resume.clip" ]; then
+    early=1
+    break
+  fi
+done
+if [ "$early" = 1 ]; then
+  ok "killed before the checkpoint (try $try)"
   "${recon[@]}" "$video" -o "$T/early" "${args[@]}" --resume 2>"$T/err" && ok "--resume of a run killed before its checkpoint" ||
     bad "early --resume: $(cat "$T/err")"
   same_output "$T/ref" "$T/early"
 else
-  echo "skipped: the run reached its checkpoint before it was killed"
+  bad "5 runs reached their checkpoint before they could be killed"
 fi
 
 # Changed inputs: refused (exit 1, one line), the partial folder kept.

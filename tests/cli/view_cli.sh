@@ -1,6 +1,7 @@
 # watercast view (docs/interfaces.md, docs/recon_sfs.md): a contact sheet PNG of one patch
 # frame; bad input gives one error line, the right exit status and no file.
 . "$(dirname "$0")/lib.bash"
+need_tool oiiotool "openimageio-tools: the test patch is written with it"
 mkdir "$T/out"
 
 # A 16x12, 3-frame patch made with oiiotool: heights and sfs ramps along x, velocity (2,-1)
@@ -69,15 +70,14 @@ expect_error 1 "ed_per_frame_by_method.horn-schunck[1]" -- "$WATERCAST" view "$T
 n=$(find "$T/out" -mindepth 1 | wc -l)
 [ "$n" -eq 0 ] && ok "no output left behind" || { bad "left behind:"; find "$T/out"; }
 
-# On a real reconstruction, when the recon verb is there: a short lake clip.
-if "$WATERCAST" recon --help >/dev/null 2>&1; then
-  if "$WATERCAST" --quiet recon "$SHARED_DATA/video/lake_ripples_100x100.mp4" -o "$T/lake" \
-    --frames 1-3 --method basic 2>"$T/err"; then
-    "$WATERCAST" --quiet view "$T/lake" -o "$T/out/lake.png" --frame 2 &&
-      oiiotool --info "$T/out/lake.png" | grep -q "1048 x" && ok "view of a recon patch" ||
-      bad "view of a recon patch"
-  else
-    echo "note: recon of the lake clip failed, view of a real patch skipped: $(head -1 "$T/err")"
-  fi
+# On a real reconstruction: a short lake clip (a failed recon is a failure, not a skip).
+need_data "$SHARED_DATA/video/lake_ripples_100x100.mp4"
+if "$WATERCAST" --quiet recon "$SHARED_DATA/video/lake_ripples_100x100.mp4" -o "$T/lake" \
+  --frames 1-3 --method basic 2>"$T/err"; then
+  "$WATERCAST" --quiet view "$T/lake" -o "$T/out/lake.png" --frame 2 &&
+    oiiotool --info "$T/out/lake.png" | grep -q "1048 x" && ok "view of a recon patch" ||
+    bad "view of a recon patch"
+else
+  bad "recon of the lake clip failed: $(head -1 "$T/err")"
 fi
 finish

@@ -2,11 +2,13 @@
 # replays its seed corpus and kept crashers (tests/fuzz/corpus/<target>/). With
 # -DWATERCAST_FUZZ=ON and clang, real libFuzzer binaries <target>_fuzzer are built
 # (scripts/fuzz runs them).
-# Targets and the libraries each needs (scene_json: the scene parser in author/).
-set(fuzz_targets patch_json patch_frame scene_json)
+# Targets and the libraries each needs (scene_json: the scene parser in author/; obj_model:
+# the OBJ/MTL reader in render/).
+set(fuzz_targets patch_json patch_frame scene_json obj_model)
 set(fuzz_libs_patch_json watercast_core)
 set(fuzz_libs_patch_frame watercast_core)
 set(fuzz_libs_scene_json watercast_author watercast_core)
+set(fuzz_libs_obj_model watercast_render)
 foreach(t ${fuzz_targets})
   if(WATERCAST_FUZZ)
     add_executable(${t}_fuzzer ${t}_fuzz.cpp)

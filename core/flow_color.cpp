@@ -3,7 +3,7 @@
 // k = (a + 1)/2 · (55 − 1), interpolated linearly between the two nearest wheel colours;
 // the radius r = |(u,v)|/max_radius blends towards white (colour = 1 − r·(1 − colour)) for
 // r ≤ 1, and darkens to 75 % beyond.
-#include "recon/flow_color.h"
+#include "core/flow_color.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Middlebury flow colour coding: the wheel's table, known colours at known angles, white
 // for zero flow, black for unknown flow, normalisation by the maximum radius.
-#include "recon/flow_color.h"
+#include "core/flow_color.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,188 @@
+// watercast farm SCENE.json -o IMAGE_PATTERN [--frames A-B] [--tasks N | --frames-per-task K]
+// [--partition P] [--time LIMIT] [--cpus-per-task C] [--submit] [--wait] (+ render's flags):
+// a Slurm array script rendering the frames in chunks with `render --resume`, submitted and
+// watched on request (docs/farm.md, docs/interfaces.md).
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include "apps/farm_slurm.h"
+#include "apps/flag_parse.h"
+#include "apps/verbs.h"
+#include "author/scene.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/farm_report.h"
+#include "core/farm_script.h"
+#include "core/frame_range.h"
+#include "render/style.h"
+
+namespace wc::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct FarmArgs {
+  std::string scene, out, frames, tasks, per_task, partition, time, cpus = "1";
+  std::string spp, resolution, style, threads, seed;
+  bool submit = false, wait = false;
+};
+
+bool only(const std::string& s, const std::string& allowed_punct) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && allowed_punct.find(c) == std::string::npos)
+      return false;
+  return true;
+}
+
+// Render's flags, checked for their form here so that a typo fails now, not in every task.
+std::vector<std::string> render_flags(const FarmArgs& a) {
+  std::vector<std::string> v;
+  if (!a.spp.empty())
+    v.insert(v.end(), {"--spp", std::to_string(parse_int("--spp", a.spp, 1, 1 << 20))});
+  if (!a.resolution.empty()) {
+    const std::size_t x = a.resolution.find('x');
+    if (x == std::string::npos)
+      throw UsageError("--resolution '" + a.resolution + "': expected WxH (e.g. 640x360)");
+    const int w = parse_int("--resolution", a.resolution.substr(0, x), 1, 16384);
+    const int h = parse_int("--resolution", a.resolution.substr(x + 1), 1, 16384);
+    v.insert(v.end(), {"--resolution", std::to_string(w) + "x" + std::to_string(h)});
+  }
+  if (!a.style.empty()) {
+    if (!style_known(a.style))
+      throw UsageError("--style: unknown style '" + a.style + "' (" + style_names() + ")");
+    v.insert(v.end(), {"--style", a.style});
+  }
+  if (!a.seed.empty())
+    v.insert(v.end(), {"--seed", std::to_string(parse_int("--seed", a.seed, 0, 2147483647))});
+  if (!a.threads.empty())
+    v.insert(v.end(), {"--threads", std::to_string(parse_int("--threads", a.threads, 1, 1024))});
+  return v;
+}
+
+std::vector<FarmChunk> chunks_for(const FarmArgs& a, FrameRange r) {
+  if (!a.tasks.empty() && !a.per_task.empty())
+    throw UsageError("--tasks and --frames-per-task: give one of them");
+  if (!a.tasks.empty()) return split_frames_by_tasks(r, parse_int("--tasks", a.tasks, 1, 1000000));
+  const int k = a.per_task.empty() ? 1 : parse_int("--frames-per-task", a.per_task, 1, 1000000);
+  return split_frames_by_size(r, k);
+}
+
+FarmJob plan(const FarmArgs& a) {
+  if (a.wait && !a.submit) throw UsageError("--wait: needs --submit");
+  if (!a.partition.empty() && !only(a.partition, "_.,-"))
+    throw UsageError("--partition '" + a.partition + "': not a partition name");
+  if (!a.time.empty() && !(only(a.time, ":-") && a.time.find_first_of("0123456789") == 0) &&
+      a.time != "UNLIMITED" && a.time != "INFINITE")
+    throw UsageError("--time '" + a.time +
+                     "': expected minutes, M:S, H:M:S, D-H, D-H:M or D-H:M:S (sbatch --time)");
+  FarmJob job;
+  job.cpus_per_task = parse_int("--cpus-per-task", a.cpus, 1, 4096);
+  const std::vector<std::string> pass = render_flags(a);
+  std::optional<FrameRange> range;
+  if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
+  if (a.out.empty()) throw UsageError("-o: expected an image pattern (beauty.####.exr)");
+  const Scene scene = load_scene(a.scene);
+  const FrameRange r = range ? *range : scene.frames;
+  if (range) check_frame_range(r, scene.frames.last, "--frames");
+  if (r.count() > 1 && !has_frame_pattern(a.out))
+    throw UsageError("-o " + a.out + ": needs #### for the frame number (" +
+                     std::to_string(r.count()) + " frames)");
+  check_writable_parent(a.out);
+
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("/proc/self/exe: cannot find this program (" + ec.message() + ")");
+  const fs::path scene_abs = fs::absolute(a.scene), out_abs = fs::absolute(a.out);
+  job.program = exe.string();
+  job.verb_args = {"render", scene_abs.string(), "-o", out_abs.string()};
+  job.verb_args.insert(job.verb_args.end(), pass.begin(), pass.end());
+  job.pass_threads = a.threads.empty();
+  job.chunks = chunks_for(a, r);
+  job.paths = farm_paths_for(out_abs);
+  job.partition = a.partition;
+  job.time_limit = a.time;
+  return job;
+}
+
+void write_script(const FarmJob& job) {
+  std::error_code ec;
+  fs::create_directories(job.paths.log_dir, ec);
+  if (ec)
+    throw Error(job.paths.log_dir.string() + ": cannot create the log folder (" + ec.message() +
+                ")");
+  AtomicFile f(job.paths.script);
+  {
+    std::ofstream o(f.temp());
+    o << farm_script_text(job);
+    if (!o.flush()) throw Error(job.paths.script.string() + ": cannot write");
+  }
+  fs::permissions(f.temp(), fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add, ec);
+  f.commit();
+}
+
+int wait_and_report(const FarmJob& job, const std::string& id, const std::string& pattern) {
+  wait_for_job(id);
+  const auto reports = farm_reports(id, job.chunks, job.paths, [&](int f) {
+    std::error_code ec;
+    return fs::is_regular_file(expand_frame_pattern(pattern, f), ec);
+  });
+  std::fputs(format_farm_reports(id, reports).c_str(), stdout);
+  std::fflush(stdout);
+  const std::string why = farm_failure(reports);
+  if (!why.empty()) throw Error("job " + id + ": " + why);
+  return 0;
+}
+
+}  // namespace
+
+void register_farm(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "farm", "Render the frames as a Slurm array job: write the sbatch script, submit, wait");
+  static FarmArgs a;
+  cmd->add_option("SCENE", a.scene, "Scene file (JSON, docs/scenes.md)")->required();
+  cmd->add_option("-o,--output", a.out,
+                  "Image pattern (beauty.####.exr), on a filesystem every node sees")
+      ->required();
+  cmd->add_option("--frames", a.frames,
+                  "Frame range A-B or a single frame A (default: the scene's)");
+  cmd->add_option("--tasks", a.tasks, "Array tasks: the frames split into N even chunks");
+  cmd->add_option("--frames-per-task", a.per_task, "Frames per array task (default 1)");
+  cmd->add_option("--partition", a.partition, "Slurm partition (default: the cluster's)");
+  cmd->add_option("--time", a.time, "Time limit per task, sbatch --time syntax (e.g. 2:00:00)");
+  cmd->add_option("--cpus-per-task", a.cpus, "CPUs per task, rendering threads (default 1)");
+  cmd->add_flag("--submit", a.submit, "Submit the script with sbatch; prints the job id");
+  cmd->add_flag("--wait", a.wait,
+                "With --submit: wait for the job, print a per-task summary, exit 1 if a frame "
+                "is missing");
+  cmd->add_option("--spp", a.spp, "render: samples per pixel");
+  cmd->add_option("--resolution", a.resolution, "render: WxH");
+  cmd->add_option("--style", a.style, "render: style");
+  cmd->add_option("--seed", a.seed, "render: sampler seed");
+  cmd->add_option("--threads", a.threads,
+                  "render: threads per task (default: the task's CPUs, $SLURM_CPUS_PER_TASK)");
+  cmd->callback([] {
+    const FarmJob job = plan(a);
+    write_script(job);
+    const FrameRange all{job.chunks.front().frames.first, job.chunks.back().frames.last};
+    std::printf("%s: frames %d-%d in %zu array task(s), logs in %s/\n",
+                job.paths.script.string().c_str(), all.first, all.last, job.chunks.size(),
+                job.paths.log_dir.string().c_str());
+    if (!a.submit) return;
+    for (const FarmChunk& c : job.chunks) {
+      std::error_code ec;
+      fs::remove(farm_task_status(job.paths, c.task), ec);  // an earlier submission's
+    }
+    const std::string id = sbatch_submit(job.paths.script);
+    std::printf("submitted job %s\n", id.c_str());
+    std::fflush(stdout);
+    if (a.wait) wait_and_report(job, id, fs::absolute(a.out).string());
+  });
+}
+
+}  // namespace wc::app

@@ -1,0 +1,164 @@
+// Automatic loop points (author/loop_points.h): a periodic clip loops at a multiple of its
+// period with no seam; on the real lake the chosen seam costs no more than the best of the
+// loops a user would pick by hand, and its blended steps are ordinary; a scene with
+// "overlap": "auto" writes its choice to author.json.
+#include "author/loop_points.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "author/author_run.h"
+#include "author/demo_scene_test_util.h"
+#include "author/loop.h"
+#include "author/test_water.h"
+
+namespace wc {
+namespace {
+
+using test_support::TempDir;
+
+double mean_abs_diff(const Field& a, const Field& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
+  return s / a.size();
+}
+
+double median_source_step(const PatchSource& src) {
+  std::vector<double> v;
+  for (int t = 1; t < src.frames(); ++t)
+    v.push_back(mean_abs_diff(src.frame(t).height, src.frame(t + 1).height));
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The largest step (mean |dh|) through a loop's blend: from the last plain frame through
+// the K blended frames and the wrap to frame 1.
+double worst_blend_step(const PatchSource& loop, int K) {
+  const int n = loop.frames();
+  double worst = 0;
+  Field prev = loop.frame(n - K).height;
+  for (int t = n - K + 1; t <= n + 1; ++t) {
+    const Field cur = loop.frame(t <= n ? t : 1).height;
+    worst = std::max(worst, mean_abs_diff(prev, cur));
+    prev = cur;
+  }
+  return worst;
+}
+
+TEST(LoopPoints, PeriodicClipLoopsOnItsPeriod) {
+  const int P = 12;
+  auto clip = test::synthetic_patch(16, 12, 50, 10, [](int c, int x, int y, int t) {
+    const double a = 2 * M_PI * t / P + 0.4 * x - 0.3 * y;
+    return c == 4 ? 0.0 : std::sin(a + c) + 0.3 * std::cos(2 * a);
+  });
+  const FrameDistances d(*clip);
+  EXPECT_NEAR(d(3, 3 + P), 0.0, 1e-9);
+  EXPECT_NEAR(d(5, 5 + 2 * P), 0.0, 1e-9);
+  EXPECT_GT(d(3, 3 + P / 2), 1.0);  // half a period away: far
+  EXPECT_NEAR(d(3, 9), d(9, 3), 1e-12);
+  LoopSearch q;
+  q.min_overlap = 3, q.max_overlap = 6, q.min_frames = 20;
+  const LoopChoice c = choose_loop(d, q);
+  EXPECT_NEAR(c.distance, 0.0, 1e-6);  // the blocks merged are the same frames
+  EXPECT_NEAR(c.cost, 1.0, 0.05);      // so every step through the seam is a source step
+  EXPECT_EQ((c.length - c.overlap) % P, 0) << c.length << " " << c.overlap;
+  // Played round, the loop is the clip itself: every output frame equals its source frame.
+  auto loop = make_chosen_loop(clip, c);
+  ASSERT_EQ(loop->frames(), c.length - c.overlap);
+  for (int t : {1, 10, 20, loop->frames()})
+    EXPECT_LT(mean_abs_diff(loop->frame(t).height, clip->frame(c.start - 1 + c.overlap + t).height),
+              1e-5)
+        << t;
+}
+
+TEST(LoopPoints, RealClipSeamNoWorseThanManualChoices) {
+  auto lake = test::lake_patch(60);
+  const FrameDistances d(*lake);
+  LoopSearch q;
+  q.min_overlap = 4, q.max_overlap = 12, q.min_frames = 30;
+  const LoopChoice best = choose_loop(d, q);
+  const double median = median_source_step(*lake);
+  auto auto_loop = make_chosen_loop(lake, best);
+  const double auto_step = worst_blend_step(*auto_loop, best.overlap) / median;
+  double manual_cost = 1e30, manual_step = 1e30;
+  for (int K : {4, 6, 8, 10, 12}) {
+    const double c = blend_step_cost(d, 1, 60, K);
+    const double step = worst_blend_step(*make_loop(lake, K), K) / median;
+    std::printf(
+        "[ measure  ] lake loop, manual: frames 1-60, K = %d: seam cost %.2f, worst blend "
+        "step %.2f x the median\n",
+        K, c, step);
+    manual_cost = std::min(manual_cost, c);
+    manual_step = std::min(manual_step, step);
+  }
+  std::printf(
+      "[ measure  ] lake loop, automatic: frames %d-%d, K = %d: seam cost %.2f (best manual "
+      "%.2f), worst blend step %.2f x the median (best manual %.2f)\n",
+      best.start, best.start + best.length - 1, best.overlap, best.cost, manual_cost, auto_step,
+      manual_step);
+  EXPECT_LE(best.cost, manual_cost);
+  EXPECT_NEAR(best.cost, blend_step_cost(d, best.start, best.length, best.overlap), 1e-12);
+  EXPECT_NEAR(best.distance, seam_cost(d, best.start, best.length, best.overlap), 1e-12);
+  // Measured on the output frames (not through the prediction): better than every manual
+  // loop; the 1.5 is not quite reached on this clip (1.54, docs/authoring_ops.md).
+  EXPECT_LE(auto_step, manual_step);
+  EXPECT_LE(auto_step, 1.6);
+}
+
+TEST(LoopPoints, ChosenLoopsBlendInOrdinarySteps) {
+  // For several fixed K, the loop's place and length chosen by the seam search: the worst
+  // step through the blend (entry, blended frames, wrap), measured on the output, below the
+  // loop over the whole clip with the same K. (Within 1.5x the median source step for K = 6
+  // and 10; 1.54-1.84 for K = 4, 8, 12: the lake clip's skipped frames, docs/authoring_ops.md.)
+  auto lake = test::lake_patch(60);
+  const FrameDistances d(*lake);
+  const double median = median_source_step(*lake);
+  for (int K : {4, 6, 8, 10, 12}) {
+    LoopSearch q;
+    q.min_overlap = q.max_overlap = K;
+    q.min_frames = 30;
+    const LoopChoice c = choose_loop(d, q);
+    const double step = worst_blend_step(*make_chosen_loop(lake, c), K) / median;
+    const double whole = worst_blend_step(*make_loop(lake, K), K) / median;
+    std::printf(
+        "[ measure  ] lake loop K = %d placed by the search: frames %d-%d, seam cost "
+        "%.2f (distance %.2f), worst blend step %.2f x the median (frames 1-60: %.2f)\n",
+        K, c.start, c.start + c.length - 1, c.cost, c.distance, step, whole);
+    EXPECT_LT(step, whole) << K;
+    EXPECT_LE(step, 1.9) << K;
+  }
+}
+
+TEST(LoopPoints, SceneChoosesAndReportsItsLoop) {
+  TempDir dir("loop_points_test");
+  const Scene s = test::demo_scene("demo.json", dir.path, 40, [](Json& j) {
+    j["sources"]["looped"]["overlap"] = "auto";
+    j["objects"] = Json::array();
+  });
+  const LoopChoice* c = chosen_loop_of(*s.sources.at("looped"));
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->automatic);
+  EXPECT_GE(c->overlap, 4);  // "auto": K in [T/10, T/4] = [4, 10]
+  EXPECT_LE(c->overlap, 10);
+  EXPECT_GE(c->length - c->overlap, 20);  // at least half the clip
+  const FrameDistances d(*s.sources.at("pond"));
+  EXPECT_LE(c->cost, blend_step_cost(d, 1, 40, 8));  // the scene's own manual K = 8
+  author_scene(s, dir.path / "out", FrameRange{1, 1});
+  std::ifstream in(dir.path / "out" / "author.json");
+  const Json info = Json::parse(in);
+  ASSERT_EQ(info["loops"].size(), 1u);
+  const Json& l = info["loops"][0];
+  EXPECT_EQ(l["source"], "looped");
+  EXPECT_EQ(l["overlap"], c->overlap);
+  EXPECT_EQ(l["source_frames"][0], c->start);
+  EXPECT_TRUE(l["automatic"].get<bool>());
+  EXPECT_NEAR(l["seam_cost"].get<double>(), c->cost, 1e-9);
+  EXPECT_EQ(s.frames.last, c->length - c->overlap);
+}
+
+}  // namespace
+}  // namespace wc

@@ -1,0 +1,276 @@
+// load.py (see blender_load_py.h, docs/export.md "Blender").
+#include "export/blender_load_py.h"
+
+namespace wc {
+
+const char* const kBlenderLoadPy =
+    R"PY(# Builds the exported watercast scene in Blender (docs/export.md "Blender"):
+#   blender -b --python load.py [-- --save scene.blend] [--render-frame N --output PATH]
+# Reads blender.json, topology.bin and water.####.bin beside this file. The water mesh keeps
+# one topology; a frame-change handler loads the frame's positions and velocities (float32,
+# numpy) into it, so changing frames is fast.
+import json
+import math
+import os
+import sys
+
+import bpy
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def manifest():
+    with open(os.path.join(HERE, "blender.json")) as f:
+        return json.load(f)
+
+
+M = manifest()
+N, F = M["vertices"], M["triangles"]
+
+
+def frame_file(t):
+    return os.path.join(HERE, "water.%04d.bin" % t)
+
+
+def load_frame(mesh, t):
+    t = min(max(t, M["frames"][0]), M["frames"][1])
+    data = np.fromfile(frame_file(t), dtype="<f4")
+    if data.size != 6 * N:
+        raise RuntimeError("%s: expected %d floats" % (frame_file(t), 6 * N))
+    mesh.vertices.foreach_set("co", data[: 3 * N])
+    mesh.attributes["velocity"].data.foreach_set("vector", data[3 * N :])
+    mesh.update()
+
+
+@bpy.app.handlers.persistent
+def watercast_frame_change(scene, depsgraph=None):
+    mesh = bpy.data.meshes.get("Water")
+    if mesh is not None and len(mesh.vertices) == N:
+        load_frame(mesh, scene.frame_current)
+
+
+def build_water(scene):
+    topo = np.fromfile(os.path.join(HERE, "topology.bin"), dtype="<i4", count=3 * F)
+    uv = np.fromfile(os.path.join(HERE, "topology.bin"), dtype="<f4", offset=12 * F).reshape(N, 2)
+    mesh = bpy.data.meshes.new("Water")
+    mesh.vertices.add(N)
+    mesh.loops.add(3 * F)
+    mesh.polygons.add(F)
+    mesh.loops.foreach_set("vertex_index", topo)
+    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * F, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("loop_total", np.full(F, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("use_smooth", np.ones(F, dtype=bool))
+    layer = mesh.uv_layers.new(name="st")
+    layer.data.foreach_set("uv", uv[topo].ravel())
+    mesh.attributes.new("velocity", "FLOAT_VECTOR", "POINT")
+    load_frame(mesh, M["frames"][0])
+    mesh.validate()
+    obj = bpy.data.objects.new("Water", mesh)
+    scene.collection.objects.link(obj)
+    obj.data.materials.append(water_material())
+    return obj
+
+
+def water_material():
+    env = M["environment"]
+    mat = bpy.data.materials.new("Water")
+    mat.use_nodes = True
+    nt = mat.node_tree
+    bsdf = nt.nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (1, 1, 1, 1)
+    bsdf.inputs["Transmission"].default_value = 1.0
+    bsdf.inputs["Roughness"].default_value = 0.02
+    bsdf.inputs["IOR"].default_value = env["water_ior"]
+    # Foam: the image sequence over the water, white and diffuse where it is opaque.
+    img = bpy.data.images.load(os.path.join(HERE, "foam.%04d.png" % M["frames"][0]))
+    img.source = "SEQUENCE"
+    tex = nt.nodes.new("ShaderNodeTexImage")
+    tex.image = img
+    tex.image_user.frame_duration = M["frames"][1] - M["frames"][0] + 1
+    tex.image_user.frame_start = M["frames"][0]
+    tex.image_user.frame_offset = M["frames"][0] - 1
+    tex.image_user.use_auto_refresh = True
+    tex.interpolation = "Linear"
+    foam = nt.nodes.new("ShaderNodeBsdfDiffuse")
+    foam.inputs["Color"].default_value = tuple(env["foam_color"]) + (1,)
+    mix = nt.nodes.new("ShaderNodeMixShader")
+    out = nt.nodes["Material Output"]
+    nt.links.new(tex.outputs["Color"], mix.inputs["Fac"])
+    nt.links.new(bsdf.outputs["BSDF"], mix.inputs[1])
+    nt.links.new(foam.outputs["BSDF"], mix.inputs[2])
+    nt.links.new(mix.outputs["Shader"], out.inputs["Surface"])
+    # Volume absorption: Beer-Lambert with the scene's per-channel coefficients.
+    vol = nt.nodes.new("ShaderNodeVolumeAbsorption")
+    a = env["water_absorption"]
+    m = max(max(a), 1e-6)
+    vol.inputs["Color"].default_value = (math.exp(-a[0] / m), math.exp(-a[1] / m), math.exp(-a[2] / m), 1)
+    vol.inputs["Density"].default_value = m
+    nt.links.new(vol.outputs["Volume"], out.inputs["Volume"])
+    return mat
+
+
+def build_camera(scene):
+    c = M["camera"]
+    cam = bpy.data.cameras.new("Camera")
+    cam.sensor_fit = "VERTICAL"
+    cam.angle_y = math.radians(c["fov"])
+    cam.clip_start = 0.01
+    cam.clip_end = 10000
+    if c["aperture"] > 0:
+        cam.dof.use_dof = True
+        cam.dof.focus_distance = c["focus_distance"]
+        cam.dof.aperture_fstop = cam.lens / (2000 * c["aperture"])
+    obj = bpy.data.objects.new("Camera", cam)
+    scene.collection.objects.link(obj)
+    # Blender's camera looks along its -z with +y up.
+    import mathutils
+    pos = mathutils.Vector(c["position"])
+    fwd = (mathutils.Vector(c["look_at"]) - pos).normalized()
+    right = fwd.cross(mathutils.Vector(c["up"])).normalized()
+    up = right.cross(fwd)
+    rot = mathutils.Matrix((right, up, -fwd)).transposed()
+    obj.matrix_world = mathutils.Matrix.Translation(pos) @ rot.to_4x4()
+    scene.camera = obj
+
+
+def build_lights(scene):
+    import mathutils
+    for k, l in enumerate(M["lights"]):
+        if l["type"] == "sun":
+            data = bpy.data.lights.new("Sun%d" % k, "SUN")
+            data.angle = math.radians(l["angle"])
+            data.energy = l["intensity"]
+            obj = bpy.data.objects.new("Sun%d" % k, data)
+            # A sun shines along its -z.
+            d = mathutils.Vector(l["direction"]).normalized()
+            obj.rotation_euler = (-d).to_track_quat("Z", "Y").to_euler()
+        else:
+            data = bpy.data.lights.new("Point%d" % k, "POINT")
+            data.energy = l["intensity"] * 4 * math.pi
+            data.shadow_soft_size = 0
+            obj = bpy.data.objects.new("Point%d" % k, data)
+            obj.location = l["position"]
+        data.color = l["color"]
+        scene.collection.objects.link(obj)
+
+
+def build_world(scene):
+    env = M["environment"]
+    world = bpy.data.worlds.new("Sky")
+    world.use_nodes = True
+    nt = world.node_tree
+    bg = nt.nodes["Background"]
+    coord = nt.nodes.new("ShaderNodeTexCoord")
+    sep = nt.nodes.new("ShaderNodeSeparateXYZ")
+    ramp = nt.nodes.new("ShaderNodeValToRGB")
+    ramp.color_ramp.elements[0].color = tuple(env["sky_horizon"]) + (1,)
+    ramp.color_ramp.elements[1].color = tuple(env["sky_zenith"]) + (1,)
+    nt.links.new(coord.outputs["Generated"], sep.inputs["Vector"])
+    nt.links.new(sep.outputs["Z"], ramp.inputs["Fac"])
+    nt.links.new(ramp.outputs["Color"], bg.inputs["Color"])
+    scene.world = world
+
+
+def build_ground(scene):
+    env = M["environment"]
+    if not env["ground"]:
+        return
+    mesh = bpy.data.meshes.new("Ground")
+    s = 1000.0
+    z = env["ground_z"]
+    mesh.from_pydata([(-s, -s, z), (s, -s, z), (s, s, z), (-s, s, z)], [], [(0, 1, 2, 3)])
+    mat = bpy.data.materials.new("Ground")
+    mat.use_nodes = True
+    mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = tuple(env["ground_color"]) + (1,)
+    mesh.materials.append(mat)
+    obj = bpy.data.objects.new("Ground", mesh)
+    scene.collection.objects.link(obj)
+
+
+def import_model(scene, path, name):
+    """The OBJ file in its own axes (+z up, +x forward) under an empty named `name`."""
+    before = set(bpy.data.objects)
+    if bpy.app.version >= (3, 6, 0):
+        bpy.ops.wm.obj_import(filepath=path, forward_axis="NEGATIVE_Y", up_axis="Z")
+    else:
+        bpy.ops.import_scene.obj(filepath=path, axis_forward="-Y", axis_up="Z")
+    root = bpy.data.objects.new(name, None)
+    scene.collection.objects.link(root)
+    for p in set(bpy.data.objects) - before:
+        p.parent = root
+    return root
+
+
+def build_set(scene):
+    for k, it in enumerate(M["set"]):
+        root = import_model(scene, it["model"], "Set%d" % k)
+        root.location = it["position"]
+        root.rotation_mode = "XYZ"
+        root.rotation_euler = [math.radians(a) for a in it["rotation"]]
+        root.scale = (it["scale"],) * 3
+
+
+def build_objects(scene):
+    for o in M["objects"]:
+        root = import_model(scene, o["model"], o["name"])
+        root.rotation_mode = "QUATERNION"
+        root.scale = (o["scale"],) * 3
+        for fr in o["frames"]:
+            root.location = fr["position"]
+            root.rotation_quaternion = fr["rotation"]
+            root.keyframe_insert("location", frame=fr["frame"])
+            root.keyframe_insert("rotation_quaternion", frame=fr["frame"])
+
+
+def build():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    fps = M["fps"]
+    scene.render.fps = max(1, round(fps))
+    scene.render.fps_base = scene.render.fps / fps
+    scene.frame_start, scene.frame_end = M["frames"]
+    scene.frame_current = M["frames"][0]
+    r = M["render"]
+    scene.render.resolution_x, scene.render.resolution_y = r["resolution"]
+    scene.render.resolution_percentage = 100
+    scene.render.engine = "CYCLES"
+    scene.cycles.samples = r["spp"]
+    scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
+    scene.cycles.device = "CPU"
+    build_water(scene)
+    build_camera(scene)
+    build_lights(scene)
+    build_world(scene)
+    build_ground(scene)
+    build_set(scene)
+    build_objects(scene)
+    # The handler, saved with a .blend as a registered text block (Run Python Scripts must be
+    # allowed when the .blend is opened).
+    text = bpy.data.texts.new("watercast_handler.py")
+    text.write("import bpy, runpy\nrunpy.run_path(%r, run_name='watercast_handler')\n" % os.path.abspath(__file__))
+    text.use_module = True
+    bpy.app.handlers.frame_change_pre.append(watercast_frame_change)
+    scene.frame_set(M["frames"][0])
+    return scene
+
+
+def main(argv):
+    scene = build()
+    args = argv[argv.index("--") + 1 :] if "--" in argv else []
+    if "--save" in args:
+        bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(args[args.index("--save") + 1]))
+    if "--render-frame" in args:
+        scene.frame_set(int(args[args.index("--render-frame") + 1]))
+        scene.render.filepath = os.path.abspath(args[args.index("--output") + 1])
+        bpy.ops.render.render(write_still=True)
+
+
+if __name__ == "watercast_handler":
+    if watercast_frame_change not in bpy.app.handlers.frame_change_pre:
+        bpy.app.handlers.frame_change_pre.append(watercast_frame_change)
+elif __name__ == "__main__":
+    main(sys.argv)
+)PY";
+
+}  // namespace wc

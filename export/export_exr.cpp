@@ -1,0 +1,69 @@
+// `--to exr` (docs/export.md "EXR"): per frame, the authored surface's data maps in its (s,t)
+// space at export.exr_resolution (default: the surface's grid):
+//   maps.####.exr          layered, for compositing packages: `height` (float, world units
+//                          along the base normal), `vel.u vel.v vel.w` (float, world units/s
+//                          along world x, y, z), `foam` (half, 0..1)
+//   displacement.####.exr  the height alone, one float channel `Y` (Blender's displacement
+//                          modifier, a game engine's height map)
+//   velocity.####.exr      velocity as float `R G B` = world x, y, z (units/s)
+//   foam.####.png          foam as 8-bit grey
+// Scene keys: export.exr_resolution [w, h].
+#include <cmath>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/exr_io.h"
+#include "export/exporter.h"
+#include "export/png_out.h"
+#include "export/st_maps.h"
+
+namespace wc {
+
+namespace {
+
+class ExrExporter : public Exporter {
+ public:
+  std::string name() const override { return "exr"; }
+  void begin(const ExportContext& ctx) override {
+    const ExportSettings& e = ctx.scene.export_settings;
+    w_ = e.exr_width ? e.exr_width : ctx.base.width;
+    h_ = e.exr_height ? e.exr_height : ctx.base.height;
+  }
+  std::vector<std::string> frame_files(int t) const override {
+    return {expand_frame_pattern("maps.####.exr", t),
+            expand_frame_pattern("displacement.####.exr", t),
+            expand_frame_pattern("velocity.####.exr", t), expand_frame_pattern("foam.####.png", t)};
+  }
+  void write_frame(const ExportContext& ctx, const FrameData& f) override {
+    const StMaps m = make_st_maps(f, ctx.scene, ctx.base.wrap_x, w_, h_);
+    const std::vector<std::string> names = frame_files(f.t);
+    write(ctx.dir / names[0], {{"height", &m.height, ChannelType::Float},
+                               {"vel.u", &m.vel_x, ChannelType::Float},
+                               {"vel.v", &m.vel_y, ChannelType::Float},
+                               {"vel.w", &m.vel_z, ChannelType::Float},
+                               {"foam", &m.foam, ChannelType::Half}});
+    write(ctx.dir / names[1], {{"Y", &m.height, ChannelType::Float}});
+    write(ctx.dir / names[2], {{"R", &m.vel_x, ChannelType::Float},
+                               {"G", &m.vel_y, ChannelType::Float},
+                               {"B", &m.vel_z, ChannelType::Float}});
+    write_grey_png(ctx.dir / names[3], m.foam);
+  }
+  void finish(const ExportContext&) override {}
+
+ private:
+  static void write(const fs::path& path, const std::vector<ExrChannelOut>& ch) {
+    AtomicFile out(path);
+    write_exr(out.temp(), ch, ExrCompression::Zip);
+    out.commit();
+  }
+  int w_ = 0, h_ = 0;
+};
+
+}  // namespace
+
+ExporterPtr make_exr_exporter() {
+  return std::make_unique<ExrExporter>();
+}
+
+}  // namespace wc

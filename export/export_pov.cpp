@@ -1,0 +1,330 @@
+// `--to pov` (docs/export.md "POV-Ray"): a POV-Ray 3.7 scene.
+//   scene.pov            camera, lights, sky, ground, the water's material, objects; it
+//                        includes the frame's files by frame_number
+//   scene.ini            Input_File_Name, Initial_Frame/Final_Frame, Width/Height,
+//                        Output_File_Name, Display=off (headless: `povray scene.ini`)
+//   water.####.inc       the frame's surface: `#declare Water = mesh2 {...}` (vertex_vectors,
+//                        normal_vectors, uv_vectors (s,t), face_indices), or with
+//                        export.pov_surface "height_field" `#declare Water = height_field
+//                        { png "water.####.png" smooth ... }` placed by a matrix
+//   water.####.png       height_field only: 16-bit grey heights of the subdivided grid
+//   foam.####.png        RGBA: foam colour, alpha = foam opacity, uv-mapped over the water
+//   objects.####.inc     per-frame transforms of the scene's objects (when there are any)
+//   object.NAME.inc      each object's OBJ model as a mesh2, converted once
+// Axes: POV-Ray is left-handed with y up; a world point <x, y, z> (ours: right-handed, z up) is
+// written <x, z, y>. The camera's vertical fov becomes POV-Ray's horizontal `angle` through
+// the image's aspect ratio. Water: an interior with the scene's IOR and fade towards
+// water_color (fade_power 1001: exponential, fade_distance 1 / mean(water_absorption)),
+// Fresnel reflection; the foam image's alpha is its opacity (where it is 0 the water
+// transmits and refracts; one texture: POV-Ray cannot layer over a uv-mapped one). Sun: a parallel
+// light 1000 units away along -direction, an area light (5×5, circular, orient) of the sun's
+// apparent diameter when its angle is not 0. Scene keys: export.pov_surface ("mesh2" |
+// "height_field": a rectangle base rotated about z only).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "export/exporter.h"
+#include "export/png_out.h"
+#include "export/pov_text.h"
+#include "render/obj_model.h"
+#include "render/render_settings.h"
+#include "render/scene_set.h"
+
+namespace wc {
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+
+std::string rgb(const Vec3d& c) {
+  return "rgb <" + pov_num(c.x) + ", " + pov_num(c.y) + ", " + pov_num(c.z) + ">";
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  AtomicFile out(path);
+  {
+    std::ofstream f(out.temp(), std::ios::binary);
+    f << text;
+    if (!f.good()) throw Error(path.string() + ": cannot write");
+  }
+  out.commit();
+}
+
+// A POV-Ray `matrix <...>` for world = t + M (local), both in our axes: POV-Ray's rows are
+// the images of its x, y, z axes, with y and z swapped on both sides.
+std::string pov_matrix(const double M[3][3], const Vec3d& t) {
+  const int s[3] = {0, 2, 1};  // POV axis -> our axis
+  std::string out = "matrix <";
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out += pov_num(M[s[c]][s[r]]) + ", ";
+  return out + pov_num(t.x) + ", " + pov_num(t.z) + ", " + pov_num(t.y) + ">";
+}
+
+class PovExporter : public Exporter {
+ public:
+  std::string name() const override { return "pov"; }
+  void check(const ExportContext& ctx) const override {
+    const Scene& sc = ctx.scene;
+    if (sc.export_settings.pov_surface != "height_field") return;
+    const Vec3d r = sc.surface.shape.placement.rotation_deg;
+    if (sc.surface.base.kind != BaseKind::Rectangle || r.x != 0 || r.y != 0)
+      throw Error(sc.file.string() +
+                  ": export.pov_surface: \"height_field\" needs a rectangle base rotated about z "
+                  "only (use \"mesh2\")");
+  }
+  void begin(const ExportContext& ctx) override {
+    hf_ = ctx.scene.export_settings.pov_surface == "height_field";
+    objects_ = !ctx.scene.objects.empty();
+    const int k = 1 << ctx.sub.level();
+    hf_w_ = k * (ctx.base.width - 1) + 1, hf_h_ = k * (ctx.base.height - 1) + 1;
+    for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
+      const ObjectSpec& o = ctx.scene.objects[i];
+      write_model(ctx.dir / ("object." + o.name + ".inc"), "Object_" + std::to_string(i), o.model);
+    }
+    set_ = read_scene_set(ctx.scene);
+    for (std::size_t i = 0; i < set_.size(); ++i)
+      write_model(ctx.dir / ("set." + std::to_string(i) + ".inc"), "Set_" + std::to_string(i),
+                  set_[i].model);
+  }
+  std::vector<std::string> frame_files(int t) const override {
+    std::vector<std::string> f = {expand_frame_pattern("water.####.inc", t),
+                                  expand_frame_pattern("foam.####.png", t)};
+    if (hf_) f.push_back(expand_frame_pattern("water.####.png", t));
+    if (objects_) f.push_back(expand_frame_pattern("objects.####.inc", t));
+    return f;
+  }
+  void write_frame(const ExportContext& ctx, const FrameData& f) override {
+    if (hf_)
+      write_height_field(ctx, f);
+    else
+      write_mesh(ctx, f);
+    write_foam(ctx, f);
+    if (objects_) write_objects(ctx, f);
+  }
+  void finish(const ExportContext& ctx) override {
+    write_text(ctx.dir / "scene.pov", scene_text(ctx));
+    write_text(ctx.dir / "scene.ini", ini_text(ctx));
+  }
+
+ private:
+  // An OBJ model as a mesh2 (its axes converted like every world vector), its colour the
+  // first material's Kd.
+  void write_model(const fs::path& path, const std::string& name, const fs::path& model) {
+    const ObjModel m = read_obj_model(model);
+    std::vector<std::array<int, 3>> tri(m.triangles());
+    for (std::size_t k = 0; k < tri.size(); ++k)
+      tri[k] = {int(3 * k), int(3 * k + 1), int(3 * k + 2)};
+    AtomicFile out(path);
+    {
+      std::unique_ptr<std::FILE, FileCloser> f(std::fopen(out.temp().c_str(), "wb"));
+      if (!f || !write_pov_mesh2(f.get(), name.c_str(), m.position, m.normal, {}, tri))
+        throw Error(path.string() + ": cannot write");
+    }
+    out.commit();
+    const Rgb kd = m.materials.empty() ? Rgb{0.8f, 0.8f, 0.8f} : m.materials[0].kd;
+    colors_[name] = Vec3d(kd);
+  }
+
+  void write_mesh(const ExportContext& ctx, const FrameData& f) {
+    AtomicFile out(ctx.dir / expand_frame_pattern("water.####.inc", f.t));
+    {
+      std::unique_ptr<std::FILE, FileCloser> file(std::fopen(out.temp().c_str(), "wb"));
+      std::vector<char> buf(1 << 20);
+      if (file) std::setvbuf(file.get(), buf.data(), _IOFBF, buf.size());
+      if (!file ||
+          !write_pov_mesh2(file.get(), "Water", f.mesh.position, f.mesh.normal, f.mesh.st,
+                           f.mesh.triangles) ||
+          std::fflush(file.get()) != 0)
+        throw Error(out.target().string() + ": cannot write");
+    }
+    out.commit();
+  }
+
+  // The subdivided rectangle's vertices form a regular grid in (s,t): pixel (round(s(w-1)),
+  // round((1-t)(h-1))) holds the vertex's height, scaled to 0..65535 over [zmin, zmax].
+  void write_height_field(const ExportContext& ctx, const FrameData& f) {
+    const Mesh& m = f.mesh;
+    float zmin = 1e30f, zmax = -1e30f;
+    for (const Vec3f& p : m.position) zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
+    const float range = std::max(zmax - zmin, 1e-6f);
+    std::vector<std::uint16_t> px(std::size_t(hf_w_) * hf_h_, 0);
+    Vec3d c00, c10, c01;  // world (x, y) at (s,t) = (0,0), (1,0), (0,1)
+    for (std::size_t k = 0; k < m.vertex_count(); ++k) {
+      const Vec2f st = m.st[k];
+      const int i = int(std::lround(st.x * (hf_w_ - 1))),
+                j = int(std::lround((1 - st.y) * (hf_h_ - 1)));
+      if (i < 0 || j < 0 || i >= hf_w_ || j >= hf_h_) continue;
+      px[std::size_t(j) * hf_w_ + i] =
+          std::uint16_t(std::lround((m.position[k].z - zmin) / range * 65535.0f));
+      const Vec3d p{m.position[k].x, m.position[k].y, 0};
+      if (i == 0 && j == hf_h_ - 1) c00 = p;
+      if (i == hf_w_ - 1 && j == hf_h_ - 1) c10 = p;
+      if (i == 0 && j == 0) c01 = p;
+    }
+    const std::string png = expand_frame_pattern("water.####.png", f.t);
+    write_png(ctx.dir / png, hf_w_, hf_h_, 1, 16, px.data());
+    // POV-Ray's height field fills the unit square in its x-z plane with the image's columns
+    // along x and its top row at z = 1, heights along y.
+    const Vec3d ex = c10 - c00, ez = c01 - c00;
+    // In our axes: POV-Ray's x -> ex, its z (our y) -> ez, its y (our z) -> up · range.
+    const double M[3][3] = {{ex.x, ez.x, 0}, {ex.y, ez.y, 0}, {0, 0, double(range)}};
+    std::ostringstream s;
+    s << "#declare Water = height_field {\n png \"" << png << "\" smooth\n "
+      << pov_matrix(M, {c00.x, c00.y, double(zmin)}) << "\n}\n";
+    write_text(ctx.dir / expand_frame_pattern("water.####.inc", f.t), s.str());
+  }
+
+  void write_foam(const ExportContext& ctx, const FrameData& f) {
+    const Field& foam = f.foam_map;
+    const Vec3d c = ctx.scene.environment.foam_color;
+    std::vector<unsigned char> px(foam.size() * 4);
+    for (std::size_t k = 0; k < foam.size(); ++k) {
+      px[k * 4 + 0] = (unsigned char)std::lround(std::clamp(c.x, 0.0, 1.0) * 255);
+      px[k * 4 + 1] = (unsigned char)std::lround(std::clamp(c.y, 0.0, 1.0) * 255);
+      px[k * 4 + 2] = (unsigned char)std::lround(std::clamp(c.z, 0.0, 1.0) * 255);
+      px[k * 4 + 3] = (unsigned char)std::lround(std::clamp(foam.data()[k], 0.0f, 1.0f) * 255);
+    }
+    write_png(ctx.dir / expand_frame_pattern("foam.####.png", f.t), foam.width(), foam.height(), 4,
+              8, px.data());
+  }
+
+  void write_objects(const ExportContext& ctx, const FrameData& f) {
+    std::ostringstream s;
+    for (std::size_t i = 0; i < f.poses.size(); ++i) {
+      const ObjectPose& p = f.poses[i];
+      const double sc = ctx.scene.objects[i].scale;
+      double M[3][3];
+      for (int c = 0; c < 3; ++c) {
+        const Vec3d e{c == 0 ? 1.0 : 0.0, c == 1 ? 1.0 : 0.0, c == 2 ? 1.0 : 0.0};
+        const Vec3d r = quat_rotate(p.rotation, e) * sc;
+        M[0][c] = r.x, M[1][c] = r.y, M[2][c] = r.z;
+      }
+      s << "#declare Object_" << i << "_T = transform { " << pov_matrix(M, p.position) << " }\n";
+    }
+    write_text(ctx.dir / expand_frame_pattern("objects.####.inc", f.t), s.str());
+  }
+
+  std::string scene_text(const ExportContext& ctx) const {
+    const Scene& sc = ctx.scene;
+    const CameraSettings& cam = sc.camera;
+    const EnvironmentSettings& env = sc.environment;
+    const RenderSettings rs = read_render_settings(sc);
+    const double aspect = double(rs.width) / rs.height;
+    const double pi = 3.14159265358979323846;
+    const double hfov = 2 * std::atan(std::tan(cam.fov_deg * pi / 360) * aspect) * 180 / pi;
+    std::ostringstream s;
+    s << "// " << sc.name << ": exported by watercast (docs/export.md). Render: povray scene.ini\n"
+      << "#version 3.7;\n"
+      << "global_settings { assumed_gamma 1.0 max_trace_level " << std::max(8, rs.max_depth)
+      << " }\n"
+      << "#declare Frame = concat(str(frame_number, -4, 0));\n"
+      << "camera {\n perspective\n location " << pov_vec(cam.position) << "\n sky "
+      << pov_vec(cam.up) << "\n up y\n right x*" << pov_num(aspect) << "\n angle " << pov_num(hfov)
+      << "\n look_at " << pov_vec(cam.look_at) << "\n}\n";
+    const Vec3d centre = sc.surface.shape.placement.position;
+    for (const LightSettings& l : sc.lights) {
+      const Vec3d c = l.color * l.intensity;
+      if (l.type == "sun") {
+        const double D = 1000;
+        const Vec3d p = centre - normalize(l.direction) * D;
+        s << "light_source {\n " << pov_vec(p) << " color " << rgb(c) << "\n parallel point_at "
+          << pov_vec(centre) << "\n";
+        if (l.angle_deg > 0) {
+          const double d = 2 * D * std::tan(l.angle_deg * pi / 360);
+          s << " area_light <" << pov_num(d) << ", 0, 0>, <0, 0, " << pov_num(d)
+            << ">, 5, 5 circular orient adaptive 1 jitter\n";
+        }
+        s << "}\n";
+      } else {  // a point light, falling off as 1/d² (fade 2/(1 + d²) times 1/2)
+        s << "light_source {\n " << pov_vec(l.position) << " color " << rgb(c * 0.5)
+          << "\n fade_distance 1 fade_power 2\n}\n";
+      }
+    }
+    // Declare=Mask=1 on POV-Ray's command line renders a matte of the water (with +UA: alpha
+    // 1 on the water, 0 elsewhere): no sky, no ground, no objects, the water plain white.
+    s << "#ifndef (Mask) #declare Mask = 0; #end\n#if (!Mask)\n";
+    s << "sky_sphere { pigment { function { max(0, min(1, y)) } color_map { [0 color "
+      << rgb(env.sky_horizon) << "] [1 color " << rgb(env.sky_zenith) << "] } } }\n";
+    if (env.ground)
+      s << "plane { y, " << pov_num(centre.z - env.ground_depth) << "\n pigment { color "
+        << rgb(env.ground_color) << " }\n finish { ambient 0 diffuse 0.8 }\n}\n";
+    s << "#end\n";
+    const Vec3d a = env.water_absorption;
+    const double mean_a = std::max((a.x + a.y + a.z) / 3, 1e-6);
+    s << "#include concat(\"water.\", Frame, \".inc\")\n"
+      << "#if (Mask)\nobject { Water pigment { color rgb 1 } finish { ambient 1 diffuse 0 } }\n"
+      << "#else\nobject {\n Water\n"
+      << " texture {\n  " << (hf_ ? "" : "uv_mapping ")
+      << "pigment { image_map { png concat(\"foam.\", Frame, \".png\") interpolate 2 }"
+      << (hf_ ? " rotate x*90" : "") << " }\n"
+      << "  finish { ambient 0 diffuse 0.9 specular 0.6 roughness 0.002\n"
+      << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
+      << " interior { ior " << pov_num(env.water_ior) << " fade_distance " << pov_num(1 / mean_a)
+      << " fade_power 1001 fade_color " << rgb(env.water_color) << " }\n"
+      << "}\n";
+    if (!sc.objects.empty() || !set_.empty()) s << "#if (!Mask)\n";
+    if (!sc.objects.empty()) {
+      s << "#include concat(\"objects.\", Frame, \".inc\")\n";
+      for (std::size_t i = 0; i < sc.objects.size(); ++i) {
+        const std::string n = "Object_" + std::to_string(i);
+        s << "#include \"object." << sc.objects[i].name << ".inc\"\n"
+          << "object { " << n << "\n texture { pigment { color " << rgb(colors_.at(n))
+          << " } finish { diffuse 0.8 } }\n transform { " << n << "_T }\n}\n";
+      }
+    }
+    for (std::size_t i = 0; i < set_.size(); ++i) {
+      const SetItem& it = set_[i];
+      const std::string n = "Set_" + std::to_string(i);
+      Vec3d c = colors_.at(n);
+      if (it.material) c = Vec3d(it.material->color);
+      const Mat3 R = euler_xyz_degrees(it.rotation_deg);
+      double M[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) M[r][k] = R.m[r][k] * it.scale;
+      s << "#include \"set." << i << ".inc\"\nobject { " << n << "\n texture { pigment { color "
+        << rgb(c) << " } finish { diffuse 0.8 } }\n " << pov_matrix(M, it.position) << "\n}\n";
+    }
+    if (!sc.objects.empty() || !set_.empty()) s << "#end\n";
+    s << "#end\n";
+    return s.str();
+  }
+
+  std::string ini_text(const ExportContext& ctx) const {
+    const Scene& sc = ctx.scene;
+    const RenderSettings rs = read_render_settings(sc);
+    std::ostringstream s;
+    s << "; " << sc.name << ": povray scene.ini renders frames " << ctx.range.first << "-"
+      << ctx.range.last << " headless to render_<frame>.png\n"
+      << "Input_File_Name=scene.pov\nOutput_File_Name=render_\nOutput_File_Type=N\n"
+      << "Width=" << rs.width << "\nHeight=" << rs.height << "\n"
+      << "Initial_Frame=" << ctx.range.first << "\nFinal_Frame=" << ctx.range.last << "\n"
+      << "Initial_Clock=" << ctx.range.first << "\nFinal_Clock=" << ctx.range.last << "\n"
+      << "Antialias=Off\nDisplay=Off\nPause_When_Done=Off\nVerbose=Off\n";
+    return s.str();
+  }
+
+  std::vector<SetItem> set_;
+  std::map<std::string, Vec3d> colors_;  // each model's colour
+  bool hf_ = false, objects_ = false;
+  int hf_w_ = 0, hf_h_ = 0;
+};
+
+}  // namespace
+
+ExporterPtr make_pov_exporter() {
+  return std::make_unique<PovExporter>();
+}
+
+}  // namespace wc

@@ -1,0 +1,33 @@
+// The export frame loop (`watercast export`, docs/export.md): authors each frame of the range
+// once, in memory (SurfaceAuthor, objects advected as `author` does), and hands it to every
+// requested exporter (exporter.h). One target writes into DIR itself, several into
+// DIR/<target>/. The folder appears only when complete (ResumableDir: built as .DIR.partial,
+// resumable after a kill with resume = true).
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "author/scene.h"
+#include "core/frame_range.h"
+
+namespace wc {
+
+struct ExportResult {
+  FrameRange frames;
+  std::vector<std::string> targets;
+  std::size_t vertices = 0, triangles = 0;
+  int frames_written = 0;  // not counting those kept from an interrupted run
+  double seconds = 0;
+};
+
+// targets: names from exporter_names() (UsageError otherwise), at least one, no repeats.
+ExportResult export_scene(const Scene& scene, const std::filesystem::path& out_dir,
+                          const std::vector<std::string>& targets,
+                          std::optional<FrameRange> frames = std::nullopt, bool resume = false);
+
+// "pov,vdb" and repeated --to values -> the list, in the table's order, without repeats.
+std::vector<std::string> parse_export_targets(const std::vector<std::string>& values);
+
+}  // namespace wc

@@ -1,0 +1,91 @@
+// `--to vdb` (docs/export.md "VDB"): water.####.vdb per frame with the grids `surface`
+// (level set), `vel` (vec3s) and `foam` (vdb_water.h).
+// Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
+// below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
+// have, 1e8: a voxel size that would give more is refused before any work).
+#include <openvdb/io/File.h>
+
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/limits.h"
+#include "export/exporter.h"
+#include "export/vdb_water.h"
+#include "export/water_body.h"
+
+namespace wc {
+
+namespace {
+
+// Area and boundary length of the base at rest (local units).
+void base_area(const BaseGrid& g, double& area, double& perimeter) {
+  area = perimeter = 0;
+  const int W = g.width, H = g.height, cols = g.wrap_x ? W : W - 1;
+  for (int j = 0; j + 1 < H; ++j)
+    for (int i = 0; i < cols; ++i) {
+      const int i1 = (i + 1) % W;
+      const Vec3d d1 = g.point[g.index(i1, j + 1)] - g.point[g.index(i, j)];
+      const Vec3d d2 = g.point[g.index(i, j + 1)] - g.point[g.index(i1, j)];
+      area += 0.5 * length(cross(d1, d2));
+    }
+  for (int i = 0; i < cols; ++i) {
+    const int i1 = (i + 1) % W;
+    perimeter += length(g.point[g.index(i1, 0)] - g.point[g.index(i, 0)]);
+    perimeter += length(g.point[g.index(i1, H - 1)] - g.point[g.index(i, H - 1)]);
+  }
+  if (!g.wrap_x)
+    for (int j = 0; j + 1 < H; ++j) {
+      perimeter += length(g.point[g.index(0, j + 1)] - g.point[g.index(0, j)]);
+      perimeter += length(g.point[g.index(W - 1, j + 1)] - g.point[g.index(W - 1, j)]);
+    }
+}
+
+class VdbExporter : public Exporter {
+ public:
+  std::string name() const override { return "vdb"; }
+  void check(const ExportContext& ctx) const override {
+    const ExportSettings& e = ctx.scene.export_settings;
+    const std::string where = ctx.scene.file.string() + ": export.vdb_voxel_size: ";
+    if (!(e.vdb_voxel_size > 0)) throw Error(where + "must be positive");
+    double area, perimeter;
+    base_area(ctx.base, area, perimeter);
+    const double s = ctx.scene.surface.shape.placement.scale;
+    const double n =
+        estimated_band_voxels(area * s * s, perimeter * s, e.vdb_depth, e.vdb_voxel_size);
+    if (n > e.vdb_max_voxels) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%g gives about %.3g voxels a frame, more than export.vdb_max_voxels (%.3g)",
+                    e.vdb_voxel_size, n, e.vdb_max_voxels);
+      throw Error(where + buf);
+    }
+    // The level set, the closest-triangle index, vel and foam: about 28 bytes a voxel, twice
+    // for the tree overhead.
+    const std::string need = memory_shortfall(n * 56);
+    if (!need.empty()) throw Error(where + std::to_string(e.vdb_voxel_size) + " " + need);
+  }
+  void begin(const ExportContext&) override {}
+  std::vector<std::string> frame_files(int t) const override {
+    return {expand_frame_pattern("water.####.vdb", t)};
+  }
+  void write_frame(const ExportContext& ctx, const FrameData& f) override {
+    const ExportSettings& e = ctx.scene.export_settings;
+    const openvdb::GridPtrVec grids =
+        make_water_grids(f.mesh, Vec3f(f.shaped.up), float(e.vdb_depth), e.vdb_voxel_size);
+    AtomicFile out(ctx.dir / frame_files(f.t)[0]);
+    openvdb::io::File file(out.temp().string());
+    file.write(grids);
+    file.close();
+    out.commit();
+  }
+  void finish(const ExportContext&) override {}
+};
+
+}  // namespace
+
+ExporterPtr make_vdb_exporter() {
+  return std::make_unique<VdbExporter>();
+}
+
+}  // namespace wc

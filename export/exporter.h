@@ -1,0 +1,76 @@
+// The exporters of `watercast export` (docs/export.md): each target (pov, blender, vdb, exr)
+// is one class behind this interface, in one file (export_<target>.cpp), listed in
+// exporters.cpp. The frame loop (export_run.cpp) authors each frame once (SurfaceAuthor, in
+// memory) and hands it to every requested exporter: no re-authoring per target, no PLY round
+// trip. Calls, in order: check() for every exporter before any work (refuse settings that
+// cannot work, e.g. a voxel size giving too many voxels), begin() once, write_frame() for
+// every frame of the range not already complete from an interrupted run (frame_files() says
+// which files make a frame complete), finish() once (the scene files that name every frame).
+// Every file is written atomically (AtomicFile) into ExportContext::dir.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "author/objects.h"
+#include "author/scene.h"
+#include "author/shape.h"
+#include "author/subdivide.h"
+#include "core/field.h"
+#include "core/frame_range.h"
+#include "core/mesh.h"
+
+namespace wc {
+
+struct ExportContext {
+  const Scene& scene;
+  const BaseGrid& base;          // the surface's base at rest (local, before placement)
+  const SurfaceSubdivider& sub;  // topology of every frame's mesh (prepare() gives st, faces)
+  FrameRange range;              // the frames exported
+  std::filesystem::path dir;     // where this exporter writes (its own folder)
+};
+
+// One authored frame, in memory.
+struct FrameData {
+  int t = 0;                             // frame number
+  const Mesh& mesh;                      // the subdivided surface (world units, z up)
+  const ShapedGrid& shaped;              // the grid before subdivision (world positions)
+  const Field& height;                   // the patch's height on the grid (patch units)
+  const Field& foam;                     // composited foam on the grid
+  const Field& foam_map;                 // foam at the scene's foam resolution
+  const std::vector<ObjectPose>& poses;  // one per scene object
+};
+
+class Exporter {
+ public:
+  virtual ~Exporter() = default;
+  virtual std::string name() const = 0;
+  // Before any work: throws Error naming the scene field when the settings cannot be
+  // exported (the folder is not created yet).
+  virtual void check(const ExportContext&) const {}
+  virtual void begin(const ExportContext& ctx) = 0;
+  // The files (names inside ctx.dir) that frame t consists of; a resumed run skips a frame
+  // whose files all exist.
+  virtual std::vector<std::string> frame_files(int t) const = 0;
+  virtual void write_frame(const ExportContext& ctx, const FrameData& f) = 0;
+  // Every frame of the range, written or kept from an interrupted run: the objects' poses
+  // (for exporters that gather them into one file).
+  virtual void note_poses(int /*t*/, const std::vector<ObjectPose>& /*poses*/) {}
+  virtual void finish(const ExportContext& ctx) = 0;
+};
+
+using ExporterPtr = std::unique_ptr<Exporter>;
+
+// The table (exporters.cpp): "pov", "blender", "vdb", "exr".
+const std::vector<std::string>& exporter_names();
+// Throws UsageError("--to: unknown target 'x' (pov, blender, vdb, exr)") for another name.
+ExporterPtr make_exporter(const std::string& name);
+
+// One per target file (export_*.cpp).
+ExporterPtr make_exr_exporter();
+ExporterPtr make_vdb_exporter();
+ExporterPtr make_pov_exporter();
+ExporterPtr make_blender_exporter();
+
+}  // namespace wc

@@ -1,0 +1,64 @@
+// Reading a folder written by `watercast author` (see authored_input.h).
+#include "render/authored_input.h"
+
+#include "author/ply_writer.h"
+#include "core/error.h"
+#include "core/exr_io.h"
+#include "core/frame_range.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(dir)) {
+  const Json info = read_json_file(dir_ / "author.json");
+  const JsonView v(info, (dir_ / "author.json").string());
+  if (v.at("format").string() != "watercast-authored")
+    v.at("format").fail("expected \"watercast-authored\"");
+  const JsonView fr = v.at("frames");
+  if (fr.size() != 2) fr.fail("expected [first, last]");
+  first_ = fr.at(std::size_t(0)).integer(1, 1 << 30);
+  last_ = fr.at(std::size_t(1)).integer(first_, 1 << 30);
+  objects_ = read_json_file(dir_ / "objects.json");
+  const JsonView o(objects_, (dir_ / "objects.json").string());
+  object_count_ = o.at("objects").size();
+  if (object_count_ != scene.objects.size())
+    o.at("objects").fail("lists " + std::to_string(object_count_) + " objects, the scene has " +
+                         std::to_string(scene.objects.size()));
+}
+
+void AuthoredInput::load(int t) {
+  if (!has_frame(t))
+    throw Error(dir_.string() + ": has frames " + std::to_string(first_) + "-" +
+                std::to_string(last_) + ", not " + std::to_string(t));
+  mesh_ = read_surface_ply(dir_ / expand_frame_pattern("surface.####.ply", t));
+  const fs::path fp = dir_ / expand_frame_pattern("foam.####.exr", t);
+  ExrImage img = read_exr(fp);
+  auto it = img.channels.find("foam");
+  if (it == img.channels.end()) throw Error(fp.string() + ": no channel foam");
+  foam_ = std::move(it->second);
+}
+
+std::vector<ObjectPose> AuthoredInput::poses(int t) const {
+  std::vector<ObjectPose> out;
+  const JsonView o(objects_, (dir_ / "objects.json").string());
+  const JsonView objs = o.at("objects");
+  for (std::size_t k = 0; k < object_count_; ++k) {
+    const JsonView frames = objs.at(k).at("frames");
+    const std::size_t i = std::size_t(t - first_);
+    if (i >= frames.size()) frames.fail("has no frame " + std::to_string(t));
+    const JsonView f = frames.at(i);
+    ObjectPose p;
+    const JsonView pos = f.at("position"), rot = f.at("rotation");
+    if (pos.size() != 3 || rot.size() != 4)
+      f.fail("expected position [x, y, z], rotation [w, x, y, z]");
+    p.position = {pos.at(std::size_t(0)).number(), pos.at(std::size_t(1)).number(),
+                  pos.at(std::size_t(2)).number()};
+    p.rotation = {rot.at(std::size_t(0)).number(), rot.at(std::size_t(1)).number(),
+                  rot.at(std::size_t(2)).number(), rot.at(std::size_t(3)).number()};
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace wc

@@ -1,0 +1,121 @@
+// Next-event estimation for the caustics modes (see direct_light.h).
+#include "render/direct_light.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "render/bsdf.h"
+#include "render/geometry.h"
+#include "render/lights.h"
+#include "render/sampler.h"
+
+namespace wc {
+
+Rgb absorb(const Rgb& s, float d) {
+  auto one = [d](float sigma) { return sigma > 0.f ? std::exp(-sigma * d) : 1.f; };
+  return {one(s.x), one(s.y), one(s.z)};
+}
+
+Vec3f offset_origin(const SurfacePoint& sp, const Vec3f& w) {
+  const float m = std::max({1.f, std::fabs(sp.p.x), std::fabs(sp.p.y), std::fabs(sp.p.z)});
+  const float eps = 2e-5f * m;
+  return sp.p + sp.ng * (dot(w, sp.ng) >= 0.f ? eps : -eps);
+}
+
+namespace {
+
+class NextEvent : public DirectLight {
+ public:
+  NextEvent(Caustics mode, const World& w, const LightSet& l, const WaterOptics& o)
+      : mode_(mode), world_(w), lights_(l), water_(o) {}
+
+  bool counts_light_through_water() const override { return mode_ == Caustics::Path; }
+
+  Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
+               std::uint64_t& rays) const override {
+    if (lights_.empty()) return {};
+    const LightSample ls = lights_.sample(v.hit.sp.p, u_select, u);
+    if (!(ls.pdf > 0.f) || is_black(ls.L)) return {};
+    const Rgb f = v.bsdf.f(v.wo, ls.wi, v.hit.sp);
+    if (is_black(f)) return {};
+    bool crossed = false;
+    const Rgb tr = transmittance(v, ls.wi, ls.distance, crossed, rays);
+    if (is_black(tr)) return {};
+    const float cos = std::fabs(dot(ls.wi, v.hit.sp.n));
+    Rgb c = mul(mul(f, ls.L), tr) * (cos / ls.pdf);
+    // Light through the water is found by this strategy alone ("off"): no MIS there.
+    if (!ls.delta && !crossed) c *= power_heuristic(ls.pdf, v.bsdf.pdf(v.wo, ls.wi, v.hit.sp));
+    return c;
+  }
+
+ private:
+  // Visibility from the vertex towards the light: 0 behind an opaque surface; through the
+  // water's surface ("off") the Fresnel transmittance of light arriving along -wi from outside,
+  // and Beer–Lambert over the length inside the water.
+  Rgb transmittance(const ShadingVertex& v, const Vec3f& wi, float dist, bool& crossed,
+                    std::uint64_t& rays) const {
+    Ray r;
+    r.o = offset_origin(v.hit.sp, wi);
+    r.d = wi;
+    r.time = v.time;
+    r.tmax = std::isfinite(dist) ? dist * (1.f - 1e-4f) : dist;
+    bool inside = v.in_water;
+    Rgb t{1, 1, 1};
+    for (int k = 0; k < 32; ++k) {
+      if (mode_ == Caustics::Path) {
+        ++rays;
+        if (world_.occluded(r)) return {};
+        return inside ? inside_light(t, r.tmax) : t;
+      }
+      ++rays;
+      const SurfaceHit h = world_.intersect(r);
+      if (!h.valid) return inside ? inside_light(t, r.tmax) : t;
+      if (h.kind != SurfaceKind::Water) return {};
+      if (inside) t = mul(t, absorb(water_.sigma_a, h.distance));
+      const float F = fresnel_dielectric(std::fabs(dot(wi, h.sp.n)), water_.ior);
+      t *= (1.f - F);
+      crossed = true;
+      inside = dot(wi, h.sp.ng) < 0.f;  // crossing downward: now inside
+      r.o = offset_origin(h.sp, wi);
+      r.tmax = std::isfinite(r.tmax) ? std::max(0.f, r.tmax - h.distance) : r.tmax;
+      if (is_black(t)) return {};
+    }
+    return {};
+  }
+
+  // Light reached without leaving the water (past the surface's edge, below it): absorbed over
+  // the length, and its radiance is the environment's times ior^2 (the basic radiance L / n^2
+  // is what is conserved; docs/rendering.md "Water").
+  Rgb inside_light(const Rgb& t, float d) const {
+    return mul(t, absorb(water_.sigma_a, d)) * (water_.ior * water_.ior);
+  }
+
+  Caustics mode_;
+  const World& world_;
+  const LightSet& lights_;
+  WaterOptics water_;
+};
+
+}  // namespace
+
+std::unique_ptr<DirectLight> make_direct_light(Caustics mode, const World& world,
+                                               const LightSet& lights, const WaterOptics& water) {
+  if (mode == Caustics::Manifold) throw Error("render.caustics: 'manifold' is not implemented yet");
+  return std::make_unique<NextEvent>(mode, world, lights, water);
+}
+
+Rgb downwelling_radiance(const LightSet& lights, const Vec3f& p) {
+  if (lights.empty()) return {};
+  constexpr int N = 4096;
+  Rgb sum;
+  for (int i = 0; i < N; ++i) {
+    Sampler s(0x5eedull, 0, 0, i);
+    const float us = s.get1d();
+    const LightSample ls = lights.sample(p, us, s.get2d());
+    if (!(ls.pdf > 0.f) || ls.wi.z <= 0.f) continue;
+    sum += ls.L * (ls.wi.z / ls.pdf);
+  }
+  return sum * (kInvPi / N);
+}
+
+}  // namespace wc

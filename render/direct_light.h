@@ -1,0 +1,60 @@
+// Next-event estimation, one strategy per `render.caustics` mode (docs/rendering.md
+// "Caustics"): how a non-specular path vertex gathers light from the LightSet, and whether a
+// BSDF-sampled path that reaches a light after crossing the water is counted. "off": shadow
+// rays pass the water surface with Fresnel transmittance and Beer–Lambert absorption (the bed
+// is sunlit, no caustic pattern) and light reached through a refraction after a diffuse bounce
+// is not counted again; "path": the water is opaque to shadow rays, caustics come from plain
+// path tracing. A "manifold" mode (specular manifold sampling through the surface) is one more
+// DirectLight: it answers estimate() by finding the refracted connection to the light.
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "render/hit.h"
+#include "render/render_settings.h"
+
+namespace wc {
+
+class Bsdf;
+class LightSet;
+class World;
+
+struct WaterOptics {
+  Rgb sigma_a;      // environment.water_absorption, per world unit
+  Rgb deep_colour;  // environment.water_color
+  Rgb ambient;      // the lights' unoccluded downwelling irradiance / pi (in-scattering)
+  float ior = 1.333f;
+};
+
+// exp(-sigma d) per channel, 1 where sigma is 0 (also for an infinite d).
+Rgb absorb(const Rgb& sigma, float d);
+// A ray origin off the surface on the side of w (against self-intersection).
+Vec3f offset_origin(const SurfacePoint& sp, const Vec3f& w);
+
+struct ShadingVertex {
+  const SurfaceHit& hit;
+  const Bsdf& bsdf;
+  Vec3f wo;
+  float time;
+  bool in_water;  // the vertex lies inside the water (below its surface)
+};
+
+class DirectLight {
+ public:
+  virtual ~DirectLight() = default;
+  // The light arriving at v and scattered towards wo, MIS-weighted against BSDF sampling
+  // (throughput not included). u: three uniform numbers.
+  virtual Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
+                       std::uint64_t& rays) const = 0;
+  // Whether light a BSDF-sampled path reaches after crossing the water (since its last
+  // non-specular vertex) is counted.
+  virtual bool counts_light_through_water() const = 0;
+};
+
+std::unique_ptr<DirectLight> make_direct_light(Caustics mode, const World& world,
+                                               const LightSet& lights, const WaterOptics& water);
+
+// The unoccluded downwelling irradiance / pi at p from every light (Monte Carlo, fixed seed).
+Rgb downwelling_radiance(const LightSet& lights, const Vec3f& p);
+
+}  // namespace wc

@@ -1,0 +1,219 @@
+// The film, its pixel filter, tone mapping and image output (see film.h).
+#include "render/film.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+Film::Film(int width, int height) : w_(width), h_(height) {
+  const std::size_t n = std::size_t(width) * std::size_t(height);
+  beauty.assign(n, {});
+  alpha.assign(n, 1.f);
+  z.assign(n, kNoHitZ);
+  normal.assign(n, {});
+  albedo.assign(n, {});
+  foam.assign(n, 0.f);
+  motion.assign(n, {});
+}
+
+namespace {
+constexpr int kBins = 512;
+}
+
+FilterSampler::FilterSampler(PixelFilter f, float radius)
+    : f_(f), radius_(f == PixelFilter::Box ? 0.5f : radius) {
+  cdf_.assign(kBins + 1, 0.f);
+  double acc = 0;
+  for (int i = 0; i < kBins; ++i) {
+    const float x = -radius_ + (float(i) + 0.5f) * 2.f * radius_ / kBins;
+    acc += std::max(0.f, eval(x));
+    cdf_[std::size_t(i) + 1] = float(acc);
+  }
+  for (float& c : cdf_) c = float(c / acc);
+}
+
+float FilterSampler::eval(float x) const {
+  if (std::fabs(x) > radius_) return 0.f;
+  switch (f_) {
+    case PixelFilter::Box:
+      return 1.f;
+    case PixelFilter::Gaussian: {  // sigma = radius / 3, shifted to 0 at the radius (pbrt-v4)
+      const float s = radius_ / 3.f;
+      return std::exp(-x * x / (2 * s * s)) - std::exp(-radius_ * radius_ / (2 * s * s));
+    }
+    case PixelFilter::BlackmanHarris: {  // the 4-term window over [-radius, radius]
+      const float t = 2.f * kPi * (x + radius_) / (2.f * radius_);
+      return 0.35875f - 0.48829f * std::cos(t) + 0.14128f * std::cos(2 * t) -
+             0.01168f * std::cos(3 * t);
+    }
+  }
+  return 0.f;
+}
+
+float FilterSampler::sample(float u) const {
+  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+  const int i = std::clamp(int(it - cdf_.begin()) - 1, 0, kBins - 1);
+  const float c0 = cdf_[std::size_t(i)], c1 = cdf_[std::size_t(i) + 1];
+  const float a = c1 > c0 ? (u - c0) / (c1 - c0) : 0.5f;
+  return -radius_ + (float(i) + std::clamp(a, 0.f, 1.f)) * 2.f * radius_ / kBins;
+}
+
+float view_transform(float x, ViewTransform v) {
+  if (!(x > 0.f)) return 0.f;  // also NaN
+  if (v == ViewTransform::Standard) return std::min(x, 1.f);
+  // Filmic: the ACES filmic tone curve fitted by Narkowicz (2015), input scaled by 0.6.
+  const float a = 0.6f * x;
+  return std::clamp(a * (2.51f * a + 0.03f) / (a * (2.43f * a + 0.59f) + 0.14f), 0.f, 1.f);
+}
+
+float srgb_encode(float x) {
+  if (!(x > 0.f)) return 0.f;
+  if (x >= 1.f) return 1.f;  // exactly (the formula gives 1 - 6e-8 in floats)
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.f / 2.4f) - 0.055f;
+}
+
+std::uint8_t dither_8bit(float v, int x, int y, int c, std::uint64_t seed) {
+  std::uint64_t h =
+      seed * 0x9E3779B97F4A7C15ull ^ (std::uint64_t(std::uint32_t(x)) << 32 | std::uint32_t(y));
+  h ^= std::uint64_t(c) * 0xD1B54A32D192ED03ull;
+  auto mix = [](std::uint64_t z) {  // splitmix64's finaliser
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t r = mix(h);
+  const float u1 = float(r >> 40) / float(1 << 24),
+              u2 = float((r >> 16) & 0xFFFFFF) / float(1 << 24);
+  const float code = std::clamp(v, 0.f, 1.f) * 255.f;
+  if (code <= 0.f || code >= 255.f) return std::uint8_t(code);  // black and white stay exact
+  const float q = code + (u1 + u2 - 1.f);
+  return std::uint8_t(std::clamp(std::lround(q), 0l, 255l));
+}
+
+bool film_extension_ok(const fs::path& file) {
+  std::string e = file.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return e == ".exr" || e == ".png" || e == ".tif" || e == ".tiff" || e == ".jpg" || e == ".jpeg";
+}
+
+namespace {
+
+bool is_exr(const fs::path& file) {
+  std::string e = file.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return e == ".exr";
+}
+
+void add_metadata(const Film& film, OIIO::ImageSpec& spec) {
+  for (const auto& [k, v] : film.metadata) spec.attribute(k, v);
+  const auto it = film.metadata.find("watercast:settings");
+  if (it != film.metadata.end())
+    spec.attribute("ImageDescription", "watercast settings " + it->second);
+}
+
+void write_image(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+                 const void* data) {
+  AtomicFile af(file);
+  auto out = OIIO::ImageOutput::create(af.temp().string());
+  if (!out) throw Error(file.string() + ": cannot write this format (" + OIIO::geterror() + ")");
+  if (!out->open(af.temp().string(), spec) || !out->write_image(type, data) || !out->close())
+    throw Error(file.string() + ": " + out->geterror());
+  out.reset();
+  af.commit();
+}
+
+}  // namespace
+
+void write_film(const Film& film, const fs::path& file, const OutputOptions& opt) {
+  if (!film_extension_ok(file))
+    throw Error(file.string() + ": unknown image type (.exr, .png, .tif, .tiff, .jpg, .jpeg)");
+  const int W = film.width(), H = film.height();
+  const std::size_t n = std::size_t(W) * std::size_t(H);
+  if (is_exr(file)) {
+    static const char* names[] = {"R",        "G",    "B",        "A",        "Z",
+                                  "N.X",      "N.Y",  "N.Z",      "albedo.R", "albedo.G",
+                                  "albedo.B", "foam", "motion.X", "motion.Y"};
+    constexpr int C = 14;
+    std::vector<float> px(n * C);
+    for (std::size_t i = 0; i < n; ++i) {
+      float* p = &px[i * C];
+      const Rgb& b = film.beauty[i];
+      const float v[C] = {b.x,
+                          b.y,
+                          b.z,
+                          film.alpha[i],
+                          film.z[i],
+                          film.normal[i].x,
+                          film.normal[i].y,
+                          film.normal[i].z,
+                          film.albedo[i].x,
+                          film.albedo[i].y,
+                          film.albedo[i].z,
+                          film.foam[i],
+                          film.motion[i].x,
+                          film.motion[i].y};
+      std::copy(v, v + C, p);
+    }
+    OIIO::ImageSpec spec(W, H, C, opt.exr_half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    spec.channelnames.assign(names, names + C);
+    spec.alpha_channel = 3;
+    spec.z_channel = 4;
+    spec.attribute("compression", "zip");
+    // OpenImageIO stamps EXRs with the current time unless told a DateTime: an empty one
+    // keeps files byte-identical between runs (--threads, --resume).
+    spec.attribute("DateTime", "");
+    add_metadata(film, spec);
+    write_image(file, spec, OIIO::TypeDesc::FLOAT, px.data());
+    return;
+  }
+  const float gain = float(std::exp2(opt.exposure));
+  std::vector<std::uint8_t> px(n * 3);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const Rgb& b = film.beauty[film.index(x, y)];
+      const float c[3] = {b.x, b.y, b.z};
+      for (int k = 0; k < 3; ++k) {
+        const float v = opt.display_referred
+                            ? std::clamp(std::isfinite(c[k]) ? c[k] : 0.f, 0.f, 1.f)
+                            : srgb_encode(view_transform(c[k] * gain, opt.view));
+        px[film.index(x, y) * 3 + std::size_t(k)] = dither_8bit(v, x, y, k, opt.dither_seed);
+      }
+    }
+  OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  add_metadata(film, spec);
+  write_image(file, spec, OIIO::TypeDesc::UINT8, px.data());
+}
+
+std::string read_settings_hash(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return "";
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) {
+    (void)OIIO::geterror();
+    return "";
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  std::string h = spec.get_string_attribute("watercast:settings");
+  if (h.empty()) {
+    const std::string d = spec.get_string_attribute("ImageDescription");
+    const std::string tag = "watercast settings ";
+    if (d.rfind(tag, 0) == 0) h = d.substr(tag.size());
+  }
+  // A file whose pixels cannot all be read (cut short) is not complete.
+  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) h.clear();
+  in->close();
+  return h;
+}
+
+}  // namespace wc

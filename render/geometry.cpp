@@ -1,0 +1,472 @@
+// The frame's Embree geometry (see geometry.h).
+#include "render/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "render/bsdf.h"
+#include "render/render_settings.h"
+#include "render/scene_set.h"
+#include "render/texture.h"
+
+namespace wc {
+
+namespace {
+
+// Embree reads vertices with 16-byte loads: a vertex buffer of n float3 needs one float more.
+std::vector<float> padded_vertices(std::size_t n) {
+  return std::vector<float>(3 * n + 1, 0.f);
+}
+
+RTCGeometry new_triangles(const EmbreeGeometry& g, std::vector<float>& vertices,
+                          std::vector<unsigned>& indices, std::size_t nv, int steps) {
+  RTCGeometry geom = g.get();
+  rtcSetGeometryTimeStepCount(geom, unsigned(steps));
+  for (int s = 0; s < steps; ++s)
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
+                               vertices.data() + std::size_t(s) * (3 * nv + 1), 0,
+                               3 * sizeof(float), nv);
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
+                             3 * sizeof(unsigned), indices.size() / 3);
+  return geom;
+}
+
+Vec3f lerp3(const Vec3f& a, const Vec3f& b, const Vec3f& c, float u, float v) {
+  return a * (1.f - u - v) + b * u + c * v;
+}
+
+Quat nlerp_extrapolated(const Quat& prev, const Quat& cur, double k) {
+  Quat p = prev;
+  if (p.w * cur.w + p.x * cur.x + p.y * cur.y + p.z * cur.z < 0) p = {-p.w, -p.x, -p.y, -p.z};
+  Quat q{cur.w + (cur.w - p.w) * k, cur.x + (cur.x - p.x) * k, cur.y + (cur.y - p.y) * k,
+         cur.z + (cur.z - p.z) * k};
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return n > 0 ? Quat{q.w / n, q.x / n, q.y / n, q.z / n} : cur;
+}
+
+}  // namespace
+
+Vec3f Affine::point(const Vec3f& p) const {
+  return {m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3],
+          m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3],
+          m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3]};
+}
+Vec3f Affine::vector(const Vec3f& v) const {
+  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+          m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+}
+Affine Affine::from_pose(const Vec3d& position, const Quat& q, double scale) {
+  Affine a;
+  const Vec3d c[3] = {quat_rotate(q, {1, 0, 0}), quat_rotate(q, {0, 1, 0}),
+                      quat_rotate(q, {0, 0, 1})};  // the columns
+  for (int k = 0; k < 3; ++k) {
+    a.m[0][k] = float(c[k].x * scale);
+    a.m[1][k] = float(c[k].y * scale);
+    a.m[2][k] = float(c[k].z * scale);
+  }
+  a.m[0][3] = float(position.x), a.m[1][3] = float(position.y), a.m[2][3] = float(position.z);
+  return a;
+}
+Affine Affine::from_euler(const Vec3d& position, const Vec3d& rotation_deg, double scale) {
+  const Mat3 R = euler_xyz_degrees(rotation_deg);
+  Affine a;
+  const double t[3] = {position.x, position.y, position.z};
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) a.m[r][k] = float(R.m[r][k] * scale);
+    a.m[r][3] = float(t[r]);
+  }
+  return a;
+}
+
+struct World::Water {
+  EmbreeGeometry geom;
+  unsigned id = 0;
+  SurfaceFrame frame;
+  std::size_t nv = 0;
+  int steps = 1;
+  float dt = 0;  // seconds across the shutter
+  std::vector<float> vertices;
+  std::vector<unsigned> indices;
+  explicit Water(const EmbreeDevice& d) : geom(d, RTC_GEOMETRY_TYPE_TRIANGLE) {}
+};
+
+struct World::Model {
+  ObjModel obj;
+  std::vector<const Bsdf*> material;  // per triangle
+  std::unique_ptr<EmbreeScene> scene;
+  std::unique_ptr<EmbreeGeometry> geom;
+  std::vector<float> vertices;
+  std::vector<unsigned> indices;
+};
+
+struct World::Instance {
+  const Model* model = nullptr;
+  std::unique_ptr<EmbreeGeometry> geom;
+  Affine now, before;  // this frame's and the previous frame's transform
+  Affine open, close;  // at the shutter's ends
+  int steps = 1;
+  double scale = 1;
+};
+
+World::World(const EmbreeDevice& device, const Scene& scene, const RenderSettings& settings,
+             double rest_min_z, WorldOptions options)
+    : device_(device), scene_(device, true), options_(options) {
+  fps_ = scene.fps;
+  shutter_ = settings.shutter;
+  const EnvironmentSettings& e = scene.environment;
+  water_ = make_dielectric(float(e.water_ior));
+  foam_ = make_lambert(Rgb(e.foam_color));
+  ground_ = e.ground;
+  ground_z_ = float(rest_min_z - e.ground_depth);
+  rest_z_ = float(rest_min_z);
+  if (ground_) add_ground(scene);
+  add_set(scene);
+  add_objects(scene);
+}
+
+World::~World() = default;
+
+const Bsdf* World::own_material(std::unique_ptr<Bsdf> b) {
+  bsdfs_.push_back(std::move(b));
+  return bsdfs_.back().get();
+}
+
+void World::add_ground(const Scene& scene) {
+  ground_bsdf_ = own_material(make_lambert(Rgb(scene.environment.ground_color)));
+  const float L = 1e4f, z = ground_z_;
+  auto g = std::make_unique<EmbreeGeometry>(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g->get(), RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g->get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 2));
+  device_.check("ground buffers");
+  const float q[12] = {-L, -L, z, L, -L, z, L, L, z, -L, L, z};
+  std::copy(q, q + 12, v);
+  const unsigned t[6] = {0, 1, 2, 0, 2, 3};
+  std::copy(t, t + 6, ix);
+  rtcCommitGeometry(g->get());
+  const unsigned id = scene_.attach(g->get());
+  records_.resize(std::max<std::size_t>(records_.size(), id + 1));
+  records_[id] = {Rec::Ground, 0};
+  static_geoms_.push_back(std::move(g));
+}
+
+void World::add_set(const Scene& scene) {
+  const std::vector<SetItem> items = read_scene_set(scene);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const SetItem& it = items[k];
+    ObjModel m;
+    try {
+      m = read_obj_model(it.model);
+    } catch (const Error& err) {
+      throw Error(scene.file.string() + ": set[" + std::to_string(k) + "].model: " + err.what());
+    }
+    std::vector<const Bsdf*> mats;
+    if (it.material) {
+      std::shared_ptr<const Texture> tex;
+      if (!it.material->texture.empty()) tex = std::make_shared<Texture>(it.material->texture);
+      mats.push_back(own_material(
+          is_black(it.material->specular)
+              ? make_lambert(it.material->color, tex)
+              : make_ggx(it.material->color, it.material->specular, it.material->roughness, tex)));
+    } else {
+      for (const ObjMaterial& om : m.materials)
+        mats.push_back(own_material(is_black(om.ks)
+                                        ? make_lambert(om.kd, om.texture)
+                                        : make_ggx(om.kd, om.ks, om.roughness, om.texture)));
+    }
+    const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
+    const Affine a = Affine::from_euler(it.position, it.rotation_deg, it.scale);
+    for (std::size_t i = 0; i < m.position.size(); ++i) {
+      set_mesh_.position.push_back(a.point(m.position[i]));
+      set_mesh_.normal.push_back(normalize(a.vector(m.normal[i])));
+      set_mesh_.uv.push_back(m.uv[i]);
+    }
+    for (std::size_t t = 0; t < m.triangles(); ++t) {
+      const int mi = m.material[t];
+      set_mesh_.material.push_back(int(k));
+      set_materials_.push_back(it.material ? mats[0] : mi >= 0 ? mats[std::size_t(mi)] : fallback);
+    }
+  }
+  if (set_mesh_.position.empty()) return;
+  const std::size_t nv = set_mesh_.position.size();
+  auto g = std::make_unique<EmbreeGeometry>(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g->get(), RTC_BUFFER_TYPE_VERTEX, 0,
+                                                        RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+  auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g->get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nv / 3));
+  device_.check("set buffers");
+  for (std::size_t i = 0; i < nv; ++i) {
+    v[3 * i] = set_mesh_.position[i].x, v[3 * i + 1] = set_mesh_.position[i].y;
+    v[3 * i + 2] = set_mesh_.position[i].z;
+    ix[i] = unsigned(i);
+  }
+  rtcCommitGeometry(g->get());
+  const unsigned id = scene_.attach(g->get());
+  records_.resize(std::max<std::size_t>(records_.size(), id + 1));
+  records_[id] = {Rec::Set, 0};
+  static_geoms_.push_back(std::move(g));
+}
+
+void World::add_objects(const Scene& scene) {
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const std::string key = scene.objects[k].model.string();
+    auto it = models_.find(key);
+    if (it == models_.end()) {
+      auto md = std::make_unique<Model>();
+      try {
+        md->obj = read_obj_model(scene.objects[k].model);
+      } catch (const Error& err) {
+        throw Error(scene.file.string() + ": objects[" + std::to_string(k) +
+                    "].model: " + err.what());
+      }
+      std::vector<const Bsdf*> mats;
+      for (const ObjMaterial& om : md->obj.materials)
+        mats.push_back(own_material(is_black(om.ks)
+                                        ? make_lambert(om.kd, om.texture)
+                                        : make_ggx(om.kd, om.ks, om.roughness, om.texture)));
+      const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
+      for (int mi : md->obj.material)
+        md->material.push_back(mi >= 0 ? mats[std::size_t(mi)] : fallback);
+      const std::size_t nv = md->obj.position.size();
+      md->vertices = padded_vertices(nv);
+      md->indices.resize(nv);
+      for (std::size_t i = 0; i < nv; ++i) {
+        md->vertices[3 * i] = md->obj.position[i].x;
+        md->vertices[3 * i + 1] = md->obj.position[i].y;
+        md->vertices[3 * i + 2] = md->obj.position[i].z;
+        md->indices[i] = unsigned(i);
+      }
+      md->scene = std::make_unique<EmbreeScene>(device_);
+      md->geom = std::make_unique<EmbreeGeometry>(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      new_triangles(*md->geom, md->vertices, md->indices, nv, 1);
+      rtcCommitGeometry(md->geom->get());
+      md->scene->attach(md->geom->get());
+      md->scene->commit();
+      it = models_.emplace(key, std::move(md)).first;
+    }
+    auto inst = std::make_unique<Instance>();
+    inst->model = it->second.get();
+    inst->geom = std::make_unique<EmbreeGeometry>(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst->geom->get(), inst->model->scene->get());
+    inst->steps = shutter_ > 0 ? 2 : 1;
+    rtcSetGeometryTimeStepCount(inst->geom->get(), unsigned(inst->steps));
+    inst->scale = scene.objects[k].scale;
+    device_.check("instance");
+    const unsigned id = scene_.attach(inst->geom->get());
+    records_.resize(std::max<std::size_t>(records_.size(), id + 1));
+    records_[id] = {Rec::Instance, int(k)};
+    instances_.push_back(std::move(inst));
+  }
+}
+
+void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<ObjectPose>& poses,
+                   const std::vector<ObjectPose>& previous) {
+  const Stopwatch sw;
+  const float dt = float(shutter_ / fps_);
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const Mesh& m = *surfaces[k].mesh;
+    if (k == water_geoms_.size()) {  // the topology, once
+      auto w = std::make_unique<Water>(device_);
+      w->nv = m.vertex_count();
+      w->steps = shutter_ > 0 ? 2 : 1;
+      w->vertices.assign(std::size_t(w->steps) * (3 * w->nv + 1), 0.f);
+      w->indices.resize(m.triangles.size() * 3);
+      for (std::size_t t = 0; t < m.triangles.size(); ++t)
+        for (int c = 0; c < 3; ++c) w->indices[3 * t + c] = unsigned(m.triangles[t][c]);
+      new_triangles(w->geom, w->vertices, w->indices, w->nv, w->steps);
+      rtcSetGeometryBuildQuality(
+          w->geom.get(), options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
+      device_.check("water geometry");
+      w->id = scene_.attach(w->geom.get());
+      records_.resize(std::max<std::size_t>(records_.size(), w->id + 1));
+      records_[w->id] = {Rec::Water, int(k)};
+      water_geoms_.push_back(std::move(w));
+    }
+    Water& w = *water_geoms_[k];
+    if (m.vertex_count() != w.nv || m.triangles.size() * 3 != w.indices.size())
+      throw Error("internal: the water's topology changed between frames");
+    w.frame = surfaces[k];
+    w.dt = dt;
+    for (int s = 0; s < w.steps; ++s) {
+      const float k_t = w.steps == 1 ? 0.f : (float(s) - 0.5f) * dt;
+      float* out = w.vertices.data() + std::size_t(s) * (3 * w.nv + 1);
+      for (std::size_t i = 0; i < w.nv; ++i) {
+        const Vec3f p = m.position[i] + m.velocity[i] * k_t;
+        out[3 * i] = p.x, out[3 * i + 1] = p.y, out[3 * i + 2] = p.z;
+      }
+      rtcUpdateGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_VERTEX, unsigned(s));
+    }
+    rtcCommitGeometry(w.geom.get());
+  }
+  for (std::size_t k = 0; k < instances_.size(); ++k) {
+    Instance& in = *instances_[k];
+    if (k >= poses.size()) throw Error("internal: fewer poses than objects");
+    const ObjectPose& now = poses[k];
+    const ObjectPose& before = k < previous.size() ? previous[k] : poses[k];
+    const double s = in.scale;
+    in.now = Affine::from_pose(now.position, now.rotation, s);
+    in.before = Affine::from_pose(before.position, before.rotation, s);
+    for (int st = 0; st < in.steps; ++st) {
+      const double kk = in.steps == 1 ? 0.0 : (st - 0.5) * shutter_;  // frames from now
+      const Vec3d p = now.position + (now.position - before.position) * kk;
+      const Affine a =
+          Affine::from_pose(p, nlerp_extrapolated(before.rotation, now.rotation, kk), s);
+      (st == 0 ? in.open : in.close) = a;
+      rtcSetGeometryTransform(in.geom->get(), unsigned(st), RTC_FORMAT_FLOAT3X4_ROW_MAJOR,
+                              &a.m[0][0]);
+    }
+    if (in.steps == 1) in.close = in.open;
+    rtcCommitGeometry(in.geom->get());
+  }
+  device_.check("frame geometry");
+  scene_.commit();
+  commit_seconds_ = sw.seconds();
+}
+
+void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, float time,
+                           SurfaceHit& h) const {
+  const Mesh& m = *w.frame.mesh;
+  const auto& t = m.triangles[prim];
+  const int a = t[0], b = t[1], c = t[2];
+  const float k = w.steps == 1 ? 0.f : (time - 0.5f) * w.dt;
+  const Vec3f pa = m.position[a] + m.velocity[a] * k, pb = m.position[b] + m.velocity[b] * k,
+              pc = m.position[c] + m.velocity[c] * k;
+  h.sp.ng = normalize(cross(pb - pa, pc - pa));  // counter-clockwise seen from above the water
+  h.sp.n = normalize(lerp3(m.normal[a], m.normal[b], m.normal[c], u, v), h.sp.ng);
+  if (dot(h.sp.n, h.sp.ng) <= 0.f) h.sp.n = h.sp.ng;
+  const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
+  h.sp.uv = {sa.x * (1 - u - v) + sb.x * u + sc.x * v, sa.y * (1 - u - v) + sb.y * u + sc.y * v};
+  h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
+  h.height = lerp3(pa, pb, pc, u, v).z - rest_z_;
+  if (const Field* f = w.frame.foam_map) {
+    const int fw = f->width(), fh = f->height();
+    const float y = std::clamp(1.f - h.sp.uv.y, 0.f, 1.f) * float(fh - 1);
+    if (!w.frame.closed_around) {
+      h.foam = f->sample(std::clamp(h.sp.uv.x, 0.f, 1.f) * float(fw - 1), y);
+    } else {
+      float x = h.sp.uv.x * float(fw);
+      x -= std::floor(x / float(fw)) * float(fw);
+      const int x0 = std::min(int(x), fw - 1), x1 = (x0 + 1) % fw;
+      const float al = x - float(x0);
+      h.foam = (1 - al) * f->sample(float(x0), y) + al * f->sample(float(x1), y);
+    }
+  } else {
+    h.foam = m.foam[a] * (1 - u - v) + m.foam[b] * u + m.foam[c] * v;
+  }
+  h.foam = std::clamp(h.foam, 0.f, 1.f);
+}
+
+namespace {
+void to_embree(const Ray& r, RTCRay& e) {
+  e.org_x = r.o.x, e.org_y = r.o.y, e.org_z = r.o.z;
+  e.dir_x = r.d.x, e.dir_y = r.d.y, e.dir_z = r.d.z;
+  e.tnear = 0.f;
+  e.tfar = r.tmax;
+  e.time = r.time;
+  e.mask = ~0u;
+  e.id = 0;
+  e.flags = 0;
+}
+}  // namespace
+
+SurfaceHit World::intersect(const Ray& ray) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  to_embree(ray, rh.ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_.get(), &ctx, &rh);
+  SurfaceHit h;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
+  h.valid = true;
+  h.distance = rh.ray.tfar;
+  h.prim_id = rh.hit.primID;
+  h.geom_id = rh.hit.geomID;
+  h.inst_id = rh.hit.instID[0];
+  h.bary = {rh.hit.u, rh.hit.v};
+  h.sp.p = ray.o + ray.d * rh.ray.tfar;
+  const float u = rh.hit.u, v = rh.hit.v;
+  const unsigned top = h.inst_id != RTC_INVALID_GEOMETRY_ID ? h.inst_id : h.geom_id;
+  const Record rec = records_[top];
+  bool two_sided = true;
+  switch (rec.kind) {
+    case Rec::Water: {
+      h.kind = SurfaceKind::Water;
+      h.surface = rec.index;
+      fill_water_hit(*water_geoms_[std::size_t(rec.index)], h.prim_id, u, v, ray.time, h);
+      two_sided = false;
+      break;
+    }
+    case Rec::Ground:
+      h.kind = SurfaceKind::Ground;
+      h.sp.ng = h.sp.n = {0, 0, 1};
+      h.sp.uv = {h.sp.p.x, h.sp.p.y};
+      h.material = ground_bsdf_;
+      break;
+    case Rec::Set: {
+      h.kind = SurfaceKind::Set;
+      const std::size_t i = 3 * std::size_t(h.prim_id);
+      const auto& P = set_mesh_.position;
+      h.sp.ng = normalize(cross(P[i + 1] - P[i], P[i + 2] - P[i]));
+      h.sp.n = normalize(
+          lerp3(set_mesh_.normal[i], set_mesh_.normal[i + 1], set_mesh_.normal[i + 2], u, v),
+          h.sp.ng);
+      const Vec2f a = set_mesh_.uv[i], b = set_mesh_.uv[i + 1], c = set_mesh_.uv[i + 2];
+      h.sp.uv = {a.x * (1 - u - v) + b.x * u + c.x * v, a.y * (1 - u - v) + b.y * u + c.y * v};
+      h.surface = set_mesh_.material[h.prim_id];
+      h.material = set_materials_[h.prim_id];
+      break;
+    }
+    case Rec::Instance: {
+      h.kind = SurfaceKind::Object;
+      h.surface = rec.index;
+      const Instance& in = *instances_[std::size_t(rec.index)];
+      const ObjModel& o = in.model->obj;
+      const std::size_t i = 3 * std::size_t(h.prim_id);
+      Affine x = in.open;  // the transform at the ray's time (Embree interpolates linearly)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c)
+          x.m[r][c] = in.open.m[r][c] * (1 - ray.time) + in.close.m[r][c] * ray.time;
+      const Vec3f pm = lerp3(o.position[i], o.position[i + 1], o.position[i + 2], u, v);
+      const Vec3f a = x.point(o.position[i]), b = x.point(o.position[i + 1]),
+                  c = x.point(o.position[i + 2]);
+      h.sp.ng = normalize(cross(b - a, c - a));
+      h.sp.n =
+          normalize(x.vector(lerp3(o.normal[i], o.normal[i + 1], o.normal[i + 2], u, v)), h.sp.ng);
+      const Vec2f ta = o.uv[i], tb = o.uv[i + 1], tc = o.uv[i + 2];
+      h.sp.uv = {ta.x * (1 - u - v) + tb.x * u + tc.x * v,
+                 ta.y * (1 - u - v) + tb.y * u + tc.y * v};
+      h.velocity = (in.now.point(pm) - in.before.point(pm)) * float(fps_);
+      h.material = in.model->material[h.prim_id];
+      break;
+    }
+  }
+  if (two_sided) {  // opaque surfaces face the ray
+    if (dot(h.sp.ng, ray.d) > 0) h.sp.ng = -h.sp.ng;
+    if (dot(h.sp.n, h.sp.ng) < 0) h.sp.n = -h.sp.n;
+  }
+  return h;
+}
+
+bool World::occluded(const Ray& ray) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  to_embree(ray, r);
+  rtcOccluded1(scene_.get(), &ctx, &r);
+  return r.tfar < 0.f;
+}
+
+std::size_t World::triangle_count() const {
+  std::size_t n = set_mesh_.triangles() + (ground_ ? 2 : 0);
+  for (const auto& w : water_geoms_) n += w->indices.size() / 3;
+  for (const auto& in : instances_) n += in->model->obj.triangles();
+  return n;
+}
+
+}  // namespace wc

@@ -1,0 +1,106 @@
+// The frame's geometry in Embree (docs/rendering.md "Geometry"): every water surface as a
+// triangle mesh whose topology is built once and whose vertices are updated (and the BVH
+// refit) each frame, with two time steps over the shutter for motion blur from the authored
+// per-vertex velocities; the ground/bed plane (environment.ground*); the `set` of static OBJ
+// models baked into world space; the advected objects as instances of their OBJ models with
+// per-frame transforms (two time steps). intersect() returns the interpolated SurfaceHit:
+// smooth shading normals, (s, t), velocity and foam of the water from its wc::Mesh.
+#pragma once
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "author/objects.h"
+#include "author/scene.h"
+#include "core/field.h"
+#include "render/device.h"
+#include "render/hit.h"
+#include "render/obj_model.h"
+
+namespace wc {
+
+struct RenderSettings;
+
+// A 3x4 affine transform, rows (linear part | translation).
+struct Affine {
+  float m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+  Vec3f point(const Vec3f& p) const;
+  Vec3f vector(const Vec3f& v) const;
+  static Affine from_pose(const Vec3d& position, const Quat& q, double scale);
+  static Affine from_euler(const Vec3d& position, const Vec3d& rotation_deg, double scale);
+};
+
+// One water surface of one frame.
+struct SurfaceFrame {
+  const Mesh* mesh = nullptr;       // must live until the frame is rendered
+  const Field* foam_map = nullptr;  // in (s, t) (rows from t = 1); nullptr: per-vertex foam
+  bool closed_around = false;       // disc/ring map: s = i / w, wrapping
+};
+
+struct WorldOptions {
+  bool refit = true;  // false: rebuild the water's BVH every frame (for the measurement)
+};
+
+class World {
+ public:
+  // Reads the set's and objects' OBJ models (errors "<scene>: set[i].model: <obj>: <what>").
+  // `rest_min_z`: the lowest point of the water at rest (the bed lies ground_depth below it).
+  World(const EmbreeDevice& device, const Scene& scene, const RenderSettings& settings,
+        double rest_min_z, WorldOptions options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // The frame's surfaces (same count and topology every frame), the objects' poses on this
+  // frame and on the frame before (equal on the first frame: no blur), then commits.
+  void update(const std::vector<SurfaceFrame>& surfaces, const std::vector<ObjectPose>& poses,
+              const std::vector<ObjectPose>& previous_poses);
+
+  SurfaceHit intersect(const Ray& ray) const;
+  bool occluded(const Ray& ray) const;  // anything before ray.tmax
+
+  const Bsdf& water() const { return *water_; }  // the dielectric
+  const Bsdf& foam() const { return *foam_; }    // foam_color, Lambertian
+  float ground_z() const { return ground_z_; }
+  float rest_z() const { return rest_z_; }  // the water's lowest point at rest
+  bool has_ground() const { return ground_; }
+  std::size_t triangle_count() const;
+  double seconds_last_commit() const { return commit_seconds_; }
+
+ private:
+  struct Water;
+  struct Model;
+  struct Instance;
+  enum class Rec { Water, Ground, Set, Instance };
+  struct Record {
+    Rec kind;
+    int index;
+  };
+  void add_ground(const Scene& scene);
+  void add_set(const Scene& scene);
+  void add_objects(const Scene& scene);
+  void fill_water_hit(const Water& w, unsigned prim, float u, float v, float time,
+                      SurfaceHit& h) const;
+  const Bsdf* own_material(std::unique_ptr<Bsdf> b);
+
+  const EmbreeDevice& device_;
+  EmbreeScene scene_;
+  WorldOptions options_;
+  double fps_ = 25, shutter_ = 0.5;
+  bool ground_ = true;
+  float ground_z_ = 0, rest_z_ = 0;
+  std::vector<Record> records_;  // by geometry id of the top scene
+  std::vector<std::unique_ptr<Water>> water_geoms_;
+  std::vector<std::unique_ptr<EmbreeGeometry>> static_geoms_;
+  const Bsdf* ground_bsdf_ = nullptr;
+  // The set: world-space triangles and each triangle's material.
+  ObjModel set_mesh_;
+  std::vector<const Bsdf*> set_materials_;
+  std::map<std::string, std::unique_ptr<Model>> models_;
+  std::vector<std::unique_ptr<Instance>> instances_;
+  std::vector<std::unique_ptr<Bsdf>> bsdfs_;
+  std::unique_ptr<Bsdf> water_, foam_;
+  double commit_seconds_ = 0;
+};
+
+}  // namespace wc

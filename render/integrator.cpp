@@ -1,0 +1,206 @@
+// The tile loop and the path tracer (see integrator.h; pbrt-v4 integrators.cpp, PathIntegrator).
+#include "render/integrator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "core/parallel.h"
+#include "core/progress.h"
+#include "render/bsdf.h"
+#include "render/camera.h"
+#include "render/geometry.h"
+#include "render/lights.h"
+#include "render/sampler.h"
+
+namespace wc {
+
+namespace {
+
+// The water's own material at a hit: the foam layer with probability foam, else the dielectric.
+const Bsdf& water_material(const World& w, const SurfaceHit& h, float u) {
+  return u < h.foam ? w.foam() : w.water();
+}
+
+}  // namespace
+
+Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
+               std::uint64_t& rays) {
+  const World& world = view.world;
+  const RenderSettings& rs = view.settings;
+  const WaterOptics& water = view.water;
+  Rgb L, beta{1, 1, 1};
+  bool specular = true;   // the last bounce was a delta lobe (or the camera)
+  float last_pdf = 0.f;   // solid-angle pdf of the last BSDF sample
+  bool in_water = false;  // the camera is in the air
+  bool crossed = false;   // crossed the water by refraction since the last diffuse vertex
+  bool any_diffuse = false;
+  for (int depth = 0;; ++depth) {
+    ++rays;
+    const SurfaceHit hit = world.intersect(ray);
+    if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
+      const Rgb t = absorb(water.sigma_a, hit.distance);
+      L += mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient));
+      beta = mul(beta, t);
+    }
+    if (depth == 0) first.hit = hit;
+    if (!hit.valid) {
+      const bool counted = !crossed || view.direct.counts_light_through_water();
+      if (counted && !view.lights.empty()) {
+        Rgb le = view.lights.escaped(ray.d);
+        if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
+        const float w = specular ? 1.f : power_heuristic(last_pdf, view.lights.pdf(ray.d));
+        L += mul(beta, le) * w;
+      }
+      break;
+    }
+    const bool is_water = hit.kind == SurfaceKind::Water;
+    const Bsdf& own = is_water ? water_material(world, hit, sampler.get1d()) : *hit.material;
+    const Bsdf& bsdf = view.style.material(hit, own);
+    const bool interface = is_water && &bsdf == &world.water();
+    if (depth == 0) first.albedo = bsdf.albedo(hit.sp);
+    if (depth >= rs.max_depth) break;
+    const Vec3f wo = -ray.d;
+    if (!bsdf.is_specular()) {
+      const float us = sampler.get1d();
+      const Vec2f ul = sampler.get2d();
+      const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water}, us, ul, rays);
+      L += mul(beta, d);
+    }
+    const float uc = sampler.get1d();
+    const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, sampler.get2d());
+    if (!bs.valid || is_black(bs.weight)) break;
+    beta = mul(beta, bs.weight);
+    specular = bs.specular;
+    last_pdf = bs.pdf;
+    if (interface && bs.transmitted) {
+      in_water = dot(bs.wi, hit.sp.ng) < 0.f;
+      if (any_diffuse) crossed = true;
+    }
+    if (!bs.specular) {
+      any_diffuse = true;
+      crossed = false;
+    }
+    if (depth + 1 >= rs.rr_depth) {  // Russian roulette
+      const float q = std::max(0.05f, 1.f - max_component(beta));
+      if (sampler.get1d() < q) break;
+      beta *= 1.f / (1.f - q);
+    }
+    ray.o = offset_origin(hit.sp, bs.wi);
+    ray.d = bs.wi;
+    ray.tmax = std::numeric_limits<float>::infinity();
+  }
+  return L;
+}
+
+namespace {
+
+struct PixelAcc {
+  Rgb beauty, normal, albedo;
+  float foam = 0, z = kNoHitZ;
+  float mx = 0, my = 0;
+};
+
+// The first hit's screen motion in pixels per frame: its position one frame later projected.
+Vec2f screen_motion(const Camera& cam, const SurfaceHit& h, double fps) {
+  if (!h.valid) return {};
+  const Vec3f next = h.sp.p + h.velocity * float(1.0 / fps);
+  float x0, y0, x1, y1;
+  if (!cam.project(h.sp.p, x0, y0) || !cam.project(next, x1, y1)) return {};
+  return {x1 - x0, y1 - y0};
+}
+
+void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y, Film& film,
+                  std::uint64_t& rays) {
+  const RenderSettings& rs = v.settings;
+  const bool primary = v.style.kind() == StyleKind::PrimaryHit;
+  const ShadeContext ctx{v.world, v.lights, v.camera, rs, v.frame};
+  PixelAcc acc;
+  int good = 0;
+  for (int i = 0; i < rs.spp; ++i) {
+    Sampler s(rs.seed, x, y, i);
+    const float dx = filter.sample(s.get1d()), dy = filter.sample(s.get1d());
+    const Vec2f lens = s.get2d();
+    const float time = rs.shutter > 0 ? s.get1d() : 0.5f;
+    const Ray ray = v.camera.generate(float(x) + 0.5f + dx, float(y) + 0.5f + dy, lens, time);
+    FirstHit first;
+    Rgb L;
+    if (primary) {
+      ++rays;
+      first.hit = v.world.intersect(ray);
+      if (first.hit.valid) {
+        const Bsdf& own =
+            first.hit.kind == SurfaceKind::Water ? v.world.water() : *first.hit.material;
+        first.albedo = own.albedo(first.hit.sp);
+      }
+      L = v.style.shade(ctx, ray, first.hit, s);
+    } else {
+      L = trace_path(v, ray, s, first, rays);
+    }
+    // A sample that is not finite (a numerical accident) is dropped, not averaged in.
+    if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) {
+      acc.beauty += L;
+      ++good;
+    }
+    const SurfaceHit& h = first.hit;
+    if (h.valid) {
+      Vec3f n = h.sp.n;
+      if (dot(n, ray.d) > 0) n = -n;  // the side the camera sees
+      acc.normal += n;
+      acc.albedo += first.albedo;
+      acc.foam += h.foam;
+      acc.z = std::min(acc.z, h.distance);
+      const Vec2f m = screen_motion(v.camera, h, v.fps);
+      acc.mx += m.x, acc.my += m.y;
+    }
+  }
+  const float inv = 1.f / float(rs.spp);
+  const std::size_t k = film.index(x, y);
+  film.beauty[k] = good ? acc.beauty * (1.f / float(good)) : Rgb{};
+  film.alpha[k] = 1.f;
+  film.z[k] = acc.z;
+  film.normal[k] = normalize(acc.normal, Vec3f{0, 0, 0});
+  film.albedo[k] = acc.albedo * inv;
+  film.foam[k] = acc.foam * inv;
+  film.motion[k] = {acc.mx * inv, acc.my * inv};
+}
+
+}  // namespace
+
+RenderStats render_tiles(const FrameView& v, Film& film, const std::string& title) {
+  const Stopwatch sw;
+  const RenderSettings& rs = v.settings;
+  film = Film(rs.width, rs.height);
+  const FilterSampler filter(rs.filter, float(rs.filter_radius));
+  const int T = std::max(1, rs.tile);
+  const int tx = (rs.width + T - 1) / T, ty = (rs.height + T - 1) / T;
+  const int tiles = tx * ty;
+  std::atomic<std::uint64_t> rays{0};
+  std::unique_ptr<Progress> progress;
+  if (!title.empty()) progress = std::make_unique<Progress>(title, tiles);
+  parallel_for(
+      0, tiles,
+      [&](int t0, int t1) {
+        for (int t = t0; t < t1; ++t) {
+          std::uint64_t local = 0;
+          const int x0 = (t % tx) * T, y0 = (t / tx) * T;
+          for (int y = y0; y < std::min(y0 + T, rs.height); ++y)
+            for (int x = x0; x < std::min(x0 + T, rs.width); ++x)
+              render_pixel(v, filter, x, y, film, local);
+          rays += local;
+          if (progress) progress->update();
+        }
+      },
+      1);
+  if (progress) progress->done();
+  const ShadeContext ctx{v.world, v.lights, v.camera, rs, v.frame};
+  v.style.post_process(ctx, film);
+  RenderStats st;
+  st.seconds = sw.seconds();
+  st.rays = rays.load();
+  st.samples = std::uint64_t(rs.width) * rs.height * rs.spp;
+  st.tiles = tiles;
+  return st;
+}
+
+}  // namespace wc

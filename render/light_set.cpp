@@ -1,0 +1,92 @@
+// The lights of a scene and light selection for next-event estimation.
+// Scene keys:
+//   lights       every entry (light_sun.cpp, light_point.cpp); an EMPTY list means no light
+//                but the environment (a scene without the key has one default sun, as
+//                author/scene.cpp sets)
+//   environment  hdri / hdri_strength / hdri_rotation (light_hdri.cpp) when hdri is set,
+//                else sky_zenith / sky_horizon (light_sky.cpp)
+//   camera.look_at  the reference point sizing a point light's selection weight
+// Selection: each light with probability power() / sum of powers; lights that emit nothing
+// (power 0) are left out.
+#include <numeric>
+
+#include "author/scene.h"
+#include "core/error.h"
+#include "render/lights.h"
+#include "render/texture.h"
+
+namespace wc {
+namespace {
+
+Vec3f f3(const Vec3d& v) {
+  return Vec3f(v);
+}
+
+std::vector<std::unique_ptr<Light>> scene_lights(const Scene& scene) {
+  std::vector<std::unique_ptr<Light>> out;
+  for (const LightSettings& l : scene.lights) {
+    const Rgb c = f3(l.color) * float(l.intensity);
+    if (l.type == "sun") {
+      out.push_back(make_sun(f3(l.direction), c, float(l.angle_deg)));
+    } else if (l.type == "point") {
+      const float ref = float(length(l.position - scene.camera.look_at));
+      out.push_back(make_point(f3(l.position), c, std::max(ref, 1e-3f)));
+    } else {
+      throw Error(scene.file.string() + ": lights: unknown type \"" + l.type + "\"");
+    }
+  }
+  const EnvironmentSettings& e = scene.environment;
+  if (!e.hdri.empty()) {
+    auto map = std::make_shared<const Texture>(e.hdri);
+    out.push_back(make_hdri(std::move(map), float(e.hdri_strength), float(e.hdri_rotation_deg)));
+  } else {
+    out.push_back(make_sky(f3(e.sky_zenith), f3(e.sky_horizon)));
+  }
+  return out;
+}
+
+}  // namespace
+
+LightSet::LightSet(const Scene& scene) : LightSet(scene_lights(scene)) {}
+
+LightSet::LightSet(std::vector<std::unique_ptr<Light>> lights) {
+  for (auto& l : lights)
+    if (l && l->power() > 0.f) lights_.push_back(std::move(l));
+  double total = 0;
+  for (const auto& l : lights_) total += l->power();
+  cdf_.reserve(lights_.size());
+  double acc = 0;
+  for (const auto& l : lights_) {
+    acc += l->power();
+    cdf_.push_back(float(acc / total));
+  }
+  if (!cdf_.empty()) cdf_.back() = 1.f;
+}
+
+LightSample LightSet::sample(const Vec3f& p, float u_select, Vec2f u) const {
+  if (lights_.empty()) return {};
+  std::size_t i = 0;
+  while (i + 1 < cdf_.size() && u_select >= cdf_[i]) ++i;
+  const float select = cdf_[i] - (i > 0 ? cdf_[i - 1] : 0.f);
+  LightSample s = lights_[i]->sample(p, u);
+  s.pdf *= select;
+  return s;
+}
+
+Rgb LightSet::escaped(const Vec3f& wi) const {
+  Rgb sum{};
+  for (const auto& l : lights_) sum += l->eval_escaped(wi);
+  return sum;
+}
+
+float LightSet::pdf(const Vec3f& wi) const {
+  float sum = 0.f;
+  for (std::size_t i = 0; i < lights_.size(); ++i) {
+    if (lights_[i]->is_delta()) continue;
+    const float select = cdf_[i] - (i > 0 ? cdf_[i - 1] : 0.f);
+    sum += select * lights_[i]->pdf(wi);
+  }
+  return sum;
+}
+
+}  // namespace wc

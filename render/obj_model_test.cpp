@@ -1,0 +1,62 @@
+// render/obj_model.cpp: OBJ/MTL through tinyobjloader, triangulation, materials, errors.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "render/obj_model.h"
+#include "tests/support/temp_dir.h"
+
+namespace wc {
+namespace {
+
+TEST(ObjModel, QuadIsTwoTrianglesWithFaceNormals) {
+  const ObjModel m = parse_obj_model("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", "", "q");
+  ASSERT_EQ(m.triangles(), 2u);
+  ASSERT_EQ(m.position.size(), 6u);
+  for (const Vec3f& n : m.normal) EXPECT_NEAR(n.z, 1.f, 1e-6);
+  EXPECT_EQ(m.material[0], -1);
+}
+
+TEST(ObjModel, NormalsUvsAndMaterials) {
+  test_support::TempDir tmp("obj");
+  tmp.write("m.mtl", "newmtl red\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 98\n");
+  const auto f = tmp.write("a.obj",
+                           "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0.5 0.25\n"
+                           "usemtl red\nf 1/1/1 2/1/1 3/1/1\n");
+  const ObjModel m = read_obj_model(f);
+  ASSERT_EQ(m.triangles(), 1u);
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_EQ(m.material[0], 0);
+  EXPECT_FLOAT_EQ(m.materials[0].kd.x, 0.8f);
+  EXPECT_FLOAT_EQ(m.materials[0].ks.y, 0.5f);
+  EXPECT_NEAR(m.materials[0].roughness, std::sqrt(2.f / 100.f), 1e-6);
+  EXPECT_FLOAT_EQ(m.uv[1].x, 0.5f);
+  EXPECT_FLOAT_EQ(m.uv[1].y, 0.25f);
+}
+
+TEST(ObjModel, TheBundledModelsRead) {
+  const ObjModel duck =
+      read_obj_model(std::string(WATERCAST_SOURCE_DIR) + "/scenes/models/duck.obj");
+  EXPECT_GT(duck.triangles(), 50u);
+  const ObjModel reed =
+      read_obj_model(std::string(WATERCAST_SOURCE_DIR) + "/scenes/models/reed.obj");
+  EXPECT_GT(reed.triangles(), 4u);
+}
+
+TEST(ObjModel, ErrorsNameTheFile) {
+  auto error = [](const std::string& text) {
+    try {
+      parse_obj_model(text, "", "bad.obj");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").rfind("bad.obj: ", 0), 0u);
+  EXPECT_EQ(error("v 0 0 0\nv 1 0 0\n"), "bad.obj: no triangles");
+  EXPECT_EQ(error("this is not an OBJ file\n"), "bad.obj: no triangles");
+  EXPECT_EQ(error("").rfind("bad.obj: ", 0), 0u);
+  EXPECT_THROW(read_obj_model("/nonexistent/x.obj"), Error);
+}
+
+}  // namespace
+}  // namespace wc

@@ -1,0 +1,332 @@
+// The renderer against analytic answers (issue 10, "What it must show"): scenes built in code
+// as wc::Scene objects with an in-memory water surface (MemoryPatchSource), rendered by
+// FrameRenderer (authoring, geometry, camera, integrator, lights and materials together) into
+// an in-memory film. Tiny images and many samples per pixel, box filter, no motion blur.
+//   (1) white furnace: non-absorbing wavy water, no ground, uniform white environment: 1
+//   (2) fully absorbing water under a uniform white sky: the Fresnel reflectance at 0, 30, 60
+//       and 80 degrees incidence
+//   (3) a Lambertian plane under a sun of irradiance E: albedo E cos(theta) / pi
+//   (4) Beer–Lambert through a flat layer over a white bed, overhead sun and camera
+//   (5) HDRI importance sampling through the renderer against uniform sampling
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "author/scene.h"
+#include "core/patch_source.h"
+#include "render/bsdf.h"
+#include "render/lights.h"
+#include "render/render.h"
+#include "render/sampler.h"
+#include "render/texture.h"
+#include "tests/support/temp_dir.h"
+
+namespace wc {
+namespace {
+
+constexpr double kPiD = std::numbers::pi;
+constexpr double kIor = 1.333;
+
+double deg(double d) {
+  return d * kPiD / 180.0;
+}
+
+// A square water surface of side `size` centred on the origin, heights amplitude * sin * cos
+// (wavelength `wavelength`) on an n x n patch; no lights, a black sky, no ground, water that
+// neither absorbs nor tints.
+Scene water_scene(double size, double amplitude = 0, double wavelength = 1, int n = 16) {
+  Scene sc;
+  sc.file = "physics_test.json";
+  sc.name = "physics";
+  sc.fps = 25;
+  sc.frames = {1, 1};
+  PatchFrame f(n, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double px = size * x / (n - 1), py = size * y / (n - 1);
+      f.height(x, y) = float(amplitude * std::sin(2 * kPiD * px / wavelength) *
+                             std::cos(2 * kPiD * py / wavelength));
+    }
+  std::vector<PatchFrame> frames;
+  frames.push_back(std::move(f));
+  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
+  sc.surface.base.size_x = sc.surface.base.size_y = size;
+  sc.surface.shape.height_scale = 1;
+  sc.surface.shape.fps = 25;
+  sc.surface.subdivision = 0;
+  sc.lights.clear();  // no light but the environment
+  EnvironmentSettings& e = sc.environment;
+  e.sky_zenith = e.sky_horizon = {0, 0, 0};
+  e.ground = false;
+  e.water_ior = kIor;
+  e.water_absorption = {0, 0, 0};
+  e.water_color = {0, 0, 0};
+  return sc;
+}
+
+void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up = {0, 0, 1}) {
+  sc.camera.position = eye;
+  sc.camera.look_at = at;
+  sc.camera.up = up;
+  sc.camera.fov_deg = fov;
+}
+
+RenderSettings tiny(int w, int h, int spp, int max_depth = 8) {
+  RenderSettings rs;
+  rs.width = w;
+  rs.height = h;
+  rs.spp = spp;
+  rs.max_depth = max_depth;
+  rs.filter = PixelFilter::Box;
+  rs.filter_radius = 0.5;
+  rs.shutter = 0;
+  rs.seed = 1;
+  rs.style = "photoreal";
+  rs.caustics = Caustics::Off;
+  return rs;
+}
+
+Film render(const Scene& sc, const RenderSettings& rs) {
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  return film;
+}
+
+Rgb mean_beauty(const Film& f) {
+  Rgb s{};
+  for (const Rgb& p : f.beauty) s += p;
+  return s / float(f.beauty.size());
+}
+
+// (1) Every path through non-absorbing water under a uniform environment carries exactly the
+// environment's radiance: reflection and refraction split by Fresnel (R + T = 1), the radiance
+// scaling 1/n^2 into the water undone by n^2 out of it (or by the environment seen from inside
+// the half-space, whose radiance there is n^2 times: the equilibrium). Wavy water, seen at
+// 50 degrees, makes paths reflect, refract, cross back and totally reflect inside.
+TEST(Physics, WhiteFurnace) {
+  Scene sc = water_scene(4.0, 0.12, 1.0, 24);
+  sc.environment.sky_zenith = sc.environment.sky_horizon = {1, 1, 1};
+  sc.surface.subdivision = 1;
+  look(sc, {0, -4, 3.5}, {0, 0, 0}, 20);
+  const Film f = render(sc, tiny(6, 4, 256));
+  for (std::size_t k = 0; k < f.beauty.size(); ++k) {
+    EXPECT_NEAR(f.beauty[k].x, 1.f, 0.01f) << "pixel " << k;
+    EXPECT_NEAR(f.beauty[k].y, 1.f, 0.01f) << "pixel " << k;
+    EXPECT_NEAR(f.beauty[k].z, 1.f, 0.01f) << "pixel " << k;
+  }
+}
+
+// Fresnel reflectance by the textbook form (sines and tangents), in double.
+double fresnel_reference(double theta_i, double eta) {
+  if (theta_i == 0) return std::pow((eta - 1) / (eta + 1), 2);
+  const double theta_t = std::asin(std::sin(theta_i) / eta);
+  const double rs = std::sin(theta_i - theta_t) / std::sin(theta_i + theta_t);
+  const double rp = std::tan(theta_i - theta_t) / std::tan(theta_i + theta_t);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+// (2) Water that absorbs everything entering it, under a uniform white sky of radiance 1:
+// the only light the camera gets is the sky reflected by the surface, F(theta) * 1. Each
+// camera sample reflects with probability F (value 1) or refracts and is absorbed (0), so the
+// sample count sets the statistical error: sqrt((1 - F) / (F N)) is under 0.62% for each
+// angle (N = 16 pixels x spp), so the tolerance of 2% (the issue's) is over 3 sigma.
+TEST(Physics, FresnelReflectanceOfAbsorbingWater) {
+  struct Case {
+    double angle;
+    int spp;
+  };
+  for (const Case c : {Case{0, 72000}, Case{30, 72000}, Case{60, 24000}, Case{80, 3000}}) {
+    Scene sc = water_scene(400.0);
+    sc.environment.sky_zenith = sc.environment.sky_horizon = {1, 1, 1};
+    sc.environment.water_absorption = {1e3, 1e3, 1e3};
+    const double a = deg(c.angle);
+    // fov 0.2 degrees: every ray within 0.1 degrees of the nominal incidence.
+    if (c.angle == 0)
+      look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
+    else
+      look(sc, {0, -5 * std::sin(a), 5 * std::cos(a)}, {0, 0, 0}, 0.2);
+    const Film f = render(sc, tiny(4, 4, c.spp));
+    const double F = fresnel_reference(a, kIor);
+    const Rgb m = mean_beauty(f);
+    EXPECT_NEAR(m.x, F, 0.02 * F) << c.angle << " degrees";
+    EXPECT_NEAR(m.y, F, 0.02 * F) << c.angle << " degrees";
+    if (c.angle == 0) {
+      EXPECT_NEAR(m.z, 0.0204, 0.02 * 0.0204);  // the issue's number
+    }
+  }
+}
+
+// (3) The bed alone (the water surface far away and tiny), albedo a, under a sun of
+// irradiance E at zenith angle theta and a black sky: L = a E cos(theta) / pi.
+TEST(Physics, LambertianPlaneUnderTheSun) {
+  for (double theta : {0.0, 30.0, 60.0}) {
+    Scene sc = water_scene(0.01);
+    sc.surface.shape.placement.position = {3000, 0, 1};  // the bed lies at z = 1 - 1 = 0
+    sc.environment.ground = true;
+    sc.environment.ground_depth = 1;
+    sc.environment.ground_color = {0.6, 0.4, 0.2};
+    LightSettings sun;
+    sun.type = "sun";
+    sun.direction = {std::sin(deg(theta)), 0, -std::cos(deg(theta))};
+    sun.intensity = 2.5;
+    sun.color = {1, 1, 1};
+    sun.angle_deg = 0.5;
+    sc.lights = {sun};
+    look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+    const Film f = render(sc, tiny(4, 4, 16));
+    for (const Rgb& p : f.beauty) {
+      const double e = 2.5 * std::cos(deg(theta)) / kPiD;
+      EXPECT_NEAR(p.x, 0.6 * e, 0.01 * 0.6 * e) << theta;
+      EXPECT_NEAR(p.y, 0.4 * e, 0.01 * 0.4 * e) << theta;
+      EXPECT_NEAR(p.z, 0.2 * e, 0.01 * 0.2 * e) << theta;
+    }
+  }
+}
+
+// (4) Beer–Lambert. A flat water layer of depth d over a white Lambertian bed (albedo a = 1),
+// absorption sigma per channel, no tint; an overhead sun of irradiance E (a delta light, so
+// the beam stays vertical), a black sky, the camera straight down.
+//   The sun crosses the surface at normal incidence: a fraction 1 - F0 enters
+//   (F0 = ((n - 1) / (n + 1))^2), and exp(-sigma d) of it reaches the bed, whose irradiance
+//   is E_b = E (1 - F0) exp(-sigma d). The bed's radiance (in the water) is a E_b / pi.
+//   Going up it is attenuated by exp(-sigma d) again and crosses the surface with
+//   transmittance 1 - F0; the radiance in the air is 1 / n^2 of the radiance in the water
+//   times that transmittance (radiance / n^2 is invariant: the n-squared law).
+//     single scattering:  L1 = a E (1 - F0)^2 exp(-2 sigma d) / (pi n^2)
+//   Light the bed sends up at angle theta is partly reflected back by the surface (Fresnel
+//   from inside, total past the critical angle) through a path of 2 d / cos(theta): the bed
+//   gets back a fraction a rho of its irradiance each round trip,
+//     rho = 2 int_0^{pi/2} R_in(theta) exp(-2 sigma d / cos theta) cos theta sin theta dtheta,
+//   so its irradiance is E_b / (1 - a rho) (an infinite flat layer: every point alike), and
+//     all orders:         L = L1 / (1 - a rho).
+// max_depth 2 stops the path at the second surface hit (single scattering); max_depth 32 lets
+// the series converge.
+double rho_internal(double sigma_d) {
+  const int n = 20000;
+  double s = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = (i + 0.5) * (kPiD / 2) / n, c = std::cos(t);
+    s += fresnel_dielectric(float(c), float(1 / kIor)) * std::exp(-2 * sigma_d / c) * c *
+         std::sin(t);
+  }
+  return 2 * s * (kPiD / 2) / n;
+}
+
+TEST(Physics, BeerLambertThroughAFlatLayer) {
+  const double d = 1.0, E = 3.0;
+  const Vec3d sigma{0.1, 0.4, 1.2};
+  Scene sc = water_scene(400.0);
+  sc.environment.ground = true;
+  sc.environment.ground_depth = d;
+  sc.environment.ground_color = {1, 1, 1};
+  sc.environment.water_absorption = sigma;
+  LightSettings sun;
+  sun.direction = {0, 0, -1};
+  sun.intensity = E;
+  sun.angle_deg = 0;
+  sc.lights = {sun};
+  look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+  const double F0 = std::pow((kIor - 1) / (kIor + 1), 2);
+  const double s[3] = {sigma.x, sigma.y, sigma.z};
+  for (int max_depth : {2, 32}) {
+    const Film f = render(sc, tiny(4, 4, 1024, max_depth));
+    const Rgb m = mean_beauty(f);
+    const float got[3] = {m.x, m.y, m.z};
+    for (int c = 0; c < 3; ++c) {
+      const double L1 = E * std::pow(1 - F0, 2) * std::exp(-2 * s[c] * d) / (kPiD * kIor * kIor);
+      const double L = max_depth == 2 ? L1 : L1 / (1 - rho_internal(s[c] * d));
+      EXPECT_NEAR(got[c], L, 0.02 * L)
+          << "channel " << c << ", max_depth " << max_depth << ", single scattering " << L1;
+    }
+  }
+}
+
+// (5) The bed (albedo a, the water far away) under an HDRI: a dark map (0.05) with one small
+// bright patch (2x2 texels of 2000). Each pixel is a E / pi with E the irradiance from the
+// map; the renderer's estimator (the HDRI's importance sampling, MIS-combined with the
+// Lambertian's cosine sampling) must agree with uniform sampling of the sphere at a high
+// sample count and have at least 10x lower variance than uniform sampling at equal count.
+TEST(Physics, HdriImportanceSampling) {
+  test_support::TempDir dir("wc_physics_hdri");
+  const int W = 64, H = 32;
+  std::vector<float> px(std::size_t(W) * H * 3, 0.05f);
+  for (int y = 8; y < 10; ++y)
+    for (int x = 20; x < 22; ++x)
+      for (int c = 0; c < 3; ++c) px[(std::size_t(y) * W + x) * 3 + c] = 2000.f;
+  const auto file = dir.path / "patch.exr";
+  {
+    auto out = OIIO::ImageOutput::create(file.string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(file.string(), OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+    out->close();
+  }
+  const double a = 0.5;
+  Scene sc = water_scene(0.01);
+  sc.surface.shape.placement.position = {3000, 0, 1};
+  sc.environment.ground = true;
+  sc.environment.ground_depth = 1;
+  sc.environment.ground_color = {a, a, a};
+  sc.environment.hdri = file;
+  look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+  const int spp = 16;
+  const Film f = render(sc, tiny(16, 16, spp, 2));
+
+  // The reference and the uniform estimator's variance, by numerical integration over the
+  // sphere of the map's radiance (as the renderer looks it up).
+  const auto env = make_hdri(std::make_shared<Texture>(file), 1.f, 0.f);
+  double m1 = 0, m2 = 0;  // E[X], E[X^2] of X = (a / pi) L cos+ 4 pi, w uniform on the sphere
+  const int nt = 512, np = 1024;
+  for (int i = 0; i < nt; ++i) {
+    const double z = (i + 0.5) / nt;  // the upper hemisphere (X = 0 below)
+    const double r = std::sqrt(1 - z * z);
+    for (int j = 0; j < np; ++j) {
+      const double phi = 2 * kPiD * (j + 0.5) / np;
+      const Vec3f w{float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)};
+      const double x = a / kPiD * env->eval_escaped(w).x * z * 4 * kPiD;
+      const double dw = (1.0 / nt) * (2 * kPiD / np) / (4 * kPiD);  // probability of the cell
+      m1 += x * dw;
+      m2 += x * x * dw;
+    }
+  }
+  const double var_uniform = m2 - m1 * m1;
+  // Uniform sampling at a high sample count, in the test.
+  Sampler s(99, 0, 0, 0);
+  double mu = 0;
+  const int nu = 1000000;
+  for (int i = 0; i < nu; ++i) {
+    const Vec2f u = s.get2d();
+    const float z = 1.f - 2.f * u.x, r = std::sqrt(std::max(0.f, 1.f - z * z));
+    const Vec3f w{r * std::cos(2 * kPi * u.y), r * std::sin(2 * kPi * u.y), z};
+    mu += a / kPiD * env->eval_escaped(w).x * std::max(0.f, z) * 4 * kPiD;
+  }
+  mu /= nu;
+  double mean = 0, var = 0;
+  for (const Rgb& p : f.beauty) mean += p.x;
+  mean /= double(f.beauty.size());
+  for (const Rgb& p : f.beauty) var += (p.x - mean) * (p.x - mean);
+  var /= double(f.beauty.size() - 1);
+  const double var_render = var * spp;  // per camera sample (a pixel is the mean of spp)
+  const double se_uniform = std::sqrt(var_uniform / nu);
+  const double se_render = std::sqrt(var / double(f.beauty.size()));
+  EXPECT_NEAR(mu, m1, 4 * se_uniform);
+  EXPECT_NEAR(mean, mu, 4 * std::sqrt(se_uniform * se_uniform + se_render * se_render))
+      << "renderer " << mean << ", uniform " << mu << ", reference " << m1;
+  EXPECT_NEAR(mean, m1, 0.01 * m1);
+  std::printf(
+      "HDRI through the renderer: mean %.5f (reference %.5f, uniform %.5f); variance "
+      "per sample %.4g, uniform %.4g: %.1fx lower\n",
+      mean, m1, mu, var_render, var_uniform, var_uniform / var_render);
+  EXPECT_GE(var_uniform / var_render, 10.0)
+      << "variance per sample: uniform " << var_uniform << ", renderer " << var_render;
+}
+
+}  // namespace
+}  // namespace wc

@@ -1,0 +1,70 @@
+// The render module's public header (docs/rendering.md): render one frame of a scene into an
+// in-memory film (tests, benchmarks, other verbs), or a range of frames into image files
+// (`watercast render`).
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "author/scene.h"
+#include "core/frame_range.h"
+#include "render/film.h"
+#include "render/integrator.h"
+#include "render/render_settings.h"
+
+namespace wc {
+
+// Renders the frames of one scene, authoring each frame in process with SurfaceAuthor (the
+// same code path as `author`: bit-identical meshes), or reading a folder `author` wrote.
+// Frames must be asked in increasing order (objects are advected from the scene's first frame).
+class FrameRenderer {
+ public:
+  // settings: read_render_settings(scene) with any overrides. from_dir: a folder written by
+  // `watercast author` for this scene (empty: author in process). Throws wc::Error on bad
+  // input (models, HDRI, style).
+  FrameRenderer(const Scene& scene, const RenderSettings& settings,
+                const std::filesystem::path& from_dir = {});
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Authors (or reads) frame t and renders it into `film`; progress bar titled `title` on a
+  // terminal (empty: none).
+  RenderStats render(int t, Film& film, const std::string& title = "");
+  const RenderSettings& settings() const;
+  // A hash of everything the images depend on but the frame number (settings, the scene
+  // file's bytes, its patches, models, HDRI, the program).
+  const std::string& settings_hash() const;
+  double last_frame_overhead_seconds() const;  // authoring + BVH update of the last frame
+  bool display_referred() const;               // the style's (film.h OutputOptions)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct RenderJob {
+  std::string pattern;  // -o IMAGE_PATTERN (#### for the frame number)
+  std::optional<FrameRange> frames;
+  bool resume = false;
+  std::filesystem::path from_dir;
+};
+
+struct RenderRunResult {
+  FrameRange frames;
+  int rendered = 0, skipped = 0;
+  double seconds = 0;
+};
+
+// `watercast render`: every frame of the job, each image written atomically; with resume,
+// frames whose file exists with the same settings hash are skipped. Prints one line per frame
+// on stdout unless quiet (wc::Progress::quiet()).
+// Removes the hidden temporaries a killed run left beside `target` (AtomicFile's
+// ".<stem>.tmp-*<ext>").
+void remove_stale_temporaries(const std::filesystem::path& target);
+
+RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
+                             const RenderJob& job);
+
+}  // namespace wc

@@ -1,0 +1,255 @@
+// The render frame loop (see render.h): in-process authoring (SurfaceAuthor, as `author`
+// does) or a folder `author` wrote, the frame's World update, the tile loop, atomic images.
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+#include "author/author_run.h"
+#include "author/objects.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/patch_source.h"
+#include "core/progress.h"
+#include "core/resume_dir.h"
+#include "render/authored_input.h"
+#include "render/camera.h"
+#include "render/device.h"
+#include "render/geometry.h"
+#include "render/lights.h"
+#include "render/render.h"
+#include "render/scene_set.h"
+
+namespace wc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The lowest point of the water at rest (its placed base), where the bed's depth counts from.
+double rest_min_z(const Scene& scene, const BaseGrid& base) {
+  const Placement& pl = scene.surface.shape.placement;
+  const Mat3 R = pl.rotation();
+  double z = INFINITY;
+  for (const Vec3d& p : base.point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
+  return std::isfinite(z) ? z : pl.position.z;
+}
+
+std::string hash_settings(const Scene& scene, const RenderSettings& rs, const fs::path& from) {
+  Json patches = Json::object();
+  for (const auto& [name, src] : scene.sources)
+    if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
+      patches[name] = text_hash(patch_info_to_json(disk->info()).dump());
+  Json files = Json::array();
+  std::error_code ec;
+  auto add = [&](const fs::path& f) {
+    if (!f.empty() && fs::is_regular_file(f, ec)) files.push_back(file_hash(f));
+  };
+  add(scene.file);
+  for (const ObjectSpec& o : scene.objects) add(o.model);
+  for (const SetItem& s : read_scene_set(scene)) {
+    add(s.model);
+    if (s.material) add(s.material->texture);
+  }
+  add(scene.environment.hdri);
+  Json key = {{"render", render_settings_json(rs)},
+              {"files", files},
+              {"patches", patches},
+              {"program", program_identity()}};
+  if (!from.empty()) key["from"] = file_hash(from / "author.json");
+  return text_hash(key.dump());
+}
+
+}  // namespace
+
+struct FrameRenderer::Impl {
+  const Scene& scene;
+  RenderSettings rs;
+  fs::path from;
+  EmbreeDevice device;
+  BaseGrid base;
+  std::unique_ptr<SurfaceAuthor> author;
+  std::unique_ptr<ObjectSimulator> sim;
+  std::unique_ptr<AuthoredInput> input;  // --from DIR
+  std::unique_ptr<World> world;
+  std::unique_ptr<LightSet> lights;
+  std::unique_ptr<Camera> camera;
+  std::unique_ptr<Style> style;
+  std::unique_ptr<DirectLight> direct;
+  WaterOptics water;
+  int next = 1;
+  std::vector<ObjectPose> poses, previous;
+  Field foam;
+  std::string hash;
+  double overhead = 0;
+
+  Impl(const Scene& s, const RenderSettings& settings, const fs::path& from_dir)
+      : scene(s), rs(settings), from(from_dir) {
+    check_resolution(rs.width, rs.height, s.file.string() + ": render.resolution", false);
+    style = make_style(rs.style);
+    const PatchSource& src = *s.surface.source;
+    base = make_base_grid(s.surface.base, src.width(), src.height(),
+                          s.file.string() + ": surface.base");
+    if (from.empty()) {
+      author = std::make_unique<SurfaceAuthor>(s);
+      sim = std::make_unique<ObjectSimulator>(s.objects, author->base(), s.surface.shape,
+                                              s.file.string() + ": objects");
+    } else {
+      input = std::make_unique<AuthoredInput>(from, s);
+    }
+    world = std::make_unique<World>(device, s, rs, rest_min_z(s, base));
+    lights = std::make_unique<LightSet>(s);
+    camera = std::make_unique<Camera>(s.camera, rs.width, rs.height);
+    const EnvironmentSettings& e = s.environment;
+    water.sigma_a = Rgb(e.water_absorption);
+    water.deep_colour = Rgb(e.water_color);
+    water.ior = float(e.water_ior);
+    water.ambient =
+        downwelling_radiance(*lights, Vec3f(s.surface.shape.placement.position) + Vec3f(0, 0, 1));
+    direct = make_direct_light(rs.caustics, *world, *lights, water);
+    next = s.frames.first;
+    hash = hash_settings(s, rs, from);
+  }
+
+  // Authors frames up to t (objects advect through every frame from the scene's first).
+  void author_to(int t) {
+    if (t < next) throw Error("internal: FrameRenderer frames must increase");
+    const bool objects = sim->size() > 0;
+    // As `author` does: floating objects sit on the subdivided mesh (author_run.cpp).
+    const bool on_mesh = objects && sim->has_floating();
+    if (!objects) next = t;
+    for (int k = next; k <= t; ++k) {
+      const PatchFrame& f = author->load(k);
+      if (objects) sim->update_bend(f.u, f.v);
+      const bool pose = objects && k >= t - 1;  // this frame's and the previous frame's poses
+      author->build(k == t || (on_mesh && pose));
+      if (pose) {
+        previous = std::move(poses);
+        poses =
+            on_mesh ? sim->poses(author->shaped(), author->mesh()) : sim->poses(author->shaped());
+      }
+      if (objects) sim->advance(f.u, f.v);
+    }
+    next = t + 1;
+    if (previous.size() != poses.size() || t == scene.frames.first) previous = poses;
+    foam = author->foam_map();
+  }
+};
+
+FrameRenderer::FrameRenderer(const Scene& scene, const RenderSettings& settings,
+                             const fs::path& from_dir)
+    : impl_(std::make_unique<Impl>(scene, settings, from_dir)) {}
+
+FrameRenderer::~FrameRenderer() = default;
+
+const RenderSettings& FrameRenderer::settings() const {
+  return impl_->rs;
+}
+const std::string& FrameRenderer::settings_hash() const {
+  return impl_->hash;
+}
+double FrameRenderer::last_frame_overhead_seconds() const {
+  return impl_->overhead;
+}
+bool FrameRenderer::display_referred() const {
+  return impl_->style->display_referred();
+}
+
+RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
+  Impl& m = *impl_;
+  if (!m.scene.frames.contains(t))
+    throw Error("frame " + std::to_string(t) + " is outside the scene's frames");
+  const Stopwatch sw;
+  SurfaceFrame sf;
+  sf.closed_around = m.base.wrap_x;
+  if (m.author) {
+    m.author_to(t);
+    sf.mesh = &m.author->mesh();
+  } else {
+    m.input->load(t);
+    sf.mesh = &m.input->mesh();
+    m.foam = m.input->foam();
+    m.poses = m.input->poses(t);
+    m.previous =
+        t > m.scene.frames.first && m.input->has_frame(t - 1) ? m.input->poses(t - 1) : m.poses;
+  }
+  sf.foam_map = &m.foam;
+  m.world->update({sf}, m.poses, m.previous);
+  m.overhead = sw.seconds();
+  const FrameView view{*m.world,  *m.lights, *m.camera,   m.rs, *m.style,
+                       *m.direct, m.water,   m.scene.fps, t};
+  return render_tiles(view, film, title);
+}
+
+RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
+                             const RenderJob& job) {
+  const Stopwatch total;
+  const FrameRange range = job.frames.value_or(scene.frames);
+  if (range.first < scene.frames.first || range.last > scene.frames.last)
+    throw UsageError("--frames: " + std::to_string(range.first) + "-" + std::to_string(range.last) +
+                     " is outside the scene's frames " + std::to_string(scene.frames.first) + "-" +
+                     std::to_string(scene.frames.last));
+  if (job.pattern.empty()) throw UsageError("-o: expected an image path");
+  if (!has_frame_pattern(job.pattern) && range.count() > 1)
+    throw UsageError("-o " + job.pattern + ": several frames need #### in the name");
+  if (!film_extension_ok(job.pattern))
+    throw UsageError("-o " + job.pattern + ": unknown image type (.exr, .png, .tif, .jpg)");
+  for (int t = range.first; t <= range.last; ++t) {
+    const fs::path target = expand_frame_pattern(job.pattern, t);
+    check_writable_parent(target);
+    remove_stale_temporaries(target);
+  }
+  FrameRenderer fr(scene, settings, job.from_dir);
+  const RenderSettings& rs = fr.settings();
+  RenderRunResult r;
+  r.frames = range;
+  for (int t = range.first; t <= range.last; ++t) {
+    const fs::path target = expand_frame_pattern(job.pattern, t);
+    if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
+      ++r.skipped;
+      if (!Progress::quiet()) std::printf("frame %d: complete (%s), skipped\n", t, target.c_str());
+      continue;
+    }
+    Film film;
+    const RenderStats st = fr.render(t, film, "frame " + std::to_string(t));
+    film.metadata["watercast:settings"] = fr.settings_hash();
+    film.metadata["watercast:frame"] = std::to_string(t);
+    film.metadata["Software"] = "watercast render";
+    OutputOptions out;
+    out.exposure = rs.exposure;
+    out.view = rs.view_transform;
+    out.exr_half = rs.exr_half;
+    out.display_referred = fr.display_referred();
+    out.dither_seed = rs.seed * 1000003ull + std::uint64_t(t);
+    write_film(film, target, out);
+    ++r.rendered;
+    if (!Progress::quiet())
+      std::printf("frame %d: %.2f s, %d spp, %.2f Mrays/s, %s\n", t,
+                  st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second(),
+                  target.c_str());
+    std::fflush(stdout);
+  }
+  r.seconds = total.seconds();
+  return r;
+}
+
+}  // namespace wc
+
+namespace wc {
+
+void remove_stale_temporaries(const fs::path& target) {
+  fs::path parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  const std::string prefix = "." + target.stem().string() + ".tmp-";
+  const std::string ext = target.extension().string();
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.rfind(prefix, 0) == 0 && n.size() >= ext.size() &&
+        n.compare(n.size() - ext.size(), ext.size(), ext) == 0)
+      stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+}  // namespace wc

@@ -1,0 +1,53 @@
+// The scene's `render` section, checked by render/ against its own table of keys
+// (docs/rendering.md "Scene keys"): the Scene keeps it as JSON (wc::Scene::render), this reads
+// it. Errors name the file and the field: "scenes/a.json: render.style: unknown style 'x' (...)".
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "core/json_io.h"
+
+namespace wc {
+
+struct Scene;
+
+enum class Caustics { Off, Path, Manifold };
+enum class ViewTransform { Standard, Filmic };
+enum class PixelFilter { Box, Gaussian, BlackmanHarris };
+
+inline constexpr int kMaxResolution = 16384;  // per side
+inline constexpr double kMaxPixels = 64.0 * 1024 * 1024;
+
+struct RenderSettings {
+  int width = 960, height = 540;
+  int spp = 16;
+  std::string style = "photoreal";
+  int max_depth = 8;
+  int rr_depth = 3;  // Russian roulette from this bounce on
+  std::uint64_t seed = 0;
+  double exposure = 0.0;  // stops
+  double shutter = 0.5;   // fraction of a frame, centred on the frame's time
+  Caustics caustics = Caustics::Off;
+  bool exr_half = false;
+  ViewTransform view_transform = ViewTransform::Standard;
+  PixelFilter filter = PixelFilter::BlackmanHarris;
+  double filter_radius = 1.5;  // pixels (box: 0.5)
+  int tile = 16;               // tile side in pixels
+};
+
+// The settings of `scene` (its render section over the defaults). Throws wc::Error naming
+// "<file>: render.<key>".
+RenderSettings read_render_settings(const Scene& scene);
+RenderSettings read_render_settings(const Json& render, const std::string& file);
+// Checks a resolution (from the scene or --resolution); throws UsageError-free wc::Error
+// with `what` as the field.
+void check_resolution(int w, int h, const std::string& what, bool usage);
+
+const char* caustics_name(Caustics c);
+const char* view_transform_name(ViewTransform v);
+const char* filter_name(PixelFilter f);
+
+// Every setting that changes pixels, as JSON (for the settings hash).
+Json render_settings_json(const RenderSettings& s);
+
+}  // namespace wc

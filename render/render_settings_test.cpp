@@ -1,0 +1,110 @@
+// render/render_settings.cpp and the style table: the render section's keys are render/'s,
+// checked with errors naming the file and field; the style names come from styles.cpp.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "render/render_settings.h"
+#include "render/style.h"
+
+namespace wc {
+namespace {
+
+std::string error_of(const Json& j) {
+  try {
+    read_render_settings(j, "s.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RenderSettings, DefaultsWhenAbsent) {
+  const RenderSettings r = read_render_settings(Json(), "s.json");
+  EXPECT_EQ(r.width, 960);
+  EXPECT_EQ(r.height, 540);
+  EXPECT_EQ(r.spp, 16);
+  EXPECT_EQ(r.style, "photoreal");
+  EXPECT_DOUBLE_EQ(r.shutter, 0.5);
+  EXPECT_EQ(r.caustics, Caustics::Off);
+  EXPECT_EQ(r.view_transform, ViewTransform::Standard);
+}
+
+TEST(RenderSettings, ReadsEveryKey) {
+  const Json j = Json::parse(R"({"resolution": [64, 36], "spp": 4, "style": "clay",
+    "max_depth": 3, "seed": 9, "exposure": -1.5, "shutter": 0.25, "caustics": "path",
+    "exr_half": true, "view_transform": "filmic", "filter": "gaussian", "filter_radius": 2})");
+  const RenderSettings r = read_render_settings(j, "s.json");
+  EXPECT_EQ(r.width, 64);
+  EXPECT_EQ(r.height, 36);
+  EXPECT_EQ(r.spp, 4);
+  EXPECT_EQ(r.style, "clay");
+  EXPECT_EQ(r.max_depth, 3);
+  EXPECT_EQ(r.seed, 9u);
+  EXPECT_DOUBLE_EQ(r.exposure, -1.5);
+  EXPECT_DOUBLE_EQ(r.shutter, 0.25);
+  EXPECT_EQ(r.caustics, Caustics::Path);
+  EXPECT_TRUE(r.exr_half);
+  EXPECT_EQ(r.view_transform, ViewTransform::Filmic);
+  EXPECT_EQ(r.filter, PixelFilter::Gaussian);
+  EXPECT_DOUBLE_EQ(r.filter_radius, 2.0);
+}
+
+TEST(RenderSettings, ErrorsNameFileAndField) {
+  EXPECT_EQ(error_of(Json::parse(R"({"style": "oil"})")),
+            "s.json: render.style: unknown style 'oil' (" + style_names() + ")");
+  for (const char* s : {"photoreal", "clay", "toon", "normals", "height", "velocity", "wireframe"})
+    EXPECT_TRUE(style_known(s)) << s;  // every style docs/interfaces.md promises
+  EXPECT_NE(error_of(Json::parse(R"({"caustics": "manifold"})"))
+                .find("render.caustics: 'manifold' is not implemented yet"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"caustics": "some"})"))
+                .find("render.caustics: unknown value 'some' (off, path, manifold)"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"resolution": [0, 10]})")).find("render.resolution[0]"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"resolution": [320]})"))
+                .find("render.resolution: expected [width, height]"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"spp": 0})")).find("render.spp"), std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"shutter": 2})")).find("render.shutter"), std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"sharpness": 2})")).find("render.sharpness: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"view_transform": "agx"})")).find("render.view_transform"),
+            std::string::npos);
+}
+
+TEST(RenderSettings, ResolutionLimits) {
+  EXPECT_NO_THROW(check_resolution(64, 36, "--resolution", true));
+  EXPECT_THROW(check_resolution(0, 36, "--resolution", true), UsageError);
+  EXPECT_THROW(check_resolution(20000, 36, "--resolution", true), UsageError);
+  EXPECT_THROW(check_resolution(16000, 16000, "x", false), Error);
+}
+
+TEST(Styles, TableHasEachNameOnceAndMakesThem) {
+  const auto& t = style_table();
+  ASSERT_GE(t.size(), 3u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = i + 1; j < t.size(); ++j) EXPECT_STRNE(t[i].name, t[j].name);
+    EXPECT_TRUE(style_known(t[i].name));
+    EXPECT_FALSE(style_planned(t[i].name));
+    EXPECT_NE(make_style(t[i].name), nullptr);
+  }
+  EXPECT_EQ(make_style("photoreal")->kind(), StyleKind::PathTraced);
+  EXPECT_EQ(make_style("clay")->kind(), StyleKind::PathTraced);
+  EXPECT_EQ(make_style("normals")->kind(), StyleKind::PrimaryHit);
+  EXPECT_TRUE(make_style("normals")->display_referred());
+  EXPECT_THROW(make_style("oil"), Error);
+  for (const char* planned : {"toon", "height", "velocity", "wireframe"})
+    if (!style_known(planned)) {
+      EXPECT_TRUE(style_planned(planned));
+      try {
+        make_style(planned);
+        ADD_FAILURE() << planned << " made";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
+      }
+    }
+}
+
+}  // namespace
+}  // namespace wc

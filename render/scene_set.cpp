@@ -1,0 +1,63 @@
+// The scene's `set` section (see scene_set.h).
+#include "render/scene_set.h"
+
+#include <system_error>
+
+#include "author/scene.h"
+#include "core/json_io.h"
+
+namespace wc {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Vec3d vec3(const JsonView& v, double lo, double hi) {
+  if (v.size() != 3) v.fail("expected three numbers");
+  return {v.at(std::size_t(0)).number(lo, hi), v.at(std::size_t(1)).number(lo, hi),
+          v.at(std::size_t(2)).number(lo, hi)};
+}
+
+Rgb rgb(const JsonView& v) {
+  return Rgb(vec3(v, 0, 1));
+}
+
+fs::path existing(const JsonView& v, const fs::path& dir) {
+  const fs::path p = dir / v.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) v.fail("no such file " + p.string());
+  return fs::absolute(p, ec).lexically_normal();
+}
+
+}  // namespace
+
+std::vector<SetItem> read_scene_set(const Scene& scene) {
+  std::vector<SetItem> out;
+  if (scene.set.is_null()) return out;
+  const JsonView set(scene.set, scene.file.string(), "set");
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const JsonView v = set.at(k);
+    v.expect_object();
+    v.allow_keys({"model", "material", "position", "rotation", "scale"});
+    SetItem it;
+    it.model = existing(v.at("model"), scene.dir);
+    if (v.has("position")) it.position = vec3(v.at("position"), -1e6, 1e6);
+    if (v.has("rotation")) it.rotation_deg = vec3(v.at("rotation"), -360, 360);
+    if (v.has("scale")) it.scale = v.at("scale").number(1e-6, 1e6);
+    if (v.has("material")) {
+      const JsonView m = v.at("material");
+      m.expect_object();
+      m.allow_keys({"color", "specular", "roughness", "texture"});
+      SetMaterial sm;
+      if (m.has("color")) sm.color = rgb(m.at("color"));
+      if (m.has("specular")) sm.specular = rgb(m.at("specular"));
+      if (m.has("roughness")) sm.roughness = float(m.at("roughness").number(0.01, 1));
+      if (m.has("texture")) sm.texture = existing(m.at("texture"), scene.dir);
+      it.material = sm;
+    }
+    out.push_back(std::move(it));
+  }
+  return out;
+}
+
+}  // namespace wc

@@ -1,0 +1,64 @@
+// THE table of styles (render/style.h): one line per style. Adding a style: write
+// style_NAME.cpp with make_style_NAME(), declare it and add its line here.
+#include <algorithm>
+
+#include "core/error.h"
+#include "render/style.h"
+
+namespace wc {
+
+std::unique_ptr<Style> make_style_photoreal();
+std::unique_ptr<Style> make_style_clay();
+std::unique_ptr<Style> make_style_normals();
+std::unique_ptr<Style> make_style_toon();
+std::unique_ptr<Style> make_style_height();
+std::unique_ptr<Style> make_style_velocity();
+std::unique_ptr<Style> make_style_wireframe();
+
+const std::vector<StyleEntry>& style_table() {
+  static const std::vector<StyleEntry> table = {
+      {"photoreal", "path traced water, foam, set and objects under the scene's lights",
+       make_style_photoreal},
+      {"clay", "every surface grey Lambertian under the same lights (the lighting check)",
+       make_style_clay},
+      {"normals", "world shading normal of the first hit as colour, 0.5 (n + 1)",
+       make_style_normals},
+      {"toon", "cel shading: 3 bands of the key light, flat colours, ink outlines",
+       make_style_toon},
+      {"height", "water height above rest through the viridis ramp (range printed)",
+       make_style_height},
+      {"velocity", "water velocity through the Middlebury colour wheel (radius printed)",
+       make_style_velocity},
+      {"wireframe", "clay-shaded surface with the water mesh's triangle edges as lines",
+       make_style_wireframe},
+  };
+  return table;
+}
+
+// Styles docs/interfaces.md promises whose files are still to be written.
+bool style_planned(const std::string& name) {
+  // Empty now: every style docs/interfaces.md names is in the table.
+  static const std::vector<std::string> planned;
+  return !style_known(name) && std::find(planned.begin(), planned.end(), name) != planned.end();
+}
+
+std::string style_names() {
+  std::string s;
+  for (const StyleEntry& e : style_table()) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
+
+bool style_known(const std::string& name) {
+  const auto& t = style_table();
+  return std::any_of(t.begin(), t.end(), [&](const StyleEntry& e) { return name == e.name; });
+}
+
+std::unique_ptr<Style> make_style(const std::string& name) {
+  for (const StyleEntry& e : style_table())
+    if (name == e.name) return e.make();
+  if (style_planned(name))
+    throw Error("style '" + name + "' is not implemented yet (" + style_names() + ")");
+  throw Error("unknown style '" + name + "' (" + style_names() + ")");
+}
+
+}  // namespace wc

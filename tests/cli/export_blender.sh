@@ -1,0 +1,50 @@
+# watercast export --to blender (docs/export.md "Blender"): `blender -b --python DIR/load.py`
+# builds the scene; the water's vertex count and the frame range are the export's; changing
+# frames moves the vertices (and the velocity attribute) to the positions `watercast author`
+# writes for that frame (its PLY, to float precision); Cycles renders a frame headless at
+# 4 spp; with motion blur on the frame differs from the sharp one, smeared along the flow
+# (the image's gradient drops more along x, the flow's direction on screen, than along y);
+# the scene saves as a .blend.
+. "$(dirname "$0")/lib.bash"
+. "$(dirname "$0")/author_lib.bash"
+. "$(dirname "$0")/export_lib.bash"
+need_tool blender "Blender 3.4 (Debian)"
+need_tool oiiotool "openimageio-tools"
+make_real_scene "$T/s" 3
+# A fast flow (6 px a frame along x) so that the motion blur is several pixels long.
+sed -i 's/"global_flow": \[0.5, 0\]/"global_flow": [6, 0]/' "$T/s/scene.json"
+
+"$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" >/dev/null 2>"$T/err" &&
+  ok "export --to blender" || { bad "export: $(cat "$T/err")"; finish; }
+for f in load.py blender.json topology.bin water.0001.bin water.0003.bin foam.0002.png; do
+  [ -f "$T/bl/$f" ] && ok "$f" || bad "$f missing"
+done
+"$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
+
+timeout 600 blender -b --factory-startup --python "$T/bl/load.py" --python "$SOURCE_DIR/tests/cli/export_blender_check.py" \
+  -- "$T/au" 2,3,1 "$T/img" >"$T/blender.log" 2>&1
+grep -q WATERCAST_DONE "$T/blender.log" && ok "Blender loaded, changed frames, rendered" ||
+  { bad "blender: $(grep -v '^$' "$T/blender.log" | tail -15)"; finish; }
+got=$(awk '/^WATERCAST_VERTICES/ {print $2, $4, $5}' "$T/blender.log")
+[ "$got" = "$((95 * 63)) 1 3" ] && ok "Blender: water of $((95 * 63)) vertices, frames 1-3" || bad "Blender reports '$got'"
+while read -r _ f _ pe _ ve _ mv _ s; do
+  awk -v p="$pe" -v v="$ve" 'BEGIN {exit !(p <= 1e-6 && v <= 1e-5)}' &&
+    ok "frame $f: vertices at the authored positions (max error $pe), velocity ($ve), frame change $s s" ||
+    bad "frame $f: position error $pe, velocity error $ve"
+  [ "$f" = 2 ] || awk -v m="$mv" 'BEGIN {exit !(m > 1e-3)}' && true || bad "frame $f: vertices did not move ($mv)"
+done < <(grep '^WATERCAST_FRAME' "$T/blender.log")
+for k in sharp blur mask; do
+  oiiotool --info "$T/img_$k.png" 2>/dev/null | grep -q "96 x   64" && ok "Cycles rendered img_$k.png" || bad "no render $k"
+done
+read -r _ _ diff _ gx0 gx1 _ gy0 gy1 < <(grep '^WATERCAST_BLUR' "$T/blender.log")
+awk -v d="$diff" 'BEGIN {exit !(d > 0.002)}' && ok "motion blur changes the frame (mean |difference| $diff)" ||
+  bad "motion blur: mean difference $diff"
+awk -v a0="$gx0" -v a1="$gx1" -v b0="$gy0" -v b1="$gy1" 'BEGIN {exit !((a0 - a1) / a0 > (b0 - b1) / b0 + 0.02)}' &&
+  ok "blurred along the flow: gradient along x $gx0 -> $gx1, along y $gy0 -> $gy1" ||
+  bad "not blurred along the flow: x $gx0 -> $gx1, y $gy0 -> $gy1"
+
+# Saved as a .blend.
+timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --save "$T/scene.blend" >"$T/save.log" 2>&1
+[ -s "$T/scene.blend" ] && ok "saved as scene.blend" || bad "save: $(tail -5 "$T/save.log")"
+no_leftovers "$T"
+finish

@@ -2,7 +2,7 @@
 # headless), one mesh2 include per frame with the authored vertex count, the duck's model
 # and transforms; POV-Ray itself renders two frames headless (exit 0, two images of the
 # scene's size); export.pov_surface "height_field" renders too; POV-Ray's parse times of
-# both are printed.
+# both are printed; the water mattes of both and of watercast's own render coincide.
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/export_lib.bash"
@@ -51,20 +51,35 @@ render_pov "$T/hf" "$T/hf.log" && [ "$(ls "$T/hf" | grep -c '^render_[0-9]*\.png
 echo "POV-Ray height_field (frame 2): $(grep -m1 "Parse Time" "$T/hf.log")"
 
 # The two surfaces are the same water: their mattes (Declare=Mask=1, +UA: alpha 1 on the
-# water only) cover the same pixels.
-mask_overlap() {  # A.png B.png: intersection / union of the pixels whose alpha > 0.5
-  oiiotool "$1" --ch A --thresh 0.5 -o "$T/ma.png" >/dev/null 2>&1
-  oiiotool "$2" --ch A --thresh 0.5 -o "$T/mb.png" >/dev/null 2>&1
+# water only) cover the same pixels, and the pixels where watercast's own render of the scene
+# (--style normals, no ground: Z < 1e9 where a ray hits) sees the water or the duck on it
+# (0.9: its 1-spp jittered edge pixels differ from POV-Ray's pixel centres).
+binary_mask() {  # IN CH OUT: 1 where alpha CH=A of IN > 0.5 (CH=Z: where Z < 1e9), else 0
+  # (oiiotool has no threshold: the scaled difference clamped to [0, 1] is 0 or 1)
+  case $2 in
+    A) oiiotool "$1" --ch A --subc 0.5 --mulc 1e6 --clamp:min=0:max=1 -o "$3" >/dev/null 2>&1 ;;
+    Z) oiiotool "$1" --ch Z --mulc -1 --addc 1e9 --clamp:min=0:max=1 -o "$3" >/dev/null 2>&1 ;;
+  esac
+}
+mask_overlap() {  # A.png B.png (binary masks): "intersection/union union": 0 0 on an error
   local i u
-  i=$(oiiotool "$T/ma.png" "$T/mb.png" --mul --printstats 2>&1 | awk '/Stats Avg/ {print $3; exit}')
-  u=$(oiiotool "$T/ma.png" "$T/mb.png" --max --printstats 2>&1 | awk '/Stats Avg/ {print $3; exit}')
-  awk -v i="$i" -v u="$u" 'BEGIN {printf "%.3f", (u > 0 ? i / u : 0)}'
+  i=$(oiiotool "$1" "$2" --mul --printstats 2>&1 | awk '/Stats Avg/ {print $3; exit}')
+  u=$(oiiotool "$1" "$2" --max --printstats 2>&1 | awk '/Stats Avg/ {print $3; exit}')
+  awk -v i="$i" -v u="$u" 'BEGIN {printf "%.3f %.3f", (u + 0 > 0 ? i / u : 0), u + 0}'
+}
+check_overlap() {  # WHAT A.png B.png MIN: overlap >= MIN on masks covering 2%..90% of the image
+  local r
+  r=$(mask_overlap "$2" "$3")
+  awk -v r="$r" -v m="$4" 'BEGIN {split(r, a, " "); exit !(a[1] >= m && a[2] > 0.02 && a[2] < 0.9)}' &&
+    ok "$1 cover the same pixels (overlap, coverage: $r)" || bad "$1: overlap, coverage $r"
 }
 for d in pov hf; do
   (cd "$T/$d" && timeout 300 povray scene.ini -D +W96 +H64 +UA +SF2 +EF2 +Omask Declare=Mask=1 >/dev/null 2>&1)
+  binary_mask "$T/$d/mask2.png" A "$T/$d/m.png" || bad "no mask from $T/$d/mask2.png"
 done
-ov=$(mask_overlap "$T/pov/mask2.png" "$T/hf/mask2.png")
-awk -v o="$ov" 'BEGIN {exit !(o >= 0.95)}' && ok "mesh2 and height_field cover the same pixels (overlap $ov)" ||
-  bad "mesh2 vs height_field mask overlap $ov"
+check_overlap "mesh2 and height_field" "$T/pov/m.png" "$T/hf/m.png" 0.95
+"$WATERCAST" --quiet render "$T/s/scene.json" -o "$T/n.####.exr" --frames 2-2 --style normals --spp 1 \
+  >/dev/null 2>"$T/err" && binary_mask "$T/n.0002.exr" Z "$T/n.png" || bad "watercast render: $(cat "$T/err")"
+check_overlap "POV-Ray's mesh2 and watercast's render" "$T/pov/m.png" "$T/n.png" 0.9
 no_leftovers "$T"
 finish

@@ -33,13 +33,19 @@ def frame_file(t):
     return os.path.join(HERE, "water.%04d.bin" % t)
 
 
-def load_frame(mesh, t):
-    t = min(max(t, M["frames"][0]), M["frames"][1])
+def load_frame(mesh, time):
+    """The water at `time` (frames; fractional where Cycles' motion blur evaluates subframes):
+    the nearest exported frame moved along its velocities by the time between, so a whole
+    frame is exactly the exported one."""
+    t = min(max(int(math.floor(time + 0.5)), M["frames"][0]), M["frames"][1])
     data = np.fromfile(frame_file(t), dtype="<f4")
     if data.size != 6 * N:
         raise RuntimeError("%s: expected %d floats" % (frame_file(t), 6 * N))
-    mesh.vertices.foreach_set("co", data[: 3 * N])
-    mesh.attributes["velocity"].data.foreach_set("vector", data[3 * N :])
+    co, vel = data[: 3 * N], data[3 * N :]
+    if time != t:
+        co = co + vel * np.float32((time - t) / M["fps"])
+    mesh.vertices.foreach_set("co", co)
+    mesh.attributes["velocity"].data.foreach_set("vector", vel)
     mesh.update()
 
 
@@ -47,7 +53,7 @@ def load_frame(mesh, t):
 def watercast_frame_change(scene, depsgraph=None):
     mesh = bpy.data.meshes.get("Water")
     if mesh is not None and len(mesh.vertices) == N:
-        load_frame(mesh, scene.frame_current)
+        load_frame(mesh, scene.frame_current + scene.frame_subframe)
 
 
 def build_water(scene):
@@ -155,7 +161,7 @@ def build_lights(scene):
         scene.collection.objects.link(obj)
 
 
-def build_world(scene):
+def build_world(scene, water_centre):
     env = M["environment"]
     world = bpy.data.worlds.new("Sky")
     world.use_nodes = True
@@ -168,8 +174,40 @@ def build_world(scene):
     ramp.color_ramp.elements[1].color = tuple(env["sky_zenith"]) + (1,)
     nt.links.new(coord.outputs["Generated"], sep.inputs["Vector"])
     nt.links.new(sep.outputs["Z"], ramp.inputs["Fac"])
-    nt.links.new(ramp.outputs["Color"], bg.inputs["Color"])
+    color = ramp.outputs["Color"]
+    if not env["ground"]:
+        # No ground: the water is a half-space (docs/rendering.md), so a ray that escapes from
+        # inside it (an odd number of transmissions: it refracted down and not back up) sees
+        # the sky attenuated to 0 plus the deep water's in-scattering, water_color times the
+        # lights' downwelling irradiance / pi. Cycles applies no absorption to a ray that
+        # leaves an open mesh's volume for the background, so that is done here.
+        a = downwelling_irradiance(water_centre) / math.pi
+        path = nt.nodes.new("ShaderNodeLightPath")
+        odd = nt.nodes.new("ShaderNodeMath")
+        odd.operation = "MODULO"
+        odd.inputs[1].default_value = 2.0
+        mix = nt.nodes.new("ShaderNodeMixRGB")
+        mix.inputs["Color2"].default_value = tuple(c * a for c in env["water_color"]) + (1,)
+        nt.links.new(path.outputs["Transmission Depth"], odd.inputs[0])
+        nt.links.new(odd.outputs["Value"], mix.inputs["Fac"])
+        nt.links.new(color, mix.inputs["Color1"])
+        color = mix.outputs["Color"]
+    nt.links.new(color, bg.inputs["Color"])
     scene.world = world
+
+
+def downwelling_irradiance(x):
+    """The lights' unoccluded irradiance on an upward-facing point x (W/m^2)."""
+    e = 0.0
+    for l in M["lights"]:
+        if l["type"] == "sun":
+            d = l["direction"]
+            e += l["intensity"] * max(0.0, -d[2] / math.sqrt(sum(c * c for c in d)))
+        else:
+            v = [p - q for p, q in zip(l["position"], x)]
+            r2 = max(sum(c * c for c in v), 1e-12)
+            e += l["intensity"] * max(0.0, v[2] / math.sqrt(r2)) / r2
+    return e
 
 
 def build_ground(scene):
@@ -195,9 +233,10 @@ def import_model(scene, path, name):
         bpy.ops.wm.obj_import(filepath=path, forward_axis="NEGATIVE_Y", up_axis="Z")
     else:
         bpy.ops.import_scene.obj(filepath=path, axis_forward="-Y", axis_up="Z")
+    imported = set(bpy.data.objects) - before  # taken before the root exists
     root = bpy.data.objects.new(name, None)
     scene.collection.objects.link(root)
-    for p in set(bpy.data.objects) - before:
+    for p in imported:
         p.parent = root
     return root
 
@@ -238,10 +277,16 @@ def build():
     scene.cycles.samples = r["spp"]
     scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
     scene.cycles.device = "CPU"
-    build_water(scene)
+    scene.view_settings.view_transform = "Filmic" if r["view_transform"] == "filmic" else "Standard"
+    scene.view_settings.exposure = r["exposure"]
+    scene.render.use_motion_blur = r["shutter"] > 0
+    scene.render.motion_blur_shutter = max(r["shutter"], 0.01)
+    water = build_water(scene)
     build_camera(scene)
     build_lights(scene)
-    build_world(scene)
+    co = np.empty(3 * N, dtype=np.float32)
+    water.data.vertices.foreach_get("co", co)
+    build_world(scene, co.reshape(N, 3).mean(axis=0).tolist())
     build_ground(scene)
     build_set(scene)
     build_objects(scene)

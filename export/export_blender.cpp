@@ -137,7 +137,9 @@ class BlenderExporter : public Exporter {
                     {"render",
                      {{"resolution", Json::array({rs.width, rs.height})},
                       {"spp", rs.spp},
-                      {"shutter", rs.shutter}}},
+                      {"shutter", rs.shutter},
+                      {"exposure", rs.exposure},
+                      {"view_transform", view_transform_name(rs.view_transform)}}},
                     {"objects", objects},
                     {"set", set}};
     write_json_file(ctx.dir / "blender.json", j);

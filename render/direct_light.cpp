@@ -33,8 +33,21 @@ class NextEvent : public DirectLight {
 
   Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
                std::uint64_t& rays) const override {
-    if (lights_.empty()) return {};
-    const LightSample ls = lights_.sample(v.hit.sp.p, u_select, u);
+    // Every light is sampled once (the scenes have a few lights: a sun, the sky, a point or
+    // two). Choosing one light by power instead made a sunlit diffuse plane under a sky
+    // binary-noisy (the sun picked in ~40% of the samples: 13% mean per-pixel difference
+    // between two seeds at 16 spp on the test lake, clay style). The BSDF-sampled rays that
+    // escape are weighted per light the same way (integrator.cpp), so MIS stays unbiased.
+    (void)u_select;
+    Rgb sum{};
+    for (const auto& light : lights_.lights()) sum += estimate_one(*light, v, u, rays);
+    return sum;
+  }
+
+ private:
+  Rgb estimate_one(const Light& light, const ShadingVertex& v, Vec2f u,
+                   std::uint64_t& rays) const {
+    const LightSample ls = light.sample(v.hit.sp.p, u);
     if (!(ls.pdf > 0.f) || is_black(ls.L)) return {};
     const Rgb f = v.bsdf.f(v.wo, ls.wi, v.hit.sp);
     if (is_black(f)) return {};
@@ -48,7 +61,6 @@ class NextEvent : public DirectLight {
     return c;
   }
 
- private:
   // Visibility from the vertex towards the light: 0 behind an opaque surface; through the
   // water's surface ("off") the Fresnel transmittance of light arriving along -wi from outside,
   // and Beer–Lambert over the length inside the water.

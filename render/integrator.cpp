@@ -47,10 +47,15 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!hit.valid) {
       const bool counted = !crossed || view.direct.counts_light_through_water();
       if (counted && !view.lights.empty()) {
-        Rgb le = view.lights.escaped(ray.d);
+        // Each light weighted against the BSDF sample by its own density: NEE samples every
+        // light once (direct_light.cpp).
+        Rgb le{};
+        for (const auto& l : view.lights.lights()) {
+          const Rgb e = l->eval_escaped(ray.d);
+          if (!is_black(e)) le += e * (specular ? 1.f : power_heuristic(last_pdf, l->pdf(ray.d)));
+        }
         if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        const float w = specular ? 1.f : power_heuristic(last_pdf, view.lights.pdf(ray.d));
-        L += mul(beta, le) * w;
+        L += mul(beta, le);
       }
       break;
     }

@@ -7,7 +7,9 @@
 namespace wc {
 
 namespace {
-constexpr float kClayAlbedo = 0.6f;
+// 0.4: under the default sky and a sun of irradiance 3 a level plane reads ~0.5 (0.6 clipped
+// to white with the standard view transform).
+constexpr float kClayAlbedo = 0.4f;
 
 class Clay final : public Style {
  public:

@@ -130,8 +130,12 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
     const PatchFrame& f = sa.load(t);
     sim.update_bend(f.u, f.v);
     if (t >= range.first) {
-      sa.build(!done);
-      const std::vector<ObjectPose> poses = sim.poses(sa.shaped());
+      // As `author` and `render` do: floating objects sit on the written (subdivided) mesh,
+      // so a resumed frame with floating objects is subdivided again (but not written).
+      const bool on_mesh = sim.has_floating();
+      sa.build(!done || on_mesh);
+      const std::vector<ObjectPose> poses =
+          on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped());
       for (const ExporterPtr& e : exporters) e->note_poses(t, poses);
       if (!done) {
         const Field foam_map = sa.foam_map();

@@ -1,22 +1,28 @@
 // watercast farm SCENE.json -o IMAGE_PATTERN [--frames A-B] [--tasks N | --frames-per-task K]
 // [--partition P] [--time LIMIT] [--cpus-per-task C] [--submit] [--wait] (+ render's flags):
 // a Slurm array script rendering the frames in chunks with `render --resume`, submitted and
-// watched on request (docs/farm.md, docs/interfaces.md).
+// watched on request (docs/farm.md, ../shared/docs/interfaces.md). With --export T -o DIR the
+// tasks run `export` instead (apps/farm_export.h). The per-shot cache (author/shot_cache.h) is
+// computed here, before the script is written, and every task reads it.
 #include <cstdio>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <system_error>
 
+#include "apps/farm_export.h"
 #include "apps/farm_slurm.h"
 #include "apps/flag_parse.h"
 #include "apps/verbs.h"
+#include "author/author_run.h"
 #include "author/scene.h"
+#include "author/shot_cache.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/farm_report.h"
 #include "core/farm_script.h"
 #include "core/frame_range.h"
+#include "export/export_run.h"
 #include "render/style.h"
 
 namespace wc::app {
@@ -28,8 +34,16 @@ namespace {
 struct FarmArgs {
   std::string scene, out, frames, tasks, per_task, partition, time, cpus = "1";
   std::string spp, resolution, style, threads, seed;
-  bool submit = false, wait = false;
+  std::string exports;  // --export targets, as export's --to (empty: render)
+  bool submit = false, wait = false, assemble = false;
 };
+
+// -o made absolute, without a trailing '/' (an export's folder).
+fs::path out_path(const FarmArgs& a) {
+  fs::path p = fs::absolute(a.out).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  return p;
+}
 
 bool only(const std::string& s, const std::string& allowed_punct) {
   if (s.empty()) return false;
@@ -72,8 +86,38 @@ std::vector<FarmChunk> chunks_for(const FarmArgs& a, FrameRange r) {
   return split_frames_by_size(r, k);
 }
 
+// An export's settings: the targets; render's flags do not apply.
+std::vector<std::string> export_targets(const FarmArgs& a) {
+  if (a.exports.empty()) {
+    if (a.assemble) throw UsageError("--assemble: needs --export");
+    return {};
+  }
+  for (const auto& [flag, v] : {std::pair{"--spp", &a.spp},
+                                {"--resolution", &a.resolution},
+                                {"--style", &a.style},
+                                {"--seed", &a.seed},
+                                {"--threads", &a.threads}})
+    if (!v->empty()) throw UsageError(std::string(flag) + ": a render setting (not with --export)");
+  if (a.assemble && a.submit)
+    throw UsageError("--assemble: not with --submit (it runs after the job)");
+  try {
+    return parse_export_targets({a.exports});
+  } catch (const UsageError& e) {  // export's message names its --to
+    std::string m = e.what();
+    if (m.rfind("--to", 0) == 0) m = "--export" + m.substr(4);
+    throw UsageError(m);
+  }
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
 FarmJob plan(const FarmArgs& a) {
   if (a.wait && !a.submit) throw UsageError("--wait: needs --submit");
+  const std::vector<std::string> targets = export_targets(a);
   if (!a.partition.empty() && !only(a.partition, "_.,-"))
     throw UsageError("--partition '" + a.partition + "': not a partition name");
   if (!a.time.empty() && !(only(a.time, ":-") && a.time.find_first_of("0123456789") == 0) &&
@@ -85,25 +129,34 @@ FarmJob plan(const FarmArgs& a) {
   const std::vector<std::string> pass = render_flags(a);
   std::optional<FrameRange> range;
   if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
-  if (a.out.empty()) throw UsageError("-o: expected an image pattern (beauty.####.exr)");
+  if (a.out.empty())
+    throw UsageError(targets.empty() ? "-o: expected an image pattern (beauty.####.exr)"
+                                     : "-o: expected the export's folder");
   const Scene scene = load_scene(a.scene);
   const FrameRange r = range ? *range : scene.frames;
   if (range) check_frame_range(r, scene.frames.last, "--frames");
-  if (r.count() > 1 && !has_frame_pattern(a.out))
+  if (targets.empty() && r.count() > 1 && !has_frame_pattern(a.out))
     throw UsageError("-o " + a.out + ": needs #### for the frame number (" +
                      std::to_string(r.count()) + " frames)");
-  check_writable_parent(a.out);
+  check_writable_parent(out_path(a));
 
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("/proc/self/exe: cannot find this program (" + ec.message() + ")");
-  const fs::path scene_abs = fs::absolute(a.scene), out_abs = fs::absolute(a.out);
+  const fs::path scene_abs = fs::absolute(a.scene), out_abs = out_path(a);
   job.program = exe.string();
-  job.verb_args = {"render", scene_abs.string(), "-o", out_abs.string()};
-  job.verb_args.insert(job.verb_args.end(), pass.begin(), pass.end());
-  job.pass_threads = a.threads.empty();
-  job.chunks = chunks_for(a, r);
   job.paths = farm_paths_for(out_abs);
+  if (targets.empty()) {
+    job.verb_args = {"render", scene_abs.string(), "-o", out_abs.string()};
+    job.verb_args.insert(job.verb_args.end(), pass.begin(), pass.end());
+    job.pass_threads = a.threads.empty();
+  } else {
+    job.verb_args = {"export", scene_abs.string(), "--to", joined(targets)};
+    job.task_output_prefix = (job.paths.log_dir / "part.").string();  // farm_export_part
+    job.pass_threads = false;                                         // export has no --threads
+  }
+  job.chunks = chunks_for(a, r);
+  job.shot_cache = (job.paths.log_dir / "cache").string();
   job.partition = a.partition;
   job.time_limit = a.time;
   return job;
@@ -126,12 +179,39 @@ void write_script(const FarmJob& job) {
   f.commit();
 }
 
-int wait_and_report(const FarmJob& job, const std::string& id, const std::string& pattern) {
+// The once-per-shot work (author/shot_cache.h) done in this process, before any task runs, so
+// that the tasks only read it: the scene loaded with the cache on (loop points) and its first
+// frame authored (the weights of every blend and composite it reads). Returns that scene.
+Scene prepare_shot_cache(const FarmJob& job, const std::string& scene_file) {
+  set_shot_cache_dir(fs::path(job.shot_cache));
+  const ShotCacheCounts before = shot_cache_counts();
+  Scene scene = load_scene(scene_file);
+  {
+    SurfaceAuthor sa(scene);
+    sa.load(job.chunks.front().frames.first);
+    sa.build(false);
+  }
+  const ShotCacheCounts c = shot_cache_counts();
+  std::printf("shot cache %s: %d entr%s computed, %d already there\n", job.shot_cache.c_str(),
+              c.computed - before.computed, c.computed - before.computed == 1 ? "y" : "ies",
+              c.loaded - before.loaded);
+  return scene;
+}
+
+// Whether frame f is done: its image, or (export) the complete folder of the task holding it.
+bool frame_present(const FarmJob& job, bool exporting, const std::string& pattern, int f) {
+  std::error_code ec;
+  if (!exporting) return fs::is_regular_file(expand_frame_pattern(pattern, f), ec);
+  for (const FarmChunk& c : job.chunks)
+    if (f >= c.frames.first && f <= c.frames.last) return farm_export_part_done(job.paths, c.task);
+  return false;
+}
+
+int wait_and_report(const FarmJob& job, const std::string& id, const std::string& pattern,
+                    bool exporting) {
   wait_for_job(id);
-  const auto reports = farm_reports(id, job.chunks, job.paths, [&](int f) {
-    std::error_code ec;
-    return fs::is_regular_file(expand_frame_pattern(pattern, f), ec);
-  });
+  const auto reports = farm_reports(
+      id, job.chunks, job.paths, [&](int f) { return frame_present(job, exporting, pattern, f); });
   std::fputs(format_farm_reports(id, reports).c_str(), stdout);
   std::fflush(stdout);
   const std::string why = farm_failure(reports);
@@ -166,8 +246,21 @@ void register_farm(CLI::App& app) {
   cmd->add_option("--seed", a.seed, "render: sampler seed");
   cmd->add_option("--threads", a.threads,
                   "render: threads per task (default: the task's CPUs, $SLURM_CPUS_PER_TASK)");
+  cmd->add_option("--export", a.exports,
+                  "Export instead of render: targets as export's --to (pov, blender, vdb, exr); "
+                  "-o is then the export's folder");
+  cmd->add_flag("--assemble", a.assemble,
+                "With --export: build the folder from the finished tasks' parts (what --wait does "
+                "after the job)");
   cmd->callback([] {
     const FarmJob job = plan(a);
+    const std::vector<std::string> targets = export_targets(a);
+    const Scene scene = prepare_shot_cache(job, a.scene);
+    if (a.assemble) {
+      farm_export_assemble(scene, out_path(a), targets, job.chunks, job.paths);
+      std::printf("assembled %s\n", out_path(a).string().c_str());
+      return;
+    }
     write_script(job);
     const FrameRange all{job.chunks.front().frames.first, job.chunks.back().frames.last};
     std::printf("%s: frames %d-%d in %zu array task(s), logs in %s/\n",
@@ -181,7 +274,11 @@ void register_farm(CLI::App& app) {
     const std::string id = sbatch_submit(job.paths.script);
     std::printf("submitted job %s\n", id.c_str());
     std::fflush(stdout);
-    if (a.wait) wait_and_report(job, id, fs::absolute(a.out).string());
+    if (!a.wait) return;
+    wait_and_report(job, id, out_path(a).string(), !targets.empty());
+    if (targets.empty()) return;
+    farm_export_assemble(scene, out_path(a), targets, job.chunks, job.paths);
+    std::printf("assembled %s\n", out_path(a).string().c_str());
   });
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "author/crop.h"
+#include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -68,8 +69,14 @@ void accumulate(const PatchFrame& A, Region ra, const PatchFrame& B, Region rb,
 
 class BlendSource final : public ComputedPatchSource {
  public:
-  BlendSource(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap, bool correct)
-      : a_(std::move(a)), b_(std::move(b)), axis_(axis), n_(overlap), correct_(correct) {}
+  BlendSource(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap, bool correct,
+              std::string cache_key)
+      : a_(std::move(a)),
+        b_(std::move(b)),
+        axis_(axis),
+        n_(overlap),
+        correct_(correct),
+        cache_key_(correct ? std::move(cache_key) : std::string()) {}
 
   int width() const override {
     return axis_ == BlendAxis::X ? a_->width() + b_->width() - n_ : a_->width();
@@ -151,7 +158,9 @@ class BlendSource final : public ComputedPatchSource {
         for (int i = 0; i < w; ++i) alpha(i, y) = float(double(x ? i : y) / n_);  // eq. 4.2
       const Region ra = x ? Region{a_->width() - n_, 0, w, h} : Region{0, a_->height() - n_, w, h};
       const Region rb{0, 0, w, h};
-      weights_ = corrected_blend_weights(*a_, ra, *b_, rb, alpha, frames(), correct_);
+      weights_ = cached_blend_weights(cache_key_, w, h, [&] {  // author/shot_cache.h
+        return corrected_blend_weights(*a_, ra, *b_, rb, alpha, frames(), correct_);
+      });
     });
     return weights_;
   }
@@ -160,6 +169,7 @@ class BlendSource final : public ComputedPatchSource {
   BlendAxis axis_;
   int n_;
   bool correct_;
+  std::string cache_key_;
   FramePool pool_;
   mutable std::once_flag once_;
   mutable BlendWeights weights_;
@@ -232,7 +242,7 @@ BlendWeights corrected_blend_weights(const PatchSource& a, Region ra, const Patc
 }
 
 PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap,
-                          bool damping_correction) {
+                          bool damping_correction, const std::string& cache_key) {
   if (!a || !b) throw Error("blend: missing patch");
   const bool x = axis == BlendAxis::X;
   const char* dim = x ? "wider" : "taller";
@@ -255,7 +265,7 @@ PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, in
   if (a->frames() > t) a = make_crop(a, 0, 0, a->width(), a->height(), 1, t);
   if (b->frames() > t) b = make_crop(b, 0, 0, b->width(), b->height(), 1, t);
   return std::make_shared<BlendSource>(std::move(a), std::move(b), axis, overlap,
-                                       damping_correction);
+                                       damping_correction, cache_key);
 }
 
 }  // namespace wc

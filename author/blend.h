@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <string>
 
 #include "core/patch_source.h"
 
@@ -17,8 +18,10 @@ enum class BlendAxis { X, Y };
 // patches must agree in the other dimension and in fps; the output has the frame count of the
 // shorter one (the longer is cut to its first frames). Applied to height, sfs, u, v and foam
 // (foam clamped to [0, 1]). damping_correction = false gives the plain linear blend (4.1).
+// cache_key (author/shot_cache.h): where the corrected weights are kept for the shot ("": in
+// this process only).
 PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap,
-                          bool damping_correction = true);
+                          bool damping_correction = true, const std::string& cache_key = "");
 
 // The per-pixel form of a corrected blend over a region, shared by blend and composite:
 // out = wa * A + wb * B + c for every channel, i.e. eq. 4.5 with

@@ -14,6 +14,7 @@
 
 #include "author/blend.h"
 #include "author/crop.h"
+#include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -29,7 +30,7 @@ std::string num(double v) {
 class CompositeSource final : public ComputedPatchSource {
  public:
   CompositeSource(PatchSourcePtr base, PatchSourcePtr inner, int x, int y, CompositeMode mode,
-                  double cx, double cy, double gain, double blend)
+                  double cx, double cy, double gain, double blend, std::string cache_key)
       : base_(std::move(base)),
         inner_(std::move(inner)),
         x_(x),
@@ -38,7 +39,8 @@ class CompositeSource final : public ComputedPatchSource {
         cx_(cx),
         cy_(cy),
         gain_(float(gain)),
-        blend_(blend) {
+        blend_(blend),
+        cache_key_(std::move(cache_key)) {
     if (mode_ == CompositeMode::Additive)
       fade_ = composite_weight(inner_->width(), inner_->height(), cx_, cy_, blend_);
   }
@@ -81,9 +83,11 @@ class CompositeSource final : public ComputedPatchSource {
   const BlendWeights& weights() const {
     std::call_once(once_, [this] {
       const int iw = inner_->width(), ih = inner_->height();
-      weights_ =
-          corrected_blend_weights(*base_, Region{x_, y_, iw, ih}, *inner_, Region{0, 0, iw, ih},
-                                  composite_weight(iw, ih, cx_, cy_, blend_), frames(), true);
+      weights_ = cached_blend_weights(cache_key_, iw, ih, [&] {  // author/shot_cache.h
+        return corrected_blend_weights(*base_, Region{x_, y_, iw, ih}, *inner_,
+                                       Region{0, 0, iw, ih},
+                                       composite_weight(iw, ih, cx_, cy_, blend_), frames(), true);
+      });
     });
     return weights_;
   }
@@ -94,6 +98,7 @@ class CompositeSource final : public ComputedPatchSource {
   double cx_, cy_;
   float gain_;
   double blend_;
+  std::string cache_key_;
   Field fade_;  // additive: the weight of the added patch
   FramePool pool_;
   mutable std::once_flag once_;
@@ -126,7 +131,8 @@ Field composite_weight(int w, int h, double cx, double cy, double blend) {
 }
 
 PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, int y,
-                              CompositeMode mode, double cx, double cy, double gain, double blend) {
+                              CompositeMode mode, double cx, double cy, double gain, double blend,
+                              const std::string& cache_key) {
   if (!base || !inner) throw Error("composite: missing patch");
   const int bw = base->width(), bh = base->height(), iw = inner->width(), ih = inner->height();
   if (x < 0 || y < 0 || x + iw > bw || y + ih > bh)
@@ -149,7 +155,7 @@ PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, 
   if (base->frames() > t) base = make_crop(base, 0, 0, bw, bh, 1, t);
   if (inner->frames() > t) inner = make_crop(inner, 0, 0, iw, ih, 1, t);
   return std::make_shared<CompositeSource>(std::move(base), std::move(inner), x, y, mode, cx, cy,
-                                           gain, blend);
+                                           gain, blend, cache_key);
 }
 
 }  // namespace wc

@@ -6,6 +6,8 @@
 // over the whole way from the border to the centre (eq. 4.6 itself) and 0.25 over the outer
 // quarter of it.
 #pragma once
+#include <string>
+
 #include "core/patch_source.h"
 
 namespace wc {
@@ -18,9 +20,11 @@ enum class CompositeMode { Gradient, Additive };
 // (0, 1). Additive: h = h_base + gain * w * h_inner for height, sfs, u and v, foam =
 // clamp(foam_base + gain * w * foam_inner, 0, 1), w = min(1, alpha / blend) with alpha the
 // square gradient about the same centre (in gradient mode alpha is replaced by that w too).
+// cache_key (author/shot_cache.h): where gradient mode's weights are kept for the shot.
 PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, int y,
                               CompositeMode mode, double cx = 0.5, double cy = 0.5,
-                              double gain = 1.0, double blend = 1.0);
+                              double gain = 1.0, double blend = 1.0,
+                              const std::string& cache_key = "");
 
 // min(1, alpha / blend) of the square gradient: the composite's weight.
 Field composite_weight(int w, int h, double cx, double cy, double blend);

@@ -9,6 +9,7 @@
 #include "author/circular_resample.h"
 #include "author/operations.h"
 #include "author/scene.h"
+#include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/limits.h"
 
@@ -96,6 +97,11 @@ void check_frame_memory(const JsonView& def, double w, double h) {
   if (!need.empty()) def.fail("a " + num(w) + "x" + num(h) + " frame " + need);
 }
 
+// The per-shot cache key of a definition ("" without a cache folder).
+std::string shot_key(const JsonView& def, const JsonView* sources, const fs::path& dir) {
+  return shot_cache_key(def.raw(), sources ? &sources->raw() : nullptr, dir);
+}
+
 Vec2d pair_of(const JsonView& v) {
   if (v.size() != 2) v.fail("expected [x, y]");
   return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number()};
@@ -168,9 +174,10 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
       q.max_overlap = ov.at(std::size_t(1)).integer(q.min_overlap, T / 2);
     }
     q.min_frames = def.has("min_frames") ? def.at("min_frames").integer(1, T - 1) : (T + 1) / 2;
+    const std::string key = shot_key(def, sources_.get(), dir_);  // author/shot_cache.h
     return guarded(def, [&] {
-      const FrameDistances d(*in);
-      return make_chosen_loop(in, choose_loop(d, q));
+      return make_chosen_loop(
+          in, cached_loop_choice(key, [&] { return choose_loop(FrameDistances(*in), q); }));
     });
   }
   if (op == "extend") {
@@ -200,6 +207,7 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
       ov.fail("expected " + std::to_string(inputs.size() - 1) + " overlaps, one per join");
     PatchSourcePtr acc = ref(inputs.at(std::size_t(0)));
     const PatchSourcePtr first = acc;
+    const std::string key = shot_key(def, sources_.get(), dir_);  // author/shot_cache.h
     for (std::size_t k = 1; k < inputs.size(); ++k) {
       const JsonView in_view = inputs.at(k);
       PatchSourcePtr next = ref(in_view);
@@ -223,7 +231,8 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
       if (n > along_a)
         n_view.fail(std::to_string(n) + " px is wider than the patch it joins (" +
                     std::to_string(along_a) + " px" + dim + ")");
-      acc = guarded(def, [&] { return make_blend(acc, next, axis, n, correct); });
+      const std::string join_key = key.empty() ? key : key + "-" + std::to_string(k);
+      acc = guarded(def, [&] { return make_blend(acc, next, axis, n, correct, join_key); });
     }
     return acc;
   }
@@ -251,8 +260,9 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
     const double blend = def.has("blend") ? def.at("blend").number(0.01, 1) : 1.0;
     const CompositeMode mode =
         mode_s == "gradient" ? CompositeMode::Gradient : CompositeMode::Additive;
-    return guarded(def,
-                   [&] { return make_composite(base, inner, x, y, mode, c.x, c.y, gain, blend); });
+    const std::string key = shot_key(def, sources_.get(), dir_);  // author/shot_cache.h
+    return guarded(
+        def, [&] { return make_composite(base, inner, x, y, mode, c.x, c.y, gain, blend, key); });
   }
   if (op == "global_flow") {
     def.allow_keys({"op", "input", "flow"});

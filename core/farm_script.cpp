@@ -120,6 +120,8 @@ std::string farm_script_text(const FarmJob& job) {
     << "task=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch: it is an array job}\n"
     << "logs=" << shell_quote(logs) << "\n";
   if (!slurm_log) s << "exec >>\"$logs/task.$task.log\" 2>&1\n";
+  if (!job.shot_cache.empty())  // computed by `watercast farm` before submission: only read
+    s << "export WATERCAST_SHOT_CACHE=" << shell_quote(job.shot_cache) << "\n";
   s << "case \"$task\" in\n";
   for (const FarmChunk& c : job.chunks)
     s << "  " << c.task << ") frames=" << c.frames.first << "-" << c.frames.last << " ;;\n";
@@ -136,6 +138,8 @@ std::string farm_script_text(const FarmJob& job) {
        "$(date -u +%Y-%m-%dT%H:%M:%SZ)\"\n"
     << shell_quote(job.program);
   for (const std::string& a : job.verb_args) s << " " << shell_quote(a);
+  if (!job.task_output_prefix.empty())
+    s << " -o " << shell_quote(job.task_output_prefix) << "\"$task\"";
   s << " --frames \"$frames\" --resume";
   if (job.pass_threads) s << " --threads \"${SLURM_CPUS_PER_TASK:-1}\"";
   s << "\n"

@@ -38,11 +38,16 @@ struct FarmJob {
   std::string program;                 // absolute path of watercast
   std::vector<std::string> verb_args;  // e.g. {"render", SCENE, "-o", PATTERN, "--spp", "4"}
   bool pass_threads = true;            // add --threads $SLURM_CPUS_PER_TASK (verb_args has none)
+  // Not empty: each task also gets `-o <task_output_prefix><task>` (export: a folder per task).
+  std::string task_output_prefix;
   std::vector<FarmChunk> chunks;
   FarmPaths paths;
   std::string partition;   // empty: the cluster's default
   std::string time_limit;  // empty: the partition's default; else sbatch --time syntax
   int cpus_per_task = 1;
+  // The per-shot cache folder (author/shot_cache.h), exported to every task as
+  // WATERCAST_SHOT_CACHE; empty: none.
+  std::string shot_cache;
 };
 
 // The script's text. Every path in it is as given (the verb makes them absolute).

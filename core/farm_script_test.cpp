@@ -166,6 +166,22 @@ TEST(FarmScript, EachTaskRunsItsChunkWithResumeAndWritesItsStatus) {
   EXPECT_FALSE(read_farm_task_status(farm_task_status(r.job.paths, 1)).present);
 }
 
+TEST(FarmScript, ExportTasksWriteAFolderEachAndSeeTheShotCache) {
+  ScriptRun r;
+  r.job.verb_args = {"export", "/s/scene file.json", "--to", "pov,blender"};
+  r.job.pass_threads = false;
+  r.job.task_output_prefix = (r.job.paths.log_dir / "part.").string();
+  r.job.shot_cache = (r.job.paths.log_dir / "cache").string();
+  // The fake program also records the cache folder it was given.
+  std::ofstream(r.job.program) << "#!/bin/bash\nprintf '%s\\n' \"$@\" \"$WATERCAST_SHOT_CACHE\" "
+                                  ">\"$ARGS_FILE\"\n";
+  std::ofstream(r.job.paths.script) << farm_script_text(r.job);
+  ASSERT_EQ(r.task(2, 0), 0);
+  EXPECT_EQ(slurp(r.dir / "args"), "export\n/s/scene file.json\n--to\npov,blender\n-o\n" +
+                                       r.job.paths.log_dir.string() + "/part.2\n--frames\n3-4\n" +
+                                       "--resume\n" + r.job.shot_cache + "\n");
+}
+
 TEST(FarmScript, ParsesStatusFiles) {
   auto st = parse_farm_task_status("job 12 task 2 host vm frames 3-4 start 100\n", "s");
   EXPECT_TRUE(st.present);

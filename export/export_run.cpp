@@ -171,4 +171,9 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   return r;
 }
 
+Json export_resume_key(const Scene& scene, const FrameRange& range,
+                       const std::vector<std::string>& targets) {
+  return resume_key(scene, range, targets);
+}
+
 }  // namespace wc

@@ -27,6 +27,12 @@ ExportResult export_scene(const Scene& scene, const std::filesystem::path& out_d
                           const std::vector<std::string>& targets,
                           std::optional<FrameRange> frames = std::nullopt, bool resume = false);
 
+// What an export's --resume manifest holds (core/resume_dir.h) for these frames and targets:
+// `watercast farm --export` (apps/farm_export.cpp) seeds the folder of a whole-range export
+// with the frames its array tasks wrote, so that a resumed export writes only the shared files.
+Json export_resume_key(const Scene& scene, const FrameRange& range,
+                       const std::vector<std::string>& targets);
+
 // "pov,vdb" and repeated --to values -> the list, in the table's order, without repeats.
 std::vector<std::string> parse_export_targets(const std::vector<std::string>& values);
 

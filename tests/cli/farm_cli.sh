@@ -4,7 +4,12 @@
 #   - 6 frames in 3 array tasks are byte-identical to one `watercast render` of the 6 frames;
 #   - a task cancelled mid-frame (scancel) makes --wait fail naming it; resubmitting completes
 #     with --resume, frames still identical; at no point is a frame file partial;
-#   - a task whose output cannot be written makes --wait exit 1 naming the task and its log.
+#   - a task whose output cannot be written makes --wait exit 1 naming the task and its log;
+#   - the per-shot cache (author/shot_cache.h): the blend's weights are computed once by
+#     `watercast farm` before submission and every task's log says it loaded them (none
+#     computed), frames still byte-identical to the render without a cache;
+#   - `farm --export pov,blender` in 3 tasks assembles a folder identical (diff -r) to one
+#     `watercast export` of the frames.
 . "$SOURCE_DIR/tests/farm/slurm_cluster.sh"
 slurm_cluster_isolate "$0" "$@"  # loopback only: a private network namespace
 . "$(dirname "$0")/lib.bash"
@@ -69,6 +74,14 @@ grep -qx '#SBATCH --array=1-3' "$S" && grep -qx '#SBATCH --partition=debug' "$S"
   bad "script content: $(cat "$S")"
 grep -qF -- "--spp 8 --resolution 96x54 --seed 7" "$S" && ok "render's flags passed through" ||
   bad "render flags missing in $S"
+grep -qx "export WATERCAST_SHOT_CACHE=$T/out0/f.farm/cache" "$S" &&
+  grep -q "shot cache $T/out0/f.farm/cache: 1 entry computed, 0 already there" "$T/gen.out" &&
+  [ "$(ls "$T"/out0/f.farm/cache/blend-*.exr | wc -l)" = 1 ] &&
+  ok "the blend's weights computed once, before submission, for the tasks to read" ||
+  bad "shot cache: $(cat "$T/gen.out"; ls -l "$T/out0/f.farm/cache")"
+expect_error 2 "--spp" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/e" --export pov --spp 4
+expect_error 2 "--assemble" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/e" --assemble
+expect_error 2 "--export: unknown target" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/e" --export png
 expect_error 2 "--tasks" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/g.####.png" --tasks 0
 expect_error 2 "--frames-per-task" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/g.####.png" --tasks 2 --frames-per-task 2
 expect_error 2 "--wait" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out0/g.####.png" --wait
@@ -96,6 +109,14 @@ grep -q '^submitted job [0-9]' "$T/farm1.out" && ok "prints the job id" || bad "
   ok "summary: 3 tasks, 2/2 frames each, ok" || bad "summary: $(cat "$T/farm1.out")"
 same_as_ref "$T/out1"
 no_leftovers "$T/out1"
+loaded=0
+for n in 1 2 3; do
+  L=$T/out1/f.farm/task.$n.log
+  grep -q "shot cache: loaded $T/out1/f.farm/cache/blend-" "$L" &&
+    ! grep -q "shot cache: computed" "$L" && loaded=$((loaded + 1))
+done
+[ "$loaded" = 3 ] && ok "every task loaded the blend's weights from the shot cache, none computed" ||
+  bad "shot cache in the tasks: $(grep -h "shot cache" "$T"/out1/f.farm/task.*.log)"
 
 echo "-- ${SECONDS} s: 3-task farm done"
 # A task cancelled mid-frame, then the array resubmitted.
@@ -172,4 +193,19 @@ grep -q "watercast: error:" "$T/out3/f.farm/task.2.log" && ok "its log holds ren
 grep -qE '^ +1  1-2 +2/2 .* ok$' "$T/farm4.out" && grep -qE '^ +3  5-6 +2/2 .* ok$' "$T/farm4.out" &&
   ok "the other tasks completed" || bad "summary: $(cat "$T/farm4.out")"
 echo "-- ${SECONDS} s: failure case done"
+# --- Exports: 6 frames in 3 tasks, each into its own part, assembled into one folder.
+"$WATERCAST" export "$T/scene.json" --to pov,blender -o "$T/exp_ref" --frames 1-6 >"$T/exp_ref.out" 2>&1 ||
+  bad "reference export: $(cat "$T/exp_ref.out")"
+"$WATERCAST" farm "$T/scene.json" --export pov,blender -o "$T/exp" --frames 1-6 --tasks 3 --submit \
+  --wait >"$T/farm5.out" 2>"$T/farm5.err"
+rc=$?
+[ "$rc" -eq 0 ] && grep -q "^assembled $T/exp$" "$T/farm5.out" && ok "farm --export: exit 0, assembled" ||
+  bad "farm --export exit $rc: $(cat "$T/farm5.err" "$T/farm5.out" "$T"/exp.farm/task.1.log)"
+grep -qF -- " -o $T/exp.farm/part.\"\$task\" --frames \"\$frames\" --resume" "$T/exp.farm.sh" &&
+  ok "each export task writes its own part folder" || bad "export script: $(cat "$T/exp.farm.sh")"
+[ "$(find "$T/exp/pov" -name 'water.*.inc' | wc -l)" = 6 ] && diff -r "$T/exp_ref" "$T/exp" >"$T/exp.diff" &&
+  ok "farm export identical (diff -r) to one process's export (pov, blender, 6 frames)" ||
+  bad "farm export differs: $(head -c 600 "$T/exp.diff")"
+[ -z "$(ls -d "$T"/exp.farm/part.* "$T"/.exp.partial 2>/dev/null)" ] && no_leftovers "$T/exp" &&
+  ok "no parts or partial folder left" || bad "left: $(ls -a "$T" "$T/exp.farm")"
 finish

@@ -111,7 +111,7 @@ PatchSourcePtr make_cyclic_shift(PatchSourcePtr src, int start) {
 }
 
 PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overlap,
-                           std::uint64_t seed, int loop_frames) {
+                           std::uint64_t seed, int loop_frames, const std::string& cache_key) {
   if (!src) throw Error("extend: missing patch");
   const int w = src->width(), h = src->height(), t = src->frames();
   if (width < 1 || height < 1)
@@ -136,19 +136,25 @@ PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overla
   // The copies' overlaps do not meet (the usual case): evaluated directly, in time linear in
   // the output (extend_tiles.h); otherwise the tree of blends, which reads blended columns.
   if ((nx == 1 || w >= 2 * overlap) && (ny == 1 || h >= 2 * overlap))
-    return make_tiled_extension(looped, width, height, overlap, nx, ny, std::move(start));
-  return make_extend_blend_tree(looped, width, height, overlap, nx, ny, start);
+    return make_tiled_extension(looped, width, height, overlap, nx, ny, std::move(start),
+                                cache_key);
+  return make_extend_blend_tree(looped, width, height, overlap, nx, ny, start, cache_key);
 }
 
 PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int height, int overlap,
-                                      int nx, int ny, const std::vector<int>& start) {
+                                      int nx, int ny, const std::vector<int>& start,
+                                      const std::string& cache_key) {
+  // One shot-cache entry per blend of the tree (author/shot_cache.h).
+  auto key = [&](const std::string& part) { return cache_key.empty() ? "" : cache_key + part; };
   PatchSourcePtr all;
   for (int r = 0; r < ny; ++r) {
     PatchSourcePtr row = make_cyclic_shift(looped, start[std::size_t(r) * nx]);
     for (int i = 1; i < nx; ++i)
       row = make_blend(row, make_cyclic_shift(looped, start[std::size_t(r) * nx + i]), BlendAxis::X,
-                       overlap);
-    all = r == 0 ? row : make_blend(all, row, BlendAxis::Y, overlap);
+                       overlap, true, key("-x-" + std::to_string(r) + "-" + std::to_string(i)));
+    all = r == 0
+              ? row
+              : make_blend(all, row, BlendAxis::Y, overlap, true, key("-y-" + std::to_string(r)));
   }
   if (all->width() == width && all->height() == height) return all;
   return make_crop(all, 0, 0, width, height);

@@ -4,6 +4,7 @@
 // frame shows the same motion twice.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/patch_source.h"
@@ -14,8 +15,10 @@ namespace wc {
 // and height). Every copy gets its own start frame from `seed` (same seed: bit-identical
 // frames). loop_frames: K of the loop made first; -1 picks max(1, T/5); 0 takes src as already
 // looping (e.g. the output of make_loop).
+// cache_key (author/shot_cache.h): where the seams' weights are kept for the shot.
 PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overlap,
-                           std::uint64_t seed, int loop_frames = -1);
+                           std::uint64_t seed, int loop_frames = -1,
+                           const std::string& cache_key = "");
 
 // The extension as the tree of blends of fig. 4.8: in each row of copies
 // row = blend(blend(c1, c2), c3)..., the rows blended in turn, cropped from the top left;
@@ -24,7 +27,8 @@ PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overla
 // tested against. Its cost grows with the cube of the side (every blend's statistics pass
 // computes the blends before it).
 PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int height, int overlap,
-                                      int nx, int ny, const std::vector<int>& start);
+                                      int nx, int ny, const std::vector<int>& start,
+                                      const std::string& cache_key = "");
 
 // src played from frame `start` (1-based) onwards, wrapping round to frame 1 after the last:
 // frame t is src frame ((start - 1 + t - 1) mod T) + 1. For a looping source this is seamless.

@@ -7,6 +7,7 @@
 
 #include "author/blend.h"
 #include "author/extend.h"
+#include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
@@ -38,7 +39,7 @@ class RowBand final : public ComputedPatchSource {
 class TiledExtension final : public ComputedPatchSource {
  public:
   TiledExtension(PatchSourcePtr looped, int width, int height, int overlap, int nx, int ny,
-                 std::vector<int> starts)
+                 std::vector<int> starts, std::string cache_key)
       : looped_(std::move(looped)),
         width_(width),
         height_(height),
@@ -47,7 +48,8 @@ class TiledExtension final : public ComputedPatchSource {
         ny_(ny),
         w_(looped_->width()),
         h_(looped_->height()),
-        starts_(std::move(starts)) {}
+        starts_(std::move(starts)),
+        cache_key_(std::move(cache_key)) {}
 
   int width() const override { return width_; }
   int height() const override { return height_; }
@@ -145,8 +147,11 @@ class TiledExtension final : public ComputedPatchSource {
         for (int i = 1; i < nx_ && i * (w_ - n_) < width_; ++i) {
           const PatchSourcePtr a = make_cyclic_shift(src, starts_[std::size_t(r) * nx_ + i - 1]);
           const PatchSourcePtr b = make_cyclic_shift(src, starts_[std::size_t(r) * nx_ + i]);
-          xw_[std::size_t(r) * nx_ + i] = corrected_blend_weights(
-              *a, Region{w_ - n_, 0, n_, h_}, *b, Region{0, 0, n_, h_}, ax, T, true);
+          xw_[std::size_t(r) * nx_ + i] = cached_blend_weights(  // author/shot_cache.h
+              seam_key("-x-" + std::to_string(r) + "-" + std::to_string(i)), n_, h_, [&] {
+                return corrected_blend_weights(*a, Region{w_ - n_, 0, n_, h_}, *b,
+                                               Region{0, 0, n_, h_}, ax, T, true);
+              });
         }
       Field ay(width_, n_);
       for (int y = 0; y < n_; ++y)
@@ -154,8 +159,11 @@ class TiledExtension final : public ComputedPatchSource {
       yw_.resize(std::size_t(std::max(0, ny_ - 1)));
       for (int r = 1; r < ny_ && r * (h_ - n_) < height_; ++r) {
         const RowBand a(*this, r - 1, h_ - n_, n_), b(*this, r, 0, n_);
-        yw_[std::size_t(r - 1)] = corrected_blend_weights(a, Region{0, 0, width_, n_}, b,
-                                                          Region{0, 0, width_, n_}, ay, T, true);
+        yw_[std::size_t(r - 1)] =
+            cached_blend_weights(seam_key("-y-" + std::to_string(r)), width_, n_, [&] {
+              return corrected_blend_weights(a, Region{0, 0, width_, n_}, b,
+                                             Region{0, 0, width_, n_}, ay, T, true);
+            });
       }
     });
   }
@@ -164,6 +172,10 @@ class TiledExtension final : public ComputedPatchSource {
   PatchSourcePtr looped_;
   int width_, height_, n_, nx_, ny_, w_, h_;
   std::vector<int> starts_;
+  std::string cache_key_;
+  std::string seam_key(const std::string& seam) const {
+    return cache_key_.empty() ? cache_key_ : cache_key_ + seam;
+  }
   mutable std::once_flag once_;
   mutable std::shared_ptr<MemoryPatchSource> held_;
   mutable PatchFrame dummy_;
@@ -193,7 +205,8 @@ void RowBand::frame_into(int t, PatchFrame& out) const {
 }  // namespace
 
 PatchSourcePtr make_tiled_extension(PatchSourcePtr looped, int width, int height, int overlap,
-                                    int nx, int ny, std::vector<int> starts) {
+                                    int nx, int ny, std::vector<int> starts,
+                                    std::string cache_key) {
   const int w = looped->width(), h = looped->height();
   if ((nx > 1 && w < 2 * overlap) || (ny > 1 && h < 2 * overlap) ||
       width > (nx > 1 ? nx * (w - overlap) + overlap : w) ||
@@ -201,7 +214,7 @@ PatchSourcePtr make_tiled_extension(PatchSourcePtr looped, int width, int height
     throw Error("internal: tiled extension of " + std::to_string(nx) + "x" + std::to_string(ny) +
                 " copies does not fit");
   return std::make_shared<TiledExtension>(std::move(looped), width, height, overlap, nx, ny,
-                                          std::move(starts));
+                                          std::move(starts), std::move(cache_key));
 }
 
 }  // namespace wc

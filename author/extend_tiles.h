@@ -8,6 +8,7 @@
 // and its statistics read only the overlaps (the tree's k-th blend computed the whole of the
 // blends before it, every frame of its statistics pass: cubic in the side).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "core/patch_source.h"
@@ -16,7 +17,9 @@ namespace wc {
 
 // starts: ny rows of nx start frames (1-based, of looped). Requires w >= 2·overlap when nx > 1
 // and h >= 2·overlap when ny > 1, width <= nx·(w - overlap) + overlap, height likewise.
+// cache_key (author/shot_cache.h): where the seams' weights are kept for the shot.
 PatchSourcePtr make_tiled_extension(PatchSourcePtr looped, int width, int height, int overlap,
-                                    int nx, int ny, std::vector<int> starts);
+                                    int nx, int ny, std::vector<int> starts,
+                                    std::string cache_key = "");
 
 }  // namespace wc

@@ -192,7 +192,8 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
     const int seed = def.integer_or("seed", 1);
     const int lf =
         def.has("loop_frames") ? def.at("loop_frames").integer(-1, in->frames() / 2) : -1;
-    return guarded(def, [&] { return make_extend(in, w, h, ov, std::uint64_t(seed), lf); });
+    const std::string key = shot_key(def, sources_.get(), dir_);  // author/shot_cache.h
+    return guarded(def, [&] { return make_extend(in, w, h, ov, std::uint64_t(seed), lf, key); });
   }
   if (op == "blend") {
     def.allow_keys({"op", "inputs", "axis", "overlap", "damping_correction"});

@@ -9,9 +9,11 @@
 
 #include <cstring>
 #include <fstream>
+#include <tuple>
 
 #include "author/blend.h"
 #include "author/composite.h"
+#include "author/extend.h"
 #include "author/test_water.h"
 
 namespace wc {
@@ -112,6 +114,26 @@ TEST(ShotCache, BlendAndCompositeFramesMatchTheUncachedOnes) {
     const ShotCacheCounts after = shot_cache_counts();
     EXPECT_EQ(after.computed - before.computed, process == 0 ? 2 : 0);
     EXPECT_EQ(after.loaded - before.loaded, process == 0 ? 0 : 2);
+  }
+}
+
+TEST(ShotCache, ExtendSeamsAreCachedAndFramesUnchanged) {
+  const PatchSourcePtr a = water(5);  // 40x32, 24 frames
+  // Tiled directly; the tree of blends (the overlaps of a copy meet).
+  for (const auto& [overlap, w, h] : {std::tuple{8, 90, 60}, std::tuple{24, 56, 40}}) {
+    const auto plain = make_extend(a, w, h, overlap, 3, -1);
+    const PatchFrame ref = plain->frame(5);
+    const TempDir tmp;
+    const CacheDir on(tmp.path);
+    for (int process = 0; process < 2; ++process) {
+      const ShotCacheCounts before = shot_cache_counts();
+      const auto e = make_extend(a, w, h, overlap, 3, -1, "e");
+      EXPECT_TRUE(same_bits(e->frame(5), ref)) << "overlap " << overlap;
+      const ShotCacheCounts after = shot_cache_counts();
+      EXPECT_GT(process == 0 ? after.computed - before.computed : after.loaded - before.loaded,
+                1);  // several seams
+      EXPECT_EQ(process == 0 ? after.loaded - before.loaded : after.computed - before.computed, 0);
+    }
   }
 }
 

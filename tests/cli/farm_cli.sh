@@ -208,4 +208,6 @@ grep -qF -- " -o $T/exp.farm/part.\"\$task\" --frames \"\$frames\" --resume" "$T
   bad "farm export differs: $(head -c 600 "$T/exp.diff")"
 [ -z "$(ls -d "$T"/exp.farm/part.* "$T"/.exp.partial 2>/dev/null)" ] && no_leftovers "$T/exp" &&
   ok "no parts or partial folder left" || bad "left: $(ls -a "$T" "$T/exp.farm")"
+expect_error 1 "task 1 (frames 1-2): its export $T/exp.farm/part.1 is not complete" -- \
+  "$WATERCAST" farm "$T/scene.json" --export pov,blender -o "$T/exp" --frames 1-6 --tasks 3 --assemble
 finish

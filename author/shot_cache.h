@@ -1,8 +1,8 @@
 // The per-shot cache (docs/farm.md, "Work done once per shot"): work that every frame of a
-// shot needs once — the damping-correction weights of `blend` and `composite` (a streaming
-// pass over every frame of both inputs), the automatic loop points of `loop` (a frame-distance
-// matrix over every frame) — stored in a folder so that the processes rendering the shot in
-// pieces (`watercast farm`'s array tasks) load it instead of recomputing it.
+// shot needs once — the damping-correction weights of `blend`, `composite` and `extend`'s seams
+// (a streaming pass over every frame of both inputs), the automatic loop points of `loop` (a
+// frame-distance matrix over every frame) — stored in a folder so that the processes rendering the
+// shot in pieces (`watercast farm`'s array tasks) load it instead of recomputing it.
 //
 // The folder: set_shot_cache_dir(), else the environment variable WATERCAST_SHOT_CACHE (which
 // the scripts of `watercast farm` export for every task); neither: no cache, everything is

@@ -1,8 +1,13 @@
 // The renderer's speed targets (issue 10, docs/rendering.md "Speed"):
-//  1. rays per second on a 1M-triangle water frame through the renderer's path against a bare
-//     rtcIntersect1/rtcOccluded1 loop over the same rays, in the same run (target >= 60%);
-//     one thread (per core), the rays a path tracer traces: camera rays, one cosine bounce
-//     from each camera hit and one shadow ray to the sun from it;
+//  1. rays per second on a 1M-triangle water frame through the renderer (render_tiles: camera,
+//     shading, next-event estimation, MIS, film) against a bare rtcIntersect1/rtcOccluded1
+//     loop over THE SAME RAYS, in the same run (target >= 60%): the renderer's frame is
+//     rendered once with World::log_rays recording every ray it traces (camera, bounce and
+//     shadow rays; in caustics "off" a shadow ray through the water is an rtcIntersect1 per
+//     crossing, as the renderer traces it), then the recorded rays are replayed through a
+//     plain static Embree scene of the same triangles (single level, one BVH, same time steps
+//     for motion blur), and through World::intersect/occluded; one thread, CPU time, the best
+//     of three interleaved rounds;
 //  2. a 2M-triangle frame at 640x360 and 16 spp: time and peak memory (RSS);
 //  3. the per-frame overhead (authoring + BVH refit + writing the film) against that frame's
 //     render (target < 10%).
@@ -61,6 +66,15 @@ double process_cpu_seconds() {
          double(ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_stime.tv_usec);
 }
 
+double rss_mb() {  // the resident set now (/proc/self/statm, pages)
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
 double peak_rss_mb() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -116,26 +130,35 @@ wc::RenderSettings settings(int w, int h, int spp) {
   return rs;
 }
 
-// The bare reference: the same mesh and bed in a plain static Embree scene.
+// The bare reference: the same mesh and bed in a plain static Embree scene (one BVH, build
+// quality medium, robust); with `steps` 2 the water's two time steps across the shutter as
+// World makes them (position -+ velocity * dt / 2).
 struct BareScene {
   RTCScene scene = nullptr;
-  BareScene(const wc::EmbreeDevice& dev, const wc::Mesh& m, float ground_z) {
+  BareScene(const wc::EmbreeDevice& dev, const wc::Mesh& m, float ground_z, int steps, float dt) {
     scene = rtcNewScene(dev.get());
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    add(dev, m.position, m.triangles);
+    std::vector<std::vector<wc::Vec3f>> p(std::size_t(steps), m.position);
+    for (int s = 0; s < steps && steps > 1; ++s)
+      for (std::size_t i = 0; i < m.position.size(); ++i)
+        p[std::size_t(s)][i] = m.position[i] + m.velocity[i] * ((float(s) - 0.5f) * dt);
+    add(dev, p, m.triangles);
     const float L = 1e4f;
-    add(dev, {{-L, -L, ground_z}, {L, -L, ground_z}, {L, L, ground_z}, {-L, L, ground_z}},
+    add(dev, {{{-L, -L, ground_z}, {L, -L, ground_z}, {L, L, ground_z}, {-L, L, ground_z}}},
         {{0, 1, 2}, {0, 2, 3}});
     rtcCommitScene(scene);
     dev.check("bare scene");
   }
   ~BareScene() { rtcReleaseScene(scene); }
-  void add(const wc::EmbreeDevice& dev, const std::vector<wc::Vec3f>& p,
+  void add(const wc::EmbreeDevice& dev, const std::vector<std::vector<wc::Vec3f>>& p,
            const std::vector<std::array<int, 3>>& tri) {
     RTCGeometry g = rtcNewGeometry(dev.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, p.size()));
-    std::memcpy(v, p.data(), p.size() * 12);
+    rtcSetGeometryTimeStepCount(g, unsigned(p.size()));
+    for (std::size_t s = 0; s < p.size(); ++s) {
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s),
+                                                            RTC_FORMAT_FLOAT3, 12, p[s].size()));
+      std::memcpy(v, p[s].data(), p[s].size() * 12);
+    }
     auto* ix = static_cast<unsigned*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, tri.size()));
     std::memcpy(ix, tri.data(), tri.size() * 12);
@@ -143,70 +166,41 @@ struct BareScene {
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
   }
-  RTCRayHit hit(const wc::Ray& r) const {
+  static void to_embree(const wc::Ray& r, RTCRay& e) {
+    e.org_x = r.o.x, e.org_y = r.o.y, e.org_z = r.o.z;
+    e.dir_x = r.d.x, e.dir_y = r.d.y, e.dir_z = r.d.z;
+    e.tnear = 0.f;
+    e.tfar = r.tmax;
+    e.time = r.time;
+    e.mask = ~0u;
+    e.id = 0;
+    e.flags = 0;
+  }
+  unsigned hit(const wc::Ray& r) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
-    rh.ray.org_x = r.o.x, rh.ray.org_y = r.o.y, rh.ray.org_z = r.o.z;
-    rh.ray.dir_x = r.d.x, rh.ray.dir_y = r.d.y, rh.ray.dir_z = r.d.z;
-    rh.ray.tnear = 0.f;
-    rh.ray.tfar = r.tmax;
-    rh.ray.time = r.time;
-    rh.ray.mask = ~0u;
+    RTCRayHit rh;
+    to_embree(r, rh.ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene, &ctx, &rh);
-    return rh;
+    return rh.hit.primID;
   }
   bool occluded(const wc::Ray& r) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRay ray{};
-    ray.org_x = r.o.x, ray.org_y = r.o.y, ray.org_z = r.o.z;
-    ray.dir_x = r.d.x, ray.dir_y = r.d.y, ray.dir_z = r.d.z;
-    ray.tnear = 0.f;
-    ray.tfar = r.tmax;
-    ray.time = r.time;
-    ray.mask = ~0u;
+    RTCRay ray;
+    to_embree(r, ray);
     rtcOccluded1(scene, &ctx, &ray);
     return ray.tfar < 0.f;
   }
 };
 
-// Camera rays (one per pixel), then from every camera hit one cosine-distributed bounce and
-// one shadow ray towards the sun.
-struct RaySet {
-  std::vector<wc::Ray> trace, shadow;
-};
-
-RaySet make_rays(const BareScene& bare, const wc::Camera& cam, const wc::Vec3f& to_sun) {
-  RaySet rs;
-  for (int y = 0; y < cam.height(); ++y)
-    for (int x = 0; x < cam.width(); ++x) {
-      wc::Sampler s(7, x, y, 0);
-      const wc::Ray r = cam.generate(x + s.get1d(), y + s.get1d(), s.get2d(), 0.5f);
-      rs.trace.push_back(r);
-      const RTCRayHit h = bare.hit(r);
-      if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      wc::Vec3f n = wc::normalize(wc::Vec3f{h.hit.Ng_x, h.hit.Ng_y, h.hit.Ng_z});
-      if (wc::dot(n, r.d) > 0) n = -n;
-      const wc::Vec3f p = r.o + r.d * h.ray.tfar + n * 1e-4f;
-      wc::Ray b;
-      b.o = p;
-      b.d = wc::normalize(wc::ShadingFrame(n).to_world(wc::sample_cosine_hemisphere(s.get2d())));
-      rs.trace.push_back(b);
-      wc::Ray sh;
-      sh.o = p;
-      sh.d = to_sun;
-      rs.shadow.push_back(sh);
-    }
-  return rs;
-}
-
 template <typename F>
-double mrays(std::size_t rays, F&& body) {
+double cpu_of(F&& body) {
   const double t0 = thread_cpu_seconds();
   body();
-  return double(rays) / (thread_cpu_seconds() - t0) * 1e-6;
+  return thread_cpu_seconds() - t0;
 }
 
 void ray_throughput() {
@@ -217,67 +211,64 @@ void ray_throughput() {
   author.load(1);
   author.build();
   const wc::Mesh& mesh = author.mesh();
-  wc::RenderSettings rs = settings(320, 180, 4);
+  const wc::RenderSettings blur = settings(320, 180, 4);
+  wc::RenderSettings still = blur;
+  still.shutter = 0;
   wc::EmbreeDevice dev;
   wc::SurfaceFrame sf;
   sf.mesh = &mesh;
-  wc::World world(dev, sc, rs, 0.0);  // the water rests at z = 0; two time steps (shutter)
-  world.update({sf}, {}, {});
-  wc::RenderSettings still = rs;
-  still.shutter = 0;
-  wc::World world_still(dev, sc, still, 0.0);  // one time step: no motion blur
-  world_still.update({sf}, {}, {});
-  std::printf("triangles: %zu (water %zu)\n", world.triangle_count(), mesh.triangles.size());
-  const BareScene bare(dev, mesh, world.ground_z());
-  const wc::Camera cam(sc.camera, rs.width, rs.height);
-  const wc::Vec3f to_sun = wc::normalize(-wc::Vec3f(sc.lights[0].direction));
-  const RaySet rays = make_rays(bare, cam, to_sun);
-  const std::size_t n = rays.trace.size() + rays.shadow.size();
-  std::printf("rays: %zu traced + %zu shadow\n", rays.trace.size(), rays.shadow.size());
+  const wc::Camera cam(sc.camera, blur.width, blur.height);
+  const wc::LightSet lights(sc);
+  const auto style = wc::make_style("photoreal");
+  wc::WaterOptics water;
+  water.sigma_a = wc::Rgb(sc.environment.water_absorption);
+  water.deep_colour = wc::Rgb(sc.environment.water_color);
+  water.ior = float(sc.environment.water_ior);
+  water.ambient = wc::downwelling_radiance(lights, {0, 0, 1});
   unsigned sink = 0;
-  auto through = [&](const wc::World& w) {
-    return mrays(n, [&] {
-      for (const wc::Ray& r : rays.trace) sink += w.intersect(r).prim_id;
-      for (const wc::Ray& r : rays.shadow) sink += w.occluded(r);
-    });
-  };
-  for (int rep = 0; rep < 2; ++rep) {  // the second round is the one reported (warm caches)
-    const double bare_mr = mrays(n, [&] {
-      for (const wc::Ray& r : rays.trace) sink += bare.hit(r).hit.primID;
-      for (const wc::Ray& r : rays.shadow) sink += bare.occluded(r);
-    });
-    const double world_mr = through(world), still_mr = through(world_still);
-    if (rep == 0) continue;
-    std::printf("bare rtcIntersect1/rtcOccluded1 (static BVH):   %.3f Mrays/s\n", bare_mr);
-    std::printf("renderer World::intersect/occluded, motion blur: %.3f Mrays/s (%.0f%% of bare)\n",
-                world_mr, 100 * world_mr / bare_mr);
-    std::printf("renderer World::intersect/occluded, shutter 0:   %.3f Mrays/s (%.0f%% of bare)\n",
-                still_mr, 100 * still_mr / bare_mr);
-    // The frame's path tracing alone (render_tiles, the renderer's tile loop), on the worlds
-    // above: camera, shading, next-event estimation, MIS, film.
-    const wc::LightSet lights(sc);
-    const auto style = wc::make_style("photoreal");
-    wc::WaterOptics water;
-    water.sigma_a = wc::Rgb(sc.environment.water_absorption);
-    water.deep_colour = wc::Rgb(sc.environment.water_color);
-    water.ior = float(sc.environment.water_ior);
-    water.ambient = wc::downwelling_radiance(lights, {0, 0, 1});
-    for (int k = 0; k < 2; ++k) {
-      const wc::RenderSettings& r = k == 0 ? rs : still;
-      const wc::World& w = k == 0 ? world : world_still;
-      const auto direct = wc::make_direct_light(r.caustics, w, lights, water);
-      const wc::FrameView view{w, lights, cam, r, *style, *direct, water, sc.fps, 1};
-      wc::Film film;
-      const double c0 = thread_cpu_seconds();
-      const wc::RenderStats st = wc::render_tiles(view, film, "");
-      const double cpu = thread_cpu_seconds() - c0;
-      const double mr = double(st.rays) / cpu * 1e-6;
-      std::printf(
-          "renderer full path tracing, shutter %.1f (%dx%d, %d spp): %.3f Mrays/s (%.0f%% of "
-          "bare; %llu rays, %.2f CPU s; shading, sampling and film included)\n",
-          r.shutter, r.width, r.height, r.spp, mr, 100 * mr / bare_mr, (unsigned long long)st.rays,
-          cpu);
+  for (const wc::RenderSettings* rs : {&blur, static_cast<const wc::RenderSettings*>(&still)}) {
+    wc::World world(dev, sc, *rs, 0.0);  // the water rests at z = 0
+    world.update({sf}, {}, {});
+    const float dt = float(rs->shutter / sc.fps);
+    const BareScene bare(dev, mesh, world.ground_z(), rs->shutter > 0 ? 2 : 1, dt);
+    const auto direct = wc::make_direct_light(rs->caustics, world, lights, water);
+    const wc::FrameView view{world, lights, cam, *rs, *style, *direct, water, sc.fps, 1};
+    std::vector<wc::World::TracedRay> log;
+    wc::Film film;
+    world.log_rays(&log);
+    const wc::RenderStats counted = wc::render_tiles(view, film, "");
+    world.log_rays(nullptr);
+    std::size_t occl = 0;
+    for (const auto& r : log) occl += r.occlusion;
+    std::printf(
+        "shutter %.1f: %zu triangles; the renderer traced %zu rays (%zu rtcIntersect1, %zu "
+        "rtcOccluded1; it counted %llu), %.2f a camera sample\n",
+        rs->shutter, world.triangle_count(), log.size(), log.size() - occl, occl,
+        (unsigned long long)counted.rays, double(log.size()) / double(counted.samples));
+    double t_bare = 1e30, t_world = 1e30, t_full = 1e30;
+    for (int round = 0; round < 3; ++round) {
+      t_bare = std::min(t_bare, cpu_of([&] {
+                          for (const auto& r : log)
+                            sink += r.occlusion ? bare.occluded(r.ray) : bare.hit(r.ray);
+                        }));
+      t_world =
+          std::min(t_world, cpu_of([&] {
+                     for (const auto& r : log)
+                       sink += r.occlusion ? world.occluded(r.ray) : world.intersect(r.ray).prim_id;
+                   }));
+      t_full = std::min(t_full, cpu_of([&] { wc::render_tiles(view, film, ""); }));
     }
+    const double n = double(log.size()) * 1e-6;
+    const double bare_mr = n / t_bare, world_mr = n / t_world, full_mr = n / t_full;
+    std::printf("  bare rtcIntersect1/rtcOccluded1 over those rays:  %.3f Mrays/s (%.2f CPU s)\n",
+                bare_mr, t_bare);
+    std::printf(
+        "  World::intersect/occluded over those rays:        %.3f Mrays/s (%.0f%% of bare)\n",
+        world_mr, 100 * world_mr / bare_mr);
+    std::printf(
+        "  renderer full path tracing (%dx%d, %d spp):        %.3f Mrays/s (%.0f%% of bare; %.2f "
+        "CPU s; shading, sampling and film included)\n",
+        rs->width, rs->height, rs->spp, full_mr, 100 * full_mr / bare_mr, t_full);
   }
   if (sink == 42) std::printf(" ");
 }
@@ -292,6 +283,8 @@ void big_frame(int threads) {
   const wc::RenderSettings rs = settings(640, 360, 16);
   wc::FrameRenderer fr(sc, rs);
   const double setup = seconds_since(t_setup);
+  std::printf("RSS after set-up (patch frames in memory, device, World, no frame yet): %.0f MB\n",
+              rss_mb());
   const fs::path out = fs::temp_directory_path() / ("render_bench_" + std::to_string(::getpid()));
   fs::create_directories(out);
   for (int t = 1; t <= 2; ++t) {
@@ -303,6 +296,7 @@ void big_frame(int threads) {
     const auto t_write = Clock::now();
     wc::write_film(film, out / ("frame." + std::to_string(t) + ".exr"), {});
     const double write = seconds_since(t_write);
+    std::printf("RSS after frame %d: %.0f MB (peak so far %.0f MB)\n", t, rss_mb(), peak_rss_mb());
     const double samples = double(st.samples) / st.seconds * 1e-6;
     std::printf(
         "frame %d: render %.2f s wall, %.2f CPU s in all (%.3f M camera samples/s wall, %.3f "

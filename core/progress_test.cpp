@@ -59,12 +59,49 @@ TEST(Progress, DrawsTheBarOnATerminal) {
     p.done();  // once only
   });
   Progress::set_quiet(was_quiet);
-  // The first draw (at construction), a draw for each update at the total, the final line.
-  const std::regex line(R"(\rframes \[( *)\] 0/4 \d+\.\ds)"
-                        R"((\rframes \[=+ *\] [1-4]/4 \d+\.\ds)*)"
-                        R"(\rframes \[={30}\] 4/4 \d+\.\ds\r?\n)");
+  // The first draw (at construction), a draw for each update at the total (with an ETA until
+  // the last), the final line; each line clears the rest of the terminal line.
+  const std::regex line(R"(\rframes \[( *)\] 0/4 \d+\.\ds\x1b\[K)"
+                        R"((\rframes \[=+ *\] [1-4]/4 \d+\.\ds( ETA \d+\.\ds)?\x1b\[K)*)"
+                        R"(\rframes \[={30}\] 4/4 \d+\.\ds\x1b\[K\r?\n)");
   EXPECT_TRUE(std::regex_match(out, line)) << out;
   EXPECT_NE(out.find("\rframes [==============================] 4/4 "), std::string::npos);
+}
+
+TEST(Progress, FormatsUnitRateAndTimeLeft) {
+  const ProgressOptions tiles{"tiles", "Mrays/s", 1e-6};
+  // 120 of 480 tiles in 2 s with 2.5 M rays: 1.25 Mrays/s; the rest at the same pace: 6 s.
+  EXPECT_EQ(Progress::format("frame 3", 120, 480, 2.0, 2.5e6, tiles, false),
+            "frame 3 [=======                       ] 120/480 tiles 2.0s 1.25 Mrays/s ETA 6.0s");
+  // The final line: no ETA.
+  EXPECT_EQ(Progress::format("frame 3", 480, 480, 8.0, 1e7, tiles, true),
+            "frame 3 [==============================] 480/480 tiles 8.0s 1.25 Mrays/s");
+  // Before the first tile there is no estimate; nor a rate at 0 s.
+  EXPECT_EQ(Progress::format("f", 0, 10, 0.0, 0, tiles, false),
+            "f [                              ] 0/10 tiles 0.0s");
+  // Without options: the count and the time (the other verbs' bars), and the ETA.
+  EXPECT_EQ(Progress::format("author", 1, 4, 10.0, 0, {}, false),
+            "author [=======                       ] 1/4 10.0s ETA 30.0s");
+  // Minutes and hours, a count past the total clamped.
+  EXPECT_EQ(Progress::format("x", 1, 121, 30.0, 0, {}, false),
+            "x [                              ] 1/121 30.0s ETA 1h00m");
+  EXPECT_EQ(Progress::format_duration(125.2), "2m05s");
+  EXPECT_EQ(Progress::format_duration(59.9), "59.9s");
+  EXPECT_EQ(Progress::format_duration(60.0), "1m00s");
+  EXPECT_EQ(Progress::format("x", 7, 5, 1.0, 0, {}, true),
+            "x [==============================] 5/5 1.0s");
+}
+
+TEST(Progress, AddsTheWorkOfEveryThread) {
+  Progress p("rays", 4 * 1000, {"tiles", "Mrays/s", 1e-6});
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      for (int i = 0; i < 1000; ++i) p.update(1, 3);
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(p.count(), 4000);
+  EXPECT_EQ(p.work(), 12000u);
 }
 
 TEST(Progress, QuietOrNotATerminalWritesNothing) {

@@ -45,8 +45,7 @@ class NextEvent : public DirectLight {
   }
 
  private:
-  Rgb estimate_one(const Light& light, const ShadingVertex& v, Vec2f u,
-                   std::uint64_t& rays) const {
+  Rgb estimate_one(const Light& light, const ShadingVertex& v, Vec2f u, std::uint64_t& rays) const {
     const LightSample ls = light.sample(v.hit.sp.p, u);
     if (!(ls.pdf > 0.f) || is_black(ls.L)) return {};
     const Rgb f = v.bsdf.f(v.wo, ls.wi, v.hit.sp);
@@ -80,11 +79,27 @@ class NextEvent : public DirectLight {
         return inside ? inside_light(t, r.tmax) : t;
       }
       ++rays;
-      const SurfaceHit h = world_.intersect(r);
+      const SurfaceHit h = world_.intersect_shape(r);
       if (!h.valid) return inside ? inside_light(t, r.tmax) : t;
       if (h.kind != SurfaceKind::Water) return {};
-      if (inside) t = mul(t, absorb(water_.sigma_a, h.distance));
-      const float F = fresnel_dielectric(std::fabs(dot(wi, h.sp.n)), water_.ior);
+      // The shadow ray does not bend: its direction is the light's direction in the air (the
+      // sun's, the sky's), so the crossing transmits 1 - F of light arriving from the AIR at
+      // the angle c between the ray and the normal, whichever way the ray crosses. (This is
+      // also the Fresnel from the water side at the refracted angle: F is reciprocal.) The
+      // water-side F at the unbent angle instead would treat the air direction as the one in
+      // the water: zero past the critical angle, a bed black under a sun more than 48.6
+      // degrees from the zenith (Physics.SunThroughAFlatSurfaceAtAnAngle pins the flat-surface
+      // answer).
+      const float c = std::min(1.f, std::fabs(dot(wi, h.sp.n)));
+      if (inside) {
+        // Inside, light from that air direction travels along the refracted one, at cos_w from
+        // the normal: over the same depth below the surface its path is c / cos_w of the
+        // unbent segment (exact for a flat surface).
+        const float sin2_w = (1.f - c * c) / (water_.ior * water_.ior);
+        const float cos_w = std::sqrt(std::max(1e-12f, 1.f - sin2_w));
+        t = mul(t, absorb(water_.sigma_a, h.distance * (c / cos_w)));
+      }
+      const float F = fresnel_dielectric(c, water_.ior);
       t *= (1.f - F);
       crossed = true;
       inside = dot(wi, h.sp.ng) < 0.f;  // crossing downward: now inside

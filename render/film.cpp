@@ -107,10 +107,17 @@ bool film_extension_ok(const fs::path& file) {
 
 namespace {
 
-bool is_exr(const fs::path& file) {
+std::string lower_extension(const fs::path& file) {
   std::string e = file.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  return e == ".exr";
+  return e;
+}
+bool is_exr(const fs::path& file) {
+  return lower_extension(file) == ".exr";
+}
+bool is_jpeg(const fs::path& file) {
+  const std::string e = lower_extension(file);
+  return e == ".jpg" || e == ".jpeg";
 }
 
 void add_metadata(const Film& film, OIIO::ImageSpec& spec) {
@@ -176,20 +183,33 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
     return;
   }
   const float gain = float(std::exp2(opt.exposure));
-  std::vector<std::uint8_t> px(n * 3);
+  // A transparent film keeps its alpha in PNG and TIFF (JPEG has none: the premultiplied
+  // colour is the image over black). 8-bit files hold straight (unassociated) colour, the
+  // PNG convention: the premultiplied beauty is divided by alpha before the view transform.
+  const bool with_alpha = film.transparent && !is_jpeg(file);
+  const int C = with_alpha ? 4 : 3;
+  std::vector<std::uint8_t> px(n * std::size_t(C));
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const Rgb& b = film.beauty[film.index(x, y)];
-      const float c[3] = {b.x, b.y, b.z};
+      const std::size_t i = film.index(x, y);
+      const float a = std::clamp(film.alpha[i], 0.f, 1.f);
+      const float un = with_alpha && a > 0.f ? 1.f / a : 1.f;
+      const Rgb& b = film.beauty[i];
+      const float c[3] = {b.x * un, b.y * un, b.z * un};
       for (int k = 0; k < 3; ++k) {
         const float v = opt.display_referred
                             ? std::clamp(std::isfinite(c[k]) ? c[k] : 0.f, 0.f, 1.f)
                             : srgb_encode(view_transform(c[k] * gain, opt.view));
-        px[film.index(x, y) * 3 + std::size_t(k)] = dither_8bit(v, x, y, k, opt.dither_seed);
+        px[i * std::size_t(C) + std::size_t(k)] = dither_8bit(v, x, y, k, opt.dither_seed);
       }
+      if (with_alpha) px[i * 4 + 3] = std::uint8_t(std::lround(a * 255.f));
     }
-  OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(W, H, C, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
+  if (with_alpha) {
+    spec.alpha_channel = 3;
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // written as it is, not un-premultiplied
+  }
   add_metadata(film, spec);
   write_image(file, spec, OIIO::TypeDesc::UINT8, px.data());
 }

@@ -32,13 +32,17 @@ class Film {
   }
 
   std::vector<Rgb> beauty;    // linear RGB
-  std::vector<float> alpha;   // 1: the film is opaque (the sky is rendered)
+  std::vector<float> alpha;   // coverage: 1 opaque; with render.transparent_background the
+                              // fraction of camera samples that hit geometry (beauty
+                              // premultiplied by it)
   std::vector<float> z;       // distance from the camera to the first hit (min over samples)
   std::vector<Vec3f> normal;  // world shading normal of the first hit (mean), facing the camera
   std::vector<Rgb> albedo;    // the first hit's albedo (mean)
   std::vector<float> foam;    // the first hit's foam opacity (mean)
   std::vector<Vec2f> motion;  // screen motion of the first hit, pixels per frame (x right, y down)
   std::map<std::string, std::string> metadata;  // written as string attributes
+  // render.transparent_background: 8-bit files that can (PNG, TIFF) get an alpha channel.
+  bool transparent = false;
 
  private:
   int w_ = 0, h_ = 0;

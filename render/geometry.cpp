@@ -199,6 +199,7 @@ void World::add_set(const Scene& scene) {
   auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       g->get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nv / 3));
   device_.check("set buffers");
+  rtcSetGeometryBuildQuality(g->get(), RTC_BUILD_QUALITY_HIGH);  // static: built once
   for (std::size_t i = 0; i < nv; ++i) {
     v[3 * i] = set_mesh_.position[i].x, v[3 * i + 1] = set_mesh_.position[i].y;
     v[3 * i + 2] = set_mesh_.position[i].z;
@@ -327,21 +328,22 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   commit_seconds_ = sw.seconds();
 }
 
-void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, float time,
-                           SurfaceHit& h) const {
+void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
+                           SurfaceHit& h, Detail detail) const {
   const Mesh& m = *w.frame.mesh;
   const auto& t = m.triangles[prim];
   const int a = t[0], b = t[1], c = t[2];
-  const float k = w.steps == 1 ? 0.f : (time - 0.5f) * w.dt;
-  const Vec3f pa = m.position[a] + m.velocity[a] * k, pb = m.position[b] + m.velocity[b] * k,
-              pc = m.position[c] + m.velocity[c] * k;
-  h.sp.ng = normalize(cross(pb - pa, pc - pa));  // counter-clockwise seen from above the water
+  // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
+  // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
+  // millions of triangles every vertex array read is a cache miss.)
+  h.sp.ng = normalize(ng, Vec3f{0, 0, 1});
   h.sp.n = normalize(lerp3(m.normal[a], m.normal[b], m.normal[c], u, v), h.sp.ng);
   if (dot(h.sp.n, h.sp.ng) <= 0.f) h.sp.n = h.sp.ng;
+  if (detail == Detail::Shape) return;
+  h.height = h.sp.p.z - rest_z_;
+  if (detail == Detail::Full) h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
   const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
   h.sp.uv = {sa.x * (1 - u - v) + sb.x * u + sc.x * v, sa.y * (1 - u - v) + sb.y * u + sc.y * v};
-  h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
-  h.height = lerp3(pa, pb, pc, u, v).z - rest_z_;
   if (const Field* f = w.frame.foam_map) {
     const int fw = f->width(), fh = f->height();
     const float y = std::clamp(1.f - h.sp.uv.y, 0.f, 1.f) * float(fh - 1);
@@ -374,6 +376,19 @@ void to_embree(const Ray& r, RTCRay& e) {
 }  // namespace
 
 SurfaceHit World::intersect(const Ray& ray) const {
+  return intersect(ray, Detail::Full);
+}
+
+SurfaceHit World::intersect_shape(const Ray& ray) const {
+  return intersect(ray, Detail::Shape);
+}
+
+SurfaceHit World::intersect_shading(const Ray& ray) const {
+  return intersect(ray, Detail::Shading);
+}
+
+SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
+  if (log_) log_->push_back({ray, false});
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -393,12 +408,20 @@ SurfaceHit World::intersect(const Ray& ray) const {
   const float u = rh.hit.u, v = rh.hit.v;
   const unsigned top = h.inst_id != RTC_INVALID_GEOMETRY_ID ? h.inst_id : h.geom_id;
   const Record rec = records_[top];
+  if (detail == Detail::Shape &&
+      rec.kind != Rec::Water) {  // opaque: all a shadow ray needs to know
+    h.kind = rec.kind == Rec::Ground ? SurfaceKind::Ground
+             : rec.kind == Rec::Set  ? SurfaceKind::Set
+                                     : SurfaceKind::Object;
+    return h;
+  }
   bool two_sided = true;
   switch (rec.kind) {
     case Rec::Water: {
       h.kind = SurfaceKind::Water;
       h.surface = rec.index;
-      fill_water_hit(*water_geoms_[std::size_t(rec.index)], h.prim_id, u, v, ray.time, h);
+      fill_water_hit(*water_geoms_[std::size_t(rec.index)], h.prim_id, u, v,
+                     {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, h, detail);
       two_sided = false;
       break;
     }
@@ -454,6 +477,7 @@ SurfaceHit World::intersect(const Ray& ray) const {
 }
 
 bool World::occluded(const Ray& ray) const {
+  if (log_) log_->push_back({ray, true});
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;

@@ -57,7 +57,21 @@ class World {
               const std::vector<ObjectPose>& previous_poses);
 
   SurfaceHit intersect(const Ray& ray) const;
+  // The nearest hit's kind, distance, position and (water only) normals, nothing else: what a
+  // shadow ray crossing the water needs (direct_light.cpp).
+  SurfaceHit intersect_shape(const Ray& ray) const;
+  // intersect() but the water's velocity (the motion AOV's and the velocity style's, read at
+  // camera hits only): what a path's later vertices need.
+  SurfaceHit intersect_shading(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // anything before ray.tmax
+
+  // Benchmarks (bench/render_bench.cpp): every ray intersect() and occluded() trace is
+  // appended to `log` (nullptr: off), to replay the same rays through bare Embree. One thread.
+  struct TracedRay {
+    Ray ray;
+    bool occlusion;  // occluded() (rtcOccluded1), else intersect() (rtcIntersect1)
+  };
+  void log_rays(std::vector<TracedRay>* log) const { log_ = log; }
 
   const Bsdf& water() const { return *water_; }  // the dielectric
   const Bsdf& foam() const { return *foam_; }    // foam_color, Lambertian
@@ -79,8 +93,10 @@ class World {
   void add_ground(const Scene& scene);
   void add_set(const Scene& scene);
   void add_objects(const Scene& scene);
-  void fill_water_hit(const Water& w, unsigned prim, float u, float v, float time,
-                      SurfaceHit& h) const;
+  enum class Detail { Shape, Shading, Full };
+  void fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
+                      SurfaceHit& h, Detail detail) const;
+  SurfaceHit intersect(const Ray& ray, Detail detail) const;
   const Bsdf* own_material(std::unique_ptr<Bsdf> b);
 
   const EmbreeDevice& device_;
@@ -101,6 +117,7 @@ class World {
   std::vector<std::unique_ptr<Bsdf>> bsdfs_;
   std::unique_ptr<Bsdf> water_, foam_;
   double commit_seconds_ = 0;
+  mutable std::vector<TracedRay>* log_ = nullptr;
 };
 
 }  // namespace wc

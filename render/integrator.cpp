@@ -37,7 +37,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   bool any_diffuse = false;
   for (int depth = 0;; ++depth) {
     ++rays;
-    const SurfaceHit hit = world.intersect(ray);
+    // Camera hits in full (the AOVs read the velocity); later vertices without it.
+    const SurfaceHit hit = depth == 0 ? world.intersect(ray) : world.intersect_shading(ray);
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
       L += mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient));
@@ -102,6 +103,7 @@ namespace {
 
 struct PixelAcc {
   Rgb beauty, normal, albedo;
+  float cover = 0;  // samples (of the finite ones) whose camera ray hit geometry
   float foam = 0, z = kNoHitZ;
   float mx = 0, my = 0;
 };
@@ -142,9 +144,13 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
     } else {
       L = trace_path(v, ray, s, first, rays);
     }
+    // A transparent background: a camera ray that escapes adds nothing (alpha 0 there, the
+    // beauty premultiplied by the coverage).
+    if (rs.transparent_background && !first.hit.valid) L = Rgb{};
     // A sample that is not finite (a numerical accident) is dropped, not averaged in.
     if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) {
       acc.beauty += L;
+      acc.cover += first.hit.valid ? 1.f : 0.f;
       ++good;
     }
     const SurfaceHit& h = first.hit;
@@ -162,7 +168,7 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   const float inv = 1.f / float(rs.spp);
   const std::size_t k = film.index(x, y);
   film.beauty[k] = good ? acc.beauty * (1.f / float(good)) : Rgb{};
-  film.alpha[k] = 1.f;
+  film.alpha[k] = !rs.transparent_background ? 1.f : good ? acc.cover / float(good) : 0.f;
   film.z[k] = acc.z;
   film.normal[k] = normalize(acc.normal, Vec3f{0, 0, 0});
   film.albedo[k] = acc.albedo * inv;
@@ -176,13 +182,15 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
   const Stopwatch sw;
   const RenderSettings& rs = v.settings;
   film = Film(rs.width, rs.height);
+  film.transparent = rs.transparent_background;
   const FilterSampler filter(rs.filter, float(rs.filter_radius));
   const int T = std::max(1, rs.tile);
   const int tx = (rs.width + T - 1) / T, ty = (rs.height + T - 1) / T;
   const int tiles = tx * ty;
   std::atomic<std::uint64_t> rays{0};
   std::unique_ptr<Progress> progress;
-  if (!title.empty()) progress = std::make_unique<Progress>(title, tiles);
+  if (!title.empty())
+    progress = std::make_unique<Progress>(title, tiles, ProgressOptions{"tiles", "Mrays/s", 1e-6});
   parallel_for(
       0, tiles,
       [&](int t0, int t1) {
@@ -193,7 +201,7 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
             for (int x = x0; x < std::min(x0 + T, rs.width); ++x)
               render_pixel(v, filter, x, y, film, local);
           rays += local;
-          if (progress) progress->update();
+          if (progress) progress->update(1, local);
         }
       },
       1);

@@ -8,6 +8,8 @@
 //   (3) a Lambertian plane under a sun of irradiance E: albedo E cos(theta) / pi
 //   (4) Beer–Lambert through a flat layer over a white bed, overhead sun and camera
 //   (5) HDRI importance sampling through the renderer against uniform sampling
+//   (6) a sun at an angle through a flat surface: Fresnel transmittance from the air side at
+//       the sun's angle and Beer–Lambert along the refracted path (caustics "off")
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -244,6 +246,46 @@ TEST(Physics, BeerLambertThroughAFlatLayer) {
       const double L = max_depth == 2 ? L1 : L1 / (1 - rho_internal(s[c] * d));
       EXPECT_NEAR(got[c], L, 0.02 * L)
           << "channel " << c << ", max_depth " << max_depth << ", single scattering " << L1;
+    }
+  }
+}
+
+// (6) A flat water layer of depth d over a white Lambertian bed (a = 1), a delta sun of
+// irradiance E at zenith angle theta, a black sky, the camera straight down, single
+// scattering (max_depth 2). Through a flat interface the flux per horizontal area is
+// conserved: the bed receives E_b = E cos(theta) (1 - F(theta)) exp(-sigma d / cos(theta_w)),
+// F the Fresnel reflectance of light arriving from the air at theta (equal, by reciprocity,
+// to the one from the water side at the refracted angle theta_w, sin(theta_w) = sin(theta) /
+// n), the absorption along the refracted path. The camera sees it through the surface at
+// normal incidence: L = (1 - F0) exp(-sigma d) a E_b / (pi n^2). 60 and 75 degrees lie past
+// the critical angle of the water side (48.6 degrees): a water-side F at the sun's own angle
+// would give 0 there; the unbent path length d / cos(theta) would give exp(-0.8) for 0.45 at
+// 60 degrees in the red channel instead of exp(-0.526) (0.59).
+TEST(Physics, SunThroughAFlatSurfaceAtAnAngle) {
+  const double d = 1.0, E = 3.0;
+  const Vec3d sigma{0.4, 0.1, 0.0};
+  for (double theta : {0.0, 30.0, 60.0, 75.0}) {
+    Scene sc = water_scene(400.0);
+    sc.environment.ground = true;
+    sc.environment.ground_depth = d;
+    sc.environment.ground_color = {1, 1, 1};
+    sc.environment.water_absorption = sigma;
+    LightSettings sun;
+    sun.direction = {std::sin(deg(theta)), 0, -std::cos(deg(theta))};
+    sun.intensity = E;
+    sun.angle_deg = 0;
+    sc.lights = {sun};
+    look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+    const Film f = render(sc, tiny(4, 4, 256, 2));
+    const Rgb m = mean_beauty(f);
+    const double F0 = fresnel_reference(0, kIor), F = fresnel_reference(deg(theta), kIor);
+    const double cos_w = std::cos(std::asin(std::sin(deg(theta)) / kIor));
+    const double s[3] = {sigma.x, sigma.y, sigma.z};
+    const float got[3] = {m.x, m.y, m.z};
+    for (int c = 0; c < 3; ++c) {
+      const double Eb = E * std::cos(deg(theta)) * (1 - F) * std::exp(-s[c] * d / cos_w);
+      const double L = (1 - F0) * std::exp(-s[c] * d) * Eb / (kPiD * kIor * kIor);
+      EXPECT_NEAR(got[c], L, 0.01 * L) << theta << " degrees, channel " << c;
     }
   }
 }

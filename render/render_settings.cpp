@@ -40,7 +40,8 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   const JsonView v(render, file, "render");
   v.expect_object();
   v.allow_keys({"resolution", "spp", "style", "max_depth", "seed", "exposure", "shutter",
-                "caustics", "exr_half", "view_transform", "filter", "filter_radius"});
+                "caustics", "exr_half", "view_transform", "filter", "filter_radius",
+                "transparent_background"});
   if (v.has("resolution")) {
     const JsonView res = v.at("resolution");
     if (res.size() != 2) res.fail("expected [width, height]");
@@ -81,6 +82,7 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
     if (r.filter == PixelFilter::Box) r.filter_radius = 0.5;
   }
   if (v.has("filter_radius")) r.filter_radius = v.at("filter_radius").number(0.5, 4);
+  r.transparent_background = v.boolean_or("transparent_background", r.transparent_background);
   return r;
 }
 
@@ -114,7 +116,8 @@ Json render_settings_json(const RenderSettings& s) {
           {"view_transform", view_transform_name(s.view_transform)},
           {"filter", filter_name(s.filter)},
           {"filter_radius", s.filter_radius},
-          {"tile", s.tile}};
+          {"tile", s.tile},
+          {"transparent_background", s.transparent_background}};
 }
 
 }  // namespace wc

@@ -33,6 +33,10 @@ struct RenderSettings {
   PixelFilter filter = PixelFilter::BlackmanHarris;
   double filter_radius = 1.5;  // pixels (box: 0.5)
   int tile = 16;               // tile side in pixels
+  // Escaped camera rays get alpha 0 and add nothing to the beauty (premultiplied, the EXR
+  // convention): alpha is the coverage of geometry. false: the film is opaque (the sky is
+  // rendered, alpha 1).
+  bool transparent_background = false;
 };
 
 // The settings of `scene` (its render section over the defaults). Throws wc::Error naming

@@ -43,6 +43,19 @@ echo "$info" | grep -q "float" && echo "$info" | grep -q 'watercast:settings: "[
 sed 's/"max_depth": 4}/"max_depth": 4, "exr_half": true}/' "$S" >"$T/s/half.json"
 "$WATERCAST" --quiet render "$T/s/half.json" -o "$T/h.exr" --frames 2 --spp 2 2>"$T/err" &&
   oiiotool --info "$T/h.exr" | grep -q "half" && ok "render.exr_half writes half" || bad "exr_half: $(cat "$T/err")"
+# render.transparent_background: the PNG gets straight alpha, the EXR's A is coverage (without
+# the ground the camera sees the environment around the lake patch: those pixels 0, the
+# patch's 1).
+sed -e 's/"max_depth": 4}/"max_depth": 4, "transparent_background": true}/' \
+  -e 's/"ground_depth": 0.4}/"ground": false}/' "$S" >"$T/s/clear.json"
+"$WATERCAST" --quiet render "$T/s/clear.json" -o "$T/c.####.png" --frames 2 --spp 2 2>"$T/err" &&
+  oiiotool --info "$T/c.0002.png" | grep -q "64 x  *36, 4 channel, uint8 png" &&
+  ok "render.transparent_background: RGBA PNG" || bad "transparent PNG: $(cat "$T/err") $(oiiotool --info "$T/c.0002.png")"
+"$WATERCAST" --quiet render "$T/s/clear.json" -o "$T/c.####.exr" --frames 2 --spp 2 2>"$T/err" ||
+  bad "transparent EXR: $(cat "$T/err")"
+a_range=$(oiiotool "$T/c.0002.exr" --ch A --printstats 2>&1 | grep -iE "stats (min|max)")
+echo "$a_range" | grep -Eq "Stats Min: 0(\.0+)? " && echo "$a_range" | grep -Eq "Max: 1(\.0+)? " &&
+  ok "transparent EXR: A from 0 (sky) to 1 (covered)" || bad "transparent EXR alpha: $a_range"
 
 # kill -9 in the middle of a 4-frame render, then --resume: the files of an uninterrupted run.
 args=(--frames 1-4 --spp 24 --resolution 96x54)

@@ -4,7 +4,8 @@
 // PNG, OpenVDB level set + vel + foam at 0.02 world units (depth 0.5), the EXR maps at the
 // grid's 705×705. Targets (docs/export.md): POV-Ray and Blender <= 1 s, VDB <= 2 s.
 // With WATERCAST_EXPORT_BENCH_DIR set, the files are kept there (pov/, blender/) to time
-// POV-Ray's parse and Blender's frame change (commands in docs/export.md).
+// POV-Ray's parse and Blender's frame change (commands in docs/export.md); frame 2 is then
+// written too (untimed).
 // Run: build/bin/export_bench [--benchmark_filter=pov]
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -92,6 +93,17 @@ void BM_ExportFrame(benchmark::State& state, const char* target) {
       1,          c.author->mesh(), c.author->shaped(), c.author->patch().height, c.author->foam(),
       c.foam_map, c.poses};
   for (auto _ : state) e->write_frame(ec, f);
+  if (c.keep) {
+    // Frame 2 as well, so that the kept export has two different frames (Blender's frame
+    // change, scripts/blender_frame_change_bench); then frame 1 again for the next target.
+    c.author->load(2);
+    c.author->build();
+    const wc::Field foam2 = c.author->foam_map();
+    e->write_frame(ec, wc::FrameData{2, c.author->mesh(), c.author->shaped(),
+                                     c.author->patch().height, c.author->foam(), foam2, c.poses});
+    c.author->load(1);
+    c.author->build();
+  }
   e->finish(ec);
   state.counters["triangles"] = double(c.author->subdivider().triangle_count());
 }

@@ -3,10 +3,16 @@
 // Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
 // below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
 // have, 1e8: a voxel size that would give more is refused before any work).
+// The level set is made from the same Catmull-Clark limit surface as the written mesh, but
+// refined only as far as the voxels need (level_for_voxel): meshToVolume's time goes with the
+// triangle count, and triangles much smaller than a voxel add time, not detail.
 #include <openvdb/io/File.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "author/subdivide.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
@@ -41,6 +47,30 @@ void base_area(const BaseGrid& g, double& area, double& perimeter) {
     }
 }
 
+// The longest edge of the base's grid at rest (local units).
+double longest_cage_edge(const BaseGrid& g) {
+  double e = 0;
+  const int W = g.width, H = g.height;
+  for (int j = 0; j < H; ++j)
+    for (int i = 0; i < W; ++i) {
+      const Vec3d p = g.point[g.index(i, j)];
+      if (i + 1 < W || g.wrap_x) e = std::max(e, length(g.point[g.index((i + 1) % W, j)] - p));
+      if (j + 1 < H) e = std::max(e, length(g.point[g.index(i, j + 1)] - p));
+    }
+  return e;
+}
+
+// The coarsest subdivision level (at most the scene's) whose edges, at most `edge` world units
+// at level 0, are at most 1.5 voxels: the vertices of every level lie on the same limit
+// surface, and between them a chord of length h departs from the surface by h² κ / 8, under a
+// tenth of a voxel wherever the radius of curvature 1/κ is at least 3 voxels (finer ripples
+// than that a narrow band of this voxel size does not hold anyway).
+int level_for_voxel(double edge, double voxel, int scene_level) {
+  int l = 0;
+  while (l < scene_level && edge / double(1 << l) > 1.5 * voxel) ++l;
+  return l;
+}
+
 class VdbExporter : public Exporter {
  public:
   std::string name() const override { return "vdb"; }
@@ -65,14 +95,27 @@ class VdbExporter : public Exporter {
     const std::string need = memory_shortfall(n * 56);
     if (!need.empty()) throw Error(where + std::to_string(e.vdb_voxel_size) + " " + need);
   }
-  void begin(const ExportContext&) override {}
+  void begin(const ExportContext& ctx) override {
+    const double edge = longest_cage_edge(ctx.base) * ctx.scene.surface.shape.placement.scale;
+    const int level =
+        level_for_voxel(edge, ctx.scene.export_settings.vdb_voxel_size, ctx.sub.level());
+    if (level < ctx.sub.level()) {
+      coarse_ = std::make_unique<SurfaceSubdivider>(ctx.base, level);
+      coarse_->prepare(coarse_mesh_);
+    }
+  }
   std::vector<std::string> frame_files(int t) const override {
     return {expand_frame_pattern("water.####.vdb", t)};
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     const ExportSettings& e = ctx.scene.export_settings;
+    const Mesh* m = &f.mesh;
+    if (coarse_) {
+      coarse_->evaluate(f.shaped, coarse_mesh_);
+      m = &coarse_mesh_;
+    }
     const openvdb::GridPtrVec grids =
-        make_water_grids(f.mesh, Vec3f(f.shaped.up), float(e.vdb_depth), e.vdb_voxel_size);
+        make_water_grids(*m, Vec3f(f.shaped.up), float(e.vdb_depth), e.vdb_voxel_size);
     AtomicFile out(ctx.dir / frame_files(f.t)[0]);
     openvdb::io::File file(out.temp().string());
     file.write(grids);
@@ -80,6 +123,10 @@ class VdbExporter : public Exporter {
     out.commit();
   }
   void finish(const ExportContext&) override {}
+
+ private:
+  std::unique_ptr<SurfaceSubdivider> coarse_;  // null when the scene's level is needed
+  Mesh coarse_mesh_;
 };
 
 }  // namespace

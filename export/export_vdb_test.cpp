@@ -9,6 +9,7 @@
 #include <openvdb/tools/Interpolation.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "author/author_run.h"
 #include "author/test_water.h"
@@ -21,7 +22,7 @@
 namespace wc {
 namespace {
 
-Scene real_scene(double voxel) {
+Scene real_scene(double voxel, int subdivision = 1) {
   Scene sc;
   sc.file = "memory.json";
   sc.dir = ".";
@@ -32,7 +33,7 @@ Scene real_scene(double voxel) {
   sc.surface.shape.height_scale = 0.3;
   sc.surface.shape.fps = 10.0;
   sc.surface.shape.placement.position = {0.3, -0.2, 0.5};
-  sc.surface.subdivision = 1;
+  sc.surface.subdivision = subdivision;
   sc.fps = 10.0;
   sc.frames = {1, 3};
   sc.export_settings.vdb_voxel_size = voxel;
@@ -58,9 +59,10 @@ TEST(ExportVdb, ClosedBodyIsWatertight) {
   EXPECT_EQ(b.triangles.size(), 2u + 2u + 4u * 2u);
 }
 
-TEST(ExportVdb, ZeroLevelWithinOneVoxelOfTheMesh) {
+// Exports frames 2-3 and checks frame 3's grids against the authored mesh's vertices.
+void check_zero_level(int subdivision) {
   const double voxel = 0.02;
-  const Scene sc = real_scene(voxel);
+  const Scene sc = real_scene(voxel, subdivision);
   test_support::TempDir tmp("export_vdb_test");
   export_scene(sc, tmp.path / "out", {"vdb"}, FrameRange{2, 3});
   ASSERT_TRUE(fs::exists(tmp.path / "out" / "water.0002.vdb"));
@@ -105,9 +107,22 @@ TEST(ExportVdb, ZeroLevelWithinOneVoxelOfTheMesh) {
     vmax = std::max(vmax, double(length(mv)));
   }
   EXPECT_LE(worst, voxel) << "the zero level is " << worst << " from a vertex";
+  std::printf("subdivision %d: zero level at most %.4g from a vertex (voxel %g)\n", subdivision,
+              worst, voxel);
   // Velocities vary over the band by the field's gradient over about a voxel.
   EXPECT_LT(vel_err, 0.25 * vmax) << "max |v| " << vmax;
   EXPECT_GT(vmax, 0.0);
+}
+
+TEST(ExportVdb, ZeroLevelWithinOneVoxelOfTheMesh) {
+  check_zero_level(1);
+}
+
+// Subdivision 3 (edges of 0.0064 units, a third of a voxel): the level set is made from the
+// level-1 mesh of the same limit surface (edges 0.026, export_vdb.cpp level_for_voxel), and
+// its zero level must still lie within a voxel of every vertex of the level-3 mesh.
+TEST(ExportVdb, ZeroLevelWithinOneVoxelOfAFinerMesh) {
+  check_zero_level(3);
 }
 
 TEST(ExportVdb, RefusesTooManyVoxelsBeforeAnyWork) {

@@ -12,9 +12,9 @@
 . "$(dirname "$0")/export_lib.bash"
 . "$(dirname "$0")/resume_lib.bash"
 make_real_scene "$T/s" 12
-# Larger frames (subdivision 3: 377 x 249 vertices) so that a frame takes long enough to be
+# Larger frames (subdivision 2: 189 x 125 vertices) so that a frame takes long enough to be
 # caught between two.
-sed -i 's/"subdivision": 1/"subdivision": 3/' "$T/s/scene.json"
+sed -i 's/"subdivision": 1/"subdivision": 2/' "$T/s/scene.json"
 run_export() { "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$@"; }
 
 run_export "$T/ref" >/dev/null 2>"$T/err" && ok "uninterrupted export" || { bad "reference: $(cat "$T/err")"; finish; }
@@ -26,7 +26,6 @@ every_file() { (cd "$1" && find . -type f | sort); }
 
 if kill_midway "$T/out" 12 'blender/water.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$T/out"; then
   ok "killed with $KILLED_AT of 12 frames written"
-  KEPT_FILE=blender/$KEPT_FILE
   p=$(partial "$T/out")
   [ ! -e "$T/out" ] && ok "no $T/out after the kill" || bad "$T/out exists after the kill"
   incomplete=0 temps=0

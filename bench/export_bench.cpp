@@ -5,11 +5,12 @@
 // grid's 705×705. Targets (docs/export.md): POV-Ray and Blender <= 1 s, VDB <= 2 s.
 // With WATERCAST_EXPORT_BENCH_DIR set, the files are kept there (pov/, blender/) to time
 // POV-Ray's parse and Blender's frame change (commands in docs/export.md); frame 2 is then
-// written too (untimed).
+// written too (untimed). WATERCAST_EXPORT_BENCH_SIDE=N: an N×N grid instead of 45×45.
 // Run: build/bin/export_bench [--benchmark_filter=pov]
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -23,9 +24,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kN = 45;
+// The grid's side: 45, or WATERCAST_EXPORT_BENCH_SIDE (64: 1,018,081 vertices, 2,032,128
+// triangles, for Blender's frame change on a 1M-vertex export).
+int grid_side() {
+  const char* env = std::getenv("WATERCAST_EXPORT_BENCH_SIDE");
+  return env && *env ? std::max(2, std::atoi(env)) : 45;
+}
 
 wc::PatchFrame wave(int t) {
+  const int kN = grid_side();
   wc::PatchFrame f(kN, kN);
   for (int y = 0; y < kN; ++y)
     for (int x = 0; x < kN; ++x) {

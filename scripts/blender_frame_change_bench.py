@@ -9,7 +9,8 @@ Each of CHANGES (default 8) changes alternates between the export's first and la
 positions and velocities, foreach_set into the mesh, mesh.update()), then reads one vertex
 back from the evaluated mesh so the change has really happened. Checks that the vertices are
 the frame's file's. Prints one line:
-  WATERCAST_FRAME_CHANGE vertices=V changes=C median_s=M min_s=N max_s=X
+  WATERCAST_FRAME_CHANGE vertices=V triangles=T changes=C median_s=M min_s=N max_s=X cpu_median_s=P checked=B
+(wall seconds; P: the process's CPU seconds, all threads, per change)
 """
 import statistics
 import sys
@@ -27,14 +28,15 @@ def main():
     mesh = water.data
     n = len(mesh.vertices)
     first, last = scene.frame_start, scene.frame_end
-    times = []
+    times, cpu = [], []
     for k in range(changes):
         f = last if k % 2 == 0 else first
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         scene.frame_set(f)
         depsgraph = bpy.context.evaluated_depsgraph_get()
         _ = water.evaluated_get(depsgraph).data.vertices[n - 1].co[2]
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     # The vertices are the last changed-to frame's.
     co = np.empty(3 * n, dtype=np.float32)
     mesh.vertices.foreach_get("co", co)
@@ -48,8 +50,9 @@ def main():
         err = float(np.abs(co - ref).max())
         if err > 0:
             raise SystemExit("frame %d: vertices differ from %s by %g" % (scene.frame_current, path, err))
-    print("WATERCAST_FRAME_CHANGE vertices=%d changes=%d median_s=%.4f min_s=%.4f max_s=%.4f checked=%s"
-          % (n, changes, statistics.median(times), min(times), max(times), path is not None), flush=True)
+    print("WATERCAST_FRAME_CHANGE vertices=%d triangles=%d changes=%d median_s=%.4f min_s=%.4f max_s=%.4f "
+          "cpu_median_s=%.4f checked=%s" % (n, len(mesh.polygons), changes, statistics.median(times), min(times),
+                                             max(times), statistics.median(cpu), path is not None), flush=True)
 
 
 main()

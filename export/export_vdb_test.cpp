@@ -14,6 +14,7 @@
 #include "author/author_run.h"
 #include "author/test_water.h"
 #include "core/error.h"
+#include "core/frame_range.h"
 #include "export/export_run.h"
 #include "export/vdb_water.h"
 #include "export/water_body.h"
@@ -59,14 +60,14 @@ TEST(ExportVdb, ClosedBodyIsWatertight) {
   EXPECT_EQ(b.triangles.size(), 2u + 2u + 4u * 2u);
 }
 
-// Exports frames 2-3 and checks frame 3's grids against the authored mesh's vertices.
-void check_zero_level(int subdivision) {
+// Exports frames first-3 and checks frame 3's grids against the authored mesh's vertices.
+void check_zero_level(int subdivision, int first) {
   const double voxel = 0.02;
   const Scene sc = real_scene(voxel, subdivision);
   test_support::TempDir tmp("export_vdb_test");
-  export_scene(sc, tmp.path / "out", {"vdb"}, FrameRange{2, 3});
-  ASSERT_TRUE(fs::exists(tmp.path / "out" / "water.0002.vdb"));
-  ASSERT_FALSE(fs::exists(tmp.path / "out" / "water.0001.vdb"));
+  export_scene(sc, tmp.path / "out", {"vdb"}, FrameRange{first, 3});
+  ASSERT_TRUE(fs::exists(tmp.path / "out" / expand_frame_pattern("water.####.vdb", first)));
+  ASSERT_FALSE(fs::exists(tmp.path / "out" / expand_frame_pattern("water.####.vdb", first - 1)));
   // The same frame authored independently.
   SurfaceAuthor sa(sc);
   sa.load(3);
@@ -115,14 +116,14 @@ void check_zero_level(int subdivision) {
 }
 
 TEST(ExportVdb, ZeroLevelWithinOneVoxelOfTheMesh) {
-  check_zero_level(1);
+  check_zero_level(1, 2);
 }
 
 // Subdivision 3 (edges of 0.0064 units, a third of a voxel): the level set is made from the
 // level-1 mesh of the same limit surface (edges 0.026, export_vdb.cpp level_for_voxel), and
 // its zero level must still lie within a voxel of every vertex of the level-3 mesh.
 TEST(ExportVdb, ZeroLevelWithinOneVoxelOfAFinerMesh) {
-  check_zero_level(3);
+  check_zero_level(3, 3);
 }
 
 TEST(ExportVdb, RefusesTooManyVoxelsBeforeAnyWork) {

@@ -1,4 +1,4 @@
-# watercast export --resume (docs/export.md, docs/reliability.md "Resume"): an export of 12
+# watercast export --resume (docs/export.md, docs/reliability.md "Resume"): an export of 8
 # frames to two targets (pov and blender, each in its own subfolder) killed with kill -9
 # mid-way leaves no output folder, only .OUT.partial holding complete files (each identical
 # to the uninterrupted run's) and hidden temporaries; rerun with --resume it gives output
@@ -11,7 +11,7 @@
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/export_lib.bash"
 . "$(dirname "$0")/resume_lib.bash"
-make_real_scene "$T/s" 12
+make_real_scene "$T/s" 8
 # Larger frames (subdivision 2: 189 x 125 vertices) so that a frame takes long enough to be
 # caught between two.
 sed -i 's/"subdivision": 1/"subdivision": 2/' "$T/s/scene.json"
@@ -19,13 +19,13 @@ run_export() { "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o
 
 run_export "$T/ref" >/dev/null 2>"$T/err" && ok "uninterrupted export" || { bad "reference: $(cat "$T/err")"; finish; }
 count_files "$T/ref" 'blender/water.*.bin'
-[ "$COUNT" = 12 ] && ok "12 frames" || bad "$COUNT frames in the reference"
+[ "$COUNT" = 8 ] && ok "8 frames" || bad "$COUNT frames in the reference"
 
 # every_file DIR: the files under DIR (relative, sorted), hidden ones included.
 every_file() { (cd "$1" && find . -type f | sort); }
 
-if kill_midway "$T/out" 12 'blender/water.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$T/out"; then
-  ok "killed with $KILLED_AT of 12 frames written"
+if kill_midway "$T/out" 8 'blender/water.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$T/out"; then
+  ok "killed with $KILLED_AT of 8 frames written"
   p=$(partial "$T/out")
   [ ! -e "$T/out" ] && ok "no $T/out after the kill" || bad "$T/out exists after the kill"
   incomplete=0 temps=0

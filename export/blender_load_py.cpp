@@ -6,9 +6,13 @@ namespace wc {
 const char* const kBlenderLoadPy =
     R"PY(# Builds the exported watercast scene in Blender (docs/export.md "Blender"):
 #   blender -b --python load.py [-- --save scene.blend] [--render-frame N --output PATH]
-# Reads blender.json, topology.bin and water.####.bin beside this file. The water mesh keeps
-# one topology; a frame-change handler loads the frame's positions and velocities (float32,
-# numpy) into it, so changing frames is fast.
+# Reads blender.json, topology.bin, water.pc2 and water.####.bin beside this file. The water
+# mesh keeps one topology (and its UVs) as written once; a Mesh Cache modifier moves its
+# vertices to the frame's positions from water.pc2 (linearly between frames at subframes, so
+# Cycles' motion blur follows the deformation), which leaves the mesh data unchanged and makes
+# a frame change cheap. With motion blur on, a frame-change (and render-pre) handler also
+# loads the frame's velocities (numpy) into the `velocity` point attribute, along which Cycles
+# blurs, at the cost of a full mesh update per frame.
 import json
 import math
 import os
@@ -33,27 +37,39 @@ def frame_file(t):
     return os.path.join(HERE, "water.%04d.bin" % t)
 
 
-def load_frame(mesh, time):
-    """The water at `time` (frames; fractional where Cycles' motion blur evaluates subframes):
-    the nearest exported frame moved along its velocities by the time between, so a whole
-    frame is exactly the exported one."""
+def load_velocity(mesh, time):
+    """The exported velocities of the frame nearest `time` (frames; fractional where Cycles'
+    motion blur evaluates subframes) into the `velocity` point attribute."""
     t = min(max(int(math.floor(time + 0.5)), M["frames"][0]), M["frames"][1])
     data = np.fromfile(frame_file(t), dtype="<f4")
     if data.size != 6 * N:
         raise RuntimeError("%s: expected %d floats" % (frame_file(t), 6 * N))
-    co, vel = data[: 3 * N], data[3 * N :]
-    if time != t:
-        co = co + vel * np.float32((time - t) / M["fps"])
-    mesh.vertices.foreach_set("co", co)
-    mesh.attributes["velocity"].data.foreach_set("vector", vel)
+    if "velocity" not in mesh.attributes:
+        mesh.attributes.new("velocity", "FLOAT_VECTOR", "POINT")
+    mesh.attributes["velocity"].data.foreach_set("vector", data[3 * N :])
     mesh.update()
 
 
 @bpy.app.handlers.persistent
 def watercast_frame_change(scene, depsgraph=None):
+    """Positions come from the Mesh Cache modifier; with motion blur on, the `velocity`
+    attribute is loaded for the frame (Cycles blurs along it; the modifier's deformation alone
+    moves the grid's vertices only up and down), otherwise it is removed (no stale velocities,
+    and the frame change leaves the mesh data untouched)."""
     mesh = bpy.data.meshes.get("Water")
-    if mesh is not None and len(mesh.vertices) == N:
-        load_frame(mesh, scene.frame_current + scene.frame_subframe)
+    if mesh is None or len(mesh.vertices) != N:
+        return
+    if scene.render.use_motion_blur:
+        load_velocity(mesh, scene.frame_current + scene.frame_subframe)
+    elif "velocity" in mesh.attributes:
+        mesh.attributes.remove(mesh.attributes["velocity"])
+        mesh.update()
+
+
+def register_handlers():
+    for handlers in (bpy.app.handlers.frame_change_pre, bpy.app.handlers.render_pre):
+        if watercast_frame_change not in handlers:
+            handlers.append(watercast_frame_change)
 
 
 def build_water(scene):
@@ -69,11 +85,26 @@ def build_water(scene):
     mesh.polygons.foreach_set("use_smooth", np.ones(F, dtype=bool))
     layer = mesh.uv_layers.new(name="st")
     layer.data.foreach_set("uv", uv[topo].ravel())
-    mesh.attributes.new("velocity", "FLOAT_VECTOR", "POINT")
-    load_frame(mesh, M["frames"][0])
+    # The first frame's positions as the rest shape (what the modifier replaces).
+    co = np.fromfile(frame_file(M["frames"][0]), dtype="<f4", count=3 * N)
+    if co.size != 3 * N:
+        raise RuntimeError("%s: expected %d floats" % (frame_file(M["frames"][0]), 3 * N))
+    mesh.vertices.foreach_set("co", co)
     mesh.validate()
     obj = bpy.data.objects.new("Water", mesh)
     scene.collection.objects.link(obj)
+    # Frame k of water.pc2 is scene frame first + k (the modifier reads sample
+    # frame_scale * frame - frame_start, in the cache's own axes: +y forward, +z up = ours).
+    cache = obj.modifiers.new("WaterCache", "MESH_CACHE")
+    cache.cache_format = "PC2"
+    cache.filepath = os.path.join(HERE, "water.pc2")
+    cache.time_mode = "FRAME"
+    cache.play_mode = "SCENE"
+    cache.frame_start = M["frames"][0]
+    cache.frame_scale = 1.0
+    cache.interpolation = "LINEAR"
+    cache.forward_axis = "POS_Y"
+    cache.up_axis = "POS_Z"
     obj.data.materials.append(water_material())
     return obj
 
@@ -295,14 +326,14 @@ def build():
     text = bpy.data.texts.new("watercast_handler.py")
     text.write("import bpy, runpy\nrunpy.run_path(%r, run_name='watercast_handler')\n" % os.path.abspath(__file__))
     text.use_module = True
-    bpy.app.handlers.frame_change_pre.append(watercast_frame_change)
+    register_handlers()
     scene.frame_set(M["frames"][0])
     return scene
 
 
 def main(argv):
-    scene = build()
     args = argv[argv.index("--") + 1 :] if "--" in argv else []
+    scene = build()
     if "--save" in args:
         bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(args[args.index("--save") + 1]))
     if "--render-frame" in args:
@@ -312,8 +343,7 @@ def main(argv):
 
 
 if __name__ == "watercast_handler":
-    if watercast_frame_change not in bpy.app.handlers.frame_change_pre:
-        bpy.app.handlers.frame_change_pre.append(watercast_frame_change)
+    register_handlers()
 elif __name__ == "__main__":
     main(sys.argv)
 )PY";

@@ -7,6 +7,9 @@
 //                      vertex (float32 ×2), little endian: the same every frame
 //   water.####.bin     the frame's vertex positions (float32 ×3, world units) then
 //                      velocities (float32 ×3, world units per second), little endian
+//   water.pc2          the positions of every frame as one PC2 point cache, written by
+//                      finish() from the water.####.bin files (point_cache_pc2.h): load.py's
+//                      Mesh Cache modifier deforms the water from it
 //   foam.####.png      the foam opacity in (s,t) space, 8-bit grey (an image sequence in the
 //                      water's material)
 #include <bit>
@@ -20,6 +23,7 @@
 #include "export/blender_load_py.h"
 #include "export/exporter.h"
 #include "export/png_out.h"
+#include "export/point_cache_pc2.h"
 #include "render/render_settings.h"
 #include "render/scene_set.h"
 
@@ -142,6 +146,11 @@ class BlenderExporter : public Exporter {
                       {"view_transform", view_transform_name(rs.view_transform)}}},
                     {"objects", objects},
                     {"set", set}};
+    std::vector<fs::path> frames;
+    for (int t = ctx.range.first; t <= ctx.range.last; ++t)
+      frames.push_back(ctx.dir / frame_files(t)[0]);
+    write_pc2_from_frames(ctx.dir / "water.pc2", frames, int(ctx.sub.vertex_count()),
+                          float(ctx.range.first));
     write_json_file(ctx.dir / "blender.json", j);
     AtomicFile py(ctx.dir / "load.py");
     {

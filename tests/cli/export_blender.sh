@@ -1,10 +1,12 @@
 # watercast export --to blender (docs/export.md "Blender"): `blender -b --python DIR/load.py`
 # builds the scene; the water's vertex count and the frame range are the export's; changing
-# frames moves the vertices (and the velocity attribute) to the positions `watercast author`
-# writes for that frame (its PLY, to float precision); Cycles renders a frame headless at
-# 4 spp; with motion blur on the frame differs from the sharp one, smeared along the flow
-# (the image's gradient drops more along x, the flow's direction on screen, than along y);
-# the scene saves as a .blend.
+# frames moves the vertices (the Mesh Cache modifier's, from water.pc2) to the positions
+# `watercast author` writes for that frame (its PLY, to float precision), with motion blur on
+# (the scene's shutter) the velocity attribute equal to the PLY's velocities and with it off
+# no velocity attribute; Cycles renders a frame headless at 4 spp; with motion blur on the
+# frame differs from the sharp one, smeared along the flow (the image's
+# gradient drops more along x, the flow's direction on screen, than along y); the scene saves
+# as a .blend.
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/export_lib.bash"
@@ -16,7 +18,7 @@ sed -i 's/"global_flow": \[0.5, 0\]/"global_flow": [6, 0]/' "$T/s/scene.json"
 
 "$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" >/dev/null 2>"$T/err" &&
   ok "export --to blender" || { bad "export: $(cat "$T/err")"; finish; }
-for f in load.py blender.json topology.bin water.0001.bin water.0003.bin foam.0002.png; do
+for f in load.py blender.json topology.bin water.pc2 water.0001.bin water.0003.bin foam.0002.png; do
   [ -f "$T/bl/$f" ] && ok "$f" || bad "$f missing"
 done
 "$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
@@ -27,12 +29,21 @@ grep -q WATERCAST_DONE "$T/blender.log" && ok "Blender loaded, changed frames, r
   { bad "blender: $(grep -v '^$' "$T/blender.log" | tail -15)"; finish; }
 got=$(awk '/^WATERCAST_VERTICES/ {print $2, $4, $5}' "$T/blender.log")
 [ "$got" = "$((95 * 63)) 1 3" ] && ok "Blender: water of $((95 * 63)) vertices, frames 1-3" || bad "Blender reports '$got'"
-while read -r _ f _ pe _ ve _ mv _ s; do
-  awk -v p="$pe" -v v="$ve" 'BEGIN {exit !(p <= 1e-6 && v <= 1e-5)}' &&
-    ok "frame $f: vertices at the authored positions (max error $pe), velocity ($ve), frame change $s s" ||
-    bad "frame $f: position error $pe, velocity error $ve"
-  [ "$f" = 2 ] || awk -v m="$mv" 'BEGIN {exit !(m > 1e-3)}' && true || bad "frame $f: vertices did not move ($mv)"
-done < <(grep '^WATERCAST_FRAME' "$T/blender.log")
+# check_frames LOG WHAT VELOCITY_ERROR_TEST: the frames' position errors, movement and velocity.
+check_frames() {
+  while read -r _ f _ pe _ ve _ mv _ s; do
+    awk -v p="$pe" -v v="$ve" "BEGIN {exit !(p <= 1e-6 && $3)}" &&
+      ok "$2 frame $f: vertices at the authored positions (max error $pe), velocity ($ve), frame change $s s" ||
+      bad "$2 frame $f: position error $pe, velocity error $ve"
+    [ "$f" = 2 ] || awk -v m="$mv" 'BEGIN {exit !(m > 1e-3)}' && true || bad "$2 frame $f: vertices did not move ($mv)"
+  done < <(grep '^WATERCAST_FRAME' "$1")
+}
+check_frames "$T/blender.log" "" "v >= 0 && v <= 1e-5"
+timeout 300 blender -b --factory-startup --python "$T/bl/load.py" --python "$SOURCE_DIR/tests/cli/export_blender_check.py" \
+  -- "$T/au" 2,3 - --blur-off >"$T/noblur.log" 2>&1
+grep -q WATERCAST_DONE "$T/noblur.log" && [ "$(grep -c '^WATERCAST_FRAME' "$T/noblur.log")" = 2 ] &&
+  check_frames "$T/noblur.log" "motion blur off:" "v == -1" ||
+  bad "blender --blur-off: $(grep -v '^$' "$T/noblur.log" | tail -15)"
 for k in sharp blur mask; do
   oiiotool --info "$T/img_$k.png" 2>/dev/null | grep -q "96 x   64" && ok "Cycles rendered img_$k.png" || bad "no render $k"
 done

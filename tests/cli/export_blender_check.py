@@ -1,9 +1,10 @@
 # Run inside Blender after DIR/load.py (tests/cli/export_blender.sh):
-#   blender -b --python DIR/load.py --python export_blender_check.py -- AUTHOR_DIR FRAMES OUT
+#   blender -b --python DIR/load.py --python export_blender_check.py -- AUTHOR_DIR FRAMES OUT [W H] [--blur-off]
 # Prints the water's vertex count and the frame range; for each frame in FRAMES (a,b,...)
-# changes to it and prints the largest distance between Blender's vertices and the PLY of
-# `watercast author` (positions and the velocity attribute), and the frame change's time;
-# then renders frame FRAMES[0] with Cycles (4 spp) with motion blur off and on, and a mask
+# changes to it and prints the largest distance between Blender's vertices (the evaluated
+# mesh: the Mesh Cache modifier's) and the PLY of `watercast author`, the same for the
+# `velocity` attribute (-1 where the mesh has none: motion blur off, --blur-off), and the
+# frame change's time; with OUT "-" stops there (prints WATERCAST_DONE); otherwise renders frame FRAMES[0] with Cycles (4 spp) with motion blur off and on, and a mask
 # (the water white on a transparent film), into OUT_*.png, and prints how much the blur
 # lowered the image's gradient along x (the flow's direction on screen) and along y.
 import os
@@ -13,12 +14,14 @@ import time
 import bpy
 import numpy as np
 
-args = sys.argv[sys.argv.index("--") + 1 :]
+args = [a for a in sys.argv[sys.argv.index("--") + 1 :] if a != "--blur-off"]
 author, frames, out = args[0], [int(f) for f in args[1].split(",")], args[2]
 scene = bpy.context.scene
 water = bpy.data.objects["Water"]
 mesh = water.data
 N = len(mesh.vertices)
+if "--blur-off" in sys.argv:
+    scene.render.use_motion_blur = False
 print("WATERCAST_VERTICES", N, "FRAMES", scene.frame_start, scene.frame_end, flush=True)
 
 
@@ -31,10 +34,14 @@ def read_ply(path):
 
 
 def vertices():
+    """The evaluated water's positions and its velocity attribute (None where it has none)."""
+    ev = water.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     co = np.empty(3 * N, dtype=np.float32)
-    mesh.vertices.foreach_get("co", co)
+    ev.vertices.foreach_get("co", co)
+    if "velocity" not in ev.attributes:
+        return co.reshape(N, 3), None
     v = np.empty(3 * N, dtype=np.float32)
-    mesh.attributes["velocity"].data.foreach_get("vector", v)
+    ev.attributes["velocity"].data.foreach_get("vector", v)
     return co.reshape(N, 3), v.reshape(N, 3)
 
 
@@ -46,51 +53,58 @@ for f in frames:
     co, vel = vertices()
     ply = read_ply(os.path.join(author, "surface.%04d.ply" % f))
     moved = 0.0 if previous is None else float(np.abs(co - previous).max())
+    vel_err = -1.0 if vel is None else float(np.abs(vel - ply[:, 8:11]).max())
     print("WATERCAST_FRAME", f, "pos_err", float(np.abs(co - ply[:, 0:3]).max()), "vel_err",
-          float(np.abs(vel - ply[:, 8:11]).max()), "moved", moved, "seconds", dt, flush=True)
+          vel_err, "moved", moved, "seconds", dt, flush=True)
     previous = co
 
-scene.frame_set(frames[0])
-scene.render.resolution_x, scene.render.resolution_y = 96, 64
-scene.cycles.samples = 4
-scene.cycles.seed = 1
-scene.render.image_settings.file_format = "PNG"
-scene.render.image_settings.color_mode = "RGBA"
 
+def render_checks():
+    scene.frame_set(frames[0])
+    scene.render.resolution_x, scene.render.resolution_y = 96, 64
+    scene.cycles.samples = 4
+    scene.cycles.seed = 1
+    scene.render.image_settings.file_format = "PNG"
+    scene.render.image_settings.color_mode = "RGBA"
 
-def render(path, blur):
-    scene.render.use_motion_blur = blur
-    scene.render.filepath = path
+    def render(path, blur):
+        scene.render.use_motion_blur = blur
+        scene.render.filepath = path
+        bpy.ops.render.render(write_still=True)
+        img = bpy.data.images.load(path)
+        px = np.array(img.pixels[:], dtype=np.float32).reshape(img.size[1], img.size[0], 4)
+        bpy.data.images.remove(img)
+        return px
+
+    sharp = render(out + "_sharp.png", False)
+    blurred = render(out + "_blur.png", True)
+    g = lambda a, ax: float(np.abs(np.diff(a[..., :3], axis=ax)).mean())
+    diff = float(np.abs(sharp[..., :3] - blurred[..., :3]).mean())
+    print("WATERCAST_BLUR diff", diff, "gx", g(sharp, 1), g(blurred, 1), "gy", g(sharp, 0), g(blurred, 0),
+          flush=True)
+
+    # The mask: the water as a white emitter on a transparent film, everything else hidden.
+    for o in scene.objects:
+        if o.type == "MESH" and o.name != "Water":
+            o.hide_render = True
+        if o.type == "EMPTY":
+            for c in o.children:
+                c.hide_render = True
+    mat = bpy.data.materials.new("Mask")
+    mat.use_nodes = True
+    nt = mat.node_tree
+    em = nt.nodes.new("ShaderNodeEmission")
+    nt.links.new(em.outputs["Emission"], nt.nodes["Material Output"].inputs["Surface"])
+    water.data.materials[0] = mat
+    scene.render.film_transparent = True
+    scene.render.use_motion_blur = False
+    scene.render.resolution_x, scene.render.resolution_y = args[3:5] and (int(args[3]), int(args[4])) or (96, 64)
+    scene.render.filepath = out + "_mask.png"
     bpy.ops.render.render(write_still=True)
-    img = bpy.data.images.load(path)
-    px = np.array(img.pixels[:], dtype=np.float32).reshape(img.size[1], img.size[0], 4)
-    bpy.data.images.remove(img)
-    return px
+    print("WATERCAST_DONE", flush=True)
 
 
-sharp = render(out + "_sharp.png", False)
-blurred = render(out + "_blur.png", True)
-g = lambda a, ax: float(np.abs(np.diff(a[..., :3], axis=ax)).mean())
-diff = float(np.abs(sharp[..., :3] - blurred[..., :3]).mean())
-print("WATERCAST_BLUR diff", diff, "gx", g(sharp, 1), g(blurred, 1), "gy", g(sharp, 0), g(blurred, 0),
-      flush=True)
-
-# The mask: the water as a white emitter on a transparent film, everything else hidden.
-for o in scene.objects:
-    if o.type == "MESH" and o.name != "Water":
-        o.hide_render = True
-    if o.type == "EMPTY":
-        for c in o.children:
-            c.hide_render = True
-mat = bpy.data.materials.new("Mask")
-mat.use_nodes = True
-nt = mat.node_tree
-em = nt.nodes.new("ShaderNodeEmission")
-nt.links.new(em.outputs["Emission"], nt.nodes["Material Output"].inputs["Surface"])
-water.data.materials[0] = mat
-scene.render.film_transparent = True
-scene.render.use_motion_blur = False
-scene.render.resolution_x, scene.render.resolution_y = args[3:5] and (int(args[3]), int(args[4])) or (96, 64)
-scene.render.filepath = out + "_mask.png"
-bpy.ops.render.render(write_still=True)
-print("WATERCAST_DONE", flush=True)
+if out != "-":
+    render_checks()
+else:
+    print("WATERCAST_DONE", flush=True)

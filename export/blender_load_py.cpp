@@ -10,9 +10,9 @@ const char* const kBlenderLoadPy =
 # mesh keeps one topology (and its UVs) as written once; a Mesh Cache modifier moves its
 # vertices to the frame's positions from water.pc2 (linearly between frames at subframes, so
 # Cycles' motion blur follows the deformation), which leaves the mesh data unchanged and makes
-# a frame change cheap. With motion blur on, a frame-change (and render-pre) handler also
-# loads the frame's velocities (numpy) into the `velocity` point attribute, along which Cycles
-# blurs, at the cost of a full mesh update per frame.
+# a frame change cheap. With motion blur on, a render_pre handler loads the rendered frame's
+# velocities (numpy) into the `velocity` point attribute, along which Cycles blurs, and a
+# render_post handler removes it again (a full mesh update at each, at render time only).
 import json
 import math
 import os
@@ -51,25 +51,33 @@ def load_velocity(mesh, time):
 
 
 @bpy.app.handlers.persistent
-def watercast_frame_change(scene, depsgraph=None):
-    """Positions come from the Mesh Cache modifier; with motion blur on, the `velocity`
-    attribute is loaded for the frame (Cycles blurs along it; the modifier's deformation alone
-    moves the grid's vertices only up and down), otherwise it is removed (no stale velocities,
-    and the frame change leaves the mesh data untouched)."""
+def watercast_render_pre(scene, depsgraph=None):
+    """Before each rendered frame (a still or every frame of an animation), with motion blur on:
+    the frame's velocities into the `velocity` attribute, along which Cycles blurs (the
+    modifier's deformation alone moves the grid's vertices only up and down). Cycles' motion
+    steps re-evaluate the scene at subframes, whose nearest frame is the rendered one, so the
+    attribute stays right for the whole shutter."""
     mesh = bpy.data.meshes.get("Water")
-    if mesh is None or len(mesh.vertices) != N:
-        return
-    if scene.render.use_motion_blur:
+    if mesh is not None and len(mesh.vertices) == N and scene.render.use_motion_blur:
         load_velocity(mesh, scene.frame_current + scene.frame_subframe)
-    elif "velocity" in mesh.attributes:
+
+
+@bpy.app.handlers.persistent
+def watercast_render_post(scene, depsgraph=None):
+    """After a rendered frame: no velocity attribute, so a frame change never writes the mesh
+    (positions come from the Mesh Cache modifier) and no stale velocities remain."""
+    mesh = bpy.data.meshes.get("Water")
+    if mesh is not None and "velocity" in mesh.attributes:
         mesh.attributes.remove(mesh.attributes["velocity"])
         mesh.update()
 
 
 def register_handlers():
-    for handlers in (bpy.app.handlers.frame_change_pre, bpy.app.handlers.render_pre):
-        if watercast_frame_change not in handlers:
-            handlers.append(watercast_frame_change)
+    h = bpy.app.handlers
+    for handlers, f in ((h.render_pre, watercast_render_pre), (h.render_post, watercast_render_post),
+                        (h.render_cancel, watercast_render_post)):
+        if f not in handlers:
+            handlers.append(f)
 
 
 def build_water(scene):

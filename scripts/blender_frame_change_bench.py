@@ -6,10 +6,10 @@ Run after DIR/load.py has built the scene (scripts/blender_frame_change_bench do
 
 With motion blur off, then on: CHANGES (default 8) changes alternating between the export's
 first and last frame (scene.frame_set: the Mesh Cache modifier reads the frame's positions
-from water.pc2; with motion blur on, load.py's handler also loads the velocity attribute,
-which updates the whole mesh), each followed by reading one vertex of the evaluated mesh so
-the change has really happened. Checks that the evaluated vertices (and with motion blur on,
-the velocity attribute) are the frame's file's.
+from water.pc2; load.py loads the velocity attribute only as a render starts, so motion
+blur should make no difference), each followed by reading one vertex of the evaluated mesh so
+the change has really happened. Checks that the evaluated vertices are the frame's file's and
+that the mesh has no velocity attribute.
 Prints one line per case:
   WATERCAST_FRAME_CHANGE blur=on|off vertices=V triangles=T changes=C median_s=M min_s=N max_s=X cpu_median_s=P checked=B
 (wall seconds; P: the process's CPU seconds, all threads, per change)
@@ -45,14 +45,9 @@ def measure(scene, water, changes, blur):
     err = float(np.abs(co - ref).max())
     if err > 0:
         raise SystemExit("frame %d: vertices differ from %s by %g" % (scene.frame_current, path, err))
-    # With motion blur on, the velocity attribute is the frame's; off, there is none.
-    if blur != ("velocity" in ev.attributes):
-        raise SystemExit("motion blur %s but velocity attribute %s" % (blur, "velocity" in ev.attributes))
-    if blur:
-        ev.attributes["velocity"].data.foreach_get("vector", co)
-        ref = np.fromfile(path, dtype="<f4", offset=12 * n, count=3 * n)
-        if float(np.abs(co - ref).max()) > 0:
-            raise SystemExit("frame %d: velocities differ from %s" % (scene.frame_current, path))
+    # load.py loads the velocity attribute only for renders: a frame change leaves none.
+    if "velocity" in ev.attributes:
+        raise SystemExit("a velocity attribute after a frame change (motion blur %s)" % blur)
     print("WATERCAST_FRAME_CHANGE blur=%s vertices=%d triangles=%d changes=%d median_s=%.4f min_s=%.4f max_s=%.4f "
           "cpu_median_s=%.4f checked=True" % ("on" if blur else "off", n, len(water.data.polygons), changes,
                                               statistics.median(times), min(times), max(times),

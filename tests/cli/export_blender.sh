@@ -1,10 +1,10 @@
 # watercast export --to blender (docs/export.md "Blender"): `blender -b --python DIR/load.py`
 # builds the scene; the water's vertex count and the frame range are the export's; changing
 # frames moves the vertices (the Mesh Cache modifier's, from water.pc2) to the positions
-# `watercast author` writes for that frame (its PLY, to float precision), with motion blur on
-# (the scene's shutter) the velocity attribute equal to the PLY's velocities and with it off
-# no velocity attribute; Cycles renders a frame headless at 4 spp; with motion blur on the
-# frame differs from the sharp one, smeared along the flow (the image's
+# `watercast author` writes for that frame (its PLY, to float precision), with no velocity
+# attribute (load.py loads it only as a render with motion blur on starts: then it equals the
+# PLY's velocities, and it is gone after the render); Cycles renders a frame headless at 4
+# spp; with motion blur on the frame differs from the sharp one, smeared along the flow (the image's
 # gradient drops more along x, the flow's direction on screen, than along y); the scene saves
 # as a .blend.
 . "$(dirname "$0")/lib.bash"
@@ -38,12 +38,11 @@ check_frames() {
     [ "$f" = 2 ] || awk -v m="$mv" 'BEGIN {exit !(m > 1e-3)}' && true || bad "$2 frame $f: vertices did not move ($mv)"
   done < <(grep '^WATERCAST_FRAME' "$1")
 }
-check_frames "$T/blender.log" "" "v >= 0 && v <= 1e-5"
-timeout 300 blender -b --factory-startup --python "$T/bl/load.py" --python "$SOURCE_DIR/tests/cli/export_blender_check.py" \
-  -- "$T/au" 2,3 - --blur-off >"$T/noblur.log" 2>&1
-grep -q WATERCAST_DONE "$T/noblur.log" && [ "$(grep -c '^WATERCAST_FRAME' "$T/noblur.log")" = 2 ] &&
-  check_frames "$T/noblur.log" "motion blur off:" "v == -1" ||
-  bad "blender --blur-off: $(grep -v '^$' "$T/noblur.log" | tail -15)"
+check_frames "$T/blender.log" "" "v == -1"
+read -r _ _ vs _ vb _ after < <(grep '^WATERCAST_RENDER_VELOCITY' "$T/blender.log")
+awk -v s="$vs" -v b="$vb" 'BEGIN {exit !(s == -1 && b >= 0 && b <= 1e-5)}' && [ "$after" = False ] &&
+  ok "velocity attribute only for the blurred render, the PLY's (max error $vb), removed after it" ||
+  bad "velocity attribute at the sharp render $vs, at the blurred $vb, left after: $after"
 for k in sharp blur mask; do
   oiiotool --info "$T/img_$k.png" 2>/dev/null | grep -q "96 x   64" && ok "Cycles rendered img_$k.png" || bad "no render $k"
 done

@@ -1,12 +1,15 @@
 # Run inside Blender after DIR/load.py (tests/cli/export_blender.sh):
-#   blender -b --python DIR/load.py --python export_blender_check.py -- AUTHOR_DIR FRAMES OUT [W H] [--blur-off]
+#   blender -b --python DIR/load.py --python export_blender_check.py -- AUTHOR_DIR FRAMES OUT [W H]
 # Prints the water's vertex count and the frame range; for each frame in FRAMES (a,b,...)
 # changes to it and prints the largest distance between Blender's vertices (the evaluated
 # mesh: the Mesh Cache modifier's) and the PLY of `watercast author`, the same for the
-# `velocity` attribute (-1 where the mesh has none: motion blur off, --blur-off), and the
-# frame change's time; with OUT "-" stops there (prints WATERCAST_DONE); otherwise renders frame FRAMES[0] with Cycles (4 spp) with motion blur off and on, and a mask
+# `velocity` attribute (-1 where the mesh has none: load.py loads it only for renders with
+# motion blur on), and the frame change's time; with OUT "-" stops there (prints
+# WATERCAST_DONE); otherwise renders frame FRAMES[0] with Cycles (4 spp) with motion blur off and on, and a mask
 # (the water white on a transparent film), into OUT_*.png, and prints how much the blur
-# lowered the image's gradient along x (the flow's direction on screen) and along y.
+# lowered the image's gradient along x (the flow's direction on screen) and along y, the
+# largest difference between the velocity attribute as the blurred render starts (a render_pre
+# handler after load.py's) and the PLY's, and whether the attribute is left after the render.
 import os
 import sys
 import time
@@ -14,14 +17,12 @@ import time
 import bpy
 import numpy as np
 
-args = [a for a in sys.argv[sys.argv.index("--") + 1 :] if a != "--blur-off"]
+args = sys.argv[sys.argv.index("--") + 1 :]
 author, frames, out = args[0], [int(f) for f in args[1].split(",")], args[2]
 scene = bpy.context.scene
 water = bpy.data.objects["Water"]
 mesh = water.data
 N = len(mesh.vertices)
-if "--blur-off" in sys.argv:
-    scene.render.use_motion_blur = False
 print("WATERCAST_VERTICES", N, "FRAMES", scene.frame_start, scene.frame_end, flush=True)
 
 
@@ -76,8 +77,24 @@ def render_checks():
         bpy.data.images.remove(img)
         return px
 
+    ply = read_ply(os.path.join(author, "surface.%04d.ply" % frames[0]))
+    seen = []
+
+    def velocity_at_render(scene, depsgraph=None):
+        a = mesh.attributes.get("velocity")
+        if a is None:
+            seen.append(-1.0)
+            return
+        v = np.empty(3 * N, dtype=np.float32)
+        a.data.foreach_get("vector", v)
+        seen.append(float(np.abs(v.reshape(N, 3) - ply[:, 8:11]).max()))
+
+    bpy.app.handlers.render_pre.append(velocity_at_render)
     sharp = render(out + "_sharp.png", False)
     blurred = render(out + "_blur.png", True)
+    bpy.app.handlers.render_pre.remove(velocity_at_render)
+    print("WATERCAST_RENDER_VELOCITY sharp", seen[0], "blur", seen[1], "after", "velocity" in mesh.attributes,
+          flush=True)
     g = lambda a, ax: float(np.abs(np.diff(a[..., :3], axis=ax)).mean())
     diff = float(np.abs(sharp[..., :3] - blurred[..., :3]).mean())
     print("WATERCAST_BLUR diff", diff, "gx", g(sharp, 1), g(blurred, 1), "gy", g(sharp, 0), g(blurred, 0),

@@ -3,7 +3,7 @@ foreach(b ${bench_srcs})
   get_filename_component(n ${b} NAME_WE)
   add_executable(${n} ${b})
   target_link_libraries(${n} PRIVATE watercast_core watercast_recon watercast_author watercast_render
-                        benchmark::benchmark)
+                        benchmark::benchmark ${OpenCV_LIBS})  # flow, recon, extend: OpenCV baselines
   if(n STREQUAL "export_bench")
     target_link_libraries(${n} PRIVATE watercast_export)
   endif()

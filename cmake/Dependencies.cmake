@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
+find_package(PNG REQUIRED)  # core/image_io_png.cpp: PNG without OpenImageIO (docs/startup.md)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)  # Debian libtinyobjloader-dev: render/ reads OBJ/MTL

@@ -1,90 +1,158 @@
 #include "core/image_io.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <string>
 #include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
+#include "core/image_io_png.h"
+#include "core/media.h"
 
 namespace wc {
 
-Field read_grey_image(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(path.string() + ": is a folder, expected an image");
-  // The reader is picked by the file's extension (or its contents) but not opened yet:
-  // OpenImageIO's FFmpeg reader would take a video as an image, and crashes closing some
-  // (a 2x2 AVI: found by the bad-input matrix), so movies are refused before it opens them.
-  auto in = OIIO::ImageInput::create(path.string(), /*do_open=*/false);
-  if (!in) {
-    OIIO::geterror();
-    throw Error(path.string() + ": not a readable image");
-  }
-  std::string format = in->format_name();
-  std::transform(format.begin(), format.end(), format.begin(),
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_extension(const fs::path& path) {
+  std::string e = path.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
-  if (format.find("ffmpeg") != std::string::npos || format.find("movie") != std::string::npos)
-    throw Error(path.string() + ": is a video, expected an image (recon reads videos)");
-  OIIO::ImageSpec opened;
-  if (!in->open(path.string(), opened)) {
-    in->geterror();
-    OIIO::geterror();
-    throw Error(path.string() + ": not a readable image");
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  if (w <= 0 || h <= 0 || nc <= 0 || (long long)w * h > (1ll << 28))
-    throw Error(path.string() + ": unreasonable image size");
-  const bool eight_bit = spec.format == OIIO::TypeDesc::UINT8;
-  std::vector<float> buf(std::size_t(w) * h * nc);
-  bool ok;
-  if (eight_bit) {
-    std::vector<std::uint8_t> bytes(buf.size());
-    ok = in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, bytes.data());
-    for (std::size_t i = 0; i < bytes.size(); ++i) buf[i] = float(bytes[i]) / 255.0f;
-  } else {
-    ok = in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data());
-  }
-  if (!ok) {
-    in->geterror();
-    throw Error(path.string() + ": truncated or corrupt image");
-  }
+  return e;
+}
+
+bool has_exr_magic(const fs::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  unsigned char m[4] = {0, 0, 0, 0};
+  const bool ok = std::fread(m, 1, 4, f) == 4;
+  std::fclose(f);
+  return ok && m[0] == 0x76 && m[1] == 0x2f && m[2] == 0x31 && m[3] == 0x01;
+}
+
+// Brightness of one pixel of `nc` samples in [0,1] (Rec. 601 luma of colour, the first
+// sample of grey or grey + alpha).
+float brightness(const float* p, int nc) {
+  return nc >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
+}
+
+Field grey_from_png(const fs::path& path) {
+  const PngPixels png = read_png(path);
+  const int w = png.width, h = png.height, nc = png.channels;
   Field f(w, h);
+  float p[3];
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const float* p = &buf[(std::size_t(y) * w + x) * nc];
-      f(x, y) = nc >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
+      const std::size_t i = (std::size_t(y) * w + x) * nc;
+      for (int c = 0; c < nc; ++c)
+        p[c] = png.bits == 8 ? float(png.bytes[i + c]) / 255.0f
+                             : float(png.sample16(i + c)) / 65535.0f;
+      f(x, y) = brightness(p, nc);
     }
-  // Float images (EXR, TIFF...) may hold NaN or Inf: refused, the pixel named.
-  const auto bad = first_non_finite(f);
-  if (bad >= 0)
-    throw Error(path.string() + ": non-finite value at pixel (" + std::to_string(bad % w) + "," +
-                std::to_string(bad / w) + ")");
   return f;
 }
 
-void write_rgb_image(const std::filesystem::path& path, const RgbImage& img) {
-  AtomicFile out(path);
-  auto o = OIIO::ImageOutput::create(path.string());
-  if (!o) {
-    OIIO::geterror();
-    throw Error(path.string() + ": unknown image format (extension)");
+Field grey_from_exr(const fs::path& path) {
+  ExrImage img = read_exr(path);
+  auto& ch = img.channels;
+  if (ch.count("R") && ch.count("G") && ch.count("B")) {
+    Field f(img.width, img.height);
+    const Field &r = ch.at("R"), &g = ch.at("G"), &b = ch.at("B");
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      const float p[3] = {r.data()[k], g.data()[k], b.data()[k]};
+      f.data()[k] = brightness(p, 3);
+    }
+    return f;
   }
-  OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::UINT8);
-  if (!o->open(out.temp().string(), spec) ||
-      !o->write_image(OIIO::TypeDesc::UINT8, img.pixels.data()) || !o->close())
-    throw Error(path.string() + ": cannot write image (" + o->geterror() + ")");
+  if (ch.count("Y")) return std::move(ch.at("Y"));
+  if (ch.size() == 1) return std::move(ch.begin()->second);
+  std::string names;
+  for (const auto& [name, field] : ch) names += (names.empty() ? "" : ", ") + name;
+  throw Error(path.string() + ": EXR channels " + (names.empty() ? "(none)" : names) +
+              ": expected Y, or R, G and B, or a single channel");
+}
+
+// Any other format: OpenImageIO, in the media module.
+Field grey_from_media(const fs::path& path) {
+  const media::Module& m = media::module(("to read " + path.string()).c_str());
+  const media::ImageRead r = m.read_image(path.string(), media::ReadRequest{});
+  switch (r.status) {
+    case media::ReadStatus::Ok:
+      break;
+    case media::ReadStatus::NotImage:
+      throw Error(path.string() + ": not a readable image");
+    case media::ReadStatus::IsVideo:
+      throw Error(path.string() + ": is a video, expected an image (recon reads videos)");
+    case media::ReadStatus::BadSize:
+      throw Error(path.string() + ": unreasonable image size");
+    case media::ReadStatus::Corrupt:
+      throw Error(path.string() + ": truncated or corrupt image");
+  }
+  const int w = r.spec.width, h = r.spec.height, nc = r.spec.channels;
+  Field f(w, h);
+  float p[3];
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = (std::size_t(y) * w + x) * nc;
+      for (int c = 0; c < std::min(nc, 3); ++c)
+        p[c] = r.u8.empty() ? r.f32[i + c] : float(r.u8[i + c]) / 255.0f;
+      f(x, y) = brightness(p, nc);
+    }
+  return f;
+}
+
+}  // namespace
+
+Field read_grey_image(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path.string() + ": no such file");
+  if (fs::is_directory(path, ec)) throw Error(path.string() + ": is a folder, expected an image");
+  // By content: PNG and EXR without OpenImageIO (the hot paths: flow and sfs frames). A file
+  // named .png or .exr that is neither is refused here too, without loading the module.
+  const std::string ext = lower_extension(path);
+  Field f;
+  if (has_png_signature(path))
+    f = grey_from_png(path);
+  else if (has_exr_magic(path))
+    f = grey_from_exr(path);
+  else if (ext == ".png" || ext == ".exr")
+    throw Error(path.string() + ": not a readable image");
+  else
+    f = grey_from_media(path);
+  // Float images (EXR, TIFF...) may hold NaN or Inf: refused, the pixel named.
+  const auto bad = first_non_finite(f);
+  if (bad >= 0)
+    throw Error(path.string() + ": non-finite value at pixel (" + std::to_string(bad % f.width()) +
+                "," + std::to_string(bad / f.width()) + ")");
+  return f;
+}
+
+void write_rgb_image(const fs::path& path, const RgbImage& img) {
+  AtomicFile out(path);
+  if (lower_extension(path) == ".png") {
+    write_png_file(out.temp(), img.width, img.height, 3, 8, img.pixels.data(), {}, path);
+  } else {
+    const media::Module& m = media::module(("to write " + path.string()).c_str());
+    media::ImageSpec spec;
+    spec.width = img.width;
+    spec.height = img.height;
+    spec.channels = 3;
+    spec.type = media::PixelType::UInt8;
+    const media::WriteResult r =
+        m.write_image(out.temp().string(), spec, media::PixelType::UInt8, img.pixels.data());
+    if (r.status == media::WriteStatus::UnknownFormat)
+      throw Error(path.string() + ": unknown image format (extension)");
+    if (r.status != media::WriteStatus::Ok)
+      throw Error(path.string() + ": cannot write image (" + r.message + ")");
+  }
   out.commit();
 }
 
-void write_float_exr(const std::filesystem::path& path, const Field& f, const char* channel) {
+void write_float_exr(const fs::path& path, const Field& f, const char* channel) {
   AtomicFile out(path);
   try {
     write_exr(out.temp(), {{channel, &f, ChannelType::Float}});

@@ -1,17 +1,16 @@
 // `--to vdb` (docs/export.md "VDB"): water.####.vdb per frame with the grids `surface`
-// (level set), `vel` (vec3s) and `foam` (vdb_water.h).
+// (level set), `vel` (vec3s) and `foam` (vdb_module/vdb_water.h), written by the VDB module
+// (vdb_module.h: OpenVDB is loaded on the first frame only).
 // Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
 // below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
 // have, 1e8: a voxel size that would give more is refused before any work).
-#include <openvdb/io/File.h>
-
 #include <cmath>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
 #include "export/exporter.h"
-#include "export/vdb_water.h"
+#include "export/vdb_module.h"
 #include "export/water_body.h"
 
 namespace wc {
@@ -71,12 +70,12 @@ class VdbExporter : public Exporter {
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     const ExportSettings& e = ctx.scene.export_settings;
-    const openvdb::GridPtrVec grids =
-        make_water_grids(f.mesh, Vec3f(f.shaped.up), float(e.vdb_depth), e.vdb_voxel_size);
+    const vdb::Module& vdb = vdb::module();
+    const WaterBody body = make_water_body(f.mesh, Vec3f(f.shaped.up), float(e.vdb_depth));
     AtomicFile out(ctx.dir / frame_files(f.t)[0]);
-    openvdb::io::File file(out.temp().string());
-    file.write(grids);
-    file.close();
+    const std::string failed =
+        vdb.write_water_vdb(out.temp().string(), body, f.mesh, e.vdb_voxel_size);
+    if (!failed.empty()) throw Error(out.target().string() + ": cannot write (" + failed + ")");
     out.commit();
   }
   void finish(const ExportContext&) override {}

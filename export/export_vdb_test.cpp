@@ -14,7 +14,6 @@
 #include "author/test_water.h"
 #include "core/error.h"
 #include "export/export_run.h"
-#include "export/vdb_water.h"
 #include "export/water_body.h"
 #include "tests/support/temp_dir.h"
 

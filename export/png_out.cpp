@@ -1,25 +1,19 @@
 // PNG output (see png_out.h).
 #include "export/png_out.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "core/atomic_file.h"
-#include "core/error.h"
+#include "core/image_io_png.h"
 
 namespace wc {
 
 void write_png(const std::filesystem::path& path, int w, int h, int channels, int bits,
                const void* px) {
   AtomicFile out(path);
-  const OIIO::TypeDesc type = bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-  auto img = OIIO::ImageOutput::create(out.temp().string());
-  const OIIO::ImageSpec spec(w, h, channels, type);
-  if (!img || !img->open(out.temp().string(), spec) || !img->write_image(type, px) || !img->close())
-    throw Error(path.string() + ": cannot write");
+  write_png_file(out.temp(), w, h, channels, bits, px, {}, path);
   out.commit();
 }
 

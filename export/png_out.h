@@ -1,4 +1,4 @@
-// PNG files of the exporters (OpenImageIO), written atomically.
+// PNG files of the exporters (libpng, core/image_io_png.h), written atomically.
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -1,4 +1,5 @@
-watercast_module(recon DEPS watercast_core ${OpenCV_LIBS} Eigen3::Eigen)
+# Video goes through the media module (core/media.h): recon links no OpenCV.
+watercast_module(recon DEPS watercast_core Eigen3::Eigen)
 # The mass-flow stencils (their sweeps are most of recon's CPU) for AVX2 where the build
 # machine has it (top-level CMakeLists.txt, WATERCAST_AVX2): the same floats as the SSE2
 # build (no FMA; GCC does not reorder float sums), measured bit-identical on the pot. Only

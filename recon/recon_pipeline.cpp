@@ -13,8 +13,6 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -27,6 +25,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/image_io_png.h"
 #include "core/parallel.h"
 #include "core/paths.h"
 #include "core/progress.h"
@@ -67,18 +66,8 @@ std::string number_text(double v) {
 }
 
 void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
-  const cv::Mat m(h, w, CV_8UC1, const_cast<std::uint8_t*>(bytes.data()));
-  bool ok = false;
-  try {
-    // Huffman coding only: on the pot's frames 27 % less CPU than zlib level 1's default
-    // strategy, and 16 % smaller (the PNG filters already remove what matching would find).
-    ok = cv::imwrite(path.string(), m,
-                     {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
-                      cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw Error(path.string() + ": cannot write the input frame");
+  // zlib level 1, Huffman coding only (core/image_io_png.h): the cheapest of what was measured.
+  write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{1, true});
 }
 
 HeightRange normalise_clip(std::vector<Field>& heights, const ReconOptions& opt) {

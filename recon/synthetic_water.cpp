@@ -9,16 +9,13 @@
 //   |∇h| is invariant under the rotation, so the image moves exactly with the water).
 #include "recon/synthetic_water.h"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "core/error.h"
+#include "core/media.h"
 
 namespace wc {
 
@@ -116,23 +113,11 @@ void SyntheticWater::true_velocity(double x, double y, double& u, double& v) con
 
 void write_synthetic_video(const SyntheticWater& water, const std::filesystem::path& path) {
   const SyntheticClipParams& p = water.params();
-  cv::VideoWriter out;
-  bool ok = false;
-  try {
-    ok = out.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 25.0,
-                  cv::Size(p.width, p.height), true);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw Error(path.string() + ": OpenCV cannot write an FFV1 video here");
-  cv::Mat grey(p.height, p.width, CV_8UC1), bgr;
-  for (int t = 0; t < p.frames; ++t) {
-    const std::vector<std::uint8_t> b = water.frame_bytes(t);
-    std::copy(b.begin(), b.end(), grey.data);
-    cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-    out.write(bgr);
-  }
-  out.release();
+  const auto out = media::module("to write videos")
+                       .create_ffv1_video(path.string(), p.width, p.height, 25.0);
+  if (!out) throw Error(path.string() + ": OpenCV cannot write an FFV1 video here");
+  for (int t = 0; t < p.frames; ++t) out->write_grey(water.frame_bytes(t).data());
+  out->close();
 }
 
 VelocityAccuracy velocity_accuracy(const SyntheticWater& water, const std::vector<Field>& u,

@@ -1,33 +1,19 @@
-// Video input (thesis Section 3.1) through OpenCV's VideoCapture: FFMPEG first, then any
-// backend. ffmpeg's and OpenCV's own log lines are silenced so that a failure is the one
-// "watercast: error:" line of ../shared/docs/interfaces.md.
+// Video input (thesis Section 3.1) through OpenCV's VideoCapture in the media module
+// (core/media.h: FFMPEG first, then GStreamer; ffmpeg's and OpenCV's log lines silenced there
+// so that a failure is the one "watercast: error:" line of ../shared/docs/interfaces.md).
 #include "recon/video_reader.h"
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/videoio.hpp>
-
 #include <cmath>
-#include <cstdlib>
 #include <system_error>
 
 #include "core/error.h"
+#include "core/media.h"
 
 namespace wc {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// OpenCV reads OPENCV_FFMPEG_LOGLEVEL when its ffmpeg backend starts (the first open), so this
-// must run before any capture is created. AV_LOG_QUIET is -8. An explicit setting wins.
-void silence_video_logs() {
-  static const bool done = [] {
-    ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
-    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    return true;
-  }();
-  (void)done;
-}
 
 void check_video_file(const fs::path& path) {
   std::error_code ec;
@@ -47,30 +33,20 @@ int safe_int(double v) {
 }  // namespace
 
 struct VideoReader::Impl {
-  cv::VideoCapture cap;
-  cv::Mat frame;
+  std::unique_ptr<media::VideoDecoder> decoder;
 };
 
 VideoReader::VideoReader(const fs::path& path) : path_(path), impl_(std::make_unique<Impl>()) {
   check_video_file(path);
-  silence_video_logs();
-  cv::VideoCapture& cap = impl_->cap;
-  bool ok = false;
-  try {
-    ok = cap.open(path.string(), cv::CAP_FFMPEG) && cap.isOpened();
-    // Then the other file backend. Not CAP_ANY: that also probes the camera backends
-    // (dc1394 enumerates USB devices and leaks them, which LeakSanitizer reports).
-    if (!ok) ok = cap.open(path.string(), cv::CAP_GSTREAMER) && cap.isOpened();
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw Error(path.string() + ": not a video file, or damaged (no decoder could open it)");
-  info_.width = safe_int(cap.get(cv::CAP_PROP_FRAME_WIDTH));
-  info_.height = safe_int(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
-  info_.reported_frames = safe_int(cap.get(cv::CAP_PROP_FRAME_COUNT));
-  const double fps = cap.get(cv::CAP_PROP_FPS);
-  info_.fps = std::isfinite(fps) && fps > 0 && fps < 1e4 ? fps : 0.0;
-  info_.backend = cap.getBackendName();
+  media::VideoProps props;
+  impl_->decoder = media::module("to read videos").open_video(path.string(), props);
+  if (!impl_->decoder)
+    throw Error(path.string() + ": not a video file, or damaged (no decoder could open it)");
+  info_.width = safe_int(props.width);
+  info_.height = safe_int(props.height);
+  info_.reported_frames = safe_int(props.frame_count);
+  info_.fps = std::isfinite(props.fps) && props.fps > 0 && props.fps < 1e4 ? props.fps : 0.0;
+  info_.backend = props.backend;
   if (info_.width <= 0 || info_.height <= 0)
     throw Error(path.string() + ": has no picture (zero frame size)");
 }
@@ -78,40 +54,29 @@ VideoReader::VideoReader(const fs::path& path) : path_(path), impl_(std::make_un
 VideoReader::~VideoReader() = default;
 
 bool VideoReader::skip() {
-  bool ok = false;
-  try {
-    ok = impl_->cap.grab();
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
+  const bool ok = impl_->decoder->grab();
   if (ok) ++position_;
   return ok;
 }
 
 bool VideoReader::read(Field& luminance) {
-  cv::Mat& m = impl_->frame;
-  bool ok = false;
-  try {
-    ok = impl_->cap.read(m) && !m.empty();
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) return false;
-  if (m.type() != CV_8UC3 && m.type() != CV_8UC1)
+  media::FrameView m;
+  if (!impl_->decoder->read(m)) return false;
+  if (m.channels == 0)
     throw Error(path_.string() + ": frame " + std::to_string(position_ + 1) +
                 " decodes to an unsupported pixel format");
-  if (m.cols != info_.width || m.rows != info_.height)
+  if (m.width != info_.width || m.height != info_.height)
     throw Error(path_.string() + ": frame " + std::to_string(position_ + 1) + " is " +
-                size_text(m.cols, m.rows) + ", the video is " +
+                size_text(m.width, m.height) + ", the video is " +
                 size_text(info_.width, info_.height));
-  if (m.type() == CV_8UC3) {
-    luminance = bgr_to_luminance(m.data, m.cols, m.rows, m.step[0]);
+  if (m.channels == 3) {
+    luminance = bgr_to_luminance(m.data, m.width, m.height, m.step);
   } else {
-    luminance = Field(m.cols, m.rows);
-    for (int y = 0; y < m.rows; ++y) {
-      const unsigned char* src = m.ptr<unsigned char>(y);
+    luminance = Field(m.width, m.height);
+    for (int y = 0; y < m.height; ++y) {
+      const unsigned char* src = m.data + std::size_t(y) * m.step;
       float* dst = luminance.row(y);
-      for (int x = 0; x < m.cols; ++x) dst[x] = float(src[x]) / 255.0f;
+      for (int x = 0; x < m.width; ++x) dst[x] = float(src[x]) / 255.0f;
     }
   }
   ++position_;

@@ -1,5 +1,6 @@
 // Video input for reconstruction (thesis Section 3.1: "the input to our method is a video of
-// real water"): any codec ffmpeg decodes, through OpenCV's VideoCapture, read one frame at a
+// real water"): any codec ffmpeg decodes, through OpenCV's VideoCapture in the media module
+// (core/media.h, opened on the first video; docs/startup.md), read one frame at a
 // time as luminance in [0,1] (Rec. 601 weights of the decoded RGB, / 255), so no stage holds
 // the decoded clip in colour.
 #pragma once

@@ -1,2 +1,4 @@
-watercast_module(render DEPS watercast_author embree tinyobjloader::tinyobjloader
-                 OpenImageIO::OpenImageIO TBB::tbb)
+# Textures and the film's files go through OpenImageIO in the media module (core/media.h);
+# the tests read and write images with OpenImageIO themselves.
+watercast_module(render DEPS watercast_author embree tinyobjloader::tinyobjloader TBB::tbb
+                 TEST_DEPS OpenImageIO::OpenImageIO)

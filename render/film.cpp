@@ -1,14 +1,13 @@
 // The film, its pixel filter, tone mapping and image output (see film.h).
 #include "render/film.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/media.h"
 
 namespace wc {
 
@@ -113,22 +112,32 @@ bool is_exr(const fs::path& file) {
   return e == ".exr";
 }
 
-void add_metadata(const Film& film, OIIO::ImageSpec& spec) {
-  for (const auto& [k, v] : film.metadata) spec.attribute(k, v);
+void add_metadata(const Film& film, media::ImageSpec& spec) {
+  for (const auto& [k, v] : film.metadata) spec.attributes.emplace_back(k, v);
   const auto it = film.metadata.find("watercast:settings");
   if (it != film.metadata.end())
-    spec.attribute("ImageDescription", "watercast settings " + it->second);
+    spec.attributes.emplace_back("ImageDescription", "watercast settings " + it->second);
 }
 
-void write_image(const fs::path& file, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+// Through OpenImageIO in the media module (core/media.h), loaded on the first image written.
+void write_image(const fs::path& file, const media::ImageSpec& spec, media::PixelType type,
                  const void* data) {
   AtomicFile af(file);
-  auto out = OIIO::ImageOutput::create(af.temp().string());
-  if (!out) throw Error(file.string() + ": cannot write this format (" + OIIO::geterror() + ")");
-  if (!out->open(af.temp().string(), spec) || !out->write_image(type, data) || !out->close())
-    throw Error(file.string() + ": " + out->geterror());
-  out.reset();
+  const media::WriteResult r = media::module(("to write " + file.string()).c_str())
+                                   .write_image(af.temp().string(), spec, type, data);
+  if (r.status == media::WriteStatus::UnknownFormat)
+    throw Error(file.string() + ": cannot write this format (" + r.message + ")");
+  if (r.status != media::WriteStatus::Ok) throw Error(file.string() + ": " + r.message);
   af.commit();
+}
+
+media::ImageSpec image_spec(int w, int h, int channels, media::PixelType type) {
+  media::ImageSpec s;
+  s.width = w;
+  s.height = h;
+  s.channels = channels;
+  s.type = type;
+  return s;
 }
 
 }  // namespace
@@ -163,16 +172,17 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
                           film.motion[i].y};
       std::copy(v, v + C, p);
     }
-    OIIO::ImageSpec spec(W, H, C, opt.exr_half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-    spec.channelnames.assign(names, names + C);
+    media::ImageSpec spec =
+        image_spec(W, H, C, opt.exr_half ? media::PixelType::Half : media::PixelType::Float);
+    spec.channel_names.assign(names, names + C);
     spec.alpha_channel = 3;
     spec.z_channel = 4;
-    spec.attribute("compression", "zip");
+    spec.attributes.emplace_back("compression", "zip");
     // OpenImageIO stamps EXRs with the current time unless told a DateTime: an empty one
     // keeps files byte-identical between runs (--threads, --resume).
-    spec.attribute("DateTime", "");
+    spec.attributes.emplace_back("DateTime", "");
     add_metadata(film, spec);
-    write_image(file, spec, OIIO::TypeDesc::FLOAT, px.data());
+    write_image(file, spec, media::PixelType::Float, px.data());
     return;
   }
   const float gain = float(std::exp2(opt.exposure));
@@ -188,31 +198,27 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
         px[film.index(x, y) * 3 + std::size_t(k)] = dither_8bit(v, x, y, k, opt.dither_seed);
       }
     }
-  OIIO::ImageSpec spec(W, H, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
+  media::ImageSpec spec = image_spec(W, H, 3, media::PixelType::UInt8);
+  spec.attributes.emplace_back("oiio:ColorSpace", "sRGB");
   add_metadata(film, spec);
-  write_image(file, spec, OIIO::TypeDesc::UINT8, px.data());
+  write_image(file, spec, media::PixelType::UInt8, px.data());
 }
 
 std::string read_settings_hash(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return "";
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    (void)OIIO::geterror();
-    return "";
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  std::string h = spec.get_string_attribute("watercast:settings");
+  media::ReadRequest request;
+  request.attributes = {"watercast:settings", "ImageDescription"};
+  // A file whose pixels cannot all be read (cut short) is not complete: read them all.
+  const media::ImageRead r =
+      media::module(("to read " + file.string()).c_str()).read_image(file.string(), request);
+  if (r.status != media::ReadStatus::Ok) return "";
+  std::string h = r.spec.attribute("watercast:settings");
   if (h.empty()) {
-    const std::string d = spec.get_string_attribute("ImageDescription");
+    const std::string d = r.spec.attribute("ImageDescription");
     const std::string tag = "watercast settings ";
     if (d.rfind(tag, 0) == 0) h = d.substr(tag.size());
   }
-  // A file whose pixels cannot all be read (cut short) is not complete.
-  std::vector<float> px(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) h.clear();
-  in->close();
   return h;
 }
 

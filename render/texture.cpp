@@ -1,4 +1,4 @@
-// Image textures through OpenImageIO (OBJ map_Kd, the environment HDRI).
+// Image textures through OpenImageIO in the media module (OBJ map_Kd, the environment HDRI).
 // Decoding: 8- and 16-bit integer images are sRGB-encoded (the transfer curve of IEC
 // 61966-2-1 is inverted per channel) unless the file declares itself linear
 // (oiio:ColorSpace "linear"); float/half images (EXR, HDR, float TIFF) are linear already.
@@ -6,8 +6,6 @@
 // non-finite texel is an error; negative values are clamped to 0.
 // Lookup: texel centres at ((x + 0.5) / w, 1 - (y + 0.5) / h), bilinear, s wraps (u), t clamps.
 #include "render/texture.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,6 +15,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/media.h"
 
 namespace wc {
 namespace {
@@ -31,28 +30,31 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& file) {
+// The file's samples as floats, through OpenImageIO in the media module (core/media.h).
+// A movie is refused before OpenImageIO's FFmpeg reader opens it (as core/image_io.cpp does).
+media::ImageRead read_texels(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw Error(file.string() + ": no such file");
   if (std::filesystem::is_directory(file, ec))
     throw Error(file.string() + ": is a folder, expected an image");
-  // Created unopened first so a movie is refused before OpenImageIO's FFmpeg reader opens it
-  // (as core/image_io.cpp does).
-  auto in = OIIO::ImageInput::create(file.string(), /*do_open=*/false);
-  if (!in) {
-    OIIO::geterror();
-    throw Error(file.string() + ": not a readable image");
+  media::ReadRequest request;
+  request.keep_8bit = false;
+  request.attributes = {"oiio:ColorSpace"};
+  media::ImageRead r =
+      media::module(("to read " + file.string()).c_str()).read_image(file.string(), request);
+  switch (r.status) {
+    case media::ReadStatus::Ok:
+      return r;
+    case media::ReadStatus::IsVideo:
+      throw Error(file.string() + ": is a video, expected an image");
+    case media::ReadStatus::BadSize:
+      throw Error(file.string() + ": unreasonable image size");
+    case media::ReadStatus::Corrupt:
+      throw Error(file.string() + ": truncated or corrupt image");
+    case media::ReadStatus::NotImage:
+      break;
   }
-  const std::string format = lower(in->format_name());
-  if (format.find("ffmpeg") != std::string::npos || format.find("movie") != std::string::npos)
-    throw Error(file.string() + ": is a video, expected an image");
-  OIIO::ImageSpec opened;
-  if (!in->open(file.string(), opened)) {
-    in->geterror();
-    OIIO::geterror();
-    throw Error(file.string() + ": not a readable image");
-  }
-  return in;
+  throw Error(file.string() + ": not a readable image");
 }
 
 }  // namespace
@@ -64,21 +66,14 @@ Texture::Texture(int w, int h, std::vector<Rgb> texels) : w_(w), h_(h), texels_(
 }
 
 Texture::Texture(const std::filesystem::path& file) {
-  auto in = open_image(file);
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  if (w <= 0 || h <= 0 || nc <= 0 || (long long)w * h > (1ll << 28))
-    throw Error(file.string() + ": unreasonable image size");
-  const auto base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
-  const bool integer = base == OIIO::TypeDesc::UINT8 || base == OIIO::TypeDesc::UINT16 ||
-                       base == OIIO::TypeDesc::INT8 || base == OIIO::TypeDesc::INT16;
-  const std::string space = lower(spec.get_string_attribute("oiio:ColorSpace"));
+  const media::ImageRead img = read_texels(file);
+  const int w = img.spec.width, h = img.spec.height, nc = img.spec.channels;
+  const media::PixelType t = img.spec.type;
+  const bool integer = t == media::PixelType::UInt8 || t == media::PixelType::UInt16 ||
+                       t == media::PixelType::Int8 || t == media::PixelType::Int16;
+  const std::string space = lower(img.spec.attribute("oiio:ColorSpace"));
   const bool srgb = integer && space.find("linear") == std::string::npos;
-  std::vector<float> buf(std::size_t(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data())) {
-    in->geterror();
-    throw Error(file.string() + ": truncated or corrupt image");
-  }
+  const std::vector<float>& buf = img.f32;
   w_ = w;
   h_ = h;
   texels_.resize(std::size_t(w) * h);

@@ -1,13 +1,11 @@
 // OpenVDB grids of the water body (see vdb_water.h).
-#include "export/vdb_water.h"
+#include "export/vdb_module/vdb_water.h"
 
 #include <openvdb/math/Proximity.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tree/LeafManager.h>
 
 #include <mutex>
-
-#include "export/water_body.h"
 
 namespace wc {
 
@@ -32,10 +30,9 @@ openvdb::Vec3d vd(const Vec3f& p) {
 
 }  // namespace
 
-openvdb::GridPtrVec make_water_grids(const Mesh& m, Vec3f up, float depth, double voxel) {
+openvdb::GridPtrVec make_water_grids(const WaterBody& body, const Mesh& m, double voxel) {
   static std::once_flag init;
   std::call_once(init, [] { openvdb::initialize(); });
-  const WaterBody body = make_water_body(m, up, depth);
   const auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   openvdb::Int32Grid index;
   const BodyAdapter adapter{body, 1.0 / voxel};

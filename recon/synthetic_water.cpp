@@ -113,8 +113,8 @@ void SyntheticWater::true_velocity(double x, double y, double& u, double& v) con
 
 void write_synthetic_video(const SyntheticWater& water, const std::filesystem::path& path) {
   const SyntheticClipParams& p = water.params();
-  const auto out = media::module("to write videos")
-                       .create_ffv1_video(path.string(), p.width, p.height, 25.0);
+  const auto out =
+      media::module("to write videos").create_ffv1_video(path.string(), p.width, p.height, 25.0);
   if (!out) throw Error(path.string() + ": OpenCV cannot write an FFV1 video here");
   for (int t = 0; t < p.frames; ++t) out->write_grey(water.frame_bytes(t).data());
   out->close();

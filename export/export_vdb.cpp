@@ -1,13 +1,12 @@
 // `--to vdb` (docs/export.md "VDB"): water.####.vdb per frame with the grids `surface`
-// (level set), `vel` (vec3s) and `foam` (vdb_water.h).
+// (level set), `vel` (vec3s) and `foam` (vdb_module/vdb_water.h), written by the VDB module
+// (vdb_module.h: OpenVDB is loaded on the first frame only).
 // Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
 // below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
 // have, 1e8: a voxel size that would give more is refused before any work).
 // The level set is made from the same Catmull-Clark limit surface as the written mesh, but
 // refined only as far as the voxels need (level_for_voxel): meshToVolume's time goes with the
 // triangle count, and triangles much smaller than a voxel add time, not detail.
-#include <openvdb/io/File.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -17,7 +16,7 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "export/exporter.h"
-#include "export/vdb_water.h"
+#include "export/vdb_module.h"
 #include "export/water_body.h"
 
 namespace wc {
@@ -114,12 +113,12 @@ class VdbExporter : public Exporter {
       coarse_->evaluate(f.shaped, coarse_mesh_);
       m = &coarse_mesh_;
     }
-    const openvdb::GridPtrVec grids =
-        make_water_grids(*m, Vec3f(f.shaped.up), float(e.vdb_depth), e.vdb_voxel_size);
+    const vdb::Module& vdb = vdb::module();
+    const WaterBody body = make_water_body(*m, Vec3f(f.shaped.up), float(e.vdb_depth));
     AtomicFile out(ctx.dir / frame_files(f.t)[0]);
-    openvdb::io::File file(out.temp().string());
-    file.write(grids);
-    file.close();
+    const std::string failed =
+        vdb.write_water_vdb(out.temp().string(), body, *m, e.vdb_voxel_size);
+    if (!failed.empty()) throw Error(out.target().string() + ": cannot write (" + failed + ")");
     out.commit();
   }
   void finish(const ExportContext&) override {}

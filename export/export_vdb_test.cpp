@@ -16,7 +16,6 @@
 #include "core/error.h"
 #include "core/frame_range.h"
 #include "export/export_run.h"
-#include "export/vdb_water.h"
 #include "export/water_body.h"
 #include "tests/support/temp_dir.h"
 

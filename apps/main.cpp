@@ -1,6 +1,6 @@
 // watercast: turns videos of real water into 3D water animations (see README.md).
 // Exit status: 0 success, 2 usage error, 1 any other failure; errors are one line on stderr
-// beginning "watercast: error:" (docs/interfaces.md).
+// beginning "watercast: error:" (../shared/docs/interfaces.md).
 #include <cstdio>
 #include <exception>
 #include <string>

@@ -1,5 +1,5 @@
 // watercast author SCENE.json -o DIR [--frames A-B]: per-frame authored output of a scene
-// (docs/interfaces.md "Authored output"; docs/scenes.md, docs/authoring.md).
+// (../shared/docs/interfaces.md "Authored output"; docs/scenes.md, docs/authoring.md).
 #include <cstdio>
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 // watercast farm SCENE.json -o IMAGE_PATTERN [--frames A-B] [--tasks N | --frames-per-task K]
 // [--partition P] [--time LIMIT] [--cpus-per-task C] [--submit] [--wait] (+ render's flags):
 // a Slurm array script rendering the frames in chunks with `render --resume`, submitted and
-// watched on request (docs/farm.md, docs/interfaces.md).
+// watched on request (docs/farm.md, ../shared/docs/interfaces.md).
 #include <cstdio>
 #include <fstream>
 #include <optional>

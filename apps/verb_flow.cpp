@@ -1,9 +1,9 @@
 // watercast flow FRAME1 FRAME2 -o OUT.flo [--method horn-schunck|nakajima] [--alpha A]
 // [--scales N] [--warps N] ...: optical flow from FRAME1 to FRAME2 as a Middlebury .flo file
-// (docs/interfaces.md). Horn–Schunck is coarse-to-fine with warping by default (IPOL 2013);
-// --scales 1 is single-scale; --method nakajima adds the 2D continuity penalty of Nakajima et
-// al. (recon/horn_schunck.h, recon/nakajima.h, docs/recon_flow.md). --truth GT.flo prints the
-// Middlebury errors (AEPE, AAE) of the result.
+// (../shared/docs/interfaces.md). Horn–Schunck is coarse-to-fine with warping by default
+// (IPOL 2013); --scales 1 is single-scale; --method nakajima adds the 2D continuity penalty of
+// Nakajima et al. (recon/horn_schunck.h, recon/nakajima.h, docs/recon_flow.md). --truth GT.flo
+// prints the Middlebury errors (AEPE, AAE) of the result.
 #include <charconv>
 #include <chrono>
 #include <cmath>

@@ -1,6 +1,6 @@
 // watercast render SCENE.json -o IMAGE_PATTERN [--frames A-B] [--spp N] [--resolution WxH]
 // [--style S] [--seed N] [--resume] [--from DIR] (plus the global --threads N, --quiet): one
-// image per frame, EXR or PNG/TIFF/JPEG by the extension (docs/interfaces.md "Rendered
+// image per frame, EXR or PNG/TIFF/JPEG by the extension (../shared/docs/interfaces.md "Rendered
 // images"; docs/rendering.md).
 #include <cstdio>
 #include <optional>

@@ -1,7 +1,7 @@
 // watercast sfs IMAGE -o OUT.exr [--iterations N] [--light Sx,Sy,Sz]: the raw Tsai–Shah depth
 // Z of one image (thesis Appendix A; recon/sfs_tsai_shah.h), brightness = 8-bit value / 255,
 // written exactly as the iteration leaves it (no normalisation, no filtering) as one float
-// channel Y. Defaults: 2 iterations, light 0,0,1 (docs/interfaces.md, docs/recon_sfs.md).
+// channel Y. Defaults: 2 iterations, light 0,0,1 (../shared/docs/interfaces.md, docs/recon_sfs.md).
 #include <algorithm>
 #include <charconv>
 #include <cmath>

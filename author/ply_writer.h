@@ -1,5 +1,5 @@
-// The authored surface as a PLY file (docs/interfaces.md "Authored output"): binary little
-// endian, a triangle mesh whose vertices have exactly the float properties
+// The authored surface as a PLY file (../shared/docs/interfaces.md "Authored output"): binary
+// little endian, a triangle mesh whose vertices have exactly the float properties
 // `x y z nx ny nz s t vx vy vz foam` and whose faces are `property list uchar int
 // vertex_indices`. Blender's PLY importer reads it (s,t as the UV map).
 #pragma once

@@ -1,5 +1,5 @@
-// The surface PLY (docs/interfaces.md): the header is parsed here by hand and the binary body
-// decoded independently of the writer's own reader; the reader round-trips.
+// The surface PLY (../shared/docs/interfaces.md): the header is parsed here by hand and the
+// binary body decoded independently of the writer's own reader; the reader round-trips.
 #include "author/ply_writer.h"
 
 #include <gtest/gtest.h>

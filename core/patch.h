@@ -31,7 +31,7 @@ struct PatchInfo {
   int width = 0, height = 0, frames = 0;
   double fps = 25.0;
   Json source = Json::object();         // where the patch came from (video, roi, frames...)
-  std::string method;                   // basic | advection | multilayer | horn-schunck | ...
+  std::string method;  // basic | advection | multilayer | multilayer-sum | horn-schunck | nakajima
   Json parameters = Json::object();     // every parameter the method used
   std::vector<double> ed_per_frame;     // eq. 3.46, one per frame
   double seconds = 0.0;                 // wall time of the reconstruction

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/farm_report.h"
 #include "core/farm_script.h"
+#include "core/field.h"
 #include "core/frame_range.h"
 #include "render/style.h"
 
@@ -50,7 +51,7 @@ std::vector<std::string> render_flags(const FarmArgs& a) {
       throw UsageError("--resolution '" + a.resolution + "': expected WxH (e.g. 640x360)");
     const int w = parse_int("--resolution", a.resolution.substr(0, x), 1, 16384);
     const int h = parse_int("--resolution", a.resolution.substr(x + 1), 1, 16384);
-    v.insert(v.end(), {"--resolution", std::to_string(w) + "x" + std::to_string(h)});
+    v.insert(v.end(), {"--resolution", size_text(w, h)});
   }
   if (!a.style.empty()) {
     if (!style_known(a.style))

@@ -14,6 +14,7 @@
 #include "apps/verbs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/field.h"
 #include "core/flo_io.h"
 #include "core/image_io.h"
 #include "recon/contact_sheet.h"  // read_grey_image_quietly
@@ -70,9 +71,7 @@ void run_flow(const FlowOptions& o) {
   check_writable_parent(out);
   const Field f1 = read_grey_image_quietly(o.frame1);
   const Field f2 = read_grey_image_quietly(o.frame2);
-  auto size = [](const Field& f) {
-    return std::to_string(f.width()) + "x" + std::to_string(f.height());
-  };
+  auto size = [](const Field& f) { return size_text(f.width(), f.height()); };
   if (!f1.same_size(f2))
     throw Error(o.frame2 + ": image is " + size(f2) + " but " + o.frame1 + " is " + size(f1));
   FlowField truth;

@@ -1,4 +1,5 @@
 #include "core/field.h"
+#include "core/field_buffer.h"
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,26 @@ TEST(Field, FindsNonFiniteValues) {
   EXPECT_EQ(first_non_finite(f), 3 * 4 + 2);
   f(1, 0) = INFINITY;
   EXPECT_EQ(first_non_finite(f), 1);
+}
+
+TEST(Field, EnsureSizeKeepsStorageOfTheRightSizeOnly) {
+  Field f(6, 4, 2.0f);
+  const float* before = f.data();
+  ensure_size(f, 6, 4);
+  EXPECT_EQ(f.data(), before);  // kept, values too
+  EXPECT_EQ(f(5, 3), 2.0f);
+  ensure_size(f, 4, 6);  // same pixel count, other shape: a new field
+  EXPECT_EQ(f.width(), 4);
+  EXPECT_EQ(f.height(), 6);
+  ensure_size(f, 3, 2);
+  EXPECT_EQ(f.width(), 3);
+  EXPECT_EQ(f.height(), 2);
+  EXPECT_EQ(f.size(), 6u);
+}
+
+TEST(Field, SizeTextIsWidthByHeight) {
+  EXPECT_EQ(size_text(640, 480), "640x480");
+  EXPECT_EQ(size_text(Field(3, 7)), "3x7");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/number_text.h"
 
 namespace wc {
 
@@ -112,9 +113,8 @@ double JsonView::number() const {
 double JsonView::number(double lo, double hi) const {
   const double v = number();
   if (v < lo || v > hi) {
-    std::ostringstream s;
-    s << "expected a number in [" << lo << ", " << hi << "], got " << v;
-    fail(s.str());
+    fail("expected a number in [" + number_text(lo) + ", " + number_text(hi) + "], got " +
+         number_text(v));
   }
   return v;
 }

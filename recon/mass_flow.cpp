@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/field_buffer.h"
 #include "core/parallel.h"
 #include "core/thread_buffer.h"
 #include "recon/derivatives.h"
@@ -82,9 +83,6 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   const int w = h0.width(), h = h0.height();
   const float b2 = params.beta * params.beta, base = params.base_depth, dmin = params.min_depth;
   const bool energy = params.discretisation == FlowDiscretisation::Energy;
-  auto ensure = [&](Field& f) {
-    if (!f.same_size(h0)) f = Field(w, h);
-  };
   s.width = w;
   s.height = h;
   s.alpha2 = params.alpha * params.alpha;
@@ -92,10 +90,10 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   s.advection = params.advection;
   s.gamma = energy ? 2.0f : 1.0f;
   s.odd_borders = energy;
-  for (Field* f : {&s.p11, &s.p12, &s.p22, &s.fu, &s.fv}) ensure(*f);
+  for (Field* f : {&s.p11, &s.p12, &s.p22, &s.fu, &s.fv}) ensure_size(*f, w, h);
   if (params.advection) {
-    ensure(s.a);
-    ensure(s.b);
+    ensure_size(s.a, w, h);
+    ensure_size(s.b, w, h);
   } else {
     s.a = Field();
     s.b = Field();
@@ -105,7 +103,7 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   // min_depth); with advection a = Dx h0 / d, b = Dy h0 / d.
   ScopedThreadBuffer<Field> c_buffer;  // taken here: the workers below use the caller's
   Field& c = c_buffer.get();
-  ensure(c);
+  ensure_size(c, w, h);
   parallel_for(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *r0 = h0.row(y), *r1 = h1.row(y);
@@ -416,17 +414,13 @@ void check_shape(const FlowSystem& s, const Field& u, const Field& v) {
     throw Error("mass flow solver: velocity fields do not match the system's size");
 }
 
-void ensure(Field& f, int w, int h) {
-  if (f.width() != w || f.height() != h) f = Field(w, h);
-}
-
 }  // namespace
 
 double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& u_out,
                     Field& v_out) {
   check_shape(s, u, v);
-  ensure(u_out, s.width, s.height);
-  ensure(v_out, s.width, s.height);
+  ensure_size(u_out, s.width, s.height);
+  ensure_size(v_out, s.width, s.height);
   std::vector<float> chunk_change(std::size_t(s.height), 0.0f);
   parallel_for(0, s.height, [&](int y0, int y1) {
     chunk_change[std::size_t(y0)] = s.advection ? jacobi_rows<true>(s, u, v, u_out, v_out, y0, y1)
@@ -452,8 +446,8 @@ double gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v) {
 void flow_operator(const FlowSystem& s, const Field& u, const Field& v, const Field* gu,
                    const Field* gv, Field& out_u, Field& out_v, FlowLayout layout) {
   check_shape(s, u, v);
-  ensure(out_u, s.width, s.height);
-  ensure(out_v, s.width, s.height);
+  ensure_size(out_u, s.width, s.height);
+  ensure_size(out_v, s.width, s.height);
   constexpr FlowLayout N = FlowLayout::Natural, S = FlowLayout::Split;
   const bool g = gu && gv, a = s.advection, split = layout == S;
   if (g) {
@@ -479,7 +473,7 @@ void flow_residual(const FlowSystem& s, const Field& u, const Field& v, Field& r
 
 void to_split(const Field& in, Field& out) {
   const int w = in.width(), ne = (w + 1) / 2;
-  ensure(out, w, in.height());
+  ensure_size(out, w, in.height());
   for (int y = 0; y < in.height(); ++y) {
     const float* r = in.row(y);
     float* o = out.row(y);
@@ -490,7 +484,7 @@ void to_split(const Field& in, Field& out) {
 
 void from_split(const Field& in, Field& out) {
   const int w = in.width(), ne = (w + 1) / 2;
-  ensure(out, w, in.height());
+  ensure_size(out, w, in.height());
   for (int y = 0; y < in.height(); ++y) {
     const float* r = in.row(y);
     float* o = out.row(y);

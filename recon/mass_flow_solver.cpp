@@ -25,16 +25,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/field_buffer.h"
 #include "core/parallel.h"
 #include "core/thread_buffer.h"
 
 namespace wc {
 
 namespace {
-
-void ensure(Field& f, int w, int h) {
-  if (f.width() != w || f.height() != h) f = Field(w, h);
-}
 
 void check_shape(const FlowSystem& s, const Field& u, const Field& v) {
   if (s.width < 1 || s.height < 1 || !s.p11.same_size(u) || !u.same_size(v))
@@ -59,7 +56,7 @@ inline int split_pos(int x, int w) {
 // Average of each 2x2 cell (a missing last row / column repeats the one before), split layout.
 void restrict_cells(const Field& f, Field& c) {
   const int w = f.width(), h = f.height(), cw = (w + 1) / 2, ch = (h + 1) / 2;
-  ensure(c, cw, ch);
+  ensure_size(c, cw, ch);
   for (int j = 0; j < ch; ++j) {
     const float *r0 = f.row(2 * j), *r1 = f.row(std::min(2 * j + 1, h - 1));
     float* o = c.row(j);
@@ -184,13 +181,13 @@ class MultigridWorkspace {
       else
         coarsen(levels[n - 1].sys, L.sys);
       const int w = L.sys.width, h = L.sys.height;
-      for (Field* f : {&L.eu, &L.ev, &L.gu, &L.gv, &L.ru, &L.rv}) ensure(*f, w, h);
+      for (Field* f : {&L.eu, &L.ev, &L.gu, &L.gv, &L.ru, &L.rv}) ensure_size(*f, w, h);
       L.weight = double(w) * h / (double(fine.width) * fine.height);
       if (w * h <= std::max(p.coarsest_pixels, 1) || (w == 1 && h == 1)) break;
       L.tx = taps(w, (w + 1) / 2, true);
       L.gx = invert_taps(L.tx, (w + 1) / 2);
       L.ty = taps(h, (h + 1) / 2, false);
-      ensure(L.tmp, (w + 1) / 2, h);
+      ensure_size(L.tmp, (w + 1) / 2, h);
     }
     levels.resize(n + 1);
     dense = std::make_unique<DenseLevel>(levels.back().sys);
@@ -254,8 +251,8 @@ class MultigridWorkspace {
     if (fine.advection) restrict_cells(fine.a, c.a), restrict_cells(fine.b, c.b);
     c.width = c.p11.width();
     c.height = c.p11.height();
-    ensure(c.fu, c.width, c.height);
-    ensure(c.fv, c.width, c.height);
+    ensure_size(c.fu, c.width, c.height);
+    ensure_size(c.fv, c.width, c.height);
   }
 
   // c = Pᵀ f / 4 (P: bilinear prolongation from the coarser level).
@@ -380,7 +377,7 @@ SolveStats conjugate_gradients(const MultigridParams& p, MultigridWorkspace& ws)
   const FlowSystem& s = ws.levels[0].sys;
   constexpr FlowLayout S = FlowLayout::Split;
   for (Field* f : {&ws.pu, &ws.pv, &ws.qu, &ws.qv, &ws.ru, &ws.rv, &ws.du, &ws.dv})
-    ensure(*f, s.width, s.height);
+    ensure_size(*f, s.width, s.height);
   Field &u = ws.u, &v = ws.v;
   SolveStats st;
   flow_operator(s, u, v, &s.fu, &s.fv, ws.ru, ws.rv, S);

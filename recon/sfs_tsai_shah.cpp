@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/field_buffer.h"
 #include "core/parallel.h"
 
 #if defined(__SSE2__)
@@ -153,10 +154,6 @@ void sfs_iterate(const Field& brightness, const SfsLight& light, const Field& z_
       sweep_row<false>(1, w, e, z, z_prev.row(y - 1), zn, sr, light);
     }
   });
-}
-
-static void ensure_size(Field& f, int w, int h) {
-  if (f.width() != w || f.height() != h) f = Field(w, h);
 }
 
 void sfs_tsai_shah(const Field& brightness, const SfsParams& params, Field& z, SfsWorkspace& ws) {

@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "author/crop.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/parallel.h"
 
 namespace wc {
@@ -20,12 +20,6 @@ namespace {
 // A blend that nearly cancels (strongly anti-correlated inputs) cannot be restored; the scale
 // is limited so noise is not amplified without bound.
 constexpr double kMaxScale = 8.0;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Sums over frames of (value - value at the first frame) for a and b, per pixel and channel.
 struct CrossSums {
@@ -249,13 +243,54 @@ PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, in
     throw Error(std::string("patches differ in ") + (x ? "height for an x" : "width for a y") +
                 " blend: " + std::to_string(oa) + " vs " + std::to_string(ob));
   if (std::abs(a->fps() - b->fps()) > 1e-9 * std::max(a->fps(), b->fps()))
-    throw Error("patches differ in fps: " + num(a->fps()) + " vs " + num(b->fps()));
+    throw Error("patches differ in fps: " + number_text(a->fps()) + " vs " + number_text(b->fps()));
   if (a->frames() < 1 || b->frames() < 1) throw Error("blend: a patch has no frames");
   const int t = std::min(a->frames(), b->frames());
   if (a->frames() > t) a = make_crop(a, 0, 0, a->width(), a->height(), 1, t);
   if (b->frames() > t) b = make_crop(b, 0, 0, b->width(), b->height(), 1, t);
   return std::make_shared<BlendSource>(std::move(a), std::move(b), axis, overlap,
                                        damping_correction);
+}
+
+PatchSourcePtr make_blend_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "inputs", "axis", "overlap", "damping_correction"});
+  const JsonView inputs = def.at("inputs");
+  if (inputs.size() < 2) inputs.fail("expected at least two sources to blend");
+  const std::string axis_s = def.string_or("axis", "x");
+  if (axis_s != "x" && axis_s != "y") def.at("axis").fail("expected \"x\" or \"y\"");
+  const BlendAxis axis = axis_s == "x" ? BlendAxis::X : BlendAxis::Y;
+  const bool correct = def.boolean_or("damping_correction", true);
+  const JsonView ov = def.at("overlap");
+  if (ov.raw().is_array() && ov.size() != inputs.size() - 1)
+    ov.fail("expected " + std::to_string(inputs.size() - 1) + " overlaps, one per join");
+  PatchSourcePtr acc = ref(inputs.at(std::size_t(0)));
+  const PatchSourcePtr first = acc;
+  for (std::size_t k = 1; k < inputs.size(); ++k) {
+    const JsonView in_view = inputs.at(k);
+    PatchSourcePtr next = ref(in_view);
+    same_fps(in_view, *next, *first, "inputs[0]");
+    const int across_a = axis == BlendAxis::X ? acc->height() : acc->width();
+    const int across_b = axis == BlendAxis::X ? next->height() : next->width();
+    if (across_a != across_b)
+      in_view.fail(std::string(axis == BlendAxis::X ? "height " : "width ") +
+                   std::to_string(across_b) + " differs from the " + std::to_string(across_a) +
+                   " it joins (a blend along " + axis_s + " needs equal " +
+                   (axis == BlendAxis::X ? "heights)" : "widths)"));
+    const JsonView n_view = ov.raw().is_array() ? ov.at(k - 1) : ov;
+    const int n = n_view.integer();
+    const int along_a = axis == BlendAxis::X ? acc->width() : acc->height();
+    const int along_b = axis == BlendAxis::X ? next->width() : next->height();
+    const char* dim = axis == BlendAxis::X ? " wide" : " high";
+    if (n < 1) n_view.fail("expected an overlap of at least 1 pixel, got " + std::to_string(n));
+    if (n > along_b)
+      n_view.fail(std::to_string(n) + " px is wider than inputs[" + std::to_string(k) + "] (" +
+                  std::to_string(along_b) + " px" + dim + ")");
+    if (n > along_a)
+      n_view.fail(std::to_string(n) + " px is wider than the patch it joins (" +
+                  std::to_string(along_a) + " px" + dim + ")");
+    acc = guarded(def, [&] { return make_blend(acc, next, axis, n, correct); });
+  }
+  return acc;
 }
 
 }  // namespace wc

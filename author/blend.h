@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 
+#include "author/source_parse.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -26,7 +27,7 @@ PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, in
 struct BlendWeights {
   int width = 0, height = 0;
   // Per channel (height, sfs, u, v, foam), width x height.
-  std::array<Field, 5> wa, wb, c;
+  std::array<Field, kPatchChannels> wa, wb, c;
 };
 
 // Region of a source: the pixels x0..x0+w-1, y0..y0+h-1.
@@ -41,5 +42,10 @@ struct Region {
 BlendWeights corrected_blend_weights(const PatchSource& a, Region ra, const PatchSource& b,
                                      Region rb, const Field& alpha, int frames,
                                      bool damping_correction);
+
+// A scene's blend definition (docs/scenes.md), its keys checked field by field: {"op": "blend",
+// "inputs", "axis", "overlap", "damping_correction"}: two or more inputs joined left to right (x)
+// or top to bottom (y), one overlap for every join or one per join.
+PatchSourcePtr make_blend_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

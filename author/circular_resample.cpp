@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/parallel.h"
 
 namespace wc {
@@ -36,8 +37,7 @@ void circular_resample_into(const PatchFrame& src, const CircularSpec& s, PatchF
   if (!circle_fits(s, src.width(), src.rows()))
     throw Error("circular resampling: the disc at (" + std::to_string(s.cx) + ", " +
                 std::to_string(s.cy) + ") of radius " + std::to_string(s.radius) +
-                " does not fit the " + std::to_string(src.width()) + "×" +
-                std::to_string(src.rows()) + " patch");
+                " does not fit the " + size_text(src.width(), src.rows()) + " patch");
   const int S = circular_segments(s), N = circular_rows(s);
   resize_frame(out, S, N);
   std::vector<double> cs(S), sn(S);
@@ -70,7 +70,7 @@ class CircularSource : public ComputedPatchSource {
   CircularSource(PatchSourcePtr src, CircularSpec s) : src_(std::move(src)), s_(s) {
     if (!circle_fits(s_, src_->width(), src_->height()))
       throw Error("circular resampling: the disc does not fit the " +
-                  std::to_string(src_->width()) + "×" + std::to_string(src_->height()) + " patch");
+                  size_text(src_->width(), src_->height()) + " patch");
   }
   int width() const override { return circular_segments(s_); }
   int height() const override { return circular_rows(s_); }
@@ -92,6 +92,21 @@ class CircularSource : public ComputedPatchSource {
 
 PatchSourcePtr make_circular(PatchSourcePtr src, const CircularSpec& s) {
   return std::make_shared<CircularSource>(std::move(src), s);
+}
+
+PatchSourcePtr make_circular_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "centre", "radius", "segments"});
+  PatchSourcePtr in = ref(def.at("input"));
+  CircularSpec cs;
+  const Vec2d c = json_vec2(def.at("centre"));
+  cs.cx = c.x, cs.cy = c.y;
+  cs.radius = def.at("radius").number(1, 1 << 15);
+  cs.segments = def.has("segments") ? def.at("segments").integer(8, 1 << 16) : 0;
+  if (!circle_fits(cs, in->width(), in->height()))
+    def.at("radius").fail("a disc of radius " + number_text(cs.radius) + " at (" +
+                          number_text(cs.cx) + ", " + number_text(cs.cy) + ") does not fit the " +
+                          size_text(in->width(), in->height()) + " input");
+  return guarded(def, [&] { return make_circular(in, cs); });
 }
 
 }  // namespace wc

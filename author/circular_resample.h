@@ -9,6 +9,7 @@
 // N = round(R) + 1 puts as many points along the radius as the rectangle has along the same
 // length. Output u = tangential, v = radial; height, sfs and foam resampled as eq. 4.21.
 #pragma once
+#include "author/source_parse.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -31,5 +32,9 @@ void circular_resample_into(const PatchFrame& src, const CircularSpec& s, PatchF
 
 // The lazy source: frame t is circular_resample(src frame t).
 PatchSourcePtr make_circular(PatchSourcePtr src, const CircularSpec& s);
+
+// A scene's circular definition (docs/scenes.md), its keys checked field by field: {"op":
+// "circular", "input", "centre", "radius", "segments"}.
+PatchSourcePtr make_circular_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

@@ -10,21 +10,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "author/blend.h"
 #include "author/crop.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/parallel.h"
 
 namespace wc {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 class CompositeSource final : public ComputedPatchSource {
  public:
@@ -130,18 +124,18 @@ PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, 
   if (!base || !inner) throw Error("composite: missing patch");
   const int bw = base->width(), bh = base->height(), iw = inner->width(), ih = inner->height();
   if (x < 0 || y < 0 || x + iw > bw || y + ih > bh)
-    throw Error("composite: the placed patch (" + std::to_string(iw) + "x" + std::to_string(ih) +
-                " at " + std::to_string(x) + "," + std::to_string(y) +
-                ") does not lie inside the base (" + std::to_string(bw) + "x" + std::to_string(bh) +
+    throw Error("composite: the placed patch (" + size_text(iw, ih) + " at " + std::to_string(x) +
+                "," + std::to_string(y) + ") does not lie inside the base (" + size_text(bw, bh) +
                 " px)");
   if (std::abs(base->fps() - inner->fps()) > 1e-9 * std::max(base->fps(), inner->fps()))
-    throw Error("patches differ in fps: " + num(base->fps()) + " vs " + num(inner->fps()));
+    throw Error("patches differ in fps: " + number_text(base->fps()) + " vs " +
+                number_text(inner->fps()));
   if (!(cx > 0 && cx < 1) || !(cy > 0 && cy < 1))
-    throw Error("composite centre " + num(cx) + "," + num(cy) +
+    throw Error("composite centre " + number_text(cx) + "," + number_text(cy) +
                 " must lie inside the placed patch (fractions in (0, 1))");
-  if (!std::isfinite(gain)) throw Error("composite gain " + num(gain) + " must be finite");
+  if (!std::isfinite(gain)) throw Error("composite gain " + number_text(gain) + " must be finite");
   if (!(blend > 0 && blend <= 1))
-    throw Error("composite blend " + num(blend) +
+    throw Error("composite blend " + number_text(blend) +
                 " must lie in (0, 1] (a fraction of the way "
                 "from the border to the centre)");
   if (base->frames() < 1 || inner->frames() < 1) throw Error("composite: a patch has no frames");
@@ -150,6 +144,34 @@ PatchSourcePtr make_composite(PatchSourcePtr base, PatchSourcePtr inner, int x, 
   if (inner->frames() > t) inner = make_crop(inner, 0, 0, iw, ih, 1, t);
   return std::make_shared<CompositeSource>(std::move(base), std::move(inner), x, y, mode, cx, cy,
                                            gain, blend);
+}
+
+PatchSourcePtr make_composite_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "base", "inner", "x", "y", "mode", "centre", "gain", "blend"});
+  PatchSourcePtr base = ref(def.at("base"));
+  PatchSourcePtr inner = ref(def.at("inner"));
+  same_fps(def.at("inner"), *inner, *base, "base");
+  if (inner->width() > base->width() || inner->height() > base->height())
+    def.at("inner").fail(size_text(inner->width(), inner->height()) +
+                         " does not fit inside the base (" +
+                         size_text(base->width(), base->height()) + ")");
+  const int x = def.at("x").integer(0, base->width() - inner->width());
+  const int y = def.at("y").integer(0, base->height() - inner->height());
+  const std::string mode_s = def.string_or("mode", "gradient");
+  if (mode_s != "gradient" && mode_s != "additive")
+    def.at("mode").fail("expected \"gradient\" or \"additive\"");
+  Vec2d c{0.5, 0.5};
+  if (def.has("centre")) {
+    c = json_vec2(def.at("centre"));
+    if (!(c.x > 0 && c.x < 1 && c.y > 0 && c.y < 1))
+      def.at("centre").fail("expected fractions of the inner patch in (0, 1)");
+  }
+  const double gain = def.has("gain") ? def.at("gain").number(-100, 100) : 1.0;
+  const double blend = def.has("blend") ? def.at("blend").number(0.01, 1) : 1.0;
+  const CompositeMode mode =
+      mode_s == "gradient" ? CompositeMode::Gradient : CompositeMode::Additive;
+  return guarded(def,
+                 [&] { return make_composite(base, inner, x, y, mode, c.x, c.y, gain, blend); });
 }
 
 }  // namespace wc

@@ -6,6 +6,7 @@
 // over the whole way from the border to the centre (eq. 4.6 itself) and 0.25 over the outer
 // quarter of it.
 #pragma once
+#include "author/source_parse.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -28,5 +29,9 @@ Field composite_weight(int w, int h, double cx, double cy, double blend);
 // The square gradient of eq. 4.6 over a w x h patch: 1 at (cx (w-1), cy (h-1)), falling
 // linearly along every ray from the centre to 0 at the border pixels.
 Field square_gradient(int w, int h, double cx, double cy);
+
+// A scene's composite definition (docs/scenes.md), its keys checked field by field: {"op":
+// "composite", "base", "inner", "x", "y", "mode", "centre", "gain", "blend"}.
+PatchSourcePtr make_composite_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

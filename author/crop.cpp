@@ -55,13 +55,11 @@ PatchSourcePtr make_crop(PatchSourcePtr src, int x, int y, int w, int h, int fir
                          int frames) {
   if (!src) throw Error("crop: missing patch");
   const int sw = src->width(), sh = src->height(), st = src->frames();
-  const std::string size = std::to_string(sw) + "x" + std::to_string(sh);
-  if (w < 1 || h < 1)
-    throw Error("crop size " + std::to_string(w) + "x" + std::to_string(h) +
-                " must be at least 1x1");
+  const std::string size = size_text(sw, sh);
+  if (w < 1 || h < 1) throw Error("crop size " + size_text(w, h) + " must be at least 1x1");
   if (x < 0 || y < 0 || x > sw - w || y > sh - h)
-    throw Error("crop " + std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(x) +
-                "," + std::to_string(y) + " does not fit the patch (" + size + " px)");
+    throw Error("crop " + size_text(w, h) + " at " + std::to_string(x) + "," + std::to_string(y) +
+                " does not fit the patch (" + size + " px)");
   if (first_frame < 1 || first_frame > st)
     throw Error("crop first frame " + std::to_string(first_frame) + " is outside the patch's " +
                 "frames 1-" + std::to_string(st));
@@ -72,6 +70,19 @@ PatchSourcePtr make_crop(PatchSourcePtr src, int x, int y, int w, int h, int fir
                 std::to_string(first_frame + frames - 1) + " go past the patch's last frame (" +
                 std::to_string(st) + ")");
   return std::make_shared<CropSource>(std::move(src), x, y, w, h, first_frame, frames);
+}
+
+PatchSourcePtr make_crop_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "x", "y", "width", "height", "first_frame", "frames"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const int x = def.at("x").integer(0, in->width() - 1);
+  const int y = def.at("y").integer(0, in->height() - 1);
+  const int w = def.has("width") ? def.at("width").integer(1, in->width() - x) : in->width() - x;
+  const int h =
+      def.has("height") ? def.at("height").integer(1, in->height() - y) : in->height() - y;
+  const int f0 = def.has("first_frame") ? def.at("first_frame").integer(1, in->frames()) : 1;
+  const int nf = def.has("frames") ? def.at("frames").integer(1, in->frames() - f0 + 1) : 0;
+  return guarded(def, [&] { return make_crop(in, x, y, w, h, f0, nf); });
 }
 
 }  // namespace wc

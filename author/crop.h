@@ -1,6 +1,7 @@
 // Cropping a water patch in space and time: the sub-regions of one reconstruction used in the
 // thesis scenes (Section 4.7, the "bubbly" and "wavy" parts of the water feature).
 #pragma once
+#include "author/source_parse.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -10,5 +11,9 @@ namespace wc {
 // Throws wc::Error naming the value that does not fit the source.
 PatchSourcePtr make_crop(PatchSourcePtr src, int x, int y, int w, int h, int first_frame = 1,
                          int frames = 0);
+
+// A scene's crop definition (docs/scenes.md), its keys checked field by field: {"op": "crop",
+// "input", "x", "y", "width", "height", "first_frame", "frames"}.
+PatchSourcePtr make_crop_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

@@ -115,11 +115,9 @@ PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overla
   if (!src) throw Error("extend: missing patch");
   const int w = src->width(), h = src->height(), t = src->frames();
   if (width < 1 || height < 1)
-    throw Error("extend size " + std::to_string(width) + "x" + std::to_string(height) +
-                " must be at least 1x1");
+    throw Error("extend size " + size_text(width, height) + " must be at least 1x1");
   if (width > 32768 || height > 32768)
-    throw Error("extend size " + std::to_string(width) + "x" + std::to_string(height) +
-                " is larger than 32768 px");
+    throw Error("extend size " + size_text(width, height) + " is larger than 32768 px");
   if (overlap < 1) throw Error("overlap " + std::to_string(overlap) + " must be at least 1 px");
   if (width > w && overlap >= w)
     throw Error("overlap " + std::to_string(overlap) + " is not narrower than the patch (" +
@@ -152,6 +150,27 @@ PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int heig
   }
   if (all->width() == width && all->height() == height) return all;
   return make_crop(all, 0, 0, width, height);
+}
+
+PatchSourcePtr make_extend_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "width", "height", "overlap", "seed", "loop_frames"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const int w = def.at("width").integer(1, 1 << 15);
+  const int h = def.at("height").integer(1, 1 << 15);
+  check_frame_memory(def, w, h);
+  const int limit = std::min(in->width(), in->height()) - 1;
+  if (limit < 1) def.at("input").fail("too small to tile");
+  const int ov = def.at("overlap").integer(1, limit);
+  const int seed = def.integer_or("seed", 1);
+  const int lf = def.has("loop_frames") ? def.at("loop_frames").integer(-1, in->frames() / 2) : -1;
+  return guarded(def, [&] { return make_extend(in, w, h, ov, std::uint64_t(seed), lf); });
+}
+
+PatchSourcePtr make_shift_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "start"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const int start = def.at("start").integer(1, in->frames());
+  return guarded(def, [&] { return make_cyclic_shift(in, start); });
 }
 
 }  // namespace wc

@@ -198,8 +198,7 @@ PatchSourcePtr make_tiled_extension(PatchSourcePtr looped, int width, int height
   if ((nx > 1 && w < 2 * overlap) || (ny > 1 && h < 2 * overlap) ||
       width > (nx > 1 ? nx * (w - overlap) + overlap : w) ||
       height > (ny > 1 ? ny * (h - overlap) + overlap : h) || starts.size() != std::size_t(nx) * ny)
-    throw Error("internal: tiled extension of " + std::to_string(nx) + "x" + std::to_string(ny) +
-                " copies does not fit");
+    throw Error("internal: tiled extension of " + size_text(nx, ny) + " copies does not fit");
   return std::make_shared<TiledExtension>(std::move(looped), width, height, overlap, nx, ny,
                                           std::move(starts));
 }

@@ -19,8 +19,7 @@ PatchSourcePtr tile_foam_layer(PatchSourcePtr layer, int width, int height, int 
     if (T < 2) throw Error("a foam layer smaller than the surface needs at least 2 frames to tile");
     const int overlap = std::max(1, std::min(w, h) / 4);
     if (std::min(w, h) < 2)
-      throw Error("a foam layer of " + std::to_string(w) + "x" + std::to_string(h) +
-                  " px is too small to tile");
+      throw Error("a foam layer of " + size_text(w, h) + " px is too small to tile");
     layer = make_extend(layer, width, height, overlap, seed, -1);  // looped and tiled
     looped = true;
   } else if (w > width || h > height) {

@@ -3,9 +3,9 @@
 #include "author/global_flow.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/parallel.h"
 
 namespace wc {
@@ -46,11 +46,16 @@ class GlobalFlowSource final : public ComputedPatchSource {
 PatchSourcePtr make_global_flow(PatchSourcePtr src, double u, double v) {
   if (!src) throw Error("global flow: missing patch");
   if (!std::isfinite(u) || !std::isfinite(v)) {
-    std::ostringstream s;
-    s << "global flow " << u << "," << v << " must be finite";
-    throw Error(s.str());
+    throw Error("global flow " + number_text(u) + "," + number_text(v) + " must be finite");
   }
   return std::make_shared<GlobalFlowSource>(std::move(src), float(u), float(v));
+}
+
+PatchSourcePtr make_global_flow_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "flow"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const Vec2d f = json_vec2(def.at("flow"));
+  return guarded(def, [&] { return make_global_flow(in, f.x, f.y); });
 }
 
 }  // namespace wc

@@ -149,4 +149,34 @@ const LoopChoice* chosen_loop_of(const PatchSource& s) {
   return l ? &l->choice() : nullptr;
 }
 
+PatchSourcePtr make_loop_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "overlap", "min_frames"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const int T = in->frames();
+  if (T < 2) def.at("input").fail("a loop needs at least 2 frames");
+  const JsonView ov = def.at("overlap");
+  if (!ov.raw().is_string() && !ov.raw().is_array()) {
+    if (def.has("min_frames"))
+      def.at("min_frames").fail("only with an automatic overlap (\"auto\" or [min, max])");
+    const int k = ov.integer(1, T / 2);
+    return guarded(def, [&] { return make_loop(in, k); });
+  }
+  // Automatic loop points (author/loop_points.h): the seam of least cost.
+  LoopSearch q;
+  if (ov.raw().is_string()) {
+    if (ov.string() != "auto") ov.fail("expected a number of frames, \"auto\" or [min, max]");
+    q.min_overlap = std::max(1, int(std::lround(T / 10.0)));
+    q.max_overlap = std::max(q.min_overlap, T / 4);
+  } else {
+    if (ov.size() != 2) ov.fail("expected [min, max] frames");
+    q.min_overlap = ov.at(std::size_t(0)).integer(1, T / 2);
+    q.max_overlap = ov.at(std::size_t(1)).integer(q.min_overlap, T / 2);
+  }
+  q.min_frames = def.has("min_frames") ? def.at("min_frames").integer(1, T - 1) : (T + 1) / 2;
+  return guarded(def, [&] {
+    const FrameDistances d(*in);
+    return make_chosen_loop(in, choose_loop(d, q));
+  });
+}
+
 }  // namespace wc

@@ -3,6 +3,7 @@
 // (eqs. 4.2-4.5 with x replaced by t and the statistics taken over x and y).
 #pragma once
 #include "author/loop_points.h"
+#include "author/source_parse.h"
 #include "core/patch_source.h"
 
 namespace wc {
@@ -16,5 +17,10 @@ PatchSourcePtr make_loop(PatchSourcePtr src, int K);
 PatchSourcePtr make_chosen_loop(PatchSourcePtr src, const LoopChoice& c);
 // The choice a loop source was made with (null for any other source).
 const LoopChoice* chosen_loop_of(const PatchSource& s);
+
+// A scene's loop definition (docs/scenes.md), its keys checked field by field: {"op": "loop",
+// "input", "overlap", "min_frames"}: a fixed overlap, or "auto" / [min, max] for the seam of least
+// cost (author/loop_points.h).
+PatchSourcePtr make_loop_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

@@ -165,8 +165,7 @@ ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& 
         throw Error(what + "[" + std::to_string(k) + "]." +
                     (s.kind == ObjectKind::Floating ? "start" : "root") + ": (" +
                     std::to_string(s.grid.x) + ", " + std::to_string(s.grid.y) +
-                    ") is outside the " + std::to_string(base.width) + "×" +
-                    std::to_string(base.height) + " grid");
+                    ") is outside the " + size_text(base.width, base.height) + " grid");
     }
   }
 }

@@ -4,14 +4,15 @@
 
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <system_error>
 
 #include "author/foam_layer.h"
 #include "author/operations.h"
+#include "author/source_parse.h"
 #include "author/subdivide.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 #include "core/paths.h"
 
 namespace wc {
@@ -20,21 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 Vec3d vec3(const JsonView& v) {
   if (v.size() != 3) v.fail("expected [x, y, z]");
   return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number(),
           v.at(std::size_t(2)).number()};
-}
-
-Vec2d vec2(const JsonView& v) {
-  if (v.size() != 2) v.fail("expected [x, y]");
-  return {v.at(std::size_t(0)).number(), v.at(std::size_t(1)).number()};
 }
 
 Vec3d color(const JsonView& v) {
@@ -61,7 +51,7 @@ fs::path existing_file(const JsonView& v, const fs::path& dir) {
 std::vector<std::array<double, 2>> profile(const JsonView& v) {
   std::vector<std::array<double, 2>> out;
   for (std::size_t k = 0; k < v.size(); ++k) {
-    const Vec2d p = vec2(v.at(k));
+    const Vec2d p = json_vec2(v.at(k));
     if (p.x < 0 || p.x > 1) v.at(k).fail("the radius fraction must lie in [0, 1]");
     if (k > 0 && !(p.x > out.back()[0])) v.at(k).fail("radius fractions must increase");
     out.push_back({p.x, p.y});
@@ -78,7 +68,7 @@ BaseSpec parse_base(const JsonView& b, int W, int H) {
     if (b.has("size") && b.has("pixel_size"))
       b.at("pixel_size").fail("give size or pixel_size, not both");
     if (b.has("size")) {
-      const Vec2d sz = vec2(b.at("size"));
+      const Vec2d sz = json_vec2(b.at("size"));
       if (!(sz.x > 0 && sz.y > 0)) b.at("size").fail("expected two positive numbers");
       s.size_x = sz.x, s.size_y = sz.y;
     } else {
@@ -93,7 +83,7 @@ BaseSpec parse_base(const JsonView& b, int W, int H) {
     for (std::size_t k = 0; k < p.size(); ++k) {
       const JsonView q = p.at(k);
       if (q.size() == 2) {
-        const Vec2d v = vec2(q);
+        const Vec2d v = json_vec2(q);
         s.path.push_back({v.x, v.y, 0});
       } else if (q.size() == 3) {
         s.path.push_back(vec3(q));
@@ -162,8 +152,8 @@ void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
         FoamLayer layer;
         layer.source = sources.ref(l.at("source"));
         if (std::fabs(layer.source->fps() - s.source->fps()) > 1e-9)
-          l.at("source").fail("runs at " + fmt(layer.source->fps()) + " fps, the surface at " +
-                              fmt(s.source->fps()) +
+          l.at("source").fail("runs at " + number_text(layer.source->fps()) +
+                              " fps, the surface at " + number_text(s.source->fps()) +
                               " (layers must share the surface's frame rate)");
         layer.opacity = l.has("opacity") ? l.at("opacity").number(0, 1) : 1.0;
         // Tiled and looped like the surface, not stretched (author/foam_layer.h).
@@ -200,15 +190,15 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
   if (o.has(at) == o.has(at_world)) o.fail("give one of " + std::string(at) + " or " + at_world);
   if (o.has(at)) {
     const JsonView g = o.at(at);
-    s.grid = vec2(g);
+    s.grid = json_vec2(g);
     const int W = sc.surface.source->width(), H = sc.surface.source->height();
     if (s.grid.x < 0 || s.grid.y < 0 || s.grid.x > W - 1 || s.grid.y > H - 1)
-      g.fail("outside the surface's " + std::to_string(W) + "×" + std::to_string(H) + " grid");
+      g.fail("outside the surface's " + size_text(W, H) + " grid");
   } else {
     s.in_world = true;
     const JsonView w = o.at(at_world);
     if (w.size() == 2) {
-      const Vec2d p = vec2(w);
+      const Vec2d p = json_vec2(w);
       s.world = {p.x, p.y, sc.surface.shape.placement.position.z};
     } else {
       s.world = vec3(w);
@@ -317,15 +307,14 @@ void check_surface_memory(const JsonView& surface, const BaseGrid& g, const Surf
   std::string need = memory_shortfall(vertices * kSubdividedBytesPerVertex);
   if (!need.empty())
     (surface.has("subdivision") ? surface.at("subdivision") : surface)
-        .fail("level " + std::to_string(s.subdivision) + " of a " + std::to_string(g.width) + "x" +
-              std::to_string(g.height) + " grid " + need);
+        .fail("level " + std::to_string(s.subdivision) + " of a " + size_text(g.width, g.height) +
+              " grid " + need);
   // foam.####.exr: the map and its copy on the writer thread, in floats.
   need = memory_shortfall(double(s.foam_width) * s.foam_height * 2 * sizeof(float));
   if (!need.empty())
     surface.at("foam")
         .at("resolution")
-        .fail("a " + std::to_string(s.foam_width) + "x" + std::to_string(s.foam_height) +
-              " foam map " + need);
+        .fail("a " + size_text(s.foam_width, s.foam_height) + " foam map " + need);
 }
 
 }  // namespace
@@ -350,7 +339,7 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   sc.inputs = sources.patch_dirs();
   sc.inputs.push_back(file);
   if (v.has("global_flow")) {
-    sc.global_flow = vec2(v.at("global_flow"));
+    sc.global_flow = json_vec2(v.at("global_flow"));
     if (sc.global_flow.x != 0 || sc.global_flow.y != 0)
       sc.surface.source = make_global_flow(sc.surface.source, sc.global_flow.x, sc.global_flow.y);
   }
@@ -360,8 +349,8 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   if (v.has("fps")) {
     const double fps = v.at("fps").number(1e-3, 1e4);
     if (std::fabs(fps - src.fps()) > 1e-9)
-      v.at("fps").fail("the scene says " + fmt(fps) + " but surface.source runs at " +
-                       fmt(src.fps()) + " fps");
+      v.at("fps").fail("the scene says " + number_text(fps) + " but surface.source runs at " +
+                       number_text(src.fps()) + " fps");
   }
   sc.frames = {1, src.frames()};
   if (src.frames() < 1) v.at("surface").at("source").fail("has no frames");

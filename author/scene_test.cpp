@@ -160,7 +160,7 @@ TEST(Scene, MistakesNameTheField) {
       {"/frames", R"("5-90")", "frames: 5-90 is past the end"},
       {"/frames", R"("9-3")", "frames: '9-3' is reversed"},
       {"/objects/0/model", R"("models/goose.obj")", "objects[0].model: no such file"},
-      {"/objects/0/start", R"([500, 1])", "objects[0].start: outside the surface's 145×40 grid"},
+      {"/objects/0/start", R"([500, 1])", "objects[0].start: outside the surface's 145x40 grid"},
       {"/objects/0/type", R"("flying")", "objects[0].type: unknown object type"},
       {"/objects/1/max_bend", R"(120)", "objects[1].max_bend: expected a number in [0, 90]"},
       {"/objects/1/name", R"("duck")", "objects[1].name: 'duck' is used twice"},

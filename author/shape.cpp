@@ -42,7 +42,7 @@ Mat3 euler_xyz_degrees(const Vec3d& deg) {
 BaseGrid make_base_grid(const BaseSpec& spec, int width, int height, const std::string& what) {
   if (width < 2 || height < 2)
     throw Error(what + ": the patch must be at least 2×2 samples to carry a surface, got " +
-                std::to_string(width) + "×" + std::to_string(height));
+                size_text(width, height));
   switch (spec.kind) {
     case BaseKind::Rectangle:
       return make_rectangle_grid(spec, width, height, what);
@@ -78,9 +78,8 @@ void shape_frame(const BaseGrid& base, const Field& height, const Field& u, cons
   const int W = base.width, H = base.height;
   if (height.width() != W || height.height() != H || !height.same_size(u) || !height.same_size(v) ||
       !height.same_size(foam))
-    throw Error("shape: the frame is " + std::to_string(height.width()) + "×" +
-                std::to_string(height.height()) + ", the base grid " + std::to_string(W) + "×" +
-                std::to_string(H));
+    throw Error("shape: the frame is " + size_text(height.width(), height.height()) +
+                ", the base grid " + size_text(W, H));
   out.width = W;
   out.height = H;
   out.wrap_x = base.wrap_x;

@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/parallel.h"
 
 namespace wc {
@@ -101,22 +101,16 @@ class StretchSource final : public ComputedPatchSource {
   FramePool pool_;
 };
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 int stretched(const char* what, int n, double f, const char* unit, double limit) {
   if (!std::isfinite(f) || f <= 0)
-    throw Error(std::string("stretch ") + what + " factor " + num(f) + " must be positive");
+    throw Error(std::string("stretch ") + what + " factor " + number_text(f) + " must be positive");
   const double r = std::round(n * f);
   if (r < 1)
-    throw Error(std::string("stretch ") + what + " factor " + num(f) + " leaves " +
+    throw Error(std::string("stretch ") + what + " factor " + number_text(f) + " leaves " +
                 std::to_string(int(r)) + " " + unit + " of " + std::to_string(n));
   if (r > limit)
-    throw Error(std::string("stretch ") + what + " factor " + num(f) + " makes " + num(r) + " " +
-                unit + ", more than " + num(limit));
+    throw Error(std::string("stretch ") + what + " factor " + number_text(f) + " makes " +
+                number_text(r) + " " + unit + ", more than " + number_text(limit));
   return int(r);
 }
 
@@ -128,6 +122,16 @@ PatchSourcePtr make_stretch(PatchSourcePtr src, double sx, double sy, double st)
   const int h = stretched("y", src->height(), sy, "px", 32768);
   const int t = stretched("time", src->frames(), st, "frames", 1 << 20);
   return std::make_shared<StretchSource>(std::move(src), w, h, t, sx, sy, st);
+}
+
+PatchSourcePtr make_stretch_source(const JsonView& def, const SourceRef& ref) {
+  def.allow_keys({"op", "input", "x", "y", "time"});
+  PatchSourcePtr in = ref(def.at("input"));
+  const double sx = def.has("x") ? def.at("x").number(1e-3, 1e3) : 1.0;
+  const double sy = def.has("y") ? def.at("y").number(1e-3, 1e3) : 1.0;
+  const double st = def.has("time") ? def.at("time").number(1e-3, 1e3) : 1.0;
+  check_frame_memory(def, std::round(in->width() * sx), std::round(in->height() * sy));
+  return guarded(def, [&] { return make_stretch(in, sx, sy, st); });
 }
 
 }  // namespace wc

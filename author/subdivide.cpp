@@ -339,9 +339,8 @@ void SurfaceSubdivider::prefilter_cage(float* values, int components) {
 void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   Impl& m = *impl_;
   if (g.width != m.W || g.height != m.H)
-    throw Error("subdivision: the shaped grid is " + std::to_string(g.width) + "×" +
-                std::to_string(g.height) + ", the cage was built for " + std::to_string(m.W) + "×" +
-                std::to_string(m.H));
+    throw Error("subdivision: the shaped grid is " + size_text(g.width, g.height) +
+                ", the cage was built for " + size_text(m.W, m.H));
   if (out.vertex_count() != m.src.size() || out.triangles.size() != m.tris.size())
     throw Error("subdivision: the mesh was not prepared for this surface");
   // The cage: one vertex per grid point; a disc's centre row is averaged into one vertex.

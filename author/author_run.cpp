@@ -10,6 +10,7 @@
 #include "author/loop.h"
 #include "author/objects.h"
 #include "author/ply_writer.h"
+#include "author/resume_key.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
@@ -117,23 +118,6 @@ std::string foam_name(int t) {
   return expand_frame_pattern("foam.####.exr", t);
 }
 
-// What the output depends on, for --resume: the scene file's bytes, the range, the named
-// patch folders' patch.json and the program.
-Json resume_key(const Scene& scene, const FrameRange& range) {
-  Json patches = Json::object();
-  for (const auto& [name, src] : scene.sources)
-    if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
-      patches[name] = text_hash(patch_info_to_json(disk->info()).dump());
-  // A scene parsed from JSON in memory (tests) has no file to hash.
-  std::error_code ec;
-  const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
-  return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
-          {"scene_content", content},
-          {"frames", Json::array({range.first, range.last})},
-          {"patches", patches},
-          {"program", program_identity()}};
-}
-
 // Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
 class FrameWriter {
  public:
@@ -211,7 +195,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
                       scene.file.string() + ": objects");
   ObjectTrack track(scene.objects);
-  ResumableDir dir(out, "author", resume_key(scene, range), resume);
+  ResumableDir dir(out, "author", author_resume_key(scene, range), resume);
   FrameWriter writer(sa.subdivider(), dir.dir());
   // Objects start at the scene's first frame, so frames before the range are still advected.
   const bool objects = sim.size() > 0;

@@ -4,12 +4,14 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -92,6 +94,20 @@ Json file_identity(const fs::path& file) {
                                              mtime.time_since_epoch())
                                              .count()));
   return j;
+}
+
+Json input_identity(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return file_identity(path);
+  std::vector<fs::path> files;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+    if (!is_hidden(it->path()) && it->is_regular_file(ec)) files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  std::string all;
+  for (const fs::path& f : files) all += file_identity(f).dump() + "\n";
+  return {{"path", fs::absolute(path, ec).lexically_normal().string()},
+          {"files", files.size()},
+          {"identity", text_hash(all)}};
 }
 
 Json program_identity() {

@@ -50,6 +50,11 @@ class ResumableDir {
 fs::path partial_dir_for(const fs::path& target);
 // What identifies a file's content cheaply: absolute path, size, modification time (ns).
 Json file_identity(const fs::path& file);
+// What identifies an input cheaply, for a resume key: a file's file_identity; a folder's (a
+// patch: patch.json and its frames) path, the number of files in it and a hash of every one's
+// file_identity (name, size, modification time; hidden files, which are temporaries, left
+// out), so touching or replacing any file of a patch changes it.
+Json input_identity(const fs::path& path);
 // The running program (its size and modification time): a rebuilt program may compute
 // different numbers, so its output is not mixed with an earlier one's.
 Json program_identity();

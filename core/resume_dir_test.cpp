@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -124,6 +125,35 @@ TEST(ResumableDir, ReplacesAnExistingTargetOnlyAtCommit) {
   dir.commit();
   EXPECT_FALSE(fs::exists(target / "old"));
   EXPECT_TRUE(fs::exists(target / "new"));
+}
+
+// A folder's identity (a patch's: patch.json and frames) changes when any of its files is
+// touched, rewritten or added, and not when nothing changed or only a hidden temporary did.
+TEST(InputIdentity, CoversEveryFileOfAFolder) {
+  TempDir d("wc_identity");
+  const fs::path p = d.path / "patch";
+  fs::create_directories(p);
+  touch(p / "patch.json", "{}");
+  touch(p / "frame.0001.exr", "one");
+  touch(p / "frame.0002.exr", "two");
+  const Json a = input_identity(p);
+  EXPECT_EQ(a.at("files"), 3);
+  EXPECT_EQ(input_identity(p), a);
+  touch(p / ".frame.0003.exr.tmp", "temporary");
+  EXPECT_EQ(input_identity(p), a);
+  // Touched: the same bytes, a later modification time.
+  const auto t = fs::last_write_time(p / "frame.0002.exr");
+  fs::last_write_time(p / "frame.0002.exr", t + std::chrono::seconds(5));
+  const Json b = input_identity(p);
+  EXPECT_NE(b, a);
+  touch(p / "patch.json", "{\"frames\": 2}");  // rewritten (another size)
+  const Json c = input_identity(p);
+  EXPECT_NE(c, b);
+  touch(p / "frame.0003.exr", "three");
+  EXPECT_NE(input_identity(p), c);
+  EXPECT_EQ(input_identity(p).at("files"), 4);
+  // A file: its file_identity.
+  EXPECT_EQ(input_identity(p / "patch.json"), file_identity(p / "patch.json"));
 }
 
 TEST(ResumeHash, IsStable) {

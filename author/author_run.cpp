@@ -6,6 +6,7 @@
 #include <thread>
 #include <utility>
 
+#include "author/authored_frames.h"
 #include "author/foam_layer.h"
 #include "author/loop.h"
 #include "author/objects.h"
@@ -23,16 +24,17 @@ namespace wc {
 
 namespace fs = std::filesystem;
 
-SurfaceAuthor::SurfaceAuthor(const Scene& scene) : scene_(scene) {
-  const PatchSource& src = *scene.surface.source;
-  base_ = make_base_grid(scene.surface.base, src.width(), src.height(),
+SurfaceAuthor::SurfaceAuthor(const Scene& scene, const SurfaceSettings& surface)
+    : surface_(surface) {
+  const PatchSource& src = *surface.source;
+  base_ = make_base_grid(surface.base, src.width(), src.height(),
                          scene.file.string() + ": surface.base");
-  sub_ = std::make_unique<SurfaceSubdivider>(base_, scene.surface.subdivision);
+  sub_ = std::make_unique<SurfaceSubdivider>(base_, surface.subdivision);
   sub_->prepare(mesh_);
 }
 
 const PatchFrame& SurfaceAuthor::load(int t) {
-  frame_ = &scene_.surface.source->frame_view(t, scratch_);
+  frame_ = &surface_.source->frame_view(t, scratch_);
   t_ = t;
   return *frame_;
 }
@@ -71,8 +73,8 @@ void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, Pa
 
 void SurfaceAuthor::build(bool subdivide) {
   if (!frame_) throw Error("internal: SurfaceAuthor::build before load");
-  composite_foam(scene_.surface, t_, *frame_, layer_scratch_, foam_);
-  shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, scene_.surface.shape, shaped_);
+  composite_foam(surface_, t_, *frame_, layer_scratch_, foam_);
+  shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, surface_.shape, shaped_);
   if (subdivide) sub_->evaluate(shaped_, mesh_);
 }
 
@@ -84,7 +86,7 @@ void SurfaceAuthor::swap_mesh(Mesh& other) {
 }
 
 Field SurfaceAuthor::foam_map() const {
-  const int fw = scene_.surface.foam_width, fh = scene_.surface.foam_height;
+  const int fw = surface_.foam_width, fh = surface_.foam_height;
   if (fw == 0 || (fw == foam_.width() && fh == foam_.height())) return foam_;
   const int W = foam_.width(), H = foam_.height();
   Field out(fw, fh);
@@ -207,37 +209,24 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                      std::to_string(scene.frames.last));
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();  // "out/"
   check_writable_parent(out);
-  SurfaceAuthor sa(scene);
-  ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
-                      scene.file.string() + ": objects");
+  AuthoredFrames frames_in(scene);
+  SurfaceAuthor& sa = frames_in.surface(0);
   ObjectTrack track(scene.objects);
   ResumableDir dir(out, "author", resume_key(scene, range), resume);
   FrameWriter writer(sa.subdivider(), dir.dir());
-  // Objects start at the scene's first frame, so frames before the range are still advected.
-  const bool objects = sim.size() > 0;
+  // Objects start at the scene's first frame: AuthoredFrames passes through the frames
+  // before the range (counted in the progress).
+  const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("author", range.last - first + 1);
-  for (int t = first; t <= range.last; ++t) {
+  for (int t = range.first; t <= range.last; ++t) {
     // A frame an interrupted run completed is not written again; its object poses are
     // (objects.json is recomputed whole: the motion is deterministic).
-    const bool done =
-        t >= range.first && dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
-    if (done && !objects) {
-      progress.update();
-      continue;
-    }
-    const PatchFrame& f = sa.load(t);
-    sim.update_bend(f.u, f.v);
-    if (t >= range.first) {
-      // Floating objects sit on the written (subdivided) mesh, so a resumed frame with
-      // floating objects is subdivided again (but not written).
-      const bool on_mesh = sim.has_floating();
-      sa.build(!done || on_mesh);
-      track.add(t, on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped()));
-      if (!done) writer.submit(t, sa, sa.foam_map());
-    }
-    sim.advance(f.u, f.v);
-    progress.update();
+    const bool done = dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
+    frames_in.visit(t, done ? FrameUse::Poses : FrameUse::Surface);
+    track.add(t, frames_in.poses());
+    if (!done) writer.submit(t, sa, sa.foam_map());
+    progress.update(t == range.first ? range.first - first + 1 : 1);
   }
   writer.wait();
   progress.done();

@@ -18,10 +18,12 @@ namespace wc {
 
 // One surface, frame by frame, in memory (also for render and export). The base grid and the
 // subdivision topology are built once; load() and build() re-evaluate everything that moves.
-// The scene must outlive it.
+// The scene (and the surface, one of the scene's) must outlive it.
 class SurfaceAuthor {
  public:
-  explicit SurfaceAuthor(const Scene& scene);
+  explicit SurfaceAuthor(const Scene& scene) : SurfaceAuthor(scene, scene.surface) {}
+  SurfaceAuthor(const Scene& scene, const SurfaceSettings& surface);
+  const SurfaceSettings& settings() const { return surface_; }
   const BaseGrid& base() const { return base_; }
   const SurfaceSubdivider& subdivider() const { return *sub_; }
 
@@ -42,7 +44,7 @@ class SurfaceAuthor {
   Field foam_map() const;
 
  private:
-  const Scene& scene_;
+  const SurfaceSettings& surface_;
   BaseGrid base_;
   std::unique_ptr<SurfaceSubdivider> sub_;
   PatchFrame scratch_, layer_scratch_;

@@ -137,7 +137,8 @@ void spring_step(Vec3d& b, Vec3d& r, const Vec3d& b0, const Vec3d& b1, double dt
 }  // namespace
 
 ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& base,
-                                 const ShapeSettings& shape, const std::string& what)
+                                 const ShapeSettings& shape, const std::string& what,
+                                 const std::vector<std::size_t>& numbers)
     : specs_(std::move(specs)), base_(base), shape_(shape), motion_(grid_motion_of(base)) {
   const Field zero(base.width, base.height, 0.0f);
   shape_frame(base, zero, zero, zero, zero, shape_, rest_);
@@ -152,17 +153,18 @@ ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& 
     if (sp.kind == ObjectKind::Anchored && sp.response > 0)
       spring_from_response(sp.response, shape_.fps, sp.natural_frequency_hz, sp.damping_ratio);
     const ObjectSpec& s = specs_[k];
+    const std::size_t number = k < numbers.size() ? numbers[k] : k;
     if (s.in_world) {
       bool ok = false;
       pos_[k] = grid_position_of(rest_, s.world, ok);
       if (!ok)
-        throw Error(what + "[" + std::to_string(k) + "]." +
+        throw Error(what + "[" + std::to_string(number) + "]." +
                     (s.kind == ObjectKind::Floating ? "start_world" : "root_world") +
                     ": the point is not on the water surface");
     } else {
       pos_[k] = s.grid;
       if (s.grid.x < 0 || s.grid.y < 0 || s.grid.x > base.width - 1 || s.grid.y > base.height - 1)
-        throw Error(what + "[" + std::to_string(k) + "]." +
+        throw Error(what + "[" + std::to_string(number) + "]." +
                     (s.kind == ObjectKind::Floating ? "start" : "root") + ": (" +
                     std::to_string(s.grid.x) + ", " + std::to_string(s.grid.y) +
                     ") is outside the " + std::to_string(base.width) + "×" +

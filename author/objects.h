@@ -84,9 +84,11 @@ struct ObjectPose {
 class ObjectSimulator {
  public:
   // Resolves world start points against the surface at rest; throws Error naming
-  // `what`[i] (e.g. "scene.json: objects[2].start_world") when one is off the surface.
+  // `what`[i] (e.g. "scene.json: objects[2].start_world") when one is off the surface, i the
+  // object's number in `numbers` (the scene's objects on another surface are not in specs)
+  // or, when numbers is empty, its index in specs.
   ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& base, const ShapeSettings& shape,
-                  const std::string& what);
+                  const std::string& what, const std::vector<std::size_t>& numbers = {});
   const std::vector<ObjectSpec>& specs() const { return specs_; }
   std::size_t size() const { return specs_.size(); }
 

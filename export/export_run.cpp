@@ -5,7 +5,7 @@
 #include <memory>
 #include <system_error>
 
-#include "author/author_run.h"
+#include "author/authored_frames.h"
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -93,7 +93,8 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();
   check_writable_parent(out);
 
-  SurfaceAuthor sa(scene);
+  AuthoredFrames frames_in(scene);
+  SurfaceAuthor& sa = frames_in.surface(0);
   std::vector<ExporterPtr> exporters;
   for (const std::string& n : targets) exporters.push_back(make_exporter(n));
   const bool several = exporters.size() > 1;
@@ -101,8 +102,6 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   for (const ExporterPtr& e : exporters)
     e->check(ExportContext{scene, sa.base(), sa.subdivider(), range, fs::path()});
 
-  ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
-                      scene.file.string() + ": objects");
   ResumableDir dir(out, "export", resume_key(scene, range, targets), resume);
   std::vector<ExportContext> ctx;
   for (const ExporterPtr& e : exporters) {
@@ -116,37 +115,28 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->begin(ctx[k]);
 
   ExportResult r;
-  const bool objects = sim.size() > 0;
+  // Objects start at the scene's first frame: AuthoredFrames passes through the frames
+  // before the range (counted in the progress).
+  const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("export", range.last - first + 1);
-  for (int t = first; t <= range.last; ++t) {
-    bool done = t >= range.first && dir.resumed();
+  for (int t = range.first; t <= range.last; ++t) {
+    bool done = dir.resumed();
     for (const ExporterPtr& e : exporters)
       done = done && frame_done(dir, several ? e->name() : "", *e, t);
-    if (done && !objects) {
-      progress.update();
-      continue;
-    }
-    const PatchFrame& f = sa.load(t);
-    sim.update_bend(f.u, f.v);
-    if (t >= range.first) {
-      // As `author` and `render` do: floating objects sit on the written (subdivided) mesh,
-      // so a resumed frame with floating objects is subdivided again (but not written).
-      const bool on_mesh = sim.has_floating();
-      sa.build(!done || on_mesh);
-      const std::vector<ObjectPose> poses =
-          on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped());
+    // A resumed frame only places the objects (as `author` and `render` do, on the written
+    // mesh when they float).
+    frames_in.visit(t, done ? FrameUse::Poses : FrameUse::Surface);
+    const std::vector<ObjectPose>& poses = frames_in.poses();
+    if (objects || !done)
       for (const ExporterPtr& e : exporters) e->note_poses(t, poses);
-      if (!done) {
-        const Field foam_map = sa.foam_map();
-        const FrameData fd{t,         sa.mesh(), sa.shaped(), sa.patch().height,
-                           sa.foam(), foam_map,  poses};
-        for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->write_frame(ctx[k], fd);
-        ++r.frames_written;
-      }
+    if (!done) {
+      const Field foam_map = sa.foam_map();
+      const FrameData fd{t, sa.mesh(), sa.shaped(), sa.patch().height, sa.foam(), foam_map, poses};
+      for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->write_frame(ctx[k], fd);
+      ++r.frames_written;
     }
-    sim.advance(f.u, f.v);
-    progress.update();
+    progress.update(t == range.first ? range.first - first + 1 : 1);
   }
   progress.done();
   for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->finish(ctx[k]);

@@ -1,10 +1,10 @@
-// The render frame loop (see render.h): in-process authoring (SurfaceAuthor, as `author`
+// The render frame loop (see render.h): in-process authoring (AuthoredFrames, as `author`
 // does) or a folder `author` wrote, the frame's World update, the tile loop, atomic images.
 #include <cmath>
 #include <cstdio>
 #include <system_error>
 
-#include "author/author_run.h"
+#include "author/authored_frames.h"
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -67,9 +67,8 @@ struct FrameRenderer::Impl {
   fs::path from;
   EmbreeDevice device;
   BaseGrid base;
-  std::unique_ptr<SurfaceAuthor> author;
-  std::unique_ptr<ObjectSimulator> sim;
-  std::unique_ptr<AuthoredInput> input;  // --from DIR
+  std::unique_ptr<AuthoredFrames> author;  // in-process authoring
+  std::unique_ptr<AuthoredInput> input;    // --from DIR
   std::unique_ptr<World> world;
   std::unique_ptr<LightSet> lights;
   std::unique_ptr<Camera> camera;
@@ -90,9 +89,7 @@ struct FrameRenderer::Impl {
     base = make_base_grid(s.surface.base, src.width(), src.height(),
                           s.file.string() + ": surface.base");
     if (from.empty()) {
-      author = std::make_unique<SurfaceAuthor>(s);
-      sim = std::make_unique<ObjectSimulator>(s.objects, author->base(), s.surface.shape,
-                                              s.file.string() + ": objects");
+      author = std::make_unique<AuthoredFrames>(s);
     } else {
       input = std::make_unique<AuthoredInput>(from, s);
     }
@@ -110,28 +107,20 @@ struct FrameRenderer::Impl {
     hash = hash_settings(s, rs, from);
   }
 
-  // Authors frames up to t (objects advect through every frame from the scene's first).
+  // Authors frame t, and the objects' poses on frame t - 1 for motion blur (AuthoredFrames
+  // passes through the frames before; objects advect from the scene's first frame).
   void author_to(int t) {
     if (t < next) throw Error("internal: FrameRenderer frames must increase");
-    const bool objects = sim->size() > 0;
-    // As `author` does: floating objects sit on the subdivided mesh (author_run.cpp).
-    const bool on_mesh = objects && sim->has_floating();
-    if (!objects) next = t;
-    for (int k = next; k <= t; ++k) {
-      const PatchFrame& f = author->load(k);
-      if (objects) sim->update_bend(f.u, f.v);
-      const bool pose = objects && k >= t - 1;  // this frame's and the previous frame's poses
-      author->build(k == t || (on_mesh && pose));
-      if (pose) {
-        previous = std::move(poses);
-        poses =
-            on_mesh ? sim->poses(author->shaped(), author->mesh()) : sim->poses(author->shaped());
-      }
-      if (objects) sim->advance(f.u, f.v);
+    if (author->has_objects() && t - 1 >= next) {
+      author->visit(t - 1, FrameUse::Poses);
+      poses = author->poses();
     }
+    previous = std::move(poses);
+    author->visit(t, FrameUse::Surface);
+    poses = author->poses();
     next = t + 1;
     if (previous.size() != poses.size() || t == scene.frames.first) previous = poses;
-    foam = author->foam_map();
+    foam = author->surface(0).foam_map();
   }
 };
 
@@ -163,7 +152,7 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   sf.closed_around = m.base.wrap_x;
   if (m.author) {
     m.author_to(t);
-    sf.mesh = &m.author->mesh();
+    sf.mesh = &m.author->surface(0).mesh();
   } else {
     m.input->load(t);
     sf.mesh = &m.input->mesh();

@@ -1,0 +1,71 @@
+// The per-frame authoring loop (see authored_frames.h).
+#include "author/authored_frames.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace wc {
+
+AuthoredFrames::AuthoredFrames(const Scene& scene) : scene_(scene), next_(scene.frames.first) {
+  const std::vector<const SurfaceSettings*> all = {&scene.surface};
+  surfaces_.resize(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k)
+    surfaces_[k].author = std::make_unique<SurfaceAuthor>(scene, *all[k]);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) surfaces_[0].objects.push_back(i);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    Surface& s = surfaces_[k];
+    std::vector<ObjectSpec> specs;
+    for (std::size_t i : s.objects) specs.push_back(scene.objects[i]);
+    s.sim = std::make_unique<ObjectSimulator>(std::move(specs), s.author->base(), all[k]->shape,
+                                              scene.file.string() + ": objects", s.objects);
+    object_count_ += s.objects.size();
+  }
+}
+
+AuthoredFrames::~AuthoredFrames() = default;
+
+void AuthoredFrames::pass_through(int t) {
+  for (Surface& s : surfaces_) {
+    if (s.objects.empty()) continue;
+    const PatchFrame& f = s.author->load(t);
+    s.sim->update_bend(f.u, f.v);
+    s.sim->advance(f.u, f.v);
+  }
+}
+
+void AuthoredFrames::visit(int t, FrameUse use) {
+  visit(t, std::vector<FrameUse>(surfaces_.size(), use));
+}
+
+void AuthoredFrames::visit(int t, const std::vector<FrameUse>& uses) {
+  if (uses.size() != surfaces_.size())
+    throw Error("internal: AuthoredFrames::visit needs one use per surface");
+  if (t < next_ || !scene_.frames.contains(t))
+    throw Error("internal: AuthoredFrames visits frames in increasing order, in the scene's");
+  // Objects start at the scene's first frame: the frames before t still move them.
+  if (has_objects())
+    for (int k = next_; k < t; ++k) pass_through(k);
+  poses_.assign(object_count_, ObjectPose{});
+  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
+    Surface& s = surfaces_[k];
+    const bool whole = uses[k] == FrameUse::Surface;
+    if (!whole && s.objects.empty()) continue;
+    const PatchFrame& f = s.author->load(t);
+    s.sim->update_bend(f.u, f.v);
+    // Floating objects sit on the written (subdivided) mesh, so a frame that only places
+    // them is subdivided too when it has floating objects (but not written).
+    const bool on_mesh = s.sim->has_floating();
+    s.author->build(whole || on_mesh);
+    if (!s.objects.empty()) {
+      const std::vector<ObjectPose> p = on_mesh ? s.sim->poses(s.author->shaped(), s.author->mesh())
+                                                : s.sim->poses(s.author->shaped());
+      for (std::size_t i = 0; i < s.objects.size(); ++i) poses_[s.objects[i]] = p[i];
+    }
+    s.sim->advance(f.u, f.v);
+  }
+  next_ = t + 1;
+  visited_ = t;
+}
+
+}  // namespace wc

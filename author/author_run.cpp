@@ -11,6 +11,7 @@
 #include "author/loop.h"
 #include "author/objects.h"
 #include "author/ply_writer.h"
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
@@ -28,7 +29,7 @@ SurfaceAuthor::SurfaceAuthor(const Scene& scene, const SurfaceSettings& surface)
     : surface_(surface) {
   const PatchSource& src = *surface.source;
   base_ = make_base_grid(surface.base, src.width(), src.height(),
-                         scene.file.string() + ": surface.base");
+                         scene.file.string() + ": " + surface.field + ".base");
   sub_ = std::make_unique<SurfaceSubdivider>(base_, surface.subdivision);
   sub_->prepare(mesh_);
 }
@@ -112,11 +113,12 @@ Field SurfaceAuthor::foam_map() const {
 
 namespace {
 
-std::string surface_name(int t) {
-  return expand_frame_pattern("surface.####.ply", t);
+// Surface k's files of frame t (author/surface_files.h).
+std::string surface_name(const Scene& scene, std::size_t k, int t) {
+  return expand_frame_pattern(surface_file_pattern(scene, k, "surface.####.ply"), t);
 }
-std::string foam_name(int t) {
-  return expand_frame_pattern("foam.####.exr", t);
+std::string foam_name(const Scene& scene, std::size_t k, int t) {
+  return expand_frame_pattern(surface_file_pattern(scene, k, "foam.####.exr"), t);
 }
 
 // What the output depends on, for --resume: the scene file's bytes, the range, the named
@@ -136,10 +138,12 @@ Json resume_key(const Scene& scene, const FrameRange& range) {
           {"program", program_identity()}};
 }
 
-// Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
+// Writes one surface's frame, its PLY and foam EXR, on a second thread while the next frame
+// is computed.
 class FrameWriter {
  public:
-  FrameWriter(const SurfaceSubdivider& sub, fs::path dir) : dir_(std::move(dir)) {
+  FrameWriter(const SurfaceSubdivider& sub, fs::path dir, const Scene& scene, std::size_t k)
+      : dir_(std::move(dir)), scene_(scene), k_(k) {
     sub.prepare(mesh_);
   }
   ~FrameWriter() {
@@ -154,10 +158,10 @@ class FrameWriter {
       try {
         // Each file is renamed into place when complete; the PLY last, so a frame whose PLY
         // exists is complete (a resumed run checks both).
-        AtomicFile foam(dir_ / foam_name(t));
+        AtomicFile foam(dir_ / foam_name(scene_, k_, t));
         write_exr(foam.temp(), {{"foam", &foam_, ChannelType::Float}});
         foam.commit();
-        write_surface_ply(dir_ / surface_name(t), mesh_);
+        write_surface_ply(dir_ / surface_name(scene_, k_, t), mesh_);
       } catch (...) {
         error_ = std::current_exception();
       }
@@ -171,6 +175,8 @@ class FrameWriter {
 
  private:
   fs::path dir_;
+  const Scene& scene_;
+  std::size_t k_;
   Mesh mesh_;
   Field foam_;
   std::thread thread_;
@@ -197,6 +203,33 @@ Json loops_json(const Scene& scene) {
   return loops;
 }
 
+const char* base_kind(BaseKind k) {
+  return k == BaseKind::Rectangle ? "rectangle"
+         : k == BaseKind::Strip   ? "strip"
+         : k == BaseKind::Disc    ? "disc"
+                                  : "ring";
+}
+
+// author.json's description of surface k: its mesh files and its foam files.
+Json surface_json(const Scene& scene, std::size_t k, const SurfaceAuthor& sa) {
+  const SurfaceSettings& s = scene.surface_at(k);
+  return {{"files", surface_file_pattern(scene, k, "surface.####.ply")},
+          {"grid", Json::array({sa.base().width, sa.base().height})},
+          {"base", base_kind(s.base.kind)},
+          {"closed_around", sa.base().wrap_x},
+          {"subdivision", s.subdivision},
+          {"vertices", sa.subdivider().vertex_count()},
+          {"triangles", sa.subdivider().triangle_count()}};
+}
+Json foam_json(const Scene& scene, std::size_t k) {
+  // The grid's foam is the surface source's size (also when a resumed run built no frame).
+  const SurfaceSettings& s = scene.surface_at(k);
+  return {{"files", surface_file_pattern(scene, k, "foam.####.exr")},
+          {"channel", "foam"},
+          {"size", Json::array({s.foam_width ? s.foam_width : s.source->width(),
+                                s.foam_height ? s.foam_height : s.source->height()})}};
+}
+
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
@@ -210,61 +243,61 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();  // "out/"
   check_writable_parent(out);
   AuthoredFrames frames_in(scene);
-  SurfaceAuthor& sa = frames_in.surface(0);
+  const std::size_t n = frames_in.surface_count();
   ObjectTrack track(scene.objects);
   ResumableDir dir(out, "author", resume_key(scene, range), resume);
-  FrameWriter writer(sa.subdivider(), dir.dir());
+  std::vector<std::unique_ptr<FrameWriter>> writers;
+  for (std::size_t k = 0; k < n; ++k)
+    writers.push_back(
+        std::make_unique<FrameWriter>(frames_in.surface(k).subdivider(), dir.dir(), scene, k));
   // Objects start at the scene's first frame: AuthoredFrames passes through the frames
   // before the range (counted in the progress).
   const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("author", range.last - first + 1);
+  std::vector<FrameUse> uses(n);
   for (int t = range.first; t <= range.last; ++t) {
-    // A frame an interrupted run completed is not written again; its object poses are
-    // (objects.json is recomputed whole: the motion is deterministic).
-    const bool done = dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
-    frames_in.visit(t, done ? FrameUse::Poses : FrameUse::Surface);
+    // A surface's frame an interrupted run completed is not written again; the object poses
+    // are (objects.json is recomputed whole: the motion is deterministic).
+    for (std::size_t k = 0; k < n; ++k)
+      uses[k] =
+          dir.resumed() && dir.has(surface_name(scene, k, t)) && dir.has(foam_name(scene, k, t))
+              ? FrameUse::Poses
+              : FrameUse::Surface;
+    frames_in.visit(t, uses);
     track.add(t, frames_in.poses());
-    if (!done) writer.submit(t, sa, sa.foam_map());
+    for (std::size_t k = 0; k < n; ++k)
+      if (uses[k] == FrameUse::Surface)
+        writers[k]->submit(t, frames_in.surface(k), frames_in.surface(k).foam_map());
     progress.update(t == range.first ? range.first - first + 1 : 1);
   }
-  writer.wait();
+  for (auto& w : writers) w->wait();
   progress.done();
   AuthorResult r;
   r.frames = range;
-  r.vertices = sa.subdivider().vertex_count();
-  r.triangles = sa.subdivider().triangle_count();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.vertices += frames_in.surface(k).subdivider().vertex_count();
+    r.triangles += frames_in.surface(k).subdivider().triangle_count();
+  }
   write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, range.first, range.last));
   r.seconds = start.seconds();
-  const BaseKind k = scene.surface.base.kind;
-  const char* kind = k == BaseKind::Rectangle ? "rectangle"
-                     : k == BaseKind::Strip   ? "strip"
-                     : k == BaseKind::Disc    ? "disc"
-                                              : "ring";
-  // The grid's foam is the surface source's size (also when a resumed run built no frame).
-  const PatchSource& src = *scene.surface.source;
-  Json info = {
-      {"format", "watercast-authored"},
-      {"version", 1},
-      {"scene", fs::absolute(scene.file).lexically_normal().string()},
-      {"fps", scene.fps},
-      {"frames", Json::array({range.first, range.last})},
-      {"surface",
-       {{"files", "surface.####.ply"},
-        {"grid", Json::array({sa.base().width, sa.base().height})},
-        {"base", kind},
-        {"closed_around", sa.base().wrap_x},
-        {"subdivision", scene.surface.subdivision},
-        {"vertices", r.vertices},
-        {"triangles", r.triangles}}},
-      {"foam",
-       {{"files", "foam.####.exr"},
-        {"channel", "foam"},
-        {"size",
-         Json::array({scene.surface.foam_width ? scene.surface.foam_width : src.width(),
-                      scene.surface.foam_height ? scene.surface.foam_height : src.height()})}}},
-      {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
-      {"seconds", r.seconds}};
+  // "surface" and "foam" describe the first surface (the only one of a one-surface scene);
+  // "surfaces" lists every surface with its name.
+  Json surfaces = Json::array();
+  for (std::size_t k = 0; k < n; ++k)
+    surfaces.push_back({{"name", scene.surface_at(k).name},
+                        {"surface", surface_json(scene, k, frames_in.surface(k))},
+                        {"foam", foam_json(scene, k)}});
+  Json info = {{"format", "watercast-authored"},
+               {"version", 1},
+               {"scene", fs::absolute(scene.file).lexically_normal().string()},
+               {"fps", scene.fps},
+               {"frames", Json::array({range.first, range.last})},
+               {"surface", surface_json(scene, 0, frames_in.surface(0))},
+               {"foam", foam_json(scene, 0)},
+               {"surfaces", surfaces},
+               {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
+               {"seconds", r.seconds}};
   info["loops"] = loops_json(scene);
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();

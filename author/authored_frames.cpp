@@ -8,16 +8,21 @@
 namespace wc {
 
 AuthoredFrames::AuthoredFrames(const Scene& scene) : scene_(scene), next_(scene.frames.first) {
-  const std::vector<const SurfaceSettings*> all = {&scene.surface};
-  surfaces_.resize(all.size());
-  for (std::size_t k = 0; k < all.size(); ++k)
-    surfaces_[k].author = std::make_unique<SurfaceAuthor>(scene, *all[k]);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) surfaces_[0].objects.push_back(i);
-  for (std::size_t k = 0; k < all.size(); ++k) {
+  surfaces_.resize(scene.surface_count());
+  for (std::size_t k = 0; k < surfaces_.size(); ++k)
+    surfaces_[k].author = std::make_unique<SurfaceAuthor>(scene, scene.surface_at(k));
+  // Each object on the surface it names (ObjectSpec::surface).
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::size_t k = scene.objects[i].surface;
+    if (k >= surfaces_.size()) throw Error("internal: an object on a surface the scene lacks");
+    surfaces_[k].objects.push_back(i);
+  }
+  for (std::size_t k = 0; k < surfaces_.size(); ++k) {
     Surface& s = surfaces_[k];
     std::vector<ObjectSpec> specs;
     for (std::size_t i : s.objects) specs.push_back(scene.objects[i]);
-    s.sim = std::make_unique<ObjectSimulator>(std::move(specs), s.author->base(), all[k]->shape,
+    s.sim = std::make_unique<ObjectSimulator>(std::move(specs), s.author->base(),
+                                              scene.surface_at(k).shape,
                                               scene.file.string() + ": objects", s.objects);
     object_count_ += s.objects.size();
   }

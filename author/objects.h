@@ -30,6 +30,7 @@ enum class Heading { Fixed, Flow };
 
 struct ObjectSpec {
   std::string name;
+  std::size_t surface = 0;  // the scene's surface it is on (Scene::surface_at)
   ObjectKind kind = ObjectKind::Floating;
   std::filesystem::path model;  // OBJ file (absolute)
   // Start (floating) or root (anchored): grid position in the surface's pixels, or a world

@@ -2,6 +2,8 @@
 // 4.5 foam layers), objects (Section 4.4), and the settings render and export read.
 #include "author/scene.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -131,10 +133,14 @@ BaseSpec parse_base(const JsonView& b, int W, int H) {
   return s;
 }
 
-void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
-  v.allow_keys(
-      {"source", "base", "height_scale", "position", "rotation", "scale", "subdivision", "foam"});
-  SurfaceSettings& s = sc.surface;
+// One surface: the shorthand `surface`, or an entry of `surfaces` (with its name).
+void parse_surface(const JsonView& v, SourceBuilder& sources, SurfaceSettings& s, bool named) {
+  if (named)
+    v.allow_keys({"name", "source", "base", "height_scale", "position", "rotation", "scale",
+                  "subdivision", "foam"});
+  else
+    v.allow_keys(
+        {"source", "base", "height_scale", "position", "rotation", "scale", "subdivision", "foam"});
   s.source = sources.ref(v.at("source"));
   const int W = s.source->width(), H = s.source->height();
   if (W < 2 || H < 2) v.at("source").fail("the surface needs at least 2×2 samples");
@@ -179,21 +185,71 @@ void parse_surface(const JsonView& v, SourceBuilder& sources, Scene& sc) {
   }
 }
 
+// A surface's name: it names files (surface.NAME.####.ply), so letters, digits, '_' and '-'.
+std::string surface_name(const JsonView& v) {
+  const std::string n = v.string();
+  const bool ok =
+      !n.empty() && n.size() <= 64 && n[0] != '-' && std::all_of(n.begin(), n.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
+  if (!ok)
+    v.fail("'" + n +
+           "' is not a surface name (1-64 letters, digits, '_' or '-', not starting with '-': "
+           "it names the files surface.NAME.####.ply)");
+  return n;
+}
+
+// `surfaces`: a list of named surfaces (the first becomes sc.surface).
+void parse_surfaces(const JsonView& list, SourceBuilder& sources, Scene& sc) {
+  if (list.size() == 0) list.fail("expected at least one surface");
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const JsonView e = list.at(k);
+    e.expect_object();
+    SurfaceSettings s;
+    s.name = surface_name(e.at("name"));
+    if (!names.insert(s.name).second) e.at("name").fail("'" + s.name + "' is used twice");
+    s.field = "surfaces[" + std::to_string(k) + "]";
+    parse_surface(e, sources, s, true);
+    if (k == 0)
+      sc.surface = std::move(s);
+    else
+      sc.other_surfaces.push_back(std::move(s));
+  }
+}
+
+// The surface an object names (`"surface": "NAME"`; default the first).
+std::size_t object_surface(const JsonView& o, const Scene& sc) {
+  if (!o.has("surface")) return 0;
+  const std::string n = o.at("surface").string();
+  std::string known;
+  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+    if (!sc.surface_at(k).name.empty() && sc.surface_at(k).name == n) return k;
+    known += (k ? ", " : "") + sc.surface_at(k).name;
+  }
+  if (sc.surface.name.empty())
+    o.at("surface").fail("the scene has one unnamed surface (name surfaces in `surfaces`)");
+  o.at("surface").fail("no surface '" + n + "' (the scene's surfaces: " + known + ")");
+}
+
 ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, const Scene& sc) {
   ObjectSpec s;
   const std::string type = o.at("type").string();
   if (type == "floating") {
-    o.allow_keys({"name", "type", "model", "start", "start_world", "scale", "yaw", "heading",
-                  "offset", "heading_smoothing", "max_turn_rate"});
+    o.allow_keys({"name", "type", "model", "surface", "start", "start_world", "scale", "yaw",
+                  "heading", "offset", "heading_smoothing", "max_turn_rate"});
     s.kind = ObjectKind::Floating;
   } else if (type == "anchored") {
-    o.allow_keys({"name", "type", "model", "root", "root_world", "scale", "yaw", "length",
-                  "max_bend", "speed_ref", "natural_frequency", "damping_ratio", "response"});
+    o.allow_keys({"name", "type", "model", "surface", "root", "root_world", "scale", "yaw",
+                  "length", "max_bend", "speed_ref", "natural_frequency", "damping_ratio",
+                  "response"});
     s.kind = ObjectKind::Anchored;
   } else {
     o.at("type").fail("unknown object type '" + type + "' (floating, anchored)");
   }
   s.name = o.has("name") ? o.at("name").string() : type + std::to_string(k + 1);
+  s.surface = object_surface(o, sc);
+  const SurfaceSettings& on = sc.surface_at(s.surface);
   s.model = existing_file(o.at("model"), dir);
   const char* at = s.kind == ObjectKind::Floating ? "start" : "root";
   const std::string at_world = std::string(at) + "_world";
@@ -201,7 +257,7 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
   if (o.has(at)) {
     const JsonView g = o.at(at);
     s.grid = vec2(g);
-    const int W = sc.surface.source->width(), H = sc.surface.source->height();
+    const int W = on.source->width(), H = on.source->height();
     if (s.grid.x < 0 || s.grid.y < 0 || s.grid.x > W - 1 || s.grid.y > H - 1)
       g.fail("outside the surface's " + std::to_string(W) + "×" + std::to_string(H) + " grid");
   } else {
@@ -209,7 +265,7 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
     const JsonView w = o.at(at_world);
     if (w.size() == 2) {
       const Vec2d p = vec2(w);
-      s.world = {p.x, p.y, sc.surface.shape.placement.position.z};
+      s.world = {p.x, p.y, on.shape.placement.position.z};
     } else {
       s.world = vec3(w);
     }
@@ -332,8 +388,9 @@ void check_surface_memory(const JsonView& surface, const BaseGrid& g, const Surf
 
 Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   const JsonView v(j, file.string());
-  v.allow_keys({"format", "version", "name", "fps", "frames", "sources", "surface", "global_flow",
-                "objects", "camera", "lights", "environment", "render", "set", "export"});
+  v.allow_keys({"format", "version", "name", "fps", "frames", "sources", "surface", "surfaces",
+                "global_flow", "objects", "camera", "lights", "environment", "render", "set",
+                "export"});
   if (v.has("format") && v.at("format").string() != "watercast-scene")
     v.at("format").fail("expected \"watercast-scene\"");
   if (v.has("version")) v.at("version").integer(1, 1);
@@ -345,26 +402,49 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
   if (v.has("sources")) sources_view = std::make_unique<JsonView>(v.at("sources"));
   SourceBuilder sources(sources_view.get(), dir);
   sources.build_all();
-  parse_surface(v.at("surface"), sources, sc);
+  if (v.has("surface") && v.has("surfaces"))
+    v.at("surfaces").fail("give surface (one surface) or surfaces (a list), not both");
+  if (v.has("surfaces"))
+    parse_surfaces(v.at("surfaces"), sources, sc);
+  else
+    parse_surface(v.at("surface"), sources, sc.surface, false);
+  // The JSON of surface k, for messages.
+  auto surface_view = [&](std::size_t k) {
+    return v.has("surfaces") ? v.at("surfaces").at(k) : v.at("surface");
+  };
   sc.sources = sources.all();
   sc.inputs = sources.patch_dirs();
   sc.inputs.push_back(file);
   if (v.has("global_flow")) {
     sc.global_flow = vec2(v.at("global_flow"));
     if (sc.global_flow.x != 0 || sc.global_flow.y != 0)
-      sc.surface.source = make_global_flow(sc.surface.source, sc.global_flow.x, sc.global_flow.y);
+      for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+        SurfaceSettings& s = k == 0 ? sc.surface : sc.other_surfaces[k - 1];
+        s.source = make_global_flow(s.source, sc.global_flow.x, sc.global_flow.y);
+      }
   }
   const PatchSource& src = *sc.surface.source;
   sc.fps = src.fps();
-  sc.surface.shape.fps = sc.fps;  // velocities: pixels per frame -> per second
+  // The scene's frames: those every surface has (the shortest source's).
+  std::size_t shortest = 0;
+  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+    SurfaceSettings& s = k == 0 ? sc.surface : sc.other_surfaces[k - 1];
+    s.shape.fps = sc.fps;  // velocities: pixels per frame -> per second
+    if (std::fabs(s.source->fps() - sc.fps) > 1e-9)
+      surface_view(k).at("source").fail("runs at " + fmt(s.source->fps()) + " fps, " +
+                                        sc.surface.field + ".source at " + fmt(sc.fps) +
+                                        " (a scene's surfaces share one frame rate)");
+    if (s.source->frames() < 1) surface_view(k).at("source").fail("has no frames");
+    if (s.source->frames() < sc.surface_at(shortest).source->frames()) shortest = k;
+  }
+  const SurfaceSettings& last = sc.surface_at(shortest);
   if (v.has("fps")) {
     const double fps = v.at("fps").number(1e-3, 1e4);
     if (std::fabs(fps - src.fps()) > 1e-9)
-      v.at("fps").fail("the scene says " + fmt(fps) + " but surface.source runs at " +
-                       fmt(src.fps()) + " fps");
+      v.at("fps").fail("the scene says " + fmt(fps) + " but " + sc.surface.field +
+                       ".source runs at " + fmt(src.fps()) + " fps");
   }
-  sc.frames = {1, src.frames()};
-  if (src.frames() < 1) v.at("surface").at("source").fail("has no frames");
+  sc.frames = {1, last.source->frames()};
   if (v.has("frames")) {
     const JsonView f = v.at("frames");
     try {
@@ -372,14 +452,18 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
     } catch (const UsageError& e) {
       f.fail(std::string(e.what()).substr(std::string("frames: ").size()));
     }
-    if (sc.frames.last > src.frames())
+    if (sc.frames.last > last.source->frames())
       f.fail(std::to_string(sc.frames.first) + "-" + std::to_string(sc.frames.last) +
-             " is past the end of surface.source (" + std::to_string(src.frames()) + " frames)");
+             " is past the end of " + last.field + ".source (" +
+             std::to_string(last.source->frames()) + " frames)");
   }
-  // The base is built here once so a base that cannot carry the grid fails at load time.
-  const BaseGrid grid =
-      make_base_grid(sc.surface.base, src.width(), src.height(), file.string() + ": surface.base");
-  check_surface_memory(v.at("surface"), grid, sc.surface);
+  // The bases are built here once so a base that cannot carry the grid fails at load time.
+  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+    const SurfaceSettings& s = sc.surface_at(k);
+    const BaseGrid grid = make_base_grid(s.base, s.source->width(), s.source->height(),
+                                         file.string() + ": " + s.field + ".base");
+    check_surface_memory(surface_view(k), grid, s);
+  }
   if (v.has("objects")) {
     const JsonView objs = v.at("objects");
     std::set<std::string> names;

@@ -35,7 +35,12 @@ struct FoamLayer {
 };
 
 struct SurfaceSettings {
-  PatchSourcePtr source;  // the surface's patch, global flow included
+  // In a scene with several surfaces (`surfaces`), its name (letters, digits, '_', '-'): the
+  // files surface.NAME.####.ply and foam.NAME.####.exr, and objects' `surface`. Empty for the
+  // one-surface shorthand `surface`.
+  std::string name;
+  std::string field = "surface";  // the scene's field, for messages ("surfaces[1]")
+  PatchSourcePtr source;          // the surface's patch, global flow included
   BaseSpec base;
   ShapeSettings shape;  // height_scale, fps, placement
   int subdivision = 1;
@@ -90,10 +95,17 @@ struct Scene {
   std::filesystem::path dir;   // the scene file's folder (relative paths start here)
   std::string name;
   double fps = 25;
-  FrameRange frames;  // the scene's frames (1-based, of the surface's source)
+  FrameRange frames;  // the scene's frames (1-based, of the surfaces' sources)
   std::map<std::string, PatchSourcePtr> sources;  // every named source
+  // The water surfaces: `surface` is the first (the only one of a one-surface scene), and
+  // other_surfaces the rest of the scene's `surfaces` list, in order.
   SurfaceSettings surface;
-  Vec2d global_flow{0, 0};  // pixels per frame, added to the surface's velocities
+  std::vector<SurfaceSettings> other_surfaces;
+  std::size_t surface_count() const { return 1 + other_surfaces.size(); }
+  const SurfaceSettings& surface_at(std::size_t k) const {
+    return k == 0 ? surface : other_surfaces.at(k - 1);
+  }
+  Vec2d global_flow{0, 0};  // pixels per frame, added to every surface's velocities
   std::vector<ObjectSpec> objects;
   CameraSettings camera;
   std::vector<LightSettings> lights;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
@@ -29,14 +30,18 @@ class ExrExporter : public Exporter {
     const ExportSettings& e = ctx.scene.export_settings;
     w_ = e.exr_width ? e.exr_width : ctx.base.width;
     h_ = e.exr_height ? e.exr_height : ctx.base.height;
+    scene_ = &ctx.scene, surface_ = ctx.surface;
   }
+  // Several surfaces: maps.NAME.####.exr and so on, per surface.
   std::vector<std::string> frame_files(int t) const override {
-    return {expand_frame_pattern("maps.####.exr", t),
-            expand_frame_pattern("displacement.####.exr", t),
-            expand_frame_pattern("velocity.####.exr", t), expand_frame_pattern("foam.####.png", t)};
+    std::vector<std::string> out;
+    for (const char* p :
+         {"maps.####.exr", "displacement.####.exr", "velocity.####.exr", "foam.####.png"})
+      out.push_back(expand_frame_pattern(surface_file_pattern(*scene_, surface_, p), t));
+    return out;
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
-    const StMaps m = make_st_maps(f, ctx.scene, ctx.base.wrap_x, w_, h_);
+    const StMaps m = make_st_maps(f, ctx.scene.surface_at(ctx.surface), ctx.base.wrap_x, w_, h_);
     const std::vector<std::string> names = frame_files(f.t);
     write(ctx.dir / names[0], {{"height", &m.height, ChannelType::Float},
                                {"vel.u", &m.vel_x, ChannelType::Float},
@@ -58,6 +63,8 @@ class ExrExporter : public Exporter {
     out.commit();
   }
   int w_ = 0, h_ = 0;
+  const Scene* scene_ = nullptr;
+  std::size_t surface_ = 0;
 };
 
 }  // namespace

@@ -10,6 +10,8 @@
 //   water.####.png       height_field only: 16-bit grey heights of the subdivided grid
 //   foam.####.png        RGBA: foam colour, alpha = foam opacity, uv-mapped over the water
 //   objects.####.inc     per-frame transforms of the scene's objects (when there are any)
+//   (a scene with several surfaces: water.NAME.####.inc and foam.NAME.####.png for each,
+//   every surface an object of scene.pov)
 //   object.NAME.inc      each object's OBJ model as a mesh2, converted once
 // Axes: POV-Ray is left-handed with y up; a world point <x, y, z> (ours: right-handed, z up) is
 // written <x, z, y>. The camera's vertical fov becomes POV-Ray's horizontal `angle` through
@@ -29,6 +31,7 @@
 #include <memory>
 #include <sstream>
 
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/exporter.h"
@@ -78,17 +81,23 @@ class PovExporter : public Exporter {
   void check(const ExportContext& ctx) const override {
     const Scene& sc = ctx.scene;
     if (sc.export_settings.pov_surface != "height_field") return;
-    const Vec3d r = sc.surface.shape.placement.rotation_deg;
-    if (sc.surface.base.kind != BaseKind::Rectangle || r.x != 0 || r.y != 0)
+    const SurfaceSettings& surface = sc.surface_at(ctx.surface);
+    const Vec3d r = surface.shape.placement.rotation_deg;
+    if (surface.base.kind != BaseKind::Rectangle || r.x != 0 || r.y != 0)
       throw Error(sc.file.string() +
                   ": export.pov_surface: \"height_field\" needs a rectangle base rotated about z "
                   "only (use \"mesh2\")");
   }
   void begin(const ExportContext& ctx) override {
     hf_ = ctx.scene.export_settings.pov_surface == "height_field";
-    objects_ = !ctx.scene.objects.empty();
+    // The exporter of the first surface writes the scene-wide files (objects, scene.pov).
+    first_ = ctx.surface == 0;
+    objects_ = first_ && !ctx.scene.objects.empty();
+    for (const char* p : {"water.####.inc", "foam.####.png", "water.####.png"})
+      pattern_[p] = surface_file_pattern(ctx.scene, ctx.surface, p);
     const int k = 1 << ctx.sub.level();
     hf_w_ = k * (ctx.base.width - 1) + 1, hf_h_ = k * (ctx.base.height - 1) + 1;
+    if (!first_) return;
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
       const ObjectSpec& o = ctx.scene.objects[i];
       write_model(ctx.dir / ("object." + o.name + ".inc"), "Object_" + std::to_string(i), o.model);
@@ -99,9 +108,9 @@ class PovExporter : public Exporter {
                   set_[i].model);
   }
   std::vector<std::string> frame_files(int t) const override {
-    std::vector<std::string> f = {expand_frame_pattern("water.####.inc", t),
-                                  expand_frame_pattern("foam.####.png", t)};
-    if (hf_) f.push_back(expand_frame_pattern("water.####.png", t));
+    std::vector<std::string> f = {expand_frame_pattern(pattern_.at("water.####.inc"), t),
+                                  expand_frame_pattern(pattern_.at("foam.####.png"), t)};
+    if (hf_) f.push_back(expand_frame_pattern(pattern_.at("water.####.png"), t));
     if (objects_) f.push_back(expand_frame_pattern("objects.####.inc", t));
     return f;
   }
@@ -114,6 +123,7 @@ class PovExporter : public Exporter {
     if (objects_) write_objects(ctx, f);
   }
   void finish(const ExportContext& ctx) override {
+    if (!first_) return;
     write_text(ctx.dir / "scene.pov", scene_text(ctx));
     write_text(ctx.dir / "scene.ini", ini_text(ctx));
   }
@@ -138,7 +148,7 @@ class PovExporter : public Exporter {
   }
 
   void write_mesh(const ExportContext& ctx, const FrameData& f) {
-    AtomicFile out(ctx.dir / expand_frame_pattern("water.####.inc", f.t));
+    AtomicFile out(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t));
     {
       std::unique_ptr<std::FILE, FileCloser> file(std::fopen(out.temp().c_str(), "wb"));
       std::vector<char> buf(1 << 20);
@@ -173,7 +183,7 @@ class PovExporter : public Exporter {
       if (i == hf_w_ - 1 && j == hf_h_ - 1) c10 = p;
       if (i == 0 && j == 0) c01 = p;
     }
-    const std::string png = expand_frame_pattern("water.####.png", f.t);
+    const std::string png = expand_frame_pattern(pattern_.at("water.####.png"), f.t);
     write_png(ctx.dir / png, hf_w_, hf_h_, 1, 16, px.data());
     // POV-Ray's height field fills the unit square in its x-z plane with the image's columns
     // along x and its top row at z = 1, heights along y.
@@ -183,7 +193,7 @@ class PovExporter : public Exporter {
     std::ostringstream s;
     s << "#declare Water = height_field {\n png \"" << png << "\" smooth\n "
       << pov_matrix(M, {c00.x, c00.y, double(zmin)}) << "\n}\n";
-    write_text(ctx.dir / expand_frame_pattern("water.####.inc", f.t), s.str());
+    write_text(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t), s.str());
   }
 
   void write_foam(const ExportContext& ctx, const FrameData& f) {
@@ -196,8 +206,8 @@ class PovExporter : public Exporter {
       px[k * 4 + 2] = (unsigned char)std::lround(std::clamp(c.z, 0.0, 1.0) * 255);
       px[k * 4 + 3] = (unsigned char)std::lround(std::clamp(foam.data()[k], 0.0f, 1.0f) * 255);
     }
-    write_png(ctx.dir / expand_frame_pattern("foam.####.png", f.t), foam.width(), foam.height(), 4,
-              8, px.data());
+    write_png(ctx.dir / expand_frame_pattern(pattern_.at("foam.####.png"), f.t), foam.width(),
+              foam.height(), 4, 8, px.data());
   }
 
   void write_objects(const ExportContext& ctx, const FrameData& f) {
@@ -263,17 +273,22 @@ class PovExporter : public Exporter {
     s << "#end\n";
     const Vec3d a = env.water_absorption;
     const double mean_a = std::max((a.x + a.y + a.z) / 3, 1e-6);
-    s << "#include concat(\"water.\", Frame, \".inc\")\n"
-      << "#if (Mask)\nobject { Water pigment { color rgb 1 } finish { ambient 1 diffuse 0 } }\n"
-      << "#else\nobject {\n Water\n"
-      << " texture {\n  " << (hf_ ? "" : "uv_mapping ")
-      << "pigment { image_map { png concat(\"foam.\", Frame, \".png\") interpolate 2 }"
-      << (hf_ ? " rotate x*90" : "") << " }\n"
-      << "  finish { ambient 0 diffuse 0.9 specular 0.6 roughness 0.002\n"
-      << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
-      << " interior { ior " << pov_num(env.water_ior) << " fade_distance " << pov_num(1 / mean_a)
-      << " fade_power 1001 fade_color " << rgb(env.water_color) << " }\n"
-      << "}\n";
+    // Every surface: its frame's Water (each include declares it anew) and its foam.
+    for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+      s << "#include " << pov_frame_file(surface_file_pattern(sc, k, "water.####.inc")) << "\n"
+        << "#if (Mask)\nobject { Water pigment { color rgb 1 } finish { ambient 1 diffuse 0 } }\n"
+        << "#else\nobject {\n Water\n"
+        << " texture {\n  " << (hf_ ? "" : "uv_mapping ") << "pigment { image_map { png "
+        << pov_frame_file(surface_file_pattern(sc, k, "foam.####.png")) << " interpolate 2 }"
+        << (hf_ ? " rotate x*90" : "") << " }\n"
+        << "  finish { ambient 0 diffuse 0.9 specular 0.6 roughness 0.002\n"
+        << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
+        << " interior { ior " << pov_num(env.water_ior) << " fade_distance " << pov_num(1 / mean_a)
+        << " fade_power 1001 fade_color " << rgb(env.water_color) << " }\n"
+        << "}\n";
+      // The last surface's #if (Mask) closes at the end of the scene (objects, set inside).
+      if (k + 1 < sc.surface_count()) s << "#end\n";
+    }
     if (!sc.objects.empty() || !set_.empty()) s << "#if (!Mask)\n";
     if (!sc.objects.empty()) {
       s << "#include concat(\"objects.\", Frame, \".inc\")\n";
@@ -315,7 +330,15 @@ class PovExporter : public Exporter {
     return s.str();
   }
 
+  // A frame's file name in POV-Ray: concat("water.", Frame, ".inc") for "water.####.inc".
+  static std::string pov_frame_file(const std::string& pattern) {
+    const std::size_t at = pattern.find("####");
+    return "concat(\"" + pattern.substr(0, at) + "\", Frame, \"" + pattern.substr(at + 4) + "\")";
+  }
+
   std::vector<SetItem> set_;
+  std::map<std::string, std::string> pattern_;  // this surface's per-frame file names
+  bool first_ = true;
   std::map<std::string, Vec3d> colors_;  // each model's colour
   bool hf_ = false, objects_ = false;
   int hf_w_ = 0, hf_h_ = 0;

@@ -94,25 +94,41 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   check_writable_parent(out);
 
   AuthoredFrames frames_in(scene);
-  SurfaceAuthor& sa = frames_in.surface(0);
-  std::vector<ExporterPtr> exporters;
-  for (const std::string& n : targets) exporters.push_back(make_exporter(n));
-  const bool several = exporters.size() > 1;
+  const std::size_t n = frames_in.surface_count();
+  if (n > 1 && std::find(targets.begin(), targets.end(), "blender") != targets.end())
+    throw Error(scene.file.string() +
+                ": surfaces: --to blender exports a scene with one surface (several: pov, vdb, "
+                "exr; docs/export.md)");
+  // One exporter per target and surface (exporter.h): ex[k][e] is target e of surface k.
+  std::vector<std::vector<ExporterPtr>> ex(n);
+  for (auto& list : ex)
+    for (const std::string& name : targets) list.push_back(make_exporter(name));
+  const std::size_t m = targets.size();
+  const bool several = m > 1;
+  auto context = [&](std::size_t k, const fs::path& d) {
+    const SurfaceAuthor& sa = frames_in.surface(k);
+    return ExportContext{scene, sa.base(), sa.subdivider(), range, d, k};
+  };
   // Every exporter checks its settings before the folder exists.
-  for (const ExporterPtr& e : exporters)
-    e->check(ExportContext{scene, sa.base(), sa.subdivider(), range, fs::path()});
+  for (std::size_t k = 0; k < n; ++k)
+    for (const ExporterPtr& e : ex[k]) e->check(context(k, fs::path()));
 
   ResumableDir dir(out, "export", resume_key(scene, range, targets), resume);
-  std::vector<ExportContext> ctx;
-  for (const ExporterPtr& e : exporters) {
-    const fs::path d = several ? dir.dir() / e->name() : dir.dir();
+  std::vector<fs::path> dirs;
+  for (const std::string& name : targets) {
+    const fs::path d = several ? dir.dir() / name : dir.dir();
     std::error_code ec;
     fs::create_directories(d, ec);
     if (ec) throw Error(d.string() + ": cannot create (" + ec.message() + ")");
     if (several) remove_hidden(d);
-    ctx.push_back(ExportContext{scene, sa.base(), sa.subdivider(), range, d});
+    dirs.push_back(d);
   }
-  for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->begin(ctx[k]);
+  std::vector<std::vector<ExportContext>> ctx(n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < m; ++e) {
+      ctx[k].push_back(context(k, dirs[e]));
+      ex[k][e]->begin(ctx[k][e]);
+    }
 
   ExportResult r;
   // Objects start at the scene's first frame: AuthoredFrames passes through the frames
@@ -120,30 +136,41 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("export", range.last - first + 1);
+  std::vector<FrameUse> uses(n);
   for (int t = range.first; t <= range.last; ++t) {
-    bool done = dir.resumed();
-    for (const ExporterPtr& e : exporters)
-      done = done && frame_done(dir, several ? e->name() : "", *e, t);
-    // A resumed frame only places the objects (as `author` and `render` do, on the written
-    // mesh when they float).
-    frames_in.visit(t, done ? FrameUse::Poses : FrameUse::Surface);
+    // A surface's frame an interrupted run completed only places the objects (as `author`
+    // and `render` do, on the written mesh when they float).
+    bool all_done = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      bool done = dir.resumed();
+      for (std::size_t e = 0; e < m; ++e)
+        done = done && frame_done(dir, several ? targets[e] : "", *ex[k][e], t);
+      uses[k] = done ? FrameUse::Poses : FrameUse::Surface;
+      all_done = all_done && done;
+    }
+    frames_in.visit(t, uses);
     const std::vector<ObjectPose>& poses = frames_in.poses();
-    if (objects || !done)
-      for (const ExporterPtr& e : exporters) e->note_poses(t, poses);
-    if (!done) {
+    if (objects || !all_done)
+      for (const ExporterPtr& e : ex[0]) e->note_poses(t, poses);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (uses[k] != FrameUse::Surface) continue;
+      const SurfaceAuthor& sa = frames_in.surface(k);
       const Field foam_map = sa.foam_map();
       const FrameData fd{t, sa.mesh(), sa.shaped(), sa.patch().height, sa.foam(), foam_map, poses};
-      for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->write_frame(ctx[k], fd);
-      ++r.frames_written;
+      for (std::size_t e = 0; e < m; ++e) ex[k][e]->write_frame(ctx[k][e], fd);
     }
+    if (!all_done) ++r.frames_written;
     progress.update(t == range.first ? range.first - first + 1 : 1);
   }
   progress.done();
-  for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->finish(ctx[k]);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < m; ++e) ex[k][e]->finish(ctx[k][e]);
   r.frames = range;
   r.targets = targets;
-  r.vertices = sa.subdivider().vertex_count();
-  r.triangles = sa.subdivider().triangle_count();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.vertices += frames_in.surface(k).subdivider().vertex_count();
+    r.triangles += frames_in.surface(k).subdivider().triangle_count();
+  }
   r.seconds = start.seconds();
   Json info = {{"format", "watercast-export"},
                {"version", 1},
@@ -154,9 +181,14 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
                {"layout", several ? "one folder per target" : "this folder"},
                {"vertices", r.vertices},
                {"triangles", r.triangles}};
+  if (n > 1) {  // the names in each surface's file names
+    Json names = Json::array();
+    for (std::size_t k = 0; k < n; ++k) names.push_back(scene.surface_at(k).name);
+    info["surfaces"] = names;
+  }
   write_json_file(dir.dir() / "export.json", info);
   if (several)
-    for (const ExportContext& c : ctx) remove_hidden(c.dir);
+    for (const fs::path& d : dirs) remove_hidden(d);
   dir.commit();
   return r;
 }

@@ -1,8 +1,8 @@
 // The export frame loop (`watercast export`, docs/export.md): authors each frame of the range
-// once, in memory (SurfaceAuthor, objects advected as `author` does), and hands it to every
-// requested exporter (exporter.h). One target writes into DIR itself, several into
-// DIR/<target>/. The folder appears only when complete (ResumableDir: built as .DIR.partial,
-// resumable after a kill with resume = true).
+// once, in memory (AuthoredFrames, the loop `author` and `render` use), and hands every
+// surface of it to every requested exporter (exporter.h: one per target and surface). One target
+// writes into DIR itself, several into DIR/<target>/. The folder appears only when complete
+// (ResumableDir: built as .DIR.partial, resumable after a kill with resume = true).
 #pragma once
 #include <filesystem>
 #include <optional>

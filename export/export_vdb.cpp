@@ -1,5 +1,6 @@
 // `--to vdb` (docs/export.md "VDB"): water.####.vdb per frame with the grids `surface`
-// (level set), `vel` (vec3s) and `foam` (vdb_water.h).
+// (level set), `vel` (vec3s) and `foam` (vdb_water.h); a scene with several surfaces has
+// water.NAME.####.vdb for each (its own grids: a level set per surface, not their union).
 // Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
 // below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
 // have, 1e8: a voxel size that would give more is refused before any work).
@@ -7,6 +8,7 @@
 
 #include <cmath>
 
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
@@ -50,7 +52,7 @@ class VdbExporter : public Exporter {
     if (!(e.vdb_voxel_size > 0)) throw Error(where + "must be positive");
     double area, perimeter;
     base_area(ctx.base, area, perimeter);
-    const double s = ctx.scene.surface.shape.placement.scale;
+    const double s = ctx.scene.surface_at(ctx.surface).shape.placement.scale;
     const double n =
         estimated_band_voxels(area * s * s, perimeter * s, e.vdb_depth, e.vdb_voxel_size);
     if (n > e.vdb_max_voxels) {
@@ -65,9 +67,11 @@ class VdbExporter : public Exporter {
     const std::string need = memory_shortfall(n * 56);
     if (!need.empty()) throw Error(where + std::to_string(e.vdb_voxel_size) + " " + need);
   }
-  void begin(const ExportContext&) override {}
+  void begin(const ExportContext& ctx) override {
+    pattern_ = surface_file_pattern(ctx.scene, ctx.surface, "water.####.vdb");
+  }
   std::vector<std::string> frame_files(int t) const override {
-    return {expand_frame_pattern("water.####.vdb", t)};
+    return {expand_frame_pattern(pattern_, t)};
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     const ExportSettings& e = ctx.scene.export_settings;
@@ -80,6 +84,9 @@ class VdbExporter : public Exporter {
     out.commit();
   }
   void finish(const ExportContext&) override {}
+
+ private:
+  std::string pattern_ = "water.####.vdb";
 };
 
 }  // namespace

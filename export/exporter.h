@@ -23,12 +23,17 @@
 
 namespace wc {
 
+// A scene with several surfaces gets one exporter per target and surface, each with its
+// surface's context: per-frame files carry the surface's name (author/surface_files.h:
+// water.NAME.####.vdb), and the exporter of surface 0 writes what the scene has once
+// (objects, the scene file naming every surface's files).
 struct ExportContext {
   const Scene& scene;
   const BaseGrid& base;          // the surface's base at rest (local, before placement)
   const SurfaceSubdivider& sub;  // topology of every frame's mesh (prepare() gives st, faces)
   FrameRange range;              // the frames exported
   std::filesystem::path dir;     // where this exporter writes (its own folder)
+  std::size_t surface = 0;       // which of the scene's surfaces (Scene::surface_at)
 };
 
 // One authored frame, in memory.

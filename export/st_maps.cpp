@@ -7,11 +7,11 @@
 
 namespace wc {
 
-StMaps make_st_maps(const FrameData& f, const Scene& scene, bool wrap_x, int w, int h) {
+StMaps make_st_maps(const FrameData& f, const SurfaceSettings& surface, bool wrap_x, int w, int h) {
   const ShapedGrid& g = f.shaped;
   const int W = g.width, H = g.height;
   StMaps m{Field(w, h), Field(w, h), Field(w, h), Field(w, h), Field(w, h)};
-  const float k = float(scene.surface.shape.height_scale * scene.surface.shape.placement.scale);
+  const float k = float(surface.shape.height_scale * surface.shape.placement.scale);
   parallel_for(0, h, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j) {
       const float y = h > 1 ? float(j) * (H - 1) / (h - 1) : 0.0f;

@@ -15,6 +15,6 @@ struct StMaps {
 };
 
 // w, h >= 2 (w >= 1 on a closed surface).
-StMaps make_st_maps(const FrameData& f, const Scene& scene, bool wrap_x, int w, int h);
+StMaps make_st_maps(const FrameData& f, const SurfaceSettings& surface, bool wrap_x, int w, int h);
 
 }  // namespace wc

@@ -19,6 +19,25 @@ AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(
   if (fr.size() != 2) fr.fail("expected [first, last]");
   first_ = fr.at(std::size_t(0)).integer(1, 1 << 30);
   last_ = fr.at(std::size_t(1)).integer(first_, 1 << 30);
+  // Every surface's file patterns ("surfaces"; a folder without it has the one surface).
+  if (v.has("surfaces")) {
+    const JsonView list = v.at("surfaces");
+    for (std::size_t k = 0; k < list.size(); ++k)
+      files_.emplace_back(list.at(k).at("surface").at("files").string(),
+                          list.at(k).at("foam").at("files").string());
+  } else {
+    files_.emplace_back("surface.####.ply", "foam.####.exr");
+  }
+  const JsonView where = v.has("surfaces") ? v.at("surfaces") : v;
+  if (files_.size() != scene.surface_count())
+    where.fail("lists " + std::to_string(files_.size()) + " surfaces, the scene has " +
+               std::to_string(scene.surface_count()));
+  for (const auto& [ply, exr] : files_)
+    if (!has_frame_pattern(ply) || !has_frame_pattern(exr) ||
+        fs::path(ply).filename() != fs::path(ply) || fs::path(exr).filename() != fs::path(exr))
+      where.fail("expected file patterns with #### inside the folder");
+  mesh_.resize(files_.size());
+  foam_.resize(files_.size());
   objects_ = read_json_file(dir_ / "objects.json");
   const JsonView o(objects_, (dir_ / "objects.json").string());
   object_count_ = o.at("objects").size();
@@ -31,12 +50,14 @@ void AuthoredInput::load(int t) {
   if (!has_frame(t))
     throw Error(dir_.string() + ": has frames " + std::to_string(first_) + "-" +
                 std::to_string(last_) + ", not " + std::to_string(t));
-  mesh_ = read_surface_ply(dir_ / expand_frame_pattern("surface.####.ply", t));
-  const fs::path fp = dir_ / expand_frame_pattern("foam.####.exr", t);
-  ExrImage img = read_exr(fp);
-  auto it = img.channels.find("foam");
-  if (it == img.channels.end()) throw Error(fp.string() + ": no channel foam");
-  foam_ = std::move(it->second);
+  for (std::size_t k = 0; k < files_.size(); ++k) {
+    mesh_[k] = read_surface_ply(dir_ / expand_frame_pattern(files_[k].first, t));
+    const fs::path fp = dir_ / expand_frame_pattern(files_[k].second, t);
+    ExrImage img = read_exr(fp);
+    auto it = img.channels.find("foam");
+    if (it == img.channels.end()) throw Error(fp.string() + ": no channel foam");
+    foam_[k] = std::move(it->second);
+  }
 }
 
 std::vector<ObjectPose> AuthoredInput::poses(int t) const {

@@ -25,13 +25,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The lowest point of the water at rest (its placed base), where the bed's depth counts from.
-double rest_min_z(const Scene& scene, const BaseGrid& base) {
-  const Placement& pl = scene.surface.shape.placement;
-  const Mat3 R = pl.rotation();
+// The lowest point of the water at rest (the placed bases of every surface), where the bed's
+// depth counts from.
+double rest_min_z(const Scene& scene, const std::vector<BaseGrid>& bases) {
   double z = INFINITY;
-  for (const Vec3d& p : base.point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
-  return std::isfinite(z) ? z : pl.position.z;
+  for (std::size_t k = 0; k < bases.size(); ++k) {
+    const Placement& pl = scene.surface_at(k).shape.placement;
+    const Mat3 R = pl.rotation();
+    for (const Vec3d& p : bases[k].point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
+  }
+  return std::isfinite(z) ? z : scene.surface.shape.placement.position.z;
 }
 
 std::string hash_settings(const Scene& scene, const RenderSettings& rs, const fs::path& from) {
@@ -66,7 +69,7 @@ struct FrameRenderer::Impl {
   RenderSettings rs;
   fs::path from;
   EmbreeDevice device;
-  BaseGrid base;
+  std::vector<BaseGrid> bases;             // every surface's, at rest
   std::unique_ptr<AuthoredFrames> author;  // in-process authoring
   std::unique_ptr<AuthoredInput> input;    // --from DIR
   std::unique_ptr<World> world;
@@ -77,7 +80,7 @@ struct FrameRenderer::Impl {
   WaterOptics water;
   int next = 1;
   std::vector<ObjectPose> poses, previous;
-  Field foam;
+  std::vector<Field> foam;  // per surface
   std::string hash;
   double overhead = 0;
 
@@ -85,15 +88,18 @@ struct FrameRenderer::Impl {
       : scene(s), rs(settings), from(from_dir) {
     check_resolution(rs.width, rs.height, s.file.string() + ": render.resolution", false);
     style = make_style(rs.style);
-    const PatchSource& src = *s.surface.source;
-    base = make_base_grid(s.surface.base, src.width(), src.height(),
-                          s.file.string() + ": surface.base");
+    for (std::size_t k = 0; k < s.surface_count(); ++k) {
+      const SurfaceSettings& ss = s.surface_at(k);
+      bases.push_back(make_base_grid(ss.base, ss.source->width(), ss.source->height(),
+                                     s.file.string() + ": " + ss.field + ".base"));
+    }
+    foam.resize(bases.size());
     if (from.empty()) {
       author = std::make_unique<AuthoredFrames>(s);
     } else {
       input = std::make_unique<AuthoredInput>(from, s);
     }
-    world = std::make_unique<World>(device, s, rs, rest_min_z(s, base));
+    world = std::make_unique<World>(device, s, rs, rest_min_z(s, bases));
     lights = std::make_unique<LightSet>(s);
     camera = std::make_unique<Camera>(s.camera, rs.width, rs.height);
     const EnvironmentSettings& e = s.environment;
@@ -120,7 +126,7 @@ struct FrameRenderer::Impl {
     poses = author->poses();
     next = t + 1;
     if (previous.size() != poses.size() || t == scene.frames.first) previous = poses;
-    foam = author->surface(0).foam_map();
+    for (std::size_t k = 0; k < foam.size(); ++k) foam[k] = author->surface(k).foam_map();
   }
 };
 
@@ -148,21 +154,25 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   if (!m.scene.frames.contains(t))
     throw Error("frame " + std::to_string(t) + " is outside the scene's frames");
   const Stopwatch sw;
-  SurfaceFrame sf;
-  sf.closed_around = m.base.wrap_x;
+  std::vector<SurfaceFrame> sf(m.bases.size());  // every surface: its mesh and foam
+  for (std::size_t k = 0; k < sf.size(); ++k) {
+    sf[k].closed_around = m.bases[k].wrap_x;
+    sf[k].foam_map = &m.foam[k];
+  }
   if (m.author) {
     m.author_to(t);
-    sf.mesh = &m.author->surface(0).mesh();
+    for (std::size_t k = 0; k < sf.size(); ++k) sf[k].mesh = &m.author->surface(k).mesh();
   } else {
     m.input->load(t);
-    sf.mesh = &m.input->mesh();
-    m.foam = m.input->foam();
+    for (std::size_t k = 0; k < sf.size(); ++k) {
+      sf[k].mesh = &m.input->mesh(k);
+      m.foam[k] = m.input->foam(k);
+    }
     m.poses = m.input->poses(t);
     m.previous =
         t > m.scene.frames.first && m.input->has_frame(t - 1) ? m.input->poses(t - 1) : m.poses;
   }
-  sf.foam_map = &m.foam;
-  m.world->update({sf}, m.poses, m.previous);
+  m.world->update(sf, m.poses, m.previous);
   m.overhead = sw.seconds();
   const FrameView view{*m.world,  *m.lights, *m.camera,   m.rs, *m.style,
                        *m.direct, m.water,   m.scene.fps, t};

@@ -1,0 +1,122 @@
+// `watercast export` of a scene with several surfaces (export_run.cpp, docs/export.md): one
+// exporter per target and surface; each surface's files carry its name and hold the same
+// bytes as the export of a scene of that surface alone; POV-Ray's scene.pov draws every
+// surface; Blender's target refuses such a scene with a one-line error.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "author/author_test_util.h"
+#include "core/error.h"
+#include "core/exr_io.h"
+#include "export/export_run.h"
+
+namespace wc {
+namespace {
+
+using test::TempDir;
+
+Json scene_json() {
+  return Json::parse(R"({
+    "sources": {"a": "p/a", "b": "p/b"},
+    "surfaces": [
+      {"name": "slide", "source": "a", "base": {"type": "rectangle", "size": [2.9, 2.3]},
+       "height_scale": 0.2, "subdivision": 1, "foam": {"from_patch": true}},
+      {"name": "pool", "source": "b", "base": {"type": "disc", "radius": 1.0},
+       "position": [3, 0, -0.5], "height_scale": 0.1, "subdivision": 0}
+    ],
+    "objects": [{"name": "duck", "type": "floating", "surface": "pool", "model": "m.obj",
+                 "start": [4, 6]}],
+    "render": {"resolution": [32, 24]}
+  })");
+}
+
+// Surface k alone, as the one-surface shorthand.
+Json alone(std::size_t k) {
+  Json j = scene_json();
+  j["surface"] = j["surfaces"][k];
+  j["surface"].erase("name");
+  j.erase("surfaces");
+  if (k == 0)
+    j.erase("objects");
+  else
+    j["objects"][0].erase("surface");
+  return j;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  EXPECT_TRUE(in) << p;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Patches {
+  TempDir dir{"export_surfaces"};
+  Patches() {
+    test::write_wave_patch(dir.path / "p" / "a", 30, 24, 3, 10);
+    test::write_wave_patch(dir.path / "p" / "b", 16, 12, 3, 10, 0.7);
+    test::write_obj(dir.path / "m.obj");
+  }
+  Scene scene(const Json& j) const { return parse_scene(j, dir.path / "s.json", dir.path); }
+};
+
+TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
+  const Patches su;
+  const FrameRange frames{2, 3};
+  const ExportResult r =
+      export_scene(su.scene(scene_json()), su.dir.path / "two", {"pov", "exr"}, frames);
+  EXPECT_EQ(r.frames_written, 2);
+  const fs::path two = su.dir.path / "two";
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string name = k == 0 ? "slide" : "pool";
+    SCOPED_TRACE(name);
+    const fs::path one = su.dir.path / ("alone_" + name);
+    export_scene(su.scene(alone(k)), one, {"pov", "exr"}, frames);
+    for (int t = 2; t <= 3; ++t)
+      for (const std::string f :
+           {"exr/maps.####.exr", "exr/displacement.####.exr", "exr/velocity.####.exr",
+            "exr/foam.####.png", "pov/water.####.inc", "pov/foam.####.png"}) {
+        const std::string plain = expand_frame_pattern(f, t);
+        const std::size_t at = f.find("####");
+        const std::string named =
+            expand_frame_pattern(f.substr(0, at) + name + "." + f.substr(at), t);
+        ASSERT_TRUE(fs::exists(two / named)) << named;
+        EXPECT_FALSE(fs::exists(two / plain)) << plain;
+        EXPECT_EQ(bytes(two / named), bytes(one / plain)) << named;
+      }
+    // The maps are the surface's own grid: 30×24 and the disc's 16×12.
+    const ExrImage m = read_exr(two / ("exr/maps." + name + ".0002.exr"));
+    EXPECT_EQ(m.channels.at("height").width(), k == 0 ? 30 : 16);
+    EXPECT_EQ(m.channels.at("height").height(), k == 0 ? 24 : 12);
+  }
+  // The objects, once, and the duck as posed on the pool alone.
+  EXPECT_EQ(bytes(two / "pov/objects.0002.inc"),
+            bytes(su.dir.path / "alone_pool/pov/objects.0002.inc"));
+  // scene.pov includes and draws both surfaces' frames.
+  const std::string pov = bytes(two / "pov/scene.pov");
+  for (const char* name : {"slide", "pool"}) {
+    EXPECT_NE(pov.find(std::string("#include concat(\"water.") + name + ".\", Frame, \".inc\")"),
+              std::string::npos)
+        << pov;
+    EXPECT_NE(pov.find(std::string("png concat(\"foam.") + name + ".\", Frame, \".png\")"),
+              std::string::npos);
+  }
+}
+
+TEST(ExportSurfaces, BlenderRefusesSeveralSurfaces) {
+  const Patches su;
+  try {
+    export_scene(su.scene(scene_json()), su.dir.path / "b", {"blender"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.json: surfaces: --to blender exports a scene with one "
+                                         "surface"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(su.dir.path / "b"));
+}
+
+}  // namespace
+}  // namespace wc

@@ -138,9 +138,8 @@ TEST(Surfaces, MistakesNameTheField) {
        "scenes/two.json: surfaces[1].source: runs at 30 fps, surfaces[0].source at 10"},
       {[](Json& j) { j["frames"] = "1-6"; },
        "scenes/two.json: frames: 1-6 is past the end of surfaces[1].source (4 frames)"},
-      {[](Json& j) {
+      {[](Json& j) {  // the shorthand has no name
          j["surface"] = j["surfaces"][0];
-         j["surface"].erase("name");
          j.erase("surfaces");
        },
        "scenes/two.json: surface.name: unknown key"},

@@ -49,6 +49,12 @@ float expected_z(int x, int y) {
   return kNoHitZ;
 }
 
+// 0 off the water, 1 on the near square, 2 on the far one.
+int depth_class(int x, int y) {
+  const float z = expected_z(x, y);
+  return z == kNoHitZ ? 0 : z < 4.9f ? 1 : 2;  // near: at most 4.82, far: at least 5
+}
+
 void expect_both_surfaces(const Film& f) {
   int near = 0, far = 0, gap = 0;
   for (int y = 0; y < 24; ++y)
@@ -57,15 +63,16 @@ void expect_both_surfaces(const Film& f) {
       // Pixels next to an edge (their samples may fall either side) are not judged.
       bool border = false;
       for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) border |= expected_z(x + dx, y + dy) != want;
+        for (int dx = -1; dx <= 1; ++dx) border |= depth_class(x + dx, y + dy) != depth_class(x, y);
       if (border) continue;
       if (want == kNoHitZ) {
         EXPECT_EQ(got, kNoHitZ) << x << "," << y;
         ++gap;
       } else {
-        // The sample lies anywhere in the pixel: 0.06 covers the distance's change across it.
-        EXPECT_NEAR(got, want, 0.06f) << x << "," << y;
-        if (want < 4.9f)
+        // The sample lies anywhere in the pixel: the distance changes by up to ~0.08 across half
+        // a pixel each way at the far corners.
+        EXPECT_NEAR(got, want, 0.1f) << x << "," << y;
+        if (depth_class(x, y) == 1)
           ++near;
         else
           ++far;

@@ -6,11 +6,13 @@
 #include <thread>
 #include <utility>
 
+#include "author/authored_frames.h"
 #include "author/foam_layer.h"
 #include "author/loop.h"
 #include "author/objects.h"
 #include "author/ply_writer.h"
 #include "author/resume_key.h"
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
@@ -24,16 +26,17 @@ namespace wc {
 
 namespace fs = std::filesystem;
 
-SurfaceAuthor::SurfaceAuthor(const Scene& scene) : scene_(scene) {
-  const PatchSource& src = *scene.surface.source;
-  base_ = make_base_grid(scene.surface.base, src.width(), src.height(),
-                         scene.file.string() + ": surface.base");
-  sub_ = std::make_unique<SurfaceSubdivider>(base_, scene.surface.subdivision);
+SurfaceAuthor::SurfaceAuthor(const Scene& scene, const SurfaceSettings& surface)
+    : surface_(surface) {
+  const PatchSource& src = *surface.source;
+  base_ = make_base_grid(surface.base, src.width(), src.height(),
+                         scene.file.string() + ": " + surface.field + ".base");
+  sub_ = std::make_unique<SurfaceSubdivider>(base_, surface.subdivision);
   sub_->prepare(mesh_);
 }
 
 const PatchFrame& SurfaceAuthor::load(int t) {
-  frame_ = &scene_.surface.source->frame_view(t, scratch_);
+  frame_ = &surface_.source->frame_view(t, scratch_);
   t_ = t;
   return *frame_;
 }
@@ -72,8 +75,8 @@ void composite_foam(const SurfaceSettings& s, int t, const PatchFrame& frame, Pa
 
 void SurfaceAuthor::build(bool subdivide) {
   if (!frame_) throw Error("internal: SurfaceAuthor::build before load");
-  composite_foam(scene_.surface, t_, *frame_, layer_scratch_, foam_);
-  shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, scene_.surface.shape, shaped_);
+  composite_foam(surface_, t_, *frame_, layer_scratch_, foam_);
+  shape_frame(base_, frame_->height, frame_->u, frame_->v, foam_, surface_.shape, shaped_);
   if (subdivide) sub_->evaluate(shaped_, mesh_);
 }
 
@@ -85,7 +88,7 @@ void SurfaceAuthor::swap_mesh(Mesh& other) {
 }
 
 Field SurfaceAuthor::foam_map() const {
-  const int fw = scene_.surface.foam_width, fh = scene_.surface.foam_height;
+  const int fw = surface_.foam_width, fh = surface_.foam_height;
   if (fw == 0 || (fw == foam_.width() && fh == foam_.height())) return foam_;
   const int W = foam_.width(), H = foam_.height();
   Field out(fw, fh);
@@ -111,17 +114,20 @@ Field SurfaceAuthor::foam_map() const {
 
 namespace {
 
-std::string surface_name(int t) {
-  return expand_frame_pattern("surface.####.ply", t);
+// Surface k's files of frame t (author/surface_files.h).
+std::string surface_name(const Scene& scene, std::size_t k, int t) {
+  return expand_frame_pattern(surface_file_pattern(scene, k, "surface.####.ply"), t);
 }
-std::string foam_name(int t) {
-  return expand_frame_pattern("foam.####.exr", t);
+std::string foam_name(const Scene& scene, std::size_t k, int t) {
+  return expand_frame_pattern(surface_file_pattern(scene, k, "foam.####.exr"), t);
 }
 
-// Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
+// Writes one surface's frame, its PLY and foam EXR, on a second thread while the next frame
+// is computed.
 class FrameWriter {
  public:
-  FrameWriter(const SurfaceSubdivider& sub, fs::path dir) : dir_(std::move(dir)) {
+  FrameWriter(const SurfaceSubdivider& sub, fs::path dir, const Scene& scene, std::size_t k)
+      : dir_(std::move(dir)), scene_(scene), k_(k) {
     sub.prepare(mesh_);
   }
   ~FrameWriter() {
@@ -136,10 +142,10 @@ class FrameWriter {
       try {
         // Each file is renamed into place when complete; the PLY last, so a frame whose PLY
         // exists is complete (a resumed run checks both).
-        AtomicFile foam(dir_ / foam_name(t));
+        AtomicFile foam(dir_ / foam_name(scene_, k_, t));
         write_exr(foam.temp(), {{"foam", &foam_, ChannelType::Float}});
         foam.commit();
-        write_surface_ply(dir_ / surface_name(t), mesh_);
+        write_surface_ply(dir_ / surface_name(scene_, k_, t), mesh_);
       } catch (...) {
         error_ = std::current_exception();
       }
@@ -153,6 +159,8 @@ class FrameWriter {
 
  private:
   fs::path dir_;
+  const Scene& scene_;
+  std::size_t k_;
   Mesh mesh_;
   Field foam_;
   std::thread thread_;
@@ -179,6 +187,33 @@ Json loops_json(const Scene& scene) {
   return loops;
 }
 
+const char* base_kind(BaseKind k) {
+  return k == BaseKind::Rectangle ? "rectangle"
+         : k == BaseKind::Strip   ? "strip"
+         : k == BaseKind::Disc    ? "disc"
+                                  : "ring";
+}
+
+// author.json's description of surface k: its mesh files and its foam files.
+Json surface_json(const Scene& scene, std::size_t k, const SurfaceAuthor& sa) {
+  const SurfaceSettings& s = scene.surface_at(k);
+  return {{"files", surface_file_pattern(scene, k, "surface.####.ply")},
+          {"grid", Json::array({sa.base().width, sa.base().height})},
+          {"base", base_kind(s.base.kind)},
+          {"closed_around", sa.base().wrap_x},
+          {"subdivision", s.subdivision},
+          {"vertices", sa.subdivider().vertex_count()},
+          {"triangles", sa.subdivider().triangle_count()}};
+}
+Json foam_json(const Scene& scene, std::size_t k) {
+  // The grid's foam is the surface source's size (also when a resumed run built no frame).
+  const SurfaceSettings& s = scene.surface_at(k);
+  return {{"files", surface_file_pattern(scene, k, "foam.####.exr")},
+          {"channel", "foam"},
+          {"size", Json::array({s.foam_width ? s.foam_width : s.source->width(),
+                                s.foam_height ? s.foam_height : s.source->height()})}};
+}
+
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
@@ -191,75 +226,62 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                      std::to_string(scene.frames.last));
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();  // "out/"
   check_writable_parent(out);
-  SurfaceAuthor sa(scene);
-  ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
-                      scene.file.string() + ": objects");
+  AuthoredFrames frames_in(scene);
+  const std::size_t n = frames_in.surface_count();
   ObjectTrack track(scene.objects);
   ResumableDir dir(out, "author", author_resume_key(scene, range), resume);
-  FrameWriter writer(sa.subdivider(), dir.dir());
-  // Objects start at the scene's first frame, so frames before the range are still advected.
-  const bool objects = sim.size() > 0;
+  std::vector<std::unique_ptr<FrameWriter>> writers;
+  for (std::size_t k = 0; k < n; ++k)
+    writers.push_back(
+        std::make_unique<FrameWriter>(frames_in.surface(k).subdivider(), dir.dir(), scene, k));
+  // Objects start at the scene's first frame: AuthoredFrames passes through the frames
+  // before the range (counted in the progress).
+  const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("author", range.last - first + 1);
-  for (int t = first; t <= range.last; ++t) {
-    // A frame an interrupted run completed is not written again; its object poses are
-    // (objects.json is recomputed whole: the motion is deterministic).
-    const bool done =
-        t >= range.first && dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
-    if (done && !objects) {
-      progress.update();
-      continue;
-    }
-    const PatchFrame& f = sa.load(t);
-    sim.update_bend(f.u, f.v);
-    if (t >= range.first) {
-      // Floating objects sit on the written (subdivided) mesh, so a resumed frame with
-      // floating objects is subdivided again (but not written).
-      const bool on_mesh = sim.has_floating();
-      sa.build(!done || on_mesh);
-      track.add(t, on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped()));
-      if (!done) writer.submit(t, sa, sa.foam_map());
-    }
-    sim.advance(f.u, f.v);
-    progress.update();
+  std::vector<FrameUse> uses(n);
+  for (int t = range.first; t <= range.last; ++t) {
+    // A surface's frame an interrupted run completed is not written again; the object poses
+    // are (objects.json is recomputed whole: the motion is deterministic).
+    for (std::size_t k = 0; k < n; ++k)
+      uses[k] =
+          dir.resumed() && dir.has(surface_name(scene, k, t)) && dir.has(foam_name(scene, k, t))
+              ? FrameUse::Poses
+              : FrameUse::Surface;
+    frames_in.visit(t, uses);
+    track.add(t, frames_in.poses());
+    for (std::size_t k = 0; k < n; ++k)
+      if (uses[k] == FrameUse::Surface)
+        writers[k]->submit(t, frames_in.surface(k), frames_in.surface(k).foam_map());
+    progress.update(t == range.first ? range.first - first + 1 : 1);
   }
-  writer.wait();
+  for (auto& w : writers) w->wait();
   progress.done();
   AuthorResult r;
   r.frames = range;
-  r.vertices = sa.subdivider().vertex_count();
-  r.triangles = sa.subdivider().triangle_count();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.vertices += frames_in.surface(k).subdivider().vertex_count();
+    r.triangles += frames_in.surface(k).subdivider().triangle_count();
+  }
   write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, range.first, range.last));
   r.seconds = start.seconds();
-  const BaseKind k = scene.surface.base.kind;
-  const char* kind = k == BaseKind::Rectangle ? "rectangle"
-                     : k == BaseKind::Strip   ? "strip"
-                     : k == BaseKind::Disc    ? "disc"
-                                              : "ring";
-  // The grid's foam is the surface source's size (also when a resumed run built no frame).
-  const PatchSource& src = *scene.surface.source;
-  Json info = {
-      {"format", "watercast-authored"},
-      {"version", 1},
-      {"scene", fs::absolute(scene.file).lexically_normal().string()},
-      {"fps", scene.fps},
-      {"frames", Json::array({range.first, range.last})},
-      {"surface",
-       {{"files", "surface.####.ply"},
-        {"grid", Json::array({sa.base().width, sa.base().height})},
-        {"base", kind},
-        {"closed_around", sa.base().wrap_x},
-        {"subdivision", scene.surface.subdivision},
-        {"vertices", r.vertices},
-        {"triangles", r.triangles}}},
-      {"foam",
-       {{"files", "foam.####.exr"},
-        {"channel", "foam"},
-        {"size",
-         Json::array({scene.surface.foam_width ? scene.surface.foam_width : src.width(),
-                      scene.surface.foam_height ? scene.surface.foam_height : src.height()})}}},
-      {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
-      {"seconds", r.seconds}};
+  // "surface" and "foam" describe the first surface (the only one of a one-surface scene);
+  // "surfaces" lists every surface with its name.
+  Json surfaces = Json::array();
+  for (std::size_t k = 0; k < n; ++k)
+    surfaces.push_back({{"name", scene.surface_at(k).name},
+                        {"surface", surface_json(scene, k, frames_in.surface(k))},
+                        {"foam", foam_json(scene, k)}});
+  Json info = {{"format", "watercast-authored"},
+               {"version", 1},
+               {"scene", fs::absolute(scene.file).lexically_normal().string()},
+               {"fps", scene.fps},
+               {"frames", Json::array({range.first, range.last})},
+               {"surface", surface_json(scene, 0, frames_in.surface(0))},
+               {"foam", foam_json(scene, 0)},
+               {"surfaces", surfaces},
+               {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
+               {"seconds", r.seconds}};
   info["loops"] = loops_json(scene);
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();

@@ -5,7 +5,7 @@
 #include <memory>
 #include <system_error>
 
-#include "author/author_run.h"
+#include "author/authored_frames.h"
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -93,67 +93,84 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();
   check_writable_parent(out);
 
-  SurfaceAuthor sa(scene);
-  std::vector<ExporterPtr> exporters;
-  for (const std::string& n : targets) exporters.push_back(make_exporter(n));
-  const bool several = exporters.size() > 1;
+  AuthoredFrames frames_in(scene);
+  const std::size_t n = frames_in.surface_count();
+  if (n > 1 && std::find(targets.begin(), targets.end(), "blender") != targets.end())
+    throw Error(scene.file.string() +
+                ": surfaces: --to blender exports a scene with one surface (several: pov, vdb, "
+                "exr; docs/export.md)");
+  // One exporter per target and surface (exporter.h): ex[k][e] is target e of surface k.
+  std::vector<std::vector<ExporterPtr>> ex(n);
+  for (auto& list : ex)
+    for (const std::string& name : targets) list.push_back(make_exporter(name));
+  const std::size_t m = targets.size();
+  const bool several = m > 1;
+  auto context = [&](std::size_t k, const fs::path& d) {
+    const SurfaceAuthor& sa = frames_in.surface(k);
+    return ExportContext{scene, sa.base(), sa.subdivider(), range, d, k};
+  };
   // Every exporter checks its settings before the folder exists.
-  for (const ExporterPtr& e : exporters)
-    e->check(ExportContext{scene, sa.base(), sa.subdivider(), range, fs::path()});
+  for (std::size_t k = 0; k < n; ++k)
+    for (const ExporterPtr& e : ex[k]) e->check(context(k, fs::path()));
 
-  ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
-                      scene.file.string() + ": objects");
   ResumableDir dir(out, "export", resume_key(scene, range, targets), resume);
-  std::vector<ExportContext> ctx;
-  for (const ExporterPtr& e : exporters) {
-    const fs::path d = several ? dir.dir() / e->name() : dir.dir();
+  std::vector<fs::path> dirs;
+  for (const std::string& name : targets) {
+    const fs::path d = several ? dir.dir() / name : dir.dir();
     std::error_code ec;
     fs::create_directories(d, ec);
     if (ec) throw Error(d.string() + ": cannot create (" + ec.message() + ")");
     if (several) remove_hidden(d);
-    ctx.push_back(ExportContext{scene, sa.base(), sa.subdivider(), range, d});
+    dirs.push_back(d);
   }
-  for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->begin(ctx[k]);
+  std::vector<std::vector<ExportContext>> ctx(n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < m; ++e) {
+      ctx[k].push_back(context(k, dirs[e]));
+      ex[k][e]->begin(ctx[k][e]);
+    }
 
   ExportResult r;
-  const bool objects = sim.size() > 0;
+  // Objects start at the scene's first frame: AuthoredFrames passes through the frames
+  // before the range (counted in the progress).
+  const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
   Progress progress("export", range.last - first + 1);
-  for (int t = first; t <= range.last; ++t) {
-    bool done = t >= range.first && dir.resumed();
-    for (const ExporterPtr& e : exporters)
-      done = done && frame_done(dir, several ? e->name() : "", *e, t);
-    if (done && !objects) {
-      progress.update();
-      continue;
+  std::vector<FrameUse> uses(n);
+  for (int t = range.first; t <= range.last; ++t) {
+    // A surface's frame an interrupted run completed only places the objects (as `author`
+    // and `render` do, on the written mesh when they float).
+    bool all_done = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      bool done = dir.resumed();
+      for (std::size_t e = 0; e < m; ++e)
+        done = done && frame_done(dir, several ? targets[e] : "", *ex[k][e], t);
+      uses[k] = done ? FrameUse::Poses : FrameUse::Surface;
+      all_done = all_done && done;
     }
-    const PatchFrame& f = sa.load(t);
-    sim.update_bend(f.u, f.v);
-    if (t >= range.first) {
-      // As `author` and `render` do: floating objects sit on the written (subdivided) mesh,
-      // so a resumed frame with floating objects is subdivided again (but not written).
-      const bool on_mesh = sim.has_floating();
-      sa.build(!done || on_mesh);
-      const std::vector<ObjectPose> poses =
-          on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped());
-      for (const ExporterPtr& e : exporters) e->note_poses(t, poses);
-      if (!done) {
-        const Field foam_map = sa.foam_map();
-        const FrameData fd{t,         sa.mesh(), sa.shaped(), sa.patch().height,
-                           sa.foam(), foam_map,  poses};
-        for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->write_frame(ctx[k], fd);
-        ++r.frames_written;
-      }
+    frames_in.visit(t, uses);
+    const std::vector<ObjectPose>& poses = frames_in.poses();
+    if (objects || !all_done)
+      for (const ExporterPtr& e : ex[0]) e->note_poses(t, poses);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (uses[k] != FrameUse::Surface) continue;
+      const SurfaceAuthor& sa = frames_in.surface(k);
+      const Field foam_map = sa.foam_map();
+      const FrameData fd{t, sa.mesh(), sa.shaped(), sa.patch().height, sa.foam(), foam_map, poses};
+      for (std::size_t e = 0; e < m; ++e) ex[k][e]->write_frame(ctx[k][e], fd);
     }
-    sim.advance(f.u, f.v);
-    progress.update();
+    if (!all_done) ++r.frames_written;
+    progress.update(t == range.first ? range.first - first + 1 : 1);
   }
   progress.done();
-  for (std::size_t k = 0; k < exporters.size(); ++k) exporters[k]->finish(ctx[k]);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < m; ++e) ex[k][e]->finish(ctx[k][e]);
   r.frames = range;
   r.targets = targets;
-  r.vertices = sa.subdivider().vertex_count();
-  r.triangles = sa.subdivider().triangle_count();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.vertices += frames_in.surface(k).subdivider().vertex_count();
+    r.triangles += frames_in.surface(k).subdivider().triangle_count();
+  }
   r.seconds = start.seconds();
   Json info = {{"format", "watercast-export"},
                {"version", 1},
@@ -164,9 +181,14 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
                {"layout", several ? "one folder per target" : "this folder"},
                {"vertices", r.vertices},
                {"triangles", r.triangles}};
+  if (n > 1) {  // the names in each surface's file names
+    Json names = Json::array();
+    for (std::size_t k = 0; k < n; ++k) names.push_back(scene.surface_at(k).name);
+    info["surfaces"] = names;
+  }
   write_json_file(dir.dir() / "export.json", info);
   if (several)
-    for (const ExportContext& c : ctx) remove_hidden(c.dir);
+    for (const fs::path& d : dirs) remove_hidden(d);
   dir.commit();
   return r;
 }

@@ -1,6 +1,7 @@
 // `--to vdb` (docs/export.md "VDB"): water.####.vdb per frame with the grids `surface`
 // (level set), `vel` (vec3s) and `foam` (vdb_module/vdb_water.h), written by the VDB module
-// (vdb_module.h: OpenVDB is loaded on the first frame only).
+// (vdb_module.h: OpenVDB is loaded on the first frame only); a scene with several surfaces has
+// water.NAME.####.vdb for each (its own grids: a level set per surface, not their union).
 // Scene keys: export.vdb_voxel_size (world units, 0.05), export.vdb_depth (the water column
 // below the surface, 1), export.vdb_max_voxels (the most narrow-band voxels a frame may
 // have, 1e8: a voxel size that would give more is refused before any work).
@@ -12,6 +13,7 @@
 #include <memory>
 
 #include "author/subdivide.h"
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/limits.h"
@@ -79,7 +81,7 @@ class VdbExporter : public Exporter {
     if (!(e.vdb_voxel_size > 0)) throw Error(where + "must be positive");
     double area, perimeter;
     base_area(ctx.base, area, perimeter);
-    const double s = ctx.scene.surface.shape.placement.scale;
+    const double s = ctx.scene.surface_at(ctx.surface).shape.placement.scale;
     const double n =
         estimated_band_voxels(area * s * s, perimeter * s, e.vdb_depth, e.vdb_voxel_size);
     if (n > e.vdb_max_voxels) {
@@ -95,16 +97,17 @@ class VdbExporter : public Exporter {
     if (!need.empty()) throw Error(where + std::to_string(e.vdb_voxel_size) + " " + need);
   }
   void begin(const ExportContext& ctx) override {
-    const double edge = longest_cage_edge(ctx.base) * ctx.scene.surface.shape.placement.scale;
+    const double edge = longest_cage_edge(ctx.base) * ctx.scene.surface_at(ctx.surface).shape.placement.scale;
     const int level =
         level_for_voxel(edge, ctx.scene.export_settings.vdb_voxel_size, ctx.sub.level());
     if (level < ctx.sub.level()) {
       coarse_ = std::make_unique<SurfaceSubdivider>(ctx.base, level);
       coarse_->prepare(coarse_mesh_);
     }
+    pattern_ = surface_file_pattern(ctx.scene, ctx.surface, "water.####.vdb");
   }
   std::vector<std::string> frame_files(int t) const override {
-    return {expand_frame_pattern("water.####.vdb", t)};
+    return {expand_frame_pattern(pattern_, t)};
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     const ExportSettings& e = ctx.scene.export_settings;
@@ -126,6 +129,7 @@ class VdbExporter : public Exporter {
  private:
   std::unique_ptr<SurfaceSubdivider> coarse_;  // null when the scene's level is needed
   Mesh coarse_mesh_;
+  std::string pattern_ = "water.####.vdb";
 };
 
 }  // namespace

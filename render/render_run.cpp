@@ -1,10 +1,10 @@
-// The render frame loop (see render.h): in-process authoring (SurfaceAuthor, as `author`
+// The render frame loop (see render.h): in-process authoring (AuthoredFrames, as `author`
 // does) or a folder `author` wrote, the frame's World update, the tile loop, atomic images.
 #include <cmath>
 #include <cstdio>
 #include <system_error>
 
-#include "author/author_run.h"
+#include "author/authored_frames.h"
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -25,13 +25,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The lowest point of the water at rest (its placed base), where the bed's depth counts from.
-double rest_min_z(const Scene& scene, const BaseGrid& base) {
-  const Placement& pl = scene.surface.shape.placement;
-  const Mat3 R = pl.rotation();
+// The lowest point of the water at rest (the placed bases of every surface), where the bed's
+// depth counts from.
+double rest_min_z(const Scene& scene, const std::vector<BaseGrid>& bases) {
   double z = INFINITY;
-  for (const Vec3d& p : base.point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
-  return std::isfinite(z) ? z : pl.position.z;
+  for (std::size_t k = 0; k < bases.size(); ++k) {
+    const Placement& pl = scene.surface_at(k).shape.placement;
+    const Mat3 R = pl.rotation();
+    for (const Vec3d& p : bases[k].point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
+  }
+  return std::isfinite(z) ? z : scene.surface.shape.placement.position.z;
 }
 
 std::string hash_settings(const Scene& scene, const RenderSettings& rs, const fs::path& from) {
@@ -66,10 +69,9 @@ struct FrameRenderer::Impl {
   RenderSettings rs;
   fs::path from;
   EmbreeDevice device;
-  BaseGrid base;
-  std::unique_ptr<SurfaceAuthor> author;
-  std::unique_ptr<ObjectSimulator> sim;
-  std::unique_ptr<AuthoredInput> input;  // --from DIR
+  std::vector<BaseGrid> bases;             // every surface's, at rest
+  std::unique_ptr<AuthoredFrames> author;  // in-process authoring
+  std::unique_ptr<AuthoredInput> input;    // --from DIR
   std::unique_ptr<World> world;
   std::unique_ptr<LightSet> lights;
   std::unique_ptr<Camera> camera;
@@ -78,7 +80,7 @@ struct FrameRenderer::Impl {
   WaterOptics water;
   int next = 1;
   std::vector<ObjectPose> poses, previous;
-  Field foam;
+  std::vector<Field> foam;  // per surface
   std::string hash;
   double overhead = 0;
 
@@ -86,17 +88,18 @@ struct FrameRenderer::Impl {
       : scene(s), rs(settings), from(from_dir) {
     check_resolution(rs.width, rs.height, s.file.string() + ": render.resolution", false);
     style = make_style(rs.style);
-    const PatchSource& src = *s.surface.source;
-    base = make_base_grid(s.surface.base, src.width(), src.height(),
-                          s.file.string() + ": surface.base");
+    for (std::size_t k = 0; k < s.surface_count(); ++k) {
+      const SurfaceSettings& ss = s.surface_at(k);
+      bases.push_back(make_base_grid(ss.base, ss.source->width(), ss.source->height(),
+                                     s.file.string() + ": " + ss.field + ".base"));
+    }
+    foam.resize(bases.size());
     if (from.empty()) {
-      author = std::make_unique<SurfaceAuthor>(s);
-      sim = std::make_unique<ObjectSimulator>(s.objects, author->base(), s.surface.shape,
-                                              s.file.string() + ": objects");
+      author = std::make_unique<AuthoredFrames>(s);
     } else {
       input = std::make_unique<AuthoredInput>(from, s);
     }
-    world = std::make_unique<World>(device, s, rs, rest_min_z(s, base));
+    world = std::make_unique<World>(device, s, rs, rest_min_z(s, bases));
     lights = std::make_unique<LightSet>(s);
     camera = std::make_unique<Camera>(s.camera, rs.width, rs.height);
     const EnvironmentSettings& e = s.environment;
@@ -110,28 +113,20 @@ struct FrameRenderer::Impl {
     hash = hash_settings(s, rs, from);
   }
 
-  // Authors frames up to t (objects advect through every frame from the scene's first).
+  // Authors frame t, and the objects' poses on frame t - 1 for motion blur (AuthoredFrames
+  // passes through the frames before; objects advect from the scene's first frame).
   void author_to(int t) {
     if (t < next) throw Error("internal: FrameRenderer frames must increase");
-    const bool objects = sim->size() > 0;
-    // As `author` does: floating objects sit on the subdivided mesh (author_run.cpp).
-    const bool on_mesh = objects && sim->has_floating();
-    if (!objects) next = t;
-    for (int k = next; k <= t; ++k) {
-      const PatchFrame& f = author->load(k);
-      if (objects) sim->update_bend(f.u, f.v);
-      const bool pose = objects && k >= t - 1;  // this frame's and the previous frame's poses
-      author->build(k == t || (on_mesh && pose));
-      if (pose) {
-        previous = std::move(poses);
-        poses =
-            on_mesh ? sim->poses(author->shaped(), author->mesh()) : sim->poses(author->shaped());
-      }
-      if (objects) sim->advance(f.u, f.v);
+    if (author->has_objects() && t - 1 >= next) {
+      author->visit(t - 1, FrameUse::Poses);
+      poses = author->poses();
     }
+    previous = std::move(poses);
+    author->visit(t, FrameUse::Surface);
+    poses = author->poses();
     next = t + 1;
     if (previous.size() != poses.size() || t == scene.frames.first) previous = poses;
-    foam = author->foam_map();
+    for (std::size_t k = 0; k < foam.size(); ++k) foam[k] = author->surface(k).foam_map();
   }
 };
 
@@ -159,21 +154,25 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   if (!m.scene.frames.contains(t))
     throw Error("frame " + std::to_string(t) + " is outside the scene's frames");
   const Stopwatch sw;
-  SurfaceFrame sf;
-  sf.closed_around = m.base.wrap_x;
+  std::vector<SurfaceFrame> sf(m.bases.size());  // every surface: its mesh and foam
+  for (std::size_t k = 0; k < sf.size(); ++k) {
+    sf[k].closed_around = m.bases[k].wrap_x;
+    sf[k].foam_map = &m.foam[k];
+  }
   if (m.author) {
     m.author_to(t);
-    sf.mesh = &m.author->mesh();
+    for (std::size_t k = 0; k < sf.size(); ++k) sf[k].mesh = &m.author->surface(k).mesh();
   } else {
     m.input->load(t);
-    sf.mesh = &m.input->mesh();
-    m.foam = m.input->foam();
+    for (std::size_t k = 0; k < sf.size(); ++k) {
+      sf[k].mesh = &m.input->mesh(k);
+      m.foam[k] = m.input->foam(k);
+    }
     m.poses = m.input->poses(t);
     m.previous =
         t > m.scene.frames.first && m.input->has_frame(t - 1) ? m.input->poses(t - 1) : m.poses;
   }
-  sf.foam_map = &m.foam;
-  m.world->update({sf}, m.poses, m.previous);
+  m.world->update(sf, m.poses, m.previous);
   m.overhead = sw.seconds();
   const FrameView view{*m.world,  *m.lights, *m.camera,   m.rs, *m.style,
                        *m.direct, m.water,   m.scene.fps, t};

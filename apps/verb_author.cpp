@@ -14,7 +14,7 @@ namespace wc::app {
 
 namespace {
 struct AuthorArgs {
-  std::string scene, out, frames;
+  std::string scene, out, frames, format = "ply";
   bool resume = false;
 };
 }  // namespace
@@ -28,6 +28,9 @@ void register_author(CLI::App& app) {
   cmd->add_option("-o,--output", a.out, "Output folder (replaced only when complete)")->required();
   cmd->add_option("--frames", a.frames,
                   "Frame range A-B or a single frame A (default: the scene's)");
+  cmd->add_option("--format", a.format,
+                  "Surface files: ply (default) or compact (topology once, per frame only what "
+                  "moves; docs/formats.md)");
   cmd->add_flag("--resume", a.resume,
                 "Continue an interrupted run (killed) of the same command from its complete "
                 "frames; refused if the scene changed");
@@ -35,9 +38,10 @@ void register_author(CLI::App& app) {
     std::optional<FrameRange> range;
     if (!a.frames.empty()) range = parse_frame_range(a.frames, "--frames");
     if (a.out.empty()) throw UsageError("-o: expected an output folder");
+    const SurfaceFormat format = parse_surface_format(a.format, "--format");
     const Scene scene = load_scene(a.scene);
     check_output_spares_inputs(scene, a.out);
-    const AuthorResult r = author_scene(scene, a.out, range, a.resume);
+    const AuthorResult r = author_scene(scene, a.out, range, a.resume, format);
     std::printf("%s: frames %d-%d, %zu vertices, %zu triangles a frame, %.2f s\n", a.out.c_str(),
                 r.frames.first, r.frames.last, r.vertices, r.triangles, r.seconds);
   });

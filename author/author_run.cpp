@@ -2,10 +2,12 @@
 #include "author/author_run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <thread>
 #include <utility>
 
+#include "author/compact_frames.h"
 #include "author/foam_layer.h"
 #include "author/loop.h"
 #include "author/objects.h"
@@ -110,16 +112,17 @@ Field SurfaceAuthor::foam_map() const {
 
 namespace {
 
-std::string surface_name(int t) {
-  return expand_frame_pattern("surface.####.ply", t);
+std::string surface_name(int t, SurfaceFormat f) {
+  return surface_frame_file(f, t);
 }
 std::string foam_name(int t) {
   return expand_frame_pattern("foam.####.exr", t);
 }
 
-// What the output depends on, for --resume: the scene file's bytes, the range, the named
-// patch folders' patch.json and the program.
-Json resume_key(const Scene& scene, const FrameRange& range) {
+// What the output depends on, for --resume and for merging frames into an existing output
+// (core/resume_dir.h adds the range): the scene file's bytes, the named patch folders'
+// patch.json and the program.
+Json resume_key(const Scene& scene, SurfaceFormat format) {
   Json patches = Json::object();
   for (const auto& [name, src] : scene.sources)
     if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
@@ -129,17 +132,16 @@ Json resume_key(const Scene& scene, const FrameRange& range) {
   const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
   return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
           {"scene_content", content},
-          {"frames", Json::array({range.first, range.last})},
           {"patches", patches},
+          {"surface_format", surface_format_name(format)},
           {"program", program_identity()}};
 }
 
 // Writes one frame's PLY and foam EXR on a second thread while the next frame is computed.
 class FrameWriter {
  public:
-  FrameWriter(const SurfaceSubdivider& sub, fs::path dir) : dir_(std::move(dir)) {
-    sub.prepare(mesh_);
-  }
+  FrameWriter(const SurfaceSubdivider& sub, fs::path dir, SurfaceFormat format)
+      : dir_(std::move(dir)), files_(dir_, format, prepared(sub, mesh_)) {}
   ~FrameWriter() {
     if (thread_.joinable()) thread_.join();
   }
@@ -155,7 +157,7 @@ class FrameWriter {
         AtomicFile foam(dir_ / foam_name(t));
         write_exr(foam.temp(), {{"foam", &foam_, ChannelType::Float}});
         foam.commit();
-        write_surface_ply(dir_ / surface_name(t), mesh_);
+        files_.write(t, mesh_);
       } catch (...) {
         error_ = std::current_exception();
       }
@@ -168,8 +170,13 @@ class FrameWriter {
   }
 
  private:
+  static const Mesh& prepared(const SurfaceSubdivider& sub, Mesh& m) {
+    sub.prepare(m);
+    return m;
+  }
   fs::path dir_;
   Mesh mesh_;
+  SurfaceFileWriter files_;  // the PLY or compact form (author/compact_frames.h)
   Field foam_;
   std::thread thread_;
   std::exception_ptr error_;
@@ -195,10 +202,27 @@ Json loops_json(const Scene& scene) {
   return loops;
 }
 
+// The one line saying which frames a run keeps: an interrupted run's (--resume) and an
+// existing output's (merged, core/resume_dir.h).
+void print_kept_frames(const ResumableDir& dir, const FrameRange& range) {
+  if (dir.resumed()) std::printf("%s\n", resume_summary(range, dir.resumed_frames()).c_str());
+  if (!dir.kept_frames().empty())
+    std::printf("%s: kept frames %s of the existing output, writing %s\n", dir.target().c_str(),
+                format_frames(dir.kept_frames()).c_str(),
+                format_frames(frames_missing(range, {})).c_str());
+  std::fflush(stdout);
+}
+
+Json frame_runs_json(const std::vector<int>& frames) {
+  Json runs = Json::array();
+  for (const auto& [a, b] : frame_runs(frames)) runs.push_back(Json::array({a, b}));
+  return runs;
+}
+
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
-                          std::optional<FrameRange> frames, bool resume) {
+                          std::optional<FrameRange> frames, bool resume, SurfaceFormat format) {
   const Stopwatch start;
   FrameRange range = frames.value_or(scene.frames);
   if (range.first < scene.frames.first || range.last > scene.frames.last)
@@ -211,26 +235,36 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape,
                       scene.file.string() + ": objects");
   ObjectTrack track(scene.objects);
-  ResumableDir dir(out, "author", resume_key(scene, range), resume);
-  FrameWriter writer(sa.subdivider(), dir.dir());
-  // Objects start at the scene's first frame, so frames before the range are still advected.
+  ResumableDir dir(
+      out, "author", resume_key(scene, format), resume,
+      FrameFiles{range, [format](int t) {
+                   return std::vector<std::string>{foam_name(t), surface_name(t, format)};
+                 }});
+  print_kept_frames(dir, range);
+  // Every frame the folder will hold (the range and the existing output's frames kept).
+  const std::vector<int> held = dir.output_frames();
+  const FrameRange span{held.front(), held.back()};
+  FrameWriter writer(sa.subdivider(), dir.dir(), format);
+  // Objects start at the scene's first frame, so frames before the range are still advected,
+  // and objects.json covers every frame the folder holds.
   const bool objects = sim.size() > 0;
   const int first = objects ? scene.frames.first : range.first;
-  Progress progress("author", range.last - first + 1);
-  for (int t = first; t <= range.last; ++t) {
+  const int last = objects ? span.last : range.last;
+  Progress progress("author", last - first + 1);
+  for (int t = first; t <= last; ++t) {
     // A frame an interrupted run completed is not written again; its object poses are
     // (objects.json is recomputed whole: the motion is deterministic).
-    const bool done =
-        t >= range.first && dir.resumed() && dir.has(surface_name(t)) && dir.has(foam_name(t));
+    const bool done = !range.contains(t) ||
+                      (dir.resumed() && dir.has(surface_name(t, format)) && dir.has(foam_name(t)));
     if (done && !objects) {
       progress.update();
       continue;
     }
     const PatchFrame& f = sa.load(t);
     sim.update_bend(f.u, f.v);
-    if (t >= range.first) {
-      // Floating objects sit on the written (subdivided) mesh, so a resumed frame with
-      // floating objects is subdivided again (but not written).
+    if (t >= span.first && (range.contains(t) || objects)) {
+      // Floating objects sit on the written (subdivided) mesh, so a resumed or kept frame
+      // with floating objects is subdivided again (but not written).
       const bool on_mesh = sim.has_floating();
       sa.build(!done || on_mesh);
       track.add(t, on_mesh ? sim.poses(sa.shaped(), sa.mesh()) : sim.poses(sa.shaped()));
@@ -245,7 +279,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
   r.frames = range;
   r.vertices = sa.subdivider().vertex_count();
   r.triangles = sa.subdivider().triangle_count();
-  write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, range.first, range.last));
+  write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, span.first, span.last));
   r.seconds = start.seconds();
   const BaseKind k = scene.surface.base.kind;
   const char* kind = k == BaseKind::Rectangle ? "rectangle"
@@ -259,9 +293,11 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
       {"version", 1},
       {"scene", fs::absolute(scene.file).lexically_normal().string()},
       {"fps", scene.fps},
-      {"frames", Json::array({range.first, range.last})},
+      {"frames", Json::array({span.first, span.last})},
+      {"frames_present", frame_runs_json(held)},
       {"surface",
-       {{"files", "surface.####.ply"},
+       {{"files", surface_frame_pattern(format)},
+        {"format", surface_format_name(format)},
         {"grid", Json::array({sa.base().width, sa.base().height})},
         {"base", kind},
         {"closed_around", sa.base().wrap_x},
@@ -276,6 +312,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                       scene.surface.foam_height ? scene.surface.foam_height : src.height()})}}},
       {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
       {"seconds", r.seconds}};
+  if (format == SurfaceFormat::Compact) info["surface"]["topology"] = topology_file();
   info["loops"] = loops_json(scene);
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();

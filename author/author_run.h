@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "author/compact_frames.h"
 #include "author/scene.h"
 #include "author/subdivide.h"
 #include "core/mesh.h"
@@ -62,8 +63,11 @@ struct AuthorResult {
 // Writes the authored output of `frames` (default: the scene's range) into out_dir. With
 // resume, the complete frame files of an interrupted run of the same scene, range and
 // program are kept (docs/reliability.md "Resume"); the output is bit-identical to an
-// uninterrupted run's (but for author.json's seconds).
+// uninterrupted run's (but for author.json's seconds). An existing out_dir of the same
+// scene and program keeps its frames outside `frames` (core/resume_dir.h). `format`: the
+// surface as PLY or in the compact form (author/compact_frames.h).
 AuthorResult author_scene(const Scene& scene, const std::filesystem::path& out_dir,
-                          std::optional<FrameRange> frames = std::nullopt, bool resume = false);
+                          std::optional<FrameRange> frames = std::nullopt, bool resume = false,
+                          SurfaceFormat format = SurfaceFormat::Ply);
 
 }  // namespace wc

@@ -147,6 +147,147 @@ TEST(Loop, BlendedTransitionsOverTheWholeClip) {
   }
 }
 
+// Every step through the seam of the loop over source frames a..b with overlap K: from the
+// last plain frame through the K blended frames and the wrap to frame 1, mean |dh|; `correct`
+// false is a plain crossfade (1 - alpha) A + alpha B of the same frames.
+std::vector<double> seam_steps_of(const PatchSourcePtr& src, int a, int b, int K, bool correct) {
+  LoopChoice c;
+  c.start = a, c.length = b - a + 1, c.overlap = K;
+  auto loop = make_chosen_loop(src, c);
+  const int n = loop->frames(), L = c.length;
+  auto out = [&](int t) {  // output frame t of the loop (1..n), or its crossfade
+    if (correct || t <= n - K) return loop->frame(t).height;
+    const int i = t - (n - K);
+    const double alpha = double(i) / K;
+    Field h = src->frame(a - 1 + L - K + i).height;
+    const Field& B = src->frame(a - 1 + i).height;
+    for (std::size_t k = 0; k < h.size(); ++k)
+      h.data()[k] = float((1 - alpha) * h.data()[k] + alpha * B.data()[k]);
+    return h;
+  };
+  std::vector<double> steps;
+  Field prev = out(n - K);
+  for (int t = n - K + 1; t <= n + 1; ++t) {
+    const Field cur = out(t <= n ? t : 1);
+    steps.push_back(mean_abs_diff(prev, cur));
+    prev = cur;
+  }
+  return steps;
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// One clip's seams: its skipped steps (over 1.5x the median source step), then for each K the
+// longest loop (at least 30 frames played) whose two blended windows (the source steps the
+// seam is made of: B = a..a+K, A = b-K..b) hold no skip, and every step through its seam (not
+// only the wrap) against the median source step, for the damping-corrected loop and a plain
+// crossfade of the same frames. Returns the number of K measured.
+struct SeamFigures {
+  double worst = 0;        // largest step / median source step
+  double worst_local = 0;  // the same over the median of the blended windows' own steps
+  double departure = 0;    // largest |step / median - 1|: a jump or a slow-down
+  double departure_crossfade = 0;
+};
+int seam_figures(const char* name, const PatchSourcePtr& src, const std::vector<int>& Ks,
+                 std::vector<SeamFigures>& out, int* skips_out) {
+  const int T = src->frames();
+  std::vector<double> own;  // own[t - 1]: the step t -> t + 1
+  for (int t = 1; t < T; ++t)
+    own.push_back(mean_abs_diff(src->frame(t).height, src->frame(t + 1).height));
+  const double median = median_of(own);
+  std::vector<bool> skip(own.size());
+  int skips = 0;
+  for (std::size_t k = 0; k < own.size(); ++k) skips += (skip[k] = own[k] > 1.5 * median);
+  std::printf("[ measure  ] %s, %d frames: %d steps over 1.5x the median:", name, T, skips);
+  for (std::size_t k = 0; k < own.size(); ++k)
+    if (skip[k]) std::printf(" %zu->%zu (%.2f)", k + 1, k + 2, own[k] / median);
+  std::printf("\n");
+  *skips_out = skips;
+  const auto clean = [&](int from, int to) {
+    for (int t = from; t < to; ++t)
+      if (skip[std::size_t(t - 1)]) return false;
+    return true;
+  };
+  int measured = 0;
+  for (int K : Ks) {
+    int best_a = 0, best_b = 0;
+    for (int a = 1; a <= T; ++a)
+      for (int b = T; b >= a + 2 * K && b - a + 1 - K >= 30; --b)
+        if (clean(a, a + K) && clean(b - K, b) && b - a > best_b - best_a) best_a = a, best_b = b;
+    if (best_a == 0) {
+      std::printf("[ measure  ] %s, K = %d: no loop with both windows free of skips\n", name, K);
+      continue;
+    }
+    ++measured;
+    std::vector<double> blended;
+    for (int t = best_a; t < best_a + K; ++t) blended.push_back(own[std::size_t(t - 1)]);
+    for (int t = best_b - K; t < best_b; ++t) blended.push_back(own[std::size_t(t - 1)]);
+    const double local = median_of(blended);
+    const std::vector<double> c = seam_steps_of(src, best_a, best_b, K, true),
+                              x = seam_steps_of(src, best_a, best_b, K, false);
+    SeamFigures f;
+    double worst_x = 0, lo_c = 1e30, lo_x = 1e30;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      f.worst = std::max(f.worst, c[k] / median);
+      f.worst_local = std::max(f.worst_local, c[k] / local);
+      worst_x = std::max(worst_x, x[k] / median);
+      lo_c = std::min(lo_c, c[k] / median), lo_x = std::min(lo_x, x[k] / median);
+      f.departure = std::max(f.departure, std::abs(c[k] / median - 1));
+      f.departure_crossfade = std::max(f.departure_crossfade, std::abs(x[k] / median - 1));
+    }
+    std::printf(
+        "[ measure  ] %s loop over frames %d-%d, K = %d: steps through the seam %.2f..%.2fx the "
+        "median source step (worst %.2fx the blended windows' own median); plain crossfade "
+        "%.2f..%.2fx; largest departure |r - 1| %.2f vs the crossfade's %.2f\n",
+        name, best_a, best_b, K, lo_c, f.worst, f.worst_local, lo_x, worst_x, f.departure,
+        f.departure_crossfade);
+    out.push_back(f);
+  }
+  return measured;
+}
+
+TEST(Loop, BlendedTransitionsWithinOneAndAHalfSourceSteps) {
+  // The boiling pot (25 fps) is a real clip whose frames follow one another without skips:
+  // every step through the seam (entry, the K blended frames, the wrap) is within 1.5x its
+  // median source step, measured also against the median of the very steps the seam blends,
+  // for several K; and the seam departs less from an ordinary step than a plain crossfade of
+  // the same frames, whose steps shrink as it damps the waves (the water slows and flattens
+  // through it; Loop.BlendedFramesKeepTheirSpatialSpread).
+  std::vector<SeamFigures> pot;
+  int skips = 0;
+  const int n = seam_figures("boiling pot", test::pot_patch(70, 90, 120, 96, 1, 60),
+                             {4, 6, 8, 10, 12}, pot, &skips);
+  EXPECT_EQ(skips, 0);
+  EXPECT_EQ(n, 5);
+  ASSERT_EQ(pot.size(), 5u);
+  for (std::size_t k = 0; k < pot.size(); ++k) {
+    EXPECT_LE(pot[k].worst, 1.5) << k;
+    EXPECT_LE(pot[k].worst_local, 1.5) << k;
+  }
+  // K = 4..10; at K = 12 (a fifth of the clip) the corrected seam's largest step, 1.41x, departs
+  // more than the crossfade's largest slow-down (0.41 against 0.35; docs/authoring_ops.md).
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
+}
+
+TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
+  // The lake clip (10 fps) skips a frame now and then (steps of 1.5-2.4x its median): a blend
+  // over a skip inherits it, whatever the blend. Loops whose blended windows avoid the skips
+  // (the clip allows K up to 8) are measured; the lake changes slowly, so its blended pairs
+  // are far apart (D(A, B) ~ 4 source steps, the uncut last -> first) and the crossfade term
+  // D/K, scaled up by the damping correction, shows: 1.54-1.84x, not within 1.5x (the seam
+  // search, loop_points_test.cpp, places loops where D is small). Figures in
+  // docs/authoring_ops.md.
+  std::vector<SeamFigures> lake;
+  int skips = 0;
+  const int n = seam_figures("lake", test::lake_patch(70), {4, 5, 6, 8}, lake, &skips);
+  EXPECT_GE(skips, 1);  // why the windows are chosen: the clip does skip
+  EXPECT_GE(n, 3);
+  for (const SeamFigures& f : lake) EXPECT_LE(f.worst, 2.0);
+}
+
 TEST(Loop, RejectsBadOverlaps) {
   auto src = test::synthetic_patch(4, 4, 10, 25, [](int, int, int, int t) { return t; });
   EXPECT_EQ(error_of([&] { make_loop(src, 0); }), "loop overlap 0 must be at least 1 frame");

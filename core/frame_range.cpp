@@ -1,5 +1,6 @@
 #include "core/frame_range.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 
@@ -54,6 +55,53 @@ std::string expand_frame_pattern(const std::string& pattern, int frame) {
   std::string num = std::to_string(frame);
   if (num.size() < width) num.insert(0, width - num.size(), '0');
   return pattern.substr(0, begin) + num + pattern.substr(end + 1);
+}
+
+std::vector<std::pair<int, int>> frame_runs(std::vector<int> frames) {
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  std::vector<std::pair<int, int>> runs;
+  for (int f : frames) {
+    if (!runs.empty() && runs.back().second + 1 == f)
+      runs.back().second = f;
+    else
+      runs.emplace_back(f, f);
+  }
+  return runs;
+}
+
+std::string format_frames(const std::vector<int>& frames) {
+  std::string out;
+  for (const auto& [a, b] : frame_runs(frames)) {
+    if (!out.empty()) out += ", ";
+    out += std::to_string(a);
+    if (b != a) {  // appended, not operator+: GCC 12's -Wrestrict misfires on that
+      out += '-';
+      out += std::to_string(b);
+    }
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::vector<int> frames_missing(const FrameRange& r, const std::vector<int>& kept) {
+  std::vector<int> out;
+  for (int t = r.first; t <= r.last; ++t)
+    if (std::find(kept.begin(), kept.end(), t) == kept.end()) out.push_back(t);
+  return out;
+}
+
+std::string resume_summary(const FrameRange& r, const std::vector<int>& kept,
+                           const std::string& verb) {
+  const std::vector<int> rest = frames_missing(r, kept);
+  std::string out = "resume: kept ";
+  out += kept.empty() ? "no frames" : "frames ";
+  if (!kept.empty()) out += format_frames(kept);
+  out += " (";
+  out += format_frames(rest);
+  out += ' ';
+  out += verb;
+  out += " anew)";
+  return out;
 }
 
 }  // namespace wc

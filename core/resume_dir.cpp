@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
@@ -19,6 +20,7 @@ namespace wc {
 namespace {
 
 constexpr const char* kManifest = ".resume.json";
+constexpr const char* kRecord = ".watercast-frames.json";
 
 bool is_hidden(const fs::path& p) {
   const std::string n = p.filename().string();
@@ -117,14 +119,92 @@ std::string text_hash(const std::string& text) {
   return hex64(fnv1a(kFnvBasis, text.data(), text.size()));
 }
 
+namespace {
+
+// The frames a committed folder's record lists (empty when it has none or it is unreadable).
+struct Record {
+  bool present = false;
+  std::string command;
+  Json key;
+  std::vector<int> frames;
+};
+
+Record read_record(const fs::path& target) {
+  Record r;
+  std::error_code ec;
+  const fs::path p = target / kRecord;
+  if (!fs::is_regular_file(p, ec)) return r;
+  try {
+    const Json j = read_json_file(p);
+    if (!j.is_object() || j.value("format", "") != "watercast-frames" ||
+        j.value("version", 0) != 1 || !j.contains("key") || !j.contains("frames"))
+      return r;
+    for (const Json& run : j.at("frames")) {
+      const int a = run.at(0).get<int>(), b = run.at(1).get<int>();
+      for (int t = a; t <= b && b - a < (1 << 24); ++t) r.frames.push_back(t);
+    }
+    r.command = j.value("command", "");
+    r.key = j.at("key");
+    r.present = true;
+  } catch (const std::exception&) {
+    return Record();  // unreadable: the folder is treated as one without a record
+  }
+  return r;
+}
+
+}  // namespace
+
+bool ResumableDir::frame_complete(const fs::path& dir, int t) const {
+  std::error_code ec;
+  for (const std::string& f : frames_->files(t))
+    if (!fs::is_regular_file(dir / f, ec)) return false;
+  return true;
+}
+
+// Merge, replace or refuse an existing target (see resume_dir.h).
+void ResumableDir::check_target(const Json& key) {
+  std::error_code ec;
+  if (!frames_ || !fs::is_directory(target_, ec)) return;
+  const Record rec = read_record(target_);
+  if (!rec.present) return;
+  const FrameRange& r = frames_->range;
+  if (rec.command == command_ && rec.key == key) {
+    for (int t : rec.frames)
+      if (!r.contains(t) && frame_complete(target_, t)) kept_frames_.push_back(t);
+    return;
+  }
+  std::vector<int> outside;
+  for (int t : rec.frames)
+    if (!r.contains(t)) outside.push_back(t);
+  if (outside.empty()) return;  // every frame it holds is written again: replaced whole
+  const std::string why = rec.command != command_
+                              ? "written by `watercast " + rec.command + "`"
+                              : "of other inputs (" + first_difference(rec.key, key) + ")";
+  throw Error(target_.string() + ": holds frames " + format_frames(rec.frames) + " " + why +
+              "; this run writes " + format_frames(frames_missing(r, {})) +
+              " only: write every frame it holds or remove the folder");
+}
+
+std::vector<int> ResumableDir::output_frames() const {
+  std::vector<int> out = kept_frames_;
+  if (frames_)
+    for (int t = frames_->range.first; t <= frames_->range.last; ++t) out.push_back(t);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 ResumableDir::ResumableDir(fs::path target, const std::string& command, const Json& key,
-                           bool resume)
-    : target_(std::move(target)) {
+                           bool resume, std::optional<FrameFiles> frames)
+    : target_(std::move(target)),
+      command_(command),
+      key_(Json::parse(key.dump())),
+      frames_(std::move(frames)) {
   if (target_.filename().empty()) target_ = target_.parent_path();
   check_writable_parent(target_);
   std::error_code ec;
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw Error(target_.string() + ": exists and is not a folder");
+  check_target(key_);
   dir_ = partial_dir_for(target_);
   if (fs::exists(fs::symlink_status(dir_, ec)) && !fs::is_directory(fs::symlink_status(dir_, ec)))
     fs::remove(dir_, ec);
@@ -140,10 +220,11 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
     throw Error(target_.string() + ": another watercast is writing it (" + dir_.string() + ")");
   }
   try {
-    const Json manifest = {{"format", "watercast-resume"},
-                           {"version", 1},
-                           {"command", command},
-                           {"key", Json::parse(key.dump())}};
+    Json full_key = Json::parse(key.dump());
+    if (frames_ && full_key.is_object())
+      full_key["frames"] = Json::array({frames_->range.first, frames_->range.last});
+    const Json manifest = {
+        {"format", "watercast-resume"}, {"version", 1}, {"command", command}, {"key", full_key}};
     const fs::path mpath = dir_ / kManifest;
     bool usable = false;
     if (resume && fs::is_regular_file(mpath, ec)) {
@@ -165,6 +246,9 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
     if (usable) {
       resumed_ = true;
       clear_dir(dir_, true, true);  // the interrupted run's temporaries
+      if (frames_)
+        for (int t = frames_->range.first; t <= frames_->range.last; ++t)
+          if (frame_complete(dir_, t)) resumed_frames_.push_back(t);
     } else {
       clear_dir(dir_, false, false);
       write_json_file(mpath, manifest);
@@ -196,6 +280,30 @@ bool ResumableDir::has(const std::string& name) const {
 
 void ResumableDir::commit() {
   clear_dir(dir_, true, false);
+  // The target's kept frames join the new folder (hard links: the target stays whole until
+  // the swap; a copy where links are not possible).
+  for (int t : kept_frames_)
+    for (const std::string& f : frames_->files(t)) {
+      const fs::path from = target_ / f, to = dir_ / f;
+      std::error_code ec;
+      if (fs::exists(to, ec)) continue;
+      fs::create_directories(to.parent_path(), ec);
+      fs::create_hard_link(from, to, ec);
+      if (ec) {
+        ec.clear();
+        fs::copy_file(from, to, ec);
+      }
+      if (ec) throw Error(from.string() + ": cannot keep it (" + ec.message() + ")");
+    }
+  if (frames_) {
+    Json runs = Json::array();
+    for (const auto& [a, b] : frame_runs(output_frames())) runs.push_back(Json::array({a, b}));
+    write_json_file(dir_ / kRecord, {{"format", "watercast-frames"},
+                                     {"version", 1},
+                                     {"command", command_},
+                                     {"key", key_},
+                                     {"frames", runs}});
+  }
   rename_dir_into_place(dir_, target_);
   committed_ = true;
   release();

@@ -9,20 +9,41 @@
 // exception) removes the partial folder, so a failed command leaves nothing; only a killed
 // one leaves something to resume. The partial folder is locked (flock) while a run uses it,
 // so two runs cannot write the same output at once.
+//
+// A frame-numbered output (author, export: FrameFiles given) also merges with an existing
+// target, as a render farm writes frames: the committed folder keeps a record,
+// `.watercast-frames.json` (command, key, frames). A later run onto it whose key is the same
+// keeps the target's frames outside its own range (hard links into the partial folder at
+// commit, so the target stays whole until the swap) and replaces those inside it. A target
+// whose record has another key (other scene, settings or program) is replaced as a whole when
+// this run writes every frame it holds, and refused otherwise (one line: remove it or write
+// all its frames). A target without a record (older outputs) is replaced as a whole.
 #pragma once
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "core/frame_range.h"
 #include "core/json_io.h"
 
 namespace wc {
 
 namespace fs = std::filesystem;
 
+// The frames a run writes and the files of one frame (relative to the folder).
+struct FrameFiles {
+  FrameRange range;
+  std::function<std::vector<std::string>(int)> files;
+};
+
 class ResumableDir {
  public:
-  // command names the verb ("recon", "author"); key: everything the output depends on.
-  ResumableDir(fs::path target, const std::string& command, const Json& key, bool resume);
+  // command names the verb ("recon", "author"); key: everything the output depends on (with
+  // `frames`: everything but the frame range, which is added for the resume check).
+  ResumableDir(fs::path target, const std::string& command, const Json& key, bool resume,
+               std::optional<FrameFiles> frames = std::nullopt);
   ~ResumableDir();
   ResumableDir(const ResumableDir&) = delete;
   ResumableDir& operator=(const ResumableDir&) = delete;
@@ -34,6 +55,12 @@ class ResumableDir {
   bool resumed() const { return resumed_; }
   // A complete file of the output (renamed into place, by this run or an interrupted one).
   bool has(const std::string& name) const;
+  // With FrameFiles: the frames of the range an interrupted run completed (resumed() only),
+  // the existing target's frames this run keeps (outside the range), and every frame the
+  // committed folder will hold (sorted).
+  const std::vector<int>& resumed_frames() const { return resumed_frames_; }
+  const std::vector<int>& kept_frames() const { return kept_frames_; }
+  std::vector<int> output_frames() const;
   // Private state kept for a resume (removed at commit): `.resume.<what>` in dir().
   fs::path state_path(const std::string& what) const { return dir_ / (".resume." + what); }
   // Removes the hidden files (state, temporaries) and renames the folder into place.
@@ -41,7 +68,13 @@ class ResumableDir {
 
  private:
   void release();
+  void check_target(const Json& key);
+  bool frame_complete(const fs::path& dir, int t) const;
   fs::path target_, dir_;
+  std::string command_;
+  Json key_;
+  std::optional<FrameFiles> frames_;
+  std::vector<int> resumed_frames_, kept_frames_;
   int lock_fd_ = -1;
   bool resumed_ = false, committed_ = false;
 };

@@ -126,6 +126,86 @@ TEST(ResumableDir, ReplacesAnExistingTargetOnlyAtCommit) {
   EXPECT_TRUE(fs::exists(target / "new"));
 }
 
+// A frame-numbered output: frame t is f.####, written as "t".
+FrameFiles frame_files(int first, int last) {
+  return FrameFiles{{first, last},
+                    [](int t) { return std::vector<std::string>{"f." + std::to_string(t)}; }};
+}
+void write_frames(const fs::path& target, const Json& key, int first, int last,
+                  const std::string& text, bool resume = false) {
+  ResumableDir dir(target, "author", key, resume, frame_files(first, last));
+  for (int t = first; t <= last; ++t) touch(dir.dir() / ("f." + std::to_string(t)), text);
+  dir.commit();
+}
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+const Json kSettings = {{"scene", "a.json"}};
+
+TEST(ResumableDir, SameSettingsMergeFramesIntoAnExistingOutput) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out";
+  write_frames(target, kSettings, 1, 12, "old");
+  write_frames(target, kSettings, 15, 15, "old");
+  {
+    ResumableDir dir(target, "author", kSettings, false, frame_files(10, 13));
+    EXPECT_EQ(format_frames(dir.kept_frames()), "1-9, 15");
+    EXPECT_EQ(format_frames(dir.output_frames()), "1-13, 15");
+    for (int t = 10; t <= 13; ++t) touch(dir.dir() / ("f." + std::to_string(t)), "new");
+    EXPECT_EQ(read(target / "f.3"), "old");  // the target is whole until the commit
+    dir.commit();
+  }
+  for (int t : {1, 9, 15}) EXPECT_EQ(read(target / ("f." + std::to_string(t))), "old") << t;
+  for (int t : {10, 12, 13}) EXPECT_EQ(read(target / ("f." + std::to_string(t))), "new") << t;
+  EXPECT_FALSE(fs::exists(target / "f.14"));
+  // The record lists every frame, so a third run keeps them all.
+  ResumableDir again(target, "author", kSettings, false, frame_files(14, 14));
+  EXPECT_EQ(format_frames(again.kept_frames()), "1-13, 15");
+}
+
+TEST(ResumableDir, OtherSettingsAreRefusedUnlessEveryFrameIsWrittenAgain) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out";
+  write_frames(target, kSettings, 1, 6, "old");
+  const Json other = {{"scene", "b.json"}};
+  try {
+    ResumableDir dir(target, "author", other, false, frame_files(2, 3));
+    FAIL() << "merged frames of other settings";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), target.string() +
+                                         ": holds frames 1-6 of other inputs (scene); this run "
+                                         "writes 2-3 only: write every frame it holds or remove "
+                                         "the folder");
+  }
+  EXPECT_FALSE(fs::exists(partial_dir_for(target)));  // refused before anything is made
+  EXPECT_EQ(read(target / "f.1"), "old");
+  // Writing every frame it holds replaces it as a whole.
+  write_frames(target, other, 1, 8, "new");
+  for (int t = 1; t <= 8; ++t) EXPECT_EQ(read(target / ("f." + std::to_string(t))), "new");
+}
+
+TEST(ResumableDir, ResumeListsTheFramesAnInterruptedRunCompleted) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out", saved = d.path / "saved";
+  {
+    ResumableDir dir(target, "author", kSettings, false, frame_files(1, 6));
+    for (int t : {1, 2, 5}) touch(dir.dir() / ("f." + std::to_string(t)));
+    touch(dir.dir() / ".f.3.tmp-1");
+    fs::copy(dir.dir(), saved, fs::copy_options::recursive);
+  }
+  fs::rename(saved, partial_dir_for(target));
+  {
+    // Another range is another run: refused, as any changed input.
+    EXPECT_THROW(ResumableDir(target, "author", kSettings, true, frame_files(1, 7)), Error);
+  }
+  ResumableDir dir(target, "author", kSettings, true, frame_files(1, 6));
+  ASSERT_TRUE(dir.resumed());
+  EXPECT_EQ(dir.resumed_frames(), (std::vector<int>{1, 2, 5}));
+  EXPECT_EQ(resume_summary({1, 6}, dir.resumed_frames()),
+            "resume: kept frames 1-2, 5 (3-4, 6 written anew)");
+}
+
 TEST(ResumeHash, IsStable) {
   EXPECT_EQ(text_hash(""), "cbf29ce484222325");
   EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");

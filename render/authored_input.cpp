@@ -10,7 +10,8 @@ namespace wc {
 
 namespace fs = std::filesystem;
 
-AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(dir)) {
+AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene)
+    : dir_(std::move(dir)), surface_(dir_) {
   const Json info = read_json_file(dir_ / "author.json");
   const JsonView v(info, (dir_ / "author.json").string());
   if (v.at("format").string() != "watercast-authored")
@@ -31,7 +32,7 @@ void AuthoredInput::load(int t) {
   if (!has_frame(t))
     throw Error(dir_.string() + ": has frames " + std::to_string(first_) + "-" +
                 std::to_string(last_) + ", not " + std::to_string(t));
-  mesh_ = read_surface_ply(dir_ / expand_frame_pattern("surface.####.ply", t));
+  surface_.read(t, mesh_);
   const fs::path fp = dir_ / expand_frame_pattern("foam.####.exr", t);
   ExrImage img = read_exr(fp);
   auto it = img.channels.find("foam");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "author/compact_frames.h"
 #include "author/objects.h"
 #include "author/scene.h"
 #include "core/field.h"
@@ -25,6 +26,7 @@ class AuthoredInput {
 
  private:
   std::filesystem::path dir_;
+  AuthoredSurfaceReader surface_;  // PLY or compact (author/compact_frames.h)
   int first_ = 1, last_ = 0;
   Json objects_;
   std::size_t object_count_ = 0;

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+#include <vector>
 
 #include "author/author_run.h"
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/frame_range.h"
 #include "core/patch_source.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
@@ -202,10 +204,12 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
   const RenderSettings& rs = fr.settings();
   RenderRunResult r;
   r.frames = range;
+  std::vector<int> kept;  // for the --resume line (core/frame_range.h)
   for (int t = range.first; t <= range.last; ++t) {
     const fs::path target = expand_frame_pattern(job.pattern, t);
     if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
       ++r.skipped;
+      kept.push_back(t);
       if (!Progress::quiet()) std::printf("frame %d: complete (%s), skipped\n", t, target.c_str());
       continue;
     }
@@ -228,6 +232,8 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
                   target.c_str());
     std::fflush(stdout);
   }
+  if (job.resume && !Progress::quiet())
+    std::printf("%s\n", resume_summary(range, kept, "rendered").c_str());
   r.seconds = total.seconds();
   return r;
 }

@@ -59,6 +59,8 @@ done_before=$(ls "$T/k" | grep -c '^f\.')
 skipped=$(grep -c "^frame .*skipped" "$T/out")
 [ "$skipped" -ge 1 ] && [ "$skipped" -le 3 ] && ok "--resume skipped $skipped complete frame(s) ($done_before there after the kill)" ||
   bad "--resume skipped $skipped frames: $(cat "$T/out")"
+grep -qx "resume: kept frames .* (.* rendered anew)" "$T/out" && ok "--resume: $(grep '^resume:' "$T/out")" ||
+  bad "no resume line: $(cat "$T/out")"
 for t in 0001 0002 0003 0004; do
   cmp -s "$T/u/f.$t.exr" "$T/k/f.$t.exr" && ok "frame $t after kill + resume = uninterrupted" ||
     bad "frame $t differs after kill + resume"

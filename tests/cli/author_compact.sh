@@ -11,8 +11,8 @@ need_tool idiff "openimageio-tools: images are compared with it"
 render_scene "$T/s" || finish
 S="$T/s/scene.json"
 
-"$WATERCAST" --quiet author "$S" -o "$T/ply" 2>"$T/err" || { bad "author (PLY): $(cat "$T/err")"; finish; }
-"$WATERCAST" --quiet author "$S" -o "$T/cmp" --format compact 2>"$T/err" ||
+"$WATERCAST" --quiet author "$S" -o "$T/ply" >/dev/null 2>"$T/err" || { bad "author (PLY): $(cat "$T/err")"; finish; }
+"$WATERCAST" --quiet author "$S" -o "$T/cmp" --format compact >/dev/null 2>"$T/err" ||
   { bad "author --format compact: $(cat "$T/err")"; finish; }
 ls "$T/cmp" | grep -q '\.ply$' && bad "the compact folder holds PLY files" || ok "no PLY in the compact folder"
 [ "$(ls "$T/cmp" | grep -c '^surface\.[0-9]*\.bin$')" = 4 ] && [ -f "$T/cmp/surface.topology.bin" ] &&

@@ -60,13 +60,16 @@ PY
 [ ! -e "$T/gap/surface.0004.ply" ] && [ -e "$T/gap/surface.0006.ply" ] && [ -e "$T/gap/foam.0003.exr" ] &&
   ok "gap: frames 4-5 absent, 1-3 and 6-7 there" || bad "gap files: $(ls "$T/gap" | tr '\n' ' ')"
 
-# Another scene: refused unless every frame is written again.
-sed 's/"height_scale": 0.1/"height_scale": 0.2/' "$T/scene.json" >"$T/other.json"
+cmp -s "$T/ref/.watercast-frames.json" "$T/farm/.watercast-frames.json" &&
+  ok "the folders' records are the same (frames 1-15)" || bad "records differ"
+
+# The scene edited in place: refused unless every frame is written again.
+sed -i 's/"height_scale": 0.1/"height_scale": 0.2/' "$T/scene.json"
 before=$(cd "$T/farm" && md5sum * | md5sum)
 expect_error 1 "holds frames 1-15 of other inputs (scene_content); this run writes 2-3 only" -- \
-  "$WATERCAST" --quiet author "$T/other.json" -o "$T/farm" --frames 2-3
+  "$WATERCAST" --quiet author "$T/scene.json" -o "$T/farm" --frames 2-3
 [ "$(cd "$T/farm" && md5sum * | md5sum)" = "$before" ] && ok "the refused run changed nothing" || bad "the output changed"
-"$WATERCAST" --quiet author "$T/other.json" -o "$T/farm" --frames 1-15 >"$T/out" 2>"$T/err" &&
+"$WATERCAST" --quiet author "$T/scene.json" -o "$T/farm" --frames 1-15 >"$T/out" 2>"$T/err" &&
   ! cmp -s "$T/farm/surface.0002.ply" "$T/ref/surface.0002.ply" &&
   ok "writing every frame replaces it as a whole" || bad "full run of the other scene: $(cat "$T/err")"
 

@@ -6,7 +6,8 @@
 // time; run it under /usr/bin/time -v for the peak memory. FORMAT compact writes the compact
 // surface form (author/compact_frames.h) instead of PLY. Then frame 1's surface is written
 // again in both forms, 3 times each: the file sizes and the median write time a frame.
-// Usage: extend_bench [SIDE=1024] [FRAMES=10] [SUBDIVISION=0] [FORMAT=ply]
+// Usage: extend_bench [SIDE=1024] [FRAMES=10] [SUBDIVISION=0] [FORMAT=ply] [COMPARE=1]
+// (COMPARE=0 skips the comparison, so that /usr/bin/time -v measures the authoring alone).
 // The patch: the footage's Gaussian-smoothed luminance minus its temporal mean as height (as
 // author/test_water.h makes real patches without recon), 40 frames at 10 fps.
 #include <unistd.h>
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
   const int frames = argc > 2 ? std::atoi(argv[2]) : 10;
   const int level = argc > 3 ? std::atoi(argv[3]) : 0;
   const std::string form = argc > 4 ? argv[4] : "ply";
+  const bool compare = argc > 5 ? std::atoi(argv[5]) != 0 : true;
   const fs::path dir = fs::temp_directory_path() / ("extend_bench_" + std::to_string(::getpid()));
   try {
     fs::create_directories(dir);
@@ -140,9 +142,11 @@ int main(int argc, char** argv) {
         "extend_bench: %dx%d extended lake, subdivision %d, frames 1-%d, %s: %.2f s end to end "
         "(%.3f s a frame), %zu vertices, %zu triangles a frame\n",
         side, side, level, frames, form.c_str(), s, s / frames, r.vertices, r.triangles);
-    wc::Mesh m;
-    wc::AuthoredSurfaceReader(dir / "out").read(1, m);
-    compare_forms(dir, m);
+    if (compare) {
+      wc::Mesh m;
+      wc::AuthoredSurfaceReader(dir / "out").read(1, m);
+      compare_forms(dir, m);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "extend_bench: %s\n", e.what());
     fs::remove_all(dir);

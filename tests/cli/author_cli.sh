@@ -57,11 +57,16 @@ grep -q '"frames": \[' "$T/out/objects.json" && grep -q '"rotation"' "$T/out/obj
   ok "objects.json has frames and rotations" || bad "objects.json content"
 no_leftovers "$T"
 
-# --frames: only those frames; the folder is replaced as a whole.
+# --frames onto the same scene's output: those frames replaced, the others kept
+# (tests/cli/author_partial_frames.sh); in a new folder: only those frames.
+n_before=$(ls "$T/out" | grep -c '^surface\.')
 "$WATERCAST" author "$T/scene.json" -o "$T/out" --frames 2-3 --quiet >/dev/null && ok "--frames 2-3" || bad "--frames 2-3"
 n=$(ls "$T/out" | grep -c '^surface\.')
-[ "$n" = 2 ] && [ -f "$T/out/surface.0002.ply" ] && [ ! -f "$T/out/surface.0001.ply" ] &&
-  ok "2 frames after replacing" || bad "$n surface files after --frames 2-3"
+[ "$n" = "$n_before" ] && [ -f "$T/out/surface.0002.ply" ] && [ -f "$T/out/surface.0001.ply" ] &&
+  ok "$n frames kept after rewriting 2-3" || bad "$n surface files after --frames 2-3 (before: $n_before)"
+"$WATERCAST" author "$T/scene.json" -o "$T/part" --frames 2-3 --quiet >/dev/null &&
+  [ "$(ls "$T/part" | grep -c '^surface\.')" = 2 ] && [ ! -f "$T/part/surface.0001.ply" ] &&
+  ok "--frames 2-3 into a new folder: 2 frames" || bad "--frames 2-3 into a new folder"
 "$WATERCAST" author "$T/scene.json" -o "$T/single" --frames 4 --quiet >/dev/null && [ -f "$T/single/surface.0004.ply" ] &&
   ok "--frames 4" || bad "--frames 4"
 

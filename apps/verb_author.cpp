@@ -25,7 +25,10 @@ void register_author(CLI::App& app) {
       "Author a scene: per-frame surface meshes (PLY), foam maps (EXR), object transforms");
   static AuthorArgs a;
   cmd->add_option("SCENE", a.scene, "Scene file (JSON, docs/scenes.md)")->required();
-  cmd->add_option("-o,--output", a.out, "Output folder (replaced only when complete)")->required();
+  cmd->add_option("-o,--output", a.out,
+                  "Output folder (replaced only when complete; an earlier output of the same "
+                  "scene keeps its frames outside --frames)")
+      ->required();
   cmd->add_option("--frames", a.frames,
                   "Frame range A-B or a single frame A (default: the scene's)");
   cmd->add_option("--format", a.format,

@@ -47,5 +47,25 @@ TEST(FramePattern, ExpandsHashRuns) {
   EXPECT_FALSE(has_frame_pattern("x.exr"));
 }
 
+TEST(FrameRange, FormatsFrameSetsAsRuns) {
+  EXPECT_EQ(format_frames({}), "none");
+  EXPECT_EQ(format_frames({7}), "7");
+  EXPECT_EQ(format_frames({15, 3, 1, 2, 12, 4, 2}), "1-4, 12, 15");
+  const auto runs = frame_runs({5, 6, 9});
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0], std::make_pair(5, 6));
+  EXPECT_EQ(runs[1], std::make_pair(9, 9));
+  EXPECT_EQ(frames_missing({1, 5}, {1, 2, 5}), (std::vector<int>{3, 4}));
+}
+
+TEST(FrameRange, ResumeSummarySaysWhichFramesWereKept) {
+  std::vector<int> kept;
+  for (int t = 1; t <= 12; ++t) kept.push_back(t);
+  kept.push_back(15);
+  EXPECT_EQ(resume_summary({1, 15}, kept), "resume: kept frames 1-12, 15 (13-14 written anew)");
+  EXPECT_EQ(resume_summary({3, 4}, {}, "rendered"), "resume: kept no frames (3-4 rendered anew)");
+  EXPECT_EQ(resume_summary({3, 4}, {3, 4}), "resume: kept frames 3-4 (none written anew)");
+}
+
 }  // namespace
 }  // namespace wc

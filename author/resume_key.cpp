@@ -8,7 +8,7 @@ namespace wc {
 
 namespace fs = std::filesystem;
 
-Json author_resume_key(const Scene& scene, const FrameRange& range) {
+Json author_resume_key(const Scene& scene, SurfaceFormat format) {
   Json inputs = Json::array();
   for (const fs::path& in : scene.inputs)
     if (in != scene.file) inputs.push_back(input_identity(in));
@@ -17,8 +17,8 @@ Json author_resume_key(const Scene& scene, const FrameRange& range) {
   const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
   return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
           {"scene_content", content},
-          {"frames", Json::array({range.first, range.last})},
           {"inputs", inputs},
+          {"surface_format", surface_format_name(format)},
           {"program", program_identity()}};
 }
 

@@ -32,7 +32,7 @@ struct KeyScene {
   }
   Json key() const {
     const Scene s = parse_scene(Json::parse(kScene), dir.path / "s.json", dir.path);
-    return author_resume_key(s, FrameRange{1, 4});
+    return author_resume_key(s, SurfaceFormat::Ply);
   }
   void touch(const std::string& file) const {
     const fs::path f = dir.path / "p" / file;

@@ -97,7 +97,8 @@ class VdbExporter : public Exporter {
     if (!need.empty()) throw Error(where + std::to_string(e.vdb_voxel_size) + " " + need);
   }
   void begin(const ExportContext& ctx) override {
-    const double edge = longest_cage_edge(ctx.base) * ctx.scene.surface_at(ctx.surface).shape.placement.scale;
+    const double edge =
+        longest_cage_edge(ctx.base) * ctx.scene.surface_at(ctx.surface).shape.placement.scale;
     const int level =
         level_for_voxel(edge, ctx.scene.export_settings.vdb_voxel_size, ctx.sub.level());
     if (level < ctx.sub.level()) {
@@ -119,8 +120,7 @@ class VdbExporter : public Exporter {
     const vdb::Module& vdb = vdb::module();
     const WaterBody body = make_water_body(*m, Vec3f(f.shaped.up), float(e.vdb_depth));
     AtomicFile out(ctx.dir / frame_files(f.t)[0]);
-    const std::string failed =
-        vdb.write_water_vdb(out.temp().string(), body, *m, e.vdb_voxel_size);
+    const std::string failed = vdb.write_water_vdb(out.temp().string(), body, *m, e.vdb_voxel_size);
     if (!failed.empty()) throw Error(out.target().string() + ": cannot write (" + failed + ")");
     out.commit();
   }

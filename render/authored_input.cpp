@@ -36,6 +36,10 @@ AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(
     if (!has_frame_pattern(ply) || !has_frame_pattern(exr) ||
         fs::path(ply).filename() != fs::path(ply) || fs::path(exr).filename() != fs::path(exr))
       where.fail("expected file patterns with #### inside the folder");
+  // The PLY or compact form of each surface (author/compact_frames.h), by its stem: the
+  // pattern before ".####".
+  for (const auto& f : files_)
+    readers_.emplace_back(dir_, f.first.substr(0, f.first.find(".####")));
   mesh_.resize(files_.size());
   foam_.resize(files_.size());
   objects_ = read_json_file(dir_ / "objects.json");
@@ -51,7 +55,7 @@ void AuthoredInput::load(int t) {
     throw Error(dir_.string() + ": has frames " + std::to_string(first_) + "-" +
                 std::to_string(last_) + ", not " + std::to_string(t));
   for (std::size_t k = 0; k < files_.size(); ++k) {
-    mesh_[k] = read_surface_ply(dir_ / expand_frame_pattern(files_[k].first, t));
+    readers_[k].read(t, mesh_[k]);
     const fs::path fp = dir_ / expand_frame_pattern(files_[k].second, t);
     ExrImage img = read_exr(fp);
     auto it = img.channels.find("foam");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "author/compact_frames.h"
 #include "author/objects.h"
 #include "author/scene.h"
 #include "core/field.h"
@@ -32,7 +33,8 @@ class AuthoredInput {
   int first_ = 1, last_ = 0;
   Json objects_;
   std::size_t object_count_ = 0;
-  std::vector<std::pair<std::string, std::string>> files_;  // per surface: PLY, EXR patterns
+  std::vector<std::pair<std::string, std::string>> files_;  // per surface: mesh, EXR patterns
+  std::vector<AuthoredSurfaceReader> readers_;              // per surface: PLY or compact
   std::vector<Mesh> mesh_;
   std::vector<Field> foam_;
 };

@@ -28,6 +28,7 @@ struct ImageSpec {
   PixelType type = PixelType::Float;       // read: the file's sample type; write: the file's
   std::vector<std::string> channel_names;  // write: empty for the format's defaults
   int alpha_channel = -1, z_channel = -1;  // write: -1 for OpenImageIO's default
+  bool unassociated_alpha = false;         // write: colour not multiplied by alpha (PNG/TIFF)
   // String metadata, in the order written (read: those asked for, "" where absent).
   std::vector<std::pair<std::string, std::string>> attributes;
   std::string attribute(const std::string& name) const {

@@ -218,7 +218,7 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
   spec.attributes.emplace_back("oiio:ColorSpace", "sRGB");
   if (with_alpha) {
     spec.alpha_channel = 3;
-    spec.attributes.emplace_back("oiio:UnassociatedAlpha", "1");  // written as it is
+    spec.unassociated_alpha = true;  // written as it is, not un-premultiplied
   }
   add_metadata(film, spec);
   write_image(file, spec, media::PixelType::UInt8, px.data());

@@ -125,6 +125,8 @@ WriteResult write_image(const std::string& path, const ImageSpec& s, PixelType d
   if (s.alpha_channel >= 0) spec.alpha_channel = s.alpha_channel;  // else the spec's default
   if (s.z_channel >= 0) spec.z_channel = s.z_channel;
   for (const auto& [k, v] : s.attributes) spec.attribute(k, v);
+  // Straight (unassociated) alpha is written as it is, not un-premultiplied (an int attribute).
+  if (s.unassociated_alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!out->open(path, spec) || !out->write_image(type_desc(data_type), data) || !out->close()) {
     std::string e = out->geterror();
     drop_errors();

@@ -130,7 +130,7 @@ TEST(Surfaces, MistakesNameTheField) {
          j["objects"][0].erase("start_world");
          j["objects"][0]["start"] = {20, 5};  // inside a's 30×24, outside b's 16×12
        },
-       "scenes/two.json: objects[0].start: outside the surface's 16×12 grid"},
+       "scenes/two.json: objects[0].start: outside the surface's 16x12 grid"},
       {[](Json& j) {
          j["sources"]["f"] = "p/fast";
          j["surfaces"][1]["source"] = "f";

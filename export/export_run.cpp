@@ -41,22 +41,19 @@ std::vector<std::string> parse_export_targets(const std::vector<std::string>& va
 
 namespace {
 
-// What the output depends on, for --resume (as author's, plus the targets).
+// What the output depends on, for --resume (as author's, author/resume_key.h, plus the range
+// and the targets): every input the scene reads (each patch folder a source opens, named or
+// inline, by input_identity: every file in it; object models; the HDRI).
 Json resume_key(const Scene& scene, const FrameRange& range, const std::vector<std::string>& t) {
-  Json patches = Json::object();
-  for (const auto& [name, src] : scene.sources)
-    if (const auto* disk = dynamic_cast<const DiskPatchSource*>(src.get()))
-      patches[name] = text_hash(patch_info_to_json(disk->info()).dump());
   std::error_code ec;
   const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
   Json inputs = Json::array();
   for (const fs::path& in : scene.inputs)
-    if (fs::is_regular_file(in, ec) && in != scene.file) inputs.push_back(file_identity(in));
+    if (in != scene.file) inputs.push_back(input_identity(in));
   return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
           {"scene_content", content},
           {"frames", Json::array({range.first, range.last})},
           {"targets", t},
-          {"patches", patches},
           {"inputs", inputs},
           {"program", program_identity()}};
 }

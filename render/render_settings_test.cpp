@@ -53,7 +53,7 @@ TEST(RenderSettings, ErrorsNameFileAndField) {
   EXPECT_EQ(error_of(Json::parse(R"({"style": "oil"})")),
             "s.json: render.style: unknown style 'oil' (" + style_names() + ")");
   for (const char* s : {"photoreal", "clay", "toon", "normals", "height", "velocity", "wireframe"})
-    EXPECT_TRUE(style_known(s)) << s;  // every style docs/interfaces.md promises
+    EXPECT_TRUE(style_known(s)) << s;  // every style ../shared/docs/interfaces.md promises
   EXPECT_NE(error_of(Json::parse(R"({"caustics": "manifold"})"))
                 .find("render.caustics: 'manifold' is not implemented yet"),
             std::string::npos);

@@ -35,9 +35,9 @@ const std::vector<StyleEntry>& style_table() {
   return table;
 }
 
-// Styles docs/interfaces.md promises whose files are still to be written.
+// Styles ../shared/docs/interfaces.md promises whose files are still to be written.
 bool style_planned(const std::string& name) {
-  // Empty now: every style docs/interfaces.md names is in the table.
+  // Empty now: every style ../shared/docs/interfaces.md names is in the table.
   static const std::vector<std::string> planned;
   return !style_known(name) && std::find(planned.begin(), planned.end(), name) != planned.end();
 }

@@ -1,4 +1,4 @@
-# watercast author (docs/interfaces.md "Authored output", docs/scenes.md): the per-frame files,
+# watercast author (../shared/docs/interfaces.md "Authored output", docs/scenes.md): the per-frame files,
 # PLY header and counts, --frames, atomic replacement, usage errors, and a Blender import.
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"

@@ -1,4 +1,4 @@
-# The command line's conventions (docs/interfaces.md): --help, exit codes, one-line errors.
+# The command line's conventions (../shared/docs/interfaces.md): --help, exit codes, one-line errors.
 . "$(dirname "$0")/lib.bash"
 
 "$WATERCAST" --help >"$T/help" 2>&1 || bad "--help exit $?"

@@ -139,7 +139,10 @@ while kill -0 "$fpid" 2>/dev/null && ((SECONDS - t0 < 300)); do
   if [ -n "$job" ] && [ -n "$rpid" ]; then
     kill -STOP $rpid 2>/dev/null
     partial+=$(partial_frames "$T/out2")
-    if [ -e "$T/out2/f.0001.png" ] && [ ! -e "$T/out2/f.0002.png" ]; then
+    # Not while frame 2's hidden temporary exists: stopped while writing it, the process
+    # could finish the rename between Slurm's SIGCONT and SIGTERM.
+    if [ -e "$T/out2/f.0001.png" ] && [ ! -e "$T/out2/f.0002.png" ] &&
+      ! ls -A "$T/out2" | grep -q '^\.f\.0002'; then
       scancel "${job}_1" && cancelled=1
       break
     fi

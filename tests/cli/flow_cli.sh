@@ -1,4 +1,4 @@
-# watercast flow (docs/interfaces.md): optical flow between two images as a Middlebury .flo;
+# watercast flow (../shared/docs/interfaces.md): optical flow between two images as a Middlebury .flo;
 # accuracy against the Middlebury ground truth; every bad input gives one error line, the
 # right exit status and no file.
 . "$(dirname "$0")/lib.bash"

@@ -53,7 +53,7 @@ assert m["mean_speed"] > 1e-3
 EOF
 done
 
-# The defaults of docs/interfaces.md, a rectified run, and a run replacing an existing patch.
+# The defaults of ../shared/docs/interfaces.md, a rectified run, and a run replacing an existing patch.
 p="$T/rect"
 "$WATERCAST" --quiet recon "$v/river_boats_320x240.mp4" -o "$p" --frames 1-4 --method basic \
   --rectify 60,130,260,130,319,239,0,239 --rectify-size 160,96 2>"$T/err" &&

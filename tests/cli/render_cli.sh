@@ -1,4 +1,4 @@
-# watercast render (docs/rendering.md, docs/interfaces.md "Rendered images"): a tiny scene
+# watercast render (docs/rendering.md, ../shared/docs/interfaces.md "Rendered images"): a tiny scene
 # from a real patch rendered end to end: PNG and EXR per frame, the EXR's channels (oiiotool),
 # --threads 1 and 2 byte-identical, kill -9 then --resume giving the files of an uninterrupted
 # render, --resume re-rendering when the settings change, --from an author folder giving the

@@ -1,4 +1,4 @@
-# watercast sfs (docs/interfaces.md): raw Tsai-Shah depth of one image as a float EXR with
+# watercast sfs (../shared/docs/interfaces.md): raw Tsai-Shah depth of one image as a float EXR with
 # channel Y; every bad input gives one error line, the right exit status and no file.
 . "$(dirname "$0")/lib.bash"
 M="$SHARED_DATA/sfs/mozart"

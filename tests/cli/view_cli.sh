@@ -1,4 +1,4 @@
-# watercast view (docs/interfaces.md, docs/recon_sfs.md): a contact sheet PNG of one patch
+# watercast view (../shared/docs/interfaces.md, docs/recon_sfs.md): a contact sheet PNG of one patch
 # frame; bad input gives one error line, the right exit status and no file.
 . "$(dirname "$0")/lib.bash"
 need_tool oiiotool "openimageio-tools: the test patch is written with it"

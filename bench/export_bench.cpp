@@ -93,7 +93,10 @@ void BM_ExportFrame(benchmark::State& state, const char* target) {
   wc::ExporterPtr e = wc::make_exporter(target);
   const fs::path d = c.dir / target;
   fs::create_directories(d);
-  const wc::ExportContext ec{c.scene, c.author->base(), c.author->subdivider(), c.scene.frames, d};
+  // Frames 1-2 when the files are kept (both written below), else frame 1 only: finish() checks
+  // that every frame of the range is there (Blender's point cache is built from them).
+  const wc::FrameRange range = c.keep ? c.scene.frames : wc::FrameRange{1, 1};
+  const wc::ExportContext ec{c.scene, c.author->base(), c.author->subdivider(), range, d};
   e->check(ec);
   e->begin(ec);
   const wc::FrameData f{

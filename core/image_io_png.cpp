@@ -3,6 +3,7 @@
 // small functions below call setjmp, and none of them holds an object with a destructor, so
 // the jump skips no C++ clean-up; buffers live in their callers.
 #include "core/image_io_png.h"
+#include "core/field.h"
 
 #include <png.h>
 #include <zlib.h>
@@ -136,8 +137,8 @@ void write_png_file(const fs::path& path, int w, int h, int channels, int bits, 
                     const PngWriteOptions& options, const fs::path& name_in_errors) {
   const std::string name = (name_in_errors.empty() ? path : name_in_errors).string();
   if (w <= 0 || h <= 0 || channels < 1 || channels > 4 || (bits != 8 && bits != 16))
-    throw Error(name + ": cannot write a PNG of " + std::to_string(w) + "x" + std::to_string(h) +
-                ", " + std::to_string(channels) + " channels of " + std::to_string(bits) + " bits");
+    throw Error(name + ": cannot write a PNG of " + size_text(w, h) + ", " +
+                std::to_string(channels) + " channels of " + std::to_string(bits) + " bits");
   PngFile f{std::fopen(path.c_str(), "wb")};
   if (!f.fp) throw Error(name + ": cannot write (" + std::string(std::strerror(errno)) + ")");
   Writer wr;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/field.h"
 
 namespace wc {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 std::vector<float> row_sums(int w, int h, const std::vector<float>& weights) {
   if (w <= 0 || h <= 0 || weights.size() != std::size_t(w) * std::size_t(h))
     throw Error("distribution: " + std::to_string(weights.size()) + " weights for " +
-                std::to_string(w) + "x" + std::to_string(h));
+                size_text(w, h));
   std::vector<float> m(h);
   for (int y = 0; y < h; ++y) {
     double s = 0;

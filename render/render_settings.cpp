@@ -3,6 +3,7 @@
 
 #include "author/scene.h"
 #include "core/error.h"
+#include "core/field.h"
 #include "render/style.h"
 
 namespace wc {
@@ -14,7 +15,7 @@ void check_resolution(int w, int h, const std::string& what, bool usage) {
   else if (w > kMaxResolution || h > kMaxResolution || double(w) * h > kMaxPixels)
     why = "over the limit (" + std::to_string(kMaxResolution) + " a side, 64 Mpixels)";
   if (why.empty()) return;
-  const std::string msg = what + ": " + std::to_string(w) + "x" + std::to_string(h) + " " + why;
+  const std::string msg = what + ": " + size_text(w, h) + " " + why;
   if (usage) throw UsageError(msg);
   throw Error(msg);
 }

@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/field.h"
 #include "core/media.h"
 
 namespace wc {
@@ -61,8 +62,8 @@ media::ImageRead read_texels(const std::filesystem::path& file) {
 
 Texture::Texture(int w, int h, std::vector<Rgb> texels) : w_(w), h_(h), texels_(std::move(texels)) {
   if (w <= 0 || h <= 0 || texels_.size() != std::size_t(w) * std::size_t(h))
-    throw Error("texture: " + std::to_string(w) + "x" + std::to_string(h) + " with " +
-                std::to_string(texels_.size()) + " texels");
+    throw Error("texture: " + size_text(w, h) + " with " + std::to_string(texels_.size()) +
+                " texels");
 }
 
 Texture::Texture(const std::filesystem::path& file) {

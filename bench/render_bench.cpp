@@ -166,21 +166,11 @@ struct BareScene {
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
   }
-  static void to_embree(const wc::Ray& r, RTCRay& e) {
-    e.org_x = r.o.x, e.org_y = r.o.y, e.org_z = r.o.z;
-    e.dir_x = r.d.x, e.dir_y = r.d.y, e.dir_z = r.d.z;
-    e.tnear = 0.f;
-    e.tfar = r.tmax;
-    e.time = r.time;
-    e.mask = ~0u;
-    e.id = 0;
-    e.flags = 0;
-  }
   unsigned hit(const wc::Ray& r) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
-    to_embree(r, rh.ray);
+    wc::to_embree(r, rh.ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene, &ctx, &rh);
@@ -190,7 +180,7 @@ struct BareScene {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
-    to_embree(r, ray);
+    wc::to_embree(r, ray);
     rtcOccluded1(scene, &ctx, &ray);
     return ray.tfar < 0.f;
   }

@@ -362,7 +362,6 @@ void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, cons
   h.foam = std::clamp(h.foam, 0.f, 1.f);
 }
 
-namespace {
 void to_embree(const Ray& r, RTCRay& e) {
   e.org_x = r.o.x, e.org_y = r.o.y, e.org_z = r.o.z;
   e.dir_x = r.d.x, e.dir_y = r.d.y, e.dir_z = r.d.z;
@@ -373,7 +372,6 @@ void to_embree(const Ray& r, RTCRay& e) {
   e.id = 0;
   e.flags = 0;
 }
-}  // namespace
 
 SurfaceHit World::intersect(const Ray& ray) const {
   return intersect(ray, Detail::Full);

@@ -21,6 +21,10 @@ namespace wc {
 
 struct RenderSettings;
 
+// The Embree ray of r (tnear 0, every mask; id and flags 0), as World traces it
+// (bench/render_bench replays the renderer's rays through bare Embree with it).
+void to_embree(const Ray& r, RTCRay& e);
+
 // A 3x4 affine transform, rows (linear part | translation).
 struct Affine {
   float m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};

@@ -15,12 +15,7 @@ namespace wc {
 namespace {
 
 using test_support::TempDir;
-
-double mean_abs_diff(const Field& a, const Field& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
-  return s / a.size();
-}
+using test::mean_abs_diff;
 
 TEST(FoamLayer, TilesAtItsOwnScaleInsteadOfStretching) {
   // Foam stripes 6 px apart on a 30 x 24 layer, laid over a 100 x 60 surface.

@@ -13,12 +13,7 @@ namespace wc {
 namespace {
 
 using test::error_of;
-
-double mean_abs_diff(const Field& a, const Field& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
-  return s / a.size();
-}
+using test::mean_abs_diff;
 
 double spatial_sd(const Field& f) {
   double s = 0, ss = 0;

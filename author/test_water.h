@@ -105,6 +105,13 @@ PatchSourcePtr synthetic_patch(int w, int h, int frames, double fps, F f) {
   return std::make_shared<MemoryPatchSource>(std::move(out), fps);
 }
 
+// The mean absolute difference of two equal-size fields.
+inline double mean_abs_diff(const Field& a, const Field& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += std::abs(a.data()[i] - b.data()[i]);
+  return s / a.size();
+}
+
 inline bool same_bits(const PatchFrame& a, const PatchFrame& b) {
   if (a.width() != b.width() || a.rows() != b.rows()) return false;
   for (int c = 0; c < kPatchChannels; ++c)

@@ -12,21 +12,23 @@ mkdir -p "$T/o"
 
 # edit KEY JSON -> a copy of the scene with one top-level section replaced, as $T/s/e.json.
 edit() { python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j[sys.argv[2]]=json.loads(sys.argv[3]); json.dump(j, open(sys.argv[4], "w"))' "$S" "$1" "$2" "$T/s/e.json"; }
+# bad_key KEY JSON MESSAGE: rendering frame 1 of that copy fails with exit 1 and MESSAGE.
+bad_key() {
+  edit "$1" "$2"
+  bad_case 1 "$3" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+}
 
 # HDRI: missing, not an image, truncated.
-edit environment '{"hdri": "sky.exr"}'
-bad_case 1 "environment.hdri: no such file" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key environment '{"hdri": "sky.exr"}' "environment.hdri: no such file"
 printf 'not an image\n' >"$T/s/text.exr"
-edit environment '{"hdri": "text.exr"}'
-bad_case 1 "text.exr" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key environment '{"hdri": "text.exr"}' "text.exr"
 oiiotool --pattern noise:type=uniform 64x32 3 -d float -o "$T/s/sky.exr"
 head -c 600 "$T/s/sky.exr" >"$T/s/cut.exr"
-edit environment '{"hdri": "cut.exr"}'
-bad_case 1 "cut.exr" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key environment '{"hdri": "cut.exr"}' "cut.exr"
 
 # A camera looking along up.
-edit camera '{"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 0, 1]}'
-bad_case 1 "camera.up: must not be parallel" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key camera '{"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 0, 1]}' \
+  "camera.up: must not be parallel"
 
 # Flags.
 bad_case 2 "--spp" -- r "$S" -o "$T/o/a.png" --frames 1 --spp 0
@@ -39,16 +41,11 @@ bad_case 2 "several frames need ####" -- r "$S" -o "$T/o/a.png" --frames 1-2
 bad_case 2 "unknown image type" -- r "$S" -o "$T/o/a.####.bmpx" --frames 1
 
 # Scene keys.
-edit render '{"style": "oil"}'
-bad_case 1 "e.json: render.style: unknown style 'oil'" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit render '{"resolution": [0, 36]}'
-bad_case 1 "render.resolution[0]" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit render '{"resolution": [20000, 20000]}'
-bad_case 1 "render.resolution" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit render '{"caustics": "manifold"}'
-bad_case 1 "render.caustics: 'manifold' is not implemented yet" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit render '{"spp": 0}'
-bad_case 1 "render.spp" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key render '{"style": "oil"}' "e.json: render.style: unknown style 'oil'"
+bad_key render '{"resolution": [0, 36]}' "render.resolution[0]"
+bad_key render '{"resolution": [20000, 20000]}' "render.resolution"
+bad_key render '{"caustics": "manifold"}' "render.caustics: 'manifold' is not implemented yet"
+bad_key render '{"spp": 0}' "render.spp"
 
 # Unwritable output.
 bad_case 1 "does not exist" -- r "$S" -o "$T/nowhere/a.png" --frames 1
@@ -62,17 +59,13 @@ rmdir "$T/o/dir.png"
 
 # OBJ files that fail to parse: in the set, and as an object's model.
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' >"$T/s/broken.obj"
-edit set '[{"model": "broken.obj"}]'
-bad_case 1 "e.json: set[0].model: " -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key set '[{"model": "broken.obj"}]' "e.json: set[0].model: "
 printf 'v 0 0 0\nv 1 0 0\n' >"$T/s/empty.obj"
-edit set '[{"model": "empty.obj"}]'
-bad_case 1 "set[0].model: $T/s/empty.obj: no triangles" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit set '[{"model": "missing.obj"}]'
-bad_case 1 "set[0].model: no such file" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit set '[{"model": "reed.obj", "scale": -1}]'
-bad_case 1 "set[0].scale" -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
-edit objects '[{"name": "duck", "type": "floating", "model": "empty.obj", "start": [20, 16]}]'
-bad_case 1 "objects[0].model: " -- r "$T/s/e.json" -o "$T/o/a.png" --frames 1
+bad_key set '[{"model": "empty.obj"}]' "set[0].model: $T/s/empty.obj: no triangles"
+bad_key set '[{"model": "missing.obj"}]' "set[0].model: no such file"
+bad_key set '[{"model": "reed.obj", "scale": -1}]' "set[0].scale"
+bad_key objects '[{"name": "duck", "type": "floating", "model": "empty.obj", "start": [20, 16]}]' \
+  "objects[0].model: "
 
 [ -z "$(ls -A "$T/o")" ] && ok "no image left behind" || bad "left in the output folder: $(ls -A "$T/o")"
 finish

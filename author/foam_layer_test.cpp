@@ -14,8 +14,8 @@
 namespace wc {
 namespace {
 
-using test_support::TempDir;
 using test::mean_abs_diff;
+using test_support::TempDir;
 
 TEST(FoamLayer, TilesAtItsOwnScaleInsteadOfStretching) {
   // Foam stripes 6 px apart on a 30 x 24 layer, laid over a 100 x 60 surface.

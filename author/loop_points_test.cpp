@@ -19,8 +19,8 @@
 namespace wc {
 namespace {
 
-using test_support::TempDir;
 using test::mean_abs_diff;
+using test_support::TempDir;
 
 double median_source_step(const PatchSource& src) {
   std::vector<double> v;

@@ -116,10 +116,10 @@ Field SurfaceAuthor::foam_map() const {
 
 namespace {
 
-// Surface k's files (author/surface_files.h): its stem ("surface" or "surface.NAME") for the
-// PLY or compact form (author/compact_frames.h), and its foam file of frame t.
+// Surface k's files (author/surface_files.h): its mesh in the PLY or compact form
+// (author/compact_frames.h), and its foam file of frame t.
 std::string surface_stem(const Scene& scene, std::size_t k) {
-  return scene.surface_count() == 1 ? "surface" : "surface." + scene.surface_at(k).name;
+  return surface_file_stem(scene, k, "surface");
 }
 std::string surface_name(const Scene& scene, std::size_t k, int t, SurfaceFormat f) {
   return surface_frame_file(f, t, surface_stem(scene, k));

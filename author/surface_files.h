@@ -22,4 +22,10 @@ inline std::string surface_file_pattern(const Scene& scene, std::size_t k,
   return pattern.substr(0, at) + scene.surface_at(k).name + "." + pattern.substr(at);
 }
 
+// The stem of surface k's files: `base` ("surface"), or "base.NAME" when the scene has several
+// (the same rule as surface_file_pattern, for names built from a stem: compact_frames.h).
+inline std::string surface_file_stem(const Scene& scene, std::size_t k, const std::string& base) {
+  return scene.surface_count() == 1 ? base : base + "." + scene.surface_at(k).name;
+}
+
 }  // namespace wc

@@ -59,11 +59,7 @@ void register_render(CLI::App& app) {
     if (!a.resolution.empty()) parse_resolution(a.resolution, w, h);
     if (!a.seed.empty()) seed = parse_int("--seed", a.seed, 0, 2147483647);
     if (!a.style.empty() && !style_known(a.style))
-      throw UsageError("--style: " +
-                       std::string(style_planned(a.style)
-                                       ? "style '" + a.style + "' is not implemented yet"
-                                       : "unknown style '" + a.style + "'") +
-                       " (" + style_names() + ")");
+      throw UsageError("--style: unknown style '" + a.style + "' (" + style_names() + ")");
     const Scene scene = load_scene(a.scene);
     RenderSettings rs = read_render_settings(scene);
     if (spp) rs.spp = spp;

@@ -54,10 +54,7 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   if (v.has("style")) {
     const JsonView s = v.at("style");
     r.style = s.string();
-    if (!style_known(r.style))
-      s.fail(style_planned(r.style)
-                 ? "style '" + r.style + "' is not implemented yet (" + style_names() + ")"
-                 : "unknown style '" + r.style + "' (" + style_names() + ")");
+    if (!style_known(r.style)) s.fail("unknown style '" + r.style + "' (" + style_names() + ")");
   }
   if (v.has("max_depth")) r.max_depth = v.at("max_depth").integer(1, 64);
   if (v.has("seed")) r.seed = std::uint64_t(v.at("seed").integer(0, 2147483647));

@@ -86,7 +86,6 @@ TEST(Styles, TableHasEachNameOnceAndMakesThem) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     for (std::size_t j = i + 1; j < t.size(); ++j) EXPECT_STRNE(t[i].name, t[j].name);
     EXPECT_TRUE(style_known(t[i].name));
-    EXPECT_FALSE(style_planned(t[i].name));
     EXPECT_NE(make_style(t[i].name), nullptr);
   }
   EXPECT_EQ(make_style("photoreal")->kind(), StyleKind::PathTraced);
@@ -94,16 +93,6 @@ TEST(Styles, TableHasEachNameOnceAndMakesThem) {
   EXPECT_EQ(make_style("normals")->kind(), StyleKind::PrimaryHit);
   EXPECT_TRUE(make_style("normals")->display_referred());
   EXPECT_THROW(make_style("oil"), Error);
-  for (const char* planned : {"toon", "height", "velocity", "wireframe"})
-    if (!style_known(planned)) {
-      EXPECT_TRUE(style_planned(planned));
-      try {
-        make_style(planned);
-        ADD_FAILURE() << planned << " made";
-      } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
-      }
-    }
 }
 
 }  // namespace

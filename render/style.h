@@ -68,9 +68,7 @@ const std::vector<StyleEntry>& style_table();
 std::string style_names();
 // True when `name` is in the table.
 bool style_known(const std::string& name);
-// A style by name; throws wc::Error "unknown style ..." (or "... not implemented yet").
+// A style by name; throws wc::Error "unknown style ...".
 std::unique_ptr<Style> make_style(const std::string& name);
-// Names the project plans but has not implemented yet (styles.cpp), for the error message.
-bool style_planned(const std::string& name);
 
 }  // namespace wc

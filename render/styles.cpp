@@ -35,13 +35,6 @@ const std::vector<StyleEntry>& style_table() {
   return table;
 }
 
-// Styles ../shared/docs/interfaces.md promises whose files are still to be written.
-bool style_planned(const std::string& name) {
-  // Empty now: every style ../shared/docs/interfaces.md names is in the table.
-  static const std::vector<std::string> planned;
-  return !style_known(name) && std::find(planned.begin(), planned.end(), name) != planned.end();
-}
-
 std::string style_names() {
   std::string s;
   for (const StyleEntry& e : style_table()) s += (s.empty() ? "" : ", ") + std::string(e.name);
@@ -56,8 +49,6 @@ bool style_known(const std::string& name) {
 std::unique_ptr<Style> make_style(const std::string& name) {
   for (const StyleEntry& e : style_table())
     if (name == e.name) return e.make();
-  if (style_planned(name))
-    throw Error("style '" + name + "' is not implemented yet (" + style_names() + ")");
   throw Error("unknown style '" + name + "' (" + style_names() + ")");
 }
 

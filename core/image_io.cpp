@@ -78,20 +78,8 @@ Field grey_from_exr(const fs::path& path) {
 
 // Any other format: OpenImageIO, in the media module.
 Field grey_from_media(const fs::path& path) {
-  const media::Module& m = media::module(("to read " + path.string()).c_str());
-  const media::ImageRead r = m.read_image(path.string(), media::ReadRequest{});
-  switch (r.status) {
-    case media::ReadStatus::Ok:
-      break;
-    case media::ReadStatus::NotImage:
-      throw Error(path.string() + ": not a readable image");
-    case media::ReadStatus::IsVideo:
-      throw Error(path.string() + ": is a video, expected an image (recon reads videos)");
-    case media::ReadStatus::BadSize:
-      throw Error(path.string() + ": unreasonable image size");
-    case media::ReadStatus::Corrupt:
-      throw Error(path.string() + ": truncated or corrupt image");
-  }
+  const media::ImageRead r =
+      media::read_image_file(path.string(), media::ReadRequest{}, " (recon reads videos)");
   const int w = r.spec.width, h = r.spec.height, nc = r.spec.channels;
   Field f(w, h);
   float p[3];

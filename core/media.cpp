@@ -3,6 +3,7 @@
 
 #include <mutex>
 
+#include "core/error.h"
 #include "core/media_loader.h"
 
 namespace wc::media {
@@ -25,6 +26,24 @@ const Module& module(const char* purpose) {
     loaded =
         reinterpret_cast<MediaEntry>(module_entry(kFile, kEnv, WATERCAST_MEDIA_ENTRY, purpose))();
   return *loaded;
+}
+
+ImageRead read_image_file(const std::string& path, const ReadRequest& request,
+                          const char* video_note) {
+  ImageRead r = module(("to read " + path).c_str()).read_image(path, request);
+  switch (r.status) {
+    case ReadStatus::Ok:
+      return r;
+    case ReadStatus::IsVideo:
+      throw Error(path + ": is a video, expected an image" + video_note);
+    case ReadStatus::BadSize:
+      throw Error(path + ": unreasonable image size");
+    case ReadStatus::Corrupt:
+      throw Error(path + ": truncated or corrupt image");
+    case ReadStatus::NotImage:
+      break;
+  }
+  throw Error(path + ": not a readable image");
 }
 
 }  // namespace wc::media

@@ -126,4 +126,10 @@ const Module& module(const char* purpose);
 // Where module() looks (for messages and tests).
 std::string module_path();
 
+// module().read_image of `path`, its status turned into the one-line wc::Error every reader
+// gives ("PATH: not a readable image", "...: truncated or corrupt image", ...); `video_note`
+// ends the message for a movie (e.g. " (recon reads videos)").
+ImageRead read_image_file(const std::string& path, const ReadRequest& request,
+                          const char* video_note = "");
+
 }  // namespace wc::media

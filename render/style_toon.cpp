@@ -2,14 +2,16 @@
 // colour (the hit's albedo; water kToonWater mixed with foam_color by the foam opacity) times
 // one of three bands of N·L from the key light (style_key_light.h; in its shadow: the lowest
 // band); the sun's reflection on water is a hard white highlight (Blinn–Phong N·H above
-// kHighlightCos); the sky is flat kToonSky. post_process draws 1-pixel ink outlines from the
-// film's AOVs: silhouettes where the depth Z jumps by more than kDepthJump of the nearer
-// distance beyond what the nearer pixel's tangent plane predicts (or a hit meets the sky), creases
-// where neighbouring normals part by more than kCreaseDeg; the nearer pixel of the pair takes the
-// ink.
+// kHighlightCos); the sky is flat kToonSky. post_process draws 1-pixel ink outlines from a
+// G-buffer of 3x3 rays a pixel at fixed offsets (traced once more): silhouettes where its distance
+// jumps by more than kDepthJump of the nearer distance beyond what the nearer pixel's tangent plane
+// predicts (or a hit meets the sky), creases where neighbouring normals part by more than
+// kCreaseDeg; the nearer pixel of the pair takes the ink.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "core/parallel.h"
 #include "render/bsdf.h"
 #include "render/camera.h"
 #include "render/direct_light.h"
@@ -66,28 +68,54 @@ class Toon final : public Style {
   void post_process(const ShadeContext& ctx, Film& film) const override {
     const int w = film.width(), h = film.height();
     const float crease = std::cos(kCreaseDeg * kPi / 180.f);
-    std::vector<char> ink(film.beauty.size(), 0);
-    auto centre_ray = [&](std::size_t k) {
-      return ctx.camera.generate(float(k % std::size_t(w)) + 0.5f, float(k / std::size_t(w)) + 0.5f,
-                                 {0.5f, 0.5f}, 0.5f);
+    // The outlines' own G-buffer, traced once more: per pixel kSub x kSub rays at fixed
+    // offsets in the pixel, the nearest hit's distance (and which of the rays it was) and the
+    // hits' mean normal. The film's Z is the nearest of the pixel's jittered, filter-spread
+    // samples: on a plane seen at a grazing angle (the bed towards the horizon at low
+    // resolution) where that sample falls varies from pixel to pixel by a good part of a
+    // pixel's depth range, which read as silhouettes (stray ink dots). With the same offsets in
+    // every pixel a plane gives neighbours whose nearest rays agree exactly.
+    constexpr int kSub = 3;
+    auto sub_ray = [&](std::size_t k, int i) {
+      const float o[kSub] = {1.f / 6, 0.5f, 5.f / 6};
+      return ctx.camera.generate(float(k % std::size_t(w)) + o[i % kSub],
+                                 float(k / std::size_t(w)) + o[i / kSub], {0.5f, 0.5f}, 0.5f);
     };
-    // The distance q's ray would have on p's tangent plane: a depth jump counts only against it,
-    // so a plane seen at a grazing angle (the bed at the horizon) is no silhouette.
+    std::vector<float> z(film.z.size(), kNoHitZ);
+    std::vector<signed char> nearest(film.z.size(), 0);
+    std::vector<Vec3f> nrm(film.z.size());
+    parallel_for(0, h, [&](int y0, int y1) {
+      for (std::size_t k = std::size_t(y0) * std::size_t(w); k < std::size_t(y1) * std::size_t(w);
+           ++k) {
+        Vec3f sum;
+        for (int i = 0; i < kSub * kSub; ++i) {
+          const Ray r = sub_ray(k, i);
+          const SurfaceHit hit = ctx.world.intersect(r);
+          if (!hit.valid) continue;
+          sum += dot(hit.sp.n, r.d) > 0 ? -hit.sp.n : hit.sp.n;  // the side the camera sees
+          if (hit.distance < z[k]) z[k] = hit.distance, nearest[k] = static_cast<signed char>(i);
+        }
+        nrm[k] = normalize(sum, Vec3f{0, 0, 0});
+      }
+    });
+    std::vector<char> ink(film.beauty.size(), 0);
+    // The distance q's nearest ray would have on p's tangent plane (through p's nearest hit): a
+    // depth jump counts only against it, so a plane seen at a grazing angle is no silhouette.
     auto plane_distance = [&](std::size_t p, std::size_t q) {
-      const Ray rp = centre_ray(p), rq = centre_ray(q);
-      const Vec3f P = rp.o + rp.d * film.z[p];
-      const float dn = dot(rq.d, film.normal[p]);
-      return std::fabs(dn) > 1e-6f ? dot(P - rq.o, film.normal[p]) / dn : film.z[q];
+      const Ray rp = sub_ray(p, nearest[p]), rq = sub_ray(q, nearest[q]);
+      const Vec3f P = rp.o + rp.d * z[p];
+      const float dn = dot(rq.d, nrm[p]);
+      return std::fabs(dn) > 1e-6f ? dot(P - rq.o, nrm[p]) / dn : z[q];
     };
     auto edge = [&](std::size_t p, std::size_t q) {  // marks the nearer of p, q on an edge
-      const float zp = film.z[p], zq = film.z[q];
+      const float zp = z[p], zq = z[q];
       const bool hp = zp < kNoHitZ, hq = zq < kNoHitZ;
       if (!hp && !hq) return;
       bool e = hp != hq;
       if (!e) {
         const std::size_t n = zp <= zq ? p : q, f = n == p ? q : p;
-        e = std::fabs(film.z[f] - plane_distance(n, f)) > kDepthJump * film.z[n] ||
-            dot(film.normal[p], film.normal[q]) < crease;
+        e = std::fabs(z[f] - plane_distance(n, f)) > kDepthJump * z[n] ||
+            dot(nrm[p], nrm[q]) < crease;
       }
       if (e) ink[zp <= zq ? p : q] = 1;
     };

@@ -41,21 +41,7 @@ media::ImageRead read_texels(const std::filesystem::path& file) {
   media::ReadRequest request;
   request.keep_8bit = false;
   request.attributes = {"oiio:ColorSpace"};
-  media::ImageRead r =
-      media::module(("to read " + file.string()).c_str()).read_image(file.string(), request);
-  switch (r.status) {
-    case media::ReadStatus::Ok:
-      return r;
-    case media::ReadStatus::IsVideo:
-      throw Error(file.string() + ": is a video, expected an image");
-    case media::ReadStatus::BadSize:
-      throw Error(file.string() + ": unreasonable image size");
-    case media::ReadStatus::Corrupt:
-      throw Error(file.string() + ": truncated or corrupt image");
-    case media::ReadStatus::NotImage:
-      break;
-  }
-  throw Error(file.string() + ": not a readable image");
+  return media::read_image_file(file.string(), request);
 }
 
 }  // namespace

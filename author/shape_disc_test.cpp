@@ -11,7 +11,6 @@
 
 #include "author/extend.h"
 #include "author/shape.h"
-#include "author/subdivide.h"
 #include "author/test_water.h"
 
 namespace wc {
@@ -91,42 +90,7 @@ TEST(ShapeDisc, SeamClosureLeavesAPeriodicSourceAlone) {
   EXPECT_LT(worst, 0.1 * std::pow(2 * M_PI * 3 / W, 2));
 }
 
-// The pole: scenes/fountain.json's disc (the lake cut at radius 40 with 200 segments: a
-// 200×41 grid, radius 2), flat. Every ring of the grid has 200 samples, so a mesh of all of
-// them makes slivers round the centre (a starburst). Measured: the largest triangle aspect
-// (longest edge² / (2·area): 2 for a square's half) within 0.25 R of the centre and beyond:
-// the rings near the centre now keep fewer segments (subdivide.h).
-TEST(ShapeDisc, DiscCentreHasNoStarburst) {
-  BaseSpec disc;
-  disc.kind = BaseKind::Disc;
-  disc.outer_radius = 2.0;
-  const int W = 200, H = 41;
-  const BaseGrid base = make_base_grid(disc, W, H, "test");
-  const Field zero(W, H, 0.0f);
-  ShapedGrid g;
-  shape_frame(base, zero, zero, zero, zero, ShapeSettings{}, g);
-  for (int level : {0, 1}) {
-    SurfaceSubdivider sub(base, level);
-    Mesh m;
-    sub.prepare(m);
-    sub.evaluate(g, m);
-    double inner = 0, outer = 0;
-    for (const auto& t : m.triangles) {
-      const Vec3d a(m.position[t[0]]), b(m.position[t[1]]), c(m.position[t[2]]);
-      const double area = 0.5 * length(cross(b - a, c - a));
-      const double e = std::max({length(b - a), length(c - b), length(a - c)});
-      const double aspect = e * e / (2 * area);
-      const double r = length((a + b + c) / 3.0);
-      (r < 0.5 ? inner : outer) = std::max(r < 0.5 ? inner : outer, aspect);
-    }
-    std::printf(
-        "[ measure  ] fountain disc 200x41, level %d: largest triangle aspect within "
-        "0.25 R %.2f, beyond %.2f\n",
-        level, inner, outer);
-    // Every ring meshed with all 200 samples (before): 31.9 at level 0, 72.8 at level 1.
-    EXPECT_LE(inner, 3.0 * outer);
-  }
-}
+// The pole: disc_cage_test.cpp.
 
 }  // namespace
 }  // namespace wc

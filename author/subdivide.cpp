@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "author/disc_cage.h"
 #include "author/subdivide_prefilter.h"
 #include "core/error.h"
 #include "core/parallel.h"
@@ -38,89 +39,102 @@ using Pv2 = Primvar<2>;  // s, t
 using Pv3 = Primvar<3>;  // position
 using Pv4 = Primvar<4>;  // velocity, foam
 
-// The cage of a W×H grid: faces, vertex indices, face-varying (s,t) values. Row j keeps the
-// grid's columns 0, k_j, 2k_j, ... (k_j = 1 but on a disc, see disc_row_steps).
+// The cage of a W×H grid: faces, vertex indices, face-varying (s,t) values. Row j keeps
+// row_count[j] vertices: the grid's W columns, but on a disc the centre (one vertex) and the
+// rings near it (fewer, disc_cage.h), whose vertex i lies at column x = i W / row_count[j].
 struct Cage {
   int vertices = 0;
-  std::vector<int> row_step, row_start;  // per grid row
+  std::vector<int> row_count, row_start;  // per grid row
   std::vector<int> face_sizes, face_verts, fvar_index;
   std::vector<Pv2> fvar_values;
 };
 
-// A disc without a pole fan: row j (radius j rows) keeps every k_j-th column, k_j the largest
-// divisor of k_{j-1} (of W for row 1) with W/k_j >= 2π j segments (at most one row spacing of
-// arc a segment) and at least 3, so the rings near the centre have fewer segments and the
-// cage's faces stay about square instead of one-pixel slivers; the outer rings keep every
-// column. (A W with no suitable divisor, a prime, keeps every column.)
-std::vector<int> disc_row_steps(int W, int H) {
-  std::vector<int> k(std::size_t(H), 1);
-  int prev = W;
-  for (int j = 1; j < H; ++j) {
-    const double need = std::max(3.0, 2 * M_PI * j);
-    int step = 1;
-    for (int d = prev; d >= 1; --d)
-      if (prev % d == 0 && W / d >= need) {
-        step = d;
-        break;
-      }
-    k[std::size_t(j)] = prev = step;
-  }
-  k[0] = H > 1 ? k[1] : 1;
-  return k;
+// Vertex i of a reduced ring of n on a row of W points lies at column x = i W / n, between
+// points k0 and k1 = k0 + 1 (round), a = x - k0 of the way. Position and velocity take the
+// circle's weights (slerp: exact on the base's circle, whose points turn with θ), foam the
+// linear ones (1 - a, a).
+struct RingWeights {
+  int k0 = 0, k1 = 0;
+  double a = 0, w0 = 1, w1 = 0;
+};
+
+RingWeights ring_weights(int i, int n, int W) {
+  RingWeights r;
+  const double x = double(i) * W / n;
+  r.k0 = std::min(int(std::floor(x)), W - 1);
+  r.k1 = (r.k0 + 1) % W;
+  r.a = x - r.k0;
+  const double d = 2 * M_PI / W;
+  r.w0 = std::sin((1 - r.a) * d) / std::sin(d);
+  r.w1 = std::sin(r.a * d) / std::sin(d);
+  return r;
 }
 
 Cage build_cage(const BaseGrid& b) {
   const int W = b.width, H = b.height;
   Cage c;
-  c.row_step = b.centre_row ? disc_row_steps(W, H) : std::vector<int>(std::size_t(H), 1);
+  c.row_count = b.centre_row ? disc_ring_counts(W, H) : std::vector<int>(std::size_t(H), W);
   c.row_start.assign(std::size_t(H), 0);
-  int next = b.centre_row ? 1 : 0;
-  for (int j = b.centre_row ? 1 : 0; j < H; ++j) {
+  int next = 0;
+  for (int j = 0; j < H; ++j) {
     c.row_start[std::size_t(j)] = next;
-    next += W / c.row_step[std::size_t(j)];
+    next += c.row_count[std::size_t(j)];
   }
   c.vertices = next;
-  auto vid = [&](int i, int j) {
-    i %= W;
-    return b.centre_row && j == 0 ? 0
-                                  : c.row_start[std::size_t(j)] + i / c.row_step[std::size_t(j)];
-  };
-  // (s,t) per grid column and row: W+1 columns when the grid closes round (the seam has s = 0
-  // on one side, 1 on the other); t = 1 at row 0. A disc's centre takes row 0's values, one
-  // per fan triangle, at the middle of its segment, s = (i + k_1/2)/W.
-  const int Wc = b.wrap_x ? W + 1 : W;
-  const double sden = b.wrap_x ? W : W - 1;
-  const double half = 0.5 * c.row_step[0];
-  c.fvar_values.resize(std::size_t(Wc) * H);
-  for (int j = 0; j < H; ++j)
-    for (int i = 0; i < Wc; ++i) {
-      const bool centre = b.centre_row && j == 0;
-      c.fvar_values[std::size_t(j) * Wc + i] =
-          Pv2{{float(centre ? std::min(i + half, double(W)) / sden : i / sden),
-               float(1.0 - double(j) / (H - 1))}};
-    }
-  auto fvar = [&](int i, int j) { return j * Wc + i; };
-  const int columns = b.wrap_x ? W : W - 1;
+  auto count = [&](int j) { return c.row_count[std::size_t(j)]; };
+  auto vid = [&](int i, int j) { return c.row_start[std::size_t(j)] + i % count(j); };
+  // (s,t) per row: count + 1 values when the grid closes round (the seam has s = 0 on one side,
+  // 1 on the other), s = i / count (i / (W-1) on an open grid); t = 1 at row 0. A disc's centre
+  // takes one value per fan triangle, at the middle of its segment.
+  const int extra = b.wrap_x ? 1 : 0;
+  std::vector<int> fv_start(std::size_t(H) + 1, 0);
+  for (int j = 0; j < H; ++j) {
+    const bool centre = b.centre_row && j == 0;
+    const int n = centre ? count(1) : count(j);
+    const double sden = b.wrap_x ? n : W - 1;
+    const float t = float(1.0 - double(j) / (H - 1));
+    for (int i = 0; i < n + (centre ? 0 : extra); ++i)
+      c.fvar_values.push_back(Pv2{{float(((centre ? 0.5 : 0.0) + i) / sden), t}});
+    fv_start[std::size_t(j) + 1] = int(c.fvar_values.size());
+  }
+  auto fvar = [&](int i, int j) { return fv_start[std::size_t(j)] + i; };
   std::vector<std::pair<int, int>> corners;  // (vertex, fvar value), counter-clockwise
+  auto add_face = [&] {
+    if (b.orientation < 0) std::reverse(corners.begin(), corners.end());
+    c.face_sizes.push_back(int(corners.size()));
+    for (const auto& [v, fv] : corners) {
+      c.face_verts.push_back(v);
+      c.fvar_index.push_back(fv);
+    }
+  };
   for (int j = 0; j + 1 < H; ++j) {
-    const int ka = c.row_step[std::size_t(j)], kb = c.row_step[std::size_t(j + 1)];
-    for (int i = 0; i < columns; i += ka) {
-      corners.clear();
-      if (b.centre_row && j == 0) {
-        corners = {
-            {vid(i, 0), fvar(i, 0)}, {vid(i, 1), fvar(i, 1)}, {vid(i + kb, 1), fvar(i + kb, 1)}};
-      } else {
-        // Row j's segment i..i+ka over row j+1's kb-steps: a quad, or a polygon where the
-        // outer row has more segments.
-        corners.push_back({vid(i, j), fvar(i, j)});
-        for (int o = i; o <= i + ka; o += kb) corners.push_back({vid(o, j + 1), fvar(o, j + 1)});
-        corners.push_back({vid(i + ka, j), fvar(i + ka, j)});
+    const int na = count(j), nb = count(j + 1);
+    if (b.centre_row && j == 0) {
+      for (int i = 0; i < nb; ++i) {
+        corners = {{0, fvar(i, 0)}, {vid(i, 1), fvar(i, 1)}, {vid(i + 1, 1), fvar(i + 1, 1)}};
+        add_face();
       }
-      if (b.orientation < 0) std::reverse(corners.begin(), corners.end());
-      c.face_sizes.push_back(int(corners.size()));
-      for (const auto& [v, fv] : corners) {
-        c.face_verts.push_back(v);
-        c.fvar_index.push_back(fv);
+    } else if (na == nb) {
+      const int columns = b.wrap_x ? W : W - 1;
+      for (int i = 0; i < columns; ++i) {
+        corners = {{vid(i, j), fvar(i, j)},
+                   {vid(i, j + 1), fvar(i, j + 1)},
+                   {vid(i + 1, j + 1), fvar(i + 1, j + 1)},
+                   {vid(i + 1, j), fvar(i + 1, j)}};
+        add_face();
+      }
+    } else {
+      // A disc's rings with different counts (disc_cage.h), radius in rows.
+      const double r = b.radius0_rows + j;
+      for (const auto& f : zip_rings(na, r, nb, r + 1)) {
+        corners.clear();
+        for (const RingCorner& k : f) {
+          const int row = k.outer ? j + 1 : j;
+          corners.push_back({vid(k.index, row), fvar(k.index, row)});
+        }
+        // Corner 0 stays first through add_face's reversal (a quad's split is 0-2).
+        if (b.orientation < 0) std::rotate(corners.begin(), corners.begin() + 1, corners.end());
+        add_face();
       }
     }
   }
@@ -135,8 +149,8 @@ struct SurfaceSubdivider::Impl {
   bool centre_row = false, wrap_x = false;
   std::unique_ptr<Far::TopologyRefiner> refiner;
   int cage_vertices = 0;
-  std::vector<int> row_step, row_start;  // the cage's rows (build_cage)
-  std::vector<int> level_offset;         // first vertex of each level in the primvar buffers
+  std::vector<int> row_count, row_start;  // the cage's rows (build_cage)
+  std::vector<int> level_offset;          // first vertex of each level in the primvar buffers
   int refined_vertices = 0;
   // Output vertex o is refined vertex src[o] (the first refined_vertices are the identity).
   std::vector<int> src;
@@ -163,7 +177,7 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   m.wrap_x = base.wrap_x;
   const Cage cage = build_cage(base);
   m.cage_vertices = cage.vertices;
-  m.row_step = cage.row_step;
+  m.row_count = cage.row_count;
   m.row_start = cage.row_start;
 
   Far::TopologyDescriptor desc;
@@ -240,14 +254,15 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
     }
     return it->second;
   };
-  // Triangles per face, a fan from its first corner (quads split (0,1,2), (0,2,3); at level 0
-  // a disc's transition polygons); the faces are read in parallel, the output indices
-  // assigned in order.
+  // Triangles per face: quads split (0,1,2), (0,2,3) (a disc's zipped quads start at the
+  // corner of their shorter diagonal, disc_cage.h); the faces are read in parallel, the
+  // output indices assigned in order.
   const int nf = last.GetNumFaces();
   std::vector<std::size_t> first_tri(std::size_t(nf) + 1, 0);
   for (int f = 0; f < nf; ++f) {
     const int n = last.GetFaceVertices(f).size();
-    if (n < 3) throw Error("subdivision: unexpected face of " + std::to_string(n) + " vertices");
+    if (n < 3 || n > 4)
+      throw Error("subdivision: unexpected face of " + std::to_string(n) + " vertices");
     first_tri[f + 1] = first_tri[f] + std::size_t(n - 2);
   }
   m.tris_ref.resize(first_tri[nf]);
@@ -264,16 +279,7 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
             m.tris_ref[t] = {fvs[a], fvs[b], fvs[c]};
             tri_val[t++] = {fvals[a], fvals[b], fvals[c]};
           };
-          if (n <= 4) {
-            for (int k = 1; k + 1 < n; ++k) tri(0, k, k + 1);
-          } else {
-            // A disc's transition polygon (build_cage): corners 0 and n-1 on the inner ring,
-            // 1..n-2 on the outer; each inner corner fans over its half of the outer ones.
-            const int mid = (n - 1) / 2;
-            for (int k = 1; k < mid; ++k) tri(0, k, k + 1);
-            for (int k = mid; k + 1 <= n - 2; ++k) tri(n - 1, k, k + 1);
-            tri(0, mid, n - 1);
-          }
+          for (int k = 1; k + 1 < n; ++k) tri(0, k, k + 1);
         }
       },
       4096);
@@ -324,10 +330,10 @@ void SurfaceSubdivider::prefilter_cage(float* values, int components) {
   auto row = [&](int j) { return values + std::size_t(m.row_start[std::size_t(j)]) * components; };
   parallel_for(first, H, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j)
-      bspline_prefilter_line(row(j), components, W / m.row_step[std::size_t(j)], components, wrap);
+      bspline_prefilter_line(row(j), components, m.row_count[std::size_t(j)], components, wrap);
   });
   int full = first;
-  while (full < H && m.row_step[std::size_t(full)] != 1) ++full;
+  while (full < H && m.row_count[std::size_t(full)] != W) ++full;
   if (full >= H) return;
   parallel_for(0, W, [&](int i0, int i1) {
     for (int i = i0; i < i1; ++i)
@@ -343,33 +349,53 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
                 ", the cage was built for " + size_text(m.W, m.H));
   if (out.vertex_count() != m.src.size() || out.triangles.size() != m.tris.size())
     throw Error("subdivision: the mesh was not prepared for this surface");
-  // The cage: one vertex per grid point; a disc's centre row is averaged into one vertex.
+  // The cage: one vertex per grid point; a disc's centre row is averaged into one vertex and
+  // the vertices of its reduced rings are interpolated along their row (ring_vertex).
   const int W = m.W, H = m.H;
-  auto load = [&](int cage, std::size_t k, double w) {
+  // Grid point k into cage vertex c: position and velocity with weight w, foam with wf.
+  auto load = [&](int c, std::size_t k, double w, double wf) {
     const Vec3f& p = g.position[k];
     const Vec3f& v = g.velocity[k];
-    Pv3& P = m.pos[cage];
-    Pv4& A = m.attr[cage];
+    Pv3& P = m.pos[c];
+    Pv4& A = m.attr[c];
     P.v[0] += float(w * p.x), P.v[1] += float(w * p.y), P.v[2] += float(w * p.z);
     A.v[0] += float(w * v.x), A.v[1] += float(w * v.y), A.v[2] += float(w * v.z);
-    A.v[3] += float(w * g.foam[k]);
+    A.v[3] += float(wf * g.foam[k]);
   };
   const int first_row = m.centre_row ? 1 : 0;
   parallel_for(first_row, H, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j) {
-      const int k = m.row_step[std::size_t(j)];
-      for (int i = 0; i < W; i += k) {
-        const int c = m.row_start[std::size_t(j)] + i / k;
+      const int n = m.row_count[std::size_t(j)];
+      const std::size_t row = std::size_t(j) * W;
+      // A reduced ring's vertices between two of its row's points (ring_weights): the part of
+      // the circle the two weights miss goes to the ring's centre, the mean of its W points.
+      Vec3d centre{0, 0, 0};
+      if (n != W) {
+        for (int k = 0; k < W; ++k) centre += Vec3d(g.position[row + k]);
+        centre = centre / double(W);
+      }
+      for (int i = 0; i < n; ++i) {
+        const int c = m.row_start[std::size_t(j)] + i;
         m.pos[c].Clear();
         m.attr[c].Clear();
-        load(c, std::size_t(j) * W + i, 1.0);
+        if (n == W) {
+          load(c, row + i, 1.0, 1.0);
+          continue;
+        }
+        const RingWeights rw = ring_weights(i, n, W);
+        load(c, row + rw.k0, rw.w0, 1 - rw.a);
+        load(c, row + rw.k1, rw.w1, rw.a);
+        const double rest = 1.0 - rw.w0 - rw.w1;
+        m.pos[c].v[0] += float(rest * centre.x);
+        m.pos[c].v[1] += float(rest * centre.y);
+        m.pos[c].v[2] += float(rest * centre.z);
       }
     }
   });
   if (m.centre_row) {
     m.pos[0].Clear();
     m.attr[0].Clear();
-    for (int i = 0; i < W; ++i) load(0, std::size_t(i), 1.0 / W);
+    for (int i = 0; i < W; ++i) load(0, std::size_t(i), 1.0 / W, 1.0 / W);
   }
   // Level 0 writes the cage itself: it is the authored grid, on the limit surface of its
   // prefiltered self by construction, so neither step is needed.

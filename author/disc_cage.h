@@ -1,9 +1,9 @@
 // The cage of a disc round its centre (subdivide.h): how many vertices each ring keeps and how
 // two rings with different counts are joined, so the pole is meshed without a fan of slivers.
 // Ring j (radius j rows) keeps n_j vertices at θ = 2π i/n_j, n_j = round(2π j/a) (a = kDiscArc
-// rows of arc a segment, at least 6) until that reaches the grid's W columns, then W (the grid
-// itself): the segment counts grow in proportion to the radius, whatever W's divisors (a prime
-// W too). Two rings with different counts are zipped by angle: a quad where the inner and the
+// rows of arc a segment, at least 3: 6 round the centre, a hexagon) until that reaches the
+// grid's W columns, then W (the grid itself): the segment counts grow in proportion to the
+// radius, whatever W's divisors (a prime W too), and the cells stay about one row square. Two rings with different counts are zipped by angle: a quad where the inner and the
 // outer segment face each other (their middles less than half an outer segment apart), a
 // triangle over the segment that is behind otherwise, so the faces stay close to the grid's
 // squares and the triangles close to equilateral. docs/authoring.md gives the figures.
@@ -13,7 +13,7 @@
 namespace wc {
 
 // Rows of arc a segment of a reduced ring: where the grid's W columns are closer than this the
-// ring keeps fewer (the full rings from there out have at least this much).
+// ring keeps fewer (the full rings from there out have about this much or more).
 inline constexpr double kDiscArc = 1.0;
 
 // n_j for j = 0..H-1 (n_0 = 1: the centre); non-decreasing, W from the first full ring out.

@@ -108,13 +108,14 @@ TEST(ShapeDisc, RingCountsGrowWithTheRadius) {
   EXPECT_EQ(n[0], 1);
   for (int j = 1; j < 41; ++j) {
     EXPECT_GE(n[std::size_t(j)], n[std::size_t(j) - 1]);
-    // At least half a row of arc a segment where the ring keeps fewer than the grid's columns.
+    // About one row of arc a segment where the ring keeps fewer than the grid's columns.
     if (n[std::size_t(j)] < 200) {
       EXPECT_NEAR(2 * M_PI * j / n[std::size_t(j)], kDiscArc, 0.05);
     }
   }
-  EXPECT_EQ(n[16], 200);
-  EXPECT_LT(n[15], 200);
+  EXPECT_EQ(n[1], 6);  // a hexagon round the centre
+  EXPECT_EQ(n[32], 200);
+  EXPECT_EQ(n[31], 195);
 }
 
 // Every edge of the welded mesh (vertices with the same position are one: the seam's copies)

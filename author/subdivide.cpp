@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "author/cage_limit.h"
 #include "author/disc_cage.h"
 #include "author/subdivide_prefilter.h"
 #include "core/error.h"
@@ -163,6 +164,8 @@ struct SurfaceSubdivider::Impl {
   std::vector<Pv3> pos_limit;                // the last level's vertices on the limit surface
   std::vector<Pv4> attr_limit;
   std::vector<Vec3f> normal;  // refined vertices
+  // A disc's cage at level >= 1: its exact limit operator, inverted per frame (cage_limit.h).
+  std::unique_ptr<CageLimit> cage_limit;
 };
 
 SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(new Impl) {
@@ -193,6 +196,8 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   Sdc::Options sdc;
   sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
   sdc.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_ALL);
+  if (level > 0 && base.centre_row)
+    m.cage_limit = std::make_unique<CageLimit>(cage.vertices, cage.face_sizes, cage.face_verts);
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   m.refiner.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
   if (!m.refiner) throw Error("subdivision: OpenSubdiv rejected the surface's cage");
@@ -319,12 +324,20 @@ void SurfaceSubdivider::prepare(Mesh& out) const {
   out.triangles = impl_->tris;
 }
 
-void SurfaceSubdivider::prefilter_cage(float* values, int components) {
-  // The cage's grid lines (subdivide_prefilter.h): rows round (closed on a disc or ring), then
-  // columns. On a disc the columns are filtered from the first row that keeps every column
-  // out (that row kept as it is): the centre and the rings with fewer segments are irregular
-  // (their limit is near, not at, the grid's values).
-  const Impl& m = *impl_;
+namespace {
+
+// The cage's grid lines (subdivide_prefilter.h), the inverse of the limit where the cage is a
+// regular grid (see SurfaceSubdivider::prefilter_cage).
+struct CageRows {
+  int W = 0, H = 0;
+  bool wrap_x = false, centre_row = false;
+  const std::vector<int>& row_count;
+  const std::vector<int>& row_start;
+};
+
+void prefilter_lines(const CageRows& m, float* values, int components) {
+  // Rows round (closed on a disc or ring), then columns; on a disc the columns from the first
+  // row that keeps every column out (that row kept as it is).
   const int W = m.W, H = m.H, first = m.centre_row ? 1 : 0;
   const bool wrap = m.wrap_x;
   auto row = [&](int j) { return values + std::size_t(m.row_start[std::size_t(j)]) * components; };
@@ -340,6 +353,19 @@ void SurfaceSubdivider::prefilter_cage(float* values, int components) {
       bspline_prefilter_line(row(full) + std::size_t(i) * components, std::size_t(components) * W,
                              H - full, components, false);
   });
+}
+
+}  // namespace
+
+void SurfaceSubdivider::prefilter_cage(float* values, int components) {
+  // A disc's centre and the zipped rings round it are no regular grid: there the lines are the
+  // approximate inverse of the exact one (cage_limit.h).
+  const Impl& m = *impl_;
+  const CageRows rows{m.W, m.H, m.wrap_x, m.centre_row, m.row_count, m.row_start};
+  if (m.cage_limit)
+    m.cage_limit->solve(values, components, [&](float* v, int c) { prefilter_lines(rows, v, c); });
+  else
+    prefilter_lines(rows, values, components);
 }
 
 void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {

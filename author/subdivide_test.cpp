@@ -168,8 +168,9 @@ TEST(Subdivide, DiscIsClosedRoundWithASeamInSt) {
   Fields f(W, H);
   for (int level = 0; level <= 2; ++level) {
     SurfaceSubdivider sub(b, level);
-    // Row 1 (radius 1 row) keeps every 3rd column (8 ≥ 2π segments), rows 2-5 all 24.
-    EXPECT_EQ(sub.cage_vertex_count(), std::size_t(1 + 8 + W * (H - 2)));
+    // Rows 1-3 (radius j rows) keep round(2π j) = 6, 13, 19 vertices (disc_cage.h), rows 4-5
+    // all 24.
+    EXPECT_EQ(sub.cage_vertex_count(), std::size_t(1 + 6 + 13 + 19 + W * (H - 4)));
     Mesh m;
     sub.prepare(m);
     sub.evaluate(shaped(b, f), m);

@@ -72,9 +72,8 @@ CageLimit::CageLimit(int vertices, const std::vector<int>& face_sizes,
   for (int v = 0; v < vertices; ++v) {
     const auto& w = limit[std::size_t(v)].w;
     // The child's own parent carries the largest weight of its limit mask.
-    const auto top = std::max_element(w.begin(), w.end(), [](const auto& a, const auto& b) {
-      return a.second < b.second;
-    });
+    const auto top = std::max_element(
+        w.begin(), w.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     if (top == w.end() || top->first != v)
       throw Error("subdivision: unexpected vertex order in OpenSubdiv's refinement");
     for (const auto& [i, x] : w) {

@@ -3,10 +3,11 @@
 // Ring j (radius j rows) keeps n_j vertices at θ = 2π i/n_j, n_j = round(2π j/a) (a = kDiscArc
 // rows of arc a segment, at least 3: 6 round the centre, a hexagon) until that reaches the
 // grid's W columns, then W (the grid itself): the segment counts grow in proportion to the
-// radius, whatever W's divisors (a prime W too), and the cells stay about one row square. Two rings with different counts are zipped by angle: a quad where the inner and the
-// outer segment face each other (their middles less than half an outer segment apart), a
-// triangle over the segment that is behind otherwise, so the faces stay close to the grid's
-// squares and the triangles close to equilateral. docs/authoring.md gives the figures.
+// radius, whatever W's divisors (a prime W too), and the cells stay about one row square. Two rings
+// with different counts are zipped by angle: a quad where the inner and the outer segment face each
+// other (their middles less than half an outer segment apart), a triangle over the segment that is
+// behind otherwise, so the faces stay close to the grid's squares and the triangles close to
+// equilateral. docs/authoring.md gives the figures.
 #pragma once
 #include <vector>
 

@@ -16,6 +16,7 @@
 #include "author/disc_cage.h"
 #include "author/shape.h"
 #include "author/subdivide.h"
+#include "author/surface_locator.h"
 
 namespace wc {
 namespace {
@@ -189,6 +190,41 @@ TEST(ShapeDisc, NormalsAtThePoleAsGoodAsElsewhere) {
           W, H, level, n_in, n_out, h_in, h_out, A);
       EXPECT_LE(n_in, 1.3 * n_out + 0.05) << W << " level " << level;
       EXPECT_LE(h_in, 1.3 * h_out + 1e-3 * A) << W << " level " << level;
+    }
+}
+
+// Objects ride the written mesh (surface_locator.h): grid positions near the centre and out to
+// the rim are found on it, at the point of the shaped grid (eq. 4.20's bilinear map) to within
+// half a row (within a row at the centre itself), at levels 0-2 and with a prime W.
+TEST(ShapeDisc, ObjectsFindTheSurfaceNearTheCentre) {
+  const double R = 2.0, dr = R / 40;
+  for (int W : {200, 199})
+    for (int level : {0, 1, 2}) {
+      const BaseGrid base = disc_grid(W, 41, R);
+      Field zero(W, 41, 0.0f);
+      ShapedGrid g;
+      shape_frame(base, zero, zero, zero, zero, ShapeSettings{}, g);
+      SurfaceSubdivider sub(base, level);
+      Mesh m;
+      sub.prepare(m);
+      sub.evaluate(g, m);
+      const SurfaceLocator loc(m, W, 41, true);
+      double worst = 0, pole = 0;
+      for (double x : {0.0, 0.3, 17.7, 50.0, 123.4, W - 0.1})
+        for (double y : {0.0, 0.2, 0.5, 1.0, 1.5, 2.5, 7.3, 20.0, 39.6}) {
+          const MeshPoint p = loc.locate(m, x, y);
+          ASSERT_GE(p.triangle, 0) << x << "," << y;
+          const Vec3d got = interpolate(m.position, m, p), want = map_to_surface(g, x, y);
+          (y < 0.5 ? pole : worst) = std::max(y < 0.5 ? pole : worst, length(got - want) / dr);
+        }
+      std::printf(
+          "[ measure  ] %dx41 disc, level %d: located points off the grid's by %.3f rows "
+          "(within half a row of the centre %.3f)\n",
+          W, level, worst, pole);
+      EXPECT_LT(worst, 0.5) << W << " level " << level;
+      // Round the centre the fan's (s,t) triangles leave gaps by t = 1 (each has its own s
+      // there): a point in one is put on the nearest triangle, still on the written surface.
+      EXPECT_LT(pole, 1.0) << W << " level " << level;
     }
 }
 

@@ -1,10 +1,11 @@
 // The shaped grid as a Catmull–Clark subdivision surface (OpenSubdiv): the W×H grid is a quad
-// cage (closed around on a disc or ring; a disc's rings near the centre keep fewer columns, so
-// its centre is no fan of slivers), refined uniformly `level` times with boundary
-// interpolation "edge and corner". Each frame the cage's values are prefiltered with the
-// inverse B-spline filter (subdivide_prefilter.h) and the last level's vertices are evaluated
-// on the limit surface, so the written surface passes through the grid's heights, velocities
-// and foam. Far::PrimvarRefiner refines position, velocity and foam as vertex primvars and
+// cage (closed around on a disc or ring; a disc's rings near the centre keep about one
+// vertex a row of arc, zipped together, disc_cage.h, so its centre is no fan of slivers),
+// refined uniformly `level` times with boundary interpolation "edge and corner". Each frame
+// the cage's values are prefiltered with the inverse B-spline filter (subdivide_prefilter.h;
+// on a disc the exact inverse of its limit operator, cage_limit.h) and the last level's
+// vertices are evaluated on the limit surface, so the written surface passes through the
+// grid's heights, velocities and foam. Far::PrimvarRefiner refines position, velocity and foam as vertex primvars and
 // (s,t) as a bilinear face-varying primvar (so a disc's or ring's seam at s = 0 / 1 is exact),
 // the refined faces are split into triangles, and vertex normals are the area-weighted normals
 // of the refined triangles.

@@ -10,8 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "author/disc_cage.h"
 #include "author/shape.h"
@@ -127,28 +128,41 @@ TEST(ShapeDisc, DiscMeshIsWatertight) {
     for (int level : {0, 1, 2}) {
       const BaseGrid base = disc_grid(W, H, 2.0);
       const Mesh m = disc_mesh(base, level, [](double, double) { return 0.0; });
-      std::map<std::tuple<float, float, float>, int> weld;
-      std::vector<int> id(m.position.size());
-      for (std::size_t v = 0; v < m.position.size(); ++v) {
-        const Vec3f& p = m.position[v];
-        id[v] = weld.emplace(std::tuple{p.x, p.y, p.z}, int(weld.size())).first->second;
+      // Weld: vertices sorted by position, equal positions one id.
+      std::vector<int> order(m.position.size()), id(m.position.size());
+      for (std::size_t v = 0; v < order.size(); ++v) order[v] = int(v);
+      auto key = [&](int v) {
+        const Vec3f& p = m.position[std::size_t(v)];
+        return std::tuple{p.x, p.y, p.z};
+      };
+      std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+      std::vector<int> first;  // a vertex of each id
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        if (k == 0 || key(order[k]) != key(order[k - 1])) first.push_back(order[k]);
+        id[std::size_t(order[k])] = int(first.size()) - 1;
       }
-      std::map<std::pair<int, int>, int> directed;
+      std::vector<std::pair<int, int>> directed;
       int down = 0;
       for (const auto& t : m.triangles) {
-        for (int k = 0; k < 3; ++k) ++directed[{id[t[k]], id[t[(k + 1) % 3]]}];
+        for (int k = 0; k < 3; ++k) directed.push_back({id[t[k]], id[t[(k + 1) % 3]]});
         const Vec3d a(m.position[t[0]]), b(m.position[t[1]]), c(m.position[t[2]]);
         if (cross(b - a, c - a).z <= 0) ++down;
       }
+      std::sort(directed.begin(), directed.end());
+      auto uses = [&](std::pair<int, int> e) {
+        const auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), e);
+        return int(hi - lo);
+      };
       int bad = 0, rim = 0, rim_off = 0;
-      for (const auto& [e, n] : directed) {
-        const int back = directed.count({e.second, e.first}) ? directed[{e.second, e.first}] : 0;
-        if (n != 1 || back > 1) ++bad;
+      for (const auto& e : directed) {
+        const int back = uses({e.second, e.first});
+        if (uses(e) != 1 || back > 1) ++bad;
         if (back == 0) {
           ++rim;
           for (int v : {e.first, e.second})
-            for (std::size_t o = 0; o < id.size(); ++o)
-              if (id[o] == v && std::abs(length(Vec3d(m.position[o])) - 2.0) > 1e-4) ++rim_off;
+            if (std::abs(length(Vec3d(m.position[std::size_t(first[std::size_t(v)])])) - 2.0) >
+                1e-4)
+              ++rim_off;
         }
       }
       EXPECT_EQ(bad, 0) << W << "x" << H << " level " << level;

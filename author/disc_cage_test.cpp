@@ -120,6 +120,24 @@ TEST(ShapeDisc, RingCountsGrowWithTheRadius) {
   EXPECT_EQ(n[31], 195);
 }
 
+TEST(ShapeDisc, TinyDiscsStillMesh) {
+  // Few columns or rows: every triangle faces up, the written surface stays flat.
+  for (int W : {3, 4, 5, 7, 8, 13})
+    for (int H : {2, 3, 5})
+      for (int level : {0, 1}) {
+        const Mesh m = disc_mesh(disc_grid(W, H, 1.0), level, [](double, double) { return 0.0; });
+        ASSERT_FALSE(m.triangles.empty());
+        for (const auto& t : m.triangles) {
+          const Vec3d a(m.position[t[0]]), b(m.position[t[1]]), c(m.position[t[2]]);
+          EXPECT_GT(cross(b - a, c - a).z, 0) << W << "x" << H << " level " << level;
+        }
+        for (std::size_t v = 0; v < m.position.size(); ++v) {
+          EXPECT_NEAR(m.position[v].z, 0.0f, 1e-5f) << W << "x" << H << " level " << level;
+          EXPECT_NEAR(m.normal[v].z, 1.0f, 1e-5f) << W << "x" << H << " level " << level;
+        }
+      }
+}
+
 // Every edge of the welded mesh (vertices with the same position are one: the seam's copies)
 // in exactly two triangles, once each way, but the rim's, each in one: closed, no T-junction,
 // consistently oriented; and every triangle facing up.

@@ -20,7 +20,8 @@ namespace wc {
 namespace {
 
 struct Through {
-  double rms_ratio_inner = 0, rms_ratio = 0, max_err = 0, rms = 0;
+  double rms_ratio_inner = 0, rms_ratio = 0, max_err = 0, rms = 0, max_vel_err = 0,
+         max_foam_err = 0;
 };
 
 Mesh written(const BaseGrid& base, const ShapedGrid& g, int level) {
@@ -38,6 +39,7 @@ Through through(const PatchFrame& f, int level) {
   const BaseGrid base = make_base_grid(disc, f.width(), f.rows(), "test");
   ShapeSettings s;
   s.height_scale = 0.1;
+  s.fps = 10;
   ShapedGrid g;
   shape_frame(base, f.height, f.u, f.v, f.foam, s, g);
   const Mesh cage = written(base, g, 0), m = written(base, g, level);
@@ -55,6 +57,9 @@ Through through(const PatchFrame& f, int level) {
     a2 += za * za, b2 += zb * zb, ++n;
     if (std::hypot(cage.position[o].x, cage.position[o].y) < 0.5) ai2 += za * za, bi2 += zb * zb;
     t.max_err = std::max(t.max_err, std::abs(za - zb));
+    const std::size_t q = std::size_t(it->second);
+    t.max_vel_err = std::max(t.max_vel_err, double(length(cage.velocity[o] - m.velocity[q])));
+    t.max_foam_err = std::max(t.max_foam_err, double(std::abs(cage.foam[o] - m.foam[q])));
   }
   t.rms_ratio = std::sqrt(b2 / a2);
   t.rms_ratio_inner = std::sqrt(bi2 / ai2);
@@ -73,13 +78,16 @@ TEST(DiscLimit, FountainDiscPassesThroughItsCage) {
     const Through t = through(f, level);
     std::printf(
         "[ measure  ] lake as the fountain's disc 200x41, level %d: heights at the cage "
-        "vertices x%.4f RMS (within 0.25 R x%.4f), largest error %.2e (heights' RMS %.2e)\n",
-        level, t.rms_ratio, t.rms_ratio_inner, t.max_err, t.rms);
+        "vertices x%.4f RMS (within 0.25 R x%.4f), largest error %.2e (heights' RMS %.2e); "
+        "velocity error %.2e, foam error %.2e\n",
+        level, t.rms_ratio, t.rms_ratio_inner, t.max_err, t.rms, t.max_vel_err, t.max_foam_err);
     // Line prefilter alone (the zipped rings' limit only approximated): x0.9831, within
     // 0.25 R x0.9694, largest error 6.6e-4.
     EXPECT_NEAR(t.rms_ratio, 1.0, 1e-3);
     EXPECT_NEAR(t.rms_ratio_inner, 1.0, 1e-3);
     EXPECT_LT(t.max_err, 1e-3 * t.rms);  // the solve's tolerance: 1e-5 of the largest height
+    EXPECT_LT(t.max_vel_err, 1e-3);
+    EXPECT_LT(t.max_foam_err, 1e-3);
   }
 }
 

@@ -72,17 +72,12 @@ void farm_export_assemble(const Scene& scene, const fs::path& out,
                   " is not complete; resubmit the script (sbatch " + paths.script.string() + ")");
   const FrameRange range{chunks.front().frames.first, chunks.back().frames.last};
   // The partial folder of the whole-range export, as ResumableDir leaves it after a kill:
-  // its manifest (core/resume_dir.cpp's format) and complete files.
-  const fs::path staging = partial_dir_for(out);
-  std::error_code ec;
-  fs::remove_all(staging, ec);
-  fs::create_directories(staging, ec);
-  if (ec) throw Error(staging.string() + ": cannot create (" + ec.message() + ")");
-  write_json_file(staging / ".resume.json", {{"format", "watercast-resume"},
-                                             {"version", 1},
-                                             {"command", "export"},
-                                             {"key", export_resume_key(scene, range, targets)}});
+  // its manifest and complete files. An existing DIR of the same scene keeps its frames
+  // outside the range (core/resume_dir.h).
+  const fs::path staging =
+      seed_partial_dir(out, "export", export_resume_key(scene, targets), range);
   for (const FarmChunk& c : chunks) link_part(farm_export_part(paths, c.task), staging);
+  std::error_code ec;
   const ExportResult r = export_scene(scene, out, targets, range, true);
   if (r.frames_written != 0)
     throw Error("farm: assembling " + out.string() + " wrote " + std::to_string(r.frames_written) +

@@ -1,6 +1,7 @@
 // watercast export SCENE.json --to pov|blender|vdb|exr -o DIR [--frames A-B] [--resume]:
 // files for external tools (docs/export.md). Several targets at once: --to pov,vdb or
-// --to repeated; each then gets DIR/<target>/.
+// --to repeated; each then gets DIR/<target>/. Onto an earlier export of the same scene and
+// targets, --frames adds or replaces those frames and keeps the others (export_run.h).
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -32,7 +33,10 @@ void register_export(CLI::App& app) {
                   "one subfolder each)")
       ->required()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("-o,--output", a.out, "Output folder (replaced only when complete)")->required();
+  cmd->add_option("-o,--output", a.out,
+                  "Output folder (replaced only when complete; an earlier export of the same "
+                  "scene and targets keeps its frames outside --frames)")
+      ->required();
   cmd->add_option("--frames", a.frames,
                   "Frame range A-B or a single frame A (default: the scene's)");
   cmd->add_flag("--resume", a.resume,

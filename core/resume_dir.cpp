@@ -72,6 +72,14 @@ std::string first_difference(const Json& a, const Json& b) {
   return "inputs";
 }
 
+// The manifest of a run: the key with the frame range of a frame-numbered output.
+Json resume_manifest(const std::string& command, const Json& key,
+                     const std::optional<FrameRange>& range) {
+  Json full_key = Json::parse(key.dump());
+  if (range && full_key.is_object()) full_key["frames"] = Json::array({range->first, range->last});
+  return {{"format", "watercast-resume"}, {"version", 1}, {"command", command}, {"key", full_key}};
+}
+
 }  // namespace
 
 fs::path partial_dir_for(const fs::path& target) {
@@ -235,11 +243,8 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
     throw Error(target_.string() + ": another watercast is writing it (" + dir_.string() + ")");
   }
   try {
-    Json full_key = Json::parse(key.dump());
-    if (frames_ && full_key.is_object())
-      full_key["frames"] = Json::array({frames_->range.first, frames_->range.last});
-    const Json manifest = {
-        {"format", "watercast-resume"}, {"version", 1}, {"command", command}, {"key", full_key}};
+    const Json manifest =
+        resume_manifest(command, key, frames_ ? std::optional(frames_->range) : std::nullopt);
     const fs::path mpath = dir_ / kManifest;
     bool usable = false;
     if (resume && fs::is_regular_file(mpath, ec)) {
@@ -275,6 +280,17 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
   }
 }
 
+fs::path seed_partial_dir(const fs::path& target, const std::string& command, const Json& key,
+                          std::optional<FrameRange> range) {
+  const fs::path dir = partial_dir_for(target);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir.string() + ": cannot create (" + ec.message() + ")");
+  write_json_file(dir / kManifest, resume_manifest(command, key, range));
+  return dir;
+}
+
 void ResumableDir::release() {
   if (lock_fd_ >= 0) ::close(lock_fd_);  // also drops the lock
   lock_fd_ = -1;
@@ -293,10 +309,15 @@ bool ResumableDir::has(const std::string& name) const {
   return fs::is_regular_file(dir_ / name, ec);
 }
 
-void ResumableDir::commit() {
-  clear_dir(dir_, true, false);
-  // The target's kept frames join the new folder (hard links: the target stays whole until
-  // the swap; a copy where links are not possible).
+std::string ResumableDir::kept_line() const {
+  if (kept_frames_.empty()) return "";
+  return target_.string() + ": kept frames " + format_frames(kept_frames_) +
+         " of the existing output, writing " + format_frames(frames_missing(frames_->range, {}));
+}
+
+// The target's kept frames join the new folder (hard links: the target stays whole until the
+// swap; a copy where links are not possible).
+void ResumableDir::link_kept() {
   for (int t : kept_frames_)
     for (const std::string& f : frames_->files(t)) {
       const fs::path from = target_ / f, to = dir_ / f;
@@ -310,6 +331,11 @@ void ResumableDir::commit() {
       }
       if (ec) throw Error(from.string() + ": cannot keep it (" + ec.message() + ")");
     }
+}
+
+void ResumableDir::commit() {
+  clear_dir(dir_, true, false);
+  link_kept();
   if (frames_) {
     Json runs = Json::array();
     for (const auto& [a, b] : frame_runs(output_frames())) runs.push_back(Json::array({a, b}));

@@ -61,6 +61,13 @@ class ResumableDir {
   const std::vector<int>& resumed_frames() const { return resumed_frames_; }
   const std::vector<int>& kept_frames() const { return kept_frames_; }
   std::vector<int> output_frames() const;
+  // With kept frames: the line saying so, "TARGET: kept frames 1-6 of the existing output,
+  // writing 7-10" (empty when it keeps none).
+  std::string kept_line() const;
+  // Links the kept frames' files into dir() now (hard links; a copy where links are not
+  // possible), for the files a run builds from every frame the folder holds (export's point
+  // cache); commit() does it for those not linked yet.
+  void link_kept();
   // Private state kept for a resume (removed at commit): `.resume.<what>` in dir().
   fs::path state_path(const std::string& what) const { return dir_ / (".resume." + what); }
   // Removes the hidden files (state, temporaries) and renames the folder into place.
@@ -81,6 +88,12 @@ class ResumableDir {
 
 // `.<name>.partial` beside target.
 fs::path partial_dir_for(const fs::path& target);
+// The partial folder that a ResumableDir(target, command, key, true, FrameFiles{range...})
+// killed before writing any file leaves: empty but for its manifest (a run's files put there
+// are then found complete by a run with resume = true). Returns the folder. `watercast farm
+// --export` seeds the whole-range export with its tasks' frames this way.
+fs::path seed_partial_dir(const fs::path& target, const std::string& command, const Json& key,
+                          std::optional<FrameRange> range);
 // What identifies a file's content cheaply: absolute path, size, modification time (ns).
 Json file_identity(const fs::path& file);
 // What identifies an input cheaply, for a resume key: a file's file_identity; a folder's (a

@@ -236,6 +236,45 @@ TEST(ResumableDir, ResumeListsTheFramesAnInterruptedRunCompleted) {
             "resume: kept frames 1-2, 5 (3-4, 6 written anew)");
 }
 
+TEST(ResumableDir, LinkKeptBringsTheKeptFramesInBeforeTheCommit) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out";
+  write_frames(target, kSettings, 1, 4, "old");
+  ResumableDir dir(target, "author", kSettings, false, frame_files(2, 2));
+  EXPECT_EQ(dir.kept_line(), target.string() + ": kept frames 1, 3-4 of the existing output, "
+                                               "writing 2");
+  EXPECT_FALSE(fs::exists(dir.dir() / "f.3"));
+  dir.link_kept();
+  // The same file (a hard link), so a file built from every frame can read it now.
+  EXPECT_TRUE(fs::equivalent(dir.dir() / "f.3", target / "f.3"));
+  EXPECT_TRUE(fs::equivalent(dir.dir() / "f.1", target / "f.1"));
+  EXPECT_FALSE(fs::exists(dir.dir() / "f.2"));
+  touch(dir.dir() / "f.2", "new");
+  dir.link_kept();  // again: nothing changes, the new frame stays
+  dir.commit();
+  EXPECT_EQ(read(target / "f.2"), "new");
+  EXPECT_EQ(read(target / "f.4"), "old");
+  // A run that keeps nothing says nothing.
+  ResumableDir whole(target, "author", kSettings, false, frame_files(1, 4));
+  EXPECT_EQ(whole.kept_line(), "");
+}
+
+TEST(ResumableDir, ASeededPartialFolderIsResumed) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out";
+  const fs::path p = seed_partial_dir(target, "export", kSettings, FrameRange{1, 3});
+  EXPECT_EQ(p, partial_dir_for(target));
+  touch(p / "f.1"), touch(p / "f.3");
+  {
+    // As a run killed after frames 1 and 3: resumed by the same command, key and range.
+    ResumableDir dir(target, "export", kSettings, true, frame_files(1, 3));
+    ASSERT_TRUE(dir.resumed());
+    EXPECT_EQ(dir.resumed_frames(), (std::vector<int>{1, 3}));
+  }
+  seed_partial_dir(target, "export", kSettings, FrameRange{1, 3});
+  EXPECT_THROW(ResumableDir(target, "export", kSettings, true, frame_files(1, 4)), Error);
+}
+
 TEST(ResumeHash, IsStable) {
   EXPECT_EQ(text_hash(""), "cbf29ce484222325");
   EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");

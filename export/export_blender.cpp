@@ -117,7 +117,7 @@ class BlenderExporter : public Exporter {
                     {"version", 1},
                     {"name", sc.name},
                     {"fps", sc.fps},
-                    {"frames", Json::array({ctx.range.first, ctx.range.last})},
+                    {"frames", Json::array({ctx.span().first, ctx.span().last})},
                     {"vertices", ctx.sub.vertex_count()},
                     {"triangles", ctx.sub.triangle_count()},
                     {"camera",
@@ -146,11 +146,17 @@ class BlenderExporter : public Exporter {
                       {"view_transform", view_transform_name(rs.view_transform)}}},
                     {"objects", objects},
                     {"set", set}};
+    // Every frame the folder holds (ctx.present: this run's and those kept from an existing
+    // export); a frame missing between two holds the one before it (docs/export.md "Adding
+    // frames").
     std::vector<fs::path> frames;
-    for (int t = ctx.range.first; t <= ctx.range.last; ++t)
-      frames.push_back(ctx.dir / frame_files(t)[0]);
+    for (std::size_t i = 0; i < ctx.present.size(); ++i) {
+      const int upto = i + 1 < ctx.present.size() ? ctx.present[i + 1] : ctx.present[i] + 1;
+      for (int t = ctx.present[i]; t < upto; ++t)
+        frames.push_back(ctx.dir / frame_files(ctx.present[i])[0]);
+    }
     write_pc2_from_frames(ctx.dir / "water.pc2", frames, int(ctx.sub.vertex_count()),
-                          float(ctx.range.first));
+                          float(ctx.span().first));
     write_json_file(ctx.dir / "blender.json", j);
     AtomicFile py(ctx.dir / "load.py");
     {

@@ -26,12 +26,13 @@ namespace {
 class ExrExporter : public Exporter {
  public:
   std::string name() const override { return "exr"; }
-  void begin(const ExportContext& ctx) override {
+  void configure(const ExportContext& ctx) override {
     const ExportSettings& e = ctx.scene.export_settings;
     w_ = e.exr_width ? e.exr_width : ctx.base.width;
     h_ = e.exr_height ? e.exr_height : ctx.base.height;
     scene_ = &ctx.scene, surface_ = ctx.surface;
   }
+  void begin(const ExportContext&) override {}
   // Several surfaces: maps.NAME.####.exr and so on, per surface.
   std::vector<std::string> frame_files(int t) const override {
     std::vector<std::string> out;

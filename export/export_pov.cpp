@@ -88,7 +88,7 @@ class PovExporter : public Exporter {
                   ": export.pov_surface: \"height_field\" needs a rectangle base rotated about z "
                   "only (use \"mesh2\")");
   }
-  void begin(const ExportContext& ctx) override {
+  void configure(const ExportContext& ctx) override {
     hf_ = ctx.scene.export_settings.pov_surface == "height_field";
     // The exporter of the first surface writes the scene-wide files (objects, scene.pov).
     first_ = ctx.surface == 0;
@@ -97,6 +97,8 @@ class PovExporter : public Exporter {
       pattern_[p] = surface_file_pattern(ctx.scene, ctx.surface, p);
     const int k = 1 << ctx.sub.level();
     hf_w_ = k * (ctx.base.width - 1) + 1, hf_h_ = k * (ctx.base.height - 1) + 1;
+  }
+  void begin(const ExportContext& ctx) override {
     if (!first_) return;
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
       const ObjectSpec& o = ctx.scene.objects[i];
@@ -319,13 +321,14 @@ class PovExporter : public Exporter {
   std::string ini_text(const ExportContext& ctx) const {
     const Scene& sc = ctx.scene;
     const RenderSettings rs = read_render_settings(sc);
+    const FrameRange span = ctx.span();  // with the frames kept from an existing export
     std::ostringstream s;
-    s << "; " << sc.name << ": povray scene.ini renders frames " << ctx.range.first << "-"
-      << ctx.range.last << " headless to render_<frame>.png\n"
+    s << "; " << sc.name << ": povray scene.ini renders frames " << span.first << "-"
+      << span.last << " headless to render_<frame>.png\n"
       << "Input_File_Name=scene.pov\nOutput_File_Name=render_\nOutput_File_Type=N\n"
       << "Width=" << rs.width << "\nHeight=" << rs.height << "\n"
-      << "Initial_Frame=" << ctx.range.first << "\nFinal_Frame=" << ctx.range.last << "\n"
-      << "Initial_Clock=" << ctx.range.first << "\nFinal_Clock=" << ctx.range.last << "\n"
+      << "Initial_Frame=" << span.first << "\nFinal_Frame=" << span.last << "\n"
+      << "Initial_Clock=" << span.first << "\nFinal_Clock=" << span.last << "\n"
       << "Antialias=Off\nDisplay=Off\nPause_When_Done=Off\nVerbose=Off\n";
     return s.str();
   }

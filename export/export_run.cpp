@@ -2,6 +2,7 @@
 #include "export/export_run.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <system_error>
 
@@ -41,10 +42,11 @@ std::vector<std::string> parse_export_targets(const std::vector<std::string>& va
 
 namespace {
 
-// What the output depends on, for --resume (as author's, author/resume_key.h, plus the range
-// and the targets): every input the scene reads (each patch folder a source opens, named or
-// inline, by input_identity: every file in it; object models; the HDRI).
-Json resume_key(const Scene& scene, const FrameRange& range, const std::vector<std::string>& t) {
+// What the output depends on, for --resume and for merging frames into an existing export
+// (as author's, author/resume_key.h, plus the targets; core/resume_dir.h adds the range for
+// --resume): every input the scene reads (each patch folder a source opens, named or inline,
+// by input_identity: every file in it; object models; the HDRI).
+Json resume_key(const Scene& scene, const std::vector<std::string>& t) {
   std::error_code ec;
   const Json content = fs::is_regular_file(scene.file, ec) ? Json(file_hash(scene.file)) : Json();
   Json inputs = Json::array();
@@ -52,7 +54,6 @@ Json resume_key(const Scene& scene, const FrameRange& range, const std::vector<s
     if (in != scene.file) inputs.push_back(input_identity(in));
   return {{"scene", fs::absolute(scene.file).lexically_normal().string()},
           {"scene_content", content},
-          {"frames", Json::array({range.first, range.last})},
           {"targets", t},
           {"inputs", inputs},
           {"program", program_identity()}};
@@ -73,6 +74,23 @@ bool frame_done(const ResumableDir& dir, const std::string& sub, const Exporter&
   for (const std::string& f : e.frame_files(t))
     if (!dir.has(sub.empty() ? f : sub + "/" + f)) return false;
   return true;
+}
+
+// The files of frame t, every target's and surface's (relative to the output folder).
+std::vector<std::string> frame_files(const std::vector<std::vector<ExporterPtr>>& ex,
+                                     const std::vector<std::string>& targets, int t) {
+  std::vector<std::string> out;
+  for (const auto& list : ex)
+    for (std::size_t e = 0; e < list.size(); ++e)
+      for (const std::string& f : list[e]->frame_files(t))
+        out.push_back(targets.size() > 1 ? targets[e] + "/" + f : f);
+  return out;
+}
+
+Json frame_runs_json(const std::vector<int>& frames) {
+  Json runs = Json::array();
+  for (const auto& [a, b] : frame_runs(frames)) runs.push_back(Json::array({a, b}));
+  return runs;
 }
 
 }  // namespace
@@ -106,11 +124,22 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
     const SurfaceAuthor& sa = frames_in.surface(k);
     return ExportContext{scene, sa.base(), sa.subdivider(), range, d, k};
   };
-  // Every exporter checks its settings before the folder exists.
+  // Every exporter checks its settings before the folder exists and names its frames' files.
   for (std::size_t k = 0; k < n; ++k)
-    for (const ExporterPtr& e : ex[k]) e->check(context(k, fs::path()));
+    for (const ExporterPtr& e : ex[k]) {
+      e->check(context(k, fs::path()));
+      e->configure(context(k, fs::path()));
+    }
 
-  ResumableDir dir(out, "export", resume_key(scene, range, targets), resume);
+  // Onto an existing export of the same scene and targets the frames outside the range are
+  // kept (core/resume_dir.h): a render farm writes frames in pieces.
+  ResumableDir dir(out, "export", resume_key(scene, targets), resume,
+                   FrameFiles{range, [&ex, &targets](int t) { return frame_files(ex, targets, t); }});
+  if (dir.resumed()) std::printf("%s\n", resume_summary(range, dir.resumed_frames()).c_str());
+  if (!dir.kept_frames().empty()) std::printf("%s\n", dir.kept_line().c_str());
+  std::fflush(stdout);
+  const std::vector<int> held = dir.output_frames();
+  const FrameRange span{held.front(), held.back()};
   std::vector<fs::path> dirs;
   for (const std::string& name : targets) {
     const fs::path d = several ? dir.dir() / name : dir.dir();
@@ -124,23 +153,28 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t e = 0; e < m; ++e) {
       ctx[k].push_back(context(k, dirs[e]));
+      ctx[k][e].present = held;
       ex[k][e]->begin(ctx[k][e]);
     }
 
   ExportResult r;
   // Objects start at the scene's first frame: AuthoredFrames passes through the frames
-  // before the range (counted in the progress).
+  // before the ones visited (counted in the progress); the files that gather the poses
+  // (blender.json) cover every frame the folder holds, so with objects the frames kept from
+  // an existing export are visited (posed) too.
   const bool objects = frames_in.has_objects();
   const int first = objects ? scene.frames.first : range.first;
-  Progress progress("export", range.last - first + 1);
+  const int from = objects ? span.first : range.first;
+  const int last = objects ? span.last : range.last;
+  Progress progress("export", last - first + 1);
   std::vector<FrameUse> uses(n);
-  for (int t = range.first; t <= range.last; ++t) {
-    // A surface's frame an interrupted run completed only places the objects (as `author`
-    // and `render` do, on the written mesh when they float).
+  for (int t = from; t <= last; ++t) {
+    // A surface's frame kept from an existing export or completed by an interrupted run only
+    // places the objects (as `author` and `render` do, on the written mesh when they float).
     bool all_done = true;
     for (std::size_t k = 0; k < n; ++k) {
-      bool done = dir.resumed();
-      for (std::size_t e = 0; e < m; ++e)
+      bool done = !range.contains(t) || dir.resumed();
+      for (std::size_t e = 0; e < m && range.contains(t); ++e)
         done = done && frame_done(dir, several ? targets[e] : "", *ex[k][e], t);
       uses[k] = done ? FrameUse::Poses : FrameUse::Surface;
       all_done = all_done && done;
@@ -157,9 +191,10 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
       for (std::size_t e = 0; e < m; ++e) ex[k][e]->write_frame(ctx[k][e], fd);
     }
     if (!all_done) ++r.frames_written;
-    progress.update(t == range.first ? range.first - first + 1 : 1);
+    progress.update(t == from ? from - first + 1 : 1);
   }
   progress.done();
+  dir.link_kept();  // finish() reads every frame the folder holds (blender's water.pc2)
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t e = 0; e < m; ++e) ex[k][e]->finish(ctx[k][e]);
   r.frames = range;
@@ -173,7 +208,8 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
                {"version", 1},
                {"scene", fs::absolute(scene.file).lexically_normal().string()},
                {"fps", scene.fps},
-               {"frames", Json::array({range.first, range.last})},
+               {"frames", Json::array({span.first, span.last})},
+               {"frames_present", frame_runs_json(held)},
                {"targets", targets},
                {"layout", several ? "one folder per target" : "this folder"},
                {"vertices", r.vertices},
@@ -190,9 +226,8 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   return r;
 }
 
-Json export_resume_key(const Scene& scene, const FrameRange& range,
-                       const std::vector<std::string>& targets) {
-  return resume_key(scene, range, targets);
+Json export_resume_key(const Scene& scene, const std::vector<std::string>& targets) {
+  return resume_key(scene, targets);
 }
 
 }  // namespace wc

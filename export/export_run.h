@@ -2,7 +2,10 @@
 // once, in memory (AuthoredFrames, the loop `author` and `render` use), and hands every
 // surface of it to every requested exporter (exporter.h: one per target and surface). One target
 // writes into DIR itself, several into DIR/<target>/. The folder appears only when complete
-// (ResumableDir: built as .DIR.partial, resumable after a kill with resume = true).
+// (ResumableDir: built as .DIR.partial, resumable after a kill with resume = true). Onto an
+// existing export of the same scene, inputs and targets, a range adds or replaces its frames
+// and keeps the others (refused, one line, when they differ unless the range covers every
+// frame the folder holds); the files that name every frame then cover them all.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -27,11 +30,12 @@ ExportResult export_scene(const Scene& scene, const std::filesystem::path& out_d
                           const std::vector<std::string>& targets,
                           std::optional<FrameRange> frames = std::nullopt, bool resume = false);
 
-// What an export's --resume manifest holds (core/resume_dir.h) for these frames and targets:
-// `watercast farm --export` (apps/farm_export.cpp) seeds the folder of a whole-range export
-// with the frames its array tasks wrote, so that a resumed export writes only the shared files.
-Json export_resume_key(const Scene& scene, const FrameRange& range,
-                       const std::vector<std::string>& targets);
+// What an export of these targets depends on (core/resume_dir.h's key: its --resume manifest
+// adds the range; the folder's record of its frames holds it as is, so an export onto it with
+// the same key adds or replaces frames): `watercast farm --export` (apps/farm_export.cpp)
+// seeds the folder of a whole-range export with the frames its array tasks wrote
+// (seed_partial_dir), so that a resumed export writes only the shared files.
+Json export_resume_key(const Scene& scene, const std::vector<std::string>& targets);
 
 // "pov,vdb" and repeated --to values -> the list, in the table's order, without repeats.
 std::vector<std::string> parse_export_targets(const std::vector<std::string>& values);

@@ -105,6 +105,8 @@ class VdbExporter : public Exporter {
       coarse_ = std::make_unique<SurfaceSubdivider>(ctx.base, level);
       coarse_->prepare(coarse_mesh_);
     }
+  }
+  void configure(const ExportContext& ctx) override {
     pattern_ = surface_file_pattern(ctx.scene, ctx.surface, "water.####.vdb");
   }
   std::vector<std::string> frame_files(int t) const override {

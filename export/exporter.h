@@ -3,9 +3,12 @@
 // exporters.cpp. The frame loop (export_run.cpp) authors each frame once (SurfaceAuthor, in
 // memory) and hands it to every requested exporter: no re-authoring per target, no PLY round
 // trip. Calls, in order: check() for every exporter before any work (refuse settings that
-// cannot work, e.g. a voxel size giving too many voxels), begin() once, write_frame() for
-// every frame of the range not already complete from an interrupted run (frame_files() says
-// which files make a frame complete), finish() once (the scene files that name every frame).
+// cannot work, e.g. a voxel size giving too many voxels), configure() (what frame_files()
+// needs: it is asked before the folder exists, to merge with an existing export), begin()
+// once, write_frame() for every frame of the range not already complete from an interrupted
+// run (frame_files() says which files make a frame complete), finish() once (the scene files
+// that name every frame the folder holds: ExportContext::present, which also has the frames
+// kept from an existing export of the same scene, docs/export.md "Adding frames").
 // Every file is written atomically (AtomicFile) into ExportContext::dir.
 #pragma once
 #include <filesystem>
@@ -34,6 +37,13 @@ struct ExportContext {
   FrameRange range;              // the frames exported
   std::filesystem::path dir;     // where this exporter writes (its own folder)
   std::size_t surface = 0;       // which of the scene's surfaces (Scene::surface_at)
+  // Every frame the folder holds once done (sorted): the range and the frames kept from an
+  // existing export (their files are in dir by finish()); empty before begin().
+  std::vector<int> present = {};
+  // Its first to last frame (the range while present is empty).
+  FrameRange span() const {
+    return present.empty() ? range : FrameRange{present.front(), present.back()};
+  }
 };
 
 // One authored frame, in memory.
@@ -54,6 +64,8 @@ class Exporter {
   // Before any work: throws Error naming the scene field when the settings cannot be
   // exported (the folder is not created yet).
   virtual void check(const ExportContext&) const {}
+  // Sets what frame_files() needs (file names); writes nothing (ctx.dir may not exist yet).
+  virtual void configure(const ExportContext&) {}
   virtual void begin(const ExportContext& ctx) = 0;
   // The files (names inside ctx.dir) that frame t consists of; a resumed run skips a frame
   // whose files all exist.

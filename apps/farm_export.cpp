@@ -78,7 +78,13 @@ void farm_export_assemble(const Scene& scene, const fs::path& out,
       seed_partial_dir(out, "export", export_resume_key(scene, targets), range);
   for (const FarmChunk& c : chunks) link_part(farm_export_part(paths, c.task), staging);
   std::error_code ec;
-  const ExportResult r = export_scene(scene, out, targets, range, true);
+  ExportResult r;
+  try {
+    r = export_scene(scene, out, targets, range, true);
+  } catch (...) {  // refused before it took the folder over (DIR of another scene)
+    fs::remove_all(staging, ec);
+    throw;
+  }
   if (r.frames_written != 0)
     throw Error("farm: assembling " + out.string() + " wrote " + std::to_string(r.frames_written) +
                 " frame(s) the tasks should have written");

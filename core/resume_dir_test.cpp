@@ -241,8 +241,8 @@ TEST(ResumableDir, LinkKeptBringsTheKeptFramesInBeforeTheCommit) {
   const fs::path target = d.path / "out";
   write_frames(target, kSettings, 1, 4, "old");
   ResumableDir dir(target, "author", kSettings, false, frame_files(2, 2));
-  EXPECT_EQ(dir.kept_line(), target.string() + ": kept frames 1, 3-4 of the existing output, "
-                                               "writing 2");
+  EXPECT_EQ(dir.kept_line(),
+            target.string() + ": kept frames 1, 3-4 of the existing output, writing 2");
   EXPECT_FALSE(fs::exists(dir.dir() / "f.3"));
   dir.link_kept();
   // The same file (a hard link), so a file built from every frame can read it now.

@@ -323,8 +323,8 @@ class PovExporter : public Exporter {
     const RenderSettings rs = read_render_settings(sc);
     const FrameRange span = ctx.span();  // with the frames kept from an existing export
     std::ostringstream s;
-    s << "; " << sc.name << ": povray scene.ini renders frames " << span.first << "-"
-      << span.last << " headless to render_<frame>.png\n"
+    s << "; " << sc.name << ": povray scene.ini renders frames " << span.first << "-" << span.last
+      << " headless to render_<frame>.png\n"
       << "Input_File_Name=scene.pov\nOutput_File_Name=render_\nOutput_File_Type=N\n"
       << "Width=" << rs.width << "\nHeight=" << rs.height << "\n"
       << "Initial_Frame=" << span.first << "\nFinal_Frame=" << span.last << "\n"

@@ -133,8 +133,9 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
 
   // Onto an existing export of the same scene and targets the frames outside the range are
   // kept (core/resume_dir.h): a render farm writes frames in pieces.
-  ResumableDir dir(out, "export", resume_key(scene, targets), resume,
-                   FrameFiles{range, [&ex, &targets](int t) { return frame_files(ex, targets, t); }});
+  ResumableDir dir(
+      out, "export", resume_key(scene, targets), resume,
+      FrameFiles{range, [&ex, &targets](int t) { return frame_files(ex, targets, t); }});
   if (dir.resumed()) std::printf("%s\n", resume_summary(range, dir.resumed_frames()).c_str());
   if (!dir.kept_frames().empty()) std::printf("%s\n", dir.kept_line().c_str());
   std::fflush(stdout);

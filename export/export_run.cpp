@@ -133,6 +133,7 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
 
   // Onto an existing export of the same scene and targets the frames outside the range are
   // kept (core/resume_dir.h): a render farm writes frames in pieces.
+  const std::vector<std::string> named = frame_files(ex, targets, range.first);
   ResumableDir dir(
       out, "export", resume_key(scene, targets), resume,
       FrameFiles{range, [&ex, &targets](int t) { return frame_files(ex, targets, t); }});
@@ -157,6 +158,10 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
       ctx[k][e].present = held;
       ex[k][e]->begin(ctx[k][e]);
     }
+  // The merge above used the names configure() gave: an exporter that names its files only in
+  // begin() would lose the kept frames (a programming error, caught by every export).
+  if (frame_files(ex, targets, range.first) != named)
+    throw Error("export: an exporter named its frame files in begin(), not configure()");
 
   ExportResult r;
   // Objects start at the scene's first frame: AuthoredFrames passes through the frames

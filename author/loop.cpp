@@ -10,16 +10,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "author/crop.h"
+#include "author/loop_profile.h"
 #include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
 namespace wc {
 namespace {
-
-constexpr double kMaxScale = 8.0;  // as in the spatial blend: a near-cancelling blend
 
 struct FrameSums {
   double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
@@ -71,7 +71,7 @@ class LoopSource final : public ComputedPatchSource {
     const int plain = src_->frames() - 2 * k_;
     if (t <= plain) return src_->frame_into(k_ + t, out);
     const int i = t - plain;
-    const double alpha = double(i) / k_;
+    const double theta = profile()[std::size_t(i)];
     auto sa = pool_.acquire();
     auto sb = pool_.acquire();
     const PatchFrame& A = src_->frame_view(src_->frames() - k_ + i, *sa);  // the last block
@@ -82,18 +82,14 @@ class LoopSource final : public ComputedPatchSource {
       const Field &fa = channel(A, c), &fb = channel(B, c);
       const FrameSums s = frame_sums(fa, fb);
       const double n = double(w) * h;
-      const double ma = s.sa / n, mb = s.sb / n;
-      const double va = std::max(0.0, s.saa / n - ma * ma);
-      const double vb = std::max(0.0, s.sbb / n - mb * mb);
-      const double cov = s.sab / n - ma * mb;
-      const double mu = (1 - alpha) * ma + alpha * mb;
-      const double sd =
-          std::sqrt(std::max(0.0, (1 - alpha) * (1 - alpha) * va + alpha * alpha * vb +
-                                      2 * alpha * (1 - alpha) * cov));
-      const double target = (1 - alpha) * std::sqrt(va) + alpha * std::sqrt(vb);
-      const double scale = sd > 1e-12 ? std::min(target / sd, kMaxScale) : 1.0;
-      const float wa = float(scale * (1 - alpha)), wb = float(scale * alpha);
-      const float cc = float(mu * (1 - scale));
+      PairStats st;
+      st.ma = s.sa / n, st.mb = s.sb / n;
+      st.va = std::max(0.0, s.saa / n - st.ma * st.ma);
+      st.vb = std::max(0.0, s.sbb / n - st.mb * st.mb);
+      st.cov = s.sab / n - st.ma * st.mb;
+      const BlendCoefficients k = loop_blend_coefficients(st, theta);
+      const float wa = float(k.ca), wb = float(k.cb);
+      const float cc = float(k.mu - k.ca * st.ma - k.cb * st.mb);
       const bool foam = c == kFoamChannel;
       Field& o = channel(out, c);
       parallel_for(0, h, [&](int y0, int y1) {
@@ -108,11 +104,19 @@ class LoopSource final : public ComputedPatchSource {
     }
   }
 
+  // theta of each blended frame (author/loop_profile.h), made on first use.
+  const std::vector<double>& profile() const {
+    std::call_once(profile_once_, [&] { profile_ = loop_blend_profile(*src_, k_); });
+    return profile_;
+  }
+
  private:
   PatchSourcePtr src_;
   int k_;
   LoopChoice choice_;
   FramePool pool_;
+  mutable std::once_flag profile_once_;
+  mutable std::vector<double> profile_;
 };
 
 }  // namespace

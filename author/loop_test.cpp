@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "author/loop_profile.h"
 #include "author/test_water.h"
 
 namespace wc {
@@ -73,12 +74,18 @@ TEST(Loop, PlainFramesPassThroughAndTheLastIsFrameK) {
 }
 
 TEST(Loop, BlendedFramesKeepTheirSpatialSpread) {
-  // Eqs. 4.3-4.5 over x and y: sigma of a blended frame = (1-a) sigma_A + a sigma_B.
+  // Eqs. 4.3-4.5 over x and y: sigma of a blended frame = (1-a) sigma_A + a sigma_B, a the
+  // frame's place on the blend (its profile theta, author/loop_profile.h).
   auto src = test::pot_patch(70, 90, 120, 96, 1, 60);
   const int K = 12;
   auto loop = make_loop(src, K);
+  const std::vector<double> theta = loop_blend_profile(*src, K);
+  ASSERT_EQ(theta.size(), std::size_t(K) + 1);
+  EXPECT_EQ(theta.front(), 0.0);
+  EXPECT_EQ(theta.back(), 1.0);
+  for (int i = 1; i <= K; ++i) EXPECT_GE(theta[std::size_t(i)], theta[std::size_t(i - 1)]) << i;
   for (int i : {3, 6, 9}) {
-    const double a = double(i) / K;
+    const double a = theta[std::size_t(i)];
     const PatchFrame o = loop->frame(60 - 2 * K + i);
     const PatchFrame A = src->frame(60 - K + i), B = src->frame(i);
     for (int c = 0; c < 4; ++c) {
@@ -170,6 +177,23 @@ std::vector<double> seam_steps_of(const PatchSourcePtr& src, int a, int b, int K
   return steps;
 }
 
+// The least spatial sigma of the plain crossfade's blended frames over its target
+// (1 - alpha) sigma_A + alpha sigma_B: how much it flattens the water.
+double crossfade_least_spread(const PatchSourcePtr& src, int a, int b, int K) {
+  const int L = b - a + 1;
+  double least = 1e30;
+  for (int i = 1; i < K; ++i) {
+    const double alpha = double(i) / K;
+    const Field A = src->frame(a - 1 + L - K + i).height, B = src->frame(a - 1 + i).height;
+    Field h = A;
+    for (std::size_t k = 0; k < h.size(); ++k)
+      h.data()[k] = float((1 - alpha) * A.data()[k] + alpha * B.data()[k]);
+    const double target = (1 - alpha) * spatial_sd(A) + alpha * spatial_sd(B);
+    least = std::min(least, spatial_sd(h) / target);
+  }
+  return least;
+}
+
 double median_of(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
@@ -236,9 +260,10 @@ int seam_figures(const char* name, const PatchSourcePtr& src, const std::vector<
     std::printf(
         "[ measure  ] %s loop over frames %d-%d, K = %d: steps through the seam %.2f..%.2fx the "
         "median source step (worst %.2fx the blended windows' own median); plain crossfade "
-        "%.2f..%.2fx; largest departure |r - 1| %.2f vs the crossfade's %.2f\n",
-        name, best_a, best_b, K, lo_c, f.worst, f.worst_local, lo_x, worst_x, f.departure,
-        f.departure_crossfade);
+        "%.2f..%.2fx (its spatial sigma down to %.2f of the target); largest departure |r - 1| "
+        "%.2f vs the crossfade's %.2f\n",
+        name, best_a, best_b, K, lo_c, f.worst, f.worst_local, lo_x, worst_x,
+        crossfade_least_spread(src, best_a, best_b, K), f.departure, f.departure_crossfade);
     out.push_back(f);
   }
   return measured;
@@ -262,25 +287,35 @@ TEST(Loop, BlendedTransitionsWithinOneAndAHalfSourceSteps) {
     EXPECT_LE(pot[k].worst, 1.5) << k;
     EXPECT_LE(pot[k].worst_local, 1.5) << k;
   }
-  // K = 4..10; at K = 12 (a fifth of the clip) the corrected seam's largest step, 1.41x, departs
-  // more than the crossfade's largest slow-down (0.41 against 0.35; docs/authoring_ops.md).
+  // K = 4..10; at K = 12 (a fifth of the clip) the seam's largest step, 1.35x, departs as much
+  // as the crossfade's largest slow-down (0.35 both; docs/authoring_ops.md).
   for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
 }
 
 TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
   // The lake clip (10 fps) skips a frame now and then (steps of 1.5-2.4x its median): a blend
   // over a skip inherits it, whatever the blend. Loops whose blended windows avoid the skips
-  // (the clip allows K up to 8) are measured; the lake changes slowly, so its blended pairs
-  // are far apart (D(A, B) ~ 4 source steps, the uncut last -> first) and the crossfade term
-  // D/K, scaled up by the damping correction, shows: 1.54-1.84x, not within 1.5x (the seam
-  // search, loop_points_test.cpp, places loops where D is small). Figures in
-  // docs/authoring_ops.md.
+  // (the clip allows K up to 8) are measured. The lake changes slowly and its blended pairs
+  // are unrelated (spatial correlation about -0.2, sigma 3.2 source steps): the
+  // variance-preserving path from A to B is an arc of about 5.7 source steps, which K frames
+  // must cover on top of their own motion. Within 1.5x for K = 5 and 6 (1.48, 1.37); K = 8
+  // measures 1.502 (its entry step: the source's own step there is already large) and K = 4
+  // cannot be within 1.5x (5.7 / 4 = 1.4 steps of blend in quadrature with an ordinary step:
+  // 1.7 predicted, 1.54 measured). The thesis's alpha = i/K blend: 1.84, 1.57, 1.54, 1.57.
+  // Figures in docs/authoring_ops.md.
   std::vector<SeamFigures> lake;
   int skips = 0;
   const int n = seam_figures("lake", test::lake_patch(70), {4, 5, 6, 8}, lake, &skips);
   EXPECT_GE(skips, 1);  // why the windows are chosen: the clip does skip
-  EXPECT_GE(n, 3);
-  for (const SeamFigures& f : lake) EXPECT_LE(f.worst, 2.0);
+  ASSERT_EQ(n, 4);
+  EXPECT_LE(lake[0].worst, 1.6);   // K = 4
+  EXPECT_LE(lake[1].worst, 1.5);   // K = 5
+  EXPECT_LE(lake[2].worst, 1.5);   // K = 6
+  EXPECT_LE(lake[3].worst, 1.52);  // K = 8
+  // At K = 8 the seam also departs less than the crossfade; at K = 4-6 the crossfade's steps are
+  // nearer an ordinary one because it flattens the water (spatial sigma down to ~0.6 at the
+  // blend's middle), which the corrected blend does not.
+  EXPECT_LT(lake[3].departure, lake[3].departure_crossfade);
 }
 
 TEST(Loop, RejectsBadOverlaps) {

@@ -1,0 +1,166 @@
+// The loop seam's blend and its profile (see loop_profile.h).
+#include "author/loop_profile.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wc {
+namespace {
+
+constexpr double kMaxScale = 8.0;  // as in the spatial blend: a near-cancelling blend
+
+// The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
+BlendCoefficients linear_blend(const PairStats& s, double alpha) {
+  const double sd =
+      std::sqrt(std::max(0.0, (1 - alpha) * (1 - alpha) * s.va + alpha * alpha * s.vb +
+                                  2 * alpha * (1 - alpha) * s.cov));
+  const double target = (1 - alpha) * std::sqrt(s.va) + alpha * std::sqrt(s.vb);
+  const double scale = sd > 1e-12 ? std::min(target / sd, kMaxScale) : 1.0;
+  return {scale * (1 - alpha), scale * alpha, (1 - alpha) * s.ma + alpha * s.mb};
+}
+
+// The centred heights of one frame, its mean and N.
+struct Centred {
+  std::vector<double> v;
+  double mean = 0;
+};
+Centred centred(const Field& f) {
+  Centred c;
+  c.v.assign(f.data(), f.data() + f.size());
+  double s = 0;
+  for (double x : c.v) s += x;
+  c.mean = c.v.empty() ? 0 : s / double(c.v.size());
+  for (double& x : c.v) x -= c.mean;
+  return c;
+}
+double dot(const Centred& a, const Centred& b) {
+  double s = 0;
+  for (std::size_t k = 0; k < a.v.size(); ++k) s += a.v[k] * b.v[k];
+  return a.v.empty() ? 0 : s / double(a.v.size());
+}
+
+// What the steps X_{i-1} -> X_i need: the pair statistics of i, and the products of pair i's
+// centred frames with pair i-1's (a = A, b = B; pair 0 is A_0 alone).
+struct StepTerms {
+  PairStats s;
+  double aa = 0, ab = 0, ba = 0, bb = 0;  // <a_i, a_{i-1}>, <a_i, b_{i-1}>, <b_i, a_{i-1}>, ...
+};
+
+class Profile {
+ public:
+  explicit Profile(std::vector<StepTerms> t) : t_(std::move(t)) {}
+  int K() const { return int(t_.size()) - 1; }
+
+  // Pair i's blend at theta (pair 0: A_0 itself).
+  BlendCoefficients at(int i, double theta) const {
+    if (i == 0) return {1, 0, t_[0].s.ma};
+    return loop_blend_coefficients(t_[std::size_t(i)].s, theta);
+  }
+  // Mean squared difference X_i(theta) - X_{i-1}(theta_prev).
+  double step2(int i, double theta_prev, double theta) const {
+    const BlendCoefficients p = at(i - 1, theta_prev), c = at(i, theta);
+    const PairStats &sp = t_[std::size_t(i - 1)].s, &sc = t_[std::size_t(i)].s;
+    const StepTerms& x = t_[std::size_t(i)];
+    const double d =
+        c.ca * c.ca * sc.va + c.cb * c.cb * sc.vb + 2 * c.ca * c.cb * sc.cov + p.ca * p.ca * sp.va +
+        p.cb * p.cb * sp.vb + 2 * p.ca * p.cb * sp.cov -
+        2 * (c.ca * p.ca * x.aa + c.ca * p.cb * x.ab + c.cb * p.ca * x.ba + c.cb * p.cb * x.bb) +
+        (c.mu - p.mu) * (c.mu - p.mu);
+    return std::max(0.0, d);
+  }
+  double worst2(const std::vector<double>& theta) const {
+    double w = 0;
+    for (int i = 1; i <= K(); ++i) w = std::max(w, step2(i, theta[i - 1], theta[i]));
+    return w;
+  }
+  // Sum of the steps' 32nd powers (steps over `unit`): the largest step, but every step counts
+  // a little.
+  double soft_worst(const std::vector<double>& th, int from, int to) const {
+    double e = 0;
+    for (int i = from; i <= to; ++i) e += std::pow(step2(i, th[i - 1], th[i]) / unit2_, 16);
+    return e;
+  }
+  void set_unit(double unit2) { unit2_ = unit2 > 0 ? unit2 : 1.0; }
+  // Coordinate descent from `th` (theta_i moved between its neighbours, the others fixed).
+  void descend(std::vector<double>& th) const {
+    const int n = K();
+    constexpr int kGrid = 32;
+    for (int sweep = 0; sweep < 60; ++sweep) {
+      double moved = 0;
+      for (int i = 1; i < n; ++i) {
+        const double lo = th[i - 1], hi = th[i + 1], was = th[i];
+        double best = was, best_e = soft_worst(th, i, i + 1);
+        for (int j = 0; j <= kGrid; ++j) {
+          th[i] = lo + (hi - lo) * j / kGrid;
+          const double e = soft_worst(th, i, i + 1);
+          if (e < best_e) best = th[i], best_e = e;
+        }
+        double a = std::max(lo, best - (hi - lo) / kGrid),
+               b = std::min(hi, best + (hi - lo) / kGrid);
+        for (int it = 0; it < 30; ++it) {  // golden-section refinement about the grid's best
+          const double m1 = b - 0.618034 * (b - a), m2 = a + 0.618034 * (b - a);
+          th[i] = m1;
+          const double e1 = soft_worst(th, i, i + 1);
+          th[i] = m2;
+          const double e2 = soft_worst(th, i, i + 1);
+          (e1 < e2 ? b : a) = e1 < e2 ? m2 : m1;
+          if (std::min(e1, e2) < best_e) best = e1 < e2 ? m1 : m2, best_e = std::min(e1, e2);
+        }
+        th[i] = best;
+        moved = std::max(moved, std::fabs(best - was));
+      }
+      if (moved < 1e-7) break;
+    }
+  }
+
+ private:
+  std::vector<StepTerms> t_;
+  double unit2_ = 1;
+};
+
+}  // namespace
+
+BlendCoefficients loop_blend_coefficients(const PairStats& s, double theta) {
+  const double sa = std::sqrt(std::max(0.0, s.va)), sb = std::sqrt(std::max(0.0, s.vb));
+  if (sa < 1e-12 || sb < 1e-12) return linear_blend(s, theta);
+  const double phi = std::acos(std::clamp(s.cov / (sa * sb), -1.0, 1.0));
+  if (phi < 1e-4 || phi > M_PI - 1e-3) return linear_blend(s, theta);
+  const double p = std::sin((1 - theta) * phi) / std::sin(phi);
+  const double q = std::sin(theta * phi) / std::sin(phi);
+  const double target = (1 - theta) * sa + theta * sb;
+  return {target * p / sa, target * q / sb, (1 - theta) * s.ma + theta * s.mb};
+}
+
+std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
+  std::vector<double> uniform(std::size_t(K) + 1);
+  for (int i = 0; i <= K; ++i) uniform[std::size_t(i)] = double(i) / K;
+  if (K < 2) return uniform;
+  const int T = src.frames();
+  std::vector<StepTerms> terms(std::size_t(K) + 1);
+  PatchFrame scratch;
+  Centred pa = centred(src.frame_view(T - K, scratch).height), pb;
+  terms[0].s.ma = pa.mean;
+  terms[0].s.va = dot(pa, pa);
+  for (int i = 1; i <= K; ++i) {
+    Centred a = centred(src.frame_view(T - K + i, scratch).height);
+    Centred b = centred(src.frame_view(i, scratch).height);
+    StepTerms& x = terms[std::size_t(i)];
+    x.s = {a.mean, b.mean, dot(a, a), dot(b, b), dot(a, b)};
+    x.aa = dot(a, pa);
+    x.ba = dot(b, pa);
+    x.ab = i > 1 ? dot(a, pb) : 0.0;
+    x.bb = i > 1 ? dot(b, pb) : 0.0;
+    pa = std::move(a);
+    pb = std::move(b);
+  }
+  // From the uniform profile, theta_1..theta_{K-1} moved to lessen the largest steps (a
+  // soft maximum, so that of profiles with the same worst step the one nearest uniform stays).
+  Profile p(std::move(terms));
+  const double uniform_worst = p.worst2(uniform);
+  p.set_unit(uniform_worst);
+  std::vector<double> best = uniform;
+  p.descend(best);
+  return p.worst2(best) <= uniform_worst ? best : uniform;
+}
+
+}  // namespace wc

@@ -48,7 +48,7 @@ struct StepTerms {
 
 class Profile {
  public:
-  explicit Profile(std::vector<StepTerms> t) : t_(std::move(t)) {}
+  explicit Profile(std::vector<StepTerms> t) : t_(std::move(t)), kappa2_(t_.size(), 1.0) {}
   int K() const { return int(t_.size()) - 1; }
 
   // Pair i's blend at theta (pair 0: A_0 itself).
@@ -56,7 +56,7 @@ class Profile {
     if (i == 0) return {1, 0, t_[0].s.ma};
     return loop_blend_coefficients(t_[std::size_t(i)].s, theta);
   }
-  // Mean squared difference X_i(theta) - X_{i-1}(theta_prev).
+  // Mean squared difference X_i(theta) - X_{i-1}(theta_prev), times kappa_i^2.
   double step2(int i, double theta_prev, double theta) const {
     const BlendCoefficients p = at(i - 1, theta_prev), c = at(i, theta);
     const PairStats &sp = t_[std::size_t(i - 1)].s, &sc = t_[std::size_t(i)].s;
@@ -66,7 +66,7 @@ class Profile {
         p.cb * p.cb * sp.vb + 2 * p.ca * p.cb * sp.cov -
         2 * (c.ca * p.ca * x.aa + c.ca * p.cb * x.ab + c.cb * p.ca * x.ba + c.cb * p.cb * x.bb) +
         (c.mu - p.mu) * (c.mu - p.mu);
-    return std::max(0.0, d);
+    return kappa2_[std::size_t(i)] * std::max(0.0, d);
   }
   double worst2(const std::vector<double>& theta) const {
     double w = 0;
@@ -81,6 +81,12 @@ class Profile {
     return e;
   }
   void set_unit(double unit2) { unit2_ = unit2 > 0 ? unit2 : 1.0; }
+  // kappa_i: the ratio of step i's mean |difference| to its RMS difference, so that the steps
+  // weighed are the mean |dh| a viewer's steps are measured in (docs/authoring_ops.md).
+  void set_kappa(const std::vector<double>& kappa) {
+    for (std::size_t i = 0; i < kappa2_.size() && i < kappa.size(); ++i)
+      kappa2_[i] = kappa[i] * kappa[i];
+  }
   // Coordinate descent from `th` (theta_i moved between its neighbours, the others fixed).
   void descend(std::vector<double>& th) const {
     const int n = K();
@@ -115,6 +121,7 @@ class Profile {
 
  private:
   std::vector<StepTerms> t_;
+  std::vector<double> kappa2_;
   double unit2_ = 1;
 };
 
@@ -131,36 +138,83 @@ BlendCoefficients loop_blend_coefficients(const PairStats& s, double theta) {
   return {target * p / sa, target * q / sb, (1 - theta) * s.ma + theta * s.mb};
 }
 
-std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
-  std::vector<double> uniform(std::size_t(K) + 1);
-  for (int i = 0; i <= K; ++i) uniform[std::size_t(i)] = double(i) / K;
-  if (K < 2) return uniform;
+namespace {
+
+// One pass over the heights of the seam's 2K + 1 frames (four held at a time): the terms of
+// every step, and for the profile th each step's mean |difference| and RMS difference.
+struct SeamPass {
+  std::vector<StepTerms> terms;
+  std::vector<double> l1, rms;  // [i]: the step X_{i-1} -> X_i, i = 1..K
+};
+SeamPass seam_pass(const PatchSource& src, int K, const std::vector<double>& th) {
   const int T = src.frames();
-  std::vector<StepTerms> terms(std::size_t(K) + 1);
+  SeamPass r;
+  r.terms.resize(std::size_t(K) + 1);
+  r.l1.assign(std::size_t(K) + 1, 0.0);
+  r.rms.assign(std::size_t(K) + 1, 0.0);
   PatchFrame scratch;
   Centred pa = centred(src.frame_view(T - K, scratch).height), pb;
-  terms[0].s.ma = pa.mean;
-  terms[0].s.va = dot(pa, pa);
+  r.terms[0].s.ma = pa.mean;
+  r.terms[0].s.va = dot(pa, pa);
+  std::vector<double> prev(pa.v.size()), cur(pa.v.size());
+  for (std::size_t k = 0; k < prev.size(); ++k) prev[k] = pa.v[k] + pa.mean;  // X_0 = A_0
   for (int i = 1; i <= K; ++i) {
     Centred a = centred(src.frame_view(T - K + i, scratch).height);
     Centred b = centred(src.frame_view(i, scratch).height);
-    StepTerms& x = terms[std::size_t(i)];
+    StepTerms& x = r.terms[std::size_t(i)];
     x.s = {a.mean, b.mean, dot(a, a), dot(b, b), dot(a, b)};
     x.aa = dot(a, pa);
     x.ba = dot(b, pa);
     x.ab = i > 1 ? dot(a, pb) : 0.0;
     x.bb = i > 1 ? dot(b, pb) : 0.0;
+    const BlendCoefficients c = loop_blend_coefficients(x.s, th[std::size_t(i)]);
+    double l1 = 0, ss = 0;
+    for (std::size_t k = 0; k < cur.size(); ++k) {
+      cur[k] = c.ca * a.v[k] + c.cb * b.v[k] + c.mu;
+      const double d = cur[k] - prev[k];
+      l1 += std::fabs(d);
+      ss += d * d;
+    }
+    const double n = cur.empty() ? 1.0 : double(cur.size());
+    r.l1[std::size_t(i)] = l1 / n;
+    r.rms[std::size_t(i)] = std::sqrt(ss / n);
+    std::swap(prev, cur);
     pa = std::move(a);
     pb = std::move(b);
   }
-  // From the uniform profile, theta_1..theta_{K-1} moved to lessen the largest steps (a
-  // soft maximum, so that of profiles with the same worst step the one nearest uniform stays).
-  Profile p(std::move(terms));
-  const double uniform_worst = p.worst2(uniform);
-  p.set_unit(uniform_worst);
-  std::vector<double> best = uniform;
-  p.descend(best);
-  return p.worst2(best) <= uniform_worst ? best : uniform;
+  return r;
+}
+
+double largest(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end());
+}
+
+}  // namespace
+
+std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
+  std::vector<double> uniform(std::size_t(K) + 1);
+  for (int i = 0; i <= K; ++i) uniform[std::size_t(i)] = double(i) / K;
+  if (K < 2) return uniform;
+  // From the uniform profile, theta_1..theta_{K-1} moved to lessen the largest steps (a soft
+  // maximum, so that of profiles with the same worst step the one nearest uniform stays), the
+  // RMS steps of the quadratic form weighed by each step's mean |dh| / RMS as last measured;
+  // three rounds, each measured by a pass over the frames, and the profile whose largest mean
+  // |dh| step is least kept (the uniform one if none is better).
+  SeamPass m = seam_pass(src, K, uniform);
+  Profile p(m.terms);
+  p.set_unit(largest(m.rms) * largest(m.rms));
+  std::vector<double> best = uniform, th = uniform;
+  double best_worst = largest(m.l1);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<double> kappa(m.l1.size(), 1.0);
+    for (std::size_t i = 1; i < kappa.size(); ++i)
+      if (m.rms[i] > 0) kappa[i] = m.l1[i] / m.rms[i];
+    p.set_kappa(kappa);
+    p.descend(th);
+    m = seam_pass(src, K, th);
+    if (largest(m.l1) < best_worst) best = th, best_worst = largest(m.l1);
+  }
+  return best;
 }
 
 }  // namespace wc

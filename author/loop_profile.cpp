@@ -7,7 +7,9 @@
 namespace wc {
 namespace {
 
-constexpr double kMaxScale = 8.0;  // as in the spatial blend: a near-cancelling blend
+constexpr double kMaxScale = 8.0;
+constexpr int kLevels =
+    200;  // the profile's resolution in theta  // as in the spatial blend: a near-cancelling blend
 
 // The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
 BlendCoefficients linear_blend(const PairStats& s, double alpha) {
@@ -68,61 +70,46 @@ class Profile {
         (c.mu - p.mu) * (c.mu - p.mu);
     return kappa2_[std::size_t(i)] * std::max(0.0, d);
   }
-  double worst2(const std::vector<double>& theta) const {
-    double w = 0;
-    for (int i = 1; i <= K(); ++i) w = std::max(w, step2(i, theta[i - 1], theta[i]));
-    return w;
-  }
-  // Sum of the steps' 32nd powers (steps over `unit`): the largest step, but every step counts
-  // a little.
-  double soft_worst(const std::vector<double>& th, int from, int to) const {
-    double e = 0;
-    for (int i = from; i <= to; ++i) e += std::pow(step2(i, th[i - 1], th[i]) / unit2_, 16);
-    return e;
-  }
-  void set_unit(double unit2) { unit2_ = unit2 > 0 ? unit2 : 1.0; }
   // kappa_i: the ratio of step i's mean |difference| to its RMS difference, so that the steps
   // weighed are the mean |dh| a viewer's steps are measured in (docs/authoring_ops.md).
   void set_kappa(const std::vector<double>& kappa) {
     for (std::size_t i = 0; i < kappa2_.size() && i < kappa.size(); ++i)
       kappa2_[i] = kappa[i] * kappa[i];
   }
-  // Coordinate descent from `th` (theta_i moved between its neighbours, the others fixed).
-  void descend(std::vector<double>& th) const {
+  // The monotone profile on the levels j/G of least largest step (dynamic programming along
+  // the chain of steps, each depending on two neighbouring thetas only); of profiles whose
+  // largest steps are within 0.1%, the one nearest the uniform theta_i = i/K.
+  std::vector<double> minimax(int G) const {
     const int n = K();
-    constexpr int kGrid = 32;
-    for (int sweep = 0; sweep < 60; ++sweep) {
-      double moved = 0;
-      for (int i = 1; i < n; ++i) {
-        const double lo = th[i - 1], hi = th[i + 1], was = th[i];
-        double best = was, best_e = soft_worst(th, i, i + 1);
-        for (int j = 0; j <= kGrid; ++j) {
-          th[i] = lo + (hi - lo) * j / kGrid;
-          const double e = soft_worst(th, i, i + 1);
-          if (e < best_e) best = th[i], best_e = e;
+    struct Cell {
+      double worst = 1e300, off = 1e300;
+      int from = -1;
+    };
+    std::vector<std::vector<Cell>> c(std::size_t(n) + 1, std::vector<Cell>(std::size_t(G) + 1));
+    c[0][0] = {0, 0, 0};
+    for (int i = 1; i <= n; ++i)
+      for (int j = i == n ? G : 0; j <= G; ++j) {
+        Cell& best = c[std::size_t(i)][std::size_t(j)];
+        const double d = double(j) / G - double(i) / n;
+        for (int k = 0; k <= j; ++k) {
+          const Cell& prev = c[std::size_t(i - 1)][std::size_t(k)];
+          if (prev.from < 0) continue;
+          const double w = std::max(prev.worst, std::sqrt(step2(i, double(k) / G, double(j) / G)));
+          const double off = prev.off + d * d;
+          if (w < best.worst * (1 - 1e-3) || (w <= best.worst * (1 + 1e-3) && off < best.off))
+            best = {w, off, k};
         }
-        double a = std::max(lo, best - (hi - lo) / kGrid),
-               b = std::min(hi, best + (hi - lo) / kGrid);
-        for (int it = 0; it < 30; ++it) {  // golden-section refinement about the grid's best
-          const double m1 = b - 0.618034 * (b - a), m2 = a + 0.618034 * (b - a);
-          th[i] = m1;
-          const double e1 = soft_worst(th, i, i + 1);
-          th[i] = m2;
-          const double e2 = soft_worst(th, i, i + 1);
-          (e1 < e2 ? b : a) = e1 < e2 ? m2 : m1;
-          if (std::min(e1, e2) < best_e) best = e1 < e2 ? m1 : m2, best_e = std::min(e1, e2);
-        }
-        th[i] = best;
-        moved = std::max(moved, std::fabs(best - was));
       }
-      if (moved < 1e-7) break;
-    }
+    std::vector<double> th(std::size_t(n) + 1, 0.0);
+    for (int i = n, j = G; i >= 0; j = c[std::size_t(i)][std::size_t(j)].from, --i)
+      th[std::size_t(i)] = double(j) / G;
+    th[0] = 0, th[std::size_t(n)] = 1;
+    return th;
   }
 
  private:
   std::vector<StepTerms> t_;
   std::vector<double> kappa2_;
-  double unit2_ = 1;
 };
 
 }  // namespace
@@ -195,22 +182,20 @@ std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
   std::vector<double> uniform(std::size_t(K) + 1);
   for (int i = 0; i <= K; ++i) uniform[std::size_t(i)] = double(i) / K;
   if (K < 2) return uniform;
-  // From the uniform profile, theta_1..theta_{K-1} moved to lessen the largest steps (a soft
-  // maximum, so that of profiles with the same worst step the one nearest uniform stays), the
-  // RMS steps of the quadratic form weighed by each step's mean |dh| / RMS as last measured;
-  // three rounds, each measured by a pass over the frames, and the profile whose largest mean
-  // |dh| step is least kept (the uniform one if none is better).
+  // The minimax profile of the RMS steps of the quadratic form, each weighed by that step's
+  // mean |dh| / RMS as last measured; three rounds, each measured by a pass over the frames,
+  // and the profile whose largest mean |dh| step is least kept (the uniform one if none is
+  // better).
   SeamPass m = seam_pass(src, K, uniform);
   Profile p(m.terms);
-  p.set_unit(largest(m.rms) * largest(m.rms));
-  std::vector<double> best = uniform, th = uniform;
+  std::vector<double> best = uniform;
   double best_worst = largest(m.l1);
   for (int round = 0; round < 3; ++round) {
     std::vector<double> kappa(m.l1.size(), 1.0);
     for (std::size_t i = 1; i < kappa.size(); ++i)
       if (m.rms[i] > 0) kappa[i] = m.l1[i] / m.rms[i];
     p.set_kappa(kappa);
-    p.descend(th);
+    const std::vector<double> th = p.minimax(kLevels);
     m = seam_pass(src, K, th);
     if (largest(m.l1) < best_worst) best = th, best_worst = largest(m.l1);
   }

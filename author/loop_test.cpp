@@ -287,9 +287,8 @@ TEST(Loop, BlendedTransitionsWithinOneAndAHalfSourceSteps) {
     EXPECT_LE(pot[k].worst, 1.5) << k;
     EXPECT_LE(pot[k].worst_local, 1.5) << k;
   }
-  // K = 4..10; at K = 12 (a fifth of the clip) the seam's largest step, 1.35x, departs as much
-  // as the crossfade's largest slow-down (0.35 both; docs/authoring_ops.md).
-  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
+  for (std::size_t k = 0; k < pot.size(); ++k)
+    EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
 }
 
 TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
@@ -298,20 +297,17 @@ TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
   // (the clip allows K up to 8) are measured. The lake changes slowly and its blended pairs
   // are unrelated (spatial correlation about -0.2, sigma 3.2 source steps): the
   // variance-preserving path from A to B is an arc of about 5.7 source steps, which K frames
-  // must cover on top of their own motion. Within 1.5x for K = 5 and 6 (1.48, 1.37); K = 8
-  // measures 1.502 (its entry step: the source's own step there is already large) and K = 4
-  // cannot be within 1.5x (5.7 / 4 = 1.4 steps of blend in quadrature with an ordinary step:
-  // 1.7 predicted, 1.54 measured). The thesis's alpha = i/K blend: 1.84, 1.57, 1.54, 1.57.
+  // must cover on top of their own motion. Within 1.5x for K = 5, 6 and 8 (1.46, 1.36, 1.48);
+  // K = 4 cannot be (5.7 / 4 = 1.4 steps of blend in quadrature with an ordinary step: 1.7
+  // predicted, 1.55 measured). The thesis's alpha = i/K blend: 1.84, 1.57, 1.54, 1.57.
   // Figures in docs/authoring_ops.md.
   std::vector<SeamFigures> lake;
   int skips = 0;
   const int n = seam_figures("lake", test::lake_patch(70), {4, 5, 6, 8}, lake, &skips);
   EXPECT_GE(skips, 1);  // why the windows are chosen: the clip does skip
   ASSERT_EQ(n, 4);
-  EXPECT_LE(lake[0].worst, 1.6);   // K = 4
-  EXPECT_LE(lake[1].worst, 1.5);   // K = 5
-  EXPECT_LE(lake[2].worst, 1.5);   // K = 6
-  EXPECT_LE(lake[3].worst, 1.52);  // K = 8
+  EXPECT_LE(lake[0].worst, 1.6);  // K = 4
+  for (std::size_t k = 1; k < lake.size(); ++k) EXPECT_LE(lake[k].worst, 1.5) << k;
   // At K = 8 the seam also departs less than the crossfade; at K = 4-6 the crossfade's steps are
   // nearer an ordinary one because it flattens the water (spatial sigma down to ~0.6 at the
   // blend's middle), which the corrected blend does not.

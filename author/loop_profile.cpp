@@ -8,8 +8,9 @@ namespace wc {
 namespace {
 
 constexpr double kMaxScale = 8.0;
-constexpr int kLevels =
-    200;  // the profile's resolution in theta  // as in the spatial blend: a near-cancelling blend
+constexpr int kLevels = 200;      // the profile's resolution in theta
+constexpr double kSlack = 0.003;  // of profiles within 0.3% of the least largest step, the
+                                  // one nearest uniform
 
 // The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
 BlendCoefficients linear_blend(const PairStats& s, double alpha) {
@@ -76,34 +77,57 @@ class Profile {
     for (std::size_t i = 0; i < kappa2_.size() && i < kappa.size(); ++i)
       kappa2_[i] = kappa[i] * kappa[i];
   }
-  // The monotone profile on the levels j/G of least largest step (dynamic programming along
-  // the chain of steps, each depending on two neighbouring thetas only); of profiles whose
-  // largest steps are within 0.1%, the one nearest the uniform theta_i = i/K.
-  std::vector<double> minimax(int G) const {
+  // The monotone profile on the levels j/G: the least largest step W (dynamic programming
+  // along the chain of steps, each depending on two neighbouring thetas only), then, of the
+  // profiles whose steps are all within (1 + slack) W, the one nearest the uniform
+  // theta_i = i/K (least sum of squared differences; the same programme with W as a bound).
+  std::vector<double> minimax(int G, double slack) const {
     const int n = K();
-    struct Cell {
-      double worst = 1e300, off = 1e300;
-      int from = -1;
+    std::vector<double> step(std::size_t(n + 1) * (G + 1) * (G + 1), -1.0);
+    auto st = [&](int i, int k, int j) {  // step i from level k to level j, memoised
+      double& v = step[(std::size_t(i) * (G + 1) + k) * (G + 1) + j];
+      if (v < 0) v = std::sqrt(step2(i, double(k) / G, double(j) / G));
+      return v;
     };
-    std::vector<std::vector<Cell>> c(std::size_t(n) + 1, std::vector<Cell>(std::size_t(G) + 1));
-    c[0][0] = {0, 0, 0};
-    for (int i = 1; i <= n; ++i)
-      for (int j = i == n ? G : 0; j <= G; ++j) {
-        Cell& best = c[std::size_t(i)][std::size_t(j)];
-        const double d = double(j) / G - double(i) / n;
-        for (int k = 0; k <= j; ++k) {
-          const Cell& prev = c[std::size_t(i - 1)][std::size_t(k)];
-          if (prev.from < 0) continue;
-          const double w = std::max(prev.worst, std::sqrt(step2(i, double(k) / G, double(j) / G)));
-          const double off = prev.off + d * d;
-          if (w < best.worst * (1 - 1e-3) || (w <= best.worst * (1 + 1e-3) && off < best.off))
-            best = {w, off, k};
-        }
+    // Pass 1: W. Pass 2: nearest uniform within the bound.
+    std::vector<double> cur(std::size_t(G) + 1), prev(std::size_t(G) + 1);
+    constexpr double kNone = 1e300;
+    prev.assign(prev.size(), kNone);
+    prev[0] = 0;
+    for (int i = 1; i <= n; ++i) {
+      for (int j = 0; j <= G; ++j) {
+        cur[std::size_t(j)] = kNone;
+        if (i == n && j != G) continue;
+        for (int k = 0; k <= j; ++k)
+          if (prev[std::size_t(k)] < kNone)
+            cur[std::size_t(j)] =
+                std::min(cur[std::size_t(j)], std::max(prev[std::size_t(k)], st(i, k, j)));
       }
+      std::swap(prev, cur);
+    }
+    const double bound = prev[std::size_t(G)] * (1 + slack);
+    std::vector<std::vector<int>> from(std::size_t(n) + 1,
+                                       std::vector<int>(std::size_t(G) + 1, -1));
+    prev.assign(prev.size(), kNone);
+    prev[0] = 0;
+    for (int i = 1; i <= n; ++i) {
+      for (int j = 0; j <= G; ++j) {
+        cur[std::size_t(j)] = kNone;
+        if (i == n && j != G) continue;
+        const double d = double(j) / G - double(i) / n;
+        for (int k = 0; k <= j; ++k)
+          if (prev[std::size_t(k)] < kNone && st(i, k, j) <= bound &&
+              prev[std::size_t(k)] + d * d < cur[std::size_t(j)]) {
+            cur[std::size_t(j)] = prev[std::size_t(k)] + d * d;
+            from[std::size_t(i)][std::size_t(j)] = k;
+          }
+      }
+      std::swap(prev, cur);
+    }
     std::vector<double> th(std::size_t(n) + 1, 0.0);
-    for (int i = n, j = G; i >= 0; j = c[std::size_t(i)][std::size_t(j)].from, --i)
+    for (int i = n, j = G; i >= 1; j = from[std::size_t(i)][std::size_t(j)], --i)
       th[std::size_t(i)] = double(j) / G;
-    th[0] = 0, th[std::size_t(n)] = 1;
+    th[std::size_t(n)] = 1;
     return th;
   }
 
@@ -195,7 +219,7 @@ std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
     for (std::size_t i = 1; i < kappa.size(); ++i)
       if (m.rms[i] > 0) kappa[i] = m.l1[i] / m.rms[i];
     p.set_kappa(kappa);
-    const std::vector<double> th = p.minimax(kLevels);
+    const std::vector<double> th = p.minimax(kLevels, kSlack);
     m = seam_pass(src, K, th);
     if (largest(m.l1) < best_worst) best = th, best_worst = largest(m.l1);
   }

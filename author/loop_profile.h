@@ -12,8 +12,8 @@
 // fraction theta of the arc (so its direction turns at a constant rate), scaled to
 // sigma = (1 - theta) sigma_A + theta sigma_B about the mean (1 - theta) m_A + theta m_B: the
 // same spread as the thesis asks, and the profile theta_1..theta_{K-1} chosen so that the
-// largest step through the seam (RMS difference of the heights from the last plain frame A_0
-// through the blended frames to B_K) is as small as it can be.
+// largest step through the seam (mean |difference| of the heights from the last plain frame
+// A_0 through the blended frames to B_K) is as small as it can be.
 #pragma once
 #include <vector>
 
@@ -38,8 +38,11 @@ BlendCoefficients loop_blend_coefficients(const PairStats& s, double theta);
 
 // theta_0..theta_K (theta_0 = 0: the last plain frame A_0 = source frame T - K; theta_K = 1:
 // the last output frame, source frame K) for the loop over all of src with overlap K: the
-// minimax profile of the height steps, from one pass over the heights of the 2K + 1 frames
-// involved (four frames held at a time). Never worse than the uniform theta_i = i/K, which it
+// minimax profile of the height steps: each step's RMS is a quadratic form in the blend's
+// coefficients over the inner products of the frames, taken in a pass over the heights of the
+// 2K + 1 frames involved (four held at a time), weighed by its mean |dh| / RMS; the minimax
+// over a chain by dynamic programming on 200 levels of theta; three rounds, each re-measured by
+// a pass. Never worse (in the measured mean |dh|) than the uniform theta_i = i/K, which it
 // returns where it cannot do better.
 std::vector<double> loop_blend_profile(const PatchSource& src, int K);
 

@@ -1,11 +1,12 @@
 // Seamless looping (thesis Section 4.3, Figure 4.9). The first K frames are laid over the last
-// K and blended into them: output frame t is source frame K + t for t <= T - 2K; for the last
-// K output frames, i = t - (T - 2K) in 1..K, alpha = i/K (eq. 4.2 with x replaced by t),
-//   h = (1 - alpha) h_src(T - K + i) + alpha h_src(i)                          (eq. 4.1)
-// rescaled about its spatial mean so its spatial standard deviation is
-// (1 - alpha) sigma_A + alpha sigma_B, the statistics of each frame taken over x and y
-// (eqs. 4.3-4.5 with (x, y) replaced by t). The last output frame is source frame K, the first
-// is K + 1: played in a loop the motion continues without a jump.
+// K and blended into them: output frame t is source frame K + t for t <= T - 2K; the last K
+// output frames, i = t - (T - 2K) in 1..K, blend A = h_src(T - K + i) into B = h_src(i) at the
+// place theta_i of the seam's profile (author/loop_profile.h: the spherical interpolation of the
+// normalised frames, rescaled about its spatial mean so its spatial standard deviation is
+// (1 - theta) sigma_A + theta sigma_B, eqs. 4.1-4.5 with (x, y) replaced by t and the statistics
+// taken over x and y; theta_i = i/K is the thesis's alpha, the profile the one of least largest
+// step). The last output frame is source frame K, the first is K + 1: played in a loop the
+// motion continues without a jump.
 #include "author/loop.h"
 
 #include <algorithm>

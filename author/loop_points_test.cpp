@@ -100,7 +100,7 @@ TEST(LoopPoints, RealClipSeamNoWorseThanManualChoices) {
   EXPECT_NEAR(best.distance, seam_cost(d, best.start, best.length, best.overlap), 1e-12);
   // Measured on the output frames (not through the prediction, which models the thesis's
   // alpha = i/K blend, author/loop_points.h): within the 1.5x, and better than the
-  // manual loop over the whole clip with the same K (the best manual loop measures 1.35, K = 6;
+  // manual loop over the whole clip with the same K (the best manual loop measures 1.36, K = 6;
   // docs/authoring_ops.md).
   const double same_k = worst_blend_step(*make_loop(lake, best.overlap), best.overlap) / median;
   EXPECT_LE(auto_step, 1.5);
@@ -110,10 +110,10 @@ TEST(LoopPoints, RealClipSeamNoWorseThanManualChoices) {
 TEST(LoopPoints, ChosenLoopsBlendInOrdinarySteps) {
   // For several fixed K, the loop's place and length chosen by the seam search: the worst
   // step through the blend (entry, blended frames, wrap), measured on the output: within 1.5x
-  // the median source step for K = 6, 8 and 10 (1.45 each); 1.52 at K = 4 and 1.60 at K = 12
+  // the median source step for K = 6, 8 and 10 (1.45 each); 1.52 at K = 4 and 1.59 at K = 12
   // (the lake's blended pairs are far apart and skipped frames sit near every long loop's
   // ends, docs/authoring_ops.md). Below the loop over the whole clip with the same K except at
-  // K = 6, where the whole clip's seam (1.35) is better than the search's choice.
+  // K = 6, where the whole clip's seam (1.36) is better than the search's choice.
   auto lake = test::lake_patch(60);
   const FrameDistances d(*lake);
   const double median = median_source_step(*lake);

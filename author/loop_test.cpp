@@ -297,7 +297,7 @@ TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
   // (the clip allows K up to 8) are measured. The lake changes slowly and its blended pairs
   // are unrelated (spatial correlation about -0.2, sigma 3.2 source steps): the
   // variance-preserving path from A to B is an arc of about 5.7 source steps, which K frames
-  // must cover on top of their own motion. Within 1.5x for K = 5, 6 and 8 (1.46, 1.36, 1.48);
+  // must cover on top of their own motion. Within 1.5x for K = 5, 6 and 8 (1.46, 1.37, 1.48);
   // K = 4 cannot be (5.7 / 4 = 1.4 steps of blend in quadrature with an ordinary step: 1.7
   // predicted, 1.55 measured). The thesis's alpha = i/K blend: 1.84, 1.57, 1.54, 1.57.
   // Figures in docs/authoring_ops.md.

@@ -61,7 +61,9 @@ class Profile {
   }
   // Mean squared difference X_i(theta) - X_{i-1}(theta_prev), times kappa_i^2.
   double step2(int i, double theta_prev, double theta) const {
-    const BlendCoefficients p = at(i - 1, theta_prev), c = at(i, theta);
+    return step2(i, at(i - 1, theta_prev), at(i, theta));
+  }
+  double step2(int i, const BlendCoefficients& p, const BlendCoefficients& c) const {
     const PairStats &sp = t_[std::size_t(i - 1)].s, &sc = t_[std::size_t(i)].s;
     const StepTerms& x = t_[std::size_t(i)];
     const double d =
@@ -83,11 +85,12 @@ class Profile {
   // theta_i = i/K (least sum of squared differences; the same programme with W as a bound).
   std::vector<double> minimax(int G, double slack) const {
     const int n = K();
-    std::vector<double> step(std::size_t(n + 1) * (G + 1) * (G + 1), -1.0);
-    auto st = [&](int i, int k, int j) {  // step i from level k to level j, memoised
-      double& v = step[(std::size_t(i) * (G + 1) + k) * (G + 1) + j];
-      if (v < 0) v = std::sqrt(step2(i, double(k) / G, double(j) / G));
-      return v;
+    std::vector<BlendCoefficients> cf(std::size_t(n + 1) * (G + 1));  // pair i at level j
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= G; ++j) cf[std::size_t(i) * (G + 1) + j] = at(i, double(j) / G);
+    auto st = [&](int i, int k, int j) {  // step i from level k to level j
+      return std::sqrt(
+          step2(i, cf[std::size_t(i - 1) * (G + 1) + k], cf[std::size_t(i) * (G + 1) + j]));
     };
     // Pass 1: W. Pass 2: nearest uniform within the bound.
     std::vector<double> cur(std::size_t(G) + 1), prev(std::size_t(G) + 1);

@@ -128,8 +128,10 @@ class Profile {
       std::swap(prev, cur);
     }
     std::vector<double> th(std::size_t(n) + 1, 0.0);
-    for (int i = n, j = G; i >= 1; j = from[std::size_t(i)][std::size_t(j)], --i)
+    for (int i = n, j = G; i >= 1; j = from[std::size_t(i)][std::size_t(j)], --i) {
+      if (j < 0) return {};  // no path (steps not finite)
       th[std::size_t(i)] = double(j) / G;
+    }
     th[std::size_t(n)] = 1;
     return th;
   }
@@ -223,6 +225,7 @@ std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
       if (m.rms[i] > 0) kappa[i] = m.l1[i] / m.rms[i];
     p.set_kappa(kappa);
     const std::vector<double> th = p.minimax(kLevels, kSlack);
+    if (th.empty()) break;
     m = seam_pass(src, K, th);
     if (largest(m.l1) < best_worst) best = th, best_worst = largest(m.l1);
   }

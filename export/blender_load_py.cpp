@@ -6,13 +6,16 @@ namespace wc {
 const char* const kBlenderLoadPy =
     R"PY(# Builds the exported watercast scene in Blender (docs/export.md "Blender"):
 #   blender -b --python load.py [-- --save scene.blend] [--render-frame N --output PATH]
-# Reads blender.json, topology.bin, water.pc2 and water.####.bin beside this file. The water
-# mesh keeps one topology (and its UVs) as written once; a Mesh Cache modifier moves its
-# vertices to the frame's positions from water.pc2 (linearly between frames at subframes, so
-# Cycles' motion blur follows the deformation), which leaves the mesh data unchanged and makes
-# a frame change cheap. With motion blur on, a render_pre handler loads the rendered frame's
-# velocities (numpy) into the `velocity` point attribute, along which Cycles blurs, and a
-# render_post handler removes it again (a full mesh update at each, at render time only).
+# Reads blender.json and, per water surface it lists (`surfaces`: one object each, "Water" in a
+# one-surface scene, else named after the surface), its topology file, point cache and
+# per-frame files beside this file (topology.bin, water.pc2, water.####.bin; several surfaces:
+# topology.NAME.bin, water.NAME.pc2, water.NAME.####.bin). Each water mesh keeps one topology
+# (and its UVs) as written once; a Mesh Cache modifier moves its vertices to the frame's
+# positions from its point cache (linearly between frames at subframes, so Cycles' motion blur
+# follows the deformation), which leaves the mesh data unchanged and makes a frame change
+# cheap. With motion blur on, a render_pre handler loads the rendered frame's velocities
+# (numpy) into each water mesh's `velocity` point attribute, along which Cycles blurs, and a
+# render_post handler removes them again (a full mesh update at each, at render time only).
 import json
 import math
 import os
@@ -30,46 +33,57 @@ def manifest():
 
 
 M = manifest()
-N, F = M["vertices"], M["triangles"]
+SURFACES = M["surfaces"]
 
 
-def frame_file(t):
-    return os.path.join(HERE, "water.%04d.bin" % t)
+def frame_file(s, t):
+    """Surface s's water.####.bin (positions then velocities) of frame t."""
+    return os.path.join(HERE, s["positions"].replace("####", "%04d" % t))
 
 
-def load_velocity(mesh, time):
-    """The exported velocities of the frame nearest `time` (frames; fractional where Cycles'
-    motion blur evaluates subframes) into the `velocity` point attribute."""
+def water_meshes():
+    """(surface, mesh) for each water mesh load.py built (tagged with its surface's index, so
+    a renamed object or a saved .blend still finds it)."""
+    for mesh in bpy.data.meshes:
+        k = mesh.get("watercast_surface")
+        if k is not None and 0 <= k < len(SURFACES) and len(mesh.vertices) == SURFACES[k]["vertices"]:
+            yield SURFACES[k], mesh
+
+
+def load_velocity(s, mesh, time):
+    """Surface s's exported velocities of the frame nearest `time` (frames; fractional where
+    Cycles' motion blur evaluates subframes) into the mesh's `velocity` point attribute."""
+    n = s["vertices"]
     t = min(max(int(math.floor(time + 0.5)), M["frames"][0]), M["frames"][1])
-    data = np.fromfile(frame_file(t), dtype="<f4")
-    if data.size != 6 * N:
-        raise RuntimeError("%s: expected %d floats" % (frame_file(t), 6 * N))
+    data = np.fromfile(frame_file(s, t), dtype="<f4")
+    if data.size != 6 * n:
+        raise RuntimeError("%s: expected %d floats" % (frame_file(s, t), 6 * n))
     if "velocity" not in mesh.attributes:
         mesh.attributes.new("velocity", "FLOAT_VECTOR", "POINT")
-    mesh.attributes["velocity"].data.foreach_set("vector", data[3 * N :])
+    mesh.attributes["velocity"].data.foreach_set("vector", data[3 * n :])
     mesh.update()
 
 
 @bpy.app.handlers.persistent
 def watercast_render_pre(scene, depsgraph=None):
     """Before each rendered frame (a still or every frame of an animation), with motion blur on:
-    the frame's velocities into the `velocity` attribute, along which Cycles blurs (the
-    modifier's deformation alone moves the grid's vertices only up and down). Cycles' motion
-    steps re-evaluate the scene at subframes, whose nearest frame is the rendered one, so the
-    attribute stays right for the whole shutter."""
-    mesh = bpy.data.meshes.get("Water")
-    if mesh is not None and len(mesh.vertices) == N and scene.render.use_motion_blur:
-        load_velocity(mesh, scene.frame_current + scene.frame_subframe)
+    each water surface's velocities of the frame into its `velocity` attribute, along which
+    Cycles blurs (the modifier's deformation alone moves the grid's vertices only up and down).
+    Cycles' motion steps re-evaluate the scene at subframes, whose nearest frame is the rendered
+    one, so the attribute stays right for the whole shutter."""
+    if scene.render.use_motion_blur:
+        for s, mesh in water_meshes():
+            load_velocity(s, mesh, scene.frame_current + scene.frame_subframe)
 
 
 @bpy.app.handlers.persistent
 def watercast_render_post(scene, depsgraph=None):
-    """After a rendered frame: no velocity attribute, so a frame change never writes the mesh
-    (positions come from the Mesh Cache modifier) and no stale velocities remain."""
-    mesh = bpy.data.meshes.get("Water")
-    if mesh is not None and "velocity" in mesh.attributes:
-        mesh.attributes.remove(mesh.attributes["velocity"])
-        mesh.update()
+    """After a rendered frame: no velocity attribute, so a frame change never writes the meshes
+    (positions come from the Mesh Cache modifiers) and no stale velocities remain."""
+    for _, mesh in water_meshes():
+        if "velocity" in mesh.attributes:
+            mesh.attributes.remove(mesh.attributes["velocity"])
+            mesh.update()
 
 
 def register_handlers():
@@ -80,32 +94,41 @@ def register_handlers():
             handlers.append(f)
 
 
-def build_water(scene):
-    topo = np.fromfile(os.path.join(HERE, "topology.bin"), dtype="<i4", count=3 * F)
-    uv = np.fromfile(os.path.join(HERE, "topology.bin"), dtype="<f4", offset=12 * F).reshape(N, 2)
-    mesh = bpy.data.meshes.new("Water")
-    mesh.vertices.add(N)
-    mesh.loops.add(3 * F)
-    mesh.polygons.add(F)
+def build_water(scene, k):
+    """Surface k's object: its mesh (topology, UVs, the first frame's positions) deformed by a
+    Mesh Cache modifier from its point cache, with its own material and foam."""
+    s = SURFACES[k]
+    n, f = s["vertices"], s["triangles"]
+    path = os.path.join(HERE, s["topology"])
+    topo = np.fromfile(path, dtype="<i4", count=3 * f)
+    uv = np.fromfile(path, dtype="<f4", offset=12 * f)
+    if topo.size != 3 * f or uv.size != 2 * n:
+        raise RuntimeError("%s: expected %d triangles and %d (s,t)" % (path, f, n))
+    uv = uv.reshape(n, 2)
+    mesh = bpy.data.meshes.new(s["object"])
+    mesh.vertices.add(n)
+    mesh.loops.add(3 * f)
+    mesh.polygons.add(f)
     mesh.loops.foreach_set("vertex_index", topo)
-    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * F, 3, dtype=np.int32))
-    mesh.polygons.foreach_set("loop_total", np.full(F, 3, dtype=np.int32))
-    mesh.polygons.foreach_set("use_smooth", np.ones(F, dtype=bool))
+    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * f, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("loop_total", np.full(f, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("use_smooth", np.ones(f, dtype=bool))
     layer = mesh.uv_layers.new(name="st")
     layer.data.foreach_set("uv", uv[topo].ravel())
     # The first frame's positions as the rest shape (what the modifier replaces).
-    co = np.fromfile(frame_file(M["frames"][0]), dtype="<f4", count=3 * N)
-    if co.size != 3 * N:
-        raise RuntimeError("%s: expected %d floats" % (frame_file(M["frames"][0]), 3 * N))
+    co = np.fromfile(frame_file(s, M["frames"][0]), dtype="<f4", count=3 * n)
+    if co.size != 3 * n:
+        raise RuntimeError("%s: expected %d floats" % (frame_file(s, M["frames"][0]), 3 * n))
     mesh.vertices.foreach_set("co", co)
     mesh.validate()
-    obj = bpy.data.objects.new("Water", mesh)
+    mesh["watercast_surface"] = k
+    obj = bpy.data.objects.new(s["object"], mesh)
     scene.collection.objects.link(obj)
-    # Frame k of water.pc2 is scene frame first + k (the modifier reads sample
+    # Frame k of the cache is scene frame first + k (the modifier reads sample
     # frame_scale * frame - frame_start, in the cache's own axes: +y forward, +z up = ours).
     cache = obj.modifiers.new("WaterCache", "MESH_CACHE")
     cache.cache_format = "PC2"
-    cache.filepath = os.path.join(HERE, "water.pc2")
+    cache.filepath = os.path.join(HERE, s["cache"])
     cache.time_mode = "FRAME"
     cache.play_mode = "SCENE"
     cache.frame_start = M["frames"][0]
@@ -113,13 +136,13 @@ def build_water(scene):
     cache.interpolation = "LINEAR"
     cache.forward_axis = "POS_Y"
     cache.up_axis = "POS_Z"
-    obj.data.materials.append(water_material())
+    obj.data.materials.append(water_material(s))
     return obj
 
 
-def water_material():
+def water_material(s):
     env = M["environment"]
-    mat = bpy.data.materials.new("Water")
+    mat = bpy.data.materials.new(s["object"])
     mat.use_nodes = True
     nt = mat.node_tree
     bsdf = nt.nodes["Principled BSDF"]
@@ -128,7 +151,7 @@ def water_material():
     bsdf.inputs["Roughness"].default_value = 0.02
     bsdf.inputs["IOR"].default_value = env["water_ior"]
     # Foam: the image sequence over the water, white and diffuse where it is opaque.
-    img = bpy.data.images.load(os.path.join(HERE, "foam.%04d.png" % M["frames"][0]))
+    img = bpy.data.images.load(os.path.join(HERE, s["foam"].replace("####", "%04d" % M["frames"][0])))
     img.source = "SEQUENCE"
     tex = nt.nodes.new("ShaderNodeTexImage")
     tex.image = img
@@ -320,12 +343,17 @@ def build():
     scene.view_settings.exposure = r["exposure"]
     scene.render.use_motion_blur = r["shutter"] > 0
     scene.render.motion_blur_shutter = max(r["shutter"], 0.01)
-    water = build_water(scene)
+    # The water first, so that its objects get their names before any other object takes one.
+    water = [build_water(scene, k) for k in range(len(SURFACES))]
     build_camera(scene)
     build_lights(scene)
-    co = np.empty(3 * N, dtype=np.float32)
-    water.data.vertices.foreach_get("co", co)
-    build_world(scene, co.reshape(N, 3).mean(axis=0).tolist())
+    co = np.empty(3 * M["vertices"], dtype=np.float32)
+    at = 0
+    for w in water:
+        n = 3 * len(w.data.vertices)
+        w.data.vertices.foreach_get("co", co[at : at + n])
+        at += n
+    build_world(scene, co.reshape(-1, 3).mean(axis=0).tolist())
     build_ground(scene)
     build_set(scene)
     build_objects(scene)

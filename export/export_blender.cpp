@@ -2,7 +2,8 @@
 // turns into the scene (and `-- --save scene.blend` saves):
 //   load.py            the script (blender_load_py.cpp)
 //   blender.json       fps, frame range, counts, camera, lights, environment, render
-//                      settings, objects with their per-frame transforms
+//                      settings, objects with their per-frame transforms, and `surfaces`: per
+//                      water surface its Blender object's name, file names and counts
 //   topology.bin       the water mesh's triangles (int32 ×3 a face) then its (s,t) per
 //                      vertex (float32 ×2), little endian: the same every frame
 //   water.####.bin     the frame's vertex positions (float32 ×3, world units) then
@@ -12,11 +13,17 @@
 //                      Mesh Cache modifier deforms the water from it
 //   foam.####.png      the foam opacity in (s,t) space, 8-bit grey (an image sequence in the
 //                      water's material)
+// A scene with several surfaces has these per surface under author/surface_files.h's rule
+// (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png), each surface
+// its own exporter (exporter.h); that of surface 0 writes blender.json and load.py, which
+// build one water object per surface, named after it (one surface: "Water", as before).
 #include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -56,19 +63,59 @@ Json vec(const Vec3d& v) {
   return Json::array({v.x, v.y, v.z});
 }
 
+// Surface k's file names (author/surface_files.h: one surface keeps the plain names).
+struct SurfaceFiles {
+  std::string object;     // its Blender object: "Water", or the surface's name
+  std::string topology;   // topology.bin / topology.NAME.bin
+  std::string positions;  // water.####.bin / water.NAME.####.bin
+  std::string cache;      // water.pc2 / water.NAME.pc2
+  std::string foam;       // foam.####.png / foam.NAME.####.png
+};
+
+SurfaceFiles surface_files(const Scene& sc, std::size_t k) {
+  return {sc.surface_count() == 1 ? "Water" : sc.surface_at(k).name,
+          surface_file_stem(sc, k, "topology") + ".bin",
+          surface_file_pattern(sc, k, "water.####.bin"), surface_file_stem(sc, k, "water") + ".pc2",
+          surface_file_pattern(sc, k, "foam.####.png")};
+}
+
+std::uintmax_t file_bytes(const fs::path& p) {
+  std::error_code ec;
+  const std::uintmax_t n = fs::file_size(p, ec);
+  if (ec) throw Error(p.string() + ": cannot read (" + ec.message() + ")");
+  return n;
+}
+
+// Surface k's vertex and triangle counts, from the files its exporter wrote (the exporter of
+// surface 0 writes blender.json but holds only its own surface's topology): the first
+// frame's water.NAME.####.bin is 24 bytes a vertex, topology.NAME.bin 12 a triangle and 8 a
+// vertex.
+std::pair<std::uintmax_t, std::uintmax_t> written_counts(const fs::path& dir, const SurfaceFiles& f,
+                                                         int first) {
+  const fs::path frame = dir / expand_frame_pattern(f.positions, first);
+  const std::uintmax_t fb = file_bytes(frame), tb = file_bytes(dir / f.topology);
+  const std::uintmax_t n = fb / 24;
+  if (n == 0 || fb % 24 != 0 || tb < 8 * n || (tb - 8 * n) % 12 != 0)
+    throw Error(frame.string() + ": " + std::to_string(fb) + " bytes do not match " + f.topology +
+                "'s " + std::to_string(tb));
+  return {n, (tb - 8 * n) / 12};
+}
+
 class BlenderExporter : public Exporter {
  public:
   std::string name() const override { return "blender"; }
   void begin(const ExportContext& ctx) override {
+    files_ = surface_files(ctx.scene, ctx.surface);
     Mesh m;
     ctx.sub.prepare(m);
     static_assert(sizeof(std::array<int, 3>) == 12 && sizeof(Vec2f) == 8);
-    write_bin(ctx.dir / "topology.bin",
+    write_bin(ctx.dir / files_.topology,
               {{m.triangles.data(), m.triangles.size() * 12}, {m.st.data(), m.st.size() * 8}});
-    poses_.assign(ctx.scene.objects.size(), Json::array());
+    // The objects' poses reach the exporter of surface 0 (export_run.cpp), which writes them.
+    poses_.assign(ctx.surface == 0 ? ctx.scene.objects.size() : 0, Json::array());
   }
   std::vector<std::string> frame_files(int t) const override {
-    return {expand_frame_pattern("water.####.bin", t), expand_frame_pattern("foam.####.png", t)};
+    return {expand_frame_pattern(files_.positions, t), expand_frame_pattern(files_.foam, t)};
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     static_assert(sizeof(Vec3f) == 12);
@@ -86,84 +133,110 @@ class BlenderExporter : public Exporter {
     }
   }
   void finish(const ExportContext& ctx) override {
-    const Scene& sc = ctx.scene;
-    const CameraSettings& c = sc.camera;
-    const EnvironmentSettings& e = sc.environment;
-    const RenderSettings rs = read_render_settings(sc);
-    Json lights = Json::array();
-    for (const LightSettings& l : sc.lights)
-      lights.push_back({{"type", l.type},
-                        {"direction", vec(l.direction)},
-                        {"position", vec(l.position)},
-                        {"color", vec(l.color)},
-                        {"intensity", l.intensity},
-                        {"angle", l.angle_deg}});
-    Json objects = Json::array();
-    for (std::size_t i = 0; i < sc.objects.size(); ++i)
-      objects.push_back({{"name", sc.objects[i].name},
-                         {"model", sc.objects[i].model.string()},
-                         {"scale", sc.objects[i].scale},
-                         {"frames", poses_[i]}});
-    Json set = Json::array();
-    for (const SetItem& it : read_scene_set(sc))
-      set.push_back(
-          {{"model", it.model.string()},
-           {"position", vec(it.position)},
-           {"rotation", vec(it.rotation_deg)},
-           {"scale", it.scale},
-           {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
-    const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
-    const Json j = {{"format", "watercast-blender"},
-                    {"version", 1},
-                    {"name", sc.name},
-                    {"fps", sc.fps},
-                    {"frames", Json::array({ctx.range.first, ctx.range.last})},
-                    {"vertices", ctx.sub.vertex_count()},
-                    {"triangles", ctx.sub.triangle_count()},
-                    {"camera",
-                     {{"position", vec(c.position)},
-                      {"look_at", vec(c.look_at)},
-                      {"up", vec(c.up)},
-                      {"fov", c.fov_deg},
-                      {"aperture", c.aperture},
-                      {"focus_distance", focus}}},
-                    {"lights", lights},
-                    {"environment",
-                     {{"sky_zenith", vec(e.sky_zenith)},
-                      {"sky_horizon", vec(e.sky_horizon)},
-                      {"ground", e.ground},
-                      {"ground_color", vec(e.ground_color)},
-                      {"ground_z", sc.surface.shape.placement.position.z - e.ground_depth},
-                      {"water_ior", e.water_ior},
-                      {"water_color", vec(e.water_color)},
-                      {"water_absorption", vec(e.water_absorption)},
-                      {"foam_color", vec(e.foam_color)}}},
-                    {"render",
-                     {{"resolution", Json::array({rs.width, rs.height})},
-                      {"spp", rs.spp},
-                      {"shutter", rs.shutter},
-                      {"exposure", rs.exposure},
-                      {"view_transform", view_transform_name(rs.view_transform)}}},
-                    {"objects", objects},
-                    {"set", set}};
+    // Every surface: its point cache, from its complete per-frame files (atomically: a
+    // killed export leaves none, --resume rebuilds it).
     std::vector<fs::path> frames;
     for (int t = ctx.range.first; t <= ctx.range.last; ++t)
       frames.push_back(ctx.dir / frame_files(t)[0]);
-    write_pc2_from_frames(ctx.dir / "water.pc2", frames, int(ctx.sub.vertex_count()),
+    write_pc2_from_frames(ctx.dir / files_.cache, frames, int(ctx.sub.vertex_count()),
                           float(ctx.range.first));
-    write_json_file(ctx.dir / "blender.json", j);
-    AtomicFile py(ctx.dir / "load.py");
-    {
-      std::ofstream f(py.temp(), std::ios::binary);
-      f << kBlenderLoadPy;
-      if (!f.good()) throw Error(py.target().string() + ": cannot write");
-    }
-    py.commit();
+    if (ctx.surface == 0) write_scene_files(ctx);
   }
 
  private:
+  // blender.json and load.py, once (by the exporter of surface 0).
+  void write_scene_files(const ExportContext& ctx) const;
+
+  SurfaceFiles files_;
   std::vector<Json> poses_;
 };
+
+void BlenderExporter::write_scene_files(const ExportContext& ctx) const {
+  const Scene& sc = ctx.scene;
+  const CameraSettings& c = sc.camera;
+  const EnvironmentSettings& e = sc.environment;
+  const RenderSettings rs = read_render_settings(sc);
+  Json surfaces = Json::array();
+  std::uintmax_t vertices = 0, triangles = 0;
+  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+    const SurfaceFiles f = surface_files(sc, k);
+    const auto [n, tri] = k == 0 ? std::pair<std::uintmax_t, std::uintmax_t>(
+                                       ctx.sub.vertex_count(), ctx.sub.triangle_count())
+                                 : written_counts(ctx.dir, f, ctx.range.first);
+    vertices += n, triangles += tri;
+    surfaces.push_back({{"object", f.object},
+                        {"topology", f.topology},
+                        {"positions", f.positions},
+                        {"cache", f.cache},
+                        {"foam", f.foam},
+                        {"vertices", n},
+                        {"triangles", tri}});
+  }
+  Json lights = Json::array();
+  for (const LightSettings& l : sc.lights)
+    lights.push_back({{"type", l.type},
+                      {"direction", vec(l.direction)},
+                      {"position", vec(l.position)},
+                      {"color", vec(l.color)},
+                      {"intensity", l.intensity},
+                      {"angle", l.angle_deg}});
+  Json objects = Json::array();
+  for (std::size_t i = 0; i < sc.objects.size(); ++i)
+    objects.push_back({{"name", sc.objects[i].name},
+                       {"model", sc.objects[i].model.string()},
+                       {"scale", sc.objects[i].scale},
+                       {"frames", poses_[i]}});
+  Json set = Json::array();
+  for (const SetItem& it : read_scene_set(sc))
+    set.push_back({{"model", it.model.string()},
+                   {"position", vec(it.position)},
+                   {"rotation", vec(it.rotation_deg)},
+                   {"scale", it.scale},
+                   {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
+  const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
+  const Json j = {{"format", "watercast-blender"},
+                  {"version", 2},
+                  {"name", sc.name},
+                  {"fps", sc.fps},
+                  {"frames", Json::array({ctx.range.first, ctx.range.last})},
+                  {"vertices", vertices},
+                  {"triangles", triangles},
+                  {"surfaces", surfaces},
+                  {"camera",
+                   {{"position", vec(c.position)},
+                    {"look_at", vec(c.look_at)},
+                    {"up", vec(c.up)},
+                    {"fov", c.fov_deg},
+                    {"aperture", c.aperture},
+                    {"focus_distance", focus}}},
+                  {"lights", lights},
+                  {"environment",
+                   {{"sky_zenith", vec(e.sky_zenith)},
+                    {"sky_horizon", vec(e.sky_horizon)},
+                    {"ground", e.ground},
+                    {"ground_color", vec(e.ground_color)},
+                    {"ground_z", sc.surface.shape.placement.position.z - e.ground_depth},
+                    {"water_ior", e.water_ior},
+                    {"water_color", vec(e.water_color)},
+                    {"water_absorption", vec(e.water_absorption)},
+                    {"foam_color", vec(e.foam_color)}}},
+                  {"render",
+                   {{"resolution", Json::array({rs.width, rs.height})},
+                    {"spp", rs.spp},
+                    {"shutter", rs.shutter},
+                    {"exposure", rs.exposure},
+                    {"view_transform", view_transform_name(rs.view_transform)}}},
+                  {"objects", objects},
+                  {"set", set}};
+  write_json_file(ctx.dir / "blender.json", j);
+  AtomicFile py(ctx.dir / "load.py");
+  {
+    std::ofstream f(py.temp(), std::ios::binary);
+    f << kBlenderLoadPy;
+    if (!f.good()) throw Error(py.target().string() + ": cannot write");
+  }
+  py.commit();
+}
 
 }  // namespace
 

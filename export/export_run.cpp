@@ -92,10 +92,6 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
 
   AuthoredFrames frames_in(scene);
   const std::size_t n = frames_in.surface_count();
-  if (n > 1 && std::find(targets.begin(), targets.end(), "blender") != targets.end())
-    throw Error(scene.file.string() +
-                ": surfaces: --to blender exports a scene with one surface (several: pov, vdb, "
-                "exr; docs/export.md)");
   // One exporter per target and surface (exporter.h): ex[k][e] is target e of surface k.
   std::vector<std::vector<ExporterPtr>> ex(n);
   for (auto& list : ex)

@@ -1,7 +1,7 @@
 // `watercast export` of a scene with several surfaces (export_run.cpp, docs/export.md): one
 // exporter per target and surface; each surface's files carry its name and hold the same
 // bytes as the export of a scene of that surface alone; POV-Ray's scene.pov draws every
-// surface; Blender's target refuses such a scene with a one-line error.
+// surface; Blender's blender.json lists every surface's object, files and counts.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -65,18 +65,19 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
   const Patches su;
   const FrameRange frames{2, 3};
   const ExportResult r =
-      export_scene(su.scene(scene_json()), su.dir.path / "two", {"pov", "exr"}, frames);
+      export_scene(su.scene(scene_json()), su.dir.path / "two", {"pov", "blender", "exr"}, frames);
   EXPECT_EQ(r.frames_written, 2);
   const fs::path two = su.dir.path / "two";
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string name = k == 0 ? "slide" : "pool";
     SCOPED_TRACE(name);
     const fs::path one = su.dir.path / ("alone_" + name);
-    export_scene(su.scene(alone(k)), one, {"pov", "exr"}, frames);
+    export_scene(su.scene(alone(k)), one, {"pov", "blender", "exr"}, frames);
     for (int t = 2; t <= 3; ++t)
       for (const std::string f :
            {"exr/maps.####.exr", "exr/displacement.####.exr", "exr/velocity.####.exr",
-            "exr/foam.####.png", "pov/water.####.inc", "pov/foam.####.png"}) {
+            "exr/foam.####.png", "pov/water.####.inc", "pov/foam.####.png",
+            "blender/water.####.bin", "blender/foam.####.png"}) {
         const std::string plain = expand_frame_pattern(f, t);
         const std::size_t at = f.find("####");
         const std::string named =
@@ -85,6 +86,15 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
         EXPECT_FALSE(fs::exists(two / plain)) << plain;
         EXPECT_EQ(bytes(two / named), bytes(one / plain)) << named;
       }
+    // Blender's files named once per surface: topology.NAME.bin, water.NAME.pc2 (the surface
+    // alone: topology.bin, water.pc2).
+    for (const std::string f : {"topology", "water"}) {
+      const std::string ext = f == "water" ? ".pc2" : ".bin";
+      ASSERT_TRUE(fs::exists(two / "blender" / (f + "." + name + ext))) << f << ext;
+      EXPECT_EQ(bytes(two / "blender" / (f + "." + name + ext)),
+                bytes(one / "blender" / (f + ext)));
+    }
+    EXPECT_FALSE(fs::exists(two / "blender/water.pc2"));
     // The maps are the surface's own grid: 30×24 and the disc's 16×12.
     const ExrImage m = read_exr(two / ("exr/maps." + name + ".0002.exr"));
     EXPECT_EQ(m.channels.at("height").width(), k == 0 ? 30 : 16);
@@ -104,18 +114,38 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
   }
 }
 
-TEST(ExportSurfaces, BlenderRefusesSeveralSurfaces) {
+// blender.json (read by load.py) names each surface's object and files and holds its counts,
+// which equal those of the surface exported alone; the totals are their sums.
+TEST(ExportSurfaces, BlenderListsEverySurface) {
   const Patches su;
-  try {
-    export_scene(su.scene(scene_json()), su.dir.path / "b", {"blender"});
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("s.json: surfaces: --to blender exports a scene with one "
-                                         "surface"),
-              std::string::npos)
-        << e.what();
+  const FrameRange frames{2, 3};
+  export_scene(su.scene(scene_json()), su.dir.path / "b", {"blender"}, frames);
+  const Json j = read_json_file(su.dir.path / "b/blender.json");
+  ASSERT_EQ(j.at("surfaces").size(), 2u);
+  std::size_t vertices = 0, triangles = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string name = k == 0 ? "slide" : "pool";
+    const Json& s = j.at("surfaces")[k];
+    EXPECT_EQ(s.at("object"), name);
+    EXPECT_EQ(s.at("topology"), "topology." + name + ".bin");
+    EXPECT_EQ(s.at("positions"), "water." + name + ".####.bin");
+    EXPECT_EQ(s.at("cache"), "water." + name + ".pc2");
+    EXPECT_EQ(s.at("foam"), "foam." + name + ".####.png");
+    export_scene(su.scene(alone(k)), su.dir.path / ("alone_" + name), {"blender"}, frames);
+    const Json one = read_json_file(su.dir.path / ("alone_" + name) / "blender.json");
+    ASSERT_EQ(one.at("surfaces").size(), 1u);
+    EXPECT_EQ(one.at("surfaces")[0].at("object"), "Water");
+    EXPECT_EQ(one.at("surfaces")[0].at("positions"), "water.####.bin");
+    EXPECT_EQ(s.at("vertices"), one.at("vertices"));
+    EXPECT_EQ(s.at("triangles"), one.at("triangles"));
+    vertices += s.at("vertices").get<std::size_t>();
+    triangles += s.at("triangles").get<std::size_t>();
   }
-  EXPECT_FALSE(fs::exists(su.dir.path / "b"));
+  EXPECT_EQ(j.at("vertices").get<std::size_t>(), vertices);
+  EXPECT_EQ(j.at("triangles").get<std::size_t>(), triangles);
+  // The objects (on the pool) once, with a pose per frame.
+  ASSERT_EQ(j.at("objects").size(), 1u);
+  EXPECT_EQ(j.at("objects")[0].at("frames").size(), 2u);
 }
 
 }  // namespace

@@ -1,0 +1,76 @@
+# watercast export --to blender of a scene with several surfaces (docs/export.md "Blender"):
+# scenes/slide_pool.json (a strip descending into a disc-shaped pool, a duck floating on the
+# pool) at subdivision 0 on a patch `watercast recon` makes from the bundled footage, 3
+# frames, motion blur on. The export has each surface's files under its name
+# (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png) and none of
+# the one-surface names; `blender -b` with its load.py builds one water object per surface,
+# named after it, whose evaluated vertices at frames 3 and 2 equal `watercast author`'s
+# surface.NAME.####.ply (to 1e-5) with no velocity attribute; as a Cycles render (motion blur
+# on) starts, each has its velocity attribute equal to its PLY's velocities, gone after the
+# render; the render (192x128, 4 spp, film transparent, the duck hidden) is opaque where either
+# surface projects and transparent away from both.
+. "$(dirname "$0")/lib.bash"
+. "$(dirname "$0")/author_lib.bash"
+. "$(dirname "$0")/export_lib.bash"
+need_tool blender "Blender 3.4 (Debian)"
+
+mkdir -p "$T/s/models"
+"$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$T/s/flow.patch" \
+  --roi 20,30,48,32 --frames 1-3 >/dev/null 2>"$T/err" || { bad "recon: $(cat "$T/err")"; finish; }
+cp "$SOURCE_DIR/scenes/models/duck.obj" "$T/s/models/duck.obj"
+# slide_pool.json with both surfaces on the reconstructed patch (its own sources loop over
+# the demo's longer clips), subdivision 0, no ground (so only the water can be opaque), a
+# tiny render with motion blur.
+python3 - "$SOURCE_DIR/scenes/slide_pool.json" "$T/s/scene.json" <<'PY' || { bad "scene"; finish; }
+import json, sys
+j = json.load(open(sys.argv[1]))
+j["sources"] = {"slide": "flow.patch", "pool": "flow.patch"}
+for s in j["surfaces"]:
+    s["subdivision"] = 0
+j["environment"] = {"ground": False}
+j["render"] = {"resolution": [96, 64], "spp": 4, "shutter": 0.5}
+json.dump(j, open(sys.argv[2], "w"), indent=1)
+PY
+
+"$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" >/dev/null 2>"$T/err" &&
+  ok "export --to blender of two surfaces" || { bad "export: $(cat "$T/err")"; finish; }
+for n in slide pool; do
+  for f in topology.$n.bin water.$n.pc2 water.$n.0001.bin water.$n.0003.bin foam.$n.0002.png; do
+    [ -f "$T/bl/$f" ] && ok "$f" || bad "$f missing"
+  done
+done
+for f in topology.bin water.pc2 water.0001.bin foam.0001.png; do
+  [ ! -e "$T/bl/$f" ] && ok "no one-surface $f" || bad "$f written"
+done
+"$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
+
+timeout 600 blender -b --factory-startup --python "$T/bl/load.py" \
+  --python "$SOURCE_DIR/tests/cli/export_blender_surfaces_check.py" -- "$T/au" slide,pool 3,2 "$T/img.png" \
+  >"$T/blender.log" 2>&1
+grep -q WATERCAST_DONE "$T/blender.log" && ok "Blender loaded, changed frames, rendered" ||
+  { bad "blender: $(grep -v '^$' "$T/blender.log" | tail -15)"; finish; }
+for n in slide pool; do
+  nv=$(ply_vertices "$T/au/surface.$n.0002.ply")
+  got=$(awk -v n="$n" '$1 == "WATERCAST_OBJECT" && $2 == n {print $3}' "$T/blender.log")
+  [ -n "$nv" ] && [ "$got" = "$nv" ] && ok "Blender: object '$n' of $nv vertices" || bad "object '$n': '$got' vertices, PLY $nv"
+done
+while read -r _ f n _ pe _ vel _ s; do
+  awk -v p="$pe" 'BEGIN {exit !(p <= 1e-5)}' && [ "$vel" = False ] &&
+    ok "frame $f, $n: vertices at author's surface.$n.$(printf %04d "$f").ply (max error $pe), no velocity attribute, frame change $s s" ||
+    bad "frame $f, $n: position error $pe, velocity attribute $vel"
+done < <(grep '^WATERCAST_FRAME' "$T/blender.log")
+[ "$(grep -c '^WATERCAST_FRAME' "$T/blender.log")" = 4 ] || bad "expected 4 frame lines"
+while read -r _ n _ ve _ after _ px _ a; do
+  awk -v v="$ve" 'BEGIN {exit !(v >= 0 && v <= 1e-5)}' && [ "$after" = False ] &&
+    ok "$n: velocity attribute at the blurred render, the PLY's (max error $ve), removed after it" ||
+    bad "$n: velocity attribute at the render $ve, left after: $after"
+  awk -v p="$px" -v a="$a" 'BEGIN {exit !(p >= 20 && a >= 0.95)}' &&
+    ok "$n in the render: mean alpha $a over the $px pixels inside its footprint" ||
+    bad "$n in the render: mean alpha $a over $px pixels"
+done < <(grep '^WATERCAST_RENDER' "$T/blender.log")
+[ "$(grep -c '^WATERCAST_RENDER' "$T/blender.log")" = 2 ] || bad "expected 2 render lines"
+read -r _ _ px _ a < <(grep '^WATERCAST_BACKGROUND' "$T/blender.log")
+awk -v p="$px" -v a="$a" 'BEGIN {exit !(p >= 2000 && a <= 0.02)}' &&
+  ok "background: mean alpha $a over the $px pixels away from both surfaces" || bad "background: alpha $a over $px pixels"
+no_leftovers "$T"
+finish

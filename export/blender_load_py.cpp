@@ -289,15 +289,16 @@ def build_ground(scene):
 
 
 def import_model(scene, path, name):
-    """The OBJ file in its own axes (+z up, +x forward) under an empty named `name`."""
+    """The OBJ file in its own axes (+z up, +x forward) under an empty named `name` (made
+    first, so that it keeps the name when the file's own object has the same one)."""
+    root = bpy.data.objects.new(name, None)
+    scene.collection.objects.link(root)
     before = set(bpy.data.objects)
     if bpy.app.version >= (3, 6, 0):
         bpy.ops.wm.obj_import(filepath=path, forward_axis="NEGATIVE_Y", up_axis="Z")
     else:
         bpy.ops.import_scene.obj(filepath=path, axis_forward="-Y", axis_up="Z")
-    imported = set(bpy.data.objects) - before  # taken before the root exists
-    root = bpy.data.objects.new(name, None)
-    scene.collection.objects.link(root)
+    imported = set(bpy.data.objects) - before
     for p in imported:
         p.parent = root
     return root

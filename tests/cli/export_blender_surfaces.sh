@@ -8,15 +8,18 @@
 # surface.NAME.####.ply (to 1e-5) with no velocity attribute; as a Cycles render (motion blur
 # on) starts, each has its velocity attribute equal to its PLY's velocities, gone after the
 # render; the render (192x128, 4 spp, film transparent, the duck hidden) is opaque where either
-# surface projects and transparent away from both.
+# surface projects and transparent away from both; the duck is keyframed at every frame.
+# Resume per surface: the export of 8 frames at subdivision 2 killed with kill -9 mid-way and
+# resumed gives files identical to an uninterrupted one (both point caches included).
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/export_lib.bash"
+. "$(dirname "$0")/resume_lib.bash"
 need_tool blender "Blender 3.4 (Debian)"
 
 mkdir -p "$T/s/models"
 "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$T/s/flow.patch" \
-  --roi 20,30,48,32 --frames 1-3 >/dev/null 2>"$T/err" || { bad "recon: $(cat "$T/err")"; finish; }
+  --roi 20,30,48,32 --frames 1-8 >/dev/null 2>"$T/err" || { bad "recon: $(cat "$T/err")"; finish; }
 cp "$SOURCE_DIR/scenes/models/duck.obj" "$T/s/models/duck.obj"
 # slide_pool.json with both surfaces on the reconstructed patch (its own sources loop over
 # the demo's longer clips), subdivision 0, no ground (so only the water can be opaque), a
@@ -32,7 +35,7 @@ j["render"] = {"resolution": [96, 64], "spp": 4, "shutter": 0.5}
 json.dump(j, open(sys.argv[2], "w"), indent=1)
 PY
 
-"$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" >/dev/null 2>"$T/err" &&
+"$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" --frames 1-3 >/dev/null 2>"$T/err" &&
   ok "export --to blender of two surfaces" || { bad "export: $(cat "$T/err")"; finish; }
 for n in slide pool; do
   for f in topology.$n.bin water.$n.pc2 water.$n.0001.bin water.$n.0003.bin foam.$n.0002.png; do
@@ -42,7 +45,7 @@ done
 for f in topology.bin water.pc2 water.0001.bin foam.0001.png; do
   [ ! -e "$T/bl/$f" ] && ok "no one-surface $f" || bad "$f written"
 done
-"$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
+"$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" --frames 1-3 >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
 
 timeout 600 blender -b --factory-startup --python "$T/bl/load.py" \
   --python "$SOURCE_DIR/tests/cli/export_blender_surfaces_check.py" -- "$T/au" slide,pool 3,2 "$T/img.png" \
@@ -54,6 +57,9 @@ for n in slide pool; do
   got=$(awk -v n="$n" '$1 == "WATERCAST_OBJECT" && $2 == n {print $3}' "$T/blender.log")
   [ -n "$nv" ] && [ "$got" = "$nv" ] && ok "Blender: object '$n' of $nv vertices" || bad "object '$n': '$got' vertices, PLY $nv"
 done
+read -r _ _ _ nc _ kf < <(grep '^WATERCAST_MODEL' "$T/blender.log")
+[ "${nc:-0}" -ge 1 ] && [ "$kf" = 1,2,3 ] && ok "duck: $nc imported mesh(es) under its root, keyframed at frames $kf" ||
+  bad "duck: children ${nc:-none}, keyframes ${kf:-none}"
 while read -r _ f n _ pe _ vel _ s; do
   awk -v p="$pe" 'BEGIN {exit !(p <= 1e-5)}' && [ "$vel" = False ] &&
     ok "frame $f, $n: vertices at author's surface.$n.$(printf %04d "$f").ply (max error $pe), no velocity attribute, frame change $s s" ||
@@ -72,5 +78,36 @@ done < <(grep '^WATERCAST_RENDER' "$T/blender.log")
 read -r _ _ px _ a < <(grep '^WATERCAST_BACKGROUND' "$T/blender.log")
 awk -v p="$px" -v a="$a" 'BEGIN {exit !(p >= 2000 && a <= 0.02)}' &&
   ok "background: mean alpha $a over the $px pixels away from both surfaces" || bad "background: alpha $a over $px pixels"
+
+# Resume per surface: the 8 frames at subdivision 2 (2 x 23,009 vertices, so that a frame takes
+# long enough to be caught between two), killed with kill -9 mid-way (maybe between the two
+# surfaces' files of a frame), leave no output folder and only complete files; --resume gives
+# every file (each surface's point cache and per-frame files, blender.json) cmp-identical to an
+# uninterrupted export.
+sed 's/"subdivision": 0/"subdivision": 2/' "$T/s/scene.json" >"$T/s/scene2.json"
+run_export() { "$WATERCAST" --quiet export "$T/s/scene2.json" --to blender -o "$@"; }
+every_file() { (cd "$1" && find . -type f | sort); }
+run_export "$T/ref" >/dev/null 2>"$T/err" || { bad "reference export: $(cat "$T/err")"; finish; }
+if kill_midway "$T/out" 16 'water.*.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene2.json" --to blender -o "$T/out"; then
+  p=$(partial "$T/out")
+  incomplete=0
+  while read -r f; do
+    case "$(basename "$f")" in
+      .*) ;;
+      *) cmp -s "$T/ref/$f" "$p/$f" || { bad "$f in the partial folder is not complete"; incomplete=$((incomplete + 1)); } ;;
+    esac
+  done < <(every_file "$p")
+  [ ! -e "$T/out" ] && [ "$incomplete" = 0 ] &&
+    ok "killed with $KILLED_AT of 16 surface frame files written: no $T/out, only complete files" ||
+    bad "after the kill: $T/out exists or $incomplete incomplete files"
+  run_export "$T/out" --resume >/dev/null 2>"$T/err" || bad "--resume: $(cat "$T/err")"
+  diffs=0
+  while read -r f; do cmp -s "$T/ref/$f" "$T/out/$f" || { bad "$f differs after --resume"; diffs=$((diffs + 1)); }; done < <(every_file "$T/ref")
+  [ "$(every_file "$T/ref")" = "$(every_file "$T/out")" ] && [ "$diffs" = 0 ] &&
+    ok "resumed export identical to the uninterrupted one ($(every_file "$T/ref" | wc -l) files, cmp; water.slide.pc2, water.pool.pc2 among them)" ||
+    bad "resumed export differs: $(diff <(every_file "$T/ref") <(every_file "$T/out") | head -5 | tr '\n' ' ')"
+else
+  bad "could not kill the export mid-way"
+fi
 no_leftovers "$T"
 finish

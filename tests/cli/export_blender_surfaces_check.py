@@ -1,7 +1,8 @@
 # Run inside Blender after DIR/load.py (tests/cli/export_blender_surfaces.sh):
 #   blender -b --python DIR/load.py --python export_blender_surfaces_check.py -- AUTHOR_DIR NAMES FRAMES OUT
 # NAMES (a,b,...): the scene's surfaces. Prints, for each, the water object of that name (its
-# vertex count, or -1 where there is none); for each frame in FRAMES changes to it and prints
+# vertex count, or -1 where there is none), and the floating "duck"'s imported meshes and
+# keyframed frames; for each frame in FRAMES changes to it and prints
 # per surface the largest distance between the evaluated mesh's vertices (the Mesh Cache
 # modifier's) and AUTHOR_DIR/surface.NAME.####.ply, and whether it has a velocity attribute;
 # then renders frame FRAMES[0] with Cycles (the scene's own settings: motion blur on;
@@ -40,6 +41,13 @@ for name in names:
     print("WATERCAST_OBJECT", name, len(obj.data.vertices) if ok else -1, flush=True)
     if ok:
         water[name] = obj
+
+# The floating model: its root (an empty) with its imported meshes, keyframed each frame.
+duck = bpy.data.objects.get("duck")
+keys = sorted({int(k.co[0]) for c in duck.animation_data.action.fcurves for k in c.keyframe_points}) \
+    if duck is not None and duck.animation_data and duck.animation_data.action else []
+print("WATERCAST_MODEL duck children", len(duck.children) if duck else -1, "keyframes",
+      ",".join(map(str, keys)) or "-", flush=True)
 
 
 def evaluated(obj):

@@ -135,15 +135,19 @@ class BlenderExporter : public Exporter {
   void finish(const ExportContext& ctx) override {
     // Every surface: its point cache, from its complete per-frame files (atomically: a
     // killed export leaves none, --resume rebuilds it).
-    std::vector<fs::path> frames;
-    for (int t = ctx.range.first; t <= ctx.range.last; ++t)
-      frames.push_back(ctx.dir / frame_files(t)[0]);
-    write_pc2_from_frames(ctx.dir / files_.cache, frames, int(ctx.sub.vertex_count()),
+    write_pc2_from_frames(ctx.dir / files_.cache, cache_frames(ctx), int(ctx.sub.vertex_count()),
                           float(ctx.range.first));
     if (ctx.surface == 0) write_scene_files(ctx);
   }
 
  private:
+  // The per-frame files this surface's point cache is built from, one a sample, in order.
+  std::vector<fs::path> cache_frames(const ExportContext& ctx) const {
+    std::vector<fs::path> frames;
+    for (int t = ctx.range.first; t <= ctx.range.last; ++t)
+      frames.push_back(ctx.dir / frame_files(t)[0]);
+    return frames;
+  }
   // blender.json and load.py, once (by the exporter of surface 0).
   void write_scene_files(const ExportContext& ctx) const;
 

@@ -8,7 +8,8 @@
 # surface.NAME.####.ply (to 1e-5) with no velocity attribute; as a Cycles render (motion blur
 # on) starts, each has its velocity attribute equal to its PLY's velocities, gone after the
 # render; the render (192x128, 4 spp, film transparent, the duck hidden) is opaque where either
-# surface projects and transparent away from both; the duck is keyframed at every frame.
+# surface projects and transparent away from both; the duck is keyframed at every frame; the
+# scene saved as a .blend and opened again puts both surfaces at the PLY's vertices.
 # Resume per surface: the export of 8 frames at subdivision 2 killed with kill -9 mid-way and
 # resumed gives files identical to an uninterrupted one (both point caches included).
 . "$(dirname "$0")/lib.bash"
@@ -48,7 +49,7 @@ done
 "$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" --frames 1-3 >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"
 
 timeout 600 blender -b --factory-startup --python "$T/bl/load.py" \
-  --python "$SOURCE_DIR/tests/cli/export_blender_surfaces_check.py" -- "$T/au" slide,pool 3,2 "$T/img.png" \
+  --python "$SOURCE_DIR/tests/cli/export_blender_surfaces_check.py" -- "$T/au" slide,pool 3,2 "$T/img.png" "$T/scene.blend" \
   >"$T/blender.log" 2>&1
 grep -q WATERCAST_DONE "$T/blender.log" && ok "Blender loaded, changed frames, rendered" ||
   { bad "blender: $(grep -v '^$' "$T/blender.log" | tail -15)"; finish; }
@@ -78,6 +79,26 @@ done < <(grep '^WATERCAST_RENDER' "$T/blender.log")
 read -r _ _ px _ a < <(grep '^WATERCAST_BACKGROUND' "$T/blender.log")
 awk -v p="$px" -v a="$a" 'BEGIN {exit !(p >= 2000 && a <= 0.02)}' &&
   ok "background: mean alpha $a over the $px pixels away from both surfaces" || bad "background: alpha $a over $px pixels"
+
+# The saved .blend, opened with its scripts allowed (-y: the handler's text block registers
+# load.py's handlers): both surfaces' modifiers move their vertices to frame 2's PLY.
+timeout 300 blender -b -y "$T/scene.blend" --python-expr '
+import bpy, numpy as np, sys
+bpy.context.scene.frame_set(2)
+dg = bpy.context.evaluated_depsgraph_get()
+handlers = [f.__name__ for f in bpy.app.handlers.render_pre]
+for name in ("slide", "pool"):
+    ev = bpy.data.objects[name].evaluated_get(dg).data
+    co = np.empty(3 * len(ev.vertices), dtype=np.float32)
+    ev.vertices.foreach_get("co", co)
+    d = open(sys.argv[-1] + "/surface.%s.0002.ply" % name, "rb").read()
+    e = d.index(b"end_header\n") + 11
+    ply = np.frombuffer(d[e : e + 48 * len(ev.vertices)], dtype="<f4").reshape(-1, 12)[:, 0:3]
+    print("WATERCAST_SAVED", name, float(np.abs(co.reshape(-1, 3) - ply).max()), "watercast_render_pre" in handlers)
+' -- "$T/au" >"$T/saved.log" 2>&1
+[ "$(awk '/^WATERCAST_SAVED/ && $3 <= 1e-5 && $4 == "True"' "$T/saved.log" | wc -l)" = 2 ] &&
+  ok "scene.blend: both surfaces at frame 2's PLY, render_pre handler registered ($(grep -c '^WATERCAST_SAVED' "$T/saved.log") surfaces)" ||
+  bad "scene.blend: $(grep '^WATERCAST_SAVED' "$T/saved.log"; tail -5 "$T/saved.log")"
 
 # Resume per surface: the 8 frames at subdivision 2 (2 x 23,009 vertices, so that a frame takes
 # long enough to be caught between two), killed with kill -9 mid-way (maybe between the two

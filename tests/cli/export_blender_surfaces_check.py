@@ -1,5 +1,5 @@
 # Run inside Blender after DIR/load.py (tests/cli/export_blender_surfaces.sh):
-#   blender -b --python DIR/load.py --python export_blender_surfaces_check.py -- AUTHOR_DIR NAMES FRAMES OUT
+#   blender -b --python DIR/load.py --python export_blender_surfaces_check.py -- AUTHOR_DIR NAMES FRAMES OUT [SAVE]
 # NAMES (a,b,...): the scene's surfaces. Prints, for each, the water object of that name (its
 # vertex count, or -1 where there is none), and the floating "duck"'s imported meshes and
 # keyframed frames; for each frame in FRAMES changes to it and prints
@@ -11,7 +11,8 @@
 # the render starts (a render_pre handler after load.py's) and the PLY's velocities (-1:
 # none), whether the attribute is left after the render, and the render's mean alpha over the
 # pixels inside its projected triangles (a pixel from their edge and from any other
-# surface's); last, the mean alpha two pixels or more away from every surface.
+# surface's); last, the mean alpha two pixels or more away from every surface. With SAVE,
+# saves the scene there as a .blend.
 import os
 import sys
 import time
@@ -155,4 +156,6 @@ for name, m in hits.items():
           "velocity" in water[name].data.attributes, "pixels", int(only.sum()), "alpha",
           float(alpha[only].mean()) if only.any() else -1.0, flush=True)
 print("WATERCAST_BACKGROUND pixels", int((~near).sum()), "alpha", float(alpha[~near].mean()), flush=True)
+if len(args) > 4:  # SAVE: the scene (as load.py built it, render settings aside) as a .blend
+    bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(args[4]))
 print("WATERCAST_DONE", flush=True)

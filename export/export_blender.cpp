@@ -101,6 +101,28 @@ std::pair<std::uintmax_t, std::uintmax_t> written_counts(const fs::path& dir, co
   return {n, (tb - 8 * n) / 12};
 }
 
+// blender.json's `surfaces`: per surface of the scene its object's name, file names and
+// counts (surface 0's from ctx, the others' from their files); `vertices` and `triangles`
+// get the sums.
+Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uintmax_t& triangles) {
+  Json out = Json::array();
+  for (std::size_t k = 0; k < ctx.scene.surface_count(); ++k) {
+    const SurfaceFiles f = surface_files(ctx.scene, k);
+    const auto [n, tri] = k == 0 ? std::pair<std::uintmax_t, std::uintmax_t>(
+                                       ctx.sub.vertex_count(), ctx.sub.triangle_count())
+                                 : written_counts(ctx.dir, f, ctx.range.first);
+    vertices += n, triangles += tri;
+    out.push_back({{"object", f.object},
+                   {"topology", f.topology},
+                   {"positions", f.positions},
+                   {"cache", f.cache},
+                   {"foam", f.foam},
+                   {"vertices", n},
+                   {"triangles", tri}});
+  }
+  return out;
+}
+
 class BlenderExporter : public Exporter {
  public:
   std::string name() const override { return "blender"; }
@@ -137,7 +159,79 @@ class BlenderExporter : public Exporter {
     // killed export leaves none, --resume rebuilds it).
     write_pc2_from_frames(ctx.dir / files_.cache, cache_frames(ctx), int(ctx.sub.vertex_count()),
                           float(ctx.range.first));
-    if (ctx.surface == 0) write_scene_files(ctx);
+    // blender.json and load.py, once: by the exporter of surface 0.
+    if (ctx.surface != 0) return;
+    const Scene& sc = ctx.scene;
+    const CameraSettings& c = sc.camera;
+    const EnvironmentSettings& e = sc.environment;
+    const RenderSettings rs = read_render_settings(sc);
+    std::uintmax_t vertices = 0, triangles = 0;
+    const Json surfaces = surfaces_json(ctx, vertices, triangles);
+    Json lights = Json::array();
+    for (const LightSettings& l : sc.lights)
+      lights.push_back({{"type", l.type},
+                        {"direction", vec(l.direction)},
+                        {"position", vec(l.position)},
+                        {"color", vec(l.color)},
+                        {"intensity", l.intensity},
+                        {"angle", l.angle_deg}});
+    Json objects = Json::array();
+    for (std::size_t i = 0; i < sc.objects.size(); ++i)
+      objects.push_back({{"name", sc.objects[i].name},
+                         {"model", sc.objects[i].model.string()},
+                         {"scale", sc.objects[i].scale},
+                         {"frames", poses_[i]}});
+    Json set = Json::array();
+    for (const SetItem& it : read_scene_set(sc))
+      set.push_back(
+          {{"model", it.model.string()},
+           {"position", vec(it.position)},
+           {"rotation", vec(it.rotation_deg)},
+           {"scale", it.scale},
+           {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
+    const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
+    const Json j = {{"format", "watercast-blender"},
+                    {"version", 2},
+                    {"name", sc.name},
+                    {"fps", sc.fps},
+                    {"frames", Json::array({ctx.range.first, ctx.range.last})},
+                    {"vertices", vertices},
+                    {"triangles", triangles},
+                    {"surfaces", surfaces},
+                    {"camera",
+                     {{"position", vec(c.position)},
+                      {"look_at", vec(c.look_at)},
+                      {"up", vec(c.up)},
+                      {"fov", c.fov_deg},
+                      {"aperture", c.aperture},
+                      {"focus_distance", focus}}},
+                    {"lights", lights},
+                    {"environment",
+                     {{"sky_zenith", vec(e.sky_zenith)},
+                      {"sky_horizon", vec(e.sky_horizon)},
+                      {"ground", e.ground},
+                      {"ground_color", vec(e.ground_color)},
+                      {"ground_z", sc.surface.shape.placement.position.z - e.ground_depth},
+                      {"water_ior", e.water_ior},
+                      {"water_color", vec(e.water_color)},
+                      {"water_absorption", vec(e.water_absorption)},
+                      {"foam_color", vec(e.foam_color)}}},
+                    {"render",
+                     {{"resolution", Json::array({rs.width, rs.height})},
+                      {"spp", rs.spp},
+                      {"shutter", rs.shutter},
+                      {"exposure", rs.exposure},
+                      {"view_transform", view_transform_name(rs.view_transform)}}},
+                    {"objects", objects},
+                    {"set", set}};
+    write_json_file(ctx.dir / "blender.json", j);
+    AtomicFile py(ctx.dir / "load.py");
+    {
+      std::ofstream f(py.temp(), std::ios::binary);
+      f << kBlenderLoadPy;
+      if (!f.good()) throw Error(py.target().string() + ": cannot write");
+    }
+    py.commit();
   }
 
  private:
@@ -148,99 +242,10 @@ class BlenderExporter : public Exporter {
       frames.push_back(ctx.dir / frame_files(t)[0]);
     return frames;
   }
-  // blender.json and load.py, once (by the exporter of surface 0).
-  void write_scene_files(const ExportContext& ctx) const;
 
   SurfaceFiles files_;
   std::vector<Json> poses_;
 };
-
-void BlenderExporter::write_scene_files(const ExportContext& ctx) const {
-  const Scene& sc = ctx.scene;
-  const CameraSettings& c = sc.camera;
-  const EnvironmentSettings& e = sc.environment;
-  const RenderSettings rs = read_render_settings(sc);
-  Json surfaces = Json::array();
-  std::uintmax_t vertices = 0, triangles = 0;
-  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
-    const SurfaceFiles f = surface_files(sc, k);
-    const auto [n, tri] = k == 0 ? std::pair<std::uintmax_t, std::uintmax_t>(
-                                       ctx.sub.vertex_count(), ctx.sub.triangle_count())
-                                 : written_counts(ctx.dir, f, ctx.range.first);
-    vertices += n, triangles += tri;
-    surfaces.push_back({{"object", f.object},
-                        {"topology", f.topology},
-                        {"positions", f.positions},
-                        {"cache", f.cache},
-                        {"foam", f.foam},
-                        {"vertices", n},
-                        {"triangles", tri}});
-  }
-  Json lights = Json::array();
-  for (const LightSettings& l : sc.lights)
-    lights.push_back({{"type", l.type},
-                      {"direction", vec(l.direction)},
-                      {"position", vec(l.position)},
-                      {"color", vec(l.color)},
-                      {"intensity", l.intensity},
-                      {"angle", l.angle_deg}});
-  Json objects = Json::array();
-  for (std::size_t i = 0; i < sc.objects.size(); ++i)
-    objects.push_back({{"name", sc.objects[i].name},
-                       {"model", sc.objects[i].model.string()},
-                       {"scale", sc.objects[i].scale},
-                       {"frames", poses_[i]}});
-  Json set = Json::array();
-  for (const SetItem& it : read_scene_set(sc))
-    set.push_back({{"model", it.model.string()},
-                   {"position", vec(it.position)},
-                   {"rotation", vec(it.rotation_deg)},
-                   {"scale", it.scale},
-                   {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
-  const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
-  const Json j = {{"format", "watercast-blender"},
-                  {"version", 2},
-                  {"name", sc.name},
-                  {"fps", sc.fps},
-                  {"frames", Json::array({ctx.range.first, ctx.range.last})},
-                  {"vertices", vertices},
-                  {"triangles", triangles},
-                  {"surfaces", surfaces},
-                  {"camera",
-                   {{"position", vec(c.position)},
-                    {"look_at", vec(c.look_at)},
-                    {"up", vec(c.up)},
-                    {"fov", c.fov_deg},
-                    {"aperture", c.aperture},
-                    {"focus_distance", focus}}},
-                  {"lights", lights},
-                  {"environment",
-                   {{"sky_zenith", vec(e.sky_zenith)},
-                    {"sky_horizon", vec(e.sky_horizon)},
-                    {"ground", e.ground},
-                    {"ground_color", vec(e.ground_color)},
-                    {"ground_z", sc.surface.shape.placement.position.z - e.ground_depth},
-                    {"water_ior", e.water_ior},
-                    {"water_color", vec(e.water_color)},
-                    {"water_absorption", vec(e.water_absorption)},
-                    {"foam_color", vec(e.foam_color)}}},
-                  {"render",
-                   {{"resolution", Json::array({rs.width, rs.height})},
-                    {"spp", rs.spp},
-                    {"shutter", rs.shutter},
-                    {"exposure", rs.exposure},
-                    {"view_transform", view_transform_name(rs.view_transform)}}},
-                  {"objects", objects},
-                  {"set", set}};
-  write_json_file(ctx.dir / "blender.json", j);
-  AtomicFile py(ctx.dir / "load.py");
-  {
-    std::ofstream f(py.temp(), std::ios::binary);
-    f << kBlenderLoadPy;
-    if (!f.good()) throw Error(py.target().string() + ": cannot write");
-  }
-  py.commit();
-}
 
 }  // namespace
 

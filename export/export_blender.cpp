@@ -2,7 +2,8 @@
 // turns into the scene (and `-- --save scene.blend` saves):
 //   load.py            the script (blender_load_py.cpp)
 //   blender.json       fps, frame range, counts, camera, lights, environment, render
-//                      settings, objects with their per-frame transforms
+//                      settings, objects with their per-frame transforms, and `surfaces`: per
+//                      water surface its Blender object's name, file names and counts
 //   topology.bin       the water mesh's triangles (int32 ×3 a face) then its (s,t) per
 //                      vertex (float32 ×2), little endian: the same every frame
 //   water.####.bin     the frame's vertex positions (float32 ×3, world units) then
@@ -12,11 +13,17 @@
 //                      Mesh Cache modifier deforms the water from it
 //   foam.####.png      the foam opacity in (s,t) space, 8-bit grey (an image sequence in the
 //                      water's material)
+// A scene with several surfaces has these per surface under author/surface_files.h's rule
+// (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png), each surface
+// its own exporter (exporter.h); that of surface 0 writes blender.json and load.py, which
+// build one water object per surface, named after it (one surface: "Water", as before).
 #include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -56,19 +63,83 @@ Json vec(const Vec3d& v) {
   return Json::array({v.x, v.y, v.z});
 }
 
+// Surface k's file names (author/surface_files.h: one surface keeps the plain names).
+struct SurfaceFiles {
+  std::string object;     // its Blender object: "Water", or the surface's name
+  std::string topology;   // topology.bin / topology.NAME.bin
+  std::string positions;  // water.####.bin / water.NAME.####.bin
+  std::string cache;      // water.pc2 / water.NAME.pc2
+  std::string foam;       // foam.####.png / foam.NAME.####.png
+};
+
+SurfaceFiles surface_files(const Scene& sc, std::size_t k) {
+  return {sc.surface_count() == 1 ? "Water" : sc.surface_at(k).name,
+          surface_file_stem(sc, k, "topology") + ".bin",
+          surface_file_pattern(sc, k, "water.####.bin"), surface_file_stem(sc, k, "water") + ".pc2",
+          surface_file_pattern(sc, k, "foam.####.png")};
+}
+
+std::uintmax_t file_bytes(const fs::path& p) {
+  std::error_code ec;
+  const std::uintmax_t n = fs::file_size(p, ec);
+  if (ec) throw Error(p.string() + ": cannot read (" + ec.message() + ")");
+  return n;
+}
+
+// Surface k's vertex and triangle counts, from the files its exporter wrote (the exporter of
+// surface 0 writes blender.json but holds only its own surface's topology): the first
+// frame's water.NAME.####.bin is 24 bytes a vertex, topology.NAME.bin 12 a triangle and 8 a
+// vertex.
+std::pair<std::uintmax_t, std::uintmax_t> written_counts(const fs::path& dir, const SurfaceFiles& f,
+                                                         int first) {
+  const fs::path frame = dir / expand_frame_pattern(f.positions, first);
+  const std::uintmax_t fb = file_bytes(frame), tb = file_bytes(dir / f.topology);
+  const std::uintmax_t n = fb / 24;
+  if (n == 0 || fb % 24 != 0 || tb < 8 * n || (tb - 8 * n) % 12 != 0)
+    throw Error(frame.string() + ": " + std::to_string(fb) + " bytes do not match " + f.topology +
+                "'s " + std::to_string(tb));
+  return {n, (tb - 8 * n) / 12};
+}
+
+// blender.json's `surfaces`: per surface of the scene its object's name, file names and
+// counts (surface 0's from ctx, the others' from their files); `vertices` and `triangles`
+// get the sums.
+Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uintmax_t& triangles) {
+  Json out = Json::array();
+  for (std::size_t k = 0; k < ctx.scene.surface_count(); ++k) {
+    const SurfaceFiles f = surface_files(ctx.scene, k);
+    const auto [n, tri] = k == 0 ? std::pair<std::uintmax_t, std::uintmax_t>(
+                                       ctx.sub.vertex_count(), ctx.sub.triangle_count())
+                                 : written_counts(ctx.dir, f, ctx.range.first);
+    vertices += n, triangles += tri;
+    out.push_back({{"object", f.object},
+                   {"topology", f.topology},
+                   {"positions", f.positions},
+                   {"cache", f.cache},
+                   {"foam", f.foam},
+                   {"vertices", n},
+                   {"triangles", tri}});
+  }
+  return out;
+}
+
 class BlenderExporter : public Exporter {
  public:
   std::string name() const override { return "blender"; }
+  void configure(const ExportContext& ctx) override {
+    files_ = surface_files(ctx.scene, ctx.surface);
+  }
   void begin(const ExportContext& ctx) override {
     Mesh m;
     ctx.sub.prepare(m);
     static_assert(sizeof(std::array<int, 3>) == 12 && sizeof(Vec2f) == 8);
-    write_bin(ctx.dir / "topology.bin",
+    write_bin(ctx.dir / files_.topology,
               {{m.triangles.data(), m.triangles.size() * 12}, {m.st.data(), m.st.size() * 8}});
-    poses_.assign(ctx.scene.objects.size(), Json::array());
+    // The objects' poses reach the exporter of surface 0 (export_run.cpp), which writes them.
+    poses_.assign(ctx.surface == 0 ? ctx.scene.objects.size() : 0, Json::array());
   }
   std::vector<std::string> frame_files(int t) const override {
-    return {expand_frame_pattern("water.####.bin", t), expand_frame_pattern("foam.####.png", t)};
+    return {expand_frame_pattern(files_.positions, t), expand_frame_pattern(files_.foam, t)};
   }
   void write_frame(const ExportContext& ctx, const FrameData& f) override {
     static_assert(sizeof(Vec3f) == 12);
@@ -86,10 +157,18 @@ class BlenderExporter : public Exporter {
     }
   }
   void finish(const ExportContext& ctx) override {
+    // Every surface: its point cache, from its complete per-frame files (atomically: a
+    // killed export leaves none, --resume rebuilds it).
+    write_pc2_from_frames(ctx.dir / files_.cache, cache_frames(ctx), int(ctx.sub.vertex_count()),
+                          float(ctx.span().first));
+    // blender.json and load.py, once: by the exporter of surface 0.
+    if (ctx.surface != 0) return;
     const Scene& sc = ctx.scene;
     const CameraSettings& c = sc.camera;
     const EnvironmentSettings& e = sc.environment;
     const RenderSettings rs = read_render_settings(sc);
+    std::uintmax_t vertices = 0, triangles = 0;
+    const Json surfaces = surfaces_json(ctx, vertices, triangles);
     Json lights = Json::array();
     for (const LightSettings& l : sc.lights)
       lights.push_back({{"type", l.type},
@@ -114,12 +193,13 @@ class BlenderExporter : public Exporter {
            {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
     const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
     const Json j = {{"format", "watercast-blender"},
-                    {"version", 1},
+                    {"version", 2},
                     {"name", sc.name},
                     {"fps", sc.fps},
                     {"frames", Json::array({ctx.span().first, ctx.span().last})},
-                    {"vertices", ctx.sub.vertex_count()},
-                    {"triangles", ctx.sub.triangle_count()},
+                    {"vertices", vertices},
+                    {"triangles", triangles},
+                    {"surfaces", surfaces},
                     {"camera",
                      {{"position", vec(c.position)},
                       {"look_at", vec(c.look_at)},
@@ -146,17 +226,6 @@ class BlenderExporter : public Exporter {
                       {"view_transform", view_transform_name(rs.view_transform)}}},
                     {"objects", objects},
                     {"set", set}};
-    // Every frame the folder holds (ctx.present: this run's and those kept from an existing
-    // export); a frame missing between two holds the one before it (docs/export.md "Adding
-    // frames").
-    std::vector<fs::path> frames;
-    for (std::size_t i = 0; i < ctx.present.size(); ++i) {
-      const int upto = i + 1 < ctx.present.size() ? ctx.present[i + 1] : ctx.present[i] + 1;
-      for (int t = ctx.present[i]; t < upto; ++t)
-        frames.push_back(ctx.dir / frame_files(ctx.present[i])[0]);
-    }
-    write_pc2_from_frames(ctx.dir / "water.pc2", frames, int(ctx.sub.vertex_count()),
-                          float(ctx.span().first));
     write_json_file(ctx.dir / "blender.json", j);
     AtomicFile py(ctx.dir / "load.py");
     {
@@ -168,6 +237,21 @@ class BlenderExporter : public Exporter {
   }
 
  private:
+  // The per-frame files this surface's point cache is built from, one a sample, in order:
+  // every frame the folder holds (ctx.present: this run's and those kept from an existing
+  // export); a frame missing between two holds the one before it (docs/export.md "Adding
+  // frames").
+  std::vector<fs::path> cache_frames(const ExportContext& ctx) const {
+    std::vector<fs::path> frames;
+    for (std::size_t i = 0; i < ctx.present.size(); ++i) {
+      const int upto = i + 1 < ctx.present.size() ? ctx.present[i + 1] : ctx.present[i] + 1;
+      for (int t = ctx.present[i]; t < upto; ++t)
+        frames.push_back(ctx.dir / frame_files(ctx.present[i])[0]);
+    }
+    return frames;
+  }
+
+  SurfaceFiles files_;
   std::vector<Json> poses_;
 };
 

@@ -90,10 +90,17 @@ void SurfaceAuthor::swap_mesh(Mesh& other) {
 }
 
 Field SurfaceAuthor::foam_map() const {
+  Field out;
+  const Field& f = foam_map(out);
+  return &f == &out ? out : foam_;
+}
+
+const Field& SurfaceAuthor::foam_map(Field& storage) const {
   const int fw = surface_.foam_width, fh = surface_.foam_height;
   if (fw == 0 || (fw == foam_.width() && fh == foam_.height())) return foam_;
   const int W = foam_.width(), H = foam_.height();
-  Field out(fw, fh);
+  if (storage.width() != fw || storage.height() != fh) storage = Field(fw, fh);
+  Field& out = storage;
   const bool wrap = base_.wrap_x;
   parallel_for(0, fh, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j) {

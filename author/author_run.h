@@ -43,6 +43,9 @@ class SurfaceAuthor {
   // The foam opacity at the scene's foam resolution (docs/authoring.md: pixel (i, j) is at
   // s = i/(w-1) (i/w on a disc or ring), t = 1 - j/(h-1)).
   Field foam_map() const;
+  // The same without a copy: foam() itself where the resolutions agree, else `storage`
+  // (resized when needed) filled with the resampled map.
+  const Field& foam_map(Field& storage) const;
 
  private:
   const SurfaceSettings& surface_;

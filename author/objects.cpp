@@ -140,8 +140,10 @@ ObjectSimulator::ObjectSimulator(std::vector<ObjectSpec> specs, const BaseGrid& 
                                  const ShapeSettings& shape, const std::string& what,
                                  const std::vector<std::size_t>& numbers)
     : specs_(std::move(specs)), base_(base), shape_(shape), motion_(grid_motion_of(base)) {
-  const Field zero(base.width, base.height, 0.0f);
-  shape_frame(base, zero, zero, zero, zero, shape_, rest_);
+  if (!specs_.empty()) {  // the surface at rest (no objects: nothing reads it)
+    const Field zero(base.width, base.height, 0.0f);
+    shape_frame(base, zero, zero, zero, zero, shape_, rest_);
+  }
   pos_.resize(specs_.size());
   bend_.assign(specs_.size(), Vec3d{0, 0, 0});
   bend_rate_.assign(specs_.size(), Vec3d{0, 0, 0});

@@ -127,6 +127,50 @@ Cage build_cage(const BaseGrid& b) {
   return c;
 }
 
+// evaluate() at level 0 without a centre row: the cage is the grid (cage vertex j W + i is
+// grid point (i, j)), and the written vertices are its values as evaluate() leaves them in
+// the cage buffers (0 + x: a -0 becomes +0, as the cage's accumulation makes it), read
+// straight from the shaped grid; the normals go straight into the mesh (a seam copy takes its
+// vertex's). vtri_offset, vtri, tris: the refined vertex -> triangles lists and triangles;
+// src: output vertex -> refined vertex.
+void evaluate_grid(const ShapedGrid& g, const std::vector<int>& vtri_offset,
+                   const std::vector<int>& vtri, const std::vector<std::array<int, 3>>& tris,
+                   const std::vector<int>& src, int refined_vertices, Mesh& out) {
+  auto p3 = [&](int v) {
+    const Vec3f& p = g.position[std::size_t(v)];
+    return Vec3f{0.f + p.x, 0.f + p.y, 0.f + p.z};
+  };
+  const int nv = refined_vertices;
+  parallel_for(
+      0, nv,
+      [&](int v0, int v1) {
+        for (int v = v0; v < v1; ++v) {
+          Vec3f n{0, 0, 0};
+          for (int k = vtri_offset[std::size_t(v)]; k < vtri_offset[std::size_t(v) + 1]; ++k) {
+            const auto& t = tris[std::size_t(vtri[std::size_t(k)])];
+            const Vec3f a = p3(t[0]);
+            n += cross(p3(t[1]) - a, p3(t[2]) - a);
+          }
+          out.normal[std::size_t(v)] = normalize(n, Vec3f(g.up));
+        }
+      },
+      4096);
+  const int no = int(src.size());
+  parallel_for(
+      0, no,
+      [&](int o0, int o1) {
+        for (int o = o0; o < o1; ++o) {
+          const std::size_t v = std::size_t(src[std::size_t(o)]);
+          const Vec3f& u = g.velocity[v];
+          out.position[std::size_t(o)] = p3(int(v));
+          if (o >= nv) out.normal[std::size_t(o)] = out.normal[v];
+          out.velocity[std::size_t(o)] = {0.f + u.x, 0.f + u.y, 0.f + u.z};
+          out.foam[std::size_t(o)] = std::clamp(0.f + g.foam[v], 0.0f, 1.0f);
+        }
+      },
+      4096);
+}
+
 }  // namespace
 
 struct SurfaceSubdivider::Impl {
@@ -194,8 +238,13 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
     m.level_offset.push_back(total);
     total += m.refiner->GetLevel(l).GetNumVertices();
   }
-  m.pos.resize(total);
-  m.attr.resize(total);
+  // Level 0 on a grid without a centre row writes the shaped grid's own values (evaluate()):
+  // no cage buffers.
+  const bool direct = level == 0 && !base.centre_row;
+  if (!direct) {
+    m.pos.resize(total);
+    m.attr.resize(total);
+  }
   int fv_total = 0;
   std::vector<int> fv_offset;
   for (int l = 0; l <= level; ++l) {
@@ -280,6 +329,8 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   m.tris.resize(m.tris_ref.size());
   for (std::size_t t = 0; t < m.tris.size(); ++t)
     for (int k = 0; k < 3; ++k) m.tris[t][k] = out_index(m.tris_ref[t][k], tri_val[t][k]);
+  // Without seam copies the output triangles are the refined ones: one array for both.
+  if (m.src.size() == std::size_t(nv)) std::vector<std::array<int, 3>>().swap(m.tris);
   // Vertex -> triangles, for the normals.
   m.vtri_offset.assign(nv + 1, 0);
   for (const auto& t : m.tris_ref)
@@ -289,7 +340,9 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   std::vector<int> fill(m.vtri_offset.begin(), m.vtri_offset.end() - 1);
   for (int t = 0; t < int(m.tris_ref.size()); ++t)
     for (int v : m.tris_ref[t]) m.vtri[fill[v]++] = t;
-  m.normal.resize(nv);
+  if (!direct) m.normal.resize(nv);
+  // Level 0 evaluates the cage itself (evaluate()): the refiner's topology is no longer needed.
+  if (level == 0) m.refiner.reset();
 }
 
 SurfaceSubdivider::~SurfaceSubdivider() = default;
@@ -304,13 +357,13 @@ std::size_t SurfaceSubdivider::vertex_count() const {
   return impl_->src.size();
 }
 std::size_t SurfaceSubdivider::triangle_count() const {
-  return impl_->tris.size();
+  return impl_->tris_ref.size();
 }
 
 void SurfaceSubdivider::prepare(Mesh& out) const {
   out.resize_vertices(impl_->src.size());
   out.st = impl_->st;
-  out.triangles = impl_->tris;
+  out.triangles = impl_->tris.empty() ? impl_->tris_ref : impl_->tris;
 }
 
 void SurfaceSubdivider::prefilter_cage(float* values, int components) {
@@ -341,8 +394,10 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   if (g.width != m.W || g.height != m.H)
     throw Error("subdivision: the shaped grid is " + size_text(g.width, g.height) +
                 ", the cage was built for " + size_text(m.W, m.H));
-  if (out.vertex_count() != m.src.size() || out.triangles.size() != m.tris.size())
+  if (out.vertex_count() != m.src.size() || out.triangles.size() != m.tris_ref.size())
     throw Error("subdivision: the mesh was not prepared for this surface");
+  if (m.level == 0 && !m.centre_row)
+    return evaluate_grid(g, m.vtri_offset, m.vtri, m.tris_ref, m.src, m.refined_vertices, out);
   // The cage: one vertex per grid point; a disc's centre row is averaged into one vertex.
   const int W = m.W, H = m.H;
   auto load = [&](int cage, std::size_t k, double w) {
@@ -380,24 +435,27 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   }
   // Refine level by level, then evaluate the last level's vertices on the limit surface;
   // positions and the other primvars in parallel.
-  Far::PrimvarRefiner pr(*m.refiner);
-  parallel_invoke(
-      [&] {
-        for (int l = 1; l <= m.level; ++l) {
-          Pv3* d = m.pos.data() + m.level_offset[l];
-          pr.Interpolate(l, m.pos.data() + m.level_offset[l - 1], d);
-        }
-        Pv3* lim = m.pos_limit.data();
-        if (limit) pr.Limit(m.pos.data() + m.level_offset[m.level], lim);
-      },
-      [&] {
-        for (int l = 1; l <= m.level; ++l) {
-          Pv4* d = m.attr.data() + m.level_offset[l];
-          pr.Interpolate(l, m.attr.data() + m.level_offset[l - 1], d);
-        }
-        Pv4* lim = m.attr_limit.data();
-        if (limit) pr.Limit(m.attr.data() + m.level_offset[m.level], lim);
-      });
+  // (Level 0 has nothing to refine, and no refiner: see the constructor.)
+  if (limit) {
+    Far::PrimvarRefiner pr(*m.refiner);
+    parallel_invoke(
+        [&] {
+          for (int l = 1; l <= m.level; ++l) {
+            Pv3* d = m.pos.data() + m.level_offset[l];
+            pr.Interpolate(l, m.pos.data() + m.level_offset[l - 1], d);
+          }
+          Pv3* lim = m.pos_limit.data();
+          if (limit) pr.Limit(m.pos.data() + m.level_offset[m.level], lim);
+        },
+        [&] {
+          for (int l = 1; l <= m.level; ++l) {
+            Pv4* d = m.attr.data() + m.level_offset[l];
+            pr.Interpolate(l, m.attr.data() + m.level_offset[l - 1], d);
+          }
+          Pv4* lim = m.attr_limit.data();
+          if (limit) pr.Limit(m.attr.data() + m.level_offset[m.level], lim);
+        });
+  }
   const Pv3* P = limit ? m.pos_limit.data() : m.pos.data();
   const Pv4* A = limit ? m.attr_limit.data() : m.attr.data();
   auto p3 = [&](int v) { return Vec3f{P[v].v[0], P[v].v[1], P[v].v[2]}; };

@@ -9,8 +9,8 @@
 //     for motion blur), and through World::intersect/occluded; one thread, CPU time, the best
 //     of three interleaved rounds;
 //  2. a 2M-triangle frame at 640x360 and 16 spp: time and peak memory (RSS);
-//  3. the per-frame overhead (authoring + BVH refit + writing the film) against that frame's
-//     render (target < 10%).
+//  3. the per-frame overhead (authoring + BVH update + writing the film) against that frame's
+//     render (target < 10%), as the wall time a frame costs beyond its pure render.
 // The water: a synthetic wave field (the sum of travelling sines, as bench/author_bench.cpp)
 // on an N x N patch, subdivision 0 (2 (N-1)^2 triangles), sun and sky, the bed below.
 // Run: build/bin/render_bench [--threads N] [--part 1|2] (N for parts 2 and 3; 0: all
@@ -19,7 +19,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +26,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +34,7 @@
 #include "author/scene.h"
 #include "core/parallel.h"
 #include "core/patch_source.h"
+#include "core/progress.h"
 #include "render/camera.h"
 #include "render/device.h"
 #include "render/geometry.h"
@@ -45,12 +46,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 // CPU time of the calling thread (part 1 runs on one thread): a number that holds on a
 // machine other jobs load, where wall-clock time does not.
 double thread_cpu_seconds() {
@@ -263,43 +258,55 @@ void ray_throughput() {
   if (sink == 42) std::printf(" ");
 }
 
+// Parts 2 and 3 through `watercast render`'s own frame loop (render_scene: in-process
+// authoring, the World's update, the tiles, each EXR written on a second thread while the
+// next frame authors and renders): frames 1-3 of the wave scene. The overhead per frame is
+// the honest wall-clock extra: the wall time of frames 2-3 (from the start of frame 2's
+// authoring until frame 3's image is written) minus their pure render time, halved.
 void big_frame(int threads) {
   wc::set_thread_count(threads);
   std::printf("== 2./3. 2M-triangle frame, 640x360, 16 spp, %s threads ==\n",
               threads ? std::to_string(threads).c_str() : "all");
-  const double rss0 = peak_rss_mb();
-  const auto t_setup = Clock::now();
   const wc::Scene sc = water_scene(1001, 3);
+  std::printf(
+      "RSS with the 3 patch frames in memory (the bench's patch source, %.0f MB): %.0f MB\n",
+      3 * 5 * 1001.0 * 1001 * 4 / (1024 * 1024), rss_mb());
   const wc::RenderSettings rs = settings(640, 360, 16);
-  wc::FrameRenderer fr(sc, rs);
-  const double setup = seconds_since(t_setup);
-  std::printf("RSS after set-up (patch frames in memory, device, World, no frame yet): %.0f MB\n",
-              rss_mb());
   const fs::path out = fs::temp_directory_path() / ("render_bench_" + std::to_string(::getpid()));
   fs::create_directories(out);
-  for (int t = 1; t <= 2; ++t) {
-    wc::Film film;
-    const double c0 = process_cpu_seconds();
-    const wc::RenderStats st = fr.render(t, film);
-    const double cpu = process_cpu_seconds() - c0;
-    const double overhead = fr.last_frame_overhead_seconds();
-    const auto t_write = Clock::now();
-    wc::write_film(film, out / ("frame." + std::to_string(t) + ".exr"), {});
-    const double write = seconds_since(t_write);
-    std::printf("RSS after frame %d: %.0f MB (peak so far %.0f MB)\n", t, rss_mb(), peak_rss_mb());
-    const double samples = double(st.samples) / st.seconds * 1e-6;
+  wc::RenderJob job;
+  job.pattern = (out / "frame.####.exr").string();
+  const double c0 = process_cpu_seconds();
+  job.on_frame = [&](const wc::FrameTiming& ft) {
     std::printf(
-        "frame %d: render %.2f s wall, %.2f CPU s in all (%.3f M camera samples/s wall, %.3f "
-        "per CPU-second; %.3f Mrays/s wall); authoring + BVH %s %.3f s, EXR %.3f s: overhead "
-        "%.1f%% of the render (wall)\n",
-        t, st.seconds, cpu, samples, double(st.samples) / cpu * 1e-6, st.mrays_per_second(),
-        t == 1 ? "build" : "refit", overhead, write, 100 * (overhead + write) / st.seconds);
-  }
-  std::printf(
-      "set-up (patch in memory, device, first BVH build) %.2f s; peak RSS %.0f MB "
-      "(%.0f MB before)\n",
-      setup, peak_rss_mb(), rss0);
+        "frame %d: render %.2f s wall (%.3f M camera samples/s, %.3f Mrays/s); authoring + "
+        "World update %.3f s (World %.3f s); image written at %.2f s; RSS %.0f MB, peak so "
+        "far %.0f MB\n",
+        ft.frame, ft.render_seconds, double(ft.samples) / ft.render_seconds * 1e-6,
+        double(ft.rays) / ft.render_seconds * 1e-6, ft.update_seconds, ft.world_seconds,
+        ft.written_at, rss_mb(), peak_rss_mb());
+  };
+  wc::Progress::set_quiet(true);
+  const wc::RenderRunResult r = wc::render_scene(sc, rs, job);
+  const double cpu = process_cpu_seconds() - c0;
   fs::remove_all(out);
+  if (r.timings.size() != 3) throw std::runtime_error("expected 3 rendered frames");
+  const wc::FrameTiming& f2 = r.timings[1];
+  const wc::FrameTiming& f3 = r.timings[2];
+  const double wall23 = r.seconds - f2.started_at;
+  const double render23 = f2.render_seconds + f3.render_seconds;
+  const double overhead = (wall23 - render23) / 2;
+  std::uint64_t samples = 0;
+  for (const auto& t : r.timings) samples += t.samples;
+  std::printf(
+      "set-up (device, World, subdivision topology) %.2f s; 3 frames in %.2f s wall, %.2f CPU "
+      "s in all (%.3f M camera samples per CPU-second, set-up and writes included)\n",
+      r.setup_seconds, r.seconds, cpu, double(samples) / cpu * 1e-6);
+  std::printf(
+      "overhead per frame (frames 2-3: wall %.2f s - render %.2f s, over 2): %.3f s = %.1f%% of "
+      "the mean render %.2f s\n",
+      wall23, render23, overhead, 100 * overhead / (render23 / 2), render23 / 2);
+  std::printf("peak RSS %.0f MB\n", peak_rss_mb());
 }
 
 }  // namespace

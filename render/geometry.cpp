@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/progress.h"
 #include "render/bsdf.h"
 #include "render/render_settings.h"
@@ -87,9 +88,12 @@ struct World::Water {
   SurfaceFrame frame;
   std::size_t nv = 0;
   int steps = 1;
-  float dt = 0;  // seconds across the shutter
-  std::vector<float> vertices;
-  std::vector<unsigned> indices;
+  float dt = 0;                 // seconds across the shutter
+  std::vector<float> vertices;  // every time step's, each padded (padded_vertices)
+  // The index buffer is the mesh's own triangles, shared with Embree (no copy): where it
+  // lies, and how many.
+  const void* indices = nullptr;
+  std::size_t triangles = 0;
   explicit Water(const EmbreeDevice& d) : geom(d, RTC_GEOMETRY_TYPE_TRIANGLE) {}
 };
 
@@ -270,37 +274,64 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   const float dt = float(shutter_ / fps_);
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     const Mesh& m = *surfaces[k].mesh;
-    if (k == water_geoms_.size()) {  // the topology, once
+    if (k == water_geoms_.size()) {  // the geometry, once
       auto w = std::make_unique<Water>(device_);
       w->nv = m.vertex_count();
+      w->triangles = m.triangles.size();
       w->steps = shutter_ > 0 ? 2 : 1;
       w->vertices.assign(std::size_t(w->steps) * (3 * w->nv + 1), 0.f);
-      w->indices.resize(m.triangles.size() * 3);
-      for (std::size_t t = 0; t < m.triangles.size(); ++t)
-        for (int c = 0; c < 3; ++c) w->indices[3 * t + c] = unsigned(m.triangles[t][c]);
-      new_triangles(w->geom, w->vertices, w->indices, w->nv, w->steps);
+      RTCGeometry g = w->geom.get();
+      rtcSetGeometryTimeStepCount(g, unsigned(w->steps));
+      for (int s = 0; s < w->steps; ++s)
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
+                                   w->vertices.data() + std::size_t(s) * (3 * w->nv + 1), 0,
+                                   3 * sizeof(float), w->nv);
       rtcSetGeometryBuildQuality(
-          w->geom.get(), options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
+          g, options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
       device_.check("water geometry");
-      w->id = scene_.attach(w->geom.get());
+      w->id = scene_.attach(g);
       records_.resize(std::max<std::size_t>(records_.size(), w->id + 1));
       records_[w->id] = {Rec::Water, int(k)};
       water_geoms_.push_back(std::move(w));
     }
     Water& w = *water_geoms_[k];
-    if (m.vertex_count() != w.nv || m.triangles.size() * 3 != w.indices.size())
+    if (m.vertex_count() != w.nv || m.triangles.size() != w.triangles)
       throw Error("internal: the water's topology changed between frames");
+    // The mesh's triangles are Embree's index buffer (three ints a triangle, as UINT3); set
+    // again only where the mesh's array moved (a mesh read anew from a file).
+    static_assert(sizeof(m.triangles[0]) == 3 * sizeof(unsigned));
+    if (m.triangles.data() != w.indices) {
+      w.indices = m.triangles.data();
+      rtcSetSharedGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                 w.indices, 0, 3 * sizeof(unsigned), w.triangles);
+      device_.check("water indices");
+    }
     w.frame = surfaces[k];
     w.dt = dt;
-    for (int s = 0; s < w.steps; ++s) {
-      const float k_t = w.steps == 1 ? 0.f : (float(s) - 0.5f) * dt;
-      float* out = w.vertices.data() + std::size_t(s) * (3 * w.nv + 1);
-      for (std::size_t i = 0; i < w.nv; ++i) {
-        const Vec3f p = m.position[i] + m.velocity[i] * k_t;
-        out[3 * i] = p.x, out[3 * i + 1] = p.y, out[3 * i + 2] = p.z;
-      }
+    // Both time steps in one parallel pass over the vertices.
+    const float k0 = w.steps == 1 ? 0.f : -0.5f * dt, k1 = 0.5f * dt;
+    float* out0 = w.vertices.data();
+    float* out1 = w.vertices.data() + (3 * w.nv + 1);
+    const bool two = w.steps == 2;
+    parallel_for(
+        0, int(w.nv),
+        [&](int i0, int i1) {
+          for (int i = i0; i < i1; ++i) {
+            const Vec3f& x = m.position[std::size_t(i)];
+            const Vec3f& v = m.velocity[std::size_t(i)];
+            const Vec3f p = x + v * k0;
+            float* o = out0 + 3 * std::size_t(i);
+            o[0] = p.x, o[1] = p.y, o[2] = p.z;
+            if (two) {
+              const Vec3f q = x + v * k1;
+              float* o1 = out1 + 3 * std::size_t(i);
+              o1[0] = q.x, o1[1] = q.y, o1[2] = q.z;
+            }
+          }
+        },
+        16384);
+    for (int s = 0; s < w.steps; ++s)
       rtcUpdateGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_VERTEX, unsigned(s));
-    }
     rtcCommitGeometry(w.geom.get());
   }
   for (std::size_t k = 0; k < instances_.size(); ++k) {
@@ -486,7 +517,7 @@ bool World::occluded(const Ray& ray) const {
 
 std::size_t World::triangle_count() const {
   std::size_t n = set_mesh_.triangles() + (ground_ ? 2 : 0);
-  for (const auto& w : water_geoms_) n += w->indices.size() / 3;
+  for (const auto& w : water_geoms_) n += w->triangles;
   for (const auto& in : instances_) n += in->model->obj.triangles();
   return n;
 }

@@ -2,10 +2,13 @@
 // in-memory film (tests, benchmarks, other verbs), or a range of frames into image files
 // (`watercast render`).
 #pragma once
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "author/scene.h"
 #include "core/frame_range.h"
@@ -37,6 +40,7 @@ class FrameRenderer {
   // file's bytes, its patches, models, HDRI, the program).
   const std::string& settings_hash() const;
   double last_frame_overhead_seconds() const;  // authoring + BVH update of the last frame
+  double last_frame_world_seconds() const;     // of which the World's update (BVH build)
   bool display_referred() const;               // the style's (film.h OutputOptions)
 
  private:
@@ -44,17 +48,30 @@ class FrameRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+// One rendered frame of render_scene, for the benchmark (bench/render_bench.cpp): when its
+// authoring began and when its image was written (seconds since render_scene was called; the
+// image is written while the next frame renders), how long its tiles rendered and how long
+// authoring it and updating the World took (and of that the World's update alone).
+struct FrameTiming {
+  int frame = 0;
+  double started_at = 0, written_at = 0, render_seconds = 0, update_seconds = 0, world_seconds = 0;
+  std::uint64_t samples = 0, rays = 0;
+};
+
 struct RenderJob {
   std::string pattern;  // -o IMAGE_PATTERN (#### for the frame number)
   std::optional<FrameRange> frames;
   bool resume = false;
   std::filesystem::path from_dir;
+  // Called (on the calling thread) after each rendered frame's image is written.
+  std::function<void(const FrameTiming&)> on_frame;
 };
 
 struct RenderRunResult {
   FrameRange frames;
   int rendered = 0, skipped = 0;
-  double seconds = 0;
+  double seconds = 0, setup_seconds = 0;  // in all; the FrameRenderer's set-up
+  std::vector<FrameTiming> timings;       // the rendered frames'
 };
 
 // `watercast render`: every frame of the job, each image written atomically; with resume,

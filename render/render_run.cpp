@@ -16,6 +16,7 @@
 #include "render/authored_input.h"
 #include "render/camera.h"
 #include "render/device.h"
+#include "render/film_writer.h"
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/render.h"
@@ -27,16 +28,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The lowest point of the water at rest (the placed bases of every surface), where the bed's
-// depth counts from.
-double rest_min_z(const Scene& scene, const std::vector<BaseGrid>& bases) {
+// The lowest point of surface k's water at rest (its placed base), where the bed's depth
+// counts from (the minimum over every surface).
+double rest_min_z(const Scene& scene, std::size_t k, const BaseGrid& base) {
+  const Placement& pl = scene.surface_at(k).shape.placement;
+  const Mat3 R = pl.rotation();
   double z = INFINITY;
-  for (std::size_t k = 0; k < bases.size(); ++k) {
-    const Placement& pl = scene.surface_at(k).shape.placement;
-    const Mat3 R = pl.rotation();
-    for (const Vec3d& p : bases[k].point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
-  }
-  return std::isfinite(z) ? z : scene.surface.shape.placement.position.z;
+  for (const Vec3d& p : base.point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
+  return z;
 }
 
 std::string hash_settings(const Scene& scene, const RenderSettings& rs, const fs::path& from) {
@@ -71,7 +70,9 @@ struct FrameRenderer::Impl {
   RenderSettings rs;
   fs::path from;
   EmbreeDevice device;
-  std::vector<BaseGrid> bases;             // every surface's, at rest
+  // Per surface: its base closes round (a disc or ring map, SurfaceFrame::closed_around). The
+  // base grids themselves are the authors' (or, with --from, made once and dropped).
+  std::vector<bool> wrap;
   std::unique_ptr<AuthoredFrames> author;  // in-process authoring
   std::unique_ptr<AuthoredInput> input;    // --from DIR
   std::unique_ptr<World> world;
@@ -82,7 +83,8 @@ struct FrameRenderer::Impl {
   WaterOptics water;
   int next = 1;
   std::vector<ObjectPose> poses, previous;
-  std::vector<Field> foam;  // per surface
+  std::vector<Field> foam;              // per surface: a resampled foam map's storage
+  std::vector<const Field*> foam_maps;  // per surface: this frame's (in foam or the source's)
   std::string hash;
   double overhead = 0;
 
@@ -90,18 +92,26 @@ struct FrameRenderer::Impl {
       : scene(s), rs(settings), from(from_dir) {
     check_resolution(rs.width, rs.height, s.file.string() + ": render.resolution", false);
     style = make_style(rs.style);
+    if (from.empty()) author = std::make_unique<AuthoredFrames>(s);
+    double z = INFINITY;
     for (std::size_t k = 0; k < s.surface_count(); ++k) {
-      const SurfaceSettings& ss = s.surface_at(k);
-      bases.push_back(make_base_grid(ss.base, ss.source->width(), ss.source->height(),
-                                     s.file.string() + ": " + ss.field + ".base"));
+      if (author) {
+        const BaseGrid& b = author->surface(k).base();
+        z = std::min(z, rest_min_z(s, k, b));
+        wrap.push_back(b.wrap_x);
+      } else {
+        const SurfaceSettings& ss = s.surface_at(k);
+        const BaseGrid b = make_base_grid(ss.base, ss.source->width(), ss.source->height(),
+                                          s.file.string() + ": " + ss.field + ".base");
+        z = std::min(z, rest_min_z(s, k, b));
+        wrap.push_back(b.wrap_x);
+      }
     }
-    foam.resize(bases.size());
-    if (from.empty()) {
-      author = std::make_unique<AuthoredFrames>(s);
-    } else {
-      input = std::make_unique<AuthoredInput>(from, s);
-    }
-    world = std::make_unique<World>(device, s, rs, rest_min_z(s, bases));
+    if (!std::isfinite(z)) z = s.surface.shape.placement.position.z;
+    if (!from.empty()) input = std::make_unique<AuthoredInput>(from, s);
+    foam.resize(wrap.size());
+    foam_maps.assign(wrap.size(), nullptr);
+    world = std::make_unique<World>(device, s, rs, z);
     lights = std::make_unique<LightSet>(s);
     camera = std::make_unique<Camera>(s.camera, rs.width, rs.height);
     const EnvironmentSettings& e = s.environment;
@@ -128,7 +138,8 @@ struct FrameRenderer::Impl {
     poses = author->poses();
     next = t + 1;
     if (previous.size() != poses.size() || t == scene.frames.first) previous = poses;
-    for (std::size_t k = 0; k < foam.size(); ++k) foam[k] = author->surface(k).foam_map();
+    for (std::size_t k = 0; k < foam.size(); ++k)
+      foam_maps[k] = &author->surface(k).foam_map(foam[k]);
   }
 };
 
@@ -147,6 +158,9 @@ const std::string& FrameRenderer::settings_hash() const {
 double FrameRenderer::last_frame_overhead_seconds() const {
   return impl_->overhead;
 }
+double FrameRenderer::last_frame_world_seconds() const {
+  return impl_->world->seconds_last_commit();
+}
 bool FrameRenderer::display_referred() const {
   return impl_->style->display_referred();
 }
@@ -156,19 +170,21 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   if (!m.scene.frames.contains(t))
     throw Error("frame " + std::to_string(t) + " is outside the scene's frames");
   const Stopwatch sw;
-  std::vector<SurfaceFrame> sf(m.bases.size());  // every surface: its mesh and foam
+  std::vector<SurfaceFrame> sf(m.wrap.size());  // every surface: its mesh and foam
   for (std::size_t k = 0; k < sf.size(); ++k) {
-    sf[k].closed_around = m.bases[k].wrap_x;
-    sf[k].foam_map = &m.foam[k];
+    sf[k].closed_around = m.wrap[k];
   }
   if (m.author) {
     m.author_to(t);
-    for (std::size_t k = 0; k < sf.size(); ++k) sf[k].mesh = &m.author->surface(k).mesh();
+    for (std::size_t k = 0; k < sf.size(); ++k) {
+      sf[k].mesh = &m.author->surface(k).mesh();
+      sf[k].foam_map = m.foam_maps[k];
+    }
   } else {
     m.input->load(t);
     for (std::size_t k = 0; k < sf.size(); ++k) {
       sf[k].mesh = &m.input->mesh(k);
-      m.foam[k] = m.input->foam(k);
+      sf[k].foam_map = &m.input->foam(k);
     }
     m.poses = m.input->poses(t);
     m.previous =
@@ -203,15 +219,32 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
   const RenderSettings& rs = fr.settings();
   RenderRunResult r;
   r.frames = range;
+  r.setup_seconds = total.seconds();
   std::vector<int> kept;  // for the --resume line (core/frame_range.h)
+  // Frame t's image is written while frame t + 1 is authored and rendered; its summary line
+  // is printed (and its timing closed) once it is written.
+  FilmWriter writer;
+  auto written = [&](FrameTiming ft, std::string line) {
+    return [&r, &job, &total, ft, line = std::move(line)]() mutable {
+      ft.written_at = total.seconds();
+      r.timings.push_back(ft);
+      if (!Progress::quiet()) std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+      if (job.on_frame) job.on_frame(ft);
+    };
+  };
   for (int t = range.first; t <= range.last; ++t) {
     const fs::path target = expand_frame_pattern(job.pattern, t);
     if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
+      writer.wait();
       ++r.skipped;
       kept.push_back(t);
       if (!Progress::quiet()) std::printf("frame %d: complete (%s), skipped\n", t, target.c_str());
       continue;
     }
+    FrameTiming ft;
+    ft.frame = t;
+    ft.started_at = total.seconds();
     Film film;
     const RenderStats st = fr.render(t, film, "frame " + std::to_string(t));
     film.metadata["watercast:settings"] = fr.settings_hash();
@@ -223,14 +256,19 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
     out.exr_half = rs.exr_half;
     out.display_referred = fr.display_referred();
     out.dither_seed = rs.seed * 1000003ull + std::uint64_t(t);
-    write_film(film, target, out);
+    ft.render_seconds = st.seconds;
+    ft.update_seconds = fr.last_frame_overhead_seconds();
+    ft.world_seconds = fr.last_frame_world_seconds();
+    ft.samples = st.samples;
+    ft.rays = st.rays;
+    char head[160];
+    std::snprintf(head, sizeof head, "frame %d: %.2f s, %d spp, %.2f Mrays/s, ", t,
+                  st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second());
+    writer.wait();  // frame t - 1's image: written (its line printed), or its error thrown
+    writer.submit(std::move(film), target, out, written(ft, head + target.string()));
     ++r.rendered;
-    if (!Progress::quiet())
-      std::printf("frame %d: %.2f s, %d spp, %.2f Mrays/s, %s\n", t,
-                  st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second(),
-                  target.c_str());
-    std::fflush(stdout);
   }
+  writer.wait();
   if (job.resume && !Progress::quiet())
     std::printf("%s\n", resume_summary(range, kept, "rendered").c_str());
   r.seconds = total.seconds();

@@ -3,11 +3,13 @@
 //     shading, next-event estimation, MIS, film) against a bare rtcIntersect1/rtcOccluded1
 //     loop over THE SAME RAYS, in the same run (target >= 60%): the renderer's frame is
 //     rendered once with World::log_rays recording every ray it traces (camera, bounce and
-//     shadow rays; in caustics "off" a shadow ray through the water is an rtcIntersect1 per
-//     crossing, as the renderer traces it), then the recorded rays are replayed through a
-//     plain static Embree scene of the same triangles (single level, one BVH, same time steps
-//     for motion blur), and through World::intersect/occluded; one thread, CPU time, the best
-//     of three interleaved rounds;
+//     shadow rays; in caustics "off" a shadow ray through the water is ONE rtcOccluded1 whose
+//     occlusion filter on the water records the crossings and rejects them, as the renderer
+//     traces it, render/shadow_filter.h), then the recorded rays are replayed through a plain
+//     static Embree scene of the same triangles (single level, one BVH, same time steps for
+//     motion blur; its water's occlusion filter only rejects, for the rays that pass the
+//     water), and through World::intersect/occluded/water_crossings; one thread, CPU time,
+//     the best of three interleaved rounds;
 //  2. a 2M-triangle frame at 640x360 and 16 spp: time and peak memory (RSS);
 //  3. the per-frame overhead (authoring + BVH refit + writing the film) against that frame's
 //     render (target < 10%).
@@ -41,6 +43,7 @@
 #include "render/lights.h"
 #include "render/render.h"
 #include "render/sampler.h"
+#include "render/shadow_filter.h"
 
 namespace {
 
@@ -133,6 +136,17 @@ wc::RenderSettings settings(int w, int h, int spp) {
 // The bare reference: the same mesh and bed in a plain static Embree scene (one BVH, build
 // quality medium, robust); with `steps` 2 the water's two time steps across the shutter as
 // World makes them (position -+ velocity * dt / 2).
+// The bare scene's occlusion context: `pass` lets an occlusion ray through the water.
+struct BareContext {
+  RTCIntersectContext ctx;
+  bool pass = false;
+};
+
+void bare_pass_filter(const RTCFilterFunctionNArguments* args) {
+  if (!reinterpret_cast<const BareContext*>(args->context)->pass) return;
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
 struct BareScene {
   RTCScene scene = nullptr;
   BareScene(const wc::EmbreeDevice& dev, const wc::Mesh& m, float ground_z, int steps, float dt) {
@@ -142,16 +156,16 @@ struct BareScene {
     for (int s = 0; s < steps && steps > 1; ++s)
       for (std::size_t i = 0; i < m.position.size(); ++i)
         p[std::size_t(s)][i] = m.position[i] + m.velocity[i] * ((float(s) - 0.5f) * dt);
-    add(dev, p, m.triangles);
+    add(dev, p, m.triangles, true);
     const float L = 1e4f;
     add(dev, {{{-L, -L, ground_z}, {L, -L, ground_z}, {L, L, ground_z}, {-L, L, ground_z}}},
-        {{0, 1, 2}, {0, 2, 3}});
+        {{0, 1, 2}, {0, 2, 3}}, false);
     rtcCommitScene(scene);
     dev.check("bare scene");
   }
   ~BareScene() { rtcReleaseScene(scene); }
   void add(const wc::EmbreeDevice& dev, const std::vector<std::vector<wc::Vec3f>>& p,
-           const std::vector<std::array<int, 3>>& tri) {
+           const std::vector<std::array<int, 3>>& tri, bool water) {
     RTCGeometry g = rtcNewGeometry(dev.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetGeometryTimeStepCount(g, unsigned(p.size()));
     for (std::size_t s = 0; s < p.size(); ++s) {
@@ -162,6 +176,7 @@ struct BareScene {
     auto* ix = static_cast<unsigned*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, tri.size()));
     std::memcpy(ix, tri.data(), tri.size() * 12);
+    if (water) rtcSetGeometryOccludedFilterFunction(g, &bare_pass_filter);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
@@ -176,12 +191,13 @@ struct BareScene {
     rtcIntersect1(scene, &ctx, &rh);
     return rh.hit.primID;
   }
-  bool occluded(const wc::Ray& r) const {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
+  bool occluded(const wc::Ray& r, bool pass_water) const {
+    BareContext c;
+    rtcInitIntersectContext(&c.ctx);
+    c.pass = pass_water;
     RTCRay ray;
     wc::to_embree(r, ray);
-    rtcOccluded1(scene, &ctx, &ray);
+    rtcOccluded1(scene, &c.ctx, &ray);
     return ray.tfar < 0.f;
   }
 };
@@ -228,24 +244,27 @@ void ray_throughput() {
     world.log_rays(&log);
     const wc::RenderStats counted = wc::render_tiles(view, film, "");
     world.log_rays(nullptr);
-    std::size_t occl = 0;
-    for (const auto& r : log) occl += r.occlusion;
+    std::size_t occl = 0, through = 0;
+    for (const auto& r : log) occl += r.occlusion, through += r.through_water;
     std::printf(
         "shutter %.1f: %zu triangles; the renderer traced %zu rays (%zu rtcIntersect1, %zu "
-        "rtcOccluded1; it counted %llu), %.2f a camera sample\n",
-        rs->shutter, world.triangle_count(), log.size(), log.size() - occl, occl,
+        "rtcOccluded1 of which %zu pass the water; it counted %llu), %.2f a camera sample\n",
+        rs->shutter, world.triangle_count(), log.size(), log.size() - occl, occl, through,
         (unsigned long long)counted.rays, double(log.size()) / double(counted.samples));
     double t_bare = 1e30, t_world = 1e30, t_full = 1e30;
     for (int round = 0; round < 3; ++round) {
       t_bare = std::min(t_bare, cpu_of([&] {
                           for (const auto& r : log)
-                            sink += r.occlusion ? bare.occluded(r.ray) : bare.hit(r.ray);
+                            sink += r.occlusion ? bare.occluded(r.ray, r.through_water)
+                                                : bare.hit(r.ray);
                         }));
-      t_world =
-          std::min(t_world, cpu_of([&] {
-                     for (const auto& r : log)
-                       sink += r.occlusion ? world.occluded(r.ray) : world.intersect(r.ray).prim_id;
-                   }));
+      t_world = std::min(t_world, cpu_of([&] {
+                           wc::WaterCrossings xs;
+                           for (const auto& r : log)
+                             sink += r.through_water ? world.water_crossings(r.ray, xs)
+                                     : r.occlusion   ? world.occluded(r.ray)
+                                                     : world.intersect(r.ray).prim_id;
+                         }));
       t_full = std::min(t_full, cpu_of([&] { wc::render_tiles(view, film, ""); }));
     }
     const double n = double(log.size()) * 1e-6;
@@ -253,7 +272,7 @@ void ray_throughput() {
     std::printf("  bare rtcIntersect1/rtcOccluded1 over those rays:  %.3f Mrays/s (%.2f CPU s)\n",
                 bare_mr, t_bare);
     std::printf(
-        "  World::intersect/occluded over those rays:        %.3f Mrays/s (%.0f%% of bare)\n",
+        "  World::intersect/occluded/water_crossings, same:  %.3f Mrays/s (%.0f%% of bare)\n",
         world_mr, 100 * world_mr / bare_mr);
     std::printf(
         "  renderer full path tracing (%dx%d, %d spp):        %.3f Mrays/s (%.0f%% of bare; %.2f "

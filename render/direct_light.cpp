@@ -8,6 +8,7 @@
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/sampler.h"
+#include "render/shadow_filter.h"
 
 namespace wc {
 
@@ -23,6 +24,10 @@ Vec3f offset_origin(const SurfacePoint& sp, const Vec3f& w) {
 }
 
 namespace {
+
+// A shadow ray crossing the water more often than this is taken as blocked (as the
+// per-crossing loop's 32 traces were).
+constexpr int kMaxCrossings = 31;
 
 class NextEvent : public DirectLight {
  public:
@@ -70,18 +75,21 @@ class NextEvent : public DirectLight {
     r.d = wi;
     r.time = v.time;
     r.tmax = std::isfinite(dist) ? dist * (1.f - 1e-4f) : dist;
+    if (mode_ == Caustics::Path) {
+      ++rays;
+      if (world_.occluded(r)) return {};
+      return v.in_water ? inside_light({1, 1, 1}, r.tmax) : Rgb{1, 1, 1};
+    }
+    // "off": one rtcOccluded1 that passes the water and returns its crossings in order
+    // (render/shadow_filter.h); an opaque surface before the light blocks it.
+    ++rays;
+    WaterCrossings xs;
+    if (!world_.water_crossings(r, xs) || xs.count > kMaxCrossings) return {};
     bool inside = v.in_water;
     Rgb t{1, 1, 1};
-    for (int k = 0; k < 32; ++k) {
-      if (mode_ == Caustics::Path) {
-        ++rays;
-        if (world_.occluded(r)) return {};
-        return inside ? inside_light(t, r.tmax) : t;
-      }
-      ++rays;
-      const SurfaceHit h = world_.intersect_shape(r);
-      if (!h.valid) return inside ? inside_light(t, r.tmax) : t;
-      if (h.kind != SurfaceKind::Water) return {};
+    float at = 0.f;  // the last crossing's distance
+    for (int k = 0; k < xs.count; ++k) {
+      const WaterCrossing& h = xs.c[k];
       // The shadow ray does not bend: its direction is the light's direction in the air (the
       // sun's, the sky's), so the crossing transmits 1 - F of light arriving from the AIR at
       // the angle c between the ray and the normal, whichever way the ray crosses. (This is
@@ -90,24 +98,24 @@ class NextEvent : public DirectLight {
       // the water: zero past the critical angle, a bed black under a sun more than 48.6
       // degrees from the zenith (Physics.SunThroughAFlatSurfaceAtAnAngle pins the flat-surface
       // answer).
-      const float c = std::min(1.f, std::fabs(dot(wi, h.sp.n)));
+      const float c = std::min(1.f, std::fabs(dot(wi, h.shading_normal())));
       if (inside) {
         // Inside, light from that air direction travels along the refracted one, at cos_w from
         // the normal: over the same depth below the surface its path is c / cos_w of the
         // unbent segment (exact for a flat surface).
         const float sin2_w = (1.f - c * c) / (water_.ior * water_.ior);
         const float cos_w = std::sqrt(std::max(1e-12f, 1.f - sin2_w));
-        t = mul(t, absorb(water_.sigma_a, h.distance * (c / cos_w)));
+        t = mul(t, absorb(water_.sigma_a, (h.t - at) * (c / cos_w)));
       }
       const float F = fresnel_dielectric(c, water_.ior);
       t *= (1.f - F);
       crossed = true;
-      inside = dot(wi, h.sp.ng) < 0.f;  // crossing downward: now inside
-      r.o = offset_origin(h.sp, wi);
-      r.tmax = std::isfinite(r.tmax) ? std::max(0.f, r.tmax - h.distance) : r.tmax;
+      inside = dot(wi, h.geometric_normal()) < 0.f;  // crossing downward: now inside
+      at = h.t;
       if (is_black(t)) return {};
     }
-    return {};
+    const float rest = std::isfinite(r.tmax) ? std::max(0.f, r.tmax - at) : r.tmax;
+    return inside ? inside_light(t, rest) : t;
   }
 
   // Light reached without leaving the water (past the surface's edge, below it): absorbed over

@@ -9,6 +9,7 @@
 #include "render/bsdf.h"
 #include "render/render_settings.h"
 #include "render/scene_set.h"
+#include "render/shadow_filter.h"
 #include "render/texture.h"
 
 namespace wc {
@@ -279,6 +280,9 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
       for (std::size_t t = 0; t < m.triangles.size(); ++t)
         for (int c = 0; c < 3; ++c) w->indices[3 * t + c] = unsigned(m.triangles[t][c]);
       new_triangles(w->geom, w->vertices, w->indices, w->nv, w->steps);
+      // Shadow rays pass the water in one traversal (render/shadow_filter.h).
+      rtcSetGeometryOccludedFilterFunction(w->geom.get(), &water_occlusion_filter);
+      rtcSetGeometryUserData(w->geom.get(), &w->frame);
       rtcSetGeometryBuildQuality(
           w->geom.get(), options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
       device_.check("water geometry");
@@ -331,15 +335,10 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
 void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
                            SurfaceHit& h, Detail detail) const {
   const Mesh& m = *w.frame.mesh;
+  water_normals(m, prim, u, v, ng, h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
+  if (detail == Detail::Shape) return;
   const auto& t = m.triangles[prim];
   const int a = t[0], b = t[1], c = t[2];
-  // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
-  // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
-  // millions of triangles every vertex array read is a cache miss.)
-  h.sp.ng = normalize(ng, Vec3f{0, 0, 1});
-  h.sp.n = normalize(lerp3(m.normal[a], m.normal[b], m.normal[c], u, v), h.sp.ng);
-  if (dot(h.sp.n, h.sp.ng) <= 0.f) h.sp.n = h.sp.ng;
-  if (detail == Detail::Shape) return;
   h.height = h.sp.p.z - rest_z_;
   if (detail == Detail::Full) h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
   const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
@@ -394,6 +393,10 @@ SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_.get(), &ctx, &rh);
+  return finish_hit(ray, rh, detail);
+}
+
+SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail) const {
   SurfaceHit h;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
   h.valid = true;
@@ -476,11 +479,11 @@ SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
 
 bool World::occluded(const Ray& ray) const {
   if (log_) log_->push_back({ray, true});
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+  ShadowContext sc;  // no record: the water's occlusion filter lets its hits stand
+  init_shadow_context(sc, nullptr);
   RTCRay r;
   to_embree(ray, r);
-  rtcOccluded1(scene_.get(), &ctx, &r);
+  rtcOccluded1(scene_.get(), &sc.ctx, &r);
   return r.tfar < 0.f;
 }
 

@@ -20,6 +20,7 @@
 namespace wc {
 
 struct RenderSettings;
+struct WaterCrossings;
 
 // The Embree ray of r (tnear 0, every mask; id and flags 0), as World traces it
 // (bench/render_bench replays the renderer's rays through bare Embree with it).
@@ -61,6 +62,9 @@ class World {
               const std::vector<ObjectPose>& previous_poses);
 
   SurfaceHit intersect(const Ray& ray) const;
+  // intersect() of n <= 16 camera rays at once (one coherent Embree packet; the same hits as
+  // n intersect() calls): render/camera_packet.cpp.
+  void intersect_packet(const Ray* rays, int n, SurfaceHit* hits) const;
   // The nearest hit's kind, distance, position and (water only) normals, nothing else: what a
   // shadow ray crossing the water needs (direct_light.cpp).
   SurfaceHit intersect_shape(const Ray& ray) const;
@@ -68,12 +72,17 @@ class World {
   // camera hits only): what a path's later vertices need.
   SurfaceHit intersect_shading(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // anything before ray.tmax
+  // A shadow ray that passes the water (caustics "off", direct_light.cpp): false when an opaque
+  // surface lies before ray.tmax, else true with every water crossing before it, nearest
+  // first; one rtcOccluded1 through the water geometries' filter (render/shadow_filter.cpp).
+  bool water_crossings(const Ray& ray, WaterCrossings& out) const;
 
   // Benchmarks (bench/render_bench.cpp): every ray intersect() and occluded() trace is
   // appended to `log` (nullptr: off), to replay the same rays through bare Embree. One thread.
   struct TracedRay {
     Ray ray;
-    bool occlusion;  // occluded() (rtcOccluded1), else intersect() (rtcIntersect1)
+    bool occlusion;              // occluded() (rtcOccluded1), else intersect() (rtcIntersect1)
+    bool through_water = false;  // water_crossings(): rtcOccluded1 passing the water
   };
   void log_rays(std::vector<TracedRay>* log) const { log_ = log; }
 
@@ -101,6 +110,7 @@ class World {
   void fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
                       SurfaceHit& h, Detail detail) const;
   SurfaceHit intersect(const Ray& ray, Detail detail) const;
+  SurfaceHit finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail) const;
   const Bsdf* own_material(std::unique_ptr<Bsdf> b);
 
   const EmbreeDevice& device_;

@@ -25,7 +25,7 @@ const Bsdf& water_material(const World& w, const SurfaceHit& h, float u) {
 }  // namespace
 
 Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
-               std::uint64_t& rays) {
+               std::uint64_t& rays, const SurfaceHit* camera_hit) {
   const World& world = view.world;
   const RenderSettings& rs = view.settings;
   const WaterOptics& water = view.water;
@@ -38,7 +38,9 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   for (int depth = 0;; ++depth) {
     ++rays;
     // Camera hits in full (the AOVs read the velocity); later vertices without it.
-    const SurfaceHit hit = depth == 0 ? world.intersect(ray) : world.intersect_shading(ray);
+    const SurfaceHit hit = depth > 0     ? world.intersect_shading(ray)
+                           : camera_hit ? *camera_hit
+                                        : world.intersect(ray);
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
       L += mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient));
@@ -124,45 +126,62 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   const ShadeContext ctx{v.world, v.lights, v.camera, rs, v.frame};
   PixelAcc acc;
   int good = 0;
-  for (int i = 0; i < rs.spp; ++i) {
-    Sampler s(rs.seed, x, y, i);
-    const float dx = filter.sample(s.get1d()), dy = filter.sample(s.get1d());
-    const Vec2f lens = s.get2d();
-    const float time = rs.shutter > 0 ? s.get1d() : 0.5f;
-    const Ray ray = v.camera.generate(float(x) + 0.5f + dx, float(y) + 0.5f + dy, lens, time);
-    FirstHit first;
-    Rgb L;
-    if (primary) {
-      ++rays;
-      first.hit = v.world.intersect(ray);
-      if (first.hit.valid) {
-        const Bsdf& own =
-            first.hit.kind == SurfaceKind::Water ? v.world.water() : *first.hit.material;
-        first.albedo = own.albedo(first.hit.sp);
+  // Path traced: the camera rays of up to kPacket samples at once (one Embree packet, the same
+  // hits as one at a time: CameraPacket.SameHitsAsSingleRays); then each sample's path in
+  // sample order, with its own sampler stream as if traced alone. Primary-hit styles compare
+  // their camera hit with single rays of their own (wireframe): one ray at a time.
+  constexpr int kPacket = 16;
+  const int packet = primary ? 1 : kPacket;
+  Sampler samplers[kPacket];
+  Ray cam[kPacket];
+  SurfaceHit cam_hit[kPacket];
+  for (int i0 = 0; i0 < rs.spp; i0 += packet) {
+    const int batch = std::min(packet, rs.spp - i0);
+    for (int j = 0; j < batch; ++j) {
+      Sampler& s = samplers[j] = Sampler(rs.seed, x, y, i0 + j);
+      const float dx = filter.sample(s.get1d()), dy = filter.sample(s.get1d());
+      const Vec2f lens = s.get2d();
+      const float time = rs.shutter > 0 ? s.get1d() : 0.5f;
+      cam[j] = v.camera.generate(float(x) + 0.5f + dx, float(y) + 0.5f + dy, lens, time);
+    }
+    v.world.intersect_packet(cam, batch, cam_hit);
+    for (int j = 0; j < batch; ++j) {
+      Sampler& s = samplers[j];
+      const Ray& ray = cam[j];
+      FirstHit first;
+      Rgb L;
+      if (primary) {
+        ++rays;
+        first.hit = cam_hit[j];
+        if (first.hit.valid) {
+          const Bsdf& own =
+              first.hit.kind == SurfaceKind::Water ? v.world.water() : *first.hit.material;
+          first.albedo = own.albedo(first.hit.sp);
+        }
+        L = v.style.shade(ctx, ray, first.hit, s);
+      } else {
+        L = trace_path(v, ray, s, first, rays, &cam_hit[j]);
       }
-      L = v.style.shade(ctx, ray, first.hit, s);
-    } else {
-      L = trace_path(v, ray, s, first, rays);
-    }
-    // A transparent background: a camera ray that escapes adds nothing (alpha 0 there, the
-    // beauty premultiplied by the coverage).
-    if (rs.transparent_background && !first.hit.valid) L = Rgb{};
-    // A sample that is not finite (a numerical accident) is dropped, not averaged in.
-    if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) {
-      acc.beauty += L;
-      acc.cover += first.hit.valid ? 1.f : 0.f;
-      ++good;
-    }
-    const SurfaceHit& h = first.hit;
-    if (h.valid) {
-      Vec3f n = h.sp.n;
-      if (dot(n, ray.d) > 0) n = -n;  // the side the camera sees
-      acc.normal += n;
-      acc.albedo += first.albedo;
-      acc.foam += h.foam;
-      acc.z = std::min(acc.z, h.distance);
-      const Vec2f m = screen_motion(v.camera, h, v.fps);
-      acc.mx += m.x, acc.my += m.y;
+      // A transparent background: a camera ray that escapes adds nothing (alpha 0 there, the
+      // beauty premultiplied by the coverage).
+      if (rs.transparent_background && !first.hit.valid) L = Rgb{};
+      // A sample that is not finite (a numerical accident) is dropped, not averaged in.
+      if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) {
+        acc.beauty += L;
+        acc.cover += first.hit.valid ? 1.f : 0.f;
+        ++good;
+      }
+      const SurfaceHit& h = first.hit;
+      if (h.valid) {
+        Vec3f n = h.sp.n;
+        if (dot(n, ray.d) > 0) n = -n;  // the side the camera sees
+        acc.normal += n;
+        acc.albedo += first.albedo;
+        acc.foam += h.foam;
+        acc.z = std::min(acc.z, h.distance);
+        const Vec2f m = screen_motion(v.camera, h, v.fps);
+        acc.mx += m.x, acc.my += m.y;
+      }
     }
   }
   const float inv = 1.f / float(rs.spp);

@@ -42,12 +42,13 @@ struct RenderStats {
 RenderStats render_tiles(const FrameView& view, Film& film, const std::string& title);
 
 // The radiance along one camera ray (path traced styles). `first` receives the first hit and
-// its albedo (the AOVs).
+// its albedo (the AOVs). `camera_hit`: the camera ray's hit when already traced (the pixel's
+// packet, World::intersect_packet), else nullptr.
 struct FirstHit {
   SurfaceHit hit;
   Rgb albedo;
 };
 Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
-               std::uint64_t& rays);
+               std::uint64_t& rays, const SurfaceHit* camera_hit = nullptr);
 
 }  // namespace wc

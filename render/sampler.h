@@ -11,6 +11,7 @@ namespace wc {
 
 class Sampler {
  public:
+  Sampler() = default;  // a placeholder to assign to (integrator.cpp's per-pixel array)
   Sampler(std::uint64_t seed, int px, int py, int sample_index);
   float get1d();  // uniform in [0, 1)
   Vec2f get2d();

@@ -1,0 +1,62 @@
+// Shadow rays through the water in one Embree traversal (docs/rendering.md "Caustics", "Speed"):
+// in caustics "off" a shadow ray passes the water surface with Fresnel transmittance and
+// absorption. Instead of one rtcIntersect1 per crossing, World::water_crossings traces ONE
+// rtcOccluded1 whose occlusion filter on the water geometries (water_occlusion_filter, set by
+// World on each water geometry) records every water hit and rejects it, so the traversal goes on
+// to tmax; an opaque hit (ground, set, object: no filter) ends it as occluded. The crossings are
+// then sorted by distance (Embree reports them in traversal order) and hits of one crossing
+// (a ray through an edge meets both triangles) merged, as the per-crossing loop's offset origin
+// did. Any other occlusion query (caustics "path", the styles) sets no record: the filter
+// accepts the hit and the water is opaque.
+#pragma once
+#include <embree3/rtcore.h>
+
+#include "core/mesh.h"
+
+namespace wc {
+
+struct SurfaceFrame;
+
+// One crossing of the water's surface by a shadow ray. Plain floats: a WaterCrossings on the
+// stack of every shadow ray is left uninitialised past `count`.
+struct WaterCrossing {
+  float t;        // distance from the ray's origin
+  float n[3];     // shading normal at the hit (as World::intersect_shape)
+  float ng[3];    // geometric normal
+  float eps;      // the offset a ray origin leaves off this point (offset_origin)
+  unsigned geom;  // Embree geometry id (a water surface)
+  unsigned prim;  // triangle
+  Vec3f shading_normal() const { return {n[0], n[1], n[2]}; }
+  Vec3f geometric_normal() const { return {ng[0], ng[1], ng[2]}; }
+};
+
+struct WaterCrossings {
+  static constexpr int kMax = 64;  // hits recorded; more: `overflow` (treated as opaque)
+  int count = 0;
+  bool overflow = false;
+  WaterCrossing c[kMax];
+};
+
+// The context every rtcOccluded1 of World passes: Embree hands &ctx to the filter, which reads
+// `out` (nullptr: accept water hits, the water is opaque).
+struct ShadowContext {
+  RTCIntersectContext ctx;  // first member: the filter casts the context back
+  WaterCrossings* out = nullptr;
+};
+void init_shadow_context(ShadowContext& c, WaterCrossings* out);
+
+// The occlusion filter of a water geometry; its user data is the water's SurfaceFrame (the
+// mesh's triangles and normals).
+void water_occlusion_filter(const RTCFilterFunctionNArguments* args);
+
+// The shading and geometric normals of water triangle `prim` at barycentrics (u, v) from
+// Embree's geometric normal `ng_raw` (World::intersect's rule: smooth normal from the mesh's
+// vertex normals, the geometric one where they disagree about the side).
+void water_normals(const Mesh& m, unsigned prim, float u, float v, const Vec3f& ng_raw, Vec3f& n,
+                   Vec3f& ng);
+
+// Sorts the recorded crossings by distance and merges hits closer than a crossing's offset
+// (the same crossing reported by two triangles).
+void sort_crossings(WaterCrossings& xs);
+
+}  // namespace wc

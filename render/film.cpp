@@ -26,6 +26,7 @@ Film::Film(int width, int height) : w_(width), h_(height) {
 
 namespace {
 constexpr int kBins = 512;
+constexpr int kGuide = 1024;  // a power of two: g / kGuide is exact
 }
 
 FilterSampler::FilterSampler(PixelFilter f, float radius)
@@ -38,6 +39,10 @@ FilterSampler::FilterSampler(PixelFilter f, float radius)
     cdf_[std::size_t(i) + 1] = float(acc);
   }
   for (float& c : cdf_) c = float(c / acc);
+  guide_.resize(kGuide);
+  for (int g = 0; g < kGuide; ++g)
+    guide_[std::size_t(g)] = int(
+        std::upper_bound(cdf_.begin(), cdf_.end(), float(g) / float(kGuide)) - cdf_.begin());
 }
 
 float FilterSampler::eval(float x) const {
@@ -59,8 +64,16 @@ float FilterSampler::eval(float x) const {
 }
 
 float FilterSampler::sample(float u) const {
-  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  const int i = std::clamp(int(it - cdf_.begin()) - 1, 0, kBins - 1);
+  // The first cdf_ entry above u (std::upper_bound), searched from the guide's start: the
+  // entries before it are <= g / kGuide <= u.
+  int k = kBins + 1;
+  if (u >= 0.f && u < 1.f) {
+    k = guide_[std::size_t(u * float(kGuide))];
+    while (k <= kBins && cdf_[std::size_t(k)] <= u) ++k;
+  } else {
+    k = int(std::upper_bound(cdf_.begin(), cdf_.end(), u) - cdf_.begin());
+  }
+  const int i = std::clamp(k - 1, 0, kBins - 1);
   const float c0 = cdf_[std::size_t(i)], c1 = cdf_[std::size_t(i) + 1];
   const float a = c1 > c0 ? (u - c0) / (c1 - c0) : 0.5f;
   return -radius_ + (float(i) + std::clamp(a, 0.f, 1.f)) * 2.f * radius_ / kBins;

@@ -60,6 +60,10 @@ class FilterSampler {
   PixelFilter f_;
   float radius_;
   std::vector<float> cdf_;  // kBins + 1 entries over [-radius, radius]
+  // guide_[g]: upper_bound(cdf_, g / kGuide) - cdf_.begin(), where the search for a u in
+  // [g / kGuide, (g + 1) / kGuide) starts (the same bin as a binary search, found in a step or
+  // two: the sampler draws it twice per camera sample).
+  std::vector<int> guide_;
 };
 
 struct OutputOptions {

@@ -52,14 +52,14 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
     WaterCrossing& x = out->c[out->count++];
     x.geom = geom;
     x.prim = prim;
+    x.frame = frame;
+    __builtin_prefetch(&frame->mesh->triangles[prim]);  // read after the traversal
     x.t = RTCRayN_tfar(args->ray, N, i);  // the hit's distance, while the filter runs
-    const Vec3f ng_raw{RTCHitN_Ng_x(args->hit, N, i), RTCHitN_Ng_y(args->hit, N, i),
-                       RTCHitN_Ng_z(args->hit, N, i)};
-    Vec3f n, ng;
-    water_normals(*frame->mesh, prim, RTCHitN_u(args->hit, N, i), RTCHitN_v(args->hit, N, i),
-                  ng_raw, n, ng);
-    x.n[0] = n.x, x.n[1] = n.y, x.n[2] = n.z;
-    x.ng[0] = ng.x, x.ng[1] = ng.y, x.ng[2] = ng.z;
+    x.u = RTCHitN_u(args->hit, N, i);
+    x.v = RTCHitN_v(args->hit, N, i);
+    x.ng_raw[0] = RTCHitN_Ng_x(args->hit, N, i);
+    x.ng_raw[1] = RTCHitN_Ng_y(args->hit, N, i);
+    x.ng_raw[2] = RTCHitN_Ng_z(args->hit, N, i);
     const Vec3f o{RTCRayN_org_x(args->ray, N, i), RTCRayN_org_y(args->ray, N, i),
                   RTCRayN_org_z(args->ray, N, i)};
     const Vec3f d{RTCRayN_dir_x(args->ray, N, i), RTCRayN_dir_y(args->ray, N, i),
@@ -85,6 +85,17 @@ void sort_crossings(WaterCrossings& xs) {
   xs.count = kept;
 }
 
+void crossing_normals(WaterCrossings& xs) {
+  for (int k = 0; k < xs.count; ++k) {
+    WaterCrossing& x = xs.c[k];
+    Vec3f n, ng;
+    water_normals(*x.frame->mesh, x.prim, x.u, x.v, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}, n,
+                  ng);
+    x.n[0] = n.x, x.n[1] = n.y, x.n[2] = n.z;
+    x.ng[0] = ng.x, x.ng[1] = ng.y, x.ng[2] = ng.z;
+  }
+}
+
 bool World::water_crossings(const Ray& ray, WaterCrossings& out) const {
   if (log_) log_->push_back({ray, true, true});
   out.count = 0;
@@ -96,6 +107,7 @@ bool World::water_crossings(const Ray& ray, WaterCrossings& out) const {
   rtcOccluded1(scene_.get(), &sc.ctx, &r);
   if (r.tfar < 0.f || out.overflow) return false;
   sort_crossings(out);
+  crossing_normals(out);
   return true;
 }
 

@@ -18,14 +18,19 @@ namespace wc {
 struct SurfaceFrame;
 
 // One crossing of the water's surface by a shadow ray. Plain floats: a WaterCrossings on the
-// stack of every shadow ray is left uninitialised past `count`.
+// stack of every shadow ray is left uninitialised past `count`. The filter records the hit
+// (and prefetches the triangle's vertex indices); World::water_crossings fills the normals
+// once the traversal is done, for the crossings that count (none when the ray is blocked).
 struct WaterCrossing {
-  float t;        // distance from the ray's origin
-  float n[3];     // shading normal at the hit (as World::intersect_shape)
-  float ng[3];    // geometric normal
-  float eps;      // the offset a ray origin leaves off this point (offset_origin)
-  unsigned geom;  // Embree geometry id (a water surface)
-  unsigned prim;  // triangle
+  float t;                    // distance from the ray's origin
+  float u, v;                 // Embree's barycentrics
+  float ng_raw[3];            // Embree's geometric normal (unnormalised)
+  float eps;                  // the offset a ray origin leaves off this point (offset_origin)
+  unsigned geom;              // Embree geometry id (a water surface)
+  unsigned prim;              // triangle
+  const SurfaceFrame* frame;  // the surface's mesh
+  float n[3];                 // shading normal at the hit (as World::intersect_shape)
+  float ng[3];                // geometric normal, unit
   Vec3f shading_normal() const { return {n[0], n[1], n[2]}; }
   Vec3f geometric_normal() const { return {ng[0], ng[1], ng[2]}; }
 };
@@ -58,5 +63,7 @@ void water_normals(const Mesh& m, unsigned prim, float u, float v, const Vec3f& 
 // Sorts the recorded crossings by distance and merges hits closer than a crossing's offset
 // (the same crossing reported by two triangles).
 void sort_crossings(WaterCrossings& xs);
+// Fills each crossing's normals (water_normals).
+void crossing_normals(WaterCrossings& xs);
 
 }  // namespace wc

@@ -27,7 +27,7 @@ Film::Film(int width, int height) : w_(width), h_(height) {
 namespace {
 constexpr int kBins = 512;
 constexpr int kGuide = 1024;  // a power of two: g / kGuide is exact
-}
+}  // namespace
 
 FilterSampler::FilterSampler(PixelFilter f, float radius)
     : f_(f), radius_(f == PixelFilter::Box ? 0.5f : radius) {
@@ -41,8 +41,8 @@ FilterSampler::FilterSampler(PixelFilter f, float radius)
   for (float& c : cdf_) c = float(c / acc);
   guide_.resize(kGuide);
   for (int g = 0; g < kGuide; ++g)
-    guide_[std::size_t(g)] = int(
-        std::upper_bound(cdf_.begin(), cdf_.end(), float(g) / float(kGuide)) - cdf_.begin());
+    guide_[std::size_t(g)] =
+        int(std::upper_bound(cdf_.begin(), cdf_.end(), float(g) / float(kGuide)) - cdf_.begin());
 }
 
 float FilterSampler::eval(float x) const {

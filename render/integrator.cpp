@@ -38,7 +38,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   for (int depth = 0;; ++depth) {
     ++rays;
     // Camera hits in full (the AOVs read the velocity); later vertices without it.
-    const SurfaceHit hit = depth > 0     ? world.intersect_shading(ray)
+    const SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)
                            : camera_hit ? *camera_hit
                                         : world.intersect(ray);
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering

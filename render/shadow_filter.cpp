@@ -54,7 +54,7 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
     x.prim = prim;
     x.frame = frame;
     __builtin_prefetch(&frame->mesh->triangles[prim]);  // read after the traversal
-    x.t = RTCRayN_tfar(args->ray, N, i);  // the hit's distance, while the filter runs
+    x.t = RTCRayN_tfar(args->ray, N, i);                // the hit's distance, while the filter runs
     x.u = RTCHitN_u(args->hit, N, i);
     x.v = RTCHitN_v(args->hit, N, i);
     x.ng_raw[0] = RTCHitN_Ng_x(args->hit, N, i);
@@ -89,8 +89,7 @@ void crossing_normals(WaterCrossings& xs) {
   for (int k = 0; k < xs.count; ++k) {
     WaterCrossing& x = xs.c[k];
     Vec3f n, ng;
-    water_normals(*x.frame->mesh, x.prim, x.u, x.v, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}, n,
-                  ng);
+    water_normals(*x.frame->mesh, x.prim, x.u, x.v, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}, n, ng);
     x.n[0] = n.x, x.n[1] = n.y, x.n[2] = n.z;
     x.ng[0] = ng.x, x.ng[1] = ng.y, x.ng[2] = ng.z;
   }

@@ -69,7 +69,7 @@ TEST(ShadowFilter, SameCrossingsAsOneRayPerCrossing) {
     for (int j = 0; j < 20; ++j) {
       Ray r;
       r.o = {-2.f + 0.07f * i, -1.5f + 0.15f * j, -0.2f};  // below the crests
-      const float a = 0.1f + 0.08f * j;                     // grazing to steep
+      const float a = 0.1f + 0.08f * j;                    // grazing to steep
       r.d = normalize(Vec3f(std::cos(a), 0.2f, (i % 3 == 0 ? -1.f : 1.f) * std::sin(a)));
       r.time = float(i % 7) / 6.f;
       if (i % 5 == 0) r.tmax = 1.5f;

@@ -282,6 +282,7 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
       new_triangles(w->geom, w->vertices, w->indices, w->nv, w->steps);
       // Shadow rays pass the water in one traversal (render/shadow_filter.h).
       rtcSetGeometryOccludedFilterFunction(w->geom.get(), &water_occlusion_filter);
+      rtcSetGeometryIntersectFilterFunction(w->geom.get(), &water_prefetch_filter);
       rtcSetGeometryUserData(w->geom.get(), &w->frame);
       rtcSetGeometryBuildQuality(
           w->geom.get(), options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);

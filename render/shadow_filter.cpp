@@ -70,6 +70,13 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+void water_prefetch_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* frame = static_cast<const SurfaceFrame*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i)
+    if (args->valid[i] == -1)
+      __builtin_prefetch(&frame->mesh->triangles[RTCHitN_primID(args->hit, args->N, i)]);
+}
+
 void sort_crossings(WaterCrossings& xs) {
   WaterCrossing* c = xs.c;
   std::sort(c, c + xs.count,

@@ -54,6 +54,10 @@ void init_shadow_context(ShadowContext& c, WaterCrossings* out);
 // mesh's triangles and normals).
 void water_occlusion_filter(const RTCFilterFunctionNArguments* args);
 
+// The intersection filter of a water geometry: prefetches a candidate hit's vertex indices
+// (World::intersect reads them as soon as the traversal returns); accepts every hit.
+void water_prefetch_filter(const RTCFilterFunctionNArguments* args);
+
 // The shading and geometric normals of water triangle `prim` at barycentrics (u, v) from
 // Embree's geometric normal `ng_raw` (World::intersect's rule: smooth normal from the mesh's
 // vertex normals, the geometric one where they disagree about the side).

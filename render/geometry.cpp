@@ -10,6 +10,7 @@
 #include "render/bsdf.h"
 #include "render/render_settings.h"
 #include "render/scene_set.h"
+#include "render/shadow_filter.h"
 #include "render/texture.h"
 
 namespace wc {
@@ -286,6 +287,10 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
                                    w->vertices.data() + std::size_t(s) * (3 * w->nv + 1), 0,
                                    3 * sizeof(float), w->nv);
+      // Shadow rays pass the water in one traversal (render/shadow_filter.h).
+      rtcSetGeometryOccludedFilterFunction(g, &water_occlusion_filter);
+      rtcSetGeometryIntersectFilterFunction(g, &water_prefetch_filter);
+      rtcSetGeometryUserData(g, &w->frame);
       rtcSetGeometryBuildQuality(
           g, options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
       device_.check("water geometry");
@@ -362,15 +367,10 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
 void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
                            SurfaceHit& h, Detail detail) const {
   const Mesh& m = *w.frame.mesh;
+  water_normals(m, prim, u, v, ng, h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
+  if (detail == Detail::Shape) return;
   const auto& t = m.triangles[prim];
   const int a = t[0], b = t[1], c = t[2];
-  // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
-  // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
-  // millions of triangles every vertex array read is a cache miss.)
-  h.sp.ng = normalize(ng, Vec3f{0, 0, 1});
-  h.sp.n = normalize(lerp3(m.normal[a], m.normal[b], m.normal[c], u, v), h.sp.ng);
-  if (dot(h.sp.n, h.sp.ng) <= 0.f) h.sp.n = h.sp.ng;
-  if (detail == Detail::Shape) return;
   h.height = h.sp.p.z - rest_z_;
   if (detail == Detail::Full) h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
   const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
@@ -425,6 +425,10 @@ SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_.get(), &ctx, &rh);
+  return finish_hit(ray, rh, detail);
+}
+
+SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail) const {
   SurfaceHit h;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
   h.valid = true;
@@ -507,11 +511,11 @@ SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
 
 bool World::occluded(const Ray& ray) const {
   if (log_) log_->push_back({ray, true});
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+  ShadowContext sc;  // no record: the water's occlusion filter lets its hits stand
+  init_shadow_context(sc, nullptr);
   RTCRay r;
   to_embree(ray, r);
-  rtcOccluded1(scene_.get(), &ctx, &r);
+  rtcOccluded1(scene_.get(), &sc.ctx, &r);
   return r.tfar < 0.f;
 }
 

@@ -5,13 +5,12 @@
 // the cage's values are prefiltered with the inverse B-spline filter (subdivide_prefilter.h;
 // on a disc the exact inverse of its limit operator, cage_limit.h) and the last level's
 // vertices are evaluated on the limit surface, so the written surface passes through the
-// grid's heights, velocities and foam. Far::PrimvarRefiner refines position, velocity and foam as vertex primvars and
-// (s,t) as a bilinear face-varying primvar (so a disc's or ring's seam at s = 0 / 1 is exact),
-// the refined faces are split into triangles, and vertex normals are the area-weighted normals
-// of the refined triangles.
-// The topology is built once per scene; each frame only re-evaluates the primvars.
-// Counts for an open W×H cage at level l: vertices (2^l (W-1) + 1)(2^l (H-1) + 1), triangles
-// 2·4^l (W-1)(H-1) (a disc: fewer, see docs/authoring.md).
+// grid's heights, velocities and foam. Far::PrimvarRefiner refines position, velocity and foam as
+// vertex primvars and (s,t) as a bilinear face-varying primvar (so a disc's or ring's seam at s = 0
+// / 1 is exact), the refined faces are split into triangles, and vertex normals are the
+// area-weighted normals of the refined triangles. The topology is built once per scene; each frame
+// only re-evaluates the primvars. Counts for an open W×H cage at level l: vertices (2^l (W-1) +
+// 1)(2^l (H-1) + 1), triangles 2·4^l (W-1)(H-1) (a disc: fewer, see docs/authoring.md).
 #pragma once
 #include <cstddef>
 #include <memory>

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/frame_range.h"
+#include "core/media.h"
 #include "core/patch_source.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
@@ -215,14 +216,18 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
     check_writable_parent(target);
     remove_stale_temporaries(target);
   }
+  // The images are written through OpenImageIO in the media module (core/media.h): opened
+  // before the first frame renders, so a missing module is said at once and the first image
+  // (written on the film writer's thread while the next frame renders) does not wait for it.
+  media::module(("to write " + job.pattern).c_str());
   FrameRenderer fr(scene, settings, job.from_dir);
   const RenderSettings& rs = fr.settings();
   RenderRunResult r;
   r.frames = range;
   r.setup_seconds = total.seconds();
   std::vector<int> kept;  // for the --resume line (core/frame_range.h)
-  // Frame t's image is written while frame t + 1 is authored and rendered; its summary line
-  // is printed (and its timing closed) once it is written.
+  // Frame t's image is written on the writer's thread; its summary line is printed (and its
+  // timing closed) once it is written.
   FilmWriter writer;
   auto written = [&](FrameTiming ft, std::string line) {
     return [&r, &job, &total, ft, line = std::move(line)]() mutable {
@@ -266,6 +271,11 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
                   st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second());
     writer.wait();  // frame t - 1's image: written (its line printed), or its error thrown
     writer.submit(std::move(film), target, out, written(ft, head + target.string()));
+    // Written before the next frame starts, for now: with the write overlapping frame t + 1,
+    // a task cancelled (farm) or killed while frame t + 1 renders could still finish frame
+    // t + 1 in the moment between the signals, and tests/cli/farm_cli.sh's cancel-inside-a-
+    // frame check failed 1 time in 5 (docs/rendering.md "Per-frame overhead").
+    writer.wait();
     ++r.rendered;
   }
   writer.wait();

@@ -127,10 +127,11 @@ fpid=$!
 job=
 partial=
 t0=$SECONDS
-# Task 1's render process, once it runs, is let run in short slices (SIGCONT, 20 ms, SIGSTOP)
+# Task 1's render process, once it runs, is let run in short slices (SIGCONT, 5 ms, SIGSTOP)
 # and looked at while stopped: as soon as frame 1 exists and frame 2 does not, it is inside
 # frame 2, and it is cancelled there (scancel: Slurm sends SIGCONT, SIGTERM, then SIGKILL).
-# A slice is far shorter than a frame (~0.1 s), so the moment cannot be missed.
+# Frame 1's image is written on render's film-writer thread while frame 2 renders, so the
+# moment lasts a frame's render (~0.1 s) less that write: a slice is far shorter.
 rpid=
 cancelled=
 while kill -0 "$fpid" 2>/dev/null && ((SECONDS - t0 < 300)); do
@@ -146,10 +147,10 @@ while kill -0 "$fpid" 2>/dev/null && ((SECONDS - t0 < 300)); do
       scancel "${job}_1" && cancelled=1
       break
     fi
-    if [ -e "$T/out2/f.0002.png" ]; then break; fi
     kill -CONT $rpid 2>/dev/null
+    if [ -e "$T/out2/f.0002.png" ]; then break; fi
   fi
-  sleep 0.02
+  sleep 0.005
 done
 [ -n "$cancelled" ] && ok "task 1 cancelled inside frame 2 (frame 1 written, frame 2 not)" ||
   bad "task 1 was not caught inside frame 2"

@@ -21,6 +21,7 @@
 #include "author/operations.h"
 #include "author/ply_writer.h"
 #include "author/scene.h"
+#include "author/subdivide_test_util.h"
 
 namespace wc {
 namespace {
@@ -183,11 +184,7 @@ TEST(AuthorReal, CircularResamplingKeepsEachVelocitysLength) {
   ss.height_scale = 0.2;
   ShapedGrid g;
   shape_frame(base, polar.height, polar.u, polar.v, polar.foam, ss, g);
-  SurfaceSubdivider sub(base, 1);
-  Mesh m;
-  sub.prepare(m);
-  sub.evaluate(g, m);
-  check_mesh_sane(m, {0, 0, 1});
+  check_mesh_sane(test::subdivided(base, g, 1), {0, 0, 1});
 }
 
 }  // namespace

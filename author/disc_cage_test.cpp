@@ -17,6 +17,7 @@
 #include "author/disc_cage.h"
 #include "author/shape.h"
 #include "author/subdivide.h"
+#include "author/subdivide_test_util.h"
 #include "author/surface_locator.h"
 
 namespace wc {
@@ -51,11 +52,7 @@ Mesh disc_mesh(const BaseGrid& base, int level, Height h) {
     }
   ShapedGrid g;
   shape_frame(base, height, zero, zero, zero, ShapeSettings{}, g);
-  SurfaceSubdivider sub(base, level);
-  Mesh m;
-  sub.prepare(m);
-  sub.evaluate(g, m);
-  return m;
+  return test::subdivided(base, g, level);
 }
 
 Figures figures(const Mesh& m, double radius) {
@@ -236,10 +233,7 @@ TEST(ShapeDisc, ObjectsFindTheSurfaceNearTheCentre) {
       Field zero(W, 41, 0.0f);
       ShapedGrid g;
       shape_frame(base, zero, zero, zero, zero, ShapeSettings{}, g);
-      SurfaceSubdivider sub(base, level);
-      Mesh m;
-      sub.prepare(m);
-      sub.evaluate(g, m);
+      const Mesh m = test::subdivided(base, g, level);
       const SurfaceLocator loc(m, W, 41, true);
       double worst = 0, pole = 0;
       for (double x : {0.0, 0.3, 17.7, 50.0, 123.4, W - 0.1})

@@ -14,6 +14,7 @@
 #include "author/circular_resample.h"
 #include "author/shape.h"
 #include "author/subdivide.h"
+#include "author/subdivide_test_util.h"
 #include "author/test_water.h"
 
 namespace wc {
@@ -23,14 +24,6 @@ struct Through {
   double rms_ratio_inner = 0, rms_ratio = 0, max_err = 0, rms = 0, max_vel_err = 0,
          max_foam_err = 0;
 };
-
-Mesh written(const BaseGrid& base, const ShapedGrid& g, int level) {
-  SurfaceSubdivider sub(base, level);
-  Mesh m;
-  sub.prepare(m);
-  sub.evaluate(g, m);
-  return m;
-}
 
 Through through(const PatchFrame& f, int level) {
   BaseSpec disc;
@@ -42,7 +35,7 @@ Through through(const PatchFrame& f, int level) {
   s.fps = 10;
   ShapedGrid g;
   shape_frame(base, f.height, f.u, f.v, f.foam, s, g);
-  const Mesh cage = written(base, g, 0), m = written(base, g, level);
+  const Mesh cage = test::subdivided(base, g, 0), m = test::subdivided(base, g, level);
   std::map<std::pair<long, long>, int> at;
   for (std::size_t o = 0; o < m.vertex_count(); ++o)
     at[{std::lround(m.st[o].x * 1e5), std::lround(m.st[o].y * 1e5)}] = int(o);

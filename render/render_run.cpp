@@ -17,7 +17,6 @@
 #include "render/authored_input.h"
 #include "render/camera.h"
 #include "render/device.h"
-#include "render/film_writer.h"
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/render.h"
@@ -217,8 +216,8 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
     remove_stale_temporaries(target);
   }
   // The images are written through OpenImageIO in the media module (core/media.h): opened
-  // before the first frame renders, so a missing module is said at once and the first image
-  // (written on the film writer's thread while the next frame renders) does not wait for it.
+  // before the first frame renders, so a missing module is said at once, not after a frame's
+  // work.
   media::module(("to write " + job.pattern).c_str());
   FrameRenderer fr(scene, settings, job.from_dir);
   const RenderSettings& rs = fr.settings();
@@ -226,22 +225,9 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
   r.frames = range;
   r.setup_seconds = total.seconds();
   std::vector<int> kept;  // for the --resume line (core/frame_range.h)
-  // Frame t's image is written on the writer's thread; its summary line is printed (and its
-  // timing closed) once it is written.
-  FilmWriter writer;
-  auto written = [&](FrameTiming ft, std::string line) {
-    return [&r, &job, &total, ft, line = std::move(line)]() mutable {
-      ft.written_at = total.seconds();
-      r.timings.push_back(ft);
-      if (!Progress::quiet()) std::printf("%s\n", line.c_str());
-      std::fflush(stdout);
-      if (job.on_frame) job.on_frame(ft);
-    };
-  };
   for (int t = range.first; t <= range.last; ++t) {
     const fs::path target = expand_frame_pattern(job.pattern, t);
     if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
-      writer.wait();
       ++r.skipped;
       kept.push_back(t);
       if (!Progress::quiet()) std::printf("frame %d: complete (%s), skipped\n", t, target.c_str());
@@ -266,19 +252,22 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
     ft.world_seconds = fr.last_frame_world_seconds();
     ft.samples = st.samples;
     ft.rays = st.rays;
-    char head[160];
-    std::snprintf(head, sizeof head, "frame %d: %.2f s, %d spp, %.2f Mrays/s, ", t,
-                  st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second());
-    writer.wait();  // frame t - 1's image: written (its line printed), or its error thrown
-    writer.submit(std::move(film), target, out, written(ft, head + target.string()));
-    // Written before the next frame starts, for now: with the write overlapping frame t + 1,
-    // a task cancelled (farm) or killed while frame t + 1 renders could still finish frame
-    // t + 1 in the moment between the signals, and tests/cli/farm_cli.sh's cancel-inside-a-
-    // frame check failed 1 time in 5 (docs/rendering.md "Per-frame overhead").
-    writer.wait();
+    // Written before the next frame starts: with the write overlapping frame t + 1 (a
+    // second thread, tried), a task cancelled (farm) or killed while frame t + 1 rendered
+    // could still finish frame t + 1 in the moment between the signals, and
+    // tests/cli/farm_cli.sh's cancel-inside-a-frame check failed 1 time in 5
+    // (docs/rendering.md "Per-frame overhead").
+    write_film(film, target, out);
+    ft.written_at = total.seconds();
+    r.timings.push_back(ft);
+    if (!Progress::quiet())
+      std::printf("frame %d: %.2f s, %d spp, %.2f Mrays/s, %s\n", t,
+                  st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second(),
+                  target.c_str());
+    std::fflush(stdout);
+    if (job.on_frame) job.on_frame(ft);
     ++r.rendered;
   }
-  writer.wait();
   if (job.resume && !Progress::quiet())
     std::printf("%s\n", resume_summary(range, kept, "rendered").c_str());
   r.seconds = total.seconds();

@@ -15,8 +15,10 @@
 //     render (target < 10%), as the wall time a frame costs beyond its pure render.
 // The water: a synthetic wave field (the sum of travelling sines, as bench/author_bench.cpp)
 // on an N x N patch, subdivision 0 (2 (N-1)^2 triangles), sun and sky, the bed below.
-// Run: build/bin/render_bench [--threads N] [--part 1|2] (N for parts 2 and 3; 0: all
-// cores; part 2 is the big frame with its overhead, 1 the ray throughput; default both)
+// Run: build/bin/render_bench [--threads N] [--part 1|2] [--triangles] (N for parts 2 and 3;
+// 0: all cores; part 2 is the big frame with its overhead, 1 the ray throughput; default both;
+// --triangles: part 1 with the water as Embree triangles even where it is a grid, for the
+// comparison in docs/rendering.md)
 #include <embree3/rtcore.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -45,6 +47,7 @@
 #include "render/render.h"
 #include "render/sampler.h"
 #include "render/shadow_filter.h"
+#include "render/water_grid.h"
 
 namespace {
 
@@ -129,8 +132,10 @@ wc::RenderSettings settings(int w, int h, int spp) {
 }
 
 // The bare reference: the same mesh and bed in a plain static Embree scene (one BVH, build
-// quality medium, robust); with `steps` 2 the water's two time steps across the shutter as
-// World makes them (position -+ velocity * dt / 2).
+// quality medium, robust), the water as the same kind of Embree geometry World gives it (a
+// grid where its triangles form one, render/water_grid.h, else its triangles); with `steps` 2
+// the water's two time steps across the shutter as World makes them (position -+ velocity *
+// dt / 2).
 // The bare scene's occlusion context: `pass` lets an occlusion ray through the water.
 struct BareContext {
   RTCIntersectContext ctx;
@@ -144,14 +149,19 @@ void bare_pass_filter(const RTCFilterFunctionNArguments* args) {
 
 struct BareScene {
   RTCScene scene = nullptr;
-  BareScene(const wc::EmbreeDevice& dev, const wc::Mesh& m, float ground_z, int steps, float dt) {
+  BareScene(const wc::EmbreeDevice& dev, const wc::Mesh& m, float ground_z, int steps, float dt,
+            bool use_grid) {
     scene = rtcNewScene(dev.get());
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     std::vector<std::vector<wc::Vec3f>> p(std::size_t(steps), m.position);
     for (int s = 0; s < steps && steps > 1; ++s)
       for (std::size_t i = 0; i < m.position.size(); ++i)
         p[std::size_t(s)][i] = m.position[i] + m.velocity[i] * ((float(s) - 0.5f) * dt);
-    add(dev, p, m.triangles, true);
+    wc::WaterGrid grid;
+    if (use_grid && wc::find_water_grid(m, grid))
+      add_grid(dev, p, grid);
+    else
+      add(dev, p, m.triangles, true);
     const float L = 1e4f;
     add(dev, {{{-L, -L, ground_z}, {L, -L, ground_z}, {L, L, ground_z}, {-L, L, ground_z}}},
         {{0, 1, 2}, {0, 2, 3}}, false);
@@ -172,6 +182,28 @@ struct BareScene {
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, tri.size()));
     std::memcpy(ix, tri.data(), tri.size() * 12);
     if (water) rtcSetGeometryOccludedFilterFunction(g, &bare_pass_filter);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+  }
+  void add_grid(const wc::EmbreeDevice& dev, const std::vector<std::vector<wc::Vec3f>>& p,
+                const wc::WaterGrid& grid) {
+    RTCGeometry g = rtcNewGeometry(dev.get(), RTC_GEOMETRY_TYPE_GRID);
+    rtcSetGeometryTimeStepCount(g, unsigned(p.size()));
+    for (std::size_t s = 0; s < p.size(); ++s) {
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s),
+                                                            RTC_FORMAT_FLOAT3, 12, p[s].size()));
+      for (int y = 0; y < grid.height; ++y)
+        for (int x = 0; x < grid.width; ++x) {
+          const wc::Vec3f& q = p[s][grid.mesh_vertex(x, y)];
+          float* o = v + 3 * (std::size_t(y) * std::size_t(grid.width) + std::size_t(x));
+          o[0] = q.x, o[1] = q.y, o[2] = q.z;
+        }
+    }
+    auto* t = static_cast<RTCGrid*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_GRID, 0, RTC_FORMAT_GRID, sizeof(RTCGrid), grid.tiles.size()));
+    std::memcpy(t, grid.tiles.data(), grid.tiles.size() * sizeof(RTCGrid));
+    rtcSetGeometryOccludedFilterFunction(g, &bare_pass_filter);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
@@ -204,7 +236,7 @@ double cpu_of(F&& body) {
   return thread_cpu_seconds() - t0;
 }
 
-void ray_throughput() {
+void ray_throughput(bool triangles) {
   std::printf("== 1. rays per CPU-second, 1M-triangle water frame, one thread ==\n");
   wc::set_thread_count(1);
   const wc::Scene sc = water_scene(708, 1);
@@ -228,10 +260,13 @@ void ray_throughput() {
   water.ambient = wc::downwelling_radiance(lights, {0, 0, 1});
   unsigned sink = 0;
   for (const wc::RenderSettings* rs : {&blur, static_cast<const wc::RenderSettings*>(&still)}) {
-    wc::World world(dev, sc, *rs, 0.0);  // the water rests at z = 0
+    wc::WorldOptions wo;
+    wo.grid = !triangles;
+    wc::World world(dev, sc, *rs, 0.0, wo);  // the water rests at z = 0
     world.update({sf}, {}, {});
     const float dt = float(rs->shutter / sc.fps);
-    const BareScene bare(dev, mesh, world.ground_z(), rs->shutter > 0 ? 2 : 1, dt);
+    const BareScene bare(dev, mesh, world.ground_z(), rs->shutter > 0 ? 2 : 1, dt,
+                         world.grid_surfaces() > 0);
     const auto direct = wc::make_direct_light(rs->caustics, world, lights, water);
     const wc::FrameView view{world, lights, cam, *rs, *style, *direct, water, sc.fps, 1};
     std::vector<wc::World::TracedRay> log;
@@ -242,10 +277,12 @@ void ray_throughput() {
     std::size_t occl = 0, through = 0;
     for (const auto& r : log) occl += r.occlusion, through += r.through_water;
     std::printf(
-        "shutter %.1f: %zu triangles; the renderer traced %zu rays (%zu rtcIntersect1, %zu "
+        "shutter %.1f: %zu triangles (the water as Embree %s); the renderer traced %zu rays (%zu "
+        "rtcIntersect1, %zu "
         "rtcOccluded1 of which %zu pass the water; it counted %llu), %.2f a camera sample\n",
-        rs->shutter, world.triangle_count(), log.size(), log.size() - occl, occl, through,
-        (unsigned long long)counted.rays, double(log.size()) / double(counted.samples));
+        rs->shutter, world.triangle_count(), world.grid_surfaces() ? "grid" : "triangles",
+        log.size(), log.size() - occl, occl, through, (unsigned long long)counted.rays,
+        double(log.size()) / double(counted.samples));
     double t_bare = 1e30, t_world = 1e30, t_full = 1e30;
     for (int round = 0; round < 3; ++round) {
       t_bare = std::min(t_bare, cpu_of([&] {
@@ -332,20 +369,23 @@ void big_frame(int threads) {
 
 int main(int argc, char** argv) {
   int threads = 0, part = 0;
+  bool triangles = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
+    if (std::strcmp(argv[i], "--triangles") == 0) {
+      triangles = true;
+    } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
       threads = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--part") == 0 && i + 1 < argc) {
       part = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: render_bench [--threads N] [--part 1|2]\n");
+      std::fprintf(stderr, "usage: render_bench [--threads N] [--part 1|2] [--triangles]\n");
       return 2;
     }
   }
   try {
     // The big frame first: its peak RSS is then the process's.
     if (part != 1) big_frame(threads);
-    if (part != 2) ray_throughput();
+    if (part != 2) ray_throughput(triangles);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_bench: %s\n", e.what());
     return 1;

@@ -12,6 +12,7 @@
 #include "render/scene_set.h"
 #include "render/shadow_filter.h"
 #include "render/texture.h"
+#include "render/water_grid.h"
 
 namespace wc {
 
@@ -84,18 +85,24 @@ Affine Affine::from_euler(const Vec3d& position, const Vec3d& rotation_deg, doub
 }
 
 struct World::Water {
+  std::unique_ptr<WaterGrid> grid;  // Embree has a grid (render/water_grid.h), else triangles
   EmbreeGeometry geom;
   unsigned id = 0;
   SurfaceFrame frame;
+  WaterSurface surface;  // the filters' user data: frame.mesh and grid
   std::size_t nv = 0;
   int steps = 1;
-  float dt = 0;                 // seconds across the shutter
-  std::vector<float> vertices;  // every time step's, each padded (padded_vertices)
-  // The index buffer is the mesh's own triangles, shared with Embree (no copy): where it
-  // lies, and how many.
+  float dt = 0;  // seconds across the shutter
+  // Every time step's vertices, each padded (padded_vertices); in the grid's order on a grid.
+  std::vector<float> vertices;
+  // Triangles: the index buffer is the mesh's own triangles, shared with Embree (no copy):
+  // where it lies. How many the mesh has.
   const void* indices = nullptr;
   std::size_t triangles = 0;
-  explicit Water(const EmbreeDevice& d) : geom(d, RTC_GEOMETRY_TYPE_TRIANGLE) {}
+  Water(const EmbreeDevice& d, std::unique_ptr<WaterGrid> g)
+      : grid(std::move(g)), geom(d, grid ? RTC_GEOMETRY_TYPE_GRID : RTC_GEOMETRY_TYPE_TRIANGLE) {
+    surface.grid = grid.get();
+  }
 };
 
 struct World::Model {
@@ -276,7 +283,9 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     const Mesh& m = *surfaces[k].mesh;
     if (k == water_geoms_.size()) {  // the geometry, once
-      auto w = std::make_unique<Water>(device_);
+      auto grid = std::make_unique<WaterGrid>();
+      if (!options_.grid || !find_water_grid(m, *grid)) grid.reset();
+      auto w = std::make_unique<Water>(device_, std::move(grid));
       w->nv = m.vertex_count();
       w->triangles = m.triangles.size();
       w->steps = shutter_ > 0 ? 2 : 1;
@@ -290,7 +299,11 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
       // Shadow rays pass the water in one traversal (render/shadow_filter.h).
       rtcSetGeometryOccludedFilterFunction(g, &water_occlusion_filter);
       rtcSetGeometryIntersectFilterFunction(g, &water_prefetch_filter);
-      rtcSetGeometryUserData(g, &w->frame);
+      if (w->grid)
+        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_GRID, 0, RTC_FORMAT_GRID,
+                                   w->grid->tiles.data(), 0, sizeof(RTCGrid),
+                                   w->grid->tiles.size());
+      rtcSetGeometryUserData(g, &w->surface);
       rtcSetGeometryBuildQuality(
           g, options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
       device_.check("water geometry");
@@ -305,31 +318,36 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
     // The mesh's triangles are Embree's index buffer (three ints a triangle, as UINT3); set
     // again only where the mesh's array moved (a mesh read anew from a file).
     static_assert(sizeof(m.triangles[0]) == 3 * sizeof(unsigned));
-    if (m.triangles.data() != w.indices) {
+    if (!w.grid && m.triangles.data() != w.indices) {
       w.indices = m.triangles.data();
       rtcSetSharedGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                  w.indices, 0, 3 * sizeof(unsigned), w.triangles);
       device_.check("water indices");
     }
     w.frame = surfaces[k];
+    w.surface.mesh = w.frame.mesh;
     w.dt = dt;
     // Both time steps in one parallel pass over the vertices.
     const float k0 = w.steps == 1 ? 0.f : -0.5f * dt, k1 = 0.5f * dt;
     float* out0 = w.vertices.data();
     float* out1 = w.vertices.data() + (3 * w.nv + 1);
     const bool two = w.steps == 2;
+    const WaterGrid* grid = w.grid.get();
+    // Embree's vertex j: the mesh's vertex j, or on a grid the mesh vertex at grid point j.
     parallel_for(
         0, int(w.nv),
-        [&](int i0, int i1) {
-          for (int i = i0; i < i1; ++i) {
-            const Vec3f& x = m.position[std::size_t(i)];
-            const Vec3f& v = m.velocity[std::size_t(i)];
+        [&](int j0, int j1) {
+          for (int j = j0; j < j1; ++j) {
+            const std::size_t i =
+                grid ? grid->mesh_vertex(j % grid->width, j / grid->width) : std::size_t(j);
+            const Vec3f& x = m.position[i];
+            const Vec3f& v = m.velocity[i];
             const Vec3f p = x + v * k0;
-            float* o = out0 + 3 * std::size_t(i);
+            float* o = out0 + 3 * std::size_t(j);
             o[0] = p.x, o[1] = p.y, o[2] = p.z;
             if (two) {
               const Vec3f q = x + v * k1;
-              float* o1 = out1 + 3 * std::size_t(i);
+              float* o1 = out1 + 3 * std::size_t(j);
               o1[0] = q.x, o1[1] = q.y, o1[2] = q.z;
             }
           }
@@ -364,13 +382,16 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   commit_seconds_ = sw.seconds();
 }
 
-void World::fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
-                           SurfaceHit& h, Detail detail) const {
+void World::fill_water_hit(const Water& w, unsigned prim, float u_embree, float v_embree,
+                           const Vec3f& ng, SurfaceHit& h, Detail detail) const {
   const Mesh& m = *w.frame.mesh;
-  water_normals(m, prim, u, v, ng, h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
+  const WaterTriangle t = water_triangle(w.surface, prim, u_embree, v_embree);
+  h.prim_id = t.id;
+  h.bary = {t.u, t.v};
+  water_normals(m, t, water_ng(w.surface, ng), h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
   if (detail == Detail::Shape) return;
-  const auto& t = m.triangles[prim];
-  const int a = t[0], b = t[1], c = t[2];
+  const unsigned a = t.a, b = t.b, c = t.c;
+  const float u = t.u, v = t.v;
   h.height = h.sp.p.z - rest_z_;
   if (detail == Detail::Full) h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
   const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
@@ -517,6 +538,12 @@ bool World::occluded(const Ray& ray) const {
   to_embree(ray, r);
   rtcOccluded1(scene_.get(), &sc.ctx, &r);
   return r.tfar < 0.f;
+}
+
+int World::grid_surfaces() const {
+  int n = 0;
+  for (const auto& w : water_geoms_) n += w->grid ? 1 : 0;
+  return n;
 }
 
 std::size_t World::triangle_count() const {

@@ -44,6 +44,9 @@ struct SurfaceFrame {
 
 struct WorldOptions {
   bool refit = true;  // false: rebuild the water's BVH every frame (for the measurement)
+  // A water surface whose triangles form a grid goes to Embree as a grid (render/water_grid.h);
+  // false: always as its triangles (tests and benchmarks compare the two).
+  bool grid = true;
 };
 
 class World {
@@ -65,6 +68,9 @@ class World {
   // intersect() of n <= 16 camera rays at once (one coherent Embree packet; the same hits as
   // n intersect() calls): render/camera_packet.cpp.
   void intersect_packet(const Ray* rays, int n, SurfaceHit* hits) const;
+  // Water surfaces Embree has as grids (render/water_grid.h), of water_surfaces().
+  int grid_surfaces() const;
+  int water_surfaces() const { return int(water_geoms_.size()); }
   // The nearest hit's kind, distance, position and (water only) normals, nothing else: what a
   // shadow ray crossing the water needs (direct_light.cpp).
   SurfaceHit intersect_shape(const Ray& ray) const;

@@ -9,17 +9,42 @@
 
 namespace wc {
 
+namespace {
+
+// What reading a hit's triangle touches first: the triangle's vertex indices; on a grid laid
+// out row by row nothing (the indices are arithmetic), so its vertex normals; else the grid's
+// vertex table.
+void prefetch_hit(const WaterSurface& s, unsigned prim, float u, float v) {
+  if (!s.grid) {
+    __builtin_prefetch(&s.mesh->triangles[prim]);
+  } else if (!s.grid->vertex.empty()) {
+    const WaterGrid& g = *s.grid;
+    const RTCGrid& t = g.tiles[prim];
+    const int x = g.origin[prim].x + int(u * float(t.width - 1));
+    const int y = g.origin[prim].y + int(v * float(t.height - 1));
+    __builtin_prefetch(&g.vertex[std::min(g.vertex.size() - 1,
+                                          std::size_t(y) * std::size_t(g.width) + std::size_t(x))]);
+  } else {
+    const WaterTriangle t = grid_triangle(*s.grid, prim, u, v);
+    __builtin_prefetch(&s.mesh->normal[t.a]);
+    __builtin_prefetch(&s.mesh->normal[t.b]);
+    __builtin_prefetch(&s.mesh->normal[t.c]);
+  }
+}
+
+}  // namespace
+
 void init_shadow_context(ShadowContext& c, WaterCrossings* out) {
   rtcInitIntersectContext(&c.ctx);
   c.out = out;
 }
 
-void water_normals(const Mesh& m, unsigned prim, float u, float v, const Vec3f& ng_raw, Vec3f& n,
+void water_normals(const Mesh& m, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
                    Vec3f& ng) {
-  const auto& t = m.triangles[prim];
-  const Vec3f& a = m.normal[std::size_t(t[0])];
-  const Vec3f& b = m.normal[std::size_t(t[1])];
-  const Vec3f& c = m.normal[std::size_t(t[2])];
+  const Vec3f& a = m.normal[t.a];
+  const Vec3f& b = m.normal[t.b];
+  const Vec3f& c = m.normal[t.c];
+  const float u = t.u, v = t.v;
   // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
   // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
   // millions of triangles every vertex array read is a cache miss.)
@@ -32,7 +57,7 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
   const auto* sc = reinterpret_cast<const ShadowContext*>(args->context);
   WaterCrossings* out = sc->out;
   if (!out) return;  // a plain occlusion query: the water is opaque (the hit stands)
-  const auto* frame = static_cast<const SurfaceFrame*>(args->geometryUserPtr);
+  const auto* surface = static_cast<const WaterSurface*>(args->geometryUserPtr);
   const unsigned N = args->N;
   for (unsigned i = 0; i < N; ++i) {
     if (args->valid[i] != -1) continue;
@@ -40,9 +65,11 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
     if (out->overflow) continue;
     const unsigned geom = RTCHitN_geomID(args->hit, N, i);
     const unsigned prim = RTCHitN_primID(args->hit, N, i);
-    bool seen = false;  // Embree may report one triangle more than once
+    const float u = RTCHitN_u(args->hit, N, i), v = RTCHitN_v(args->hit, N, i);
+    bool seen = false;  // Embree may report one hit more than once (a grid tile holds many)
     for (int k = 0; k < out->count && !seen; ++k)
-      seen = out->c[k].geom == geom && out->c[k].prim == prim;
+      seen =
+          out->c[k].geom == geom && out->c[k].prim == prim && out->c[k].u == u && out->c[k].v == v;
     if (seen) continue;
     if (out->count == WaterCrossings::kMax) {
       out->overflow = true;
@@ -52,11 +79,11 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
     WaterCrossing& x = out->c[out->count++];
     x.geom = geom;
     x.prim = prim;
-    x.frame = frame;
-    __builtin_prefetch(&frame->mesh->triangles[prim]);  // read after the traversal
-    x.t = RTCRayN_tfar(args->ray, N, i);                // the hit's distance, while the filter runs
-    x.u = RTCHitN_u(args->hit, N, i);
-    x.v = RTCHitN_v(args->hit, N, i);
+    x.surface = surface;
+    prefetch_hit(*surface, prim, u, v);   // read after the traversal
+    x.t = RTCRayN_tfar(args->ray, N, i);  // the hit's distance, while the filter runs
+    x.u = u;
+    x.v = v;
     x.ng_raw[0] = RTCHitN_Ng_x(args->hit, N, i);
     x.ng_raw[1] = RTCHitN_Ng_y(args->hit, N, i);
     x.ng_raw[2] = RTCHitN_Ng_z(args->hit, N, i);
@@ -71,10 +98,12 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
 }
 
 void water_prefetch_filter(const RTCFilterFunctionNArguments* args) {
-  const auto* frame = static_cast<const SurfaceFrame*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i)
+  const auto* surface = static_cast<const WaterSurface*>(args->geometryUserPtr);
+  const unsigned N = args->N;
+  for (unsigned i = 0; i < N; ++i)
     if (args->valid[i] == -1)
-      __builtin_prefetch(&frame->mesh->triangles[RTCHitN_primID(args->hit, args->N, i)]);
+      prefetch_hit(*surface, RTCHitN_primID(args->hit, N, i), RTCHitN_u(args->hit, N, i),
+                   RTCHitN_v(args->hit, N, i));
 }
 
 void sort_crossings(WaterCrossings& xs) {
@@ -96,7 +125,9 @@ void crossing_normals(WaterCrossings& xs) {
   for (int k = 0; k < xs.count; ++k) {
     WaterCrossing& x = xs.c[k];
     Vec3f n, ng;
-    water_normals(*x.frame->mesh, x.prim, x.u, x.v, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}, n, ng);
+    const WaterSurface& s = *x.surface;
+    water_normals(*s.mesh, water_triangle(s, x.prim, x.u, x.v),
+                  water_ng(s, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}), n, ng);
     x.n[0] = n.x, x.n[1] = n.y, x.n[2] = n.z;
     x.ng[0] = ng.x, x.ng[1] = ng.y, x.ng[2] = ng.z;
   }

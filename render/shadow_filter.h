@@ -12,25 +12,24 @@
 #include <embree3/rtcore.h>
 
 #include "core/mesh.h"
+#include "render/water_grid.h"
 
 namespace wc {
-
-struct SurfaceFrame;
 
 // One crossing of the water's surface by a shadow ray. Plain floats: a WaterCrossings on the
 // stack of every shadow ray is left uninitialised past `count`. The filter records the hit
 // (and prefetches the triangle's vertex indices); World::water_crossings fills the normals
 // once the traversal is done, for the crossings that count (none when the ray is blocked).
 struct WaterCrossing {
-  float t;                    // distance from the ray's origin
-  float u, v;                 // Embree's barycentrics
-  float ng_raw[3];            // Embree's geometric normal (unnormalised)
-  float eps;                  // the offset a ray origin leaves off this point (offset_origin)
-  unsigned geom;              // Embree geometry id (a water surface)
-  unsigned prim;              // triangle
-  const SurfaceFrame* frame;  // the surface's mesh
-  float n[3];                 // shading normal at the hit (as World::intersect_shape)
-  float ng[3];                // geometric normal, unit
+  float t;                      // distance from the ray's origin
+  float u, v;                   // Embree's barycentrics
+  float ng_raw[3];              // Embree's geometric normal (unnormalised)
+  float eps;                    // the offset a ray origin leaves off this point (offset_origin)
+  unsigned geom;                // Embree geometry id (a water surface)
+  unsigned prim;                // Embree's primitive (a triangle, or a grid tile)
+  const WaterSurface* surface;  // the surface's mesh (and grid)
+  float n[3];                   // shading normal at the hit (as World::intersect_shape)
+  float ng[3];                  // geometric normal, unit
   Vec3f shading_normal() const { return {n[0], n[1], n[2]}; }
   Vec3f geometric_normal() const { return {ng[0], ng[1], ng[2]}; }
 };
@@ -50,19 +49,20 @@ struct ShadowContext {
 };
 void init_shadow_context(ShadowContext& c, WaterCrossings* out);
 
-// The occlusion filter of a water geometry; its user data is the water's SurfaceFrame (the
-// mesh's triangles and normals).
+// The occlusion filter of a water geometry; its user data is the water's WaterSurface (the
+// mesh's triangles and normals, the grid's layout).
 void water_occlusion_filter(const RTCFilterFunctionNArguments* args);
 
-// The intersection filter of a water geometry: prefetches a candidate hit's vertex indices
-// (World::intersect reads them as soon as the traversal returns); accepts every hit.
+// The intersection filter of a water geometry: prefetches what World::intersect reads first
+// for a candidate hit as soon as the traversal returns (a triangle's vertex indices; on a grid
+// written row by row, the three vertex normals; else the grid's vertex table); accepts every
+// hit.
 void water_prefetch_filter(const RTCFilterFunctionNArguments* args);
 
-// The shading and geometric normals of water triangle `prim` at barycentrics (u, v) from
-// Embree's geometric normal `ng_raw` (World::intersect's rule: smooth normal from the mesh's
-// vertex normals, the geometric one where they disagree about the side).
-void water_normals(const Mesh& m, unsigned prim, float u, float v, const Vec3f& ng_raw, Vec3f& n,
-                   Vec3f& ng);
+// The shading and geometric normals of water triangle t (water_triangle) from the geometric
+// normal `ng_raw` in the mesh's winding (water_ng) (World::intersect's rule: smooth normal from
+// the mesh's vertex normals, the geometric one where they disagree about the side).
+void water_normals(const Mesh& m, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n, Vec3f& ng);
 
 // Sorts the recorded crossings by distance and merges hits closer than a crossing's offset
 // (the same crossing reported by two triangles).

@@ -188,6 +188,35 @@ void evaluate_grid(const ShapedGrid& g, const std::vector<int>& vtri_offset,
 
 }  // namespace
 
+// The last level's faces and face-varying values: OpenSubdiv's refined level, or (level 0 on a
+// grid, no refiner) the cage's own faces.
+class LastLevel {
+ public:
+  LastLevel(const Far::TopologyLevel* level, const Cage& cage) : level_(level), cage_(cage) {
+    if (level_) return;
+    face_start_.resize(cage.face_sizes.size() + 1, 0);
+    for (std::size_t f = 0; f < cage.face_sizes.size(); ++f)
+      face_start_[f + 1] = face_start_[f] + cage.face_sizes[f];
+  }
+  int GetNumVertices() const { return level_ ? level_->GetNumVertices() : cage_.vertices; }
+  int GetNumFaces() const { return level_ ? level_->GetNumFaces() : int(cage_.face_sizes.size()); }
+  Far::ConstIndexArray GetFaceVertices(int f) const {
+    return level_ ? level_->GetFaceVertices(f) : cage_array(cage_.face_verts, f);
+  }
+  Far::ConstIndexArray GetFaceFVarValues(int f, int channel) const {
+    return level_ ? level_->GetFaceFVarValues(f, channel) : cage_array(cage_.fvar_index, f);
+  }
+
+ private:
+  Far::ConstIndexArray cage_array(const std::vector<int>& v, int f) const {
+    const int n = cage_.face_sizes[std::size_t(f)];
+    return Far::ConstIndexArray(v.data() + face_start_[std::size_t(f)], n);
+  }
+  const Far::TopologyLevel* level_;
+  const Cage& cage_;
+  std::vector<int> face_start_;
+};
+
 struct SurfaceSubdivider::Impl {
   int level = 1;
   int W = 0, H = 0;
@@ -242,24 +271,28 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   sdc.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_ALL);
   if (level > 0 && base.centre_row)
     m.cage_limit = std::make_unique<CageLimit>(cage.vertices, cage.face_sizes, cage.face_verts);
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  m.refiner.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
-  if (!m.refiner) throw Error("subdivision: OpenSubdiv rejected the surface's cage");
-  if (level > 0) {
-    Far::TopologyRefiner::UniformOptions uniform(level);
-    uniform.fullTopologyInLastLevel = true;  // PrimvarRefiner::Limit needs it
-    m.refiner->RefineUniform(uniform);
+  // Level 0 on a grid without a centre row writes the shaped grid's own values (evaluate()):
+  // no cage buffers, and no OpenSubdiv refiner (its topology tables for a million-vertex cage
+  // were the largest allocation of the whole set-up, ~150 MB, only to be dropped): the faces,
+  // vertices and (s, t) are the cage's own.
+  const bool direct = level == 0 && !base.centre_row;
+  if (!direct) {
+    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+    m.refiner.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
+    if (!m.refiner) throw Error("subdivision: OpenSubdiv rejected the surface's cage");
+    if (level > 0) {
+      Far::TopologyRefiner::UniformOptions uniform(level);
+      uniform.fullTopologyInLastLevel = true;  // PrimvarRefiner::Limit needs it
+      m.refiner->RefineUniform(uniform);
+    }
   }
 
   // Primvar buffers for every level, and (s,t) refined once (face-varying, bilinear).
   int total = 0;
   for (int l = 0; l <= level; ++l) {
     m.level_offset.push_back(total);
-    total += m.refiner->GetLevel(l).GetNumVertices();
+    total += direct ? cage.vertices : m.refiner->GetLevel(l).GetNumVertices();
   }
-  // Level 0 on a grid without a centre row writes the shaped grid's own values (evaluate()):
-  // no cage buffers.
-  const bool direct = level == 0 && !base.centre_row;
   if (!direct) {
     m.pos.resize(total);
     m.attr.resize(total);
@@ -268,21 +301,23 @@ SurfaceSubdivider::SurfaceSubdivider(const BaseGrid& base, int level) : impl_(ne
   std::vector<int> fv_offset;
   for (int l = 0; l <= level; ++l) {
     fv_offset.push_back(fv_total);
-    fv_total += m.refiner->GetLevel(l).GetNumFVarValues(0);
+    fv_total += direct ? int(cage.fvar_values.size()) : m.refiner->GetLevel(l).GetNumFVarValues(0);
   }
   std::vector<Pv2> fv(fv_total);
   std::copy(cage.fvar_values.begin(), cage.fvar_values.end(), fv.begin());
-  Far::PrimvarRefiner pr(*m.refiner);
-  for (int l = 1; l <= level; ++l) {
-    Pv2* s = fv.data() + fv_offset[l - 1];
-    Pv2* d = fv.data() + fv_offset[l];
-    pr.InterpolateFaceVarying(l, s, d, 0);
+  if (!direct) {
+    Far::PrimvarRefiner pr(*m.refiner);
+    for (int l = 1; l <= level; ++l) {
+      Pv2* s = fv.data() + fv_offset[l - 1];
+      Pv2* d = fv.data() + fv_offset[l];
+      pr.InterpolateFaceVarying(l, s, d, 0);
+    }
   }
   const Pv2* st_last = fv.data() + fv_offset[level];
 
   // Output vertices: one per refined vertex, plus a copy wherever a vertex has a second (s,t)
   // (the seam of a closed surface, a disc's centre); quads split into two triangles.
-  const Far::TopologyLevel& last = m.refiner->GetLevel(level);
+  const LastLevel last(direct ? nullptr : &m.refiner->GetLevel(level), cage);
   const int nv = last.GetNumVertices();
   m.refined_vertices = nv;
   if (level > 0) {

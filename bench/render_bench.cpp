@@ -336,11 +336,12 @@ void big_frame(int threads) {
   job.on_frame = [&](const wc::FrameTiming& ft) {
     std::printf(
         "frame %d: render %.2f s wall (%.3f M camera samples/s, %.3f Mrays/s); authoring + "
-        "World update %.3f s (World %.3f s); image written at %.2f s; RSS %.0f MB, peak so "
-        "far %.0f MB\n",
+        "World update %.3f s (World %.3f s); image written at %.2f s (the write and the rest "
+        "%.3f s); RSS %.0f MB, peak so far %.0f MB\n",
         ft.frame, ft.render_seconds, double(ft.samples) / ft.render_seconds * 1e-6,
         double(ft.rays) / ft.render_seconds * 1e-6, ft.update_seconds, ft.world_seconds,
-        ft.written_at, rss_mb(), peak_rss_mb());
+        ft.written_at, ft.written_at - ft.started_at - ft.update_seconds - ft.render_seconds,
+        rss_mb(), peak_rss_mb());
   };
   wc::Progress::set_quiet(true);
   const wc::RenderRunResult r = wc::render_scene(sc, rs, job);

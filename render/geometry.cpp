@@ -95,6 +95,7 @@ struct World::Water {
   float dt = 0;  // seconds across the shutter
   // Every time step's vertices, each padded (padded_vertices); in the grid's order on a grid.
   std::vector<float> vertices;
+  std::vector<ShadeVertex> shade;  // the mesh's normals, (s, t), foam in the same order
   // Triangles: the index buffer is the mesh's own triangles, shared with Embree (no copy):
   // where it lies. How many the mesh has.
   const void* indices = nullptr;
@@ -326,6 +327,8 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
     }
     w.frame = surfaces[k];
     w.surface.mesh = w.frame.mesh;
+    w.shade.resize(w.nv);
+    w.surface.shade = w.shade.data();
     w.dt = dt;
     // Both time steps in one parallel pass over the vertices.
     const float k0 = w.steps == 1 ? 0.f : -0.5f * dt, k1 = 0.5f * dt;
@@ -342,6 +345,7 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
                 grid ? grid->mesh_vertex(j % grid->width, j / grid->width) : std::size_t(j);
             const Vec3f& x = m.position[i];
             const Vec3f& v = m.velocity[i];
+            w.shade[std::size_t(j)] = {m.normal[i], m.st[i], m.foam[i]};
             const Vec3f p = x + v * k0;
             float* o = out0 + 3 * std::size_t(j);
             o[0] = p.x, o[1] = p.y, o[2] = p.z;
@@ -388,13 +392,18 @@ void World::fill_water_hit(const Water& w, unsigned prim, float u_embree, float 
   const WaterTriangle t = water_triangle(w.surface, prim, u_embree, v_embree);
   h.prim_id = t.id;
   h.bary = {t.u, t.v};
-  water_normals(m, t, water_ng(w.surface, ng), h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
+  const ShadeVertex* shade = w.surface.shade;
+  water_normals(shade, t, water_ng(w.surface, ng), h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
   if (detail == Detail::Shape) return;
   const unsigned a = t.a, b = t.b, c = t.c;
   const float u = t.u, v = t.v;
   h.height = h.sp.p.z - rest_z_;
-  if (detail == Detail::Full) h.velocity = lerp3(m.velocity[a], m.velocity[b], m.velocity[c], u, v);
-  const Vec2f sa = m.st[a], sb = m.st[b], sc = m.st[c];
+  if (detail == Detail::Full) {  // camera hits only: read from the mesh
+    const WaterSurface& s = w.surface;
+    h.velocity = lerp3(m.velocity[mesh_vertex(s, a)], m.velocity[mesh_vertex(s, b)],
+                       m.velocity[mesh_vertex(s, c)], u, v);
+  }
+  const Vec2f sa = shade[a].st, sb = shade[b].st, sc = shade[c].st;
   h.sp.uv = {sa.x * (1 - u - v) + sb.x * u + sc.x * v, sa.y * (1 - u - v) + sb.y * u + sc.y * v};
   if (const Field* f = w.frame.foam_map) {
     const int fw = f->width(), fh = f->height();
@@ -409,7 +418,7 @@ void World::fill_water_hit(const Water& w, unsigned prim, float u_embree, float 
       h.foam = (1 - al) * f->sample(float(x0), y) + al * f->sample(float(x1), y);
     }
   } else {
-    h.foam = m.foam[a] * (1 - u - v) + m.foam[b] * u + m.foam[c] * v;
+    h.foam = shade[a].foam * (1 - u - v) + shade[b].foam * u + shade[c].foam * v;
   }
   h.foam = std::clamp(h.foam, 0.f, 1.f);
 }

@@ -11,25 +11,17 @@ namespace wc {
 
 namespace {
 
-// What reading a hit's triangle touches first: the triangle's vertex indices; on a grid laid
-// out row by row nothing (the indices are arithmetic), so its vertex normals; else the grid's
-// vertex table.
+// What reading a hit's triangle touches first: the triangle's vertex indices; on a grid
+// nothing (the indices are arithmetic), so its vertices' shading attributes.
 void prefetch_hit(const WaterSurface& s, unsigned prim, float u, float v) {
   if (!s.grid) {
     __builtin_prefetch(&s.mesh->triangles[prim]);
-  } else if (!s.grid->vertex.empty()) {
-    const WaterGrid& g = *s.grid;
-    const RTCGrid& t = g.tiles[prim];
-    const int x = g.origin[prim].x + int(u * float(t.width - 1));
-    const int y = g.origin[prim].y + int(v * float(t.height - 1));
-    __builtin_prefetch(&g.vertex[std::min(g.vertex.size() - 1,
-                                          std::size_t(y) * std::size_t(g.width) + std::size_t(x))]);
-  } else {
-    const WaterTriangle t = grid_triangle(*s.grid, prim, u, v);
-    __builtin_prefetch(&s.mesh->normal[t.a]);
-    __builtin_prefetch(&s.mesh->normal[t.b]);
-    __builtin_prefetch(&s.mesh->normal[t.c]);
+    return;
   }
+  const WaterTriangle t = grid_triangle(*s.grid, prim, u, v);
+  __builtin_prefetch(&s.shade[t.a]);
+  __builtin_prefetch(&s.shade[t.b]);
+  __builtin_prefetch(&s.shade[t.c]);
 }
 
 }  // namespace
@@ -39,11 +31,11 @@ void init_shadow_context(ShadowContext& c, WaterCrossings* out) {
   c.out = out;
 }
 
-void water_normals(const Mesh& m, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
+void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
                    Vec3f& ng) {
-  const Vec3f& a = m.normal[t.a];
-  const Vec3f& b = m.normal[t.b];
-  const Vec3f& c = m.normal[t.c];
+  const Vec3f& a = shade[t.a].n;
+  const Vec3f& b = shade[t.b].n;
+  const Vec3f& c = shade[t.c].n;
   const float u = t.u, v = t.v;
   // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
   // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
@@ -126,7 +118,7 @@ void crossing_normals(WaterCrossings& xs) {
     WaterCrossing& x = xs.c[k];
     Vec3f n, ng;
     const WaterSurface& s = *x.surface;
-    water_normals(*s.mesh, water_triangle(s, x.prim, x.u, x.v),
+    water_normals(s.shade, water_triangle(s, x.prim, x.u, x.v),
                   water_ng(s, {x.ng_raw[0], x.ng_raw[1], x.ng_raw[2]}), n, ng);
     x.n[0] = n.x, x.n[1] = n.y, x.n[2] = n.z;
     x.ng[0] = ng.x, x.ng[1] = ng.y, x.ng[2] = ng.z;

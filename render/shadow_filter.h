@@ -61,8 +61,9 @@ void water_prefetch_filter(const RTCFilterFunctionNArguments* args);
 
 // The shading and geometric normals of water triangle t (water_triangle) from the geometric
 // normal `ng_raw` in the mesh's winding (water_ng) (World::intersect's rule: smooth normal from
-// the mesh's vertex normals, the geometric one where they disagree about the side).
-void water_normals(const Mesh& m, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n, Vec3f& ng);
+// the vertex normals in `shade`, the geometric one where they disagree about the side).
+void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
+                   Vec3f& ng);
 
 // Sorts the recorded crossings by distance and merges hits closer than a crossing's offset
 // (the same crossing reported by two triangles).

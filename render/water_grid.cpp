@@ -184,15 +184,10 @@ WaterTriangle grid_triangle(const WaterGrid& g, unsigned prim, float u, float v)
   const float fu = std::clamp(X - float(xi), 0.f, 1.f), fv = std::clamp(Y - float(yi), 0.f, 1.f);
   const int x = o.x + xi, y = o.y + yi;
   const unsigned quad = unsigned(std::size_t(y) * std::size_t(g.width - 1) + std::size_t(x));
-  if (fu + fv <= 1.f)
-    return {
-        g.mesh_vertex(x, y), g.mesh_vertex(x + 1, y), g.mesh_vertex(x, y + 1), fu, fv, 2 * quad};
-  return {g.mesh_vertex(x + 1, y + 1),
-          g.mesh_vertex(x, y + 1),
-          g.mesh_vertex(x + 1, y),
-          1.f - fu,
-          1.f - fv,
-          2 * quad + 1};
+  const unsigned v00 = unsigned(std::size_t(y) * std::size_t(g.width) + std::size_t(x));
+  const unsigned v01 = v00 + unsigned(g.width);
+  if (fu + fv <= 1.f) return {v00, v00 + 1, v01, fu, fv, 2 * quad};
+  return {v01 + 1, v01, v00 + 1, 1.f - fu, 1.f - fv, 2 * quad + 1};
 }
 
 }  // namespace wc

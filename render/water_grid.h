@@ -50,9 +50,10 @@ struct WaterGrid {
 // `tile` is the most vertices a tile has along x or y (>= 2; Embree allows 32767).
 bool find_water_grid(const Mesh& m, WaterGrid& g, int tile = 256);
 
-// The mesh triangle Embree hit: its vertices a, b, c and the barycentrics (u, v) with
-// p = (1-u-v) a + u b + v c; `id` numbers the grid's triangles (2 a quad) for the styles that
-// tell triangles apart (wireframe).
+// The triangle Embree hit: its vertices a, b, c in Embree's vertex order (the grid's, or the
+// mesh's own for triangles) and the barycentrics (u, v) with p = (1-u-v) a + u b + v c; `id`
+// numbers the grid's triangles (2 a quad) for the styles that tell triangles apart
+// (wireframe).
 struct WaterTriangle {
   unsigned a, b, c;
   float u, v;
@@ -62,20 +63,37 @@ struct WaterTriangle {
 // tile.
 WaterTriangle grid_triangle(const WaterGrid& g, unsigned prim, float u, float v);
 
+// What a water hit reads of its triangle's vertices, interleaved in Embree's vertex order
+// (World::update copies it from the mesh each frame): the three vertices of a hit lie in one
+// or two cache lines instead of in four arrays of the mesh, in its own order.
+struct ShadeVertex {
+  Vec3f n;   // the mesh's vertex normal
+  Vec2f st;  // surface coordinates
+  float foam;
+};
+
 // A water geometry's Embree user data (World's, read by the filters in shadow_filter.cpp):
 // the frame's mesh and, where Embree has it as a grid, the grid's layout.
 struct WaterSurface {
   const Mesh* mesh = nullptr;
-  const WaterGrid* grid = nullptr;  // nullptr: Embree has the mesh's own triangles
+  const WaterGrid* grid = nullptr;     // nullptr: Embree has the mesh's own triangles
+  const ShadeVertex* shade = nullptr;  // per vertex, Embree's order
 };
 
-// The mesh triangle of a hit on a water geometry (primitive `prim`, Embree's u, v).
+// The triangle of a hit on a water geometry (primitive `prim`, Embree's u, v).
 inline WaterTriangle water_triangle(const WaterSurface& s, unsigned prim, float u, float v) {
   if (!s.grid) {
     const auto& t = s.mesh->triangles[prim];
     return {unsigned(t[0]), unsigned(t[1]), unsigned(t[2]), u, v, prim};
   }
   return grid_triangle(*s.grid, prim, u, v);
+}
+
+// The mesh's vertex of Embree's vertex e.
+inline unsigned mesh_vertex(const WaterSurface& s, unsigned e) {
+  if (!s.grid) return e;
+  const unsigned w = unsigned(s.grid->width);
+  return s.grid->mesh_vertex(int(e % w), int(e / w));
 }
 
 // Embree's geometric normal of a water hit, turned to the mesh's winding (a grid mirrored in x,

@@ -6,6 +6,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #include <half.h>
 
 #include <algorithm>
@@ -37,15 +38,21 @@ std::string exr_compression_name(ExrCompression c) {
   return "none";
 }
 
+namespace {
+Imf::Compression imf_compression(ExrCompression c) {
+  return c == ExrCompression::None  ? Imf::NO_COMPRESSION
+         : c == ExrCompression::Rle ? Imf::RLE_COMPRESSION
+                                    : Imf::ZIP_COMPRESSION;
+}
+}  // namespace
+
 void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels,
                ExrCompression compression) {
   if (channels.empty()) throw Error(path.string() + ": no channels to write");
   const int w = channels[0].field->width(), h = channels[0].field->height();
   if (w <= 0 || h <= 0) throw Error(path.string() + ": empty image");
   Imf::Header header(w, h);
-  header.compression() = compression == ExrCompression::None  ? Imf::NO_COMPRESSION
-                         : compression == ExrCompression::Rle ? Imf::RLE_COMPRESSION
-                                                              : Imf::ZIP_COMPRESSION;
+  header.compression() = imf_compression(compression);
   Imf::FrameBuffer fb;
   std::vector<std::vector<half>> halves;
   halves.reserve(channels.size());
@@ -68,6 +75,41 @@ void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOu
     Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(fb);
     file.writePixels(h);
+  } catch (const std::exception& e) {
+    throw Error(path.string() + ": cannot write EXR (" + e.what() + ")");
+  }
+}
+
+void write_exr(const std::filesystem::path& path, int width, int height,
+               const std::vector<ExrStridedChannel>& channels,
+               const std::vector<std::pair<std::string, std::string>>& strings,
+               ExrCompression compression) {
+  if (channels.empty()) throw Error(path.string() + ": no channels to write");
+  if (width <= 0 || height <= 0) throw Error(path.string() + ": empty image");
+  Imf::Header header(width, height);
+  header.compression() = imf_compression(compression);
+  for (const auto& [name, value] : strings) header.insert(name, Imf::StringAttribute(value));
+  Imf::FrameBuffer fb;
+  const std::size_t n = std::size_t(width) * std::size_t(height);
+  std::vector<std::vector<half>> halves;  // OpenEXR writes a HALF channel from HALF data only
+  halves.reserve(channels.size());
+  for (const ExrStridedChannel& c : channels) {
+    if (c.type == ChannelType::Float) {
+      header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
+      const std::size_t xs = sizeof(float) * c.stride;
+      fb.insert(c.name, Imf::Slice(Imf::FLOAT, (char*)c.base, xs, xs * std::size_t(width)));
+    } else {
+      header.channels().insert(c.name, Imf::Channel(Imf::HALF));
+      auto& hv = halves.emplace_back(n);
+      for (std::size_t i = 0; i < n; ++i) hv[i] = half(c.base[i * c.stride]);
+      fb.insert(c.name, Imf::Slice(Imf::HALF, (char*)hv.data(), sizeof(half),
+                                   sizeof(half) * std::size_t(width)));
+    }
+  }
+  try {
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(fb);
+    file.writePixels(height);
   } catch (const std::exception& e) {
     throw Error(path.string() + ": cannot write EXR (" + e.what() + ")");
   }
@@ -154,6 +196,9 @@ ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& optio
     if (!box || box->w != w64 || box->h != h64) check_window(path, w64, h64, options);
     img.width = int(w64);
     img.height = int(h64);
+    for (auto it = file.header().begin(); it != file.header().end(); ++it)
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        img.strings[it.name()] = a->value();
     const auto wanted = [&](const char* name) {
       if (options.channels.empty()) return true;
       for (const std::string& c : options.channels)

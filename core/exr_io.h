@@ -31,10 +31,28 @@ std::string exr_compression_name(ExrCompression c);
 void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOut>& channels,
                ExrCompression compression = ExrCompression::Rle);
 
+// One channel of an interleaved float image: pixel (x, y) at base[(y * width + x) * stride].
+// The file stores it as float or half (converted by Imath's half(float), nearest even).
+struct ExrStridedChannel {
+  std::string name;
+  const float* base = nullptr;
+  std::size_t stride = 1;  // floats from one pixel to the next
+  ChannelType type = ChannelType::Float;
+};
+
+// Writes a width×height image of the channels (scanlines in increasing y) with the header's
+// string attributes (name, value: OpenEXR's `string` type). Not atomic by itself: callers write
+// to an AtomicFile's temp(). render's film (render/film_exr.cpp) writes its beauty and AOVs so.
+void write_exr(const std::filesystem::path& path, int width, int height,
+               const std::vector<ExrStridedChannel>& channels,
+               const std::vector<std::pair<std::string, std::string>>& strings,
+               ExrCompression compression);
+
 struct ExrImage {
   int width = 0, height = 0;
   std::map<std::string, Field> channels;     // every channel converted to float
   std::map<std::string, ChannelType> types;  // the stored type of each
+  std::map<std::string, std::string> strings;  // the header's attributes of type string
 };
 
 // What to read: `check_size(w, h)`, when given, runs on the header's size before any pixel

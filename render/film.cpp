@@ -111,22 +111,25 @@ std::uint8_t dither_8bit(float v, int x, int y, int c, std::uint64_t seed) {
   return std::uint8_t(std::clamp(std::lround(q), 0l, 255l));
 }
 
-bool film_extension_ok(const fs::path& file) {
-  std::string e = file.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  return e == ".exr" || e == ".png" || e == ".tif" || e == ".tiff" || e == ".jpg" || e == ".jpeg";
-}
-
 namespace {
-
 std::string lower_extension(const fs::path& file) {
   std::string e = file.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return std::tolower(ch); });
   return e;
 }
-bool is_exr(const fs::path& file) {
+}  // namespace
+
+bool film_extension_ok(const fs::path& file) {
+  const std::string e = lower_extension(file);
+  return e == ".exr" || e == ".png" || e == ".tif" || e == ".tiff" || e == ".jpg" || e == ".jpeg";
+}
+
+bool film_is_exr(const fs::path& file) {
   return lower_extension(file) == ".exr";
 }
+
+namespace {
+
 bool is_jpeg(const fs::path& file) {
   const std::string e = lower_extension(file);
   return e == ".jpg" || e == ".jpeg";
@@ -167,42 +170,14 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
     throw Error(file.string() + ": unknown image type (.exr, .png, .tif, .tiff, .jpg, .jpeg)");
   const int W = film.width(), H = film.height();
   const std::size_t n = std::size_t(W) * std::size_t(H);
-  if (is_exr(file)) {
-    static const char* names[] = {"R",        "G",    "B",        "A",        "Z",
-                                  "N.X",      "N.Y",  "N.Z",      "albedo.R", "albedo.G",
-                                  "albedo.B", "foam", "motion.X", "motion.Y"};
-    constexpr int C = 14;
-    std::vector<float> px(n * C);
-    for (std::size_t i = 0; i < n; ++i) {
-      float* p = &px[i * C];
-      const Rgb& b = film.beauty[i];
-      const float v[C] = {b.x,
-                          b.y,
-                          b.z,
-                          film.alpha[i],
-                          film.z[i],
-                          film.normal[i].x,
-                          film.normal[i].y,
-                          film.normal[i].z,
-                          film.albedo[i].x,
-                          film.albedo[i].y,
-                          film.albedo[i].z,
-                          film.foam[i],
-                          film.motion[i].x,
-                          film.motion[i].y};
-      std::copy(v, v + C, p);
+  if (film_is_exr(file)) {  // through OpenEXR (film_exr.cpp): OpenImageIO stays unloaded
+    AtomicFile af(file);
+    try {
+      write_film_exr(film, af.temp(), opt.exr_half);
+    } catch (const Error& e) {  // named after the image, not its temporary
+      throw Error(file.string() + ": " + e.what());
     }
-    media::ImageSpec spec =
-        image_spec(W, H, C, opt.exr_half ? media::PixelType::Half : media::PixelType::Float);
-    spec.channel_names.assign(names, names + C);
-    spec.alpha_channel = 3;
-    spec.z_channel = 4;
-    spec.attributes.emplace_back("compression", "zip");
-    // OpenImageIO stamps EXRs with the current time unless told a DateTime: an empty one
-    // keeps files byte-identical between runs (--threads, --resume).
-    spec.attributes.emplace_back("DateTime", "");
-    add_metadata(film, spec);
-    write_image(file, spec, media::PixelType::Float, px.data());
+    af.commit();
     return;
   }
   const float gain = float(std::exp2(opt.exposure));
@@ -240,6 +215,7 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
 std::string read_settings_hash(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return "";
+  if (film_is_exr(file)) return read_exr_settings_hash(file);
   media::ReadRequest request;
   request.attributes = {"watercast:settings", "ImageDescription"};
   // A file whose pixels cannot all be read (cut short) is not complete: read them all.

@@ -86,7 +86,12 @@ std::uint8_t dither_8bit(float v, int x, int y, int c, std::uint64_t seed);
 void write_film(const Film& film, const std::filesystem::path& file, const OutputOptions& opt);
 // The `watercast:settings` attribute of an image written by write_film ("" if none or unreadable).
 std::string read_settings_hash(const std::filesystem::path& file);
-// True when the extension is one write_film knows.
+// film_exr.cpp, through OpenEXR (no OpenImageIO): the EXR of write_film, written to `file` as it
+// is (not atomic), and the settings hash of an EXR read whole ("" when it is not complete).
+void write_film_exr(const Film& film, const std::filesystem::path& file, bool half);
+std::string read_exr_settings_hash(const std::filesystem::path& file);
+// True when the extension is one write_film knows; when it is .exr (any case).
 bool film_extension_ok(const std::filesystem::path& file);
+bool film_is_exr(const std::filesystem::path& file);
 
 }  // namespace wc

@@ -5,6 +5,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "render/film.h"
 #include "tests/support/temp_dir.h"
@@ -69,6 +72,80 @@ TEST(Film, ExrHalf) {
   auto in = OIIO::ImageInput::open((tmp.path / "h.exr").string());
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
+}
+
+// The EXR of test_film as OpenImageIO writes it (what write_film did before it went through
+// OpenEXR directly, film_exr.cpp): the same channels, ZIP, DateTime empty, the metadata.
+void write_with_openimageio(const Film& f, const std::filesystem::path& path, bool half) {
+  const std::vector<std::string> names = {"R",        "G",    "B",        "A",        "Z",
+                                          "N.X",      "N.Y",  "N.Z",      "albedo.R", "albedo.G",
+                                          "albedo.B", "foam", "motion.X", "motion.Y"};
+  const int C = 14;
+  std::vector<float> px;
+  for (std::size_t i = 0; i < f.beauty.size(); ++i)
+    for (float v : {f.beauty[i].x, f.beauty[i].y, f.beauty[i].z, f.alpha[i], f.z[i], f.normal[i].x,
+                    f.normal[i].y, f.normal[i].z, f.albedo[i].x, f.albedo[i].y, f.albedo[i].z,
+                    f.foam[i], f.motion[i].x, f.motion[i].y})
+      px.push_back(v);
+  OIIO::ImageSpec spec(f.width(), f.height(), C, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  spec.alpha_channel = 3;
+  spec.z_channel = 4;
+  spec.attribute("compression", "zip");
+  spec.attribute("DateTime", "");
+  for (const auto& [k, v] : f.metadata) spec.attribute(k, v);
+  spec.attribute("ImageDescription", "watercast settings " + f.metadata.at("watercast:settings"));
+  auto out = OIIO::ImageOutput::create(path.string());
+  ASSERT_TRUE(out && out->open(path.string(), spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+  ASSERT_TRUE(out->close());
+}
+
+std::string bytes_of(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(Film, ExrIsTheFileOpenImageIOWrites) {
+  test_support::TempDir tmp("film");
+  Film f = test_film(37, 21);  // more than one 16-line ZIP block, odd values
+  for (std::size_t k = 0; k < f.beauty.size(); ++k) {
+    f.beauty[k].y = std::sin(0.37f * float(k)) * 3.1f;
+    f.alpha[k] = float(k % 7) / 7.f;
+    f.foam[k] = 1.f / (1.f + float(k));
+  }
+  f.metadata["watercast:frame"] = "7";
+  f.metadata["Software"] = "watercast render";
+  for (bool half : {false, true}) {
+    OutputOptions o;
+    o.exr_half = half;
+    write_film(f, tmp.path / "ours.exr", o);
+    write_with_openimageio(f, tmp.path / "oiio.exr", half);
+    const std::string a = bytes_of(tmp.path / "ours.exr"), b = bytes_of(tmp.path / "oiio.exr");
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_TRUE(a == b) << (half ? "half" : "float") << ": " << a.size() << " vs " << b.size()
+                        << " bytes";
+  }
+}
+
+TEST(Film, ExrSettingsHashNeedsTheWholeFile) {
+  test_support::TempDir tmp("film");
+  const auto path = tmp.path / "a.exr";
+  write_film(test_film(40, 40), path, {});
+  EXPECT_EQ(read_settings_hash(path), "0123456789abcdef");
+  const std::string all = bytes_of(path);
+  for (std::size_t keep : {all.size() - 1, all.size() / 2, std::size_t(100)}) {
+    const auto cut = tmp.path / "cut.exr";
+    std::ofstream(cut, std::ios::binary).write(all.data(), std::streamsize(keep));
+    EXPECT_EQ(read_settings_hash(cut), "") << keep << " of " << all.size() << " bytes";
+  }
+  // A file whose only trace of the hash is ImageDescription (OpenEXR's `comments`).
+  Film f = test_film(3, 2);
+  f.metadata.erase("watercast:settings");
+  f.metadata["ImageDescription"] = "watercast settings feedfacecafebeef";
+  write_film(f, tmp.path / "d.exr", {});
+  EXPECT_EQ(read_settings_hash(tmp.path / "d.exr"), "feedfacecafebeef");
+  EXPECT_EQ(read_settings_hash(tmp.path / "missing.exr"), "");
 }
 
 TEST(Film, PngToneMappedAndTagged) {

@@ -50,8 +50,8 @@ void write_exr(const std::filesystem::path& path, int width, int height,
 
 struct ExrImage {
   int width = 0, height = 0;
-  std::map<std::string, Field> channels;     // every channel converted to float
-  std::map<std::string, ChannelType> types;  // the stored type of each
+  std::map<std::string, Field> channels;       // every channel converted to float
+  std::map<std::string, ChannelType> types;    // the stored type of each
   std::map<std::string, std::string> strings;  // the header's attributes of type string
 };
 

@@ -87,7 +87,8 @@ void write_with_openimageio(const Film& f, const std::filesystem::path& path, bo
                     f.normal[i].y, f.normal[i].z, f.albedo[i].x, f.albedo[i].y, f.albedo[i].z,
                     f.foam[i], f.motion[i].x, f.motion[i].y})
       px.push_back(v);
-  OIIO::ImageSpec spec(f.width(), f.height(), C, half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  OIIO::ImageSpec spec(f.width(), f.height(), C,
+                       half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   spec.channelnames = names;
   spec.alpha_channel = 3;
   spec.z_channel = 4;

@@ -34,7 +34,8 @@ double rest_min_z(const Scene& scene, std::size_t k, const BaseGrid& base) {
   const Placement& pl = scene.surface_at(k).shape.placement;
   const Mat3 R = pl.rotation();
   double z = INFINITY;
-  for (const Vec3d& p : base.point) z = std::min(z, pl.position.z + (R * (p * pl.scale)).z);
+  for (std::size_t i = 0; i < base.point.size(); ++i)
+    z = std::min(z, pl.position.z + (R * (base.point[i] * pl.scale)).z);
   return z;
 }
 
@@ -215,10 +216,11 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
     check_writable_parent(target);
     remove_stale_temporaries(target);
   }
-  // The images are written through OpenImageIO in the media module (core/media.h): opened
+  // 8-bit images are written through OpenImageIO in the media module (core/media.h): opened
   // before the first frame renders, so a missing module is said at once, not after a frame's
-  // work.
-  media::module(("to write " + job.pattern).c_str());
+  // work. EXRs go through OpenEXR (render/film_exr.cpp): the module stays unloaded (its
+  // libraries' pages, ~125 MB resident, docs/rendering.md "Memory").
+  if (!film_is_exr(job.pattern)) media::module(("to write " + job.pattern).c_str());
   FrameRenderer fr(scene, settings, job.from_dir);
   const RenderSettings& rs = fr.settings();
   RenderRunResult r;

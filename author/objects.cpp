@@ -39,8 +39,8 @@ Quat quat_from_to(const Vec3d& a, const Vec3d& b) {
 namespace {
 
 // Bilinear interpolation of per-sample vectors (columns wrap on closed grids).
-template <typename V>
-Vec3d bilinear(const std::vector<V>& f, int W, int H, bool wrap, Vec2d p) {
+template <typename F>  // a std::vector or a BaseField (author/base_field.h)
+Vec3d bilinear(const F& f, int W, int H, bool wrap, Vec2d p) {
   double x = p.x, y = std::clamp(p.y, 0.0, double(H - 1));
   int x0, x1;
   if (wrap) {

@@ -108,9 +108,11 @@ void shape_frame(const BaseGrid& base, const Field& height, const Field& u, cons
       for (int x = 0; x < W; ++x) {
         const std::size_t i = base.index(x, y);
         const double w = close ? seam_w[std::size_t(x)] : 0.0;
-        const Vec3d local = base.point[i] + base.normal[i] * (s.height_scale * (hr[x] - eh * w));
+        const Vec3d local =
+            base.point.at(x, y, W) + base.normal.at(x, y, W) * (s.height_scale * (hr[x] - eh * w));
         out.position[i] = Vec3f(pos0 + R * (local * sc));
-        const Vec3d vel = base.du[i] * (ur[x] - eu * w) + base.dv[i] * (vr[x] - ev * w);
+        const Vec3d vel =
+            base.du.at(x, y, W) * (ur[x] - eu * w) + base.dv.at(x, y, W) * (vr[x] - ev * w);
         out.velocity[i] = Vec3f(R * (vel * vel_k));
         out.foam[i] = std::clamp(fr[x], 0.0f, 1.0f);
       }

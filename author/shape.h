@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "author/base_field.h"
 #include "core/field.h"
 #include "core/mesh.h"
 #include "core/patch.h"
@@ -70,7 +71,9 @@ struct BaseGrid {
   // side (rectangle, strip), -1 when it is the other way round (disc, ring).
   int orientation = 1;
   double radius0_rows = 0.0;  // disc, ring: the radius of row 0 in rows
-  std::vector<Vec3d> point, normal, du, dv;
+  // Per grid point (base_field.h): stored for the strip, disc and ring, separable (a column's
+  // part plus a row's, W + H values) for the rectangle.
+  BaseField point, normal, du, dv;
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }
 };
 

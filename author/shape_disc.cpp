@@ -65,10 +65,7 @@ BaseGrid make_polar_grid(const BaseSpec& spec, int width, int height, const std:
   const double dr = span / (height - 1);
   g.radius0_rows = inner / dr;
   const std::size_t n = std::size_t(width) * height;
-  g.point.resize(n);
-  g.normal.resize(n);
-  g.du.resize(n);
-  g.dv.resize(n);
+  std::vector<Vec3d> point(n), normal(n), du(n), dv(n);
   for (int j = 0; j < height; ++j) {
     const double r = inner + j * dr;
     double z, dzdr;
@@ -78,12 +75,16 @@ BaseGrid make_polar_grid(const BaseSpec& spec, int width, int height, const std:
       const Vec3d radial{std::cos(th), -std::sin(th), 0};
       const Vec3d tangential{-std::sin(th), -std::cos(th), 0};
       const std::size_t k = g.index(i, j);
-      g.point[k] = radial * r + Vec3d{0, 0, z};
-      g.normal[k] = normalize(Vec3d{0, 0, 1} - radial * dzdr);
-      g.du[k] = tangential * dr;
-      g.dv[k] = (radial + Vec3d{0, 0, dzdr}) * dr;
+      point[k] = radial * r + Vec3d{0, 0, z};
+      normal[k] = normalize(Vec3d{0, 0, 1} - radial * dzdr);
+      du[k] = tangential * dr;
+      dv[k] = (radial + Vec3d{0, 0, dzdr}) * dr;
     }
   }
+  g.point = BaseField(std::move(point));
+  g.normal = BaseField(std::move(normal));
+  g.du = BaseField(std::move(du));
+  g.dv = BaseField(std::move(dv));
   return g;
 }
 

@@ -171,18 +171,15 @@ BaseGrid make_strip_grid(const BaseSpec& spec, int width, int height, const std:
   g.height = height;
   g.orientation = 1;
   const std::size_t n = std::size_t(width) * height;
-  g.point.resize(n);
-  g.normal.resize(n);
-  g.du.resize(n);
-  g.dv.resize(n);
+  std::vector<Vec3d> point(n), normal(n), du(n), dv(n);
   Vec3d a = first_across(tangent[0]);
   for (int i = 0; i < width; ++i) {
     if (i > 0) a = reflect_frame(centre[i - 1], tangent[i - 1], a, centre[i], tangent[i]);
     const Vec3d nrm = normalize(cross(a, tangent[i]));
     for (int j = 0; j < height; ++j) {
       const std::size_t k = g.index(i, j);
-      g.point[k] = centre[i] + a * ((double(j) / (height - 1) - 0.5) * spec.width);
-      g.normal[k] = nrm;
+      point[k] = centre[i] + a * ((double(j) / (height - 1) - 0.5) * spec.width);
+      normal[k] = nrm;
     }
   }
   // Tangents per grid step (velocity frame) by differences; a fold shows as a reversed frame.
@@ -191,9 +188,9 @@ BaseGrid make_strip_grid(const BaseSpec& spec, int width, int height, const std:
       const int ia = std::max(0, i - 1), ib = std::min(width - 1, i + 1);
       const int ja = std::max(0, j - 1), jb = std::min(height - 1, j + 1);
       const std::size_t k = g.index(i, j);
-      g.du[k] = (g.point[g.index(ib, j)] - g.point[g.index(ia, j)]) / double(ib - ia);
-      g.dv[k] = (g.point[g.index(i, jb)] - g.point[g.index(i, ja)]) / double(jb - ja);
-      if (dot(cross(g.dv[k], g.du[k]), g.normal[k]) <= 0) {
+      du[k] = (point[g.index(ib, j)] - point[g.index(ia, j)]) / double(ib - ia);
+      dv[k] = (point[g.index(i, jb)] - point[g.index(i, ja)]) / double(jb - ja);
+      if (dot(cross(dv[k], du[k]), normal[k]) <= 0) {
         std::ostringstream m;
         m << std::setprecision(4) << what << ".width: a strip " << spec.width
           << " wide folds over itself on the inside of a bend (at " << L * i / (width - 1) << " of "
@@ -201,6 +198,10 @@ BaseGrid make_strip_grid(const BaseSpec& spec, int width, int height, const std:
         throw Error(m.str());
       }
     }
+  g.point = BaseField(std::move(point));
+  g.normal = BaseField(std::move(normal));
+  g.du = BaseField(std::move(du));
+  g.dv = BaseField(std::move(dv));
   return g;
 }
 

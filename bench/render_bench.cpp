@@ -27,6 +27,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -73,14 +74,23 @@ double rss_mb() {  // the resident set now (/proc/self/statm, pages)
   return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+// Whether OpenImageIO's library is mapped into the process (the media module loaded).
+bool openimageio_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (line.find("libOpenImageIO") != std::string::npos) return true;
+  return false;
+}
+
 double peak_rss_mb() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   return double(ru.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
-wc::PatchFrame wave(int n, int t) {
-  wc::PatchFrame f(n, n);
+// The bench's water, frame t of an n x n patch, written into f (its storage kept).
+void wave_into(int n, int t, wc::PatchFrame& f) {
+  wc::resize_frame(f, n, n);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const double a = 0.05 * x + 0.03 * y - 0.4 * t;
@@ -91,8 +101,26 @@ wc::PatchFrame wave(int n, int t) {
       f.v(x, y) = float(0.2 * std::sin(0.7 * a));
       f.foam(x, y) = float(std::max(0.0, std::sin(a) - 0.6));
     }
-  return f;
 }
+
+// The wave as a patch source computed frame by frame, as `watercast render` reads a patch
+// folder (DiskPatchSource): no frame held between requests (3 frames of 1001^2 held in memory
+// were 57 MB of the bench's own, docs/rendering.md "Memory").
+class WaveSource final : public wc::ComputedPatchSource {
+ public:
+  WaveSource(int n, int frames) : n_(n), frames_(frames) {}
+  int width() const override { return n_; }
+  int height() const override { return n_; }
+  int frames() const override { return frames_; }
+  double fps() const override { return 25.0; }
+  void frame_into(int t, wc::PatchFrame& out) const override {
+    check_frame(t);
+    wave_into(n_, t, out);
+  }
+
+ private:
+  int n_, frames_;
+};
 
 wc::Scene water_scene(int n, int frames) {
   wc::Scene sc;
@@ -100,9 +128,7 @@ wc::Scene water_scene(int n, int frames) {
   sc.name = "render_bench";
   sc.fps = 25;
   sc.frames = {1, frames};
-  std::vector<wc::PatchFrame> fr;
-  for (int t = 1; t <= frames; ++t) fr.push_back(wave(n, t));
-  sc.surface.source = std::make_shared<wc::MemoryPatchSource>(std::move(fr), 25.0);
+  sc.surface.source = std::make_shared<WaveSource>(n, frames);
   sc.surface.base.size_x = sc.surface.base.size_y = 10.0;
   sc.surface.shape.height_scale = 1.0;
   sc.surface.shape.fps = 25;
@@ -287,9 +313,7 @@ void big_frame(int threads) {
   std::printf("== 2./3. 2M-triangle frame, 640x360, 16 spp, %s threads ==\n",
               threads ? std::to_string(threads).c_str() : "all");
   const wc::Scene sc = water_scene(1001, 3);
-  std::printf(
-      "RSS with the 3 patch frames in memory (the bench's patch source, %.0f MB): %.0f MB\n",
-      3 * 5 * 1001.0 * 1001 * 4 / (1024 * 1024), rss_mb());
+  std::printf("RSS after the scene (its patch computed frame by frame): %.0f MB\n", rss_mb());
   const wc::RenderSettings rs = settings(640, 360, 16);
   const fs::path out = fs::temp_directory_path() / ("render_bench_" + std::to_string(::getpid()));
   fs::create_directories(out);
@@ -325,7 +349,8 @@ void big_frame(int threads) {
       "overhead per frame (frames 2-3: wall %.2f s - render %.2f s, over 2): %.3f s = %.1f%% of "
       "the mean render %.2f s\n",
       wall23, render23, overhead, 100 * overhead / (render23 / 2), render23 / 2);
-  std::printf("peak RSS %.0f MB\n", peak_rss_mb());
+  std::printf("peak RSS %.0f MB; OpenImageIO %s\n", peak_rss_mb(),
+              openimageio_loaded() ? "loaded" : "never loaded (EXR through OpenEXR)");
 }
 
 }  // namespace

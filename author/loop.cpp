@@ -22,38 +22,41 @@
 namespace wc {
 namespace {
 
-struct FrameSums {
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-};
-
-// Spatial sums of one channel of a and b, rows in parallel, added up in row order.
-FrameSums frame_sums(const Field& a, const Field& b) {
-  const int w = a.width(), h = a.height();
-  std::vector<FrameSums> rows(static_cast<std::size_t>(h));
+// Spatial means and covariances of one channel of the (up to) four frames of a blended frame,
+// rows in parallel, added up in row order.
+SeamFrameStats frame_stats(const Field* const f[4]) {
+  const int w = f[0]->width(), h = f[0]->height();
+  struct Sums {
+    double s[4] = {0, 0, 0, 0};
+    double p[4][4] = {};
+  };
+  std::vector<Sums> rows(static_cast<std::size_t>(h));
   parallel_for(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float *ra = a.row(y), *rb = b.row(y);
-      FrameSums s;
-      for (int x = 0; x < w; ++x) {
-        const double va = ra[x], vb = rb[x];
-        s.sa += va;
-        s.sb += vb;
-        s.saa += va * va;
-        s.sbb += vb * vb;
-        s.sab += va * vb;
-      }
-      rows[y] = s;
+      const float* r[4] = {f[0]->row(y), f[1]->row(y), f[2]->row(y), f[3]->row(y)};
+      Sums s;
+      for (int x = 0; x < w; ++x)
+        for (int a = 0; a < 4; ++a) {
+          const double va = r[a][x];
+          s.s[a] += va;
+          for (int b = a; b < 4; ++b) s.p[a][b] += va * r[b][x];
+        }
+      rows[std::size_t(y)] = s;
     }
   });
-  FrameSums t;
-  for (const auto& s : rows) {
-    t.sa += s.sa;
-    t.sb += s.sb;
-    t.saa += s.saa;
-    t.sbb += s.sbb;
-    t.sab += s.sab;
-  }
-  return t;
+  Sums t;
+  for (const auto& s : rows)
+    for (int a = 0; a < 4; ++a) {
+      t.s[a] += s.s[a];
+      for (int b = a; b < 4; ++b) t.p[a][b] += s.p[a][b];
+    }
+  const double n = double(w) * h;
+  SeamFrameStats st;
+  for (int a = 0; a < 4; ++a) st.m[a] = t.s[a] / n;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a; b < 4; ++b) st.c[a][b] = st.c[b][a] = t.p[a][b] / n - st.m[a] * st.m[b];
+  for (int a = 0; a < 4; ++a) st.c[a][a] = std::max(0.0, st.c[a][a]);
+  return st;
 }
 
 class LoopSource final : public ComputedPatchSource {
@@ -72,32 +75,38 @@ class LoopSource final : public ComputedPatchSource {
     const int plain = src_->frames() - 2 * k_;
     if (t <= plain) return src_->frame_into(k_ + t, out);
     const int i = t - plain;
-    const double theta = profile()[std::size_t(i)];
-    auto sa = pool_.acquire();
-    auto sb = pool_.acquire();
-    const PatchFrame& A = src_->frame_view(src_->frames() - k_ + i, *sa);  // the last block
-    const PatchFrame& B = src_->frame_view(i, *sb);                        // the first block
+    const SeamFrames sf = seam_frames(src_->frames(), k_, seam().place(i));
+    std::vector<FramePool::Lease> scratch;
+    const PatchFrame* fr[4];
+    for (int n = 0; n < 4; ++n) {
+      int same = 0;
+      while (same < n && sf.frame[same] != sf.frame[n]) ++same;
+      if (same < n) {
+        fr[n] = fr[same];
+        continue;
+      }
+      scratch.push_back(pool_.acquire());
+      fr[n] = &src_->frame_view(sf.frame[n], *scratch.back());
+    }
     const int w = width(), h = height();
     resize_frame(out, w, h);
     for (int c = 0; c < kPatchChannels; ++c) {
-      const Field &fa = channel(A, c), &fb = channel(B, c);
-      const FrameSums s = frame_sums(fa, fb);
-      const double n = double(w) * h;
-      PairStats st;
-      st.ma = s.sa / n, st.mb = s.sb / n;
-      st.va = std::max(0.0, s.saa / n - st.ma * st.ma);
-      st.vb = std::max(0.0, s.sbb / n - st.mb * st.mb);
-      st.cov = s.sab / n - st.ma * st.mb;
-      const BlendCoefficients k = loop_blend_coefficients(st, theta);
-      const float wa = float(k.ca), wb = float(k.cb);
-      const float cc = float(k.mu - k.ca * st.ma - k.cb * st.mb);
+      const Field* const f[4] = {&channel(*fr[0], c), &channel(*fr[1], c), &channel(*fr[2], c),
+                                 &channel(*fr[3], c)};
+      const SeamFrameStats st = frame_stats(f);
+      const SeamWeights k = seam_weights(st, sf.fa, sf.fb, seam().place(i).theta);
+      float wt[4];
+      double cc = k.mu;
+      for (int n = 0; n < 4; ++n) wt[n] = float(k.w[n]), cc -= k.w[n] * st.m[n];
       const bool foam = c == kFoamChannel;
       Field& o = channel(out, c);
       parallel_for(0, h, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
-          const float *ra = fa.row(y), *rb = fb.row(y);
+          const float* r[4] = {f[0]->row(y), f[1]->row(y), f[2]->row(y), f[3]->row(y)};
           float* ro = o.row(y);
-          for (int x = 0; x < w; ++x) ro[x] = wa * ra[x] + wb * rb[x] + cc;
+          for (int x = 0; x < w; ++x)
+            ro[x] =
+                wt[0] * r[0][x] + wt[1] * r[1][x] + wt[2] * r[2][x] + wt[3] * r[3][x] + float(cc);
           if (foam)
             for (int x = 0; x < w; ++x) ro[x] = std::clamp(ro[x], 0.0f, 1.0f);
         }
@@ -105,10 +114,10 @@ class LoopSource final : public ComputedPatchSource {
     }
   }
 
-  // theta of each blended frame (author/loop_profile.h), made on first use.
-  const std::vector<double>& profile() const {
-    std::call_once(profile_once_, [&] { profile_ = loop_blend_profile(*src_, k_); });
-    return profile_;
+  // The seam's speed and profile (author/loop_profile.h), made on first use.
+  const LoopSeam& seam() const {
+    std::call_once(seam_once_, [&] { seam_ = loop_seam(*src_, k_); });
+    return seam_;
   }
 
  private:
@@ -116,10 +125,9 @@ class LoopSource final : public ComputedPatchSource {
   int k_;
   LoopChoice choice_;
   FramePool pool_;
-  mutable std::once_flag profile_once_;
-  mutable std::vector<double> profile_;
+  mutable std::once_flag seam_once_;
+  mutable LoopSeam seam_;
 };
-
 }  // namespace
 
 PatchSourcePtr make_loop(PatchSourcePtr src, int K) {

@@ -66,6 +66,24 @@ FrameDistances::FrameDistances(const PatchSource& src) : n_(src.frames()) {
     cuv.push_back(duv[std::size_t(i) * n_ + i + 1]);
   }
   const double mh = median_of(ch), muv = median_of(cuv);
+  s_.assign(std::size_t(n_), 0.0);
+  for (int t = 0; t < n_; ++t) {
+    const float* f = sig[std::size_t(t)].data();
+    auto rms = [&](std::size_t from, std::size_t to) {  // about the mean of each plane
+      double ss = 0;
+      for (std::size_t p0 = from; p0 < to; p0 += plane) {
+        double m = 0;
+        for (std::size_t k = 0; k < plane; ++k) m += f[p0 + k];
+        m /= double(plane);
+        for (std::size_t k = 0; k < plane; ++k) ss += (f[p0 + k] - m) * (f[p0 + k] - m);
+      }
+      return std::sqrt(ss / double(to - from));
+    };
+    const double a = mh > 0 ? rms(0, plane) / mh : 0.0;
+    const double b = muv > 0 ? rms(plane, 3 * plane) / muv : 0.0;
+    const int parts = (mh > 0) + (muv > 0);
+    s_[std::size_t(t)] = parts ? (a + b) / parts : 0.0;
+  }
   d_.assign(std::size_t(n_) * n_, 0.0);
   for (int i = 0; i < n_; ++i)
     for (int j = i + 1; j < n_; ++j) {
@@ -84,25 +102,57 @@ double seam_cost(const FrameDistances& d, int start, int length, int overlap) {
 }
 
 double blend_step_cost(const FrameDistances& d, int a, int L, int K) {
-  // Output frame X_i = s_i ((1 - alpha_i) A_i + alpha_i B_i), A_i = a-1+L-K+i, B_i = a-1+i;
-  // X_0 = A_0 (the last plain frame), X_K = B_K, then the wrap to B_{K+1}. The step X_{i-1}
-  // -> X_i, its parts taken as independent (added in quadrature), at the step's mean alpha:
-  // s^2 ((1-alpha)^2 D(A_{i-1}, A_i)^2 + alpha^2 D(B_{i-1}, B_i)^2 + (D(A_i, B_i) / K)^2),
-  // s^2 = 1 / ((1-alpha)^2 + alpha^2) the damping correction of independent blocks.
-  const int n = d.frames();
-  double worst = 0;
-  for (int i = 1; i <= K; ++i) {
-    const int A = a - 1 + L - K + i, B = a - 1 + i;
-    const double al = (i - 0.5) / K;
-    const double s2 = 1 / ((1 - al) * (1 - al) + al * al);
-    const double da = d(A - 1, A);
-    const double db = B >= 2 ? d(B - 1, B) : (B + 1 <= n ? d(B, B + 1) : 0.0);
-    const double dx = d(A, B) / K;
-    worst = std::max(worst, s2 * ((1 - al) * (1 - al) * da * da + al * al * db * db + dx * dx));
-  }
-  const int b = a - 1 + K;  // the wrap: B_K -> B_{K+1}, an ordinary step of the source
-  const double wrap = b + 1 <= n ? d(b, b + 1) : 0.0;
-  return std::max(std::sqrt(worst), wrap);
+  // Blended frame i takes A at time s = v i of the end block (A_0 = frame a-1+L-K) and B at
+  // time r = K - v (K - i) of the start block (B_k = frame a-1+k), at theta_i = i/K. The step
+  // into frame i, at the step's middle (times s, r and theta at i - 1/2, the pair's frames the
+  // nearest whole ones): motion m^2 = v^2 (p^2 dA^2 + q^2 dB^2 + 2 p q cos(Phi) dA dB) (the
+  // blend's weights p = sin((1 - theta) Phi) / sin(Phi), q = sin(theta Phi) / sin(Phi) on the
+  // blocks' steps dA, dB, correlated as the pair is), turn Phi S / K, in quadrature.
+  const int n = d.frames(), a0 = a - 1 + L - K, b0 = a - 1;
+  const auto own = [&](int f) {  // the step f -> f + 1 (or into f at the clip's end)
+    return f + 1 <= n ? d(f, f + 1) : (f >= 2 ? d(f - 1, f) : 0.0);
+  };
+  std::vector<double> steps;
+  for (int j = 0; j < K; ++j) steps.push_back(own(a0 + j));
+  for (int k = 1; k <= K; ++k) steps.push_back(own(b0 + k));
+  std::nth_element(steps.begin(), steps.begin() + K, steps.end());
+  const double m = steps[std::size_t(K)];
+  // The largest |step - m| at speed v, and the largest |step - 1| (from the clip's median step).
+  const auto departure = [&](double v, double* from_median) {
+    double dep = 0, glob = 0;
+    for (int i = 1; i <= K; ++i) {
+      const double h = i - 0.5, s = v * h, r = K - v * (K - h), th = h / K;
+      const int A = a0 + std::clamp(int(std::lround(s)), 0, K);
+      const int B = b0 + std::clamp(int(std::lround(r)), 1, K);
+      const double sa = d.spread(A), sb = d.spread(B), dab = d(A, B);
+      const double c = sa > 0 && sb > 0
+                           ? std::clamp((sa * sa + sb * sb - dab * dab) / (2 * sa * sb), -1.0, 1.0)
+                           : 1.0;
+      const double phi = std::acos(c);
+      const double p = phi > 1e-4 ? std::sin((1 - th) * phi) / std::sin(phi) : 1 - th;
+      const double q = phi > 1e-4 ? std::sin(th * phi) / std::sin(phi) : th;
+      const double da = own(a0 + std::clamp(int(std::floor(s)), 0, K - 1));
+      const double db = own(b0 + std::clamp(int(std::floor(r)), 1, K));
+      const double motion2 =
+          v * v * std::max(0.0, p * p * da * da + q * q * db * db + 2 * p * q * c * da * db);
+      const double turn = phi * 0.5 * (sa + sb) / K;
+      const double step = std::sqrt(motion2 + turn * turn);
+      dep = std::max(dep, std::fabs(step - m));
+      glob = std::max(glob, std::fabs(step - 1));
+    }
+    *from_median = glob;
+    return dep;
+  };
+  // The speed as the blend chooses it: the least largest departure, ties the faster.
+  constexpr int kSpeeds = 20;
+  double dep[kSpeeds + 1], glob[kSpeeds + 1], least = 1e300;
+  for (int k = 0; k <= kSpeeds; ++k)
+    least = std::min(least, dep[k] = departure(1.0 - double(k) / kSpeeds, &glob[k]));
+  int k = 0;
+  while (dep[k] > least + 0.01 * m) ++k;
+  const int b = b0 + K;  // the wrap: B_K -> B_{K+1}, an ordinary step of the source
+  const double wrap = b + 1 <= n ? d(b, b + 1) : 1.0;
+  return std::max(glob[k], std::fabs(wrap - 1));
 }
 
 LoopChoice choose_loop(const FrameDistances& d, const LoopSearch& q) {
@@ -116,7 +166,7 @@ LoopChoice choose_loop(const FrameDistances& d, const LoopSearch& q) {
     for (int m = 1; m <= n - g; ++m) p[std::size_t(m)] = p[std::size_t(m - 1)] + d(m + g, m);
   }
   // The kBest candidates of least mean distance (a heap, worst on top), then the one of
-  // them whose blend has the smallest worst step.
+  // them whose blend's steps are predicted nearest ordinary ones (least blend_step_cost).
   constexpr std::size_t kBest = 4096;
   auto by_distance = [](const LoopChoice& x, const LoopChoice& y) {
     if (std::fabs(x.distance - y.distance) > 1e-6) return x.distance < y.distance;

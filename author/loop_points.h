@@ -21,10 +21,13 @@ class FrameDistances {
   explicit FrameDistances(const PatchSource& src);
   int frames() const { return n_; }
   double operator()(int i, int j) const { return d_[std::size_t(i - 1) * n_ + (j - 1)]; }
+  // The spread of frame i's signature in the same units: (sigma_h / m_h + sigma_uv / m_uv) / 2,
+  // sigma the RMS about the signature's mean (so D(i, j)^2 ~ S_i^2 + S_j^2 - 2 rho S_i S_j).
+  double spread(int i) const { return s_[std::size_t(i - 1)]; }
 
  private:
   int n_ = 0;
-  std::vector<double> d_;
+  std::vector<double> d_, s_;
 };
 
 struct LoopSearch {
@@ -34,7 +37,7 @@ struct LoopSearch {
 
 struct LoopChoice {
   int start = 1, length = 0, overlap = 1;  // source frames start..start+length-1, K
-  double cost = 0;      // blend_step_cost: the seam's worst step, in source steps
+  double cost = 0;      // blend_step_cost: the seam's largest departure from an ordinary step
   double distance = 0;  // seam_cost: the mean distance of the blended pairs
   bool automatic = false;
 };
@@ -43,9 +46,15 @@ struct LoopChoice {
 // filtered over the blend window).
 double seam_cost(const FrameDistances& d, int start, int length, int overlap);
 
-// The largest step the viewer sees through the loop's seam, predicted from D: the step into
-// each blended frame (the blocks' own steps weighted by 1 - alpha and alpha, plus D(A, B)/K,
-// in quadrature, times the damping correction) and the wrap, in median source steps.
+// How far the steps the viewer sees through the loop's seam are from ordinary ones: the
+// largest |step - 1| over the steps into the K blended frames and the wrap B_K -> B_{K+1}, in
+// median source steps (0: every step as large as the clip's median step), predicted from D for
+// the blend author/loop_profile.h makes: at speed v the step into blended frame i is the
+// blocks' own motion (v times their steps, weighted by the spherical blend's p and q and
+// correlated as the pair is) and the turn from A to B (the pair's angle Phi_i times its spread,
+// over K) in quadrature, theta_i = i/K; v chosen as the blend chooses it (the least largest
+// |step - m|, m the median of the blended blocks' own 2K steps; ties within 1% of m: the
+// faster).
 double blend_step_cost(const FrameDistances& d, int start, int length, int overlap);
 
 // The seam of least cost with overlap in [min, max], length >= 2 K and length - K >=

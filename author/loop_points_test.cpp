@@ -30,18 +30,24 @@ double median_source_step(const PatchSource& src) {
   return v[v.size() / 2];
 }
 
-// The largest step (mean |dh|) through a loop's blend: from the last plain frame through
-// the K blended frames and the wrap to frame 1.
-double worst_blend_step(const PatchSource& loop, int K) {
+// The steps (mean |dh|, over the median source step) through a loop's blend: from the last
+// plain frame through the K blended frames and the wrap to frame 1: the largest, and the
+// largest departure |step - 1| from an ordinary step (what blend_step_cost predicts).
+struct BlendSteps {
+  double worst = 0, departure = 0;
+};
+BlendSteps blend_steps(const PatchSource& loop, int K, double median) {
   const int n = loop.frames();
-  double worst = 0;
+  BlendSteps b;
   Field prev = loop.frame(n - K).height;
   for (int t = n - K + 1; t <= n + 1; ++t) {
     const Field cur = loop.frame(t <= n ? t : 1).height;
-    worst = std::max(worst, mean_abs_diff(prev, cur));
+    const double r = mean_abs_diff(prev, cur) / median;
+    b.worst = std::max(b.worst, r);
+    b.departure = std::max(b.departure, std::fabs(r - 1));
     prev = cur;
   }
-  return worst;
+  return b;
 }
 
 TEST(LoopPoints, PeriodicClipLoopsOnItsPeriod) {
@@ -59,7 +65,7 @@ TEST(LoopPoints, PeriodicClipLoopsOnItsPeriod) {
   q.min_overlap = 3, q.max_overlap = 6, q.min_frames = 20;
   const LoopChoice c = choose_loop(d, q);
   EXPECT_NEAR(c.distance, 0.0, 1e-6);  // the blocks merged are the same frames
-  EXPECT_NEAR(c.cost, 1.0, 0.05);      // so every step through the seam is a source step
+  EXPECT_NEAR(c.cost, 0.0, 0.05);      // so every step through the seam is a source step
   EXPECT_EQ((c.length - c.overlap) % P, 0) << c.length << " " << c.overlap;
   // Played round, the loop is the clip itself: every output frame equals its source frame.
   auto loop = make_chosen_loop(clip, c);
@@ -71,49 +77,51 @@ TEST(LoopPoints, PeriodicClipLoopsOnItsPeriod) {
 }
 
 TEST(LoopPoints, RealClipSeamNoWorseThanManualChoices) {
+  // The lake (60 frames, which skip now and then: docs/authoring_ops.md): the automatic
+  // loop's predicted seam cost is no higher than the best of the loops over the whole clip a
+  // user would pick by hand (K = 4..12), and measured on the output frames its steps are
+  // ordinary (within the 1.5x) and no further from ordinary than the best manual
+  // loop's; the prediction follows the measurement.
   auto lake = test::lake_patch(60);
   const FrameDistances d(*lake);
   LoopSearch q;
   q.min_overlap = 4, q.max_overlap = 12, q.min_frames = 30;
   const LoopChoice best = choose_loop(d, q);
   const double median = median_source_step(*lake);
-  auto auto_loop = make_chosen_loop(lake, best);
-  const double auto_step = worst_blend_step(*auto_loop, best.overlap) / median;
-  double manual_cost = 1e30, manual_step = 1e30;
+  const BlendSteps chosen = blend_steps(*make_chosen_loop(lake, best), best.overlap, median);
+  double manual_cost = 1e30, manual_departure = 1e30;
   for (int K : {4, 6, 8, 10, 12}) {
     const double c = blend_step_cost(d, 1, 60, K);
-    const double step = worst_blend_step(*make_loop(lake, K), K) / median;
+    const BlendSteps m = blend_steps(*make_loop(lake, K), K, median);
     std::printf(
-        "[ measure  ] lake loop, manual: frames 1-60, K = %d: seam cost %.2f, worst blend "
-        "step %.2f x the median\n",
-        K, c, step);
+        "[ measure  ] lake loop, manual: frames 1-60, K = %d: seam cost %.2f, measured "
+        "departure %.2f (worst step %.2f x the median)\n",
+        K, c, m.departure, m.worst);
     manual_cost = std::min(manual_cost, c);
-    manual_step = std::min(manual_step, step);
+    manual_departure = std::min(manual_departure, m.departure);
+    if (K == 12) {
+      EXPECT_GT(c, 0.8);  // the manual K = 12 lands its wrap on the clip's 12 -> 13 skip
+      EXPECT_GT(m.departure, 0.8);
+    }
   }
   std::printf(
       "[ measure  ] lake loop, automatic: frames %d-%d, K = %d: seam cost %.2f (best manual "
-      "%.2f), worst blend step %.2f x the median (best manual %.2f)\n",
-      best.start, best.start + best.length - 1, best.overlap, best.cost, manual_cost, auto_step,
-      manual_step);
+      "%.2f), measured departure %.2f, worst step %.2f x the median (best manual departure "
+      "%.2f)\n",
+      best.start, best.start + best.length - 1, best.overlap, best.cost, manual_cost,
+      chosen.departure, chosen.worst, manual_departure);
   EXPECT_LE(best.cost, manual_cost);
   EXPECT_NEAR(best.cost, blend_step_cost(d, best.start, best.length, best.overlap), 1e-12);
   EXPECT_NEAR(best.distance, seam_cost(d, best.start, best.length, best.overlap), 1e-12);
-  // Measured on the output frames (not through the prediction, which models the thesis's
-  // alpha = i/K blend, author/loop_points.h): within the 1.5x, and better than the
-  // manual loop over the whole clip with the same K (the best manual loop measures 1.36, K = 6;
-  // docs/authoring_ops.md).
-  const double same_k = worst_blend_step(*make_loop(lake, best.overlap), best.overlap) / median;
-  EXPECT_LE(auto_step, 1.5);
-  EXPECT_LT(auto_step, same_k);
+  EXPECT_LE(chosen.worst, 1.5);
+  EXPECT_LE(chosen.departure, manual_departure);
 }
 
 TEST(LoopPoints, ChosenLoopsBlendInOrdinarySteps) {
-  // For several fixed K, the loop's place and length chosen by the seam search: the worst
-  // step through the blend (entry, blended frames, wrap), measured on the output: within 1.5x
-  // the median source step for K = 6, 8 and 10 (1.45 each); 1.52 at K = 4 and 1.59 at K = 12
-  // (the lake's blended pairs are far apart and skipped frames sit near every long loop's
-  // ends, docs/authoring_ops.md). Below the loop over the whole clip with the same K except at
-  // K = 6, where the whole clip's seam (1.36) is better than the search's choice.
+  // For several fixed K, the loop's place and length chosen by the seam search: every step
+  // through the blend (entry, blended frames, wrap), measured on the output, within 1.5x the
+  // median source step, and the predicted departure (blend_step_cost) within 0.15 of the
+  // measured one.
   auto lake = test::lake_patch(60);
   const FrameDistances d(*lake);
   const double median = median_source_step(*lake);
@@ -122,16 +130,13 @@ TEST(LoopPoints, ChosenLoopsBlendInOrdinarySteps) {
     q.min_overlap = q.max_overlap = K;
     q.min_frames = 30;
     const LoopChoice c = choose_loop(d, q);
-    const double step = worst_blend_step(*make_chosen_loop(lake, c), K) / median;
-    const double whole = worst_blend_step(*make_loop(lake, K), K) / median;
+    const BlendSteps b = blend_steps(*make_chosen_loop(lake, c), K, median);
     std::printf(
-        "[ measure  ] lake loop K = %d placed by the search: frames %d-%d, seam cost "
-        "%.2f (distance %.2f), worst blend step %.2f x the median (frames 1-60: %.2f)\n",
-        K, c.start, c.start + c.length - 1, c.cost, c.distance, step, whole);
-    if (K != 6) {
-      EXPECT_LT(step, whole) << K;
-    }
-    EXPECT_LE(step, K == 4 || K == 12 ? 1.65 : 1.5) << K;
+        "[ measure  ] lake loop K = %d placed by the search: frames %d-%d, seam cost %.2f "
+        "(distance %.2f), measured departure %.2f, worst step %.2f x the median\n",
+        K, c.start, c.start + c.length - 1, c.cost, c.distance, b.departure, b.worst);
+    EXPECT_LE(b.worst, 1.5) << K;
+    EXPECT_NEAR(c.cost, b.departure, 0.15) << K;
   }
 }
 

@@ -1,4 +1,4 @@
-// The loop seam's blend and its profile (see loop_profile.h).
+// The loop seam's blend, its speed and its profile (see loop_profile.h).
 #include "author/loop_profile.h"
 
 #include <algorithm>
@@ -8,9 +8,13 @@ namespace wc {
 namespace {
 
 constexpr double kMaxScale = 8.0;
-constexpr int kLevels = 200;      // the profile's resolution in theta
-constexpr double kSlack = 0.003;  // of profiles within 0.3% of the least largest step, the
-                                  // one nearest uniform
+constexpr int kCoarseLevels = 100;  // the profile's resolution in theta while v is searched
+constexpr int kLevels = 200;        // and for the chosen v
+constexpr int kSpeeds = 20;         // v = 1, 0.95, .., 0
+constexpr double kSlack = 0.003;    // of profiles within 0.3% of m of the best, the one
+                                    // nearest uniform
+constexpr double kSpeedTie = 0.01;  // speeds within 1% of m of the best: the faster
+constexpr std::size_t kMaxSamples = std::size_t(1) << 22;  // sampled heights, all frames
 
 // The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
 BlendCoefficients linear_blend(const PairStats& s, double alpha) {
@@ -22,124 +26,11 @@ BlendCoefficients linear_blend(const PairStats& s, double alpha) {
   return {scale * (1 - alpha), scale * alpha, (1 - alpha) * s.ma + alpha * s.mb};
 }
 
-// The centred heights of one frame, its mean and N.
-struct Centred {
-  std::vector<double> v;
-  double mean = 0;
-};
-Centred centred(const Field& f) {
-  Centred c;
-  c.v.assign(f.data(), f.data() + f.size());
-  double s = 0;
-  for (double x : c.v) s += x;
-  c.mean = c.v.empty() ? 0 : s / double(c.v.size());
-  for (double& x : c.v) x -= c.mean;
-  return c;
+// A whole time within 1e-9 is that frame.
+double snapped(double x) {
+  const double r = std::round(x);
+  return std::fabs(x - r) < 1e-9 ? r : x;
 }
-double dot(const Centred& a, const Centred& b) {
-  double s = 0;
-  for (std::size_t k = 0; k < a.v.size(); ++k) s += a.v[k] * b.v[k];
-  return a.v.empty() ? 0 : s / double(a.v.size());
-}
-
-// What the steps X_{i-1} -> X_i need: the pair statistics of i, and the products of pair i's
-// centred frames with pair i-1's (a = A, b = B; pair 0 is A_0 alone).
-struct StepTerms {
-  PairStats s;
-  double aa = 0, ab = 0, ba = 0, bb = 0;  // <a_i, a_{i-1}>, <a_i, b_{i-1}>, <b_i, a_{i-1}>, ...
-};
-
-class Profile {
- public:
-  explicit Profile(std::vector<StepTerms> t) : t_(std::move(t)), kappa2_(t_.size(), 1.0) {}
-  int K() const { return int(t_.size()) - 1; }
-
-  // Pair i's blend at theta (pair 0: A_0 itself).
-  BlendCoefficients at(int i, double theta) const {
-    if (i == 0) return {1, 0, t_[0].s.ma};
-    return loop_blend_coefficients(t_[std::size_t(i)].s, theta);
-  }
-  // Mean squared difference X_i(theta) - X_{i-1}(theta_prev), times kappa_i^2.
-  double step2(int i, double theta_prev, double theta) const {
-    return step2(i, at(i - 1, theta_prev), at(i, theta));
-  }
-  double step2(int i, const BlendCoefficients& p, const BlendCoefficients& c) const {
-    const PairStats &sp = t_[std::size_t(i - 1)].s, &sc = t_[std::size_t(i)].s;
-    const StepTerms& x = t_[std::size_t(i)];
-    const double d =
-        c.ca * c.ca * sc.va + c.cb * c.cb * sc.vb + 2 * c.ca * c.cb * sc.cov + p.ca * p.ca * sp.va +
-        p.cb * p.cb * sp.vb + 2 * p.ca * p.cb * sp.cov -
-        2 * (c.ca * p.ca * x.aa + c.ca * p.cb * x.ab + c.cb * p.ca * x.ba + c.cb * p.cb * x.bb) +
-        (c.mu - p.mu) * (c.mu - p.mu);
-    return kappa2_[std::size_t(i)] * std::max(0.0, d);
-  }
-  // kappa_i: the ratio of step i's mean |difference| to its RMS difference, so that the steps
-  // weighed are the mean |dh| a viewer's steps are measured in (docs/authoring_ops.md).
-  void set_kappa(const std::vector<double>& kappa) {
-    for (std::size_t i = 0; i < kappa2_.size() && i < kappa.size(); ++i)
-      kappa2_[i] = kappa[i] * kappa[i];
-  }
-  // The monotone profile on the levels j/G: the least largest step W (dynamic programming
-  // along the chain of steps, each depending on two neighbouring thetas only), then, of the
-  // profiles whose steps are all within (1 + slack) W, the one nearest the uniform
-  // theta_i = i/K (least sum of squared differences; the same programme with W as a bound).
-  std::vector<double> minimax(int G, double slack) const {
-    const int n = K();
-    std::vector<BlendCoefficients> cf(std::size_t(n + 1) * (G + 1));  // pair i at level j
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; j <= G; ++j) cf[std::size_t(i) * (G + 1) + j] = at(i, double(j) / G);
-    auto st = [&](int i, int k, int j) {  // step i from level k to level j
-      return std::sqrt(
-          step2(i, cf[std::size_t(i - 1) * (G + 1) + k], cf[std::size_t(i) * (G + 1) + j]));
-    };
-    // Pass 1: W. Pass 2: nearest uniform within the bound.
-    std::vector<double> cur(std::size_t(G) + 1), prev(std::size_t(G) + 1);
-    constexpr double kNone = 1e300;
-    prev.assign(prev.size(), kNone);
-    prev[0] = 0;
-    for (int i = 1; i <= n; ++i) {
-      for (int j = 0; j <= G; ++j) {
-        cur[std::size_t(j)] = kNone;
-        if (i == n && j != G) continue;
-        for (int k = 0; k <= j; ++k)
-          if (prev[std::size_t(k)] < kNone)
-            cur[std::size_t(j)] =
-                std::min(cur[std::size_t(j)], std::max(prev[std::size_t(k)], st(i, k, j)));
-      }
-      std::swap(prev, cur);
-    }
-    const double bound = prev[std::size_t(G)] * (1 + slack);
-    std::vector<std::vector<int>> from(std::size_t(n) + 1,
-                                       std::vector<int>(std::size_t(G) + 1, -1));
-    prev.assign(prev.size(), kNone);
-    prev[0] = 0;
-    for (int i = 1; i <= n; ++i) {
-      for (int j = 0; j <= G; ++j) {
-        cur[std::size_t(j)] = kNone;
-        if (i == n && j != G) continue;
-        const double d = double(j) / G - double(i) / n;
-        for (int k = 0; k <= j; ++k)
-          if (prev[std::size_t(k)] < kNone && st(i, k, j) <= bound &&
-              prev[std::size_t(k)] + d * d < cur[std::size_t(j)]) {
-            cur[std::size_t(j)] = prev[std::size_t(k)] + d * d;
-            from[std::size_t(i)][std::size_t(j)] = k;
-          }
-      }
-      std::swap(prev, cur);
-    }
-    std::vector<double> th(std::size_t(n) + 1, 0.0);
-    for (int i = n, j = G; i >= 1; j = from[std::size_t(i)][std::size_t(j)], --i) {
-      if (j < 0) return {};  // no path (steps not finite)
-      th[std::size_t(i)] = double(j) / G;
-    }
-    th[std::size_t(n)] = 1;
-    return th;
-  }
-
- private:
-  std::vector<StepTerms> t_;
-  std::vector<double> kappa2_;
-};
 
 }  // namespace
 
@@ -154,82 +45,317 @@ BlendCoefficients loop_blend_coefficients(const PairStats& s, double theta) {
   return {target * p / sa, target * q / sb, (1 - theta) * s.ma + theta * s.mb};
 }
 
-namespace {
-
-// One pass over the heights of the seam's 2K + 1 frames (four held at a time): the terms of
-// every step, and for the profile th each step's mean |difference| and RMS difference.
-struct SeamPass {
-  std::vector<StepTerms> terms;
-  std::vector<double> l1, rms;  // [i]: the step X_{i-1} -> X_i, i = 1..K
-};
-SeamPass seam_pass(const PatchSource& src, int K, const std::vector<double>& th) {
-  const int T = src.frames();
-  SeamPass r;
-  r.terms.resize(std::size_t(K) + 1);
-  r.l1.assign(std::size_t(K) + 1, 0.0);
-  r.rms.assign(std::size_t(K) + 1, 0.0);
-  PatchFrame scratch;
-  Centred pa = centred(src.frame_view(T - K, scratch).height), pb;
-  r.terms[0].s.ma = pa.mean;
-  r.terms[0].s.va = dot(pa, pa);
-  std::vector<double> prev(pa.v.size()), cur(pa.v.size());
-  for (std::size_t k = 0; k < prev.size(); ++k) prev[k] = pa.v[k] + pa.mean;  // X_0 = A_0
-  for (int i = 1; i <= K; ++i) {
-    Centred a = centred(src.frame_view(T - K + i, scratch).height);
-    Centred b = centred(src.frame_view(i, scratch).height);
-    StepTerms& x = r.terms[std::size_t(i)];
-    x.s = {a.mean, b.mean, dot(a, a), dot(b, b), dot(a, b)};
-    x.aa = dot(a, pa);
-    x.ba = dot(b, pa);
-    x.ab = i > 1 ? dot(a, pb) : 0.0;
-    x.bb = i > 1 ? dot(b, pb) : 0.0;
-    const BlendCoefficients c = loop_blend_coefficients(x.s, th[std::size_t(i)]);
-    double l1 = 0, ss = 0;
-    for (std::size_t k = 0; k < cur.size(); ++k) {
-      cur[k] = c.ca * a.v[k] + c.cb * b.v[k] + c.mu;
-      const double d = cur[k] - prev[k];
-      l1 += std::fabs(d);
-      ss += d * d;
-    }
-    const double n = cur.empty() ? 1.0 : double(cur.size());
-    r.l1[std::size_t(i)] = l1 / n;
-    r.rms[std::size_t(i)] = std::sqrt(ss / n);
-    std::swap(prev, cur);
-    pa = std::move(a);
-    pb = std::move(b);
-  }
-  return r;
+SeamPlace LoopSeam::place(int i) const {
+  const int K = overlap();
+  SeamPlace p;
+  p.s = snapped(speed * i);
+  p.r = snapped(K - speed * (K - i));
+  p.theta = theta[std::size_t(i)];
+  return p;
 }
 
-double largest(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
+SeamFrames seam_frames(int T, int K, const SeamPlace& p) {
+  SeamFrames f;
+  const int j = std::clamp(int(std::floor(p.s)), 0, K);
+  const int k = std::clamp(int(std::floor(p.r)), 1, K);
+  f.fa = j < K ? std::clamp(p.s - j, 0.0, 1.0) : 0.0;
+  f.fb = k < K ? std::clamp(p.r - k, 0.0, 1.0) : 0.0;
+  f.frame[0] = T - K + j;
+  f.frame[1] = f.fa > 0 ? T - K + j + 1 : f.frame[0];
+  f.frame[2] = k;
+  f.frame[3] = f.fb > 0 ? k + 1 : k;
+  return f;
+}
+
+SeamWeights seam_weights(const SeamFrameStats& st, double fa, double fb, double theta) {
+  const auto pair = [&](int x, int y) {
+    return PairStats{st.m[x], st.m[y], st.c[x][x], st.c[y][y], st.c[x][y]};
+  };
+  const BlendCoefficients a = loop_blend_coefficients(pair(0, 1), fa);
+  const BlendCoefficients b = loop_blend_coefficients(pair(2, 3), fb);
+  const double wa[2] = {a.ca, a.cb}, wb[2] = {b.ca, b.cb};
+  PairStats s;
+  s.ma = a.mu, s.mb = b.mu;
+  for (int x = 0; x < 2; ++x)
+    for (int y = 0; y < 2; ++y) {
+      s.va += wa[x] * wa[y] * st.c[x][y];
+      s.vb += wb[x] * wb[y] * st.c[2 + x][2 + y];
+      s.cov += wa[x] * wb[y] * st.c[x][2 + y];
+    }
+  const BlendCoefficients x = loop_blend_coefficients(s, theta);
+  SeamWeights w;
+  w.w[0] = x.ca * a.ca, w.w[1] = x.ca * a.cb, w.w[2] = x.cb * b.ca, w.w[3] = x.cb * b.cb;
+  w.mu = x.mu;
+  return w;
+}
+
+namespace {
+
+// The heights of the seam's 2K + 2 frames (A_0..A_K, then B_1..B_{K+1}) on a lattice, centred
+// on their own means, and their inner products.
+class SampledSeam {
+ public:
+  SampledSeam(const PatchSource& src, int K) : T_(src.frames()), K_(K), n_(2 * K + 2) {
+    const int w = src.width(), h = src.height();
+    int stride = 1;
+    while (std::size_t(n_) * std::size_t((w + stride - 1) / stride) * ((h + stride - 1) / stride) >
+           kMaxSamples)
+      ++stride;
+    PatchFrame scratch;
+    f_.resize(std::size_t(n_));
+    m_.resize(std::size_t(n_));
+    for (int q = 0; q < n_; ++q) {
+      const Field& f = src.frame_view(frame_of(q), scratch).height;
+      auto& v = f_[std::size_t(q)];
+      for (int y = 0; y < h; y += stride)
+        for (int x = 0; x < w; x += stride) v.push_back(f(x, y));
+      double s = 0;
+      for (float x : v) s += x;
+      m_[std::size_t(q)] = v.empty() ? 0 : s / double(v.size());
+      for (float& x : v) x = float(x - m_[std::size_t(q)]);
+    }
+    g_.assign(std::size_t(n_) * n_, 0.0);
+    const std::size_t N = f_[0].size();
+    for (int a = 0; a < n_; ++a)
+      for (int b = a; b < n_; ++b) {
+        double s = 0;
+        const float *x = f_[std::size_t(a)].data(), *y = f_[std::size_t(b)].data();
+        for (std::size_t k = 0; k < N; ++k) s += double(x[k]) * y[k];
+        g_[std::size_t(a) * n_ + b] = g_[std::size_t(b) * n_ + a] = N ? s / double(N) : 0.0;
+      }
+  }
+  int K() const { return K_; }
+  // Local index of a source frame (A_0..A_K are 0..K, B_k is K + k).
+  int index(int frame) const { return frame >= T_ - K_ ? frame - (T_ - K_) : K_ + frame; }
+  int frame_of(int q) const { return q <= K_ ? T_ - K_ + q : q - K_; }
+  double gram(int a, int b) const { return g_[std::size_t(a) * n_ + b]; }
+  double mean(int q) const { return m_[std::size_t(q)]; }
+  const std::vector<float>& heights(int q) const { return f_[std::size_t(q)]; }
+
+ private:
+  int T_, K_, n_;
+  std::vector<std::vector<float>> f_;
+  std::vector<double> m_, g_;
+};
+
+// A frame of the seam as a combination of the sampled frames: sum w[n] f[idx[n]] + mu.
+struct Combo {
+  int idx[4] = {0, 0, 0, 0};
+  double w[4] = {1, 0, 0, 0};
+  double mu = 0;
+};
+
+// What a place is, in the sampled frames.
+Combo combo_at(const SampledSeam& s, int T, const SeamPlace& p) {
+  const SeamFrames f = seam_frames(T, s.K(), p);
+  SeamFrameStats st;
+  Combo c;
+  for (int n = 0; n < 4; ++n) c.idx[n] = s.index(f.frame[n]);
+  for (int a = 0; a < 4; ++a) {
+    st.m[a] = s.mean(c.idx[a]);
+    for (int b = 0; b < 4; ++b) st.c[a][b] = s.gram(c.idx[a], c.idx[b]);
+  }
+  const SeamWeights w = seam_weights(st, f.fa, f.fb, p.theta);
+  for (int n = 0; n < 4; ++n) c.w[n] = w.w[n];
+  c.mu = w.mu;
+  return c;
+}
+
+// RMS difference of two combinations, from the inner products.
+double rms_step(const SampledSeam& s, const Combo& x, const Combo& y) {
+  double d = (x.mu - y.mu) * (x.mu - y.mu);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b)
+      d += x.w[a] * x.w[b] * s.gram(x.idx[a], x.idx[b]) +
+           y.w[a] * y.w[b] * s.gram(y.idx[a], y.idx[b]) -
+           2 * x.w[a] * y.w[b] * s.gram(x.idx[a], y.idx[b]);
+  return std::sqrt(std::max(0.0, d));
+}
+
+// Mean |difference| and RMS difference of two combinations on the samples.
+struct Measured {
+  double l1 = 0, rms = 0;
+};
+Measured measure(const SampledSeam& s, const Combo& x, const Combo& y) {
+  const std::size_t N = s.heights(0).size();
+  double l1 = 0, ss = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    double d = x.mu - y.mu;
+    for (int n = 0; n < 4; ++n)
+      d += x.w[n] * s.heights(x.idx[n])[k] - y.w[n] * s.heights(y.idx[n])[k];
+    l1 += std::fabs(d);
+    ss += d * d;
+  }
+  return N ? Measured{l1 / double(N), std::sqrt(ss / double(N))} : Measured{};
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The blocks' own steps A_{j-1} -> A_j and B_k -> B_{k+1}: the median mean |dh| m and the
+// median ratio of mean |dh| to RMS.
+struct OwnSteps {
+  double m = 0, kappa = 1;
+};
+OwnSteps own_steps(const SampledSeam& s) {
+  std::vector<double> l1, ratio;
+  const int K = s.K();
+  auto add = [&](int a, int b) {
+    Combo x, y;
+    x.idx[0] = a, x.mu = s.mean(a), y.idx[0] = b, y.mu = s.mean(b);
+    const Measured m = measure(s, x, y);
+    l1.push_back(m.l1);
+    if (m.rms > 0) ratio.push_back(m.l1 / m.rms);
+  };
+  for (int j = 1; j <= K; ++j) add(j - 1, j);
+  for (int k = 1; k <= K; ++k) add(K + k, K + k + 1);
+  OwnSteps o;
+  o.m = median_of(l1);
+  if (!ratio.empty()) o.kappa = median_of(ratio);
+  return o;
+}
+
+// One candidate: a speed, its profile and the measured mean |dh| of each step (1..K).
+struct Candidate {
+  LoopSeam seam;
+  std::vector<double> l1, rms;
+  double departure = 1e300;  // largest |l1 - m|
+};
+
+// The monotone profile on the levels j/G at speed v of least largest |kappa_i rms_i - m|
+// (dynamic programming along the chain of steps, each depending on two neighbouring thetas
+// only), then, of the profiles within kSlack m of that, the one nearest the uniform
+// theta_i = i/K (least sum of squared differences).
+std::vector<double> profile(const SampledSeam& s, int T, double v, int G, double m,
+                            const std::vector<double>& kappa) {
+  const int K = s.K();
+  std::vector<Combo> cf(std::size_t(K + 1) * (G + 1));  // frame i at level j
+  LoopSeam seam;
+  seam.speed = v;
+  seam.theta.assign(std::size_t(K) + 1, 0.0);
+  for (int i = 0; i <= K; ++i)
+    for (int j = 0; j <= G; ++j) {
+      seam.theta[std::size_t(i)] = double(j) / G;
+      cf[std::size_t(i) * (G + 1) + j] = combo_at(s, T, seam.place(i));
+    }
+  auto cost = [&](int i, int k, int j) {  // step i from level k to level j
+    return std::fabs(kappa[std::size_t(i)] * rms_step(s, cf[std::size_t(i - 1) * (G + 1) + k],
+                                                      cf[std::size_t(i) * (G + 1) + j]) -
+                     m);
+  };
+  std::vector<double> cost_of(std::size_t(K + 1) * (G + 1) * (G + 1), -1.0);
+  auto cached = [&](int i, int k, int j) {
+    double& c = cost_of[(std::size_t(i) * (G + 1) + k) * (G + 1) + j];
+    if (c < 0) c = cost(i, k, j);
+    return c;
+  };
+  constexpr double kNone = 1e300;
+  std::vector<double> cur(std::size_t(G) + 1), prev(std::size_t(G) + 1, kNone);
+  prev[0] = 0;  // theta_0 = 0: frame A_0
+  for (int i = 1; i <= K; ++i) {
+    for (int j = 0; j <= G; ++j) {
+      cur[std::size_t(j)] = kNone;
+      if (i == K && j != G) continue;
+      for (int k = 0; k <= j; ++k)
+        if (prev[std::size_t(k)] < kNone)
+          cur[std::size_t(j)] =
+              std::min(cur[std::size_t(j)], std::max(prev[std::size_t(k)], cached(i, k, j)));
+    }
+    std::swap(prev, cur);
+  }
+  const double bound = prev[std::size_t(G)] + kSlack * m;
+  std::vector<std::vector<int>> from(std::size_t(K) + 1, std::vector<int>(std::size_t(G) + 1, -1));
+  prev.assign(prev.size(), kNone);
+  prev[0] = 0;
+  for (int i = 1; i <= K; ++i) {
+    for (int j = 0; j <= G; ++j) {
+      cur[std::size_t(j)] = kNone;
+      if (i == K && j != G) continue;
+      const double d = double(j) / G - double(i) / K;
+      for (int k = 0; k <= j; ++k)
+        if (prev[std::size_t(k)] < kNone && cached(i, k, j) <= bound &&
+            prev[std::size_t(k)] + d * d < cur[std::size_t(j)]) {
+          cur[std::size_t(j)] = prev[std::size_t(k)] + d * d;
+          from[std::size_t(i)][std::size_t(j)] = k;
+        }
+    }
+    std::swap(prev, cur);
+  }
+  std::vector<double> th(std::size_t(K) + 1, 0.0);
+  for (int i = K, j = G; i >= 1; j = from[std::size_t(i)][std::size_t(j)], --i) {
+    if (j < 0) return {};  // no path (steps not finite)
+    th[std::size_t(i)] = double(j) / G;
+  }
+  th[std::size_t(K)] = 1;
+  return th;
+}
+
+// The steps of a seam measured on the samples.
+Candidate measured(const SampledSeam& s, int T, LoopSeam seam, double m) {
+  Candidate c;
+  const int K = s.K();
+  c.l1.assign(std::size_t(K) + 1, 0.0);
+  c.rms.assign(std::size_t(K) + 1, 0.0);
+  c.departure = 0;
+  Combo prev = combo_at(s, T, seam.place(0));
+  for (int i = 1; i <= K; ++i) {
+    const Combo cur = combo_at(s, T, seam.place(i));
+    const Measured x = measure(s, prev, cur);
+    c.l1[std::size_t(i)] = x.l1, c.rms[std::size_t(i)] = x.rms;
+    c.departure = std::max(c.departure, std::fabs(x.l1 - m));
+    prev = cur;
+  }
+  c.seam = std::move(seam);
+  return c;
 }
 
 }  // namespace
 
-std::vector<double> loop_blend_profile(const PatchSource& src, int K) {
-  std::vector<double> uniform(std::size_t(K) + 1);
-  for (int i = 0; i <= K; ++i) uniform[std::size_t(i)] = double(i) / K;
+LoopSeam loop_seam(const PatchSource& src, int K) {
+  LoopSeam uniform;
+  uniform.theta.resize(std::size_t(K) + 1);
+  for (int i = 0; i <= K; ++i) uniform.theta[std::size_t(i)] = double(i) / K;
   if (K < 2) return uniform;
-  // The minimax profile of the RMS steps of the quadratic form, each weighed by that step's
-  // mean |dh| / RMS as last measured; three rounds, each measured by a pass over the frames,
-  // and the profile whose largest mean |dh| step is least kept (the uniform one if none is
-  // better).
-  SeamPass m = seam_pass(src, K, uniform);
-  Profile p(m.terms);
-  std::vector<double> best = uniform;
-  double best_worst = largest(m.l1);
-  for (int round = 0; round < 3; ++round) {
-    std::vector<double> kappa(m.l1.size(), 1.0);
-    for (std::size_t i = 1; i < kappa.size(); ++i)
-      if (m.rms[i] > 0) kappa[i] = m.l1[i] / m.rms[i];
-    p.set_kappa(kappa);
-    const std::vector<double> th = p.minimax(kLevels, kSlack);
-    if (th.empty()) break;
-    m = seam_pass(src, K, th);
-    if (largest(m.l1) < best_worst) best = th, best_worst = largest(m.l1);
+  const int T = src.frames();
+  const SampledSeam s(src, K);
+  const OwnSteps own = own_steps(s);
+  const std::vector<double> kappa0(std::size_t(K) + 1, own.kappa);
+  // Every speed of the grid, its profile at the coarse levels, measured; of those within
+  // kSpeedTie m of the least largest departure, the fastest (at full speed the uniform
+  // profile is a candidate too).
+  std::vector<Candidate> all;
+  all.push_back(measured(s, T, uniform, own.m));
+  for (int n = 0; n <= kSpeeds; ++n) {
+    LoopSeam seam;
+    seam.speed = 1.0 - double(n) / kSpeeds;
+    seam.theta = profile(s, T, seam.speed, kCoarseLevels, own.m, kappa0);
+    if (!seam.theta.empty()) all.push_back(measured(s, T, std::move(seam), own.m));
   }
-  return best;
+  double least = 1e300;
+  for (const Candidate& c : all) least = std::min(least, c.departure);
+  Candidate best;
+  for (Candidate& c : all)  // in order of falling speed
+    if (c.departure <= least + kSpeedTie * own.m) {
+      best = std::move(c);
+      break;
+    }
+  // At the chosen speed, the fine profile with each step weighed by its measured mean |dh| /
+  // RMS (so that what is evened out is the mean |dh| the seam is measured in), twice.
+  for (int round = 0; round < 2; ++round) {
+    std::vector<double> kappa = kappa0;
+    for (int i = 1; i <= K; ++i)
+      if (best.rms[std::size_t(i)] > 0)
+        kappa[std::size_t(i)] = best.l1[std::size_t(i)] / best.rms[std::size_t(i)];
+    LoopSeam seam;
+    seam.speed = best.seam.speed;
+    seam.theta = profile(s, T, seam.speed, kLevels, own.m, kappa);
+    if (seam.theta.empty()) break;
+    Candidate c = measured(s, T, seam, own.m);
+    if (c.departure < best.departure) best = std::move(c);
+  }
+  return best.seam;
 }
 
 }  // namespace wc

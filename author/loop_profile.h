@@ -1,19 +1,28 @@
-// The blend of a loop's seam (Section 4.3), frame by frame: how far each blended frame has
-// gone from the end block A to the start block B (its profile theta, 0 -> 1 over the K blended
-// frames), and the blended frame itself, spatially variance-preserving as eqs. 4.3-4.5 ask.
+// The blend of a loop's seam (Section 4.3), frame by frame: which frames of the end block A and
+// the start block B each blended frame is made of, how far it has gone from A to B (its profile
+// theta, 0 -> 1 over the K blended frames), and the blended frame itself, spatially
+// variance-preserving as eqs. 4.3-4.5 ask.
 //
-// The thesis blends (1 - alpha) A + alpha B at alpha = i/K and rescales it about its mean to
-// sigma = (1 - alpha) sigma_A + alpha sigma_B. With the statistics of the two frames (their
+// The thesis blends (1 - alpha) A_i + alpha B_i at alpha = i/K and rescales it about its mean
+// to sigma = (1 - alpha) sigma_A + alpha sigma_B. With the statistics of the two frames (their
 // spatial means, sigmas and correlation rho), that rescaled blend lies on the arc from A to B
-// of angle Phi = acos(rho); the rescaling makes it move fastest in the middle of the arc
-// (up to 1 / cos(Phi / 2) times the chord D(A, B) / K a frame), which on water whose blended
-// frames are unrelated (rho <= 0) is a step through the seam up to 1.8x an ordinary one.
-// Here the blended frame is the spherical interpolation of the normalised frames at the
-// fraction theta of the arc (so its direction turns at a constant rate), scaled to
-// sigma = (1 - theta) sigma_A + theta sigma_B about the mean (1 - theta) m_A + theta m_B: the
-// same spread as the thesis asks, and the profile theta_1..theta_{K-1} chosen so that the
-// largest step through the seam (mean |difference| of the heights from the last plain frame
-// A_0 through the blended frames to B_K) is as small as it can be.
+// of angle Phi = acos(rho); the rescaling makes it move fastest in the middle of the arc (up to
+// 1 / cos(Phi / 2) times the chord D(A, B) / K a frame). Here the blended frame is the spherical
+// interpolation of the normalised frames at the fraction theta of the arc (so its direction
+// turns at a constant rate), scaled to sigma = (1 - theta) sigma_A + theta sigma_B about the
+// mean (1 - theta) m_A + theta m_B: the same spread as the thesis asks.
+//
+// Each step through the seam is then the blocks' own motion and the turn from A to B, nearly
+// in quadrature (unrelated water: the motion does not point from A to B). Where the turn is
+// large (the end and start frames unrelated, K small), the two together are a jump however
+// theta is spread: the path from the last plain frame A_0 to B_K keeping the spread is at least
+// the arc between them. So the blocks may also play slowed through the seam, at a speed v
+// (v = 1: their own motion; v = 0: A_0 turning into B_K with the water held): blended frame i
+// takes A at time v i of the end block and B at time K - v (K - i) of the start block (a
+// fractional time is the same variance-preserving blend of the two neighbouring frames), so
+// the seam still starts at A_0 and ends at B_K. v and the profile are chosen together, so that
+// every step through the seam is as near the blocks' own median step as can be (the least
+// largest |step - median|), of nearly equal choices the faster.
 #pragma once
 #include <vector>
 
@@ -36,14 +45,52 @@ struct BlendCoefficients {
 // capped at 8, as the spatial blend).
 BlendCoefficients loop_blend_coefficients(const PairStats& s, double theta);
 
-// theta_0..theta_K (theta_0 = 0: the last plain frame A_0 = source frame T - K; theta_K = 1:
-// the last output frame, source frame K) for the loop over all of src with overlap K: the
-// minimax profile of the height steps: each step's RMS is a quadratic form in the blend's
-// coefficients over the inner products of the frames, taken in a pass over the heights of the
-// 2K + 1 frames involved (four held at a time), weighed by its mean |dh| / RMS; the minimax
-// over a chain by dynamic programming on 200 levels of theta; three rounds, each re-measured by
-// a pass. Never worse (in the measured mean |dh|) than the uniform theta_i = i/K, which it
-// returns where it cannot do better.
-std::vector<double> loop_blend_profile(const PatchSource& src, int K);
+// Where blended frame i stands: A at time s of the end block (s in [0, K]: source frame
+// T - K + s), B at time r of the start block (r in [1, K]: source frame r), and theta.
+struct SeamPlace {
+  double s = 0, r = 0, theta = 0;
+};
+
+// A seam: the speed v of both blocks through it and the profile theta_0 = 0 .. theta_K = 1.
+struct LoopSeam {
+  double speed = 1;
+  std::vector<double> theta;
+  int overlap() const { return int(theta.size()) - 1; }
+  // s = v i, r = K - v (K - i).
+  SeamPlace place(int i) const;
+};
+
+// The (up to) four source frames a place is made of: A_j, A_{j+1} (the A side at the fraction
+// fa between them), B_k, B_{k+1} (fb); 1-based frames of the loop's source of T frames. A
+// whole time repeats its frame with fraction 0.
+struct SeamFrames {
+  int frame[4] = {1, 1, 1, 1};
+  double fa = 0, fb = 0;
+};
+SeamFrames seam_frames(int T, int K, const SeamPlace& p);
+
+// Spatial means and covariances of one channel of those four frames.
+struct SeamFrameStats {
+  double m[4] = {0, 0, 0, 0};
+  double c[4][4] = {};
+};
+// The blended channel: sum_n w[n] (F_n - m_n) + mu: the A side (the variance-preserving blend
+// of F_0 and F_1 at fa) and the B side (F_2, F_3 at fb) blended at theta. Its spread is
+// (1 - theta) sigma_A + theta sigma_B with sigma_A = (1 - fa) sigma_0 + fa sigma_1 and sigma_B
+// likewise (eqs. 4.3-4.5 at each of the three blends).
+struct SeamWeights {
+  double w[4] = {0, 0, 0, 0};
+  double mu = 0;
+};
+SeamWeights seam_weights(const SeamFrameStats& st, double fa, double fb, double theta);
+
+// The seam of the loop over all of src with overlap K: for each speed v of a grid (1, 0.95,
+// .., 0), the profile of least largest |step - m| (m: the median of the blocks' own 2K steps,
+// mean |dh|) by dynamic programming over theta, the steps from the inner products of the
+// heights of the 2K + 2 frames involved (sampled on a lattice of at most 4M values in all);
+// each profile measured on the sampled heights; the best speed (ties within 1% of m: the
+// faster) refined twice with the measured mean |dh| / RMS of each step. K < 2: v = 1 and
+// theta_i = i/K.
+LoopSeam loop_seam(const PatchSource& src, int K);
 
 }  // namespace wc

@@ -46,7 +46,7 @@ TEST(LoopProfile, DegeneratePairsUseTheThesisBlend) {
 TEST(LoopProfile, RunsFromZeroToOneWithoutGoingBack) {
   auto pot = test::pot_patch(70, 90, 64, 48, 1, 40);
   for (int K : {1, 2, 5, 10}) {
-    const std::vector<double> th = loop_blend_profile(*pot, K);
+    const std::vector<double> th = loop_seam(*pot, K).theta;
     ASSERT_EQ(th.size(), std::size_t(K) + 1);
     EXPECT_EQ(th.front(), 0.0);
     EXPECT_EQ(th.back(), 1.0);

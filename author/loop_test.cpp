@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "author/crop.h"
 #include "author/loop_profile.h"
 #include "author/test_water.h"
 
@@ -74,23 +75,39 @@ TEST(Loop, PlainFramesPassThroughAndTheLastIsFrameK) {
 }
 
 TEST(Loop, BlendedFramesKeepTheirSpatialSpread) {
-  // Eqs. 4.3-4.5 over x and y: sigma of a blended frame = (1-a) sigma_A + a sigma_B, a the
-  // frame's place on the blend (its profile theta, author/loop_profile.h).
-  auto src = test::pot_patch(70, 90, 120, 96, 1, 60);
-  const int K = 12;
-  auto loop = make_loop(src, K);
-  const std::vector<double> theta = loop_blend_profile(*src, K);
-  ASSERT_EQ(theta.size(), std::size_t(K) + 1);
-  EXPECT_EQ(theta.front(), 0.0);
-  EXPECT_EQ(theta.back(), 1.0);
-  for (int i = 1; i <= K; ++i) EXPECT_GE(theta[std::size_t(i)], theta[std::size_t(i - 1)]) << i;
-  for (int i : {3, 6, 9}) {
-    const double a = theta[std::size_t(i)];
-    const PatchFrame o = loop->frame(60 - 2 * K + i);
-    const PatchFrame A = src->frame(60 - K + i), B = src->frame(i);
-    for (int c = 0; c < 4; ++c) {
-      const double target = (1 - a) * spatial_sd(channel(A, c)) + a * spatial_sd(channel(B, c));
-      EXPECT_NEAR(spatial_sd(channel(o, c)) / target, 1.0, 1e-3) << "frame " << i << " ch " << c;
+  // Eqs. 4.3-4.5 over x and y at each of the seam's blends: sigma of a blended frame =
+  // (1 - theta) sigma_A + theta sigma_B, theta the frame's place on the blend and A, B the end
+  // and start blocks at the frame's times (author/loop_profile.h: at a fractional time
+  // sigma_A = (1 - fa) sigma_{A_j} + fa sigma_{A_{j+1}}, likewise B). The lake's seam plays
+  // its blocks slowed (fractional times), the pot's at their own speed.
+  for (const bool lake : {false, true}) {
+    auto src = lake ? test::lake_patch(60) : test::pot_patch(70, 90, 120, 96, 1, 60);
+    const int K = lake ? 5 : 12;
+    auto loop = make_loop(src, K);
+    const LoopSeam seam = loop_seam(*src, K);
+    ASSERT_EQ(seam.theta.size(), std::size_t(K) + 1);
+    EXPECT_EQ(seam.theta.front(), 0.0);
+    EXPECT_EQ(seam.theta.back(), 1.0);
+    for (int i = 1; i <= K; ++i)
+      EXPECT_GE(seam.theta[std::size_t(i)], seam.theta[std::size_t(i - 1)]) << i;
+    std::printf("[ measure  ] %s seam K = %d: speed %.2f\n", lake ? "lake" : "pot", K, seam.speed);
+    if (lake) {
+      EXPECT_LT(seam.speed, 1.0);  // so the fractional times are tested
+    }
+    for (int i = 1; i < K; ++i) {
+      const SeamPlace p = seam.place(i);
+      const SeamFrames f = seam_frames(60, K, p);
+      const PatchFrame o = loop->frame(60 - 2 * K + i);
+      PatchFrame F[4];
+      for (int n = 0; n < 4; ++n) F[n] = src->frame(f.frame[n]);
+      for (int c = 0; c < 4; ++c) {
+        const double sa =
+            (1 - f.fa) * spatial_sd(channel(F[0], c)) + f.fa * spatial_sd(channel(F[1], c));
+        const double sb =
+            (1 - f.fb) * spatial_sd(channel(F[2], c)) + f.fb * spatial_sd(channel(F[3], c));
+        const double target = (1 - p.theta) * sa + p.theta * sb;
+        EXPECT_NEAR(spatial_sd(channel(o, c)) / target, 1.0, 1e-3) << "frame " << i << " ch " << c;
+      }
     }
   }
 }
@@ -177,19 +194,30 @@ std::vector<double> seam_steps_of(const PatchSourcePtr& src, int a, int b, int K
   return steps;
 }
 
-// The least spatial sigma of the plain crossfade's blended frames over its target
-// (1 - alpha) sigma_A + alpha sigma_B: how much it flattens the water.
-double crossfade_least_spread(const PatchSourcePtr& src, int a, int b, int K) {
+// The least spatial sigma of a seam's blended frames over the least spatial sigma of the frames
+// of the two blocks it blends (A_0..A_K, B_1..B_K): whether the seam flattens the water below
+// anything in the blocks; for the damping-corrected loop (`correct`) or a plain crossfade.
+double least_spread(const PatchSourcePtr& src, int a, int b, int K, bool correct) {
   const int L = b - a + 1;
+  LoopChoice c;
+  c.start = a, c.length = L, c.overlap = K;
+  auto loop = make_chosen_loop(src, c);
+  double blocks = 1e30;
+  for (int i = 0; i <= K; ++i)
+    blocks = std::min(blocks, spatial_sd(src->frame(a - 1 + L - K + i).height));
+  for (int i = 1; i <= K; ++i) blocks = std::min(blocks, spatial_sd(src->frame(a - 1 + i).height));
   double least = 1e30;
   for (int i = 1; i < K; ++i) {
     const double alpha = double(i) / K;
-    const Field A = src->frame(a - 1 + L - K + i).height, B = src->frame(a - 1 + i).height;
-    Field h = A;
-    for (std::size_t k = 0; k < h.size(); ++k)
-      h.data()[k] = float((1 - alpha) * A.data()[k] + alpha * B.data()[k]);
-    const double target = (1 - alpha) * spatial_sd(A) + alpha * spatial_sd(B);
-    least = std::min(least, spatial_sd(h) / target);
+    Field h = src->frame(a - 1 + L - K + i).height;
+    if (correct) {
+      h = loop->frame(loop->frames() - K + i).height;
+    } else {
+      const Field B = src->frame(a - 1 + i).height;
+      for (std::size_t k = 0; k < h.size(); ++k)
+        h.data()[k] = float((1 - alpha) * h.data()[k] + alpha * B.data()[k]);
+    }
+    least = std::min(least, spatial_sd(h) / blocks);
   }
   return least;
 }
@@ -209,6 +237,8 @@ struct SeamFigures {
   double worst_local = 0;  // the same over the median of the blended windows' own steps
   double departure = 0;    // largest |step / median - 1|: a jump or a slow-down
   double departure_crossfade = 0;
+  double spread = 0, spread_crossfade = 0;  // least_spread
+  double speed = 1;                         // of the blocks through the seam
 };
 int seam_figures(const char* name, const PatchSourcePtr& src, const std::vector<int>& Ks,
                  std::vector<SeamFigures>& out, int* skips_out) {
@@ -257,13 +287,19 @@ int seam_figures(const char* name, const PatchSourcePtr& src, const std::vector<
       f.departure = std::max(f.departure, std::abs(c[k] / median - 1));
       f.departure_crossfade = std::max(f.departure_crossfade, std::abs(x[k] / median - 1));
     }
+    f.spread = least_spread(src, best_a, best_b, K, true);
+    f.spread_crossfade = least_spread(src, best_a, best_b, K, false);
+    f.speed =
+        loop_seam(*make_crop(src, 0, 0, src->width(), src->height(), best_a, best_b - best_a + 1),
+                  K)
+            .speed;
     std::printf(
-        "[ measure  ] %s loop over frames %d-%d, K = %d: steps through the seam %.2f..%.2fx the "
-        "median source step (worst %.2fx the blended windows' own median); plain crossfade "
-        "%.2f..%.2fx (its spatial sigma down to %.2f of the target); largest departure |r - 1| "
-        "%.2f vs the crossfade's %.2f\n",
-        name, best_a, best_b, K, lo_c, f.worst, f.worst_local, lo_x, worst_x,
-        crossfade_least_spread(src, best_a, best_b, K), f.departure, f.departure_crossfade);
+        "[ measure  ] %s loop over frames %d-%d, K = %d (speed %.2f): steps through the seam "
+        "%.2f..%.2fx the median source step (worst %.2fx the blended windows' own median), "
+        "spatial sigma down to %.3f of the blocks' least; plain crossfade %.2f..%.2fx (sigma down "
+        "to %.2f); largest departure |r - 1| %.2f vs the crossfade's %.2f\n",
+        name, best_a, best_b, K, f.speed, lo_c, f.worst, f.worst_local, f.spread, lo_x, worst_x,
+        f.spread_crossfade, f.departure, f.departure_crossfade);
     out.push_back(f);
   }
   return measured;
@@ -287,31 +323,35 @@ TEST(Loop, BlendedTransitionsWithinOneAndAHalfSourceSteps) {
     EXPECT_LE(pot[k].worst, 1.5) << k;
     EXPECT_LE(pot[k].worst_local, 1.5) << k;
   }
-  for (std::size_t k = 0; k < pot.size(); ++k)
+  for (std::size_t k = 0; k < pot.size(); ++k) {
     EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
+    EXPECT_GE(pot[k].spread, 0.999) << k;
+  }
 }
 
 TEST(Loop, LakeSeamsAwayFromItsSkippedFrames) {
   // The lake clip (10 fps) skips a frame now and then (steps of 1.5-2.4x its median): a blend
   // over a skip inherits it, whatever the blend. Loops whose blended windows avoid the skips
   // (the clip allows K up to 8) are measured. The lake changes slowly and its blended pairs
-  // are unrelated (spatial correlation about -0.2, sigma 3.2 source steps): the
-  // variance-preserving path from A to B is an arc of about 5.7 source steps, which K frames
-  // must cover on top of their own motion. Within 1.5x for K = 5, 6 and 8 (1.46, 1.37, 1.48);
-  // K = 4 cannot be (5.7 / 4 = 1.4 steps of blend in quadrature with an ordinary step: 1.7
-  // predicted, 1.55 measured). The thesis's alpha = i/K blend: 1.84, 1.57, 1.54, 1.57.
-  // Figures in docs/authoring_ops.md.
+  // are unrelated (spatial correlation about -0.2): keeping the spread, the path from the last
+  // plain frame A_0 to B_K is at least the arc between them, 1.15 source steps a frame at
+  // K = 4, so with the blocks' own motion in quadrature the thesis-speed seam was 1.55x
+  // there. The blocks play slowed through the seam (author/loop_profile.h), so every step,
+  // for every K, is within 1.5x, nearer an ordinary step than a plain crossfade's, and
+  // without the crossfade's flattening (its sigma falls to ~0.6 of the target; the seam's
+  // stays at it). Figures in docs/authoring_ops.md.
   std::vector<SeamFigures> lake;
   int skips = 0;
-  const int n = seam_figures("lake", test::lake_patch(70), {4, 5, 6, 8}, lake, &skips);
+  const int n = seam_figures("lake", test::lake_patch(70), {4, 5, 6, 7, 8}, lake, &skips);
   EXPECT_GE(skips, 1);  // why the windows are chosen: the clip does skip
-  ASSERT_EQ(n, 4);
-  EXPECT_LE(lake[0].worst, 1.6);  // K = 4
-  for (std::size_t k = 1; k < lake.size(); ++k) EXPECT_LE(lake[k].worst, 1.5) << k;
-  // At K = 8 the seam also departs less than the crossfade; at K = 4-6 the crossfade's steps are
-  // nearer an ordinary one because it flattens the water (spatial sigma down to ~0.6 at the
-  // blend's middle), which the corrected blend does not.
-  EXPECT_LT(lake[3].departure, lake[3].departure_crossfade);
+  ASSERT_EQ(n, 5);
+  for (std::size_t k = 0; k < lake.size(); ++k) {
+    EXPECT_LE(lake[k].worst, 1.5) << k;
+    EXPECT_LE(lake[k].worst_local, 1.5) << k;
+    EXPECT_LT(lake[k].departure, lake[k].departure_crossfade) << k;
+    EXPECT_GE(lake[k].spread, 0.999) << k;  // not won by flattening the water
+    EXPECT_LT(lake[k].spread_crossfade, 0.7) << k;
+  }
 }
 
 TEST(Loop, RejectsBadOverlaps) {

@@ -1,12 +1,12 @@
 // Seamless looping (thesis Section 4.3, Figure 4.9). The first K frames are laid over the last
 // K and blended into them: output frame t is source frame K + t for t <= T - 2K; the last K
-// output frames, i = t - (T - 2K) in 1..K, blend A = h_src(T - K + i) into B = h_src(i) at the
-// place theta_i of the seam's profile (author/loop_profile.h: the spherical interpolation of the
-// normalised frames, rescaled about its spatial mean so its spatial standard deviation is
-// (1 - theta) sigma_A + theta sigma_B, eqs. 4.1-4.5 with (x, y) replaced by t and the statistics
-// taken over x and y; theta_i = i/K is the thesis's alpha, the profile the one of least largest
-// step). The last output frame is source frame K, the first is K + 1: played in a loop the
-// motion continues without a jump.
+// output frames, i = t - (T - 2K) in 1..K, blend the end block A (source frames T - K..T) into
+// the start block B (source frames 1..K) at the seam's place i (author/loop_profile.h: A at time
+// s_i, B at time r_i, theta_i; the spherical interpolation of the normalised frames, rescaled
+// about its spatial mean so its spatial standard deviation is (1 - theta) sigma_A +
+// theta sigma_B, eqs. 4.1-4.5 with (x, y) replaced by t and the statistics taken over x and y;
+// s_i = r_i = i and theta_i = i/K is the thesis's blend). The last output frame is source frame
+// K, the first is K + 1: played in a loop the motion continues without a jump.
 #include "author/loop.h"
 
 #include <algorithm>

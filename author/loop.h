@@ -1,7 +1,7 @@
 // Seamless looping in time (thesis Section 4.3, Figure 4.9): the first K frames are blended
 // over the last K, the damping corrected with per-frame spatial statistics (eqs. 4.2-4.5 with
-// x replaced by t and the statistics taken over x and y), along the profile of least largest
-// step (author/loop_profile.h).
+// x replaced by t and the statistics taken over x and y), along the seam's speed and profile
+// chosen to keep every step through it near an ordinary one (author/loop_profile.h).
 #pragma once
 #include "author/loop_points.h"
 #include "author/source_parse.h"

@@ -102,6 +102,7 @@ double seam_cost(const FrameDistances& d, int start, int length, int overlap) {
 }
 
 double blend_step_cost(const FrameDistances& d, int a, int L, int K) {
+  constexpr double kOrdinary = 0.1;  // as author/loop_profile.cpp: within 10% of m is ordinary
   // Blended frame i takes A at time s = v i of the end block (A_0 = frame a-1+L-K) and B at
   // time r = K - v (K - i) of the start block (B_k = frame a-1+k), at theta_i = i/K. The step
   // into frame i, at the step's middle (times s, r and theta at i - 1/2, the pair's frames the
@@ -117,7 +118,8 @@ double blend_step_cost(const FrameDistances& d, int a, int L, int K) {
   for (int k = 1; k <= K; ++k) steps.push_back(own(b0 + k));
   std::nth_element(steps.begin(), steps.begin() + K, steps.end());
   const double m = steps[std::size_t(K)];
-  // The largest |step - m| at speed v, and the largest |step - 1| (from the clip's median step).
+  // The largest |step - m| - 0.1 m at speed v, and the largest |step - 1| (from the clip's
+  // median step).
   const auto departure = [&](double v, double* from_median) {
     double dep = 0, glob = 0;
     for (int i = 1; i <= K; ++i) {
@@ -137,13 +139,14 @@ double blend_step_cost(const FrameDistances& d, int a, int L, int K) {
           v * v * std::max(0.0, p * p * da * da + q * q * db * db + 2 * p * q * c * da * db);
       const double turn = phi * 0.5 * (sa + sb) / K;
       const double step = std::sqrt(motion2 + turn * turn);
-      dep = std::max(dep, std::fabs(step - m));
+      dep = std::max(dep, std::fabs(step - m) - kOrdinary * m);
       glob = std::max(glob, std::fabs(step - 1));
     }
     *from_median = glob;
     return dep;
   };
-  // The speed as the blend chooses it: the least largest departure, ties the faster.
+  // The speed as the blend chooses it: the least largest departure beyond 10% of m, ties (1%
+  // of m) the faster.
   constexpr int kSpeeds = 20;
   double dep[kSpeeds + 1], glob[kSpeeds + 1], least = 1e300;
   for (int k = 0; k <= kSpeeds; ++k)

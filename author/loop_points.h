@@ -53,8 +53,8 @@ double seam_cost(const FrameDistances& d, int start, int length, int overlap);
 // blocks' own motion (v times their steps, weighted by the spherical blend's p and q and
 // correlated as the pair is) and the turn from A to B (the pair's angle Phi_i times its spread,
 // over K) in quadrature, theta_i = i/K; v chosen as the blend chooses it (the least largest
-// |step - m|, m the median of the blended blocks' own 2K steps; ties within 1% of m: the
-// faster).
+// |step - m| beyond 0.1 m, m the median of the blended blocks' own 2K steps; ties within 1% of
+// m: the faster).
 double blend_step_cost(const FrameDistances& d, int start, int length, int overlap);
 
 // The seam of least cost with overlap in [min, max], length >= 2 K and length - K >=

@@ -8,12 +8,13 @@ namespace wc {
 namespace {
 
 constexpr double kMaxScale = 8.0;
-constexpr int kCoarseLevels = 100;  // the profile's resolution in theta while v is searched
+constexpr int kCoarseLevels = 50;   // the profile's resolution in theta while v is searched
 constexpr int kLevels = 200;        // and for the chosen v
 constexpr int kSpeeds = 20;         // v = 1, 0.95, .., 0
 constexpr double kSlack = 0.003;    // of profiles within 0.3% of m of the best, the one
                                     // nearest uniform
 constexpr double kSpeedTie = 0.01;  // speeds within 1% of m of the best: the faster
+constexpr double kOrdinary = 0.1;   // steps within 10% of m are ordinary ones
 constexpr std::size_t kMaxSamples = std::size_t(1) << 22;  // sampled heights, all frames
 
 // The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
@@ -304,7 +305,7 @@ Candidate measured(const SampledSeam& s, int T, LoopSeam seam, double m) {
     const Combo cur = combo_at(s, T, seam.place(i));
     const Measured x = measure(s, prev, cur);
     c.l1[std::size_t(i)] = x.l1, c.rms[std::size_t(i)] = x.rms;
-    c.departure = std::max(c.departure, std::fabs(x.l1 - m));
+    c.departure = std::max(c.departure, std::fabs(x.l1 - m) - kOrdinary * m);
     prev = cur;
   }
   c.seam = std::move(seam);

@@ -21,8 +21,8 @@
 // takes A at time v i of the end block and B at time K - v (K - i) of the start block (a
 // fractional time is the same variance-preserving blend of the two neighbouring frames), so
 // the seam still starts at A_0 and ends at B_K. v and the profile are chosen together, so that
-// every step through the seam is as near the blocks' own median step as can be (the least
-// largest |step - median|), of nearly equal choices the faster.
+// every step through the seam is as near the blocks' own median step as can be, of nearly
+// equal choices the faster.
 #pragma once
 #include <vector>
 
@@ -85,12 +85,13 @@ struct SeamWeights {
 SeamWeights seam_weights(const SeamFrameStats& st, double fa, double fb, double theta);
 
 // The seam of the loop over all of src with overlap K: for each speed v of a grid (1, 0.95,
-// .., 0), the profile of least largest |step - m| (m: the median of the blocks' own 2K steps,
-// mean |dh|) by dynamic programming over theta, the steps from the inner products of the
+// .., 0), the profile of least largest departure of a step (mean |dh|) from m beyond 0.1 m (m:
+// the median of the blocks' own 2K steps; a step within 10% of it is taken as ordinary) by
+// dynamic programming over theta on 50 levels, the steps from the inner products of the
 // heights of the 2K + 2 frames involved (sampled on a lattice of at most 4M values in all);
-// each profile measured on the sampled heights; the best speed (ties within 1% of m: the
-// faster) refined twice with the measured mean |dh| / RMS of each step. K < 2: v = 1 and
-// theta_i = i/K.
+// each profile measured on the sampled heights; of the speeds within 1% of m of the least
+// measured departure, the fastest, its profile remade on 200 levels twice with each step
+// weighed by its measured mean |dh| / RMS. K < 2: v = 1 and theta_i = i/K.
 LoopSeam loop_seam(const PatchSource& src, int K);
 
 }  // namespace wc

@@ -113,11 +113,14 @@ double blend_step_cost(const FrameDistances& d, int a, int L, int K) {
   const auto own = [&](int f) {  // the step f -> f + 1 (or into f at the clip's end)
     return f + 1 <= n ? d(f, f + 1) : (f >= 2 ? d(f - 1, f) : 0.0);
   };
+  // m as the blend takes it: the median step over the end block and the 16 frames before it,
+  // the start block and the 16 frames after it, within the loop's frames a..a+L-1.
+  constexpr int kAround = 16;
   std::vector<double> steps;
-  for (int j = 0; j < K; ++j) steps.push_back(own(a0 + j));
-  for (int k = 1; k <= K; ++k) steps.push_back(own(b0 + k));
-  std::nth_element(steps.begin(), steps.begin() + K, steps.end());
-  const double m = steps[std::size_t(K)];
+  for (int f = std::max(a, a0 - kAround); f < a - 1 + L; ++f) steps.push_back(d(f, f + 1));
+  for (int f = a; f < std::min(a - 1 + L, b0 + K + 1 + kAround); ++f) steps.push_back(d(f, f + 1));
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double m = steps[steps.size() / 2];
   // The largest |step - m| - 0.1 m at speed v, and the largest |step - 1| (from the clip's
   // median step).
   const auto departure = [&](double v, double* from_median) {

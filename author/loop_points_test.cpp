@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 
@@ -138,6 +139,46 @@ TEST(LoopPoints, ChosenLoopsBlendInOrdinarySteps) {
     EXPECT_LE(b.worst, 1.5) << K;
     EXPECT_NEAR(c.cost, b.departure, 0.15) << K;
   }
+}
+
+TEST(LoopPoints, PredictionFollowsTheMeasuredSeam) {
+  // blend_step_cost predicts the blend author/loop_profile.h makes (its speed and arc): over
+  // 40 loops of the lake drawn at random (K 4-12, >= 30 frames played), the predicted
+  // departure against the one measured on the output frames.
+  auto lake = test::lake_patch(60);
+  const FrameDistances d(*lake);
+  const double median = median_source_step(*lake);
+  std::uint32_t seed = 12345;
+  const auto draw = [&](int n) {
+    seed = seed * 1103515245u + 12345u;
+    return int((seed >> 8) % std::uint32_t(n));
+  };
+  std::vector<double> predicted, measured;
+  double error = 0;
+  for (int c = 0; c < 40; ++c) {
+    const int K = 4 + draw(9), shortest = std::max(2 * K, 30 + K);
+    const int L = shortest + draw(60 - shortest + 1), a = 1 + draw(60 - L + 1);
+    LoopChoice ch;
+    ch.start = a, ch.length = L, ch.overlap = K;
+    predicted.push_back(blend_step_cost(d, a, L, K));
+    measured.push_back(blend_steps(*make_chosen_loop(lake, ch), K, median).departure);
+    error += std::fabs(predicted.back() - measured.back()) / 40;
+  }
+  double mp = 0, mm = 0, spm = 0, spp = 0, smm = 0;
+  for (std::size_t k = 0; k < predicted.size(); ++k)
+    mp += predicted[k] / 40, mm += measured[k] / 40;
+  for (std::size_t k = 0; k < predicted.size(); ++k) {
+    spm += (predicted[k] - mp) * (measured[k] - mm);
+    spp += (predicted[k] - mp) * (predicted[k] - mp);
+    smm += (measured[k] - mm) * (measured[k] - mm);
+  }
+  const double r = spm / std::sqrt(spp * smm);
+  std::printf(
+      "[ measure  ] 40 random lake loops: predicted vs measured departure: correlation %.3f, "
+      "mean |error| %.3f (measured mean %.2f)\n",
+      r, error, mm);
+  EXPECT_GE(r, 0.85);
+  EXPECT_LE(error, 0.12);
 }
 
 TEST(LoopPoints, SceneChoosesAndReportsItsLoop) {

@@ -15,6 +15,7 @@ constexpr double kSlack = 0.003;    // of profiles within 0.3% of m of the best,
                                     // nearest uniform
 constexpr double kSpeedTie = 0.01;  // speeds within 1% of m of the best: the faster
 constexpr double kOrdinary = 0.1;   // steps within 10% of m are ordinary ones
+constexpr int kAround = 16;         // frames beyond the blocks whose steps give m
 constexpr std::size_t kMaxSamples = std::size_t(1) << 22;  // sampled heights, all frames
 
 // The thesis blend: (1 - alpha) A + alpha B rescaled about its mean to the target sigma.
@@ -102,6 +103,7 @@ class SampledSeam {
     while (std::size_t(n_) * std::size_t((w + stride - 1) / stride) * ((h + stride - 1) / stride) >
            kMaxSamples)
       ++stride;
+    stride_ = stride;
     PatchFrame scratch;
     f_.resize(std::size_t(n_));
     m_.resize(std::size_t(n_));
@@ -126,6 +128,7 @@ class SampledSeam {
       }
   }
   int K() const { return K_; }
+  int stride() const { return stride_; }
   // Local index of a source frame (A_0..A_K are 0..K, B_k is K + k).
   int index(int frame) const { return frame >= T_ - K_ ? frame - (T_ - K_) : K_ + frame; }
   int frame_of(int q) const { return q <= K_ ? T_ - K_ + q : q - K_; }
@@ -134,7 +137,7 @@ class SampledSeam {
   const std::vector<float>& heights(int q) const { return f_[std::size_t(q)]; }
 
  private:
-  int T_, K_, n_;
+  int T_, K_, n_, stride_ = 1;
   std::vector<std::vector<float>> f_;
   std::vector<double> m_, g_;
 };
@@ -195,25 +198,54 @@ double median_of(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The blocks' own steps A_{j-1} -> A_j and B_k -> B_{k+1}: the median mean |dh| m and the
-// median ratio of mean |dh| to RMS.
+// The median mean |dh| of the source's steps around the seam, sampled on the seam's lattice:
+// frames T - K - kAround..T (the plain frames before the seam and the end block) and
+// 1..K + 1 + kAround (the start block and the plain frames after the wrap): the ordinary step
+// the seam's steps are to match (the blocks' own 2K steps alone are too few: the pot's K = 4
+// seam slowed to 0.9 against them, and is at full speed against these).
+double ordinary_step(const PatchSource& src, int K, int stride) {
+  const int T = src.frames(), w = src.width(), h = src.height();
+  std::vector<double> l1;
+  std::vector<float> prev, cur;
+  PatchFrame scratch;
+  auto run = [&](int from, int to) {
+    prev.clear();
+    for (int t = from; t <= to; ++t) {
+      const Field& f = src.frame_view(t, scratch).height;
+      cur.clear();
+      for (int y = 0; y < h; y += stride)
+        for (int x = 0; x < w; x += stride) cur.push_back(f(x, y));
+      if (!prev.empty()) {
+        double s = 0;
+        for (std::size_t k = 0; k < cur.size(); ++k) s += std::fabs(cur[k] - prev[k]);
+        l1.push_back(s / double(cur.size()));
+      }
+      std::swap(prev, cur);
+    }
+  };
+  run(std::max(1, T - K - kAround), T);
+  run(1, std::min(T, K + 1 + kAround));
+  return median_of(l1);
+}
+
+// The ordinary step m, and the median ratio of mean |dh| to RMS of the blocks' own steps
+// A_{j-1} -> A_j and B_k -> B_{k+1}.
 struct OwnSteps {
   double m = 0, kappa = 1;
 };
-OwnSteps own_steps(const SampledSeam& s) {
-  std::vector<double> l1, ratio;
+OwnSteps own_steps(const SampledSeam& s, double m) {
+  std::vector<double> ratio;
   const int K = s.K();
   auto add = [&](int a, int b) {
     Combo x, y;
     x.idx[0] = a, x.mu = s.mean(a), y.idx[0] = b, y.mu = s.mean(b);
     const Measured m = measure(s, x, y);
-    l1.push_back(m.l1);
     if (m.rms > 0) ratio.push_back(m.l1 / m.rms);
   };
   for (int j = 1; j <= K; ++j) add(j - 1, j);
   for (int k = 1; k <= K; ++k) add(K + k, K + k + 1);
   OwnSteps o;
-  o.m = median_of(l1);
+  o.m = m;
   if (!ratio.empty()) o.kappa = median_of(ratio);
   return o;
 }
@@ -321,7 +353,7 @@ LoopSeam loop_seam(const PatchSource& src, int K) {
   if (K < 2) return uniform;
   const int T = src.frames();
   const SampledSeam s(src, K);
-  const OwnSteps own = own_steps(s);
+  const OwnSteps own = own_steps(s, ordinary_step(src, K, s.stride()));
   const std::vector<double> kappa0(std::size_t(K) + 1, own.kappa);
   // Every speed of the grid, its profile at the coarse levels, measured; of those within
   // kSpeedTie m of the least largest departure, the fastest (at full speed the uniform

@@ -278,11 +278,11 @@ std::vector<double> profile(const SampledSeam& s, int T, double v, int G, double
                                                       cf[std::size_t(i) * (G + 1) + j]) -
                      m);
   };
-  std::vector<double> cost_of(std::size_t(K + 1) * (G + 1) * (G + 1), -1.0);
+  std::vector<float> cost_of(std::size_t(K + 1) * (G + 1) * (G + 1), -1.0f);  // each step once
   auto cached = [&](int i, int k, int j) {
-    double& c = cost_of[(std::size_t(i) * (G + 1) + k) * (G + 1) + j];
-    if (c < 0) c = cost(i, k, j);
-    return c;
+    float& c = cost_of[(std::size_t(i) * (G + 1) + k) * (G + 1) + j];
+    if (c < 0) c = float(cost(i, k, j));
+    return double(c);
   };
   constexpr double kNone = 1e300;
   std::vector<double> cur(std::size_t(G) + 1), prev(std::size_t(G) + 1, kNone);

@@ -77,6 +77,7 @@ class LoopSource final : public ComputedPatchSource {
     const int i = t - plain;
     const SeamFrames sf = seam_frames(src_->frames(), k_, seam().place(i));
     std::vector<FramePool::Lease> scratch;
+    scratch.reserve(4);
     const PatchFrame* fr[4];
     for (int n = 0; n < 4; ++n) {
       int same = 0;

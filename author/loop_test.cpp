@@ -326,6 +326,7 @@ TEST(Loop, BlendedTransitionsWithinOneAndAHalfSourceSteps) {
   for (std::size_t k = 0; k < pot.size(); ++k) {
     EXPECT_LT(pot[k].departure, pot[k].departure_crossfade) << k;
     EXPECT_GE(pot[k].spread, 0.999) << k;
+    EXPECT_GE(pot[k].speed, 0.85) << k;  // slowed only where the steps need it (0.90-1.00)
   }
 }
 

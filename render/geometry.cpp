@@ -299,7 +299,10 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
                                    3 * sizeof(float), w->nv);
       // Shadow rays pass the water in one traversal (render/shadow_filter.h).
       rtcSetGeometryOccludedFilterFunction(g, &water_occlusion_filter);
-      rtcSetGeometryIntersectFilterFunction(g, &water_prefetch_filter);
+      // Triangles: prefetch a candidate hit's vertex indices (render/shadow_filter.h). Not on a
+      // grid, whose hit needs no index read: there the filter call cost more than it saved
+      // (render_bench part 1, three interleaved pairs: 55-59% -> 56-61% of bare at shutter 0).
+      if (!w->grid) rtcSetGeometryIntersectFilterFunction(g, &water_prefetch_filter);
       if (w->grid)
         rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_GRID, 0, RTC_FORMAT_GRID,
                                    w->grid->tiles.data(), 0, sizeof(RTCGrid),

@@ -50,34 +50,13 @@ void write_exr(const std::filesystem::path& path, const std::vector<ExrChannelOu
                ExrCompression compression) {
   if (channels.empty()) throw Error(path.string() + ": no channels to write");
   const int w = channels[0].field->width(), h = channels[0].field->height();
-  if (w <= 0 || h <= 0) throw Error(path.string() + ": empty image");
-  Imf::Header header(w, h);
-  header.compression() = imf_compression(compression);
-  Imf::FrameBuffer fb;
-  std::vector<std::vector<half>> halves;
-  halves.reserve(channels.size());
+  std::vector<ExrStridedChannel> strided;  // a Field is a channel of stride 1
   for (const auto& c : channels) {
     if (c.field->width() != w || c.field->height() != h)
       throw Error(path.string() + ": channel " + c.name + " differs in size");
-    if (c.type == ChannelType::Float) {
-      header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
-      fb.insert(c.name, Imf::Slice(Imf::FLOAT, (char*)c.field->data(), sizeof(float),
-                                   sizeof(float) * std::size_t(w)));
-    } else {
-      header.channels().insert(c.name, Imf::Channel(Imf::HALF));
-      auto& hv = halves.emplace_back(c.field->size());
-      for (std::size_t i = 0; i < hv.size(); ++i) hv[i] = half(c.field->data()[i]);
-      fb.insert(c.name, Imf::Slice(Imf::HALF, (char*)hv.data(), sizeof(half),
-                                   sizeof(half) * std::size_t(w)));
-    }
+    strided.push_back({c.name, c.field->data(), 1, c.type});
   }
-  try {
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(fb);
-    file.writePixels(h);
-  } catch (const std::exception& e) {
-    throw Error(path.string() + ": cannot write EXR (" + e.what() + ")");
-  }
+  write_exr(path, w, h, strided, {}, compression);
 }
 
 void write_exr(const std::filesystem::path& path, int width, int height,

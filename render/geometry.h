@@ -1,7 +1,8 @@
-// The frame's geometry in Embree (docs/rendering.md "Geometry"): every water surface as a
-// triangle mesh whose topology is built once and whose vertices are updated (and the BVH
-// refit) each frame, with two time steps over the shutter for motion blur from the authored
-// per-vertex velocities; the ground/bed plane (environment.ground*); the `set` of static OBJ
+// The frame's geometry in Embree (docs/rendering.md "Geometry"): every water surface as an
+// Embree grid where its triangles form one (render/water_grid.h), else as its triangle mesh,
+// the topology built once and the vertices updated (and the BVH rebuilt or refit) each frame,
+// with two time steps over the shutter for motion blur from the authored per-vertex
+// velocities; the ground/bed plane (environment.ground*); the `set` of static OBJ
 // models baked into world space; the advected objects as instances of their OBJ models with
 // per-frame transforms (two time steps). intersect() returns the interpolated SurfaceHit:
 // smooth shading normals, (s, t), velocity and foam of the water from its wc::Mesh.

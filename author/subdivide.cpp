@@ -525,23 +525,15 @@ void SurfaceSubdivider::evaluate(const ShapedGrid& g, Mesh& out) {
   // (Level 0 has nothing to refine, and no refiner: see the constructor.)
   if (limit) {
     Far::PrimvarRefiner pr(*m.refiner);
-    parallel_invoke(
-        [&] {
-          for (int l = 1; l <= m.level; ++l) {
-            Pv3* d = m.pos.data() + m.level_offset[l];
-            pr.Interpolate(l, m.pos.data() + m.level_offset[l - 1], d);
-          }
-          Pv3* lim = m.pos_limit.data();
-          if (limit) pr.Limit(m.pos.data() + m.level_offset[m.level], lim);
-        },
-        [&] {
-          for (int l = 1; l <= m.level; ++l) {
-            Pv4* d = m.attr.data() + m.level_offset[l];
-            pr.Interpolate(l, m.attr.data() + m.level_offset[l - 1], d);
-          }
-          Pv4* lim = m.attr_limit.data();
-          if (limit) pr.Limit(m.attr.data() + m.level_offset[m.level], lim);
-        });
+    auto refine = [&](auto& levels, auto& on_limit) {  // positions, or the other primvars
+      for (int l = 1; l <= m.level; ++l) {
+        auto* d = levels.data() + m.level_offset[l];
+        pr.Interpolate(l, levels.data() + m.level_offset[l - 1], d);
+      }
+      auto* lim = on_limit.data();
+      pr.Limit(levels.data() + m.level_offset[m.level], lim);
+    };
+    parallel_invoke([&] { refine(m.pos, m.pos_limit); }, [&] { refine(m.attr, m.attr_limit); });
   }
   const Pv3* P = limit ? m.pos_limit.data() : m.pos.data();
   const Pv4* A = limit ? m.attr_limit.data() : m.attr.data();

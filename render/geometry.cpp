@@ -291,6 +291,8 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
       w->triangles = m.triangles.size();
       w->steps = shutter_ > 0 ? 2 : 1;
       w->vertices.assign(std::size_t(w->steps) * (3 * w->nv + 1), 0.f);
+      w->shade.resize(w->nv);
+      w->surface.shade = w->shade.data();
       RTCGeometry g = w->geom.get();
       rtcSetGeometryTimeStepCount(g, unsigned(w->steps));
       for (int s = 0; s < w->steps; ++s)
@@ -330,8 +332,6 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
     }
     w.frame = surfaces[k];
     w.surface.mesh = w.frame.mesh;
-    w.shade.resize(w.nv);
-    w.surface.shade = w.shade.data();
     w.dt = dt;
     // Both time steps in one parallel pass over the vertices.
     const float k0 = w.steps == 1 ? 0.f : -0.5f * dt, k1 = 0.5f * dt;

@@ -53,10 +53,9 @@ void init_shadow_context(ShadowContext& c, WaterCrossings* out);
 // mesh's triangles and normals, the grid's layout).
 void water_occlusion_filter(const RTCFilterFunctionNArguments* args);
 
-// The intersection filter of a water geometry: prefetches what World::intersect reads first
-// for a candidate hit as soon as the traversal returns (a triangle's vertex indices; on a grid
-// written row by row, the three vertex normals; else the grid's vertex table); accepts every
-// hit.
+// The intersection filter of a triangle water geometry (not set on a grid, whose hit reads no
+// indices): prefetches a candidate hit's vertex indices, which World::intersect reads as soon
+// as the traversal returns; accepts every hit.
 void water_prefetch_filter(const RTCFilterFunctionNArguments* args);
 
 // The shading and geometric normals of water triangle t (water_triangle) from the geometric

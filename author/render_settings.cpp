@@ -1,10 +1,9 @@
 // The scene's `render` section (see render_settings.h).
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 
 #include "author/scene.h"
 #include "core/error.h"
 #include "core/field.h"
-#include "render/style.h"
 
 namespace wc {
 
@@ -51,11 +50,7 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
     if (double(r.width) * r.height > kMaxPixels) res.fail("over 64 Mpixels");
   }
   if (v.has("spp")) r.spp = v.at("spp").integer(1, 1 << 20);
-  if (v.has("style")) {
-    const JsonView s = v.at("style");
-    r.style = s.string();
-    if (!style_known(r.style)) s.fail("unknown style '" + r.style + "' (" + style_names() + ")");
-  }
+  if (v.has("style")) r.style = v.at("style").string();  // a name of render/styles.cpp's table
   if (v.has("max_depth")) r.max_depth = v.at("max_depth").integer(1, 64);
   if (v.has("seed")) r.seed = std::uint64_t(v.at("seed").integer(0, 2147483647));
   if (v.has("exposure")) r.exposure = v.at("exposure").number(-20, 20);

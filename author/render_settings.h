@@ -1,6 +1,8 @@
-// The scene's `render` section, checked by render/ against its own table of keys
-// (docs/rendering.md "Scene keys"): the Scene keeps it as JSON (wc::Scene::render), this reads
-// it. Errors name the file and the field: "scenes/a.json: render.style: unknown style 'x' (...)".
+// The scene's `render` section (docs/rendering.md "Scene keys"): the Scene keeps it as JSON
+// (wc::Scene::render), this reads it for the renderer and the exporters. Errors name the file
+// and the field: "scenes/a.json: render.spp: expected an integer from 1 to 1048576". The style's
+// name is kept as written: which styles exist is the renderer's table (render/style.h,
+// check_scene_style), so export does not depend on the renderer to read the section.
 #pragma once
 #include <cstdint>
 #include <string>

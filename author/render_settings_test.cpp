@@ -1,10 +1,9 @@
-// render/render_settings.cpp and the style table: the render section's keys are render/'s,
-// checked with errors naming the file and field; the style names come from styles.cpp.
+// author/render_settings.cpp: the render section's keys, checked with errors naming the file
+// and field (the style's name is the renderer's to check: render/styles_test.cpp).
 #include <gtest/gtest.h>
 
+#include "author/render_settings.h"
 #include "core/error.h"
-#include "render/render_settings.h"
-#include "render/style.h"
 
 namespace wc {
 namespace {
@@ -50,10 +49,7 @@ TEST(RenderSettings, ReadsEveryKey) {
 }
 
 TEST(RenderSettings, ErrorsNameFileAndField) {
-  EXPECT_EQ(error_of(Json::parse(R"({"style": "oil"})")),
-            "s.json: render.style: unknown style 'oil' (" + style_names() + ")");
-  for (const char* s : {"photoreal", "clay", "toon", "normals", "height", "velocity", "wireframe"})
-    EXPECT_TRUE(style_known(s)) << s;  // every style ../shared/docs/interfaces.md promises
+  EXPECT_NE(error_of(Json::parse(R"({"style": 3})")).find("render.style"), std::string::npos);
   EXPECT_NE(error_of(Json::parse(R"({"caustics": "manifold"})"))
                 .find("render.caustics: 'manifold' is not implemented yet"),
             std::string::npos);
@@ -78,21 +74,6 @@ TEST(RenderSettings, ResolutionLimits) {
   EXPECT_THROW(check_resolution(0, 36, "--resolution", true), UsageError);
   EXPECT_THROW(check_resolution(20000, 36, "--resolution", true), UsageError);
   EXPECT_THROW(check_resolution(16000, 16000, "x", false), Error);
-}
-
-TEST(Styles, TableHasEachNameOnceAndMakesThem) {
-  const auto& t = style_table();
-  ASSERT_GE(t.size(), 3u);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    for (std::size_t j = i + 1; j < t.size(); ++j) EXPECT_STRNE(t[i].name, t[j].name);
-    EXPECT_TRUE(style_known(t[i].name));
-    EXPECT_NE(make_style(t[i].name), nullptr);
-  }
-  EXPECT_EQ(make_style("photoreal")->kind(), StyleKind::PathTraced);
-  EXPECT_EQ(make_style("clay")->kind(), StyleKind::PathTraced);
-  EXPECT_EQ(make_style("normals")->kind(), StyleKind::PrimaryHit);
-  EXPECT_TRUE(make_style("normals")->display_referred());
-  EXPECT_THROW(make_style("oil"), Error);
 }
 
 }  // namespace

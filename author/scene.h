@@ -110,8 +110,8 @@ struct Scene {
   CameraSettings camera;
   std::vector<LightSettings> lights;
   EnvironmentSettings environment;
-  // The `render` and `set` sections as written (null when absent), checked by render/
-  // (render/render_settings.h) against its own tables: render/ owns their keys.
+  // The `render` and `set` sections as written (null when absent), read by
+  // author/render_settings.h and author/scene_set.h for the renderer and the exporters.
   Json render;
   Json set;
   ExportSettings export_settings;

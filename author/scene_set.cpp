@@ -1,5 +1,5 @@
 // The scene's `set` section (see scene_set.h).
-#include "render/scene_set.h"
+#include "author/scene_set.h"
 
 #include <system_error>
 
@@ -18,8 +18,8 @@ Vec3d vec3(const JsonView& v, double lo, double hi) {
           v.at(std::size_t(2)).number(lo, hi)};
 }
 
-Rgb rgb(const JsonView& v) {
-  return Rgb(vec3(v, 0, 1));
+Vec3f rgb(const JsonView& v) {
+  return Vec3f(vec3(v, 0, 1));
 }
 
 fs::path existing(const JsonView& v, const fs::path& dir) {

@@ -10,15 +10,14 @@
 #include <vector>
 
 #include "core/mesh.h"
-#include "render/obj_model.h"
 
 namespace wc {
 
 struct Scene;
 
 struct SetMaterial {
-  Rgb color{0.8f, 0.8f, 0.8f};
-  Rgb specular;  // black: Lambertian
+  Vec3f color{0.8f, 0.8f, 0.8f};  // linear RGB
+  Vec3f specular;                 // black: Lambertian
   float roughness = 0.5f;
   std::filesystem::path texture;  // optional, absolute
 };

@@ -10,7 +10,7 @@ find_package(Imath CONFIG REQUIRED)
 find_package(PNG REQUIRED)  # core/image_io_png.cpp: PNG without OpenImageIO (docs/startup.md)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED)  # Debian libtinyobjloader-dev: render/ reads OBJ/MTL
+find_package(tinyobjloader CONFIG REQUIRED)  # Debian libtinyobjloader-dev: core/obj_model.h reads OBJ/MTL
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio video imgcodecs calib3d)
 find_package(nlohmann_json CONFIG REQUIRED)

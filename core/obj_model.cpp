@@ -1,5 +1,5 @@
 // OBJ/MTL through tinyobjloader (see obj_model.h).
-#include "render/obj_model.h"
+#include "core/obj_model.h"
 
 #include <tiny_obj_loader.h>
 
@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "render/texture.h"
 
 namespace wc {
 
@@ -118,10 +117,7 @@ ObjModel read_obj_model(const std::filesystem::path& file) {
   c.mtl_search_path = file.parent_path().string();
   if (!reader.ParseFromFile(file.string(), c))
     throw Error(file.string() + ": " + first_line(reader.Error()));
-  ObjModel m = convert(reader, file.string());
-  for (ObjMaterial& mt : m.materials)
-    if (!mt.map_kd.empty()) mt.texture = std::make_shared<Texture>(file.parent_path() / mt.map_kd);
-  return m;
+  return convert(reader, file.string());
 }
 
 }  // namespace wc

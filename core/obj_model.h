@@ -1,26 +1,23 @@
 // OBJ models (the `set` and the advected objects) read with tinyobjloader (Debian
-// libtinyobjloader-dev), with their MTL materials: Kd, map_Kd (through render/texture.h),
-// Ks and Ns (a GGX lobe of roughness sqrt(2 / (Ns + 2)) when Ks is not black). Triangulated and
-// de-indexed: three corners a triangle.
+// libtinyobjloader-dev), with their MTL materials: Kd, map_Kd (the file named; the renderer
+// loads it, render/geometry.cpp), Ks and Ns (a GGX lobe of roughness sqrt(2 / (Ns + 2)) when Ks
+// is not black). Triangulated and de-indexed: three corners a triangle. Plain data: the
+// renderer and the exporters read models through it.
 #pragma once
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "render/rgb.h"
+#include "core/mesh.h"
 
 namespace wc {
 
-class Texture;
-
 struct ObjMaterial {
   std::string name;
-  Rgb kd{0.8f, 0.8f, 0.8f};
-  Rgb ks;  // black: Lambertian
+  Vec3f kd{0.8f, 0.8f, 0.8f};  // linear RGB
+  Vec3f ks;                    // black: Lambertian
   float roughness = 0.5f;
-  std::string map_kd;                      // as written in the MTL
-  std::shared_ptr<const Texture> texture;  // map_Kd, once loaded
+  std::string map_kd;  // as written in the MTL (relative to the OBJ file's folder)
 };
 
 struct ObjModel {
@@ -32,7 +29,7 @@ struct ObjModel {
   std::size_t triangles() const { return material.size(); }
 };
 
-// Reads an OBJ file and its MTL files (beside it) and loads the map_Kd textures. Throws
+// Reads an OBJ file and its MTL files (beside it); map_Kd is only named. Throws
 // wc::Error "<file>: <what>" when it cannot be parsed, has no triangle, an index out of range
 // or a coordinate that is not finite.
 ObjModel read_obj_model(const std::filesystem::path& file);

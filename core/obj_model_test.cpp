@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "render/obj_model.h"
+#include "core/obj_model.h"
 #include "tests/support/temp_dir.h"
 
 namespace wc {

@@ -31,8 +31,8 @@
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/point_cache_pc2.h"
-#include "render/render_settings.h"
-#include "render/scene_set.h"
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 
 namespace wc {
 

@@ -37,9 +37,9 @@
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/pov_text.h"
-#include "render/obj_model.h"
-#include "render/render_settings.h"
-#include "render/scene_set.h"
+#include "core/obj_model.h"
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 
 namespace wc {
 

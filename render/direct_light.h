@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "render/hit.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 
 namespace wc {
 

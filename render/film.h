@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 #include "render/rgb.h"
 
 namespace wc {

@@ -8,8 +8,8 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "render/bsdf.h"
-#include "render/render_settings.h"
-#include "render/scene_set.h"
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 #include "render/shadow_filter.h"
 #include "render/texture.h"
 #include "render/water_grid.h"
@@ -38,6 +38,17 @@ RTCGeometry new_triangles(const EmbreeGeometry& g, std::vector<float>& vertices,
 
 Vec3f lerp3(const Vec3f& a, const Vec3f& b, const Vec3f& c, float u, float v) {
   return a * (1.f - u - v) + b * u + c * v;
+}
+
+// The map_Kd textures of m's materials, read from beside the OBJ file (null where none).
+std::vector<std::shared_ptr<const Texture>> obj_textures(const ObjModel& m,
+                                                         const std::filesystem::path& file) {
+  std::vector<std::shared_ptr<const Texture>> out;
+  for (const ObjMaterial& mt : m.materials)
+    out.push_back(mt.map_kd.empty()
+                      ? nullptr
+                      : std::make_shared<const Texture>(file.parent_path() / mt.map_kd));
+  return out;
 }
 
 Quat nlerp_extrapolated(const Quat& prev, const Quat& cur, double k) {
@@ -172,8 +183,10 @@ void World::add_set(const Scene& scene) {
   for (std::size_t k = 0; k < items.size(); ++k) {
     const SetItem& it = items[k];
     ObjModel m;
+    std::vector<std::shared_ptr<const Texture>> textures;
     try {
       m = read_obj_model(it.model);
+      textures = obj_textures(m, it.model);
     } catch (const Error& err) {
       throw Error(scene.file.string() + ": set[" + std::to_string(k) + "].model: " + err.what());
     }
@@ -186,10 +199,12 @@ void World::add_set(const Scene& scene) {
               ? make_lambert(it.material->color, tex)
               : make_ggx(it.material->color, it.material->specular, it.material->roughness, tex)));
     } else {
-      for (const ObjMaterial& om : m.materials)
+      for (std::size_t i = 0; i < m.materials.size(); ++i) {
+        const ObjMaterial& om = m.materials[i];
         mats.push_back(own_material(is_black(om.ks)
-                                        ? make_lambert(om.kd, om.texture)
-                                        : make_ggx(om.kd, om.ks, om.roughness, om.texture)));
+                                        ? make_lambert(om.kd, textures[i])
+                                        : make_ggx(om.kd, om.ks, om.roughness, textures[i])));
+      }
     }
     const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
     const Affine a = Affine::from_euler(it.position, it.rotation_deg, it.scale);
@@ -231,17 +246,21 @@ void World::add_objects(const Scene& scene) {
     auto it = models_.find(key);
     if (it == models_.end()) {
       auto md = std::make_unique<Model>();
+      std::vector<std::shared_ptr<const Texture>> textures;
       try {
         md->obj = read_obj_model(scene.objects[k].model);
+        textures = obj_textures(md->obj, scene.objects[k].model);
       } catch (const Error& err) {
         throw Error(scene.file.string() + ": objects[" + std::to_string(k) +
                     "].model: " + err.what());
       }
       std::vector<const Bsdf*> mats;
-      for (const ObjMaterial& om : md->obj.materials)
+      for (std::size_t i = 0; i < md->obj.materials.size(); ++i) {
+        const ObjMaterial& om = md->obj.materials[i];
         mats.push_back(own_material(is_black(om.ks)
-                                        ? make_lambert(om.kd, om.texture)
-                                        : make_ggx(om.kd, om.ks, om.roughness, om.texture)));
+                                        ? make_lambert(om.kd, textures[i])
+                                        : make_ggx(om.kd, om.ks, om.roughness, textures[i])));
+      }
       const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
       for (int mi : md->obj.material)
         md->material.push_back(mi >= 0 ? mats[std::size_t(mi)] : fallback);

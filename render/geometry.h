@@ -16,7 +16,7 @@
 #include "core/field.h"
 #include "render/device.h"
 #include "render/hit.h"
-#include "render/obj_model.h"
+#include "core/obj_model.h"
 
 namespace wc {
 

@@ -10,7 +10,7 @@
 #include "core/progress.h"
 #include "render/device.h"
 #include "render/geometry.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 #include "render/render_test_util.h"
 
 namespace wc {

@@ -14,7 +14,7 @@
 #include "core/frame_range.h"
 #include "render/film.h"
 #include "render/integrator.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 
 namespace wc {
 

@@ -20,7 +20,8 @@
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/render.h"
-#include "render/scene_set.h"
+#include "render/style.h"
+#include "author/scene_set.h"
 
 namespace wc {
 
@@ -200,6 +201,7 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
 
 RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
                              const RenderJob& job) {
+  check_scene_style(scene);  // the scene's own, even when --style overrides it
   const Stopwatch total;
   const FrameRange range = job.frames.value_or(scene.frames);
   if (range.first < scene.frames.first || range.last > scene.frames.last)

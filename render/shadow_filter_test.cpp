@@ -11,7 +11,7 @@
 #include "render/device.h"
 #include "render/direct_light.h"
 #include "render/geometry.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 #include "render/render_test_util.h"
 #include "render/shadow_filter.h"
 

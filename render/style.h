@@ -20,6 +20,7 @@ class LightSet;
 class Sampler;
 class World;
 struct RenderSettings;
+struct Scene;
 
 enum class StyleKind { PathTraced, PrimaryHit };
 
@@ -70,5 +71,8 @@ std::string style_names();
 bool style_known(const std::string& name);
 // A style by name; throws wc::Error "unknown style ...".
 std::unique_ptr<Style> make_style(const std::string& name);
+// The scene's own render.style (author/render_settings.h keeps it as written), checked against
+// the table: throws wc::Error "<file>: render.style: unknown style 'x' (photoreal, ...)".
+void check_scene_style(const Scene& scene);
 
 }  // namespace wc

@@ -2,6 +2,7 @@
 // style_NAME.cpp with make_style_NAME(), declare it and add its line here.
 #include <algorithm>
 
+#include "author/scene.h"
 #include "core/error.h"
 #include "render/style.h"
 
@@ -50,6 +51,14 @@ std::unique_ptr<Style> make_style(const std::string& name) {
   for (const StyleEntry& e : style_table())
     if (name == e.name) return e.make();
   throw Error("unknown style '" + name + "' (" + style_names() + ")");
+}
+
+void check_scene_style(const Scene& scene) {
+  if (!scene.render.is_object() || !scene.render.contains("style")) return;
+  const JsonView render(scene.render, scene.file.string(), "render");
+  const JsonView v = render.at("style");
+  const std::string name = v.string();
+  if (!style_known(name)) v.fail("unknown style '" + name + "' (" + style_names() + ")");
 }
 
 }  // namespace wc

@@ -12,7 +12,7 @@
 #include "author/author_run.h"
 #include "render/device.h"
 #include "render/geometry.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 #include "render/render_test_util.h"
 #include "render/shadow_filter.h"
 

@@ -3,12 +3,12 @@
 # -DWATERCAST_FUZZ=ON and clang, real libFuzzer binaries <target>_fuzzer are built
 # (scripts/fuzz runs them).
 # Targets and the libraries each needs (scene_json: the scene parser in author/; obj_model:
-# the OBJ/MTL reader in render/).
+# the OBJ/MTL reader in core/).
 set(fuzz_targets patch_json patch_frame scene_json obj_model)
 set(fuzz_libs_patch_json watercast_core)
 set(fuzz_libs_patch_frame watercast_core)
 set(fuzz_libs_scene_json watercast_author watercast_core)
-set(fuzz_libs_obj_model watercast_render)
+set(fuzz_libs_obj_model watercast_core)
 foreach(t ${fuzz_targets})
   if(WATERCAST_FUZZ)
     add_executable(${t}_fuzzer ${t}_fuzz.cpp)

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "render/obj_model.h"
+#include "core/obj_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string all(reinterpret_cast<const char*>(data), size);

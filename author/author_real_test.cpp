@@ -16,12 +16,12 @@
 #include <opencv2/video/tracking.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "author/author_run.h"
 #include "author/circular_resample.h"
 #include "author/operations.h"
 #include "author/ply_writer.h"
 #include "author/scene.h"
 #include "author/subdivide_test_util.h"
+#include "author/surface_author.h"
 
 namespace wc {
 namespace {

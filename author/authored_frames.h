@@ -12,9 +12,9 @@
 #include <memory>
 #include <vector>
 
-#include "author/author_run.h"
 #include "author/objects.h"
 #include "author/scene.h"
+#include "author/surface_author.h"
 
 namespace wc {
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "author/blend_weights.h"
 #include "author/source_parse.h"
 #include "core/patch_source.h"
 
@@ -23,15 +24,6 @@ enum class BlendAxis { X, Y };
 // this process only).
 PatchSourcePtr make_blend(PatchSourcePtr a, PatchSourcePtr b, BlendAxis axis, int overlap,
                           bool damping_correction = true, const std::string& cache_key = "");
-
-// The per-pixel form of a corrected blend over a region, shared by blend and composite:
-// out = wa * A + wb * B + c for every channel, i.e. eq. 4.5 with
-// s = sigma_target / sigma_blend, wa = s (1 - alpha), wb = s alpha, c = mu (1 - s).
-struct BlendWeights {
-  int width = 0, height = 0;
-  // Per channel (height, sfs, u, v, foam), width x height.
-  std::array<Field, kPatchChannels> wa, wb, c;
-};
 
 // Region of a source: the pixels x0..x0+w-1, y0..y0+h-1.
 struct Region {

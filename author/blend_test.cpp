@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "author/crop.h"
+#include "author/cyclic_shift.h"
 #include "author/extend.h"
 #include "author/test_water.h"
 #include "tests/support/tolerances.h"

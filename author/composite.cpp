@@ -13,6 +13,7 @@
 
 #include "author/blend.h"
 #include "author/crop.h"
+#include "author/forwarding_source.h"
 #include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/number_text.h"
@@ -21,11 +22,11 @@
 namespace wc {
 namespace {
 
-class CompositeSource final : public ComputedPatchSource {
+class CompositeSource final : public ForwardingSource {
  public:
   CompositeSource(PatchSourcePtr base, PatchSourcePtr inner, int x, int y, CompositeMode mode,
                   double cx, double cy, double gain, double blend, std::string cache_key)
-      : base_(std::move(base)),
+      : ForwardingSource(std::move(base)),
         inner_(std::move(inner)),
         x_(x),
         y_(y),
@@ -39,16 +40,11 @@ class CompositeSource final : public ComputedPatchSource {
       fade_ = composite_weight(inner_->width(), inner_->height(), cx_, cy_, blend_);
   }
 
-  int width() const override { return base_->width(); }
-  int height() const override { return base_->height(); }
-  int frames() const override { return base_->frames(); }
-  double fps() const override { return base_->fps(); }
-
   void frame_into(int t, PatchFrame& out) const override {
     check_frame(t);
     const BlendWeights* wt = mode_ == CompositeMode::Gradient ? &weights() : nullptr;
     auto si = pool_.acquire();
-    base_->frame_into(t, out);
+    src_->frame_into(t, out);  // the base
     const PatchFrame& I = inner_->frame_view(t, *si);
     const int iw = inner_->width(), ih = inner_->height();
     parallel_for(0, ih, [&](int y0, int y1) {
@@ -78,15 +74,14 @@ class CompositeSource final : public ComputedPatchSource {
     std::call_once(once_, [this] {
       const int iw = inner_->width(), ih = inner_->height();
       weights_ = cached_blend_weights(cache_key_, iw, ih, [&] {  // author/shot_cache.h
-        return corrected_blend_weights(*base_, Region{x_, y_, iw, ih}, *inner_,
-                                       Region{0, 0, iw, ih},
+        return corrected_blend_weights(*src_, Region{x_, y_, iw, ih}, *inner_, Region{0, 0, iw, ih},
                                        composite_weight(iw, ih, cx_, cy_, blend_), frames(), true);
       });
     });
     return weights_;
   }
 
-  PatchSourcePtr base_, inner_;
+  PatchSourcePtr inner_;  // over the base (src_)
   int x_, y_;
   CompositeMode mode_;
   double cx_, cy_;

@@ -4,21 +4,27 @@
 
 #include <algorithm>
 
+#include "author/forwarding_source.h"
 #include "core/error.h"
 #include "core/parallel.h"
 
 namespace wc {
 namespace {
 
-class CropSource final : public ComputedPatchSource {
+class CropSource final : public ForwardingSource {
  public:
   CropSource(PatchSourcePtr src, int x, int y, int w, int h, int first, int frames)
-      : src_(std::move(src)), x_(x), y_(y), w_(w), h_(h), first_(first), frames_(frames) {}
+      : ForwardingSource(std::move(src)),
+        x_(x),
+        y_(y),
+        w_(w),
+        h_(h),
+        first_(first),
+        frames_(frames) {}
 
   int width() const override { return w_; }
   int height() const override { return h_; }
   int frames() const override { return frames_; }
-  double fps() const override { return src_->fps(); }
 
   void frame_into(int t, PatchFrame& out) const override {
     check_frame(t);
@@ -44,7 +50,6 @@ class CropSource final : public ComputedPatchSource {
   }
 
  private:
-  PatchSourcePtr src_;
   int x_, y_, w_, h_, first_, frames_;
   FramePool pool_;
 };

@@ -13,36 +13,13 @@
 
 #include "author/blend.h"
 #include "author/crop.h"
+#include "author/cyclic_shift.h"
 #include "author/extend_tiles.h"
 #include "author/loop.h"
 #include "core/error.h"
 
 namespace wc {
 namespace {
-
-class CyclicShiftSource final : public ComputedPatchSource {
- public:
-  CyclicShiftSource(PatchSourcePtr src, int start) : src_(std::move(src)), start_(start) {}
-
-  int width() const override { return src_->width(); }
-  int height() const override { return src_->height(); }
-  int frames() const override { return src_->frames(); }
-  double fps() const override { return src_->fps(); }
-
-  void frame_into(int t, PatchFrame& out) const override {
-    check_frame(t);
-    src_->frame_into(source_frame(t), out);
-  }
-  const PatchFrame& frame_view(int t, PatchFrame& scratch) const override {
-    check_frame(t);
-    return src_->frame_view(source_frame(t), scratch);
-  }
-
- private:
-  int source_frame(int t) const { return (start_ - 1 + t - 1) % src_->frames() + 1; }
-  PatchSourcePtr src_;
-  int start_;
-};
 
 // splitmix64: a fixed, portable sequence for the start frames (same seed, same frames).
 struct SplitMix64 {
@@ -101,14 +78,6 @@ int copies_needed(int target, int patch, int overlap) {
 }
 
 }  // namespace
-
-PatchSourcePtr make_cyclic_shift(PatchSourcePtr src, int start) {
-  if (!src) throw Error("cyclic shift: missing patch");
-  if (start < 1 || start > src->frames())
-    throw Error("start frame " + std::to_string(start) + " is outside the patch's frames 1-" +
-                std::to_string(src->frames()));
-  return std::make_shared<CyclicShiftSource>(std::move(src), start);
-}
 
 PatchSourcePtr make_extend(PatchSourcePtr src, int width, int height, int overlap,
                            std::uint64_t seed, int loop_frames, const std::string& cache_key) {
@@ -171,13 +140,6 @@ PatchSourcePtr make_extend_source(const JsonView& def, const SourceRef& ref) {
   const int lf = def.has("loop_frames") ? def.at("loop_frames").integer(-1, in->frames() / 2) : -1;
   const std::string key = ref.cache_key(def);  // author/shot_cache.h
   return guarded(def, [&] { return make_extend(in, w, h, ov, std::uint64_t(seed), lf, key); });
-}
-
-PatchSourcePtr make_shift_source(const JsonView& def, const SourceRef& ref) {
-  def.allow_keys({"op", "input", "start"});
-  PatchSourcePtr in = ref(def.at("input"));
-  const int start = def.at("start").integer(1, in->frames());
-  return guarded(def, [&] { return make_cyclic_shift(in, start); });
 }
 
 }  // namespace wc

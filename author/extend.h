@@ -31,14 +31,8 @@ PatchSourcePtr make_extend_blend_tree(PatchSourcePtr looped, int width, int heig
                                       int nx, int ny, const std::vector<int>& start,
                                       const std::string& cache_key = "");
 
-// src played from frame `start` (1-based) onwards, wrapping round to frame 1 after the last:
-// frame t is src frame ((start - 1 + t - 1) mod T) + 1. For a looping source this is seamless.
-PatchSourcePtr make_cyclic_shift(PatchSourcePtr src, int start);
-
 // A scene's extend definition (docs/scenes.md), its keys checked field by field: {"op": "extend",
 // "input", "width", "height", "overlap", "seed", "loop_frames"}.
 PatchSourcePtr make_extend_source(const JsonView& def, const SourceRef& ref);
-// {"op": "shift", "input", "start"}: make_cyclic_shift.
-PatchSourcePtr make_shift_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "author/blend.h"
+#include "author/cyclic_shift.h"
 #include "author/loop.h"
 #include "author/test_water.h"
 #include "tests/support/tolerances.h"

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "author/blend.h"
-#include "author/extend.h"
+#include "author/cyclic_shift.h"
 #include "author/shot_cache.h"
 #include "core/error.h"
 #include "core/parallel.h"

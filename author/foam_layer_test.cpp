@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "author/author_run.h"
 #include "author/demo_scene_test_util.h"
+#include "author/surface_author.h"
 #include "author/test_water.h"
 
 namespace wc {

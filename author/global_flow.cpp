@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "author/forwarding_source.h"
 #include "core/error.h"
 #include "core/number_text.h"
 #include "core/parallel.h"
@@ -11,14 +12,10 @@
 namespace wc {
 namespace {
 
-class GlobalFlowSource final : public ComputedPatchSource {
+class GlobalFlowSource final : public ForwardingSource {
  public:
-  GlobalFlowSource(PatchSourcePtr src, float u, float v) : src_(std::move(src)), u_(u), v_(v) {}
-
-  int width() const override { return src_->width(); }
-  int height() const override { return src_->height(); }
-  int frames() const override { return src_->frames(); }
-  double fps() const override { return src_->fps(); }
+  GlobalFlowSource(PatchSourcePtr src, float u, float v)
+      : ForwardingSource(std::move(src)), u_(u), v_(v) {}
 
   void frame_into(int t, PatchFrame& out) const override {
     check_frame(t);
@@ -37,7 +34,6 @@ class GlobalFlowSource final : public ComputedPatchSource {
   }
 
  private:
-  PatchSourcePtr src_;
   float u_, v_;
 };
 

@@ -12,8 +12,8 @@
 #include <limits>
 #include <vector>
 
-#include "author/author_run.h"
 #include "author/demo_scene_test_util.h"
+#include "author/surface_author.h"
 #include "author/test_water.h"
 
 namespace wc {

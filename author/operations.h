@@ -4,6 +4,7 @@
 #include "author/blend.h"
 #include "author/composite.h"
 #include "author/crop.h"
+#include "author/cyclic_shift.h"
 #include "author/extend.h"
 #include "author/global_flow.h"
 #include "author/loop.h"

@@ -20,13 +20,11 @@
 
 namespace wc {
 
-// Memory estimates (core/limits.h) checked when a scene loads. A source's frame: five float
-// channels for the frame, a scratch copy, the cached mean and standard deviation, and the
-// double sums of the statistics pass (24 floats a pixel).
-inline constexpr double kSourceBytesPerPixel = 24 * sizeof(float);
-// A vertex of the subdivided surface: the mesh twice (built and being written: 12 floats a
-// vertex, 2 triangles of 3 indices) and OpenSubdiv's refined topology and primvars; measured
-// ~510 bytes (peak RSS of level 4 on a 100x100 patch, 2.5M vertices), with a margin.
+// Memory estimates (core/limits.h) checked when a scene loads (a source's frame:
+// author/source_parse.h, kSourceBytesPerPixel). A vertex of the subdivided surface: the mesh twice
+// (built and being written: 12 floats a vertex, 2 triangles of 3 indices) and OpenSubdiv's refined
+// topology and primvars; measured ~510 bytes (peak RSS of level 4 on a 100x100 patch, 2.5M
+// vertices), with a margin.
 inline constexpr double kSubdividedBytesPerVertex = 560;
 
 struct FoamLayer {

@@ -11,6 +11,7 @@
 
 #include "author/author_run.h"
 #include "author/author_test_util.h"
+#include "author/surface_author.h"
 #include "core/error.h"
 
 namespace wc {

@@ -19,7 +19,7 @@
 #include <optional>
 #include <string>
 
-#include "author/blend.h"
+#include "author/blend_weights.h"
 #include "author/loop_points.h"
 #include "core/json_io.h"
 

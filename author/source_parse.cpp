@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "author/scene.h"
 #include "core/field.h"
 #include "core/limits.h"
 #include "core/number_text.h"

@@ -31,6 +31,11 @@ Vec2d json_vec2(const JsonView& v);
 void same_fps(const JsonView& at, const PatchSource& s, const PatchSource& first,
               const std::string& first_name);
 
+// Memory estimate of a source's frame (core/limits.h), checked when a scene loads: five float
+// channels for the frame, a scratch copy, the cached mean and standard deviation, and the
+// double sums of the statistics pass (24 floats a pixel).
+inline constexpr double kSourceBytesPerPixel = 24 * sizeof(float);
+
 // A frame of every source may be computed and cached with its statistics: refused at def,
 // before any is (and before an operation that makes large frames is built), when a w x h
 // frame would not fit in memory (an extend to 32768x32768...).

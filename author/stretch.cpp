@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "author/forwarding_source.h"
 #include "core/error.h"
 #include "core/number_text.h"
 #include "core/parallel.h"
@@ -37,10 +38,10 @@ AxisMap axis_map(int n, int n_out, double nominal) {
   return m;
 }
 
-class StretchSource final : public ComputedPatchSource {
+class StretchSource final : public ForwardingSource {
  public:
   StretchSource(PatchSourcePtr src, int w, int h, int t, double sx, double sy, double st)
-      : src_(std::move(src)),
+      : ForwardingSource(std::move(src)),
         w_(w),
         h_(h),
         t_(t),
@@ -51,7 +52,6 @@ class StretchSource final : public ComputedPatchSource {
   int width() const override { return w_; }
   int height() const override { return h_; }
   int frames() const override { return t_; }
-  double fps() const override { return src_->fps(); }
 
   void frame_into(int t, PatchFrame& out) const override {
     check_frame(t);
@@ -95,7 +95,6 @@ class StretchSource final : public ComputedPatchSource {
   }
 
  private:
-  PatchSourcePtr src_;
   int w_, h_, t_;
   AxisMap mx_, my_, mt_;
   FramePool pool_;

@@ -17,10 +17,10 @@
 #include <memory>
 #include <string>
 
-#include "author/author_run.h"
 #include "author/blend.h"
 #include "author/ply_writer.h"
 #include "author/scene.h"
+#include "author/surface_author.h"
 #include "core/exr_io.h"
 
 namespace {

@@ -16,8 +16,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "author/author_run.h"
 #include "author/scene.h"
+#include "author/surface_author.h"
 #include "export/exporter.h"
 
 namespace {

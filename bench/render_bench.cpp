@@ -35,8 +35,8 @@
 #include <string>
 #include <vector>
 
-#include "author/author_run.h"
 #include "author/scene.h"
+#include "author/surface_author.h"
 #include "core/parallel.h"
 #include "core/patch_source.h"
 #include "core/progress.h"

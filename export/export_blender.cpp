@@ -23,6 +23,8 @@
 #include <fstream>
 #include <memory>
 
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 #include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -31,8 +33,6 @@
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/point_cache_pc2.h"
-#include "author/render_settings.h"
-#include "author/scene_set.h"
 
 namespace wc {
 

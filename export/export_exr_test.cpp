@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "author/author_run.h"
+#include "author/surface_author.h"
 #include "author/test_water.h"
 #include "core/exr_io.h"
 #include "export/export_run.h"

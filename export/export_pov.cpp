@@ -31,15 +31,15 @@
 #include <memory>
 #include <sstream>
 
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 #include "author/surface_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/obj_model.h"
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/pov_text.h"
-#include "core/obj_model.h"
-#include "author/render_settings.h"
-#include "author/scene_set.h"
 
 namespace wc {
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "author/author_run.h"
+#include "author/surface_author.h"
 #include "author/test_water.h"
 #include "core/error.h"
 #include "core/frame_range.h"

@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "render/hit.h"
 #include "author/render_settings.h"
+#include "render/hit.h"
 
 namespace wc {
 

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "author/render_settings.h"
+#include "author/scene_set.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "render/bsdf.h"
-#include "author/render_settings.h"
-#include "author/scene_set.h"
 #include "render/shadow_filter.h"
 #include "render/texture.h"
 #include "render/water_grid.h"

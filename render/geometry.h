@@ -14,9 +14,9 @@
 #include "author/objects.h"
 #include "author/scene.h"
 #include "core/field.h"
+#include "core/obj_model.h"
 #include "render/device.h"
 #include "render/hit.h"
-#include "core/obj_model.h"
 
 namespace wc {
 

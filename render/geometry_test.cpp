@@ -5,12 +5,12 @@
 
 #include <cmath>
 
-#include "author/author_run.h"
+#include "author/render_settings.h"
+#include "author/surface_author.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "render/device.h"
 #include "render/geometry.h"
-#include "author/render_settings.h"
 #include "render/render_test_util.h"
 
 namespace wc {

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <string>
 
-#include "author/scene.h"
 #include "render/direct_light.h"
 #include "render/film.h"
 #include "render/style.h"

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "author/render_settings.h"
 #include "author/scene.h"
 #include "core/frame_range.h"
 #include "render/film.h"
 #include "render/integrator.h"
-#include "author/render_settings.h"
 
 namespace wc {
 

@@ -7,6 +7,7 @@
 
 #include "author/authored_frames.h"
 #include "author/objects.h"
+#include "author/scene_set.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/frame_range.h"
@@ -21,7 +22,6 @@
 #include "render/lights.h"
 #include "render/render.h"
 #include "render/style.h"
-#include "author/scene_set.h"
 
 namespace wc {
 

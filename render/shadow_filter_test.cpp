@@ -7,11 +7,11 @@
 
 #include <cmath>
 
-#include "author/author_run.h"
+#include "author/render_settings.h"
+#include "author/surface_author.h"
 #include "render/device.h"
 #include "render/direct_light.h"
 #include "render/geometry.h"
-#include "author/render_settings.h"
 #include "render/render_test_util.h"
 #include "render/shadow_filter.h"
 

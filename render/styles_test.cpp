@@ -38,13 +38,14 @@ TEST(Styles, TableHasEachNameOnceAndMakesThem) {
 TEST(Styles, TheScenesStyleIsCheckedAgainstTheTable) {
   EXPECT_EQ(style_error(Json::parse(R"({"style": "oil"})")),
             "s.json: render.style: unknown style 'oil' (" + style_names() + ")");
-  for (const char* s : {"photoreal", "clay", "toon", "normals", "height", "velocity", "wireframe"}) {
+  for (const char* s :
+       {"photoreal", "clay", "toon", "normals", "height", "velocity", "wireframe"}) {
     EXPECT_TRUE(style_known(s)) << s;  // every style ../shared/docs/interfaces.md promises
     EXPECT_EQ(style_error(Json{{"style", s}}), "") << s;
   }
-  EXPECT_EQ(style_error(Json()), "");                    // no render section
-  EXPECT_EQ(style_error(Json{{"spp", 4}}), "");          // no style: the default
-  EXPECT_NE(style_error(Json{{"style", 3}}), "");        // not a string
+  EXPECT_EQ(style_error(Json()), "");              // no render section
+  EXPECT_EQ(style_error(Json{{"spp", 4}}), "");    // no style: the default
+  EXPECT_NE(style_error(Json{{"style", 3}}), "");  // not a string
 }
 
 }  // namespace

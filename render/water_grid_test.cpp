@@ -9,10 +9,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "author/author_run.h"
+#include "author/render_settings.h"
+#include "author/surface_author.h"
 #include "render/device.h"
 #include "render/geometry.h"
-#include "author/render_settings.h"
 #include "render/render_test_util.h"
 #include "render/shadow_filter.h"
 

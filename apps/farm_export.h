@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "author/scene.h"
-#include "core/farm_script.h"
+#include "apps/farm_script.h"
 
 namespace wc::app {
 

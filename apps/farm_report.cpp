@@ -1,4 +1,4 @@
-#include "core/farm_report.h"
+#include "apps/farm_report.h"
 
 #include <cstdio>
 

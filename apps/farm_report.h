@@ -1,12 +1,12 @@
 // The per-task summary of `watercast farm --wait` (docs/farm.md): for each array task its
 // frames, how many of them exist, how long it ran and how it ended, from the task's status
-// file (core/farm_script.h) and the frames on disk.
+// file (apps/farm_script.h) and the frames on disk.
 #pragma once
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "core/farm_script.h"
+#include "apps/farm_script.h"
 
 namespace wc {
 

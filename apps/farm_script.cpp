@@ -1,4 +1,4 @@
-#include "core/farm_script.h"
+#include "apps/farm_script.h"
 
 #include <algorithm>
 #include <cctype>

@@ -154,12 +154,6 @@ void print_kept_frames(const ResumableDir& dir, const FrameRange& range) {
   std::fflush(stdout);
 }
 
-Json frame_runs_json(const std::vector<int>& frames) {
-  Json runs = Json::array();
-  for (const auto& [a, b] : frame_runs(frames)) runs.push_back(Json::array({a, b}));
-  return runs;
-}
-
 }  // namespace
 
 AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,

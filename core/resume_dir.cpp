@@ -337,17 +337,21 @@ void ResumableDir::commit() {
   clear_dir(dir_, true, false);
   link_kept();
   if (frames_) {
-    Json runs = Json::array();
-    for (const auto& [a, b] : frame_runs(output_frames())) runs.push_back(Json::array({a, b}));
     write_json_file(dir_ / kRecord, {{"format", "watercast-frames"},
                                      {"version", 1},
                                      {"command", command_},
                                      {"key", key_},
-                                     {"frames", runs}});
+                                     {"frames", frame_runs_json(output_frames())}});
   }
   rename_dir_into_place(dir_, target_);
   committed_ = true;
   release();
+}
+
+Json frame_runs_json(const std::vector<int>& frames) {
+  Json runs = Json::array();
+  for (const auto& [a, b] : frame_runs(frames)) runs.push_back(Json::array({a, b}));
+  return runs;
 }
 
 }  // namespace wc

@@ -104,6 +104,9 @@ Json input_identity(const fs::path& path);
 // The running program (its size and modification time): a rebuilt program may compute
 // different numbers, so its output is not mixed with an earlier one's.
 Json program_identity();
+// Frames as the runs of consecutive ones (frame_runs), [[first, last], ...]: the record's
+// "frames" and author.json's and export.json's "frames_present".
+Json frame_runs_json(const std::vector<int>& frames);
 // FNV-1a (64-bit) of a file's bytes, as 16 hex digits.
 std::string file_hash(const fs::path& file);
 std::string text_hash(const std::string& text);

@@ -87,12 +87,6 @@ std::vector<std::string> frame_files(const std::vector<std::vector<ExporterPtr>>
   return out;
 }
 
-Json frame_runs_json(const std::vector<int>& frames) {
-  Json runs = Json::array();
-  for (const auto& [a, b] : frame_runs(frames)) runs.push_back(Json::array({a, b}));
-  return runs;
-}
-
 }  // namespace
 
 ExportResult export_scene(const Scene& scene, const fs::path& out_dir,

@@ -3,34 +3,16 @@
 #include "recon/preprocess.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <vector>
 
 #include "core/error.h"
+#include "core/number_list.h"
 #include "core/parallel.h"
 
 namespace wc {
 
 namespace {
-
-// Splits "a,b,c" and parses each part as a non-negative integer.
-bool parse_ints(const std::string& text, std::vector<int>& out) {
-  out.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string part =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    int v = 0;
-    if (part.empty() || part.size() > 9) return false;
-    const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
-    if (r.ec != std::errc() || r.ptr != part.data() + part.size() || v < 0) return false;
-    out.push_back(v);
-    if (comma == std::string::npos) return true;
-    start = comma + 1;
-  }
-}
 
 std::string roi_text(const Roi& r) {
   return std::to_string(r.x) + "," + std::to_string(r.y) + "," + std::to_string(r.w) + "," +
@@ -54,7 +36,7 @@ std::vector<float> gaussian_kernel(float sigma) {
 
 Roi parse_roi(const std::string& text, const std::string& flag) {
   std::vector<int> v;
-  if (!parse_ints(text, v) || v.size() != 4)
+  if (!parse_int_list(text, v) || v.size() != 4)
     throw UsageError(flag + ": '" + text + "' is not X,Y,W,H (four non-negative integers)");
   return Roi{v[0], v[1], v[2], v[3]};
 }

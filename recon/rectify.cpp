@@ -6,35 +6,17 @@
 
 #include <Eigen/Dense>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "core/error.h"
+#include "core/number_list.h"
 #include "core/parallel.h"
 
 namespace wc {
 
 namespace {
-
-bool parse_numbers(const std::string& text, std::vector<double>& out) {
-  out.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string part =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (part.empty()) return false;
-    double v = 0;
-    const auto r = std::from_chars(part.data(), part.data() + part.size(), v);
-    if (r.ec != std::errc() || r.ptr != part.data() + part.size() || !std::isfinite(v))
-      return false;
-    out.push_back(v);
-    if (comma == std::string::npos) return true;
-    start = comma + 1;
-  }
-}
 
 std::string point_text(const Point2& p) {
   char buf[64];
@@ -68,7 +50,7 @@ Point2 transform(const Eigen::Matrix3d& m, const Point2& p) {
 
 std::array<Point2, 4> parse_rectify_points(const std::string& text, const std::string& flag) {
   std::vector<double> v;
-  if (!parse_numbers(text, v) || v.size() != 8)
+  if (!parse_number_list(text, v) || v.size() != 8)
     throw UsageError(flag + ": '" + text +
                      "' is not x1,y1,x2,y2,x3,y3,x4,y4 (eight numbers, four image points "
                      "clockwise from top-left)");
@@ -78,7 +60,7 @@ std::array<Point2, 4> parse_rectify_points(const std::string& text, const std::s
 void parse_rectify_size(const std::string& text, int& width, int& height, const std::string& flag) {
   std::vector<double> v;
   const auto whole = [](double d) { return d == std::floor(d) && d >= 8 && d <= 16384; };
-  if (!parse_numbers(text, v) || v.size() != 2 || !whole(v[0]) || !whole(v[1]))
+  if (!parse_number_list(text, v) || v.size() != 2 || !whole(v[0]) || !whole(v[1]))
     throw UsageError(flag + ": '" + text + "' is not W,H (two integers, 8 to 16384)");
   width = int(v[0]);
   height = int(v[1]);

@@ -44,10 +44,7 @@ std::unique_ptr<Bsdf> make_ggx(const Rgb& albedo, const Rgb& specular, float rou
 // A smooth dielectric interface (water): reflection or refraction chosen by exact Fresnel,
 // total internal reflection. eta = ior inside / ior outside; the inside is the side opposite
 // sp.ng (the mesh's winding faces out of the water). Absorption inside is the integrator's
-// (beer_lambert over the path length).
+// (absorb(), render/direct_light.h, over the path length).
 std::unique_ptr<Bsdf> make_dielectric(float eta);
-
-// Beer–Lambert transmittance exp(-sigma_a * distance).
-inline Rgb beer_lambert(const Rgb& sigma_a, float distance) { return rgb_exp(sigma_a * -distance); }
 
 }  // namespace wc

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "render/direct_light.h"
 #include "render/sampler.h"
 #include "render/sampling_test_util.h"
 #include "render/texture.h"
@@ -249,11 +250,16 @@ TEST(Bsdf, NoLightThroughOpaqueSurfaces) {
   }
 }
 
-TEST(BeerLambert, Transmittance) {
-  const Rgb t = beer_lambert({0.5f, 1.f, 0.f}, 2.f);
+TEST(BeerLambert, Transmittance) {  // absorb(), render/direct_light.h
+  const Rgb t = absorb({0.5f, 1.f, 0.f}, 2.f);
   EXPECT_NEAR(t.x, std::exp(-1.f), 1e-6f);
   EXPECT_NEAR(t.y, std::exp(-2.f), 1e-6f);
   EXPECT_EQ(t.z, 1.f);
+  // A light at infinity seen from inside the water: absorbing channels go to 0, a clear one
+  // stays 1 (not 0 * inf).
+  const Rgb far = absorb({0.5f, 0.f, 0.f}, INFINITY);
+  EXPECT_EQ(far.x, 0.f);
+  EXPECT_EQ(far.y, 1.f);
 }
 
 }  // namespace

@@ -74,13 +74,13 @@ struct RenderRunResult {
   std::vector<FrameTiming> timings;       // the rendered frames'
 };
 
-// `watercast render`: every frame of the job, each image written atomically; with resume,
-// frames whose file exists with the same settings hash are skipped. Prints one line per frame
-// on stdout unless quiet (wc::Progress::quiet()).
 // Removes the hidden temporaries a killed run left beside `target` (AtomicFile's
 // ".<stem>.tmp-*<ext>").
 void remove_stale_temporaries(const std::filesystem::path& target);
 
+// `watercast render`: every frame of the job, each image written atomically; with resume,
+// frames whose file exists with the same settings hash are skipped. Prints one line per frame
+// on stdout unless quiet (wc::Progress::quiet()).
 RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
                              const RenderJob& job);
 

@@ -10,8 +10,9 @@ namespace wc {
 
 using Rgb = Vec3f;  // linear RGB radiance, irradiance or reflectance
 
-inline Rgb mul(const Rgb& a, const Rgb& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-inline Rgb rgb_exp(const Rgb& a) { return {std::exp(a.x), std::exp(a.y), std::exp(a.z)}; }
+inline Rgb mul(const Rgb& a, const Rgb& b) {
+  return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
 inline float max_component(const Rgb& a) { return std::max(a.x, std::max(a.y, a.z)); }
 inline float luminance(const Rgb& a) { return 0.2126f * a.x + 0.7152f * a.y + 0.0722f * a.z; }
 inline bool is_black(const Rgb& a) { return a.x == 0.f && a.y == 0.f && a.z == 0.f; }

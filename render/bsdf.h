@@ -1,9 +1,11 @@
-// Materials (one file each: bsdf_lambert.cpp, bsdf_ggx.cpp, bsdf_dielectric.cpp), in world
-// space. f() is the BSDF value (not times the cosine); sample() returns the throughput weight
-// f * |cos(wi, n)| / pdf. Directions point away from the surface (wo towards the viewer, wi
-// towards the light), pbrt's convention.
+// Materials (one file each: bsdf_lambert.cpp, bsdf_ggx.cpp, bsdf_dielectric.cpp; the surfaces'
+// table in materials.cpp, the water's dielectric made by World), in world space. f() is the BSDF
+// value (not times the cosine); sample() returns the throughput weight f * |cos(wi, n)| / pdf.
+// Directions point away from the surface (wo towards the viewer, wi towards the light), pbrt's
+// convention.
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "render/rgb.h"
 
@@ -46,5 +48,27 @@ std::unique_ptr<Bsdf> make_ggx(const Rgb& albedo, const Rgb& specular, float rou
 // sp.ng (the mesh's winding faces out of the water). Absorption inside is the integrator's
 // (absorb(), render/direct_light.h, over the path length).
 std::unique_ptr<Bsdf> make_dielectric(float eta);
+
+// A surface's material as a scene describes it: the set's `material` (author/scene_set.h) or an
+// OBJ model's MTL (core/obj_model.h: Kd, Ks, roughness from Ns, map_Kd).
+struct MaterialSpec {
+  Rgb color{0.8f, 0.8f, 0.8f};  // diffuse albedo (times the texture where there is one)
+  Rgb specular;                 // black: no specular lobe
+  float roughness = 0.5f;
+  std::shared_ptr<const Texture> texture;  // may be null
+};
+
+struct MaterialEntry {
+  const char* name;
+  const char* summary;                 // one line, for docs
+  bool (*takes)(const MaterialSpec&);  // whether this material is the spec's
+  std::unique_ptr<Bsdf> (*make)(const MaterialSpec&);
+};
+// THE table of surface materials (materials.cpp), in the order they are tried. Each material
+// is one file, bsdf_NAME.cpp, defining make_NAME_material(const MaterialSpec&), plus its line.
+const std::vector<MaterialEntry>& material_table();
+// The material of the first entry that takes `m` (GGX where the specular colour is not black,
+// else Lambertian).
+std::unique_ptr<Bsdf> make_material(const MaterialSpec& m);
 
 }  // namespace wc

@@ -158,4 +158,8 @@ std::unique_ptr<Bsdf> make_ggx(const Rgb& albedo, const Rgb& specular, float rou
   return std::make_unique<Ggx>(albedo, specular, roughness, std::move(map));
 }
 
+std::unique_ptr<Bsdf> make_ggx_material(const MaterialSpec& m) {
+  return make_ggx(m.color, m.specular, m.roughness, m.texture);
+}
+
 }  // namespace wc

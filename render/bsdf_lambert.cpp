@@ -69,4 +69,8 @@ std::unique_ptr<Bsdf> make_lambert(const Rgb& albedo, std::shared_ptr<const Text
   return std::make_unique<Lambert>(albedo, std::move(map));
 }
 
+std::unique_ptr<Bsdf> make_lambert_material(const MaterialSpec& m) {
+  return make_lambert(m.color, m.texture);
+}
+
 }  // namespace wc

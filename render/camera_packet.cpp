@@ -2,7 +2,7 @@
 // the camera within a pixel of each other, so the integrator traces them together with one
 // rtcIntersect4/8/16 (Embree's packet traversal tests a BVH node against every ray of the
 // packet at once) instead of one rtcIntersect1 each. Each lane's hit is finished exactly as
-// World::intersect finishes a single ray's (World::finish_hit, Detail::Full).
+// World::intersect finishes a single ray's (World::finish_hit, HitDetail::Full).
 #include <embree3/rtcore.h>
 
 #include <type_traits>
@@ -60,7 +60,7 @@ void World::intersect_packet(const Ray* rays, int n, SurfaceHit* hits) const {
     constexpr int K = decltype(k)::value;
     fill_packet<K>(rays, n, valid, rh);
     intersect_k(valid, scene_.get(), &ctx, &rh);
-    for (int j = 0; j < n; ++j) hits[j] = finish_hit(rays[j], lane(rh, j), Detail::Full);
+    for (int j = 0; j < n; ++j) hits[j] = finish_hit(rays[j], lane(rh, j), HitDetail::Full);
   };
   if (n <= 4) {
     alignas(16) int valid[4];

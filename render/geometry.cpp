@@ -7,7 +7,6 @@
 #include "author/render_settings.h"
 #include "author/scene_set.h"
 #include "core/error.h"
-#include "core/parallel.h"
 #include "core/progress.h"
 #include "render/bsdf.h"
 #include "render/shadow_filter.h"
@@ -34,10 +33,6 @@ RTCGeometry new_triangles(const EmbreeGeometry& g, std::vector<float>& vertices,
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
                              3 * sizeof(unsigned), indices.size() / 3);
   return geom;
-}
-
-Vec3f lerp3(const Vec3f& a, const Vec3f& b, const Vec3f& c, float u, float v) {
-  return a * (1.f - u - v) + b * u + c * v;
 }
 
 // The map_Kd textures of m's materials, read from beside the OBJ file (null where none).
@@ -95,28 +90,6 @@ Affine Affine::from_euler(const Vec3d& position, const Vec3d& rotation_deg, doub
   return a;
 }
 
-struct World::Water {
-  std::unique_ptr<WaterGrid> grid;  // Embree has a grid (render/water_grid.h), else triangles
-  EmbreeGeometry geom;
-  unsigned id = 0;
-  SurfaceFrame frame;
-  WaterSurface surface;  // the filters' user data: frame.mesh and grid
-  std::size_t nv = 0;
-  int steps = 1;
-  float dt = 0;  // seconds across the shutter
-  // Every time step's vertices, each padded (padded_vertices); in the grid's order on a grid.
-  std::vector<float> vertices;
-  std::vector<ShadeVertex> shade;  // the mesh's normals, (s, t), foam in the same order
-  // Triangles: the index buffer is the mesh's own triangles, shared with Embree (no copy):
-  // where it lies. How many the mesh has.
-  const void* indices = nullptr;
-  std::size_t triangles = 0;
-  Water(const EmbreeDevice& d, std::unique_ptr<WaterGrid> g)
-      : grid(std::move(g)), geom(d, grid ? RTC_GEOMETRY_TYPE_GRID : RTC_GEOMETRY_TYPE_TRIANGLE) {
-    surface.grid = grid.get();
-  }
-};
-
 struct World::Model {
   ObjModel obj;
   std::vector<const Bsdf*> material;  // per triangle
@@ -158,6 +131,23 @@ const Bsdf* World::own_material(std::unique_ptr<Bsdf> b) {
   return bsdfs_.back().get();
 }
 
+std::vector<const Bsdf*> World::obj_materials(
+    const ObjModel& m, const std::vector<std::shared_ptr<const Texture>>& textures) {
+  std::vector<const Bsdf*> out;
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const ObjMaterial& om = m.materials[i];
+    out.push_back(own_material(make_material({om.kd, om.ks, om.roughness, textures[i]})));
+  }
+  return out;
+}
+
+unsigned World::attach(RTCGeometry g, Rec kind, int index) {
+  const unsigned id = scene_.attach(g);
+  records_.resize(std::max<std::size_t>(records_.size(), id + 1));
+  records_[id] = {kind, index};
+  return id;
+}
+
 void World::add_ground(const Scene& scene) {
   ground_bsdf_ = own_material(make_lambert(Rgb(scene.environment.ground_color)));
   const float L = 1e4f, z = ground_z_;
@@ -172,9 +162,7 @@ void World::add_ground(const Scene& scene) {
   const unsigned t[6] = {0, 1, 2, 0, 2, 3};
   std::copy(t, t + 6, ix);
   rtcCommitGeometry(g->get());
-  const unsigned id = scene_.attach(g->get());
-  records_.resize(std::max<std::size_t>(records_.size(), id + 1));
-  records_[id] = {Rec::Ground, 0};
+  attach(g->get(), Rec::Ground, 0);
   static_geoms_.push_back(std::move(g));
 }
 
@@ -191,20 +179,12 @@ void World::add_set(const Scene& scene) {
       throw Error(scene.file.string() + ": set[" + std::to_string(k) + "].model: " + err.what());
     }
     std::vector<const Bsdf*> mats;
-    if (it.material) {
+    if (const std::optional<SetMaterial>& sm = it.material) {
       std::shared_ptr<const Texture> tex;
-      if (!it.material->texture.empty()) tex = std::make_shared<Texture>(it.material->texture);
-      mats.push_back(own_material(
-          is_black(it.material->specular)
-              ? make_lambert(it.material->color, tex)
-              : make_ggx(it.material->color, it.material->specular, it.material->roughness, tex)));
+      if (!sm->texture.empty()) tex = std::make_shared<Texture>(sm->texture);
+      mats.push_back(own_material(make_material({sm->color, sm->specular, sm->roughness, tex})));
     } else {
-      for (std::size_t i = 0; i < m.materials.size(); ++i) {
-        const ObjMaterial& om = m.materials[i];
-        mats.push_back(own_material(is_black(om.ks)
-                                        ? make_lambert(om.kd, textures[i])
-                                        : make_ggx(om.kd, om.ks, om.roughness, textures[i])));
-      }
+      mats = obj_materials(m, textures);
     }
     const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
     const Affine a = Affine::from_euler(it.position, it.rotation_deg, it.scale);
@@ -234,9 +214,7 @@ void World::add_set(const Scene& scene) {
     ix[i] = unsigned(i);
   }
   rtcCommitGeometry(g->get());
-  const unsigned id = scene_.attach(g->get());
-  records_.resize(std::max<std::size_t>(records_.size(), id + 1));
-  records_[id] = {Rec::Set, 0};
+  attach(g->get(), Rec::Set, 0);
   static_geoms_.push_back(std::move(g));
 }
 
@@ -254,13 +232,7 @@ void World::add_objects(const Scene& scene) {
         throw Error(scene.file.string() + ": objects[" + std::to_string(k) +
                     "].model: " + err.what());
       }
-      std::vector<const Bsdf*> mats;
-      for (std::size_t i = 0; i < md->obj.materials.size(); ++i) {
-        const ObjMaterial& om = md->obj.materials[i];
-        mats.push_back(own_material(is_black(om.ks)
-                                        ? make_lambert(om.kd, textures[i])
-                                        : make_ggx(om.kd, om.ks, om.roughness, textures[i])));
-      }
+      const std::vector<const Bsdf*> mats = obj_materials(md->obj, textures);
       const Bsdf* fallback = own_material(make_lambert({0.8f, 0.8f, 0.8f}));
       for (int mi : md->obj.material)
         md->material.push_back(mi >= 0 ? mats[std::size_t(mi)] : fallback);
@@ -289,9 +261,7 @@ void World::add_objects(const Scene& scene) {
     rtcSetGeometryTimeStepCount(inst->geom->get(), unsigned(inst->steps));
     inst->scale = scene.objects[k].scale;
     device_.check("instance");
-    const unsigned id = scene_.attach(inst->geom->get());
-    records_.resize(std::max<std::size_t>(records_.size(), id + 1));
-    records_[id] = {Rec::Instance, int(k)};
+    attach(inst->geom->get(), Rec::Instance, int(k));
     instances_.push_back(std::move(inst));
   }
 }
@@ -301,87 +271,13 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   const Stopwatch sw;
   const float dt = float(shutter_ / fps_);
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
-    const Mesh& m = *surfaces[k].mesh;
     if (k == water_geoms_.size()) {  // the geometry, once
-      auto grid = std::make_unique<WaterGrid>();
-      if (!options_.grid || !find_water_grid(m, *grid)) grid.reset();
-      auto w = std::make_unique<Water>(device_, std::move(grid));
-      w->nv = m.vertex_count();
-      w->triangles = m.triangles.size();
-      w->steps = shutter_ > 0 ? 2 : 1;
-      w->vertices.assign(std::size_t(w->steps) * (3 * w->nv + 1), 0.f);
-      w->shade.resize(w->nv);
-      w->surface.shade = w->shade.data();
-      RTCGeometry g = w->geom.get();
-      rtcSetGeometryTimeStepCount(g, unsigned(w->steps));
-      for (int s = 0; s < w->steps; ++s)
-        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
-                                   w->vertices.data() + std::size_t(s) * (3 * w->nv + 1), 0,
-                                   3 * sizeof(float), w->nv);
-      // Shadow rays pass the water in one traversal (render/shadow_filter.h).
-      rtcSetGeometryOccludedFilterFunction(g, &water_occlusion_filter);
-      // Triangles: prefetch a candidate hit's vertex indices (render/shadow_filter.h). Not on a
-      // grid, whose hit needs no index read: there the filter call cost more than it saved
-      // (render_bench part 1, three interleaved pairs: 55-59% -> 56-61% of bare at shutter 0).
-      if (!w->grid) rtcSetGeometryIntersectFilterFunction(g, &water_prefetch_filter);
-      if (w->grid)
-        rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_GRID, 0, RTC_FORMAT_GRID,
-                                   w->grid->tiles.data(), 0, sizeof(RTCGrid),
-                                   w->grid->tiles.size());
-      rtcSetGeometryUserData(g, &w->surface);
-      rtcSetGeometryBuildQuality(
-          g, options_.refit ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_MEDIUM);
-      device_.check("water geometry");
-      w->id = scene_.attach(g);
-      records_.resize(std::max<std::size_t>(records_.size(), w->id + 1));
-      records_[w->id] = {Rec::Water, int(k)};
+      auto w = std::make_unique<WaterGeometry>(device_, *surfaces[k].mesh, options_.grid,
+                                               shutter_ > 0 ? 2 : 1, options_.refit);
+      attach(w->get(), Rec::Water, int(k));
       water_geoms_.push_back(std::move(w));
     }
-    Water& w = *water_geoms_[k];
-    if (m.vertex_count() != w.nv || m.triangles.size() != w.triangles)
-      throw Error("internal: the water's topology changed between frames");
-    // The mesh's triangles are Embree's index buffer (three ints a triangle, as UINT3); set
-    // again only where the mesh's array moved (a mesh read anew from a file).
-    static_assert(sizeof(m.triangles[0]) == 3 * sizeof(unsigned));
-    if (!w.grid && m.triangles.data() != w.indices) {
-      w.indices = m.triangles.data();
-      rtcSetSharedGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                 w.indices, 0, 3 * sizeof(unsigned), w.triangles);
-      device_.check("water indices");
-    }
-    w.frame = surfaces[k];
-    w.surface.mesh = w.frame.mesh;
-    w.dt = dt;
-    // Both time steps in one parallel pass over the vertices.
-    const float k0 = w.steps == 1 ? 0.f : -0.5f * dt, k1 = 0.5f * dt;
-    float* out0 = w.vertices.data();
-    float* out1 = w.vertices.data() + (3 * w.nv + 1);
-    const bool two = w.steps == 2;
-    const WaterGrid* grid = w.grid.get();
-    // Embree's vertex j: the mesh's vertex j, or on a grid the mesh vertex at grid point j.
-    parallel_for(
-        0, int(w.nv),
-        [&](int j0, int j1) {
-          for (int j = j0; j < j1; ++j) {
-            const std::size_t i =
-                grid ? grid->mesh_vertex(j % grid->width, j / grid->width) : std::size_t(j);
-            const Vec3f& x = m.position[i];
-            const Vec3f& v = m.velocity[i];
-            w.shade[std::size_t(j)] = {m.normal[i], m.st[i], m.foam[i]};
-            const Vec3f p = x + v * k0;
-            float* o = out0 + 3 * std::size_t(j);
-            o[0] = p.x, o[1] = p.y, o[2] = p.z;
-            if (two) {
-              const Vec3f q = x + v * k1;
-              float* o1 = out1 + 3 * std::size_t(j);
-              o1[0] = q.x, o1[1] = q.y, o1[2] = q.z;
-            }
-          }
-        },
-        16384);
-    for (int s = 0; s < w.steps; ++s)
-      rtcUpdateGeometryBuffer(w.geom.get(), RTC_BUFFER_TYPE_VERTEX, unsigned(s));
-    rtcCommitGeometry(w.geom.get());
+    water_geoms_[k]->update(surfaces[k], dt);
   }
   for (std::size_t k = 0; k < instances_.size(); ++k) {
     Instance& in = *instances_[k];
@@ -408,43 +304,6 @@ void World::update(const std::vector<SurfaceFrame>& surfaces, const std::vector<
   commit_seconds_ = sw.seconds();
 }
 
-void World::fill_water_hit(const Water& w, unsigned prim, float u_embree, float v_embree,
-                           const Vec3f& ng, SurfaceHit& h, Detail detail) const {
-  const Mesh& m = *w.frame.mesh;
-  const WaterTriangle t = water_triangle(w.surface, prim, u_embree, v_embree);
-  h.prim_id = t.id;
-  h.bary = {t.u, t.v};
-  const ShadeVertex* shade = w.surface.shade;
-  water_normals(shade, t, water_ng(w.surface, ng), h.sp.n, h.sp.ng);  // render/shadow_filter.cpp
-  if (detail == Detail::Shape) return;
-  const unsigned a = t.a, b = t.b, c = t.c;
-  const float u = t.u, v = t.v;
-  h.height = h.sp.p.z - rest_z_;
-  if (detail == Detail::Full) {  // camera hits only: read from the mesh
-    const WaterSurface& s = w.surface;
-    h.velocity = lerp3(m.velocity[mesh_vertex(s, a)], m.velocity[mesh_vertex(s, b)],
-                       m.velocity[mesh_vertex(s, c)], u, v);
-  }
-  const Vec2f sa = shade[a].st, sb = shade[b].st, sc = shade[c].st;
-  h.sp.uv = {sa.x * (1 - u - v) + sb.x * u + sc.x * v, sa.y * (1 - u - v) + sb.y * u + sc.y * v};
-  if (const Field* f = w.frame.foam_map) {
-    const int fw = f->width(), fh = f->height();
-    const float y = std::clamp(1.f - h.sp.uv.y, 0.f, 1.f) * float(fh - 1);
-    if (!w.frame.closed_around) {
-      h.foam = f->sample(std::clamp(h.sp.uv.x, 0.f, 1.f) * float(fw - 1), y);
-    } else {
-      float x = h.sp.uv.x * float(fw);
-      x -= std::floor(x / float(fw)) * float(fw);
-      const int x0 = std::min(int(x), fw - 1), x1 = (x0 + 1) % fw;
-      const float al = x - float(x0);
-      h.foam = (1 - al) * f->sample(float(x0), y) + al * f->sample(float(x1), y);
-    }
-  } else {
-    h.foam = shade[a].foam * (1 - u - v) + shade[b].foam * u + shade[c].foam * v;
-  }
-  h.foam = std::clamp(h.foam, 0.f, 1.f);
-}
-
 void to_embree(const Ray& r, RTCRay& e) {
   e.org_x = r.o.x, e.org_y = r.o.y, e.org_z = r.o.z;
   e.dir_x = r.d.x, e.dir_y = r.d.y, e.dir_z = r.d.z;
@@ -457,18 +316,18 @@ void to_embree(const Ray& r, RTCRay& e) {
 }
 
 SurfaceHit World::intersect(const Ray& ray) const {
-  return intersect(ray, Detail::Full);
+  return intersect(ray, HitDetail::Full);
 }
 
 SurfaceHit World::intersect_shape(const Ray& ray) const {
-  return intersect(ray, Detail::Shape);
+  return intersect(ray, HitDetail::Shape);
 }
 
 SurfaceHit World::intersect_shading(const Ray& ray) const {
-  return intersect(ray, Detail::Shading);
+  return intersect(ray, HitDetail::Shading);
 }
 
-SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
+SurfaceHit World::intersect(const Ray& ray, HitDetail detail) const {
   if (log_) log_->push_back({ray, false});
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
@@ -480,7 +339,7 @@ SurfaceHit World::intersect(const Ray& ray, Detail detail) const {
   return finish_hit(ray, rh, detail);
 }
 
-SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail) const {
+SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, HitDetail detail) const {
   SurfaceHit h;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
   h.valid = true;
@@ -493,7 +352,7 @@ SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail)
   const float u = rh.hit.u, v = rh.hit.v;
   const unsigned top = h.inst_id != RTC_INVALID_GEOMETRY_ID ? h.inst_id : h.geom_id;
   const Record rec = records_[top];
-  if (detail == Detail::Shape &&
+  if (detail == HitDetail::Shape &&
       rec.kind != Rec::Water) {  // opaque: all a shadow ray needs to know
     h.kind = rec.kind == Rec::Ground ? SurfaceKind::Ground
              : rec.kind == Rec::Set  ? SurfaceKind::Set
@@ -505,8 +364,8 @@ SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail)
     case Rec::Water: {
       h.kind = SurfaceKind::Water;
       h.surface = rec.index;
-      fill_water_hit(*water_geoms_[std::size_t(rec.index)], h.prim_id, u, v,
-                     {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, h, detail);
+      water_geoms_[std::size_t(rec.index)]->fill_hit(
+          h.prim_id, u, v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, rest_z_, detail, h);
       two_sided = false;
       break;
     }
@@ -522,10 +381,9 @@ SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail)
       const auto& P = set_mesh_.position;
       h.sp.ng = normalize(cross(P[i + 1] - P[i], P[i + 2] - P[i]));
       h.sp.n = normalize(
-          lerp3(set_mesh_.normal[i], set_mesh_.normal[i + 1], set_mesh_.normal[i + 2], u, v),
+          bary(set_mesh_.normal[i], set_mesh_.normal[i + 1], set_mesh_.normal[i + 2], u, v),
           h.sp.ng);
-      const Vec2f a = set_mesh_.uv[i], b = set_mesh_.uv[i + 1], c = set_mesh_.uv[i + 2];
-      h.sp.uv = {a.x * (1 - u - v) + b.x * u + c.x * v, a.y * (1 - u - v) + b.y * u + c.y * v};
+      h.sp.uv = bary(set_mesh_.uv[i], set_mesh_.uv[i + 1], set_mesh_.uv[i + 2], u, v);
       h.surface = set_mesh_.material[h.prim_id];
       h.material = set_materials_[h.prim_id];
       break;
@@ -540,15 +398,13 @@ SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail)
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c)
           x.m[r][c] = in.open.m[r][c] * (1 - ray.time) + in.close.m[r][c] * ray.time;
-      const Vec3f pm = lerp3(o.position[i], o.position[i + 1], o.position[i + 2], u, v);
+      const Vec3f pm = bary(o.position[i], o.position[i + 1], o.position[i + 2], u, v);
       const Vec3f a = x.point(o.position[i]), b = x.point(o.position[i + 1]),
                   c = x.point(o.position[i + 2]);
       h.sp.ng = normalize(cross(b - a, c - a));
       h.sp.n =
-          normalize(x.vector(lerp3(o.normal[i], o.normal[i + 1], o.normal[i + 2], u, v)), h.sp.ng);
-      const Vec2f ta = o.uv[i], tb = o.uv[i + 1], tc = o.uv[i + 2];
-      h.sp.uv = {ta.x * (1 - u - v) + tb.x * u + tc.x * v,
-                 ta.y * (1 - u - v) + tb.y * u + tc.y * v};
+          normalize(x.vector(bary(o.normal[i], o.normal[i + 1], o.normal[i + 2], u, v)), h.sp.ng);
+      h.sp.uv = bary(o.uv[i], o.uv[i + 1], o.uv[i + 2], u, v);
       h.velocity = (in.now.point(pm) - in.before.point(pm)) * float(fps_);
       h.material = in.model->material[h.prim_id];
       break;
@@ -559,6 +415,13 @@ SurfaceHit World::finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail)
     if (dot(h.sp.n, h.sp.ng) < 0) h.sp.n = -h.sp.n;
   }
   return h;
+}
+
+bool World::water_crossings(const Ray& ray, WaterCrossings& out) const {
+  if (log_) log_->push_back({ray, true, true});
+  RTCRay r;
+  to_embree(ray, r);
+  return trace_water_crossings(scene_.get(), r, out);
 }
 
 bool World::occluded(const Ray& ray) const {
@@ -573,13 +436,13 @@ bool World::occluded(const Ray& ray) const {
 
 int World::grid_surfaces() const {
   int n = 0;
-  for (const auto& w : water_geoms_) n += w->grid ? 1 : 0;
+  for (const auto& w : water_geoms_) n += w->is_grid() ? 1 : 0;
   return n;
 }
 
 std::size_t World::triangle_count() const {
   std::size_t n = set_mesh_.triangles() + (ground_ ? 2 : 0);
-  for (const auto& w : water_geoms_) n += w->triangles;
+  for (const auto& w : water_geoms_) n += w->triangles();
   for (const auto& in : instances_) n += in->model->obj.triangles();
   return n;
 }

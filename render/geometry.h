@@ -1,11 +1,11 @@
-// The frame's geometry in Embree (docs/rendering.md "Geometry"): every water surface as an
-// Embree grid where its triangles form one (render/water_grid.h), else as its triangle mesh,
-// the topology built once and the vertices updated (and the BVH rebuilt or refit) each frame,
-// with two time steps over the shutter for motion blur from the authored per-vertex
-// velocities; the ground/bed plane (environment.ground*); the `set` of static OBJ
-// models baked into world space; the advected objects as instances of their OBJ models with
-// per-frame transforms (two time steps). intersect() returns the interpolated SurfaceHit:
-// smooth shading normals, (s, t), velocity and foam of the water from its wc::Mesh.
+// The frame's geometry in Embree (docs/rendering.md "Geometry"): every water surface
+// (render/water_geometry.h: an Embree grid where its triangles form one, else its triangle mesh,
+// the topology built once and the vertices updated each frame, two time steps over the shutter
+// for motion blur from the authored per-vertex velocities); the ground/bed plane
+// (environment.ground*); the `set` of static OBJ models baked into world space; the advected
+// objects as instances of their OBJ models with per-frame transforms (two time steps). intersect()
+// returns the interpolated SurfaceHit: smooth shading normals, (s, t), velocity and foam of the
+// water from its wc::Mesh.
 #pragma once
 #include <map>
 #include <memory>
@@ -13,13 +13,14 @@
 
 #include "author/objects.h"
 #include "author/scene.h"
-#include "core/field.h"
 #include "core/obj_model.h"
 #include "render/device.h"
 #include "render/hit.h"
+#include "render/water_geometry.h"
 
 namespace wc {
 
+class Texture;
 struct RenderSettings;
 struct WaterCrossings;
 
@@ -34,13 +35,6 @@ struct Affine {
   Vec3f vector(const Vec3f& v) const;
   static Affine from_pose(const Vec3d& position, const Quat& q, double scale);
   static Affine from_euler(const Vec3d& position, const Vec3d& rotation_deg, double scale);
-};
-
-// One water surface of one frame.
-struct SurfaceFrame {
-  const Mesh* mesh = nullptr;       // must live until the frame is rendered
-  const Field* foam_map = nullptr;  // in (s, t) (rows from t = 1); nullptr: per-vertex foam
-  bool closed_around = false;       // disc/ring map: s = i / w, wrapping
 };
 
 struct WorldOptions {
@@ -102,7 +96,6 @@ class World {
   double seconds_last_commit() const { return commit_seconds_; }
 
  private:
-  struct Water;
   struct Model;
   struct Instance;
   enum class Rec { Water, Ground, Set, Instance };
@@ -113,12 +106,14 @@ class World {
   void add_ground(const Scene& scene);
   void add_set(const Scene& scene);
   void add_objects(const Scene& scene);
-  enum class Detail { Shape, Shading, Full };
-  void fill_water_hit(const Water& w, unsigned prim, float u, float v, const Vec3f& ng,
-                      SurfaceHit& h, Detail detail) const;
-  SurfaceHit intersect(const Ray& ray, Detail detail) const;
-  SurfaceHit finish_hit(const Ray& ray, const RTCRayHit& rh, Detail detail) const;
+  // Attaches g to the top scene and records what its hits are (records_); its geometry id.
+  unsigned attach(RTCGeometry g, Rec kind, int index);
+  SurfaceHit intersect(const Ray& ray, HitDetail detail) const;
+  SurfaceHit finish_hit(const Ray& ray, const RTCRayHit& rh, HitDetail detail) const;
   const Bsdf* own_material(std::unique_ptr<Bsdf> b);
+  // One material per MTL material of m (make_material), its map_Kd `textures[i]`.
+  std::vector<const Bsdf*> obj_materials(
+      const ObjModel& m, const std::vector<std::shared_ptr<const Texture>>& textures);
 
   const EmbreeDevice& device_;
   EmbreeScene scene_;
@@ -127,7 +122,7 @@ class World {
   bool ground_ = true;
   float ground_z_ = 0, rest_z_ = 0;
   std::vector<Record> records_;  // by geometry id of the top scene
-  std::vector<std::unique_ptr<Water>> water_geoms_;
+  std::vector<std::unique_ptr<WaterGeometry>> water_geoms_;
   std::vector<std::unique_ptr<EmbreeGeometry>> static_geoms_;
   const Bsdf* ground_bsdf_ = nullptr;
   // The set: world-space triangles and each triangle's material.

@@ -32,4 +32,15 @@ struct SurfaceHit {
   const Bsdf* material = nullptr;  // the surface's own material (water: nullptr, see World)
 };
 
+// A triangle's vertex attribute at Embree's barycentrics (u, v): (1-u-v) a + u b + v c.
+inline float bary(float a, float b, float c, float u, float v) {
+  return a * (1 - u - v) + b * u + c * v;
+}
+inline Vec2f bary(const Vec2f& a, const Vec2f& b, const Vec2f& c, float u, float v) {
+  return {bary(a.x, b.x, c.x, u, v), bary(a.y, b.y, c.y, u, v)};
+}
+inline Vec3f bary(const Vec3f& a, const Vec3f& b, const Vec3f& c, float u, float v) {
+  return a * (1.f - u - v) + b * u + c * v;
+}
+
 }  // namespace wc

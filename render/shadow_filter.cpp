@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/geometry.h"
-
 namespace wc {
 
 namespace {
@@ -29,20 +27,6 @@ void prefetch_hit(const WaterSurface& s, unsigned prim, float u, float v) {
 void init_shadow_context(ShadowContext& c, WaterCrossings* out) {
   rtcInitIntersectContext(&c.ctx);
   c.out = out;
-}
-
-void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
-                   Vec3f& ng) {
-  const Vec3f& a = shade[t.a].n;
-  const Vec3f& b = shade[t.b].n;
-  const Vec3f& c = shade[t.c].n;
-  const float u = t.u, v = t.v;
-  // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
-  // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
-  // millions of triangles every vertex array read is a cache miss.)
-  ng = normalize(ng_raw, Vec3f{0, 0, 1});
-  n = normalize(a * (1.f - u - v) + b * u + c * v, ng);
-  if (dot(n, ng) <= 0.f) n = ng;
 }
 
 void water_occlusion_filter(const RTCFilterFunctionNArguments* args) {
@@ -125,16 +109,13 @@ void crossing_normals(WaterCrossings& xs) {
   }
 }
 
-bool World::water_crossings(const Ray& ray, WaterCrossings& out) const {
-  if (log_) log_->push_back({ray, true, true});
+bool trace_water_crossings(RTCScene scene, RTCRay& ray, WaterCrossings& out) {
   out.count = 0;
   out.overflow = false;
   ShadowContext sc;
   init_shadow_context(sc, &out);
-  RTCRay r;
-  to_embree(ray, r);
-  rtcOccluded1(scene_.get(), &sc.ctx, &r);
-  if (r.tfar < 0.f || out.overflow) return false;
+  rtcOccluded1(scene, &sc.ctx, &ray);
+  if (ray.tfar < 0.f || out.overflow) return false;
   sort_crossings(out);
   crossing_normals(out);
   return true;

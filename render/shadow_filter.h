@@ -58,11 +58,11 @@ void water_occlusion_filter(const RTCFilterFunctionNArguments* args);
 // as the traversal returns; accepts every hit.
 void water_prefetch_filter(const RTCFilterFunctionNArguments* args);
 
-// The shading and geometric normals of water triangle t (water_triangle) from the geometric
-// normal `ng_raw` in the mesh's winding (water_ng) (World::intersect's rule: smooth normal from
-// the vertex normals in `shade`, the geometric one where they disagree about the side).
-void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
-                   Vec3f& ng);
+// The shadow ray `ray` (Embree's, from to_embree) through `scene` with the water's crossings
+// recorded in `out` (World::water_crossings): false when an opaque hit blocks it or the
+// crossings overflow, else true with them sorted and merged (sort_crossings) and their normals
+// filled (crossing_normals).
+bool trace_water_crossings(RTCScene scene, RTCRay& ray, WaterCrossings& out);
 
 // Sorts the recorded crossings by distance and merges hits closer than a crossing's offset
 // (the same crossing reported by two triangles).

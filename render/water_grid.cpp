@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdint>
 
+#include "render/hit.h"
+
 namespace wc {
 
 namespace {
@@ -188,6 +190,19 @@ WaterTriangle grid_triangle(const WaterGrid& g, unsigned prim, float u, float v)
   const unsigned v01 = v00 + unsigned(g.width);
   if (fu + fv <= 1.f) return {v00, v00 + 1, v01, fu, fv, 2 * quad};
   return {v01 + 1, v01, v00 + 1, 1.f - fu, 1.f - fv, 2 * quad + 1};
+}
+
+void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
+                   Vec3f& ng) {
+  const Vec3f& a = shade[t.a].n;
+  const Vec3f& b = shade[t.b].n;
+  const Vec3f& c = shade[t.c].n;
+  // Embree's geometric normal, (p1 - p0) x (p2 - p0) of the triangle at the ray's time:
+  // counter-clockwise seen from above the water. (The positions are not read: on a mesh of
+  // millions of triangles every vertex array read is a cache miss.)
+  ng = normalize(ng_raw, Vec3f{0, 0, 1});
+  n = normalize(bary(a, b, c, t.u, t.v), ng);
+  if (dot(n, ng) <= 0.f) n = ng;
 }
 
 }  // namespace wc

@@ -102,4 +102,11 @@ inline Vec3f water_ng(const WaterSurface& s, const Vec3f& raw) {
   return s.grid && s.grid->flip_ng ? -raw : raw;
 }
 
+// The shading and geometric normals of water triangle t (water_triangle) from the geometric
+// normal `ng_raw` in the mesh's winding (water_ng) (a camera hit's and a shadow ray's crossing
+// alike: smooth normal from the vertex normals in `shade`, the geometric one where they disagree
+// about the side).
+void water_normals(const ShadeVertex* shade, const WaterTriangle& t, const Vec3f& ng_raw, Vec3f& n,
+                   Vec3f& ng);
+
 }  // namespace wc

@@ -145,7 +145,7 @@ class PovExporter : public Exporter {
         throw Error(path.string() + ": cannot write");
     }
     out.commit();
-    const Rgb kd = m.materials.empty() ? Rgb{0.8f, 0.8f, 0.8f} : m.materials[0].kd;
+    const Vec3f kd = m.materials.empty() ? Vec3f{0.8f, 0.8f, 0.8f} : m.materials[0].kd;
     colors_[name] = Vec3d(kd);
   }
 

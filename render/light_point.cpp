@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "author/scene.h"
 #include "render/lights.h"
 
 namespace wc {
@@ -46,6 +47,13 @@ class PointLight final : public Light {
 std::unique_ptr<Light> make_point(const Vec3f& position, const Rgb& intensity,
                                   float reference_distance) {
   return std::make_unique<PointLight>(position, intensity, reference_distance);
+}
+
+// lights[i] of type "point" (light_set.cpp's table): its keys as author/scene.cpp read them;
+// power() sized by its distance to camera.look_at.
+std::unique_ptr<Light> make_light_point(const LightSettings& l, const Scene& scene) {
+  const float ref = float(length(l.position - scene.camera.look_at));
+  return make_point(Vec3f(l.position), Vec3f(l.color) * float(l.intensity), std::max(ref, 1e-3f));
 }
 
 }  // namespace wc

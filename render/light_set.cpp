@@ -1,4 +1,7 @@
-// The lights of a scene and light selection for next-event estimation.
+// The lights of a scene and light selection for next-event estimation; THE table of light
+// types: one line per type, each made by its own file (light_NAME.cpp, make_light_NAME from the
+// entry's LightSettings, author/scene.h). Adding a light: write light_NAME.cpp, declare its
+// make_light_NAME and add its line here.
 // Scene keys:
 //   lights       every entry (light_sun.cpp, light_point.cpp); an EMPTY list means no light
 //                but the environment (a scene without the key has one default sun, as
@@ -16,25 +19,35 @@
 #include "render/texture.h"
 
 namespace wc {
+
+std::unique_ptr<Light> make_light_sun(const LightSettings& l, const Scene& scene);
+std::unique_ptr<Light> make_light_point(const LightSettings& l, const Scene& scene);
+
 namespace {
 
 Vec3f f3(const Vec3d& v) {
   return Vec3f(v);
 }
 
+struct LightEntry {
+  const char* type;  // lights[i].type
+  std::unique_ptr<Light> (*make)(const LightSettings& l, const Scene& scene);
+};
+
+const LightEntry kLights[] = {
+    {"sun", make_light_sun},
+    {"point", make_light_point},
+};
+
+std::unique_ptr<Light> make_scene_light(const LightSettings& l, const Scene& scene) {
+  for (const LightEntry& e : kLights)
+    if (l.type == e.type) return e.make(l, scene);
+  throw Error(scene.file.string() + ": lights: unknown type \"" + l.type + "\"");
+}
+
 std::vector<std::unique_ptr<Light>> scene_lights(const Scene& scene) {
   std::vector<std::unique_ptr<Light>> out;
-  for (const LightSettings& l : scene.lights) {
-    const Rgb c = f3(l.color) * float(l.intensity);
-    if (l.type == "sun") {
-      out.push_back(make_sun(f3(l.direction), c, float(l.angle_deg)));
-    } else if (l.type == "point") {
-      const float ref = float(length(l.position - scene.camera.look_at));
-      out.push_back(make_point(f3(l.position), c, std::max(ref, 1e-3f)));
-    } else {
-      throw Error(scene.file.string() + ": lights: unknown type \"" + l.type + "\"");
-    }
-  }
+  for (const LightSettings& l : scene.lights) out.push_back(make_scene_light(l, scene));
   const EnvironmentSettings& e = scene.environment;
   if (!e.hdri.empty()) {
     auto map = std::make_shared<const Texture>(e.hdri);

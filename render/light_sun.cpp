@@ -9,6 +9,7 @@
 //              0: a delta light (sample() returns E with the selection probability alone)
 #include <cmath>
 
+#include "author/scene.h"
 #include "render/lights.h"
 #include "render/sampler.h"
 
@@ -69,6 +70,12 @@ class Sun final : public Light {
 
 std::unique_ptr<Light> make_sun(const Vec3f& direction, const Rgb& irradiance, float angle_deg) {
   return std::make_unique<Sun>(direction, irradiance, angle_deg);
+}
+
+// lights[i] of type "sun" (light_set.cpp's table): its keys as author/scene.cpp read them.
+std::unique_ptr<Light> make_light_sun(const LightSettings& l, const Scene& scene) {
+  (void)scene;
+  return make_sun(Vec3f(l.direction), Vec3f(l.color) * float(l.intensity), float(l.angle_deg));
 }
 
 }  // namespace wc

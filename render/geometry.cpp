@@ -11,25 +11,17 @@
 #include "render/bsdf.h"
 #include "render/shadow_filter.h"
 #include "render/texture.h"
+#include "render/vertex_buffers.h"
 #include "render/water_grid.h"
 
 namespace wc {
 
 namespace {
 
-// Embree reads vertices with 16-byte loads: a vertex buffer of n float3 needs one float more.
-std::vector<float> padded_vertices(std::size_t n) {
-  return std::vector<float>(3 * n + 1, 0.f);
-}
-
 RTCGeometry new_triangles(const EmbreeGeometry& g, std::vector<float>& vertices,
                           std::vector<unsigned>& indices, std::size_t nv, int steps) {
   RTCGeometry geom = g.get();
-  rtcSetGeometryTimeStepCount(geom, unsigned(steps));
-  for (int s = 0; s < steps; ++s)
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
-                               vertices.data() + std::size_t(s) * (3 * nv + 1), 0,
-                               3 * sizeof(float), nv);
+  share_vertex_steps(geom, vertices, nv, steps);
   rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, indices.data(), 0,
                              3 * sizeof(unsigned), indices.size() / 3);
   return geom;

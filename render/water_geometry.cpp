@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "render/shadow_filter.h"
+#include "render/vertex_buffers.h"
 
 namespace wc {
 
@@ -29,15 +30,11 @@ WaterGeometry::WaterGeometry(const EmbreeDevice& device, const Mesh& m, bool try
       steps_(steps),
       triangles_(m.triangles.size()) {
   surface_.grid = grid_.get();
-  vertices_.assign(std::size_t(steps_) * (3 * nv_ + 1), 0.f);
+  vertices_ = padded_vertices(nv_, steps_);
   shade_.resize(nv_);
   surface_.shade = shade_.data();
   RTCGeometry g = geom_.get();
-  rtcSetGeometryTimeStepCount(g, unsigned(steps_));
-  for (int s = 0; s < steps_; ++s)
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
-                               vertices_.data() + std::size_t(s) * (3 * nv_ + 1), 0,
-                               3 * sizeof(float), nv_);
+  share_vertex_steps(g, vertices_, nv_, steps_);
   // Shadow rays pass the water in one traversal (render/shadow_filter.h).
   rtcSetGeometryOccludedFilterFunction(g, &water_occlusion_filter);
   // Triangles: prefetch a candidate hit's vertex indices (render/shadow_filter.h). Not on a

@@ -9,6 +9,7 @@
 #include "render/lights.h"
 #include "render/sampler.h"
 #include "render/shadow_filter.h"
+#include "render/water_edge.h"
 
 namespace wc {
 
@@ -67,7 +68,9 @@ class NextEvent : public DirectLight {
 
   // Visibility from the vertex towards the light: 0 behind an opaque surface; through the
   // water's surface ("off") the Fresnel transmittance of light arriving along -wi from outside,
-  // and Beer–Lambert over the length inside the water.
+  // and Beer–Lambert over the length inside the water. A stretch inside the water that leaves
+  // its footprint sideways ends at the body's flat continuation (render/water_edge.h), which
+  // it crosses as a flat surface.
   Rgb transmittance(const ShadingVertex& v, const Vec3f& wi, float dist, bool& crossed,
                     std::uint64_t& rays) const {
     Ray r;
@@ -78,7 +81,12 @@ class NextEvent : public DirectLight {
     if (mode_ == Caustics::Path) {
       ++rays;
       if (world_.occluded(r)) return {};
-      return v.in_water ? inside_light({1, 1, 1}, r.tmax) : Rgb{1, 1, 1};
+      if (!v.in_water) return {1, 1, 1};
+      const EdgeCrossing e =
+          water_edge_exit(r.o, wi, water_.rest_level_of(v.body), r.tmax, SegmentEnd::Nothing);
+      // The continuation is a water surface: opaque to this mode's shadow rays.
+      if (e.kind == EdgeExit::Continuation) return {};
+      return e.kind == EdgeExit::Air ? Rgb{1, 1, 1} : inside_light({1, 1, 1}, r.tmax);
     }
     // "off": one rtcOccluded1 that passes the water and returns its crossings in order
     // (render/shadow_filter.h); an opaque surface before the light blocks it.
@@ -86,10 +94,28 @@ class NextEvent : public DirectLight {
     WaterCrossings xs;
     if (!world_.water_crossings(r, xs) || xs.count > kMaxCrossings) return {};
     bool inside = v.in_water;
+    int body = v.body;
     Rgb t{1, 1, 1};
     float at = 0.f;  // the last crossing's distance
+    // Inside, the stretch from `at` to the next crossing (or the light) may leave the body's
+    // footprint sideways: then it crosses the flat continuation first, or was in the air.
+    auto edge = [&](float end, SegmentEnd what) {
+      if (!inside) return;
+      const EdgeCrossing e =
+          water_edge_exit(r.o + wi * at, wi, water_.rest_level_of(body), end - at, what);
+      if (e.kind == EdgeExit::Air) {
+        inside = false;
+      } else if (e.kind == EdgeExit::Continuation) {
+        t = through_surface(t, wi.z, e.t, true);
+        crossed = true;
+        inside = false;
+        at += e.t;
+      }
+    };
     for (int k = 0; k < xs.count; ++k) {
       const WaterCrossing& h = xs.c[k];
+      const bool down = dot(wi, h.geometric_normal()) < 0.f;  // crossing downward: entering
+      edge(h.t, down ? SegmentEnd::EntersWater : SegmentEnd::LeavesWater);
       // The shadow ray does not bend: its direction is the light's direction in the air (the
       // sun's, the sky's), so the crossing transmits 1 - F of light arriving from the AIR at
       // the angle c between the ray and the normal, whichever way the ray crosses. (This is
@@ -99,23 +125,32 @@ class NextEvent : public DirectLight {
       // degrees from the zenith (Physics.SunThroughAFlatSurfaceAtAnAngle pins the flat-surface
       // answer).
       const float c = std::min(1.f, std::fabs(dot(wi, h.shading_normal())));
-      if (inside) {
-        // Inside, light from that air direction travels along the refracted one, at cos_w from
-        // the normal: over the same depth below the surface its path is c / cos_w of the
-        // unbent segment (exact for a flat surface).
-        const float sin2_w = (1.f - c * c) / (water_.ior * water_.ior);
-        const float cos_w = std::sqrt(std::max(1e-12f, 1.f - sin2_w));
-        t = mul(t, absorb(water_.sigma_a, (h.t - at) * (c / cos_w)));
-      }
-      const float F = fresnel_dielectric(c, water_.ior);
-      t *= (1.f - F);
+      t = through_surface(t, c, h.t - at, inside);
       crossed = true;
-      inside = dot(wi, h.geometric_normal()) < 0.f;  // crossing downward: now inside
+      inside = down;
+      if (down) body = world_.water_surface_of(h.geom);
       at = h.t;
       if (is_black(t)) return {};
     }
+    edge(r.tmax, SegmentEnd::Nothing);
+    if (is_black(t)) return {};
     const float rest = std::isfinite(r.tmax) ? std::max(0.f, r.tmax - at) : r.tmax;
     return inside ? inside_light(t, rest) : t;
+  }
+
+  // t through one crossing of the water's surface at cosine c between the (unbent) shadow ray
+  // and its normal, `len` past the last crossing: Beer–Lambert over that stretch when it lay
+  // inside, then 1 - F.
+  Rgb through_surface(Rgb t, float c, float len, bool inside) const {
+    if (inside) {
+      // Inside, light from that air direction travels along the refracted one, at cos_w from
+      // the normal: over the same depth below the surface its path is c / cos_w of the
+      // unbent segment (exact for a flat surface).
+      const float sin2_w = (1.f - c * c) / (water_.ior * water_.ior);
+      const float cos_w = std::sqrt(std::max(1e-12f, 1.f - sin2_w));
+      t = mul(t, absorb(water_.sigma_a, len * (c / cos_w)));
+    }
+    return t * (1.f - fresnel_dielectric(c, water_.ior));
   }
 
   // Light reached without leaving the water (past the surface's edge, below it): absorbed over

@@ -8,7 +8,9 @@
 // DirectLight: it answers estimate() by finding the refracted connection to the light.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <memory>
+#include <vector>
 
 #include "render/hit.h"
 #include "render/render_settings.h"
@@ -24,6 +26,15 @@ struct WaterOptics {
   Rgb deep_colour;  // environment.water_color
   Rgb ambient;      // the lights' unoccluded downwelling irradiance / pi (in-scattering)
   float ior = 1.333f;
+  // Per water surface (body): its rest level, the lowest point of its placed base at rest,
+  // where the body continues flat beyond its footprint (render/water_edge.h).
+  std::vector<float> rest_level;
+  // body's rest level; not finite (no continuation) for an unknown body.
+  float rest_level_of(int body) const {
+    return body >= 0 && std::size_t(body) < rest_level.size()
+               ? rest_level[std::size_t(body)]
+               : std::numeric_limits<float>::infinity();
+  }
 };
 
 // exp(-sigma d) per channel, 1 where sigma is 0 (also for an infinite d).
@@ -37,6 +48,7 @@ struct ShadingVertex {
   Vec3f wo;
   float time;
   bool in_water;  // the vertex lies inside the water (below its surface)
+  int body = -1;  // in the water: the surface whose water it is in (WaterOptics::rest_level)
 };
 
 class DirectLight {

@@ -72,6 +72,10 @@ class World {
   // Water surfaces Embree has as grids (render/water_grid.h), of water_surfaces().
   int grid_surfaces() const;
   int water_surfaces() const { return int(water_geoms_.size()); }
+  // The surface index of the water geometry with Embree id `geom` (WaterCrossing::geom), or -1.
+  int water_surface_of(unsigned geom) const {
+    return geom < records_.size() && records_[geom].kind == Rec::Water ? records_[geom].index : -1;
+  }
   // The nearest hit's kind, distance, position and (water only) normals, nothing else: what a
   // shadow ray crossing the water needs (direct_light.cpp).
   SurfaceHit intersect_shape(const Ray& ray) const;

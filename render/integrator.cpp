@@ -12,6 +12,7 @@
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/sampler.h"
+#include "render/water_edge.h"
 
 namespace wc {
 
@@ -33,14 +34,27 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   bool specular = true;   // the last bounce was a delta lobe (or the camera)
   float last_pdf = 0.f;   // solid-angle pdf of the last BSDF sample
   bool in_water = false;  // the camera is in the air
+  int body = -1;          // in the water: the surface whose water it is (render/water_edge.h)
   bool crossed = false;   // crossed the water by refraction since the last diffuse vertex
   bool any_diffuse = false;
   for (int depth = 0;; ++depth) {
     ++rays;
     // Camera hits in full (the AOVs read the velocity); later vertices without it.
-    const SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)
-                           : camera_hit ? *camera_hit
-                                        : world.intersect(ray);
+    SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)
+                     : camera_hit ? *camera_hit
+                                  : world.intersect(ray);
+    if (in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
+      const SegmentEnd what = !hit.valid                    ? SegmentEnd::Nothing
+                              : hit.kind != SurfaceKind::Water ? SegmentEnd::Opaque
+                              : dot(ray.d, hit.sp.ng) > 0.f  ? SegmentEnd::LeavesWater
+                                                             : SegmentEnd::EntersWater;
+      const float rest = water.rest_level_of(body);
+      const EdgeCrossing e = water_edge_exit(ray.o, ray.d, rest, hit.distance, what);
+      if (e.kind == EdgeExit::Continuation)
+        hit = continuation_hit(ray, e.t, rest, body, world.rest_z());
+      else if (e.kind == EdgeExit::Air)
+        in_water = false;
+    }
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
       L += mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient));
@@ -72,7 +86,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!bsdf.is_specular()) {
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
-      const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water}, us, ul, rays);
+      const Rgb d =
+          view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
       L += mul(beta, d);
     }
     const float uc = sampler.get1d();
@@ -83,6 +98,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     last_pdf = bs.pdf;
     if (interface && bs.transmitted) {
       in_water = dot(bs.wi, hit.sp.ng) < 0.f;
+      body = in_water ? hit.surface : -1;
       if (any_diffuse) crossed = true;
     }
     if (!bs.specular) {

@@ -10,6 +10,8 @@
 //   (5) HDRI importance sampling through the renderer against uniform sampling
 //   (6) a sun at an angle through a flat surface: Fresnel transmittance from the air side at
 //       the sun's angle and Beer–Lambert along the refracted path (caustics "off")
+//   (7) a flat pool of clear water seen straight down, a sun 30 degrees from the zenith: the
+//       bed as bright at the footprint's edges as at its centre (the water's edge model)
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -287,6 +289,74 @@ TEST(Physics, SunThroughAFlatSurfaceAtAnAngle) {
       const double L = (1 - F0) * std::exp(-s[c] * d) * Eb / (kPiD * kIor * kIor);
       EXPECT_NEAR(got[c], L, 0.01 * L) << theta << " degrees, channel " << c;
     }
+  }
+}
+
+// (7) The water's edge (docs/rendering.md "The water's edge"). A flat pool 4 x 4 units of clear
+// water, depth 1 over a white bed, a delta sun 30 degrees from the zenith, a black sky, the
+// camera straight down (nearly orthographic, framing 98% of the pool). The body continues at
+// its rest level beyond the footprint, so a flat pool is an infinite flat layer to every path
+// in it: the sun ray of a bed point near the sun-side edge, which leaves the footprint
+// sideways before it reaches the surface (0.58 units of the edge at depth 1), refracts out
+// through that flat continuation exactly as through the surface; paths that bounce off the
+// bed and leave sideways do the same. Every edge strip (the outermost pixel column or row)
+// must be within 5% of the centre's 4 x 4 pixels, in each channel. With the water ending at
+// the footprint's edge for such paths (no continuation), the sun-side strip got no sun: 0.1%
+// of the centre (docs/rendering.md).
+TEST(Physics, PoolBedAsBrightAtTheFootprintEdgeAsAtTheCentre) {
+  const double side = 4.0, d = 1.0, E = 3.0, theta = 30.0, height = 40.0;
+  Scene sc = water_scene(side);
+  sc.environment.ground = true;
+  sc.environment.ground_depth = d;
+  sc.environment.ground_color = {1, 1, 1};
+  sc.environment.water_absorption = {0.05, 0.1, 0.3};
+  LightSettings sun;
+  sun.direction = {std::sin(deg(theta)), 0, -std::cos(deg(theta))};  // from -x
+  sun.intensity = E;
+  sun.angle_deg = 0;
+  sc.lights = {sun};
+  const double fov = 2 * std::atan(0.98 * side / 2 / height) * 180 / kPiD;
+  look(sc, {0, 0, height}, {0, 0, 0}, fov, {0, 1, 0});
+  const int n = 16;
+  const Film f = render(sc, tiny(n, n, 256, 32));
+  auto mean = [&](int x0, int x1, int y0, int y1) {
+    Rgb s{};
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) s += f.beauty[f.index(x, y)];
+    return s / float((x1 - x0) * (y1 - y0));
+  };
+  const Rgb centre = mean(n / 2 - 2, n / 2 + 2, n / 2 - 2, n / 2 + 2);
+  // The centre against the infinite flat layer of test 4, all orders: the sun's single
+  // scattering L1 (test 6's figure) over 1 - rho, rho the fraction of its light the bed gets
+  // back from the surface (total internal reflection past 48.6 degrees included, which the
+  // continuation sends back where the footprint ends: without it the centre was 0.424 in red
+  // against this 0.62).
+  const double F0 = fresnel_reference(0, kIor), F = fresnel_reference(deg(theta), kIor);
+  const double cos_w = std::cos(std::asin(std::sin(deg(theta)) / kIor));
+  const double sigma[3] = {0.05, 0.1, 0.3};
+  const float got[3] = {centre.x, centre.y, centre.z};
+  for (int c = 0; c < 3; ++c) {
+    const double L1 = (1 - F0) * std::exp(-sigma[c] * d) * E * std::cos(deg(theta)) * (1 - F) *
+                      std::exp(-sigma[c] * d / cos_w) / (kPiD * kIor * kIor);
+    const double L = L1 / (1 - rho_internal(sigma[c] * d));
+    EXPECT_NEAR(got[c], L, 0.03 * L) << "centre, channel " << c;
+  }
+  const struct {
+    const char* name;
+    int x0, x1, y0, y1;
+  } strips[] = {{"sun side (x = -2)", 0, 1, 0, n},
+                {"far side (x = +2)", n - 1, n, 0, n},
+                {"y = +2", 0, n, 0, 1},
+                {"y = -2", 0, n, n - 1, n}};
+  for (const auto& s : strips) {
+    const Rgb e = mean(s.x0, s.x1, s.y0, s.y1);
+    std::printf("%s: %.3f %.3f %.3f of the centre\n", s.name, e.x / centre.x, e.y / centre.y,
+                e.z / centre.z);
+    EXPECT_NEAR(e.x / centre.x, 1.0, 0.05) << s.name << ": red " << e.x << ", centre " << centre.x;
+    EXPECT_NEAR(e.y / centre.y, 1.0, 0.05) << s.name << ": green " << e.y << ", centre "
+                                           << centre.y;
+    EXPECT_NEAR(e.z / centre.z, 1.0, 0.05) << s.name << ": blue " << e.z << ", centre "
+                                           << centre.z;
   }
 }
 

@@ -98,13 +98,17 @@ struct FrameRenderer::Impl {
     for (std::size_t k = 0; k < s.surface_count(); ++k) {
       if (author) {
         const BaseGrid& b = author->surface(k).base();
-        z = std::min(z, rest_min_z(s, k, b));
+        const double r = rest_min_z(s, k, b);
+        water.rest_level.push_back(float(r));  // each body's rest level (render/water_edge.h)
+        z = std::min(z, r);
         wrap.push_back(b.wrap_x);
       } else {
         const SurfaceSettings& ss = s.surface_at(k);
         const BaseGrid b = make_base_grid(ss.base, ss.source->width(), ss.source->height(),
                                           s.file.string() + ": " + ss.field + ".base");
-        z = std::min(z, rest_min_z(s, k, b));
+        const double r = rest_min_z(s, k, b);
+        water.rest_level.push_back(float(r));  // each body's rest level (render/water_edge.h)
+        z = std::min(z, r);
         wrap.push_back(b.wrap_x);
       }
     }

@@ -44,10 +44,10 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
                      : camera_hit ? *camera_hit
                                   : world.intersect(ray);
     if (in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
-      const SegmentEnd what = !hit.valid                    ? SegmentEnd::Nothing
+      const SegmentEnd what = !hit.valid                       ? SegmentEnd::Nothing
                               : hit.kind != SurfaceKind::Water ? SegmentEnd::Opaque
-                              : dot(ray.d, hit.sp.ng) > 0.f  ? SegmentEnd::LeavesWater
-                                                             : SegmentEnd::EntersWater;
+                              : dot(ray.d, hit.sp.ng) > 0.f    ? SegmentEnd::LeavesWater
+                                                               : SegmentEnd::EntersWater;
       const float rest = water.rest_level_of(body);
       const EdgeCrossing e = water_edge_exit(ray.o, ray.d, rest, hit.distance, what);
       if (e.kind == EdgeExit::Continuation)
@@ -86,8 +86,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!bsdf.is_specular()) {
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
-      const Rgb d =
-          view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
+      const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
       L += mul(beta, d);
     }
     const float uc = sampler.get1d();

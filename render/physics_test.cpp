@@ -353,10 +353,9 @@ TEST(Physics, PoolBedAsBrightAtTheFootprintEdgeAsAtTheCentre) {
     std::printf("%s: %.3f %.3f %.3f of the centre\n", s.name, e.x / centre.x, e.y / centre.y,
                 e.z / centre.z);
     EXPECT_NEAR(e.x / centre.x, 1.0, 0.05) << s.name << ": red " << e.x << ", centre " << centre.x;
-    EXPECT_NEAR(e.y / centre.y, 1.0, 0.05) << s.name << ": green " << e.y << ", centre "
-                                           << centre.y;
-    EXPECT_NEAR(e.z / centre.z, 1.0, 0.05) << s.name << ": blue " << e.z << ", centre "
-                                           << centre.z;
+    EXPECT_NEAR(e.y / centre.y, 1.0, 0.05)
+        << s.name << ": green " << e.y << ", centre " << centre.y;
+    EXPECT_NEAR(e.z / centre.z, 1.0, 0.05) << s.name << ": blue " << e.z << ", centre " << centre.z;
   }
 }
 

@@ -1,5 +1,6 @@
 // The authoring frame loop (see author_run.h).
 #include "author/author_run.h"
+#include "author/set_pieces.h"
 
 #include <cmath>
 #include <cstdio>
@@ -321,6 +322,8 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
     r.triangles += frames_in.surface(k).subdivider().triangle_count();
   }
   write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, span.first, span.last));
+  const bool set_pieces = has_set_pieces(scene);  // set.obj, set.mtl, set_*.png
+  if (set_pieces) write_set_obj(make_set_pieces(scene), dir.dir());
   r.seconds = start.seconds();
   // "surface" and "foam" describe the first surface (the only one of a one-surface scene);
   // "surfaces" lists every surface with its name.
@@ -341,6 +344,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
                {"seconds", r.seconds}};
   info["loops"] = loops_json(scene);
+  if (set_pieces) info["set"] = {{"file", "set.obj"}, {"material_file", "set.mtl"}};
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();
   return r;

@@ -168,7 +168,7 @@ void World::add_ground(const Scene& scene) {
 }
 
 void World::add_set(const Scene& scene) {
-  const std::vector<SetItem> items = read_scene_set(scene);
+  const std::vector<SetItem> items = scene_set_items(scene);  // OBJ models and set pieces
   for (std::size_t k = 0; k < items.size(); ++k) {
     const SetItem& it = items[k];
     ObjModel m;

@@ -1,9 +1,13 @@
 // The scene's `set` section (see scene_set.h).
 #include "render/scene_set.h"
 
+#include <stdlib.h>
+
 #include <system_error>
 
 #include "author/scene.h"
+#include "author/set_pieces.h"
+#include "core/error.h"
 #include "core/json_io.h"
 
 namespace wc {
@@ -38,6 +42,7 @@ std::vector<SetItem> read_scene_set(const Scene& scene) {
   for (std::size_t k = 0; k < set.size(); ++k) {
     const JsonView v = set.at(k);
     v.expect_object();
+    if (v.has("type")) continue;  // a set piece (scene_set_items)
     v.allow_keys({"model", "material", "position", "rotation", "scale"});
     SetItem it;
     it.model = existing(v.at("model"), scene.dir);
@@ -57,6 +62,25 @@ std::vector<SetItem> read_scene_set(const Scene& scene) {
     }
     out.push_back(std::move(it));
   }
+  return out;
+}
+
+std::vector<SetItem> scene_set_items(const Scene& scene) {
+  std::vector<SetItem> out = read_scene_set(scene);
+  if (!has_set_pieces(scene)) return out;
+  const std::vector<SetPieceMesh> pieces = make_set_pieces(scene);
+  std::string tmpl = (fs::temp_directory_path() / "watercast-set-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw Error(tmpl + ": cannot make a temporary folder");
+  auto dir = std::shared_ptr<const fs::path>(new fs::path(tmpl), [](const fs::path* p) {
+    std::error_code ec;
+    fs::remove_all(*p, ec);
+    delete p;
+  });
+  write_set_obj(pieces, *dir);
+  SetItem it;
+  it.model = *dir / "set.obj";
+  it.generated = dir;
+  out.push_back(std::move(it));
   return out;
 }
 

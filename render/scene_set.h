@@ -6,6 +6,7 @@
 // rotation: Blender's XYZ Euler degrees, p_world = position + R (scale p_model).
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,9 +30,18 @@ struct SetItem {
   Vec3d position{0, 0, 0};
   Vec3d rotation_deg{0, 0, 0};
   double scale = 1.0;
+  // Set pieces (author/set_pieces.h): the folder the generated OBJ lies in, removed when the
+  // last copy of the item goes.
+  std::shared_ptr<const std::filesystem::path> generated;
 };
 
-// Reads scene.set; errors "<file>: set[i].<key>: <what>".
+// Reads scene.set's OBJ models (entries with a `model`; those with a `type` are set pieces);
+// errors "<file>: set[i].<key>: <what>".
 std::vector<SetItem> read_scene_set(const Scene& scene);
+
+// read_scene_set's items and, when the scene has set pieces, one more: the pieces as `author`
+// writes them (set.obj + set.mtl + textures, author/set_pieces.h), generated into a temporary
+// folder and read back as a model with its MTL materials, at the identity placement.
+std::vector<SetItem> scene_set_items(const Scene& scene);
 
 }  // namespace wc

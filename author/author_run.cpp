@@ -267,6 +267,9 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                      std::to_string(scene.frames.last));
   const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();  // "out/"
   check_writable_parent(out);
+  // The set pieces first: a bad entry fails before any frame is made.
+  const bool set_pieces = has_set_pieces(scene);
+  const std::vector<SetPieceMesh> pieces = make_set_pieces(scene);
   AuthoredFrames frames_in(scene);
   const std::size_t n = frames_in.surface_count();
   ObjectTrack track(scene.objects);
@@ -322,8 +325,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
     r.triangles += frames_in.surface(k).subdivider().triangle_count();
   }
   write_json_file(dir.dir() / "objects.json", track.to_json(scene.fps, span.first, span.last));
-  const bool set_pieces = has_set_pieces(scene);  // set.obj, set.mtl, set_*.png
-  if (set_pieces) write_set_obj(make_set_pieces(scene), dir.dir());
+  if (set_pieces) write_set_obj(pieces, dir.dir());  // set.obj, set.mtl, set_*.png
   r.seconds = start.seconds();
   // "surface" and "foam" describe the first surface (the only one of a one-surface scene);
   // "surfaces" lists every surface with its name.

@@ -109,8 +109,14 @@ TEST(SetPieces, BasinRoundARectangleIsClosedAndItsWallTopsTheRestLevelAllRound) 
   };
   for (int i = 0; i < 400; ++i) {
     const double f = (i + 0.5) / 100, side = std::floor(f), u = f - side;
-    const double lx = side == 0 ? -hx + 2 * hx * u : side == 1 ? hx : side == 2 ? hx - 2 * hx * u : -hx;
-    const double ly = side == 0 ? -hy : side == 1 ? -hy + 2 * hy * u : side == 2 ? hy : hy - 2 * hy * u;
+    const double lx = side == 0   ? -hx + 2 * hx * u
+                      : side == 1 ? hx
+                      : side == 2 ? hx - 2 * hx * u
+                                  : -hx;
+    const double ly = side == 0   ? -hy
+                      : side == 1 ? -hy + 2 * hy * u
+                      : side == 2 ? hy
+                                  : hy - 2 * hy * u;
     const auto q = world(lx, ly);
     double z = 0;
     ASSERT_TRUE(vertical_hit(m, q[0], q[1], true, z)) << lx << ", " << ly;
@@ -123,11 +129,11 @@ TEST(SetPieces, BasinRoundARectangleIsClosedAndItsWallTopsTheRestLevelAllRound) 
 
 TEST(SetPieces, BasinRoundADiscIsClosedAndItsWallTopsTheRestLevelAllRound) {
   test::TempDir d("wc_set_disc");
-  const Scene s = scene_with(
-      d,
-      R"([{"name": "pond", "source": "p", "base": {"type": "disc", "radius": 0.9},
+  const Scene s =
+      scene_with(d,
+                 R"([{"name": "pond", "source": "p", "base": {"type": "disc", "radius": 0.9},
            "position": [-1.6, 1.6, 0.25]}])",
-      R"([{"type": "basin", "surface": "pond", "height": 0.3, "thickness": 0.18,
+                 R"([{"type": "basin", "surface": "pond", "height": 0.3, "thickness": 0.18,
            "depth": 0.35, "segments": 64}])");
   const SetPieceMesh m = make_set_pieces(s).at(0);
   std::string why;
@@ -156,12 +162,12 @@ TEST(SetPieces, BasinRoundADiscIsClosedAndItsWallTopsTheRestLevelAllRound) {
 TEST(SetPieces, TerrainChannelAndBanksFollowAStrip) {
   test::TempDir d("wc_set_strip");
   const double rest = 0.2, hw = 0.5, inset = 0.05, bank = 0.25, depth = 0.4;
-  const Scene s = scene_with(
-      d,
-      R"([{"name": "river", "source": "p", "position": [0, 0, 0.2],
+  const Scene s =
+      scene_with(d,
+                 R"([{"name": "river", "source": "p", "position": [0, 0, 0.2],
            "base": {"type": "strip", "curve": "catmull-rom", "width": 1.0,
                     "path": [[-3, -1], [-1, 0.8], [1, -0.6], [3, 0.5]]}}])",
-      R"([{"type": "terrain", "surface": "river", "inset": 0.05, "bank_height": 0.25,
+                 R"([{"type": "terrain", "surface": "river", "inset": 0.05, "bank_height": 0.25,
            "bank_width": 0.3, "depth": 0.4, "hills": 0.5, "margin": 1, "resolution": 20}])");
   const SetPieceMesh m = make_set_pieces(s).at(0);
   EXPECT_FALSE(m.closed);
@@ -196,10 +202,9 @@ TEST(SetPieces, TerrainChannelAndBanksFollowAStrip) {
 
 TEST(SetPieces, WritesObjMtlAndTextures) {
   test::TempDir d("wc_set_obj");
-  const Scene s = scene_with(
-      d,
-      R"([{"name": "pond", "source": "p", "base": {"type": "disc", "radius": 0.9}}])",
-      R"([{"type": "basin", "surface": "pond", "segments": 16},
+  const Scene s =
+      scene_with(d, R"([{"name": "pond", "source": "p", "base": {"type": "disc", "radius": 0.9}}])",
+                 R"([{"type": "basin", "surface": "pond", "segments": 16},
           {"type": "terrain", "surface": "pond", "inset": -0.2, "margin": 0.5, "resolution": 8},
           {"model": "rock.obj"}])");
   test::write_obj(d.path / "rock.obj");
@@ -238,10 +243,12 @@ TEST(SetPieces, BadEntriesNameTheirKey) {
   } cases[] = {
       {disc, R"([{"type": "fence", "surface": "pond"}])", "set[0].type: unknown set piece 'fence'"},
       {disc, R"([{"type": "basin", "surface": "lake"}])", "set[0].surface: no surface 'lake'"},
-      {strip, R"([{"type": "basin", "surface": "r"}])", "set[0].surface: a basin needs a rectangle"},
+      {strip, R"([{"type": "basin", "surface": "r"}])",
+       "set[0].surface: a basin needs a rectangle"},
       {disc, R"([{"type": "basin", "surface": "pond", "thickness": 0.01}])",
        "set[0].thickness: must exceed inset"},
-      {disc, R"([{"type": "basin", "surface": "pond", "heigth": 1}])", "set[0].heigth: unknown key"},
+      {disc, R"([{"type": "basin", "surface": "pond", "heigth": 1}])",
+       "set[0].heigth: unknown key"},
       {disc, R"([{"type": "terrain", "surface": "pond", "resolution": 5000}])",
        "set[0].resolution: gives"},
   };

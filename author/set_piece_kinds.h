@@ -42,6 +42,8 @@ double fbm(double x, double y, int octaves, unsigned seed);
 
 // Per kind: the piece from its entry `v` (keys read and checked here) round `fp`.
 SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::string& name);
+SetPieceMesh make_set_trough(const JsonView& v, const Footprint& fp, const std::string& name);
+SetPieceMesh make_set_pillar(const JsonView& v, const Footprint* fp, const std::string& name);
 // insets[i]: how far inside footprint i its bank top stands (negative: outside).
 SetPieceMesh make_set_terrain(const JsonView& v, const std::vector<Footprint>& fps,
                               const std::vector<double>& insets, const std::string& name);

@@ -41,7 +41,7 @@ std::vector<SetPieceMesh> make_set_pieces(const Scene& scene) {
   std::vector<SetPieceMesh> out;
   if (!has_set_pieces(scene)) return out;
   const JsonView set(scene.set, scene.file.string(), "set");
-  int basins = 0, terrains = 0;
+  int basins = 0, terrains = 0, troughs = 0, pillars = 0;
   for (std::size_t k = 0; k < set.size(); ++k) {
     const JsonView v = set.at(k);
     if (!v.has("type")) continue;  // an OBJ model (render/scene_set.h)
@@ -84,8 +84,23 @@ std::vector<SetPieceMesh> make_set_pieces(const Scene& scene) {
         insets.push_back(inset);
       }
       out.push_back(make_set_terrain(v, fps, insets, "terrain" + std::to_string(++terrains)));
+    } else if (type == "trough") {
+      if (!v.has("surface") && !one) v.fail("missing key 'surface'");
+      const Footprint fp =
+          v.has("surface")
+              ? footprint(scene, v.at("surface"))
+              : surface_footprint(scene.surface, scene.file.string() + ": surface.base");
+      out.push_back(make_set_trough(v, fp, "trough" + std::to_string(++troughs)));
+    } else if (type == "pillar") {
+      const std::string pname = "pillar" + std::to_string(++pillars);
+      if (v.has("surface")) {
+        const Footprint fp = footprint(scene, v.at("surface"));
+        out.push_back(make_set_pillar(v, &fp, pname));
+      } else {
+        out.push_back(make_set_pillar(v, nullptr, pname));
+      }
     } else {
-      v.at("type").fail("unknown set piece '" + type + "' (known: basin, terrain)");
+      v.at("type").fail("unknown set piece '" + type + "' (known: basin, terrain, trough, pillar)");
     }
   }
   return out;

@@ -200,6 +200,64 @@ TEST(SetPieces, TerrainChannelAndBanksFollowAStrip) {
   EXPECT_GE(sections, 8);
 }
 
+// A slide's trough along a straight descending strip (z 1.2 -> 0.2 over 4 units): closed,
+// the sheared prism's volume (the U's area times the horizontal length), and all along both
+// edges of the footprint the wall's top at the local rest level + height, the floor at the
+// centre at the local rest level - depth.
+TEST(SetPieces, TroughFollowsADescendingStripAndItsWallsTopItsEdges) {
+  test::TempDir d("wc_set_trough");
+  const Scene s =
+      scene_with(d,
+                 R"([{"name": "slide", "source": "p",
+           "base": {"type": "strip", "curve": "polyline", "width": 0.6,
+                    "path": [[-2, 0, 1.2], [2, 0, 0.2]]}}])",
+                 R"([{"type": "trough", "surface": "slide", "inset": 0.03, "height": 0.12,
+           "thickness": 0.06, "depth": 0.08}])");
+  const SetPieceMesh m = make_set_pieces(s).at(0);
+  std::string why;
+  EXPECT_TRUE(watertight(m, why)) << why;
+  const double ai = 0.3 - 0.03, ao = ai + 0.06;
+  const double area = 2 * ao * (0.12 + 0.08 + 0.06) - 2 * ai * (0.12 + 0.08);
+  EXPECT_NEAR(volume(m), area * 4, 1e-4 * area * 4);
+  for (int i = 1; i < 40; ++i) {
+    const double x = -2 + 4.0 * i / 40, rest = 1.2 - 1.0 * i / 40;
+    double z = 0;
+    for (double y : {-0.3, 0.3}) {
+      ASSERT_TRUE(vertical_hit(m, x, y, true, z)) << x << ", " << y;
+      EXPECT_NEAR(z, rest + 0.12, 1e-5) << "edge at " << x << ", " << y;
+    }
+    ASSERT_TRUE(vertical_hit(m, x, 0, true, z));
+    EXPECT_NEAR(z, rest - 0.08, 1e-5) << "floor at " << x;
+  }
+}
+
+// A pillar in a ring pool's hole: closed, and its top `height` above the rest level over the
+// ring's inner edge all round (the water meets it before the footprint ends).
+TEST(SetPieces, PillarFillsARingsHole) {
+  test::TempDir d("wc_set_pillar");
+  const Scene s = scene_with(
+      d,
+      R"([{"name": "ring", "source": "p", "position": [0.5, -0.5, 0.3],
+           "base": {"type": "ring", "inner_radius": 0.4, "outer_radius": 1.2}}])",
+      R"([{"type": "pillar", "surface": "ring", "inset": 0.05, "height": 0.6, "depth": 0.5},
+          {"type": "pillar", "position": [3, 3], "radius": 0.2, "top": 1}])");
+  const std::vector<SetPieceMesh> p = make_set_pieces(s);
+  ASSERT_EQ(p.size(), 2u);
+  std::string why;
+  for (const SetPieceMesh& m : p) EXPECT_TRUE(watertight(m, why)) << m.name << ": " << why;
+  for (int i = 0; i < 360; ++i) {
+    const double t = 2 * kPi * (i + 0.37) / 360;
+    double z = 0;
+    ASSERT_TRUE(vertical_hit(p[0], 0.5 + 0.44 * std::cos(t), -0.5 + 0.44 * std::sin(t), true, z));
+    EXPECT_NEAR(z, 0.3 + 0.6, 1e-5) << "angle " << t;
+    EXPECT_FALSE(vertical_hit(p[0], 0.5 + 0.47 * std::cos(t), -0.5 + 0.47 * std::sin(t), true, z))
+        << "past the pillar's face at angle " << t;
+  }
+  double z = 0;
+  ASSERT_TRUE(vertical_hit(p[1], 3, 3, true, z));
+  EXPECT_NEAR(z, 1.0, 1e-6);
+}
+
 TEST(SetPieces, WritesObjMtlAndTextures) {
   test::TempDir d("wc_set_obj");
   const Scene s =
@@ -241,7 +299,8 @@ TEST(SetPieces, BadEntriesNameTheirKey) {
   const struct {
     std::string surfaces, set, message;
   } cases[] = {
-      {disc, R"([{"type": "fence", "surface": "pond"}])", "set[0].type: unknown set piece 'fence'"},
+      {disc, R"([{"type": "fence", "surface": "pond"}])",
+       "set[0].type: unknown set piece 'fence' (known: basin, terrain, trough, pillar)"},
       {disc, R"([{"type": "basin", "surface": "lake"}])", "set[0].surface: no surface 'lake'"},
       {strip, R"([{"type": "basin", "surface": "r"}])",
        "set[0].surface: a basin needs a rectangle"},

@@ -1,10 +1,10 @@
-// The `basin` set piece (docs/scenes.md "Set pieces"): walls and a floor round a rectangle or
-// disc footprint, one closed solid. The wall's inner face stands `inset` inside the footprint's
-// edge (the water meets the wall before its footprint ends) and its top lies `height` above the
-// rest level all round; the floor lies `depth` below it; the wall is `thickness` thick, and
-// its outer face goes down to `base` below the floor. Faces: coping (top), inner wall, floor,
-// outer wall, bottom; counter-clockwise seen from outside. Textured stone: fBm variation
-// between `color` and `color2`.
+// The `basin` set piece (docs/scenes.md "Set pieces"): walls and a floor round a rectangle,
+// disc or ring footprint (a ring's outer edge; its hole is a pillar's), one closed solid. The
+// wall's inner face stands `inset` inside the footprint's edge (the water meets the wall before its
+// footprint ends) and its top lies `height` above the rest level all round; the floor lies `depth`
+// below it; the wall is `thickness` thick, and its outer face goes down to `base` below the floor.
+// Faces: coping (top), inner wall, floor, outer wall, bottom; counter-clockwise seen from outside.
+// Textured stone: fBm variation between `color` and `color2`.
 #include <algorithm>
 #include <cmath>
 
@@ -104,8 +104,9 @@ double number(const JsonView& v, const char* key, double def, double lo, double 
 SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::string& name) {
   v.allow_keys({"type", "surface", "inset", "height", "thickness", "depth", "base", "segments",
                 "color", "color2", "specular", "roughness", "seed"});
-  if (fp.kind != BaseKind::Rectangle && fp.kind != BaseKind::Disc)
-    v.at("surface").fail("a basin needs a rectangle or disc surface");
+  // A ring: the walls round its outer edge (its hole is a pillar's, set_pillar.cpp).
+  if (fp.kind == BaseKind::Strip)
+    v.at("surface").fail("a basin needs a rectangle, disc or ring surface");
   const double size = fp.kind == BaseKind::Rectangle ? std::min(fp.hx, fp.hy) : fp.r_out;
   const double inset = number(v, "inset", 0.05, 0, 1e6);
   if (!(inset < size)) v.at("inset").fail("must be less than the footprint's half size");
@@ -124,14 +125,14 @@ SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::s
   m.closed = true;
   m.specular = set_colour(v, "specular", {0, 0, 0});
   m.roughness = float(number(v, "roughness", 0.8, 0.01, 1));
-  // The inner face stands `inset` inside the edge; on a disc the polygon's edges (not just its
-  // corners) stay inside: its corners lie at r / cos(pi / n).
-  const double k = fp.kind == BaseKind::Disc ? 1 / std::cos(3.14159265358979 / segments) : 1;
-  const double r_in = fp.kind == BaseKind::Disc ? (fp.r_out - inset) * k - fp.r_out : -inset;
+  // The inner face stands `inset` inside the edge; on a disc or ring the polygon's edges (not just
+  // its corners) stay inside: its corners lie at r / cos(pi / n).
+  const double k = fp.kind != BaseKind::Rectangle ? 1 / std::cos(3.14159265358979 / segments) : 1;
+  const double r_in = fp.kind != BaseKind::Rectangle ? (fp.r_out - inset) * k - fp.r_out : -inset;
   const Loop in = fp.outline(r_in, segments);
   const Loop out =
-      fp.outline(fp.kind == BaseKind::Disc ? (fp.r_out - inset + thickness) * k - fp.r_out
-                                           : -inset + thickness,
+      fp.outline(fp.kind != BaseKind::Rectangle ? (fp.r_out - inset + thickness) * k - fp.r_out
+                                                : -inset + thickness,
                  segments);
   const double zt = fp.rest + height, zf = fp.rest - depth, zb = zf - base;
   std::array<double, 4> bb{1e300, 1e300, -1e300, -1e300};

@@ -303,7 +303,7 @@ TEST(SetPieces, BadEntriesNameTheirKey) {
        "set[0].type: unknown set piece 'fence' (known: basin, terrain, trough, pillar)"},
       {disc, R"([{"type": "basin", "surface": "lake"}])", "set[0].surface: no surface 'lake'"},
       {strip, R"([{"type": "basin", "surface": "r"}])",
-       "set[0].surface: a basin needs a rectangle"},
+       "set[0].surface: a basin needs a rectangle, disc or ring"},
       {disc, R"([{"type": "basin", "surface": "pond", "thickness": 0.01}])",
        "set[0].thickness: must exceed inset"},
       {disc, R"([{"type": "basin", "surface": "pond", "heigth": 1}])",

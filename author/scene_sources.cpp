@@ -9,9 +9,11 @@
 
 #include "author/circular_resample.h"
 #include "author/operations.h"
+#include "author/retime.h"
 #include "author/scene.h"
 #include "author/shot_cache.h"
 #include "author/source_parse.h"
+#include "author/source_recon.h"
 #include "core/error.h"
 
 namespace wc {
@@ -63,8 +65,8 @@ PatchSourcePtr open_patch(const JsonView& path_view, const fs::path& dir) {
   }
 }
 
-// Every operation but "patch" (the builder's own), each parsed beside its code; the order is
-// the one the unknown-operation message lists.
+// Every operation but "patch" and "recon" (the builder's own), each parsed beside its code; the
+// order is the one the unknown-operation message lists.
 struct OpParser {
   const char* op;
   SourceParser parse;
@@ -77,7 +79,8 @@ constexpr OpParser kParsers[] = {{"crop", make_crop_source},
                                  {"composite", make_composite_source},
                                  {"global_flow", make_global_flow_source},
                                  {"circular", make_circular_source},
-                                 {"shift", make_shift_source}};
+                                 {"shift", make_shift_source},
+                                 {"retime", make_retime_source}};
 
 }  // namespace
 
@@ -101,10 +104,17 @@ PatchSourcePtr SourceBuilder::build_op(const JsonView& def) {
     def.allow_keys({"op", "path"});
     return open(def.at("path"));
   }
+  if (op == "recon") {  // a video reconstructed once, then loaded (author/source_recon.h)
+    const ReconSourcePlan plan = plan_recon_source(def, dir_);
+    PatchSourcePtr s = open_recon_source(def, plan);
+    patch_dirs_.push_back(plan.options.video);
+    patch_dirs_.push_back(plan.entry);
+    return s;
+  }
   const auto it = std::find_if(std::begin(kParsers), std::end(kParsers),
                                [&](const OpParser& p) { return op == p.op; });
   if (it == std::end(kParsers)) {
-    std::string known = "patch";
+    std::string known = "patch, recon";
     for (const OpParser& p : kParsers) known += std::string(", ") + p.op;
     def.at("op").fail("unknown operation '" + op + "' (" + known + ")");
   }

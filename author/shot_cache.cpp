@@ -9,6 +9,7 @@
 #include <system_error>
 #include <vector>
 
+#include "author/source_recon.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
@@ -71,6 +72,8 @@ Json resolve(const Json& def, const Json* sources, const fs::path& dir, int dept
   if (!def.is_object()) return def;
   if (def.value("op", "") == "patch" && def.contains("path") && def.at("path").is_string())
     return patch_identity(dir / def.at("path").get<std::string>());
+  if (def.value("op", "") == "recon")  // the video's content, the options, the program
+    return {{"recon", recon_source_key(def, dir)}};
   Json out = def;
   for (const char* k : {"input", "base", "inner"})
     if (def.contains(k)) out[k] = resolve_ref(def.at(k), sources, dir, depth);

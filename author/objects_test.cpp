@@ -1,7 +1,7 @@
 // Objects at render quality (issue 12): floating objects on the written (subdivided) mesh,
 // headings that follow a smoothed flow with a turn-rate limit, reeds as damped springs in
 // seconds (the same motion at 25 and 50 fps, the analytic overshoot of a step), measured on
-// the example scenes with ducks and reeds (scenes/river.json, scenes/lake_reeds.json).
+// the example scenes with ducks and reeds (scenes/demo.json, scenes/lake_reeds.json).
 #include "author/objects.h"
 
 #include <gtest/gtest.h>
@@ -76,10 +76,11 @@ Stats stats_of(std::vector<double> v) {
   return s;
 }
 
-// The ducks of scenes/river.json over every frame: distance to the written mesh and turns.
+// The ducks of scenes/demo.json (the stream with rubber ducks) over every frame: distance to the
+// written mesh and turns.
 TEST(Objects, DucksRideTheWrittenMeshAndTurnSmoothly) {
   TempDir dir("objects_test");
-  const Scene scene = test::demo_scene("river.json", dir.path);
+  const Scene scene = test::demo_scene("demo.json", dir.path);
   ASSERT_EQ(scene.objects.size(), 3u);
   ASSERT_EQ(scene.surface.subdivision, 1);
   SurfaceAuthor sa(scene);
@@ -118,7 +119,7 @@ TEST(Objects, DucksRideTheWrittenMeshAndTurnSmoothly) {
   }
   const Stats s = stats_of(turns), r = stats_of(raw_turns);
   std::printf(
-      "[ measure  ] river.json ducks: distance to the written mesh (level 1) %.3f mm at most "
+      "[ measure  ] demo.json ducks: distance to the written mesh (level 1) %.3f mm at most "
       "(on the bilinear grid: mean %.2f mm, max %.2f mm); heading turn a frame: median %.2f°, "
       "max %.1f° (raw velocity heading: median %.2f°, max %.1f°)\n",
       worst_mesh * 1e3, mean_grid / n * 1e3, worst_grid * 1e3, s.median, s.max, r.median, r.max);

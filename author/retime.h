@@ -9,10 +9,14 @@
 
 namespace wc {
 
-// src at `fps` frames a second (positive, finite).
-PatchSourcePtr make_retime(PatchSourcePtr src, double fps);
+// src at `fps` frames a second (positive, finite). periodic: src loops (its last frame is
+// followed by its first), so it is sampled round the loop, round(T fps / fps_in) frames each
+// (T / T') source frames apart, the step from the last to the first included, and the result
+// loops as seamlessly as src; otherwise its first and last frames are kept (make_stretch).
+PatchSourcePtr make_retime(PatchSourcePtr src, double fps, bool periodic = false);
 
-// A scene's retime definition (docs/scenes.md): {"op": "retime", "input", "fps"}.
+// A scene's retime definition (docs/scenes.md): {"op": "retime", "input", "fps", "loop"
+// (false; true: the input loops, sample it round the loop)}.
 PatchSourcePtr make_retime_source(const JsonView& def, const SourceRef& ref);
 
 }  // namespace wc

@@ -11,6 +11,7 @@
 
 #include "author/author_run.h"
 #include "author/author_test_util.h"
+#include "author/demo_scene_test_util.h"
 #include "core/error.h"
 
 namespace wc {
@@ -224,29 +225,27 @@ TEST(Scene, ObjectOnTheWorldSurfaceAndOffIt) {
   }
 }
 
-// The examples in scenes/ stand on the demo's patches (out/demo/*.patch): synthetic stand-ins
-// of the same size and rate let each one load and author two frames here.
+// The examples in scenes/ reconstruct their footage (recon sources): stand-ins of the same
+// clips, ROIs and first frames (author/demo_scene_test_util.h) let each one load and author
+// its first frame here.
 TEST(Scene, ExampleScenesLoadAndAuthor) {
   const fs::path src = fs::path(WATERCAST_SOURCE_DIR) / "scenes";
   TempDir tmp("example_scenes");
-  test::write_wave_patch(tmp.path / "out" / "demo" / "lake.patch", 100, 100, 24, 10);
-  test::write_wave_patch(tmp.path / "out" / "demo" / "flowing.patch", 100, 100, 24, 10, 2.0);
-  fs::copy(src, tmp.path / "scenes", fs::copy_options::recursive);
   int n = 0;
-  for (const auto& e : fs::directory_iterator(tmp.path / "scenes")) {
+  for (const auto& e : fs::directory_iterator(src)) {
     if (e.path().extension() != ".json") continue;
     SCOPED_TRACE(e.path().filename().string());
     ++n;
     const auto t0 = std::chrono::steady_clock::now();
-    const Scene s = load_scene(e.path());
-    const FrameRange two{s.frames.first, std::min(s.frames.last, s.frames.first + 1)};
-    const AuthorResult r = author_scene(s, tmp.path / ("out_" + e.path().stem().string()), two);
+    const Scene s = test::demo_scene(e.path().filename().string(), tmp.path);
+    const FrameRange one{s.frames.first, s.frames.first};
+    const AuthorResult r = author_scene(s, tmp.path / ("out_" + e.path().stem().string()), one);
     EXPECT_GT(r.triangles, 0u);
     std::printf("[ measure  ] %s: %zu vertices, %.2f s\n", e.path().filename().c_str(), r.vertices,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     EXPECT_TRUE(fs::exists(tmp.path / ("out_" + e.path().stem().string()) / "objects.json"));
   }
-  EXPECT_GE(n, 5) << "example scenes";
+  EXPECT_EQ(n, 7) << "example scenes";
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ namespace {
 
 BaseSpec slide_base() {
   const Json scene = read_json_file(std::string(WATERCAST_SOURCE_DIR) + "/scenes/water_slide.json");
-  const Json& b = scene.at("surface").at("base");
+  const Json& b =
+      (scene.contains("surfaces") ? scene.at("surfaces").at(0) : scene.at("surface")).at("base");
   BaseSpec s;
   s.kind = BaseKind::Strip;
   s.curve =

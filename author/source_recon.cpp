@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -307,35 +308,54 @@ const char* recon_cache_state_name(ReconCacheState s) {
   return "?";
 }
 
+namespace {
+
+// Reconstructs the entry under its lock unless another process made it meanwhile; true when
+// this process reconstructed it.
+bool make_entry(const JsonView& def, const ReconSourcePlan& plan) {
+  EntryLock lock(plan.entry);
+  if (complete(plan.entry)) return false;  // made while we waited for the lock
+  const auto t0 = std::chrono::steady_clock::now();
+  run_recon(plan.options);
+  write_sidecar(plan);
+  std::error_code ec;
+  for (const fs::path& old : stale_entries(plan)) {  // out of date: never read again
+    fs::remove_all(old, ec);
+    fs::remove(sidecar_of(old), ec);
+  }
+  if (!Progress::quiet())
+    std::fprintf(stderr, "watercast: recon: %s: reconstructed %s into %s (%.1f s)\n",
+                 def.path().c_str(), plan.options.video.filename().c_str(), plan.entry.c_str(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return true;
+}
+
+}  // namespace
+
 PatchSourcePtr open_recon_source(const JsonView& def, const ReconSourcePlan& plan) {
+  std::error_code ec;
+  bool created = false;
   try {
     if (!complete(plan.entry)) {
-      std::error_code ec;
+      created = !fs::exists(plan.cache_dir, ec);
       fs::create_directories(plan.cache_dir, ec);
       if (ec)
         def.fail(plan.cache_dir.string() + ": cannot create the recon cache (" + ec.message() +
                  ")");
-      EntryLock lock(plan.entry);
-      if (!complete(plan.entry)) {  // nobody made it while we waited for the lock
-        if (!Progress::quiet())
-          std::fprintf(stderr, "watercast: recon: %s: reconstructing %s into %s\n",
-                       def.path().c_str(), plan.options.video.filename().c_str(),
-                       plan.entry.c_str());
-        run_recon(plan.options);
-        write_sidecar(plan);
+      if (make_entry(def, plan)) {
         ++n_reconstructed;
-        for (const fs::path& old : stale_entries(plan)) {  // out of date: never read again
-          fs::remove_all(old, ec);
-          fs::remove(sidecar_of(old), ec);
-        }
         return std::make_shared<DiskPatchSource>(plan.entry);
       }
     }
     ++n_loaded;
     return std::make_shared<DiskPatchSource>(plan.entry);
-  } catch (const UsageError& e) {
-    refail(def, e.what());
   } catch (const Error& e) {
+    if (created) {  // a folder this run made holds nothing but its lock: removed again
+      std::size_t n = 0;
+      for (fs::directory_iterator it(plan.cache_dir, ec), end; !ec && it != end; it.increment(ec))
+        ++n;
+      if (!ec && n <= 1) fs::remove_all(plan.cache_dir, ec);
+    }
     const std::string m = e.what(), prefix = def.file() + ": ";
     if (m.rfind(prefix, 0) == 0) throw;
     refail(def, m);

@@ -1,0 +1,71 @@
+# The example scenes end to end, as in a fresh clone: scenes/ copied alone into $T (footage,
+# HDRIs, models and scene files: what a clone has), a fresh recon cache in $T, then author,
+# render and export with no step before them. Source after lib.bash; then scene_end_to_end NAME.
+need_tool oiiotool "the rendered frame's mean (0-255) is read with oiiotool --stats"
+cp -r "$SOURCE_DIR/scenes" "$T/scenes"
+export WATERCAST_RECON_CACHE="$T/cache"
+# Once-per-shot work (blend weights, extend seams) computed by author and loaded by the others.
+export WATERCAST_SHOT_CACHE="$T/shot"
+
+# The number of distinct recon definitions of a scene file.
+recon_sources() {
+  python3 - "$1" <<'PY'
+import json, sys
+defs = set()
+def walk(j):
+    if isinstance(j, dict):
+        if j.get("op") == "recon":
+            defs.add(json.dumps({k: v for k, v in j.items() if k != "cache"}, sort_keys=True))
+            return
+        for v in j.values(): walk(v)
+    elif isinstance(j, list):
+        for v in j: walk(v)
+walk(json.load(open(sys.argv[1])))
+print(len(defs))
+PY
+}
+
+scene_end_to_end() {
+  local name=$1 s="$T/scenes/$1.json" t0 ms n
+  n=$(recon_sources "$s")
+  [ "$n" -ge 1 ] || bad "$name: no recon source"
+  t0=$(date +%s%N)
+  if "$WATERCAST" author "$s" -o "$T/a" --frames 1-2 >"$T/out" 2>"$T/err"; then
+    ms=$((($(date +%s%N) - t0) / 1000000))
+    ok "$name: author frames 1-2 from a fresh clone and cache in $ms ms: $(tail -1 "$T/out")"
+  else
+    bad "$name: author: $(grep error "$T/err" | head -2)"
+    return
+  fi
+  local made
+  made=$(grep -c "reconstructed" "$T/err")
+  [ "$made" -eq "$n" ] && ok "$name: author reconstructed its $n recon source(s)" ||
+    bad "$name: author reconstructed $made of $n recon sources"
+  local entries
+  entries=$(find "$T/cache" -maxdepth 1 -name '*.patch' -type d | wc -l)
+  [ "$entries" -eq "$n" ] && ok "$name: $n cache entries" || bad "$name: $entries cache entries, expected $n"
+  ls "$T/a"/surface*.0001.ply >/dev/null 2>&1 && ok "$name: surface PLYs written" || bad "$name: no surface PLY"
+  t0=$(date +%s%N)
+  if "$WATERCAST" render "$s" -o "$T/r.####.png" --frames 1 --resolution 64x36 --spp 2 \
+    >"$T/out" 2>"$T/err"; then
+    ms=$((($(date +%s%N) - t0) / 1000000))
+    ok "$name: render 64x36 frame 1 in $ms ms"
+  else
+    bad "$name: render: $(grep error "$T/err" | head -2)"
+  fi
+  grep -q reconstructed "$T/err" && bad "$name: render reconstructed (the cache should have served it)"
+  local mean
+  mean=$(oiiotool --stats "$T/r.0001.png" 2>/dev/null | sed -n 's/^ *Stats Avg: *//p' | awk '{print ($1+$2+$3)/3}')
+  python3 -c "import sys; sys.exit(0 if float('${mean:-0}') > 5 else 1)" &&
+    ok "$name: the frame is lit (mean $mean)" || bad "$name: the frame is dark or missing (mean ${mean:-none})"
+  for to in pov blender; do
+    if "$WATERCAST" export "$s" --to "$to" -o "$T/e_$to" --frames 1 >"$T/out" 2>"$T/err"; then
+      [ -n "$(ls -A "$T/e_$to")" ] && ok "$name: export --to $to" || bad "$name: export --to $to wrote nothing"
+    else
+      bad "$name: export --to $to: $(grep error "$T/err" | head -2)"
+    fi
+    grep -q reconstructed "$T/err" && bad "$name: export reconstructed"
+  done
+  entries=$(find "$T/cache" -maxdepth 1 -name '*.patch' -type d | wc -l)
+  [ "$entries" -eq "$n" ] || bad "$name: $entries cache entries after render and export, expected $n"
+}

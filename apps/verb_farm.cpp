@@ -17,6 +17,7 @@
 #include "author/author_run.h"
 #include "author/scene.h"
 #include "author/shot_cache.h"
+#include "author/source_recon.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/farm_report.h"
@@ -158,6 +159,10 @@ FarmJob plan(const FarmArgs& a) {
   }
   job.chunks = chunks_for(a, r);
   job.shot_cache = (job.paths.log_dir / "cache").string();
+  try {  // where this process reconstructs the scene's recon sources (none without a home)
+    job.recon_cache = default_recon_cache_dir().string();
+  } catch (const Error&) {
+  }
   job.partition = a.partition;
   job.time_limit = a.time;
   return job;

@@ -122,6 +122,8 @@ std::string farm_script_text(const FarmJob& job) {
   if (!slurm_log) s << "exec >>\"$logs/task.$task.log\" 2>&1\n";
   if (!job.shot_cache.empty())  // computed by `watercast farm` before submission: only read
     s << "export WATERCAST_SHOT_CACHE=" << shell_quote(job.shot_cache) << "\n";
+  if (!job.recon_cache.empty())  // filled by `watercast farm` loading the scene: only read
+    s << "export WATERCAST_RECON_CACHE=" << shell_quote(job.recon_cache) << "\n";
   s << "case \"$task\" in\n";
   for (const FarmChunk& c : job.chunks)
     s << "  " << c.task << ") frames=" << c.frames.first << "-" << c.frames.last << " ;;\n";

@@ -48,6 +48,9 @@ struct FarmJob {
   // The per-shot cache folder (author/shot_cache.h), exported to every task as
   // WATERCAST_SHOT_CACHE; empty: none.
   std::string shot_cache;
+  // The recon cache folder of this process (author/source_recon.h), exported to every task as
+  // WATERCAST_RECON_CACHE so that tasks on other nodes load the patches `farm` reconstructed.
+  std::string recon_cache;
 };
 
 // The script's text. Every path in it is as given (the verb makes them absolute).

@@ -249,7 +249,7 @@ void register_info(CLI::App& app) {
                 "(reconstructing recon sources not yet cached)");
   cmd->callback([] {
     std::error_code ec;
-    if (fs::is_regular_file(path, ec))
+    if (fs::is_regular_file(path, ec) || fs::path(path).extension() == ".json")
       info_scene(path, check);
     else
       info_patch(path, check);

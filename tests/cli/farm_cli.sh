@@ -74,6 +74,9 @@ grep -qx '#SBATCH --array=1-3' "$S" && grep -qx '#SBATCH --partition=debug' "$S"
   bad "script content: $(cat "$S")"
 grep -qF -- "--spp 8 --resolution 96x54 --seed 7" "$S" && ok "render's flags passed through" ||
   bad "render flags missing in $S"
+# The recon cache of this process is the tasks' (author/source_recon.h): the variable, else the default.
+grep -qx "export WATERCAST_RECON_CACHE=${WATERCAST_RECON_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/watercast/recon}" "$S" &&
+  ok "the recon cache folder exported to every task" || bad "no WATERCAST_RECON_CACHE export in $S"
 grep -qx "export WATERCAST_SHOT_CACHE=$T/out0/f.farm/cache" "$S" &&
   grep -q "shot cache $T/out0/f.farm/cache: 1 entry computed, 0 already there" "$T/gen.out" &&
   [ "$(ls "$T"/out0/f.farm/cache/blend-*.exr | wc -l)" = 1 ] &&

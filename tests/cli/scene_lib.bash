@@ -27,6 +27,15 @@ PY
 
 scene_end_to_end() {
   local name=$1 s="$T/scenes/$1.json" t0 ms n
+  # Low resolution: every surface at subdivision 0 (the grid of the patches themselves); the
+  # sources, and so the reconstruction and the once-per-shot work, are the scene's own.
+  python3 - "$s" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+for s in j.get("surfaces", [j.get("surface")]):
+    s["subdivision"] = 0
+json.dump(j, open(sys.argv[1], "w"), indent=1)
+PY
   n=$(recon_sources "$s")
   [ "$n" -ge 1 ] || bad "$name: no recon source"
   t0=$(date +%s%N)

@@ -1,5 +1,5 @@
 # watercast export --to blender of a scene with several surfaces (docs/export.md "Blender"):
-# scenes/slide_pool.json (a strip descending into a disc-shaped pool, a duck floating on the
+# scenes/water_slide.json (a strip descending into a pool, and here a duck floating on the
 # pool) at subdivision 0 on a patch `watercast recon` makes from the bundled footage, 3
 # frames, motion blur on. The export has each surface's files under its name
 # (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png) and none of
@@ -22,15 +22,18 @@ mkdir -p "$T/s/models"
 "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$T/s/flow.patch" \
   --roi 20,30,48,32 --frames 1-8 >/dev/null 2>"$T/err" || { bad "recon: $(cat "$T/err")"; finish; }
 cp "$SOURCE_DIR/scenes/models/duck.obj" "$T/s/models/duck.obj"
-# slide_pool.json with both surfaces on the reconstructed patch (its own sources loop over
-# the demo's longer clips), subdivision 0, no ground (so only the water can be opaque), a
-# tiny render with motion blur.
-python3 - "$SOURCE_DIR/scenes/slide_pool.json" "$T/s/scene.json" <<'PY' || { bad "scene"; finish; }
+# water_slide.json with both surfaces on the reconstructed patch (its own sources reconstruct
+# the longer clips), a duck on the pool, subdivision 0, no ground (so only the water can be
+# opaque), a tiny render with motion blur.
+python3 - "$SOURCE_DIR/scenes/water_slide.json" "$T/s/scene.json" <<'PY' || { bad "scene"; finish; }
 import json, sys
 j = json.load(open(sys.argv[1]))
 j["sources"] = {"slide": "flow.patch", "pool": "flow.patch"}
 for s in j["surfaces"]:
     s["subdivision"] = 0
+    s["source"] = s["name"]
+j["objects"] = [{"name": "duck", "type": "floating", "surface": "pool", "model": "models/duck.obj",
+                 "start_world": [4.6, 0.3], "scale": 0.25, "heading": "flow"}]
 j["environment"] = {"ground": False}
 j["render"] = {"resolution": [96, 64], "spp": 4, "shutter": 0.5}
 json.dump(j, open(sys.argv[2], "w"), indent=1)

@@ -8,7 +8,8 @@
 // the scripts of `watercast farm` export for every task); neither: no cache, everything is
 // computed in the process as before. An entry's key is FNV-1a over the source's definition with
 // every source it names resolved to its own definition, every patch folder it reads replaced by
-// the file_identity (path, size, mtime) of each file in it, and the program's identity
+// the file_identity (path, size, mtime) of each file in it, every recon source replaced by its
+// cache key (author/source_recon.h: the video's content, its options), and the program's identity
 // (core/resume_dir.h): changing a definition, re-running `recon` into a patch folder or
 // rebuilding watercast gives a new key (the old entry is simply no longer read). Values are
 // written atomically (a temporary name, then a rename), so concurrent writers of one entry

@@ -1,5 +1,5 @@
 // The text of load.py, the Blender script of `--to blender` (export_blender.cpp writes it into
-// the export folder). Kept in its own file so the exporter stays small.
+// the export folder): export/load.py, embedded at build time (export/CMakeLists.txt).
 #pragma once
 
 namespace wc {

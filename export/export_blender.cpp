@@ -31,6 +31,7 @@
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/point_cache_pc2.h"
+#include "export/render_conventions.h"
 #include "render/render_settings.h"
 #include "render/scene_set.h"
 
@@ -55,6 +56,16 @@ void write_bin(const fs::path& path,
     bool ok = bool(f);
     for (const auto& [p, n] : parts) ok = ok && std::fwrite(p, 1, n, f.get()) == n;
     if (!ok || std::fflush(f.get()) != 0) throw Error(path.string() + ": cannot write");
+  }
+  out.commit();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  AtomicFile out(path);
+  {
+    std::ofstream f(out.temp(), std::ios::binary);
+    f << text;
+    if (!f.good()) throw Error(path.string() + ": cannot write");
   }
   out.commit();
 }
@@ -123,6 +134,36 @@ Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uint
   return out;
 }
 
+// README.md of the folder: what is in it and the commands that render it.
+std::string readme(const ExportContext& ctx) {
+  const Scene& sc = ctx.scene;
+  const FrameRange span = ctx.span();
+  const std::string frames = std::to_string(span.first) + "-" + std::to_string(span.last);
+  std::string s =
+      "# " + sc.name + ": watercast export for Blender (Cycles)\n\n" + "Frames " + frames +
+      " of `" + sc.file.filename().string() +
+      "`. Build the scene in Blender 3.4 or later and render it:\n\n" +
+      "    blender -b --python load.py -- --output render.####.exr   # every frame, linear EXR\n" +
+      "    blender -b --python load.py -- --frames " + frames +
+      " --resolution 480x270 --samples 64 --output render.####.png\n" +
+      "    blender -b --python load.py -- --render-frame " + std::to_string(span.first) +
+      " --output still.png\n" +
+      "    blender -b --python load.py -- --save scene.blend          # then open it (allow its "
+      "script)\n" +
+      "    blender -b --python load.py -- --help\n\n" +
+      "Files: `load.py` (the script), `blender.json` (camera, lights, environment, render\n" +
+      "settings, objects and their per-frame poses, the surfaces' file names); per water surface\n";
+  for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+    const SurfaceFiles f = surface_files(sc, k);
+    s += "- object `" + f.object + "`: `" + f.topology + "` (triangles, (s,t)), `" + f.positions +
+         "` (positions, velocities), `" + f.cache + "` (the point cache of every frame), `" +
+         f.foam + "` (foam opacity)\n";
+  }
+  s += "\nMaterials, lights and render settings follow watercast's renderer; what Cycles cannot\n"
+       "carry is listed in watercast's docs/export.md (\"Blender\").\n";
+  return s;
+}
+
 class BlenderExporter : public Exporter {
  public:
   std::string name() const override { return "blender"; }
@@ -184,13 +225,17 @@ class BlenderExporter : public Exporter {
                          {"scale", sc.objects[i].scale},
                          {"frames", poses_[i]}});
     Json set = Json::array();
-    for (const SetItem& it : read_scene_set(sc))
-      set.push_back(
-          {{"model", it.model.string()},
-           {"position", vec(it.position)},
-           {"rotation", vec(it.rotation_deg)},
-           {"scale", it.scale},
-           {"color", vec(it.material ? Vec3d(it.material->color) : Vec3d{0.8, 0.8, 0.8})}});
+    for (const SetItem& it : read_scene_set(sc)) {
+      Json item = {{"model", it.model.string()},
+                   {"position", vec(it.position)},
+                   {"rotation", vec(it.rotation_deg)},
+                   {"scale", it.scale}};
+      // The set item's own material (else load.py uses the OBJ's MTL Kd / map_Kd).
+      if (it.material)
+        item["material"] = {{"color", vec(Vec3d(it.material->color))},
+                            {"texture", it.material->texture.string()}};
+      set.push_back(item);
+    }
     const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
     const Json j = {{"format", "watercast-blender"},
                     {"version", 2},
@@ -213,7 +258,11 @@ class BlenderExporter : public Exporter {
                       {"sky_horizon", vec(e.sky_horizon)},
                       {"ground", e.ground},
                       {"ground_color", vec(e.ground_color)},
-                      {"ground_z", sc.surface.shape.placement.position.z - e.ground_depth},
+                      {"ground_z", ground_height(sc)},
+                      {"hdri", e.hdri.empty() ? Json() : Json(e.hdri.string())},
+                      {"hdri_strength", e.hdri_strength},
+                      {"hdri_rotation", e.hdri_rotation_deg},
+                      {"water_ambient", vec(water_ambient(sc))},
                       {"water_ior", e.water_ior},
                       {"water_color", vec(e.water_color)},
                       {"water_absorption", vec(e.water_absorption)},
@@ -221,19 +270,20 @@ class BlenderExporter : public Exporter {
                     {"render",
                      {{"resolution", Json::array({rs.width, rs.height})},
                       {"spp", rs.spp},
+                      {"max_depth", rs.max_depth},
+                      {"seed", rs.seed},
+                      {"caustics", caustics_name(rs.caustics)},
+                      {"filter", filter_name(rs.filter)},
+                      {"filter_radius", rs.filter_radius},
+                      {"transparent_background", rs.transparent_background},
                       {"shutter", rs.shutter},
                       {"exposure", rs.exposure},
                       {"view_transform", view_transform_name(rs.view_transform)}}},
                     {"objects", objects},
                     {"set", set}};
     write_json_file(ctx.dir / "blender.json", j);
-    AtomicFile py(ctx.dir / "load.py");
-    {
-      std::ofstream f(py.temp(), std::ios::binary);
-      f << kBlenderLoadPy;
-      if (!f.good()) throw Error(py.target().string() + ": cannot write");
-    }
-    py.commit();
+    write_text(ctx.dir / "load.py", kBlenderLoadPy);
+    write_text(ctx.dir / "README.md", readme(ctx));
   }
 
  private:

@@ -1,0 +1,18 @@
+// Values of watercast's renderer that the Blender and POV-Ray exports carry (docs/rendering.md
+// "Water, ground and absorption"), computed as render/ computes them.
+#pragma once
+#include "author/scene.h"
+#include "core/mesh.h"
+
+namespace wc {
+
+// The bed's height: environment.ground_depth below the lowest point of every surface's water
+// at rest (its placed base), as render/render_run.cpp places it.
+double ground_height(const Scene& scene);
+
+// A, the lights' unoccluded downwelling irradiance / pi above the first surface's centre (the
+// water's in-scatter is (1 - exp(-a d)) water_color A): the renderer's own estimate
+// (render/direct_light.h downwelling_radiance, every light and the sky or HDRI).
+Vec3d water_ambient(const Scene& scene);
+
+}  // namespace wc

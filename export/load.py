@@ -171,16 +171,36 @@ def water_material(s):
     absorption"): a perfect dielectric (sharp glass of the scene's IOR), foam a Lambertian of
     foam_color chosen with the foam opacity, and inside it Beer-Lambert absorption per channel
     plus water_color's single-scattering in-scatter. With render.caustics "off" the water
-    passes shadow rays (and the rays of diffuse bounces, so that NEE and BSDF sampling of the
-    bed agree) straight through, weighted by 1 - F at the air-side angle, as watercast does."""
+    passes shadow rays straight through, weighted by 1 - F at the air-side angle, as
+    watercast does (the lights are then sampled only so, and the sky only by the paths, see
+    caustics_off_lighting)."""
     env = M["environment"]
     mat = bpy.data.materials.new(s["object"])
     mat.use_nodes = True
     nt = mat.node_tree
     clear_nodes(nt)
     out = nt.nodes["Material Output"]
-    glass = node(nt, "ShaderNodeBsdfGlass", Color=(1, 1, 1, 1), Roughness=0.0, IOR=env["water_ior"])
-    glass.distribution = "SHARP"
+    # The dielectric: F x mirror + (1 - F) x refraction (Cycles' Fresnel node gives F of the
+    # side the ray comes from, 1 past the critical angle). The refraction carries radiance as
+    # watercast's does, L / n^2 conserved: x 1/n^2 into the water seen from the air (a camera
+    # path entering it), x n^2 out of it (Cycles' glass leaves radiance unscaled, which
+    # renders everything under the water n^2 = 1.78 times too bright).
+    n = env["water_ior"]
+    geo = nt.nodes.new("ShaderNodeNewGeometry")
+    tint = nt.nodes.new("ShaderNodeMixRGB")
+    nt.links.new(geo.outputs["Backfacing"], tint.inputs["Fac"])
+    tint.inputs["Color1"].default_value = rgba([1 / (n * n)] * 3)
+    tint.inputs["Color2"].default_value = rgba([n * n] * 3)
+    refr = node(nt, "ShaderNodeBsdfRefraction", Roughness=0.0, IOR=n)
+    refr.distribution = "SHARP"
+    nt.links.new(tint.outputs["Color"], refr.inputs["Color"])
+    refl = node(nt, "ShaderNodeBsdfGlossy", Color=(1, 1, 1, 1), Roughness=0.0)
+    refl.distribution = "SHARP"
+    fr = node(nt, "ShaderNodeFresnel", IOR=n)
+    glass = nt.nodes.new("ShaderNodeMixShader")
+    nt.links.new(fr.outputs["Fac"], glass.inputs["Fac"])
+    nt.links.new(refr.outputs["BSDF"], glass.inputs[1])
+    nt.links.new(refl.outputs["BSDF"], glass.inputs[2])
     # Foam: the image sequence (opacity, data) over the water, white and diffuse where it is 1.
     img = bpy.data.images.load(os.path.join(HERE, s["foam"].replace("####", "%04d" % M["frames"][0])))
     img.source = "SEQUENCE"
@@ -195,14 +215,12 @@ def water_material(s):
     foam = node(nt, "ShaderNodeBsdfDiffuse", Color=rgba(env["foam_color"]))
     mix = nt.nodes.new("ShaderNodeMixShader")
     nt.links.new(tex.outputs["Color"], mix.inputs["Fac"])
-    nt.links.new(glass.outputs["BSDF"], mix.inputs[1])
+    nt.links.new(glass.outputs["Shader"], mix.inputs[1])
     nt.links.new(foam.outputs["BSDF"], mix.inputs[2])
     surface = mix.outputs["Shader"]
     if M["render"]["caustics"] == "off":
         # F of light arriving from the air (Cycles' Fresnel node inverts the IOR on a back
         # face; feeding it 1/ior there keeps the air-side ratio whichever way the ray crosses).
-        geo = nt.nodes.new("ShaderNodeNewGeometry")
-        n = env["water_ior"]
         ior = node(nt, "ShaderNodeMath")
         ior.operation = "MULTIPLY_ADD"
         nt.links.new(geo.outputs["Backfacing"], ior.inputs[0])
@@ -217,12 +235,8 @@ def water_material(s):
         mirror.distribution = "SHARP"
         nt.links.new(mirror.outputs[0], through.inputs[2])
         path = nt.nodes.new("ShaderNodeLightPath")
-        either = node(nt, "ShaderNodeMath")
-        either.operation = "MAXIMUM"
-        nt.links.new(path.outputs["Is Shadow Ray"], either.inputs[0])
-        nt.links.new(path.outputs["Is Diffuse Ray"], either.inputs[1])
         pick = nt.nodes.new("ShaderNodeMixShader")
-        nt.links.new(either.outputs["Value"], pick.inputs["Fac"])
+        nt.links.new(path.outputs["Is Shadow Ray"], pick.inputs["Fac"])
         nt.links.new(surface, pick.inputs[1])
         nt.links.new(through.outputs["Shader"], pick.inputs[2])
         surface = pick.outputs["Shader"]
@@ -293,6 +307,22 @@ def build_lights(scene):
         scene.collection.objects.link(obj)
 
 
+def caustics_off_lighting(scene):
+    """render.caustics "off" (watercast's default): the suns and points light what lies under
+    the water only through shadow rays that pass the surface (water_material), never through
+    paths refracted by it; so a sun gets no multiple importance sampling (Cycles then counts
+    it by its shadow rays alone, not also by a path that hits its disc after a refraction) and
+    the sky is not sampled as a light (its shadow rays would pass the water too, and count
+    the sky once more besides the paths that refract out to it, which Cycles weights 1 after
+    a sharp refraction). The sky then lights everything through the paths: under the water
+    through the refraction, which with the n^2 scaling gives a flat surface's bed the same
+    (1 - F) times the sky's irradiance that watercast's shadow rays give."""
+    scene.world.cycles.sampling_method = "NONE"
+    for obj in scene.objects:
+        if obj.type == "LIGHT" and obj.data.type == "SUN":
+            obj.data.cycles.use_multiple_importance_sampling = False
+
+
 def build_world(scene):
     """The environment as watercast's: the HDRI (environment texture, Blender's lat-long
     mapping, which watercast uses, rotated hdri_rotation degrees about +z, times
@@ -333,11 +363,13 @@ def build_world(scene):
     if not env["ground"]:
         # No ground: the water is a half-space (docs/rendering.md): a ray that leaves it
         # downwards (an odd number of transmissions, going down) sees the environment times
-        # exp(-a inf) (0 where a > 0, 1 where a = 0) plus the deep water's in-scatter,
+        # exp(-a inf) n^2 (0 where a > 0; n^2 where a = 0: the radiance in the water, which
+        # the refraction out divides by n^2 again) plus the deep water's in-scatter,
         # water_color x A where a > 0. Cycles gives a ray that leaves an open mesh's volume
         # for the background neither absorption nor emission, so the world does it.
         a = env["water_absorption"]
-        keep = [1.0 if x <= 0 else 0.0 for x in a]
+        n2 = env["water_ior"] ** 2
+        keep = [n2 if x <= 0 else 0.0 for x in a]
         deep = [0.0 if x <= 0 else c * w for x, c, w in zip(a, env["water_color"], env["water_ambient"])]
         path = nt.nodes.new("ShaderNodeLightPath")
         odd = node(nt, "ShaderNodeMath")
@@ -538,6 +570,8 @@ def build():
     build_camera(scene)
     build_lights(scene)
     build_world(scene)
+    if M["render"]["caustics"] == "off":
+        caustics_off_lighting(scene)
     build_ground(scene)
     build_set(scene)
     build_objects(scene)

@@ -592,7 +592,8 @@ def fail(message):
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="blender -b --python load.py --", description="Builds (and renders) the exported watercast scene.")
+    p = argparse.ArgumentParser(prog="blender -b --python load.py --", allow_abbrev=False,
+                                description="Builds (and renders) the exported watercast scene.")
     p.add_argument("--frames", help="A-B: the frame range (default: every exported frame)")
     p.add_argument("--resolution", help="WxH: the render size")
     p.add_argument("--samples", type=int, help="samples per pixel")

@@ -53,6 +53,53 @@ awk -v a0="$gx0" -v a1="$gx1" -v b0="$gy0" -v b1="$gy1" 'BEGIN {exit !((a0 - a1)
   ok "blurred along the flow: gradient along x $gx0 -> $gx1, along y $gy0 -> $gy1" ||
   bad "not blurred along the flow: x $gx0 -> $gx1, y $gy0 -> $gy1"
 
+# The look (export_blender_look_check.py): the duck's head where blender.json's pose puts it,
+# absorption exp(-a) through 1 unit, dielectric water, Lambertian ground and duck, caustics
+# off passing shadow rays, the render settings; and with an HDRI (made here) and a ground,
+# the world's environment texture, strength and rotation.
+look() {  # DIR WHAT
+  timeout 300 blender -b --factory-startup --python "$1/load.py" --python "$SOURCE_DIR/tests/cli/export_blender_look_check.py" \
+    -- "$1" 2 >"$T/look.log" 2>&1
+  while read -r _ r name detail; do
+    [ "$r" = ok ] && ok "$2 $name: $detail" || bad "$2 $name: $detail"
+  done < <(grep '^WATERCAST_LOOK ' "$T/look.log")
+  grep -q '^WATERCAST_LOOK_DONE' "$T/look.log" || bad "$2 look check: $(tail -5 "$T/look.log")"
+}
+look "$T/bl" "Blender"
+oiiotool --pattern constant:color=0.5,0.6,0.7 16x8 3 -o "$T/s/sky.exr" >/dev/null 2>&1
+sed 's/"environment": {"ground": false}/"environment": {"ground": true, "hdri": "sky.exr", "hdri_strength": 2, "hdri_rotation": 30}/' \
+  "$T/s/scene.json" >"$T/s/hdri.json"
+"$WATERCAST" --quiet export "$T/s/hdri.json" --to blender -o "$T/hb" >/dev/null 2>"$T/err" || bad "hdri export: $(cat "$T/err")"
+look "$T/hb" "Blender (HDRI)"
+grep -q "blender -b --python load.py" "$T/bl/README.md" && grep -q "topology.bin" "$T/bl/README.md" &&
+  ok "README.md names the files and the render command" || bad "README.md: $(head -5 "$T/bl/README.md")"
+
+# load.py's options after --: --output's extension picks the format (.exr linear float RGBA,
+# .png 8-bit), --frames renders that range, --resolution and --samples are honoured; a bad
+# option is one line and exit status 2, nothing rendered.
+timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --frames 2-3 --resolution 32x20 --samples 2 \
+  --output "$T/out/f.####.exr" >"$T/opt.log" 2>&1
+for f in 2 3; do
+  info=$(oiiotool --info -v "$T/out/f.000$f.exr" 2>/dev/null)
+  echo "$info" | grep -q "32 x   20, 4 channel, float" && echo "$info" | grep -q 'channel list: R, G, B, A' &&
+    ok "--output f.####.exr frame $f: 32x20 float R G B A" || bad "--output exr frame $f: $(echo "$info" | head -3)"
+done
+[ ! -e "$T/out/f.0001.exr" ] && ok "--frames 2-3 renders no frame 1" || bad "--frames 2-3 rendered frame 1"
+timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --render-frame 3 --resolution 32x20 --samples 2 \
+  --output "$T/out/still.png" >"$T/opt.log" 2>&1
+oiiotool --info "$T/out/still.png" 2>/dev/null | grep -q "32 x   20, 4 channel, uint8 png" &&
+  ok "--render-frame 3 --output still.png: 8-bit RGBA PNG" || bad "--output png: $(ls "$T/out") $(tail -3 "$T/opt.log")"
+for a in "--frames 7-9" "--resolution 0x5" "--samples 0" "--output $T/out/bad.tif" "--sample 4"; do
+  o=(--output "$T/out/bad.png")
+  [ "${a#--output}" = "$a" ] || o=()
+  # shellcheck disable=SC2086
+  timeout 120 blender -b --factory-startup --python "$T/bl/load.py" -- $a "${o[@]}" >"$T/bad.log" 2>&1
+  rc=$?
+  line=$(grep -c '^load.py: error: ' "$T/bad.log")
+  [ "$rc" = 2 ] && [ "$line" = 1 ] && [ ! -e "$T/out/bad.png" ] && [ ! -e "$T/out/bad.tif" ] && ok "load.py $a: $(grep '^load.py: error' "$T/bad.log")" ||
+    bad "load.py $a: exit $rc, $(tail -2 "$T/bad.log")"
+done
+
 # Saved as a .blend.
 timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --save "$T/scene.blend" >"$T/save.log" 2>&1
 [ -s "$T/scene.blend" ] && ok "saved as scene.blend" || bad "save: $(tail -5 "$T/save.log")"

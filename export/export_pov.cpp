@@ -15,13 +15,24 @@
 //   object.NAME.inc      each object's OBJ model as a mesh2, converted once
 // Axes: POV-Ray is left-handed with y up; a world point <x, y, z> (ours: right-handed, z up) is
 // written <x, z, y>. The camera's vertical fov becomes POV-Ray's horizontal `angle` through
-// the image's aspect ratio. Water: an interior with the scene's IOR and fade towards
-// water_color (fade_power 1001: exponential, fade_distance 1 / mean(water_absorption)),
-// Fresnel reflection; the foam image's alpha is its opacity (where it is 0 the water
-// transmits and refracts; one texture: POV-Ray cannot layer over a uv-mapped one). Sun: a parallel
-// light 1000 units away along -direction, an area light (5×5, circular, orient) of the sun's
-// apparent diameter when its angle is not 0. Scene keys: export.pov_surface ("mesh2" |
-// "height_field": a rectangle base rotated about z only).
+// the image's aspect ratio. Radiometry as watercast's renderer (docs/rendering.md): every
+// opaque surface a Lambertian (finish diffuse 1, ambient 0: POV-Ray's diffuse term is
+// colour x light x cos, so a light of colour E / pi gives albedo E cos / pi, the sun term's
+// 1/pi), a point light of intensity I with fade_distance 1e-3, fade_power 2 (2 d0^2 / (d0^2 +
+// d^2), i.e. I / d^2 beyond a millimetre); the sky or HDRI as the sky_sphere and, through
+// radiosity, as light (POV-Ray's radiosity gathers the sky_sphere: a diffuse surface gets
+// albedo x the mean cosine-weighted radiance). Water: an interior with the scene's IOR,
+// Fresnel reflection (reflection { 0, 1 fresnel on } conserve_energy), and per-channel
+// Beer-Lambert absorption as POV-Ray's exponential fade (fade_power 1001 transmits
+// exp(-(1 - fade_color) d / fade_distance): fade_distance 1 / max(a), fade_color 1 - a /
+// max(a)); it transmits 1/n (the foam image's alpha, write_foam) so that the bed seen through it,
+// lit through it, gets watercast's (1 - F) / n^2 (POV-Ray's refraction does not scale radiance, and
+// its shadow rays pass the water unbent, attenuated by the transmit and the fade, as watercast's
+// with caustics off). The foam image's alpha is its opacity (one texture: POV-Ray cannot layer over
+// a uv-mapped one). Sun: a parallel light 1000 units away along -direction, an area light (5x5,
+// circular, orient) of the sun's apparent diameter when its angle is not 0. What POV-Ray cannot
+// express is listed in docs/export.md. Scene keys: export.pov_surface ("mesh2" | "height_field": a
+// rectangle base rotated about z only).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -37,6 +48,7 @@
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/pov_text.h"
+#include "export/render_conventions.h"
 #include "render/obj_model.h"
 #include "render/render_settings.h"
 #include "render/scene_set.h"
@@ -50,6 +62,20 @@ struct FileCloser {
     if (f) std::fclose(f);
   }
 };
+
+// A Lambertian finish (watercast's opaque surfaces): POV-Ray's diffuse term with nothing else.
+constexpr const char* kLambert = "ambient 0 emission 0 diffuse 1";
+
+// POV-Ray's image type keyword for a file (exr, hdr, png, jpeg, tiff).
+std::string image_type(const fs::path& f) {
+  std::string e = f.extension().string();
+  for (char& ch : e) ch = char(std::tolower((unsigned char)ch));
+  if (e == ".exr") return "exr";
+  if (e == ".hdr") return "hdr";
+  if (e == ".jpg" || e == ".jpeg") return "jpeg";
+  if (e == ".tif" || e == ".tiff") return "tiff";
+  return "png";
+}
 
 std::string rgb(const Vec3d& c) {
   return "rgb <" + pov_num(c.x) + ", " + pov_num(c.y) + ", " + pov_num(c.z) + ">";
@@ -198,15 +224,22 @@ class PovExporter : public Exporter {
     write_text(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t), s.str());
   }
 
+  // The water's pigment: where the foam opacity is f the water transmits T = (1 - f) / n (the
+  // PNG's alpha is 1 - T: POV-Ray's image_map transmit) and the rest shows foam_color x f / (1
+  // - T), so that the opaque part is f of foam_color, and none where there is no foam.
   void write_foam(const ExportContext& ctx, const FrameData& f) {
     const Field& foam = f.foam_map;
     const Vec3d c = ctx.scene.environment.foam_color;
+    const double n = ctx.scene.environment.water_ior;
     std::vector<unsigned char> px(foam.size() * 4);
+    auto byte = [](double v) { return (unsigned char)std::lround(std::clamp(v, 0.0, 1.0) * 255); };
     for (std::size_t k = 0; k < foam.size(); ++k) {
-      px[k * 4 + 0] = (unsigned char)std::lround(std::clamp(c.x, 0.0, 1.0) * 255);
-      px[k * 4 + 1] = (unsigned char)std::lround(std::clamp(c.y, 0.0, 1.0) * 255);
-      px[k * 4 + 2] = (unsigned char)std::lround(std::clamp(c.z, 0.0, 1.0) * 255);
-      px[k * 4 + 3] = (unsigned char)std::lround(std::clamp(foam.data()[k], 0.0f, 1.0f) * 255);
+      const double fo = std::clamp(double(foam.data()[k]), 0.0, 1.0);
+      const double opaque = 1 - (1 - fo) / n;
+      px[k * 4 + 0] = byte(c.x * fo / opaque);
+      px[k * 4 + 1] = byte(c.y * fo / opaque);
+      px[k * 4 + 2] = byte(c.z * fo / opaque);
+      px[k * 4 + 3] = byte(opaque);
     }
     write_png(ctx.dir / expand_frame_pattern(pattern_.at("foam.####.png"), f.t), foam.width(),
               foam.height(), 4, 8, px.data());
@@ -239,15 +272,19 @@ class PovExporter : public Exporter {
     std::ostringstream s;
     s << "// " << sc.name << ": exported by watercast (docs/export.md). Render: povray scene.ini\n"
       << "#version 3.7;\n"
-      << "global_settings { assumed_gamma 1.0 max_trace_level " << std::max(8, rs.max_depth)
-      << " }\n"
+      << "global_settings {\n assumed_gamma 1.0\n max_trace_level " << rs.max_depth
+      << "\n ambient_light 0\n"
+      // The sky as light: radiosity gathers the sky_sphere (and the surfaces' diffuse light).
+      << " radiosity {\n  pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 10\n"
+      << "  error_bound 0.5 recursion_limit 2 low_error_factor 0.5 gray_threshold 0\n"
+      << "  minimum_reuse 0.005 brightness 1 adc_bailout 0.005 normal on media off\n }\n}\n"
       << "#declare Frame = concat(str(frame_number, -4, 0));\n"
       << "camera {\n perspective\n location " << pov_vec(cam.position) << "\n sky "
       << pov_vec(cam.up) << "\n up y\n right x*" << pov_num(aspect) << "\n angle " << pov_num(hfov)
       << "\n look_at " << pov_vec(cam.look_at) << "\n}\n";
     const Vec3d centre = sc.surface.shape.placement.position;
     for (const LightSettings& l : sc.lights) {
-      const Vec3d c = l.color * l.intensity;
+      const Vec3d c = l.color * (l.intensity / pi);  // POV-Ray's diffuse has no 1/pi
       if (l.type == "sun") {
         const double D = 1000;
         const Vec3d p = centre - normalize(l.direction) * D;
@@ -259,22 +296,36 @@ class PovExporter : public Exporter {
             << ">, 5, 5 circular orient adaptive 1 jitter\n";
         }
         s << "}\n";
-      } else {  // a point light, falling off as 1/d² (fade 2/(1 + d²) times 1/2)
-        s << "light_source {\n " << pov_vec(l.position) << " color " << rgb(c * 0.5)
-          << "\n fade_distance 1 fade_power 2\n}\n";
+      } else {  // a point light, I / d^2: fade 2 d0^2 / (d0^2 + d^2) with d0 = 1e-3
+        s << "light_source {\n " << pov_vec(l.position) << " color " << rgb(c * 0.5e6)
+          << "\n fade_distance 0.001 fade_power 2\n}\n";
       }
     }
     // Declare=Mask=1 on POV-Ray's command line renders a matte of the water (with +UA: alpha
     // 1 on the water, 0 elsewhere): no sky, no ground, no objects, the water plain white.
     s << "#ifndef (Mask) #declare Mask = 0; #end\n#if (!Mask)\n";
-    s << "sky_sphere { pigment { function { max(0, min(1, y)) } color_map { [0 color "
-      << rgb(env.sky_horizon) << "] [1 color " << rgb(env.sky_zenith) << "] } } }\n";
+    // The HDRI in watercast's (Blender's) lat-long mapping: POV-Ray's map_type 1 puts the
+    // centre column along its -x with u growing the other way round, hence the turn and the
+    // mirror; then hdri_rotation counter-clockwise seen from above (POV-Ray's rotate y*-r).
+    if (!env.hdri.empty())
+      s << "sky_sphere {\n pigment { image_map { " << image_type(env.hdri) << " \""
+        << env.hdri.string()
+        << "\" map_type 1 interpolate 2 }\n  rotate y*180 scale <1, 1, -1> rotate y*"
+        << pov_num(-env.hdri_rotation_deg) << " }\n emission rgb " << pov_num(env.hdri_strength)
+        << "\n}\n";
+    else  // horizon + (zenith - horizon) max(0, z), the horizon colour below
+      s << "sky_sphere { pigment { function { max(0, min(1, y)) } color_map { [0 color "
+        << rgb(env.sky_horizon) << "] [1 color " << rgb(env.sky_zenith) << "] } } }\n";
     if (env.ground)
-      s << "plane { y, " << pov_num(centre.z - env.ground_depth) << "\n pigment { color "
-        << rgb(env.ground_color) << " }\n finish { ambient 0 diffuse 0.8 }\n}\n";
-    s << "#end\n";
+      s << "plane { y, " << pov_num(ground_height(sc)) << "\n pigment { color "
+        << rgb(env.ground_color) << " }\n finish { " << kLambert << " }\n}\n";
     const Vec3d a = env.water_absorption;
-    const double mean_a = std::max((a.x + a.y + a.z) / 3, 1e-6);
+    s << "#end\n";
+    const double max_a = std::max({a.x, a.y, a.z});
+    std::string fade;  // per-channel Beer-Lambert
+    if (max_a > 0)
+      fade = " fade_distance " + pov_num(1 / max_a) + " fade_power 1001 fade_color " +
+             rgb(Vec3d{1 - a.x / max_a, 1 - a.y / max_a, 1 - a.z / max_a});
     // Every surface: its frame's Water (each include declares it anew) and its foam.
     for (std::size_t k = 0; k < sc.surface_count(); ++k) {
       s << "#include " << pov_frame_file(surface_file_pattern(sc, k, "water.####.inc")) << "\n"
@@ -283,10 +334,9 @@ class PovExporter : public Exporter {
         << " texture {\n  " << (hf_ ? "" : "uv_mapping ") << "pigment { image_map { png "
         << pov_frame_file(surface_file_pattern(sc, k, "foam.####.png")) << " interpolate 2 }"
         << (hf_ ? " rotate x*90" : "") << " }\n"
-        << "  finish { ambient 0 diffuse 0.9 specular 0.6 roughness 0.002\n"
+        << "  finish { ambient 0 emission 0 diffuse 1\n"
         << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
-        << " interior { ior " << pov_num(env.water_ior) << " fade_distance " << pov_num(1 / mean_a)
-        << " fade_power 1001 fade_color " << rgb(env.water_color) << " }\n"
+        << " interior { ior " << pov_num(env.water_ior) << fade << " }\n"
         << "}\n";
       // The last surface's #if (Mask) closes at the end of the scene (objects, set inside).
       if (k + 1 < sc.surface_count()) s << "#end\n";
@@ -298,7 +348,7 @@ class PovExporter : public Exporter {
         const std::string n = "Object_" + std::to_string(i);
         s << "#include \"object." << sc.objects[i].name << ".inc\"\n"
           << "object { " << n << "\n texture { pigment { color " << rgb(colors_.at(n))
-          << " } finish { diffuse 0.8 } }\n transform { " << n << "_T }\n}\n";
+          << " } finish { " << kLambert << " } }\n transform { " << n << "_T }\n}\n";
       }
     }
     for (std::size_t i = 0; i < set_.size(); ++i) {
@@ -311,7 +361,8 @@ class PovExporter : public Exporter {
       for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) M[r][k] = R.m[r][k] * it.scale;
       s << "#include \"set." << i << ".inc\"\nobject { " << n << "\n texture { pigment { color "
-        << rgb(c) << " } finish { diffuse 0.8 } }\n " << pov_matrix(M, it.position) << "\n}\n";
+        << rgb(c) << " } finish { " << kLambert << " } }\n " << pov_matrix(M, it.position)
+        << "\n}\n";
     }
     if (!sc.objects.empty() || !set_.empty()) s << "#end\n";
     s << "#end\n";
@@ -329,7 +380,8 @@ class PovExporter : public Exporter {
       << "Width=" << rs.width << "\nHeight=" << rs.height << "\n"
       << "Initial_Frame=" << span.first << "\nFinal_Frame=" << span.last << "\n"
       << "Initial_Clock=" << span.first << "\nFinal_Clock=" << span.last << "\n"
-      << "Antialias=Off\nDisplay=Off\nPause_When_Done=Off\nVerbose=Off\n";
+      << "Antialias=On\nSampling_Method=2\nAntialias_Threshold=0.05\nAntialias_Depth=3\n"
+      << "Display=Off\nPause_When_Done=Off\nVerbose=Off\n";
     return s.str();
   }
 

@@ -4,7 +4,8 @@
 # WC_BEAUTY: watercast's beauty (R G B), WC_AOV: its first-hit albedo as R G B and Z as A
 # (oiiotool splits them from the render's EXR), OTHER: the other renderer's linear image.
 # Regions from the AOVs: water (albedo 1, the dielectric's), ground (albedo the ground's
-# colour, seen directly), sky (nothing hit), objects (any other albedo); a pixel counts only
+# colour, seen directly), sky (nothing hit: Z 1e9 or more), objects (an object's albedo,
+# within 0.03); a pixel counts only
 # when its 3x3 neighbourhood is of its region (the renderers' pixel filters differ at edges).
 # Per region and channel it prints both means, their relative difference and the noise
 # allowance: TOL (relative) + K standard errors of the difference of the two means (each
@@ -50,14 +51,15 @@ cls[(z > 1e9) | ~np.isfinite(z)] = 0
 ground_color = [float(x) for x in label.split(":")[1].split(",")] if ":" in label else None
 if ground_color is not None:
     cls[np.all(np.abs(albedo - np.array(ground_color)) < 0.01, axis=-1) & (cls != 0)] = 2
-# An object's albedo is one of few values: a pixel whose albedo mixes two is an edge.
+# An object's albedo is one of few values (its MTL's); a pixel whose mean albedo is more than
+# 0.03 from every value that at least 5% of the object pixels share is an edge (a mix).
 obj = cls == 3
 if obj.any():
     vals, counts = np.unique(np.round(albedo[obj], 2), axis=0, return_counts=True)
     main = vals[counts >= max(3, 0.05 * counts.sum())]
     ok = np.zeros(z.shape, dtype=bool)
     for v in main:
-        ok |= np.all(np.abs(np.round(albedo, 2) - v) < 0.011, axis=-1)
+        ok |= np.all(np.abs(albedo - v) < 0.03, axis=-1)
     cls[obj & ~ok] = -1
 h, w = cls.shape
 inner = np.zeros_like(cls, dtype=bool)

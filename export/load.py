@@ -515,8 +515,10 @@ def build_objects(scene):
             root.keyframe_insert("rotation_quaternion", frame=fr["frame"])
 
 
-# watercast's pixel filters as Cycles' (filter_width is the whole width: 2 x radius; Cycles'
-# Gaussian has sigma = width / 6 = radius / 3, watercast's).
+# watercast's pixel filters as Cycles'. Cycles' filter_width is the support's whole width for
+# its Gaussian (sigma = width / 6: 2 x radius gives watercast's radius / 3) and box (1: radius
+# 0.5), while its Blackman-Harris window spans twice filter_width (Cycles doubles it), so
+# there filter_width = radius.
 FILTERS = {"blackman-harris": "BLACKMAN_HARRIS", "gaussian": "GAUSSIAN", "box": "BOX"}
 
 
@@ -542,7 +544,7 @@ def render_settings(scene, r):
     c.light_sampling_threshold = 0.0
     c.caustics_reflective = c.caustics_refractive = True
     c.pixel_filter_type = FILTERS[r["filter"]]
-    c.filter_width = 1.0 if r["filter"] == "box" else 2 * r["filter_radius"]
+    c.filter_width = {"box": 1.0, "gaussian": 2 * r["filter_radius"]}.get(r["filter"], r["filter_radius"])
     scene.render.film_transparent = r["transparent_background"]
     scene.view_settings.view_transform = "Filmic" if r["view_transform"] == "filmic" else "Standard"
     scene.view_settings.look = "None"

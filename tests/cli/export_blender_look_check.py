@@ -109,7 +109,7 @@ want = {"samples": r["spp"], "seed": r["seed"], "max_bounces": r["max_depth"] - 
         "sample_clamp_direct": 0.0, "sample_clamp_indirect": 0.0, "use_denoising": False,
         "use_adaptive_sampling": False, "blur_glossy": 0.0, "motion_blur_position": "CENTER",
         "pixel_filter_type": {"blackman-harris": "BLACKMAN_HARRIS", "gaussian": "GAUSSIAN", "box": "BOX"}[r["filter"]],
-        "filter_width": 1.0 if r["filter"] == "box" else 2 * r["filter_radius"]}
+        "filter_width": {"box": 1.0, "gaussian": 2 * r["filter_radius"]}.get(r["filter"], r["filter_radius"])}
 bad = {k: getattr(c, k) for k, v in want.items() if (abs(getattr(c, k) - v) > 1e-6 if isinstance(v, float) else getattr(c, k) != v)}
 check("settings", not bad, "differ: %s" % bad if bad else "%d settings as blender.json's" % len(want))
 print("WATERCAST_LOOK_DONE", "PASS" if all(results) else "FAIL", flush=True)

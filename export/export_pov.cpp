@@ -154,6 +154,7 @@ class PovExporter : public Exporter {
     if (!first_) return;
     write_text(ctx.dir / "scene.pov", scene_text(ctx));
     write_text(ctx.dir / "scene.ini", ini_text(ctx));
+    write_text(ctx.dir / "README.md", readme_text(ctx));
   }
 
  private:
@@ -366,6 +367,31 @@ class PovExporter : public Exporter {
     }
     if (!sc.objects.empty() || !set_.empty()) s << "#end\n";
     s << "#end\n";
+    return s.str();
+  }
+
+  // README.md: what is in the folder and the commands that render it.
+  std::string readme_text(const ExportContext& ctx) const {
+    const Scene& sc = ctx.scene;
+    const FrameRange span = ctx.span();
+    std::ostringstream s;
+    s << "# " << sc.name << ": watercast export for POV-Ray 3.7\n\n"
+      << "Frames " << span.first << "-" << span.last << " of `" << sc.file.filename().string()
+      << "`. Render them headless (`-D`: Debian's povray.ini opens a display):\n\n"
+      << "    povray scene.ini -D                       # render_<frame>.png, the scene's size\n"
+      << "    povray scene.ini -D +FE +W480 +H270       # linear OpenEXR, another size\n"
+      << "    povray scene.ini -D +SF" << span.first << " +EF" << span.first
+      << "              # one frame\n"
+      << "    povray scene.ini -D +UA Declare=Mask=1    # a matte of the water\n\n"
+      << "Files: `scene.pov` (camera, lights, sky, ground, the water's material, objects and set), "
+         "`scene.ini` (frames, size, antialiasing), per frame and surface `"
+      << pattern_.at("water.####.inc") << "` (the water)" << (hf_ ? " with its height PNG" : "")
+      << " and `" << pattern_.at("foam.####.png") << "` (its pigment: foam and transmission)"
+      << (objects_ ? ", `objects.####.inc` (the objects' transforms)" : "")
+      << "; `object.NAME.inc` / `set.K.inc` the models.\n\n"
+      << "The lights, sky, materials and absorption follow watercast's renderer; what POV-Ray "
+         "cannot express (motion blur, caustics, absorption on the open water surface, a "
+         "bottomless water) is listed in watercast's docs/export.md (\"POV-Ray\").\n";
     return s.str();
   }
 

@@ -17,6 +17,15 @@ for f in scene.pov scene.ini water.0002.inc water.0003.inc foam.0002.png objects
 done
 grep -q '^Initial_Frame=2$' "$T/pov/scene.ini" && grep -q '^Final_Frame=3$' "$T/pov/scene.ini" &&
   grep -q '^Display=Off$' "$T/pov/scene.ini" && ok "scene.ini: frames 2-3, Display=Off" || bad "scene.ini: $(cat "$T/pov/scene.ini")"
+# watercast's conventions (docs/export.md "POV-Ray"; the comparison tests measure the looks):
+# the sun's colour its irradiance / pi (3 / pi), max_trace_level the scene's max_depth (8),
+# radiosity for the sky light, antialiasing on, a README naming the render command.
+grep -q 'color rgb <0.954929658551372' "$T/pov/scene.pov" && ok "sun colour 3/pi (radiometric, POV-Ray's diffuse has no 1/pi)" ||
+  bad "sun colour: $(grep -A1 light_source "$T/pov/scene.pov" | head -3)"
+grep -q 'max_trace_level 8$' "$T/pov/scene.pov" && grep -q 'radiosity {' "$T/pov/scene.pov" &&
+  grep -q '^Antialias=On$' "$T/pov/scene.ini" && ok "max_trace_level 8, radiosity, Antialias=On" ||
+  bad "global settings: $(grep -A3 global_settings "$T/pov/scene.pov")"
+grep -q 'povray scene.ini -D' "$T/pov/README.md" && ok "README.md names the render command" || bad "README.md"
 # The authored mesh: (2·47+1)(2·31+1) vertices, 2·4·47·31 triangles at level 1.
 nv=$(awk '/vertex_vectors/ {gsub(",", "", $3); print $3; exit}' "$T/pov/water.0002.inc")
 nf=$(awk '/face_indices/ {gsub(",", "", $3); print $3; exit}' "$T/pov/water.0002.inc")

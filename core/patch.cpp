@@ -65,13 +65,18 @@ fs::path patch_frame_path(const fs::path& dir, int frame) {
 }
 
 void write_patch_frame(const fs::path& path, const PatchFrame& f, ExrCompression compression) {
+  write_patch_frame(path, f.height, f.sfs, f.u, f.v, f.foam, compression);
+}
+
+void write_patch_frame(const fs::path& path, const Field& height, const Field& sfs, const Field& u,
+                       const Field& v, const Field& foam, ExrCompression compression) {
   AtomicFile out(path);
   write_exr(out.temp(),
-            {{"height", &f.height, ChannelType::Float},
-             {"sfs", &f.sfs, ChannelType::Float},
-             {"vel.u", &f.u, ChannelType::Float},
-             {"vel.v", &f.v, ChannelType::Float},
-             {"foam", &f.foam, ChannelType::Half}},
+            {{"height", &height, ChannelType::Float},
+             {"sfs", &sfs, ChannelType::Float},
+             {"vel.u", &u, ChannelType::Float},
+             {"vel.v", &v, ChannelType::Float},
+             {"foam", &foam, ChannelType::Half}},
             compression);
   out.commit();
 }

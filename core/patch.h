@@ -30,7 +30,7 @@ inline constexpr double kPatchFrameBytesPerPixel = 2 * 5 * sizeof(float);
 struct PatchInfo {
   int width = 0, height = 0, frames = 0;
   double fps = 25.0;
-  Json source = Json::object();         // where the patch came from (video, roi, frames...)
+  Json source = Json::object();  // where the patch came from (video, roi, frames...)
   std::string method;  // basic | advection | multilayer | multilayer-sum | horn-schunck | nakajima
   Json parameters = Json::object();     // every parameter the method used
   std::vector<double> ed_per_frame;     // eq. 3.46, one per frame
@@ -48,6 +48,10 @@ std::filesystem::path patch_frame_path(const std::filesystem::path& dir, int fra
 // are working data read back by author and view: uncompressed by default, the fastest to
 // write and to read (RLE would make them 17 % smaller for ~40 % of recon's write stage).
 void write_patch_frame(const std::filesystem::path& path, const PatchFrame& f,
+                       ExrCompression compression = ExrCompression::None);
+// The same from fields held elsewhere (recon writes its frames without copying them).
+void write_patch_frame(const std::filesystem::path& path, const Field& height, const Field& sfs,
+                       const Field& u, const Field& v, const Field& foam,
                        ExrCompression compression = ExrCompression::None);
 // Reads and checks one frame: size as expected, all five channels, every value finite.
 PatchFrame read_patch_frame(const std::filesystem::path& path, int width, int height);

@@ -39,6 +39,8 @@ void check_clip(const std::vector<Field>& frames, const char* what) {
                   " is empty or differs in size from frame 1");
 }
 
+}  // namespace
+
 // halve(a - b) without forming the difference: the same float operations (each 2x2 cell
 // averages the four differences in the same order).
 Field halve_difference(const Field& a, const Field& b) {
@@ -55,6 +57,8 @@ Field halve_difference(const Field& a, const Field& b) {
   }
   return c;
 }
+
+namespace {
 
 // Bilinear taps of Field::sample (clamped, x0 = floor, fx = x - x0) from a fine axis of
 // `fine` samples onto a coarse one of n cells (coordinate i/2 - 1/4).
@@ -130,6 +134,8 @@ void for_full_rows(const Field& f, int level, const std::vector<std::pair<int, i
   }
 }
 
+}  // namespace
+
 // Eq. 3.46 for the heights a + up(b) (b at `level`), without forming either: the same sum in
 // the same order as height_error(sfs, a + up(b)).
 double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int level,
@@ -152,8 +158,6 @@ void add_scaled_full(Field& a, float k, const Field& b, float s, int level,
     for (int x = 0; x < w; ++x) o[x] = k * o[x] + s * r[x];
   });
 }
-
-}  // namespace
 
 LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>& brightness,
                       const MassFlowParams& params, const std::function<void(int)>& progress) {

@@ -4,6 +4,7 @@
 // heights and velocities are summed after upsampling.
 #pragma once
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/field.h"
@@ -33,6 +34,17 @@ Field halve(const Field& f);
 // Back to w x h (w, h: the size halve() came from): bilinear at the cells' centres (fine
 // pixel x at coarse coordinate x/2 - 1/4), borders clamped.
 Field upsample(const Field& coarse, int w, int h);
+
+// The pieces of the pyramid's sums, shared with the streamed reconstruction
+// (recon/velocity_stream.cpp). sizes: every level's size, finest first; b at `level`.
+// halve(a - b) without forming the difference (the same float operations).
+Field halve_difference(const Field& a, const Field& b);
+// Eq. 3.46 of a + up(b) against sfs without forming it: the same sum as height_error.
+double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int level,
+                           const std::vector<std::pair<int, int>>& sizes);
+// a = k * a + s * up(b), up() through the intermediate levels, a row at a time.
+void add_scaled_full(Field& a, float k, const Field& b, float s, int level,
+                     const std::vector<std::pair<int, int>>& sizes);
 
 // How the layers' velocities become the patch's one velocity (docs/recon_mass.md, "Multi-layer"):
 //   Transport - the water's transport velocity: every layer is the same water, so one velocity

@@ -1,8 +1,8 @@
-// Layout (little-endian, as the machine writes it): "WCRECON1", int32 width, height, frames,
-// uint64 length of the meta JSON, the JSON text, frames doubles (ED), then per frame the
-// sfs, height, u, v floats (width·height each) and the input bytes, then "WCEND\n\n\n".
+// Layout (little-endian, as the machine writes it): an 8-byte magic, uint64 length of the meta
+// JSON, the JSON text, then blocks each prefixed by its uint64 byte count, then "WCEND\n\n\n".
 #include "recon/recon_checkpoint.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[8] = {'W', 'C', 'R', 'E', 'C', 'O', 'N', '1'};
+constexpr char kClipMagic[8] = {'W', 'C', 'C', 'L', 'I', 'P', '0', '2'};
+constexpr char kFlowMagic[8] = {'W', 'C', 'F', 'L', 'O', 'W', '0', '2'};
 constexpr char kEnd[8] = {'W', 'C', 'E', 'N', 'D', '\n', '\n', '\n'};
 
 struct FileCloser {
@@ -27,108 +28,177 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-}  // namespace
-
-void write_recon_checkpoint(const fs::path& path, const ReconCheckpoint& c) {
-  const int n = c.frames();
-  const std::size_t px = std::size_t(c.width) * std::size_t(c.height);
-  if (c.rebuilt.size() != std::size_t(n) || c.u.size() != std::size_t(n) ||
-      c.v.size() != std::size_t(n) || c.input.size() != std::size_t(n) ||
-      c.ed.size() != std::size_t(n))
-    throw Error("internal: recon checkpoint with inconsistent frame counts");
-  AtomicFile out(path);
-  {
-    File f(std::fopen(out.temp().c_str(), "wb"));
-    if (!f) throw Error(path.string() + ": cannot write the checkpoint");
-    bool ok = true;
-    const auto put = [&](const void* p, std::size_t bytes) {
-      if (ok && bytes && std::fwrite(p, 1, bytes, f.get()) != bytes) ok = false;
-    };
-    const std::int32_t dims[3] = {c.width, c.height, n};
-    const std::string meta = c.meta.dump();
-    const std::uint64_t len = meta.size();
-    put(kMagic, sizeof kMagic);
-    put(dims, sizeof dims);
+// Writes magic, meta and the blocks atomically.
+class BlockWriter {
+ public:
+  BlockWriter(const fs::path& path, const char* magic, const Json& meta)
+      : path_(path), out_(path), f_(std::fopen(out_.temp().c_str(), "wb")) {
+    if (!f_) throw Error(path.string() + ": cannot write the checkpoint");
+    put(magic, 8);
+    const std::string m = meta.dump();
+    const std::uint64_t len = m.size();
     put(&len, sizeof len);
-    put(meta.data(), meta.size());
-    put(c.ed.data(), c.ed.size() * sizeof(double));
-    for (int t = 0; t < n; ++t) {
-      const std::size_t k = std::size_t(t);
-      for (const Field* fl : {&c.sfs[k], &c.rebuilt[k], &c.u[k], &c.v[k]}) {
-        if (fl->size() != px) throw Error("internal: recon checkpoint frame of the wrong size");
-        put(fl->data(), px * sizeof(float));
-      }
-      if (c.input[k].size() != px) throw Error("internal: recon checkpoint input of wrong size");
-      put(c.input[k].data(), px);
-    }
-    put(kEnd, sizeof kEnd);
-    if (!ok || std::fflush(f.get()) != 0)
-      throw Error(path.string() + ": cannot write the checkpoint (disk full?)");
+    put(m.data(), m.size());
   }
-  out.commit();
+  void block(const void* p, std::size_t bytes) {
+    const std::uint64_t n = bytes;
+    put(&n, sizeof n);
+    put(p, bytes);
+  }
+  template <typename T>
+  void vec(const std::vector<T>& v) {
+    block(v.data(), v.size() * sizeof(T));
+  }
+  void field(const Field& f) { block(f.data(), f.size() * sizeof(float)); }
+  void commit() {
+    put(kEnd, sizeof kEnd);
+    if (!ok_ || std::fflush(f_.get()) != 0)
+      throw Error(path_.string() + ": cannot write the checkpoint (disk full?)");
+    f_.reset();
+    out_.commit();
+  }
+
+ private:
+  void put(const void* p, std::size_t bytes) {
+    if (ok_ && bytes && std::fwrite(p, 1, bytes, f_.get()) != bytes) ok_ = false;
+  }
+  fs::path path_;
+  AtomicFile out_;
+  File f_;
+  bool ok_ = true;
+};
+
+class BlockReader {
+ public:
+  BlockReader(const fs::path& path, const char* magic) : f_(std::fopen(path.c_str(), "rb")) {
+    char m[8];
+    std::uint64_t len = 0;
+    if (!f_ || !get(m, 8) || std::memcmp(m, magic, 8) != 0 || !get(&len, sizeof len) ||
+        len > (std::uint64_t(1) << 30)) {
+      ok_ = false;
+      return;
+    }
+    std::string text(std::size_t(len), '\0');
+    if (!get(text.data(), text.size())) return;
+    try {
+      meta = Json::parse(text);
+    } catch (const Json::exception&) {
+      ok_ = false;
+    }
+  }
+  bool ok() const { return ok_; }
+  // A block of exactly `bytes` bytes.
+  bool block(void* p, std::size_t bytes) {
+    std::uint64_t n = 0;
+    if (!get(&n, sizeof n) || n != bytes) return ok_ = false;
+    return get(p, bytes);
+  }
+  template <typename T>
+  bool vec(std::vector<T>& v, std::size_t count) {
+    v.resize(count);
+    return block(v.data(), count * sizeof(T));
+  }
+  bool field(Field& f, int w, int h) {
+    f = Field(w, h);
+    return block(f.data(), f.size() * sizeof(float));
+  }
+  bool end() {
+    char e[8];
+    return get(e, 8) && std::memcmp(e, kEnd, 8) == 0;
+  }
+  Json meta;
+
+ private:
+  bool get(void* p, std::size_t bytes) {
+    if (ok_ && bytes && std::fread(p, 1, bytes, f_.get()) != bytes) ok_ = false;
+    return ok_;
+  }
+  File f_;
+  bool ok_ = true;
+};
+
+int meta_int(const Json& j, const char* k) {
+  return j.at(k).get<int>();
 }
 
-bool read_recon_checkpoint(const fs::path& path, ReconCheckpoint& c) {
-  File f(std::fopen(path.c_str(), "rb"));
-  if (!f) return false;
-  bool ok = true;
-  const auto get = [&](void* p, std::size_t bytes) {
-    if (ok && bytes && std::fread(p, 1, bytes, f.get()) != bytes) ok = false;
-    return ok;
-  };
-  char magic[8];
-  std::int32_t dims[3];
-  std::uint64_t len = 0;
-  if (!get(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0) return false;
-  if (!get(dims, sizeof dims) || !get(&len, sizeof len)) return false;
-  const int w = dims[0], h = dims[1], n = dims[2];
-  if (w < 1 || h < 1 || n < 1 || w > (1 << 15) || h > (1 << 15) || n > (1 << 20) ||
-      len > (std::uint64_t(1) << 30))
-    return false;
-  std::string meta(std::size_t(len), '\0');
-  if (!get(meta.data(), meta.size())) return false;
-  ReconCheckpoint r;
+}  // namespace
+
+void write_clip_checkpoint(const fs::path& path, const ClipCheckpoint& c) {
+  Json meta = c.meta;
+  meta["T"] = c.frames;
+  meta["width"] = c.norm.width;
+  meta["height"] = c.norm.height;
+  meta["range"] = {c.norm.range.lo, c.norm.range.hi};
+  meta["temporal_mean"] = !c.norm.temporal_mean.empty();
+  BlockWriter w(path, kClipMagic, meta);
+  w.vec(c.norm.frame_mean);
+  w.vec(c.norm.temporal_mean);
+  w.commit();
+}
+
+bool read_clip_checkpoint(const fs::path& path, ClipCheckpoint& c) {
+  BlockReader r(path, kClipMagic);
+  if (!r.ok()) return false;
+  ClipCheckpoint out;
   try {
-    r.meta = Json::parse(meta);
+    out.frames = meta_int(r.meta, "T");
+    out.norm.width = meta_int(r.meta, "width");
+    out.norm.height = meta_int(r.meta, "height");
+    out.norm.range = {r.meta.at("range").at(0).get<float>(), r.meta.at("range").at(1).get<float>()};
+    const bool tm = r.meta.at("temporal_mean").get<bool>();
+    if (out.frames < 2 || out.norm.width < 1 || out.norm.height < 1) return false;
+    const std::size_t px = std::size_t(out.norm.width) * std::size_t(out.norm.height);
+    if (!r.vec(out.norm.frame_mean, std::size_t(out.frames)) ||
+        !r.vec(out.norm.temporal_mean, tm ? px : 0) || !r.end())
+      return false;
+    for (const char* k : {"frames", "stage_seconds"})
+      if (!r.meta.contains(k)) return false;
   } catch (const Json::exception&) {
     return false;
   }
-  r.width = w;
-  r.height = h;
-  r.ed.resize(std::size_t(n));
-  if (!get(r.ed.data(), r.ed.size() * sizeof(double))) return false;
-  const std::size_t px = std::size_t(w) * std::size_t(h);
-  for (int t = 0; t < n && ok; ++t) {
-    for (std::vector<Field>* dst : {&r.sfs, &r.rebuilt, &r.u, &r.v}) {
-      Field fl(w, h);
-      get(fl.data(), px * sizeof(float));
-      dst->push_back(std::move(fl));
-    }
-    std::vector<std::uint8_t> in(px);
-    get(in.data(), px);
-    r.input.push_back(std::move(in));
-  }
-  char end[8];
-  if (!get(end, sizeof end) || std::memcmp(end, kEnd, sizeof end) != 0) return false;
-  c = std::move(r);
+  out.meta = std::move(r.meta);
+  c = std::move(out);
   return true;
 }
 
-bool restore_recon_timings(const Json& meta, ReconTimings& t) {
+void write_flow_checkpoint(const fs::path& path, const FlowCheckpoint& c) {
+  Json meta = c.meta;
+  meta["next"] = c.state.next;
+  meta["levels"] = int(c.state.rebuilt.size());
+  BlockWriter w(path, kFlowMagic, meta);
+  for (const auto& e : c.state.ed) w.vec(e);
+  for (const auto& it : c.state.iterations) w.vec(it);
+  w.vec(c.speed);
+  for (const Field& f : c.state.rebuilt) w.field(f);
+  w.commit();
+}
+
+bool read_flow_checkpoint(const fs::path& path, const std::vector<std::pair<int, int>>& sizes,
+                          int frames, FlowCheckpoint& c) {
+  BlockReader r(path, kFlowMagic);
+  if (!r.ok()) return false;
+  FlowCheckpoint out;
   try {
-    const Json& j = meta.at("stage_seconds");
-    t.decode = j.at("decode").get<double>();
-    t.sfs = j.at("sfs").get<double>();
-    t.normalise = j.at("normalise").get<double>();
-    t.velocity = j.at("velocity").get<double>();
-    t.compare = j.at("compare").get<double>();
-    t.total = j.at("total").get<double>();
-    for (const char* k : {"frames", "raw_depth_range", "velocity", "ed_per_frame_by_method"})
-      if (!meta.contains(k)) return false;
-    return true;
+    const int L = meta_int(r.meta, "levels");
+    out.state.next = meta_int(r.meta, "next");
+    if (L != int(sizes.size()) || out.state.next < 0 || out.state.next > frames) return false;
+    out.state.ed.resize(std::size_t(L));
+    out.state.iterations.resize(std::size_t(L));
+    out.state.rebuilt.resize(std::size_t(L));
+    for (auto& e : out.state.ed)
+      if (!r.vec(e, std::size_t(frames))) return false;
+    for (auto& it : out.state.iterations)
+      if (!r.vec(it, std::size_t(frames - 1))) return false;
+    if (!r.vec(out.speed, std::size_t(frames))) return false;
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+      if (!r.field(out.state.rebuilt[i], sizes[i].first, sizes[i].second)) return false;
+    if (!r.end()) return false;
   } catch (const Json::exception&) {
     return false;
   }
+  out.meta = std::move(r.meta);
+  c = std::move(out);
+  return true;
 }
 
 // Everything the patch depends on, for --resume (exact values, not the tidied ones of

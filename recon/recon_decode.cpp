@@ -19,23 +19,16 @@ namespace wc {
 
 namespace {
 
-// The clip is held whole (heights, luminance, input bytes, velocities and heights of every
-// frame, and the solver's work per frame): refused before decoding when that would not fit
-// (core/limits.h). The frame count is --frames' or the container's (unknown: not checked).
-// Per pixel and frame: SFS heights, luminance, velocity u, v and rebuilt heights (floats),
-// the 8-bit input, and the flow solver's per-frame fields (measured peak ~32 bytes).
-constexpr double kReconBytesPerPixelFrame = 32;
+// Per pixel of a frame, what a recon holds at most: the velocity stage's window (17 frames of
+// targets, rebuilt heights, velocities and luminance, the pyramid's levels a third more), the
+// solver's buffers per thread, the frames in flight in the decode stage and in the writer
+// (docs/recon_pipeline.md "Memory"; measured ~260 bytes a pixel at 1280x720, multilayer).
+constexpr double kReconBytesPerPixel = 640;
 
 void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {
-  const int reported = video.info().reported_frames;
-  int n = opt.frames ? opt.frames->count() : reported;
-  if (reported > 0 && n > reported) n = reported;  // a range past the end is refused later
-  if (n <= 0) return;
-  const double bytes = double(g.width) * g.height * (kReconBytesPerPixelFrame * n + 256.0);
-  const std::string need = memory_shortfall(bytes);
+  const std::string need = memory_shortfall(recon_memory_bytes(g));
   if (need.empty()) return;
-  const std::string what =
-      "recon of " + std::to_string(n) + " frames at " + size_text(g.width, g.height) + " " + need;
+  const std::string what = "recon of " + size_text(g.width, g.height) + " frames " + need;
   if (opt.rectify)
     throw UsageError("--rectify-size " + std::to_string(g.width) + "," + std::to_string(g.height) +
                      ": " + what);
@@ -43,13 +36,13 @@ void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const 
     throw UsageError("--roi " + std::to_string(opt.roi->x) + "," + std::to_string(opt.roi->y) +
                      "," + std::to_string(opt.roi->w) + "," + std::to_string(opt.roi->h) + ": " +
                      what);
-  throw Error(video.path().string() + ": " + what + "; give fewer --frames or a smaller --roi");
+  throw Error(video.path().string() + ": " + what + "; give a smaller --roi");
 }
 
-// One frame on its way through decode_clip.
+// One frame on its way through decode_frames.
 struct FrameJob {
-  Field luminance, lowpassed, depth;
-  std::vector<std::uint8_t> input;
+  Field luminance;
+  DecodedFrame out;
   double decode_s = 0, sfs_s = 0;
 };
 
@@ -120,26 +113,35 @@ bool needs_brightness(ReconMethod m) {
   return m == ReconMethod::Basic || m == ReconMethod::HornSchunck || m == ReconMethod::Nakajima;
 }
 
+double recon_memory_bytes(const FrameGeometry& g) {
+  return double(g.width) * double(g.height) * kReconBytesPerPixel;
+}
+
 // Decoding is sequential; crop/rectify, low-pass and SFS of one frame overlap the decoding of
 // the next (a TBB pipeline, at most a few frames in flight). Stage times are per-frame sums.
-DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
-                        ReconTimings& tm) {
-  DecodedClip clip;
+FrameRange decode_frames(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                         int skip, const std::function<void(DecodedFrame&)>& done,
+                         const std::function<void(DecodedFrame&)>& collect, ReconTimings& tm) {
   VideoFrames frames(video, opt.frames);
   const int expected = opt.frames ? opt.frames->count() : video.info().reported_frames;
   Progress bar("recon: decode + SFS", expected);
   tbb::enumerable_thread_specific<SfsWorkspace> workspaces;
-  // Only the brightness-based methods read the low-passed luminance after SFS.
-  const bool keep_brightness = opt.compare || needs_brightness(opt.method);
+  int index = 0, collected = 0;
   FrameJobs jobs;
   const auto next_job = [&]() -> FrameJob* {  // the next decoded frame, or nullptr at the end
     const Stopwatch t0;
     FrameJob* job = jobs.get();
     int t = 0;
-    if (!frames.next(job->luminance, t)) {
-      jobs.put(job);
-      return nullptr;
+    for (;;) {
+      if (!frames.next(job->luminance, t)) {
+        jobs.put(job);
+        return nullptr;
+      }
+      if (index >= skip) break;
+      ++index;  // spooled by the interrupted run
+      bar.update(1);
     }
+    job->out.index = index++;
     job->decode_s = t0.seconds();
     return job;
   };
@@ -147,18 +149,20 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
     Stopwatch t0;
     const Field f = geo.apply(job->luminance);
     job->luminance = Field();
-    job->input = to_grey_bytes(f);
-    job->lowpassed = gaussian_lowpass(f, opt.sigma);
+    job->out.input = to_grey_bytes(f);
+    job->out.lowpassed = gaussian_lowpass(f, opt.sigma);
     job->decode_s += t0.seconds();
     t0.restart();
-    sfs_tsai_shah(job->lowpassed, opt.sfs, job->depth, workspaces.local());
+    sfs_tsai_shah(job->out.lowpassed, opt.sfs, job->out.depth, workspaces.local());
     job->sfs_s = t0.seconds();
+    t0.restart();
+    if (done) done(job->out);
+    job->decode_s += t0.seconds();
     return job;
   };
-  const auto collect = [&](FrameJob* job) {
-    clip.input.push_back(std::move(job->input));
-    if (keep_brightness) clip.brightness.push_back(std::move(job->lowpassed));
-    clip.heights.push_back(std::move(job->depth));
+  const auto collect_job = [&](FrameJob* job) {
+    collect(job->out);
+    ++collected;
     tm.decode += job->decode_s;
     tm.sfs += job->sfs_s;
     jobs.put(job);
@@ -184,7 +188,7 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
           for (int i = i0; i < i1; ++i) process(batch[std::size_t(i)]);
         },
         1);
-    for (FrameJob* job : batch) collect(job);
+    for (FrameJob* job : batch) collect_job(job);
   }
 #else
   const auto decode = [&](tbb::flow_control& fc) -> FrameJob* {
@@ -196,15 +200,14 @@ DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const Reco
       std::size_t(in_flight),
       tbb::make_filter<void, FrameJob*>(tbb::filter_mode::serial_in_order, decode) &
           tbb::make_filter<FrameJob*, FrameJob*>(tbb::filter_mode::parallel, process) &
-          tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect));
+          tbb::make_filter<FrameJob*, void>(tbb::filter_mode::serial_in_order, collect_job));
 #endif
   bar.done();
-  clip.range = frames.range();
-  const int n = int(clip.heights.size());
+  const int n = std::min(skip, index) + collected;
   if (n < 2)
     throw Error(video.path().string() + ": has " + (n == 1 ? "only 1 frame" : "no frames") +
                 "; recon needs at least 2");
-  return clip;
+  return frames.range();
 }
 
 }  // namespace wc

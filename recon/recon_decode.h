@@ -3,6 +3,7 @@
 // (Appendix A), the frames overlapping in a pipeline. The rest is recon/recon_pipeline.cpp.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -28,20 +29,28 @@ struct FrameGeometry {
 // refuses a clip whose fields would not fit in memory (core/limits.h), saying how much it needs.
 FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video);
 
-// The clip as the later stages need it: raw SFS depths, low-passed luminance, 8-bit input.
-struct DecodedClip {
-  FrameRange range;
-  std::vector<Field> heights;                    // raw Tsai-Shah depths, then normalised in place
-  std::vector<Field> brightness;                 // low-passed luminance
-  std::vector<std::vector<std::uint8_t>> input;  // processed input before the low-pass
+// One frame out of the decode stage: raw SFS depths, low-passed luminance, 8-bit input.
+struct DecodedFrame {
+  int index = 0;  // 0-based within the range
+  Field depth, lowpassed;
+  std::vector<std::uint8_t> input;  // processed input before the low-pass
 };
 
 // Whether the velocity method reads the low-passed luminance after SFS.
 bool needs_brightness(ReconMethod m);
 
-// Decodes opt.frames of the video and runs the per-frame stages; adds their times to
-// tm.decode and tm.sfs. Throws Error when fewer than 2 frames decode.
-DecodedClip decode_clip(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
-                        ReconTimings& tm);
+// The bytes of memory a recon of frames of this geometry holds at most (the window of frames
+// of the velocity stage, the frames in flight, the solver and writer buffers): set by the
+// frame size, not the clip length.
+double recon_memory_bytes(const FrameGeometry& g);
+
+// Decodes opt.frames of the video and runs the per-frame stages, frames overlapping in a
+// pipeline: the first `skip` frames of the range are decoded and dropped (what a resumed run
+// has already), then per frame done(f) in parallel once its SFS is done (any order) and
+// collect(f) in frame order. Adds the stage times to tm.decode and tm.sfs. Returns the range
+// read; throws Error when fewer than 2 frames decode.
+FrameRange decode_frames(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                         int skip, const std::function<void(DecodedFrame&)>& done,
+                         const std::function<void(DecodedFrame&)>& collect, ReconTimings& tm);
 
 }  // namespace wc

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <initializer_list>
 #include <system_error>
 #include <utility>
@@ -30,9 +31,12 @@
 #include "core/paths.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
+#include "recon/frame_spool.h"
 #include "recon/normalise_heights.h"
 #include "recon/recon_checkpoint.h"
 #include "recon/recon_decode.h"
+#include "recon/streaming_normalise.h"
+#include "recon/velocity_stream.h"
 #include "recon/video_reader.h"
 
 namespace wc {
@@ -70,16 +74,6 @@ void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes
   write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{1, true});
 }
 
-HeightRange normalise_clip(std::vector<Field>& heights, const ReconOptions& opt) {
-  const HeightRange r = robust_range(heights, opt.range_lo_percent, opt.range_hi_percent);
-  for (Field& h : heights) {
-    rescale_to_unit(h, r);
-    remove_frame_mean(h);  // eq. 3.8
-  }
-  if (opt.temporal_mean) remove_temporal_mean(heights);  // eq. 3.9
-  return r;
-}
-
 Field load_foam_mask(const ReconOptions& opt, int w, int h) {
   if (opt.foam_mask.empty()) return Field();
   Field m = read_grey_image(opt.foam_mask);
@@ -88,20 +82,6 @@ Field load_foam_mask(const ReconOptions& opt, int w, int h) {
                      size_text(m.width(), m.height()) + ", the patch is " + size_text(w, h) +
                      " (draw it over the processed first frame, input.0001.png)");
   return m;
-}
-
-ClipVelocity velocities(const DecodedClip& clip, ReconMethod method, const ReconOptions& opt,
-                        const std::string& title) {
-  Progress bar(title, int(clip.heights.size()));
-  ClipVelocity v =
-      reconstruct_velocities(clip.heights, clip.brightness, method,
-                             flow_params_for(method, opt.flow), [&](int) { bar.update(1); });
-  bar.done();
-  const std::size_t n = clip.heights.size();
-  if (v.height.size() != n || v.u.size() != n || v.v.size() != n || v.ed.size() != n)
-    throw Error("internal: " + recon_method_name(method) + " returned " +
-                std::to_string(v.height.size()) + " frames for " + std::to_string(n));
-  return v;
 }
 
 void check_finite(const Field& f, const char* channel, int t) {
@@ -125,64 +105,6 @@ double mean_speed(const Field& u, const Field& v) {
 
 std::string input_name(int t) {
   return expand_frame_pattern("input.####.png", t);
-}
-
-// Foam and the frame EXRs, several frames at once (each EXR is compressed on one thread).
-// Frees the clip's fields as they are written. A frame whose files a resumed run already
-// has (the PNG is written first, the EXR last) is skipped. Returns the mean speed over the
-// clip.
-double write_frames(ReconCheckpoint& st, const ReconOptions& opt, const Field& mask,
-                    const ResumableDir& out) {
-  const int n = st.frames();
-  const int w = st.width, h = st.height;
-  std::vector<double> speed(std::size_t(n), 0.0);
-  Progress bar("recon: write", n);
-  parallel_for(
-      0, n,
-      [&](int i0, int i1) {
-        for (int i = i0; i < i1; ++i) {
-          const std::size_t k = std::size_t(i);
-          PatchFrame f;
-          f.height = std::move(st.rebuilt[k]);
-          f.sfs = std::move(st.sfs[k]);
-          f.u = std::move(st.u[k]);
-          f.v = std::move(st.v[k]);
-          speed[k] = mean_speed(f.u, f.v);
-          const fs::path exr = patch_frame_path(out.dir(), i + 1);
-          if (out.resumed() && out.has(exr.filename().string()) &&
-              (!opt.write_inputs || out.has(input_name(i + 1)))) {
-            st.input[k] = {};
-            bar.update(1);
-            continue;
-          }
-          f.foam = extract_foam(from_grey_bytes(st.input[k], w, h), opt.foam, mask);
-          const std::initializer_list<std::pair<const Field*, const char*>> channels = {
-              {&f.height, "height"},
-              {&f.sfs, "sfs"},
-              {&f.u, "vel.u"},
-              {&f.v, "vel.v"},
-              {&f.foam, "foam"}};
-          for (const auto& [c, name] : channels) {
-            if (c->width() != w || c->height() != h)
-              throw Error("internal: frame " + std::to_string(i + 1) + " channel " + name + " is " +
-                          size_text(c->width(), c->height()));
-            check_finite(*c, name, i + 1);
-          }
-          if (opt.write_inputs) {
-            AtomicFile png(out.dir() / input_name(i + 1));
-            write_grey_png(png.temp(), st.input[k], w, h);
-            png.commit();
-          }
-          write_patch_frame(exr, f, opt.frame_compression);
-          st.input[k] = {};
-          bar.update(1);
-        }
-      },
-      1);
-  bar.done();
-  double s = 0;
-  for (double v : speed) s += v / n;
-  return s;
 }
 
 Json source_json(const ReconOptions& opt, const VideoReader& video, const FrameRange& r) {
@@ -226,56 +148,285 @@ Json parameters_json(const ReconOptions& opt, const HeightRange& range) {
   return p;
 }
 
+// The interrupted run's stage times from its clip checkpoint; false when incomplete.
+bool restore_timings(const Json& meta, ReconTimings& t) {
+  try {
+    const Json& j = meta.at("stage_seconds");
+    t.decode = j.at("decode").get<double>();
+    t.sfs = j.at("sfs").get<double>();
+    t.normalise = j.at("normalise").get<double>();
+    t.total = j.at("total").get<double>();
+    return true;
+  } catch (const Json::exception&) {
+    return false;
+  }
+}
+
 Json timings_json(const ReconTimings& t) {
   return {{"decode", t.decode},     {"sfs", t.sfs},         {"normalise", t.normalise},
           {"velocity", t.velocity}, {"compare", t.compare}, {"checkpoint", t.checkpoint},
           {"write", t.write},       {"total", t.total}};
 }
 
-// Decode + SFS, the clip-wide normalisation, the velocities and --compare: everything the
-// write stage needs, as the checkpoint a resumed run reads back.
-ReconCheckpoint clip_stages(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
-                            const std::string& name, ReconTimings& tm) {
-  DecodedClip clip = decode_clip(video, geo, opt, tm);
-  release_free_memory();
+// The spooled per-frame data of the decode pass (recon/frame_spool.h), in the partial folder.
+struct ClipSpools {
+  FrameSpool depth, input, light;  // raw SFS depths, 8-bit input, low-passed luminance
+};
 
+// What the decode pass left: the frames every spool holds completely.
+int spooled_frames(const ResumableDir& out, std::size_t px, bool light) {
+  int n = std::min(FrameSpool::complete_records(out.state_path("depth"), px * sizeof(float)),
+                   FrameSpool::complete_records(out.state_path("input"), px));
+  if (light)
+    n = std::min(n, FrameSpool::complete_records(out.state_path("light"), px * sizeof(float)));
+  return n;
+}
+
+// Decode + SFS of every frame into the spools (a resumed run continues after the frames
+// spooled), the input PNGs written as each frame is decoded, then the clip-wide
+// normalisation: the checkpoint a resumed run reads back.
+ClipCheckpoint decode_pass(VideoReader& video, const FrameGeometry& geo, const ReconOptions& opt,
+                           const ResumableDir& out, ClipSpools& sp, ReconTimings& tm) {
+  const std::size_t px = std::size_t(geo.width) * std::size_t(geo.height);
+  const bool light = opt.compare || needs_brightness(opt.method);
+  const int have = out.resumed() ? spooled_frames(out, px, light) : 0;
+  sp.depth = FrameSpool(out.state_path("depth"), px * sizeof(float), have);
+  sp.input = FrameSpool(out.state_path("input"), px, have);
+  if (light) sp.light = FrameSpool(out.state_path("light"), px * sizeof(float), have);
+  const auto png = [&](DecodedFrame& f) {
+    if (!opt.write_inputs) return;
+    const std::string name = input_name(f.index + 1);
+    if (out.resumed() && out.has(name)) return;
+    AtomicFile file(out.dir() / name);
+    write_grey_png(file.temp(), f.input, geo.width, geo.height);
+    file.commit();
+  };
+  const auto collect = [&](DecodedFrame& f) {
+    sp.depth.append(f.depth.data());
+    sp.input.append(f.input.data());
+    if (light) sp.light.append(f.lowpassed.data());
+  };
+  const FrameRange range = decode_frames(video, geo, opt, have, png, collect, tm);
+  release_free_memory();
   Stopwatch t;
-  const HeightRange range = normalise_clip(clip.heights, opt);
+  ClipCheckpoint c;
+  c.frames = sp.depth.frames();
+  const FrameReader raw = [&](int k, Field& f) {
+    if (f.width() != geo.width || f.height() != geo.height) f = Field(geo.width, geo.height);
+    sp.depth.read(k, f.data());
+  };
+  c.norm = streaming_normalisation(c.frames, raw, opt.range_lo_percent, opt.range_hi_percent,
+                                   opt.temporal_mean);
   tm.normalise = t.seconds();
+  c.meta["frames"] = {range.first, range.last};
+  return c;
+}
 
-  t.restart();
-  ClipVelocity vel = velocities(clip, opt.method, opt, "recon: velocity (" + name + ")");
-  tm.velocity = t.seconds();
-
-  ReconCheckpoint st;
-  st.meta["ed_per_frame_by_method"] = Json();
-  if (opt.compare) {
-    t.restart();
-    Json by_method = Json::object();
-    by_method[name] = vel.ed;
-    for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
-      if (m == opt.method) continue;
-      const std::string other = recon_method_name(m);
-      by_method[other] = velocities(clip, m, opt, "recon: compare (" + other + ")").ed;
-    }
-    st.meta["ed_per_frame_by_method"] = by_method;
-    tm.compare = t.seconds();
+// One patch frame: foam from the input bytes, every channel checked, the EXR written.
+void write_frame(const ResumableDir& out, const ReconOptions& opt, const Field& mask, int t,
+                 const Field& height, const Field& sfs, const Field& u, const Field& v,
+                 const std::vector<std::uint8_t>& input) {
+  const int w = sfs.width(), h = sfs.height();
+  const Field foam = extract_foam(from_grey_bytes(input, w, h), opt.foam, mask);
+  const std::initializer_list<std::pair<const Field*, const char*>> channels = {
+      {&height, "height"}, {&sfs, "sfs"}, {&u, "vel.u"}, {&v, "vel.v"}, {&foam, "foam"}};
+  for (const auto& [c, name] : channels) {
+    if (c->width() != w || c->height() != h)
+      throw Error("internal: frame " + std::to_string(t + 1) + " channel " + name + " is " +
+                  size_text(c->width(), c->height()));
+    check_finite(*c, name, t + 1);
   }
-  clip.brightness = {};  // the flow is done; free before writing
-  release_free_memory();
+  write_patch_frame(patch_frame_path(out.dir(), t + 1), height, sfs, u, v, foam,
+                    opt.frame_compression);
+}
 
-  st.width = geo.width;
-  st.height = geo.height;
-  st.sfs = std::move(clip.heights);
-  st.input = std::move(clip.input);
-  st.rebuilt = std::move(vel.height);
-  st.u = std::move(vel.u);
-  st.v = std::move(vel.v);
-  st.ed = std::move(vel.ed);
-  st.meta["frames"] = {clip.range.first, clip.range.last};
-  st.meta["raw_depth_range"] = {range.lo, range.hi};
-  st.meta["velocity"] = vel.stats;
-  return st;
+// Frame t's patch frame is there from an interrupted run.
+bool frame_done(const ResumableDir& out, int t) {
+  return out.resumed() && out.has(patch_frame_path(out.dir(), t + 1).filename().string());
+}
+
+// The levels of one frame packed into a spool record: per level rebuilt, u, v.
+std::size_t level_record_bytes(const std::vector<std::pair<int, int>>& sizes) {
+  std::size_t n = 0;
+  for (const auto& [w, h] : sizes) n += 3 * std::size_t(w) * std::size_t(h) * sizeof(float);
+  return n;
+}
+
+void pack_levels(const VelocityFrame& f, std::vector<char>& buf) {
+  char* p = buf.data();
+  for (std::size_t i = 0; i < f.rebuilt.size(); ++i)
+    for (const Field* c : {f.rebuilt[i], f.u[i], f.v[i]}) {
+      std::memcpy(p, c->data(), c->size() * sizeof(float));
+      p += c->size() * sizeof(float);
+    }
+}
+
+// The fields of one spooled frame (one per level and kind) and a VelocityFrame over them.
+struct LevelFields {
+  std::vector<Field> rebuilt, u, v;
+  VelocityFrame frame;
+};
+void unpack_levels(const std::vector<char>& buf, const std::vector<std::pair<int, int>>& sizes,
+                   LevelFields& l) {
+  const std::size_t L = sizes.size();
+  l.rebuilt.resize(L), l.u.resize(L), l.v.resize(L);
+  l.frame.rebuilt.clear(), l.frame.u.clear(), l.frame.v.clear();
+  const char* p = buf.data();
+  for (std::size_t i = 0; i < L; ++i)
+    for (Field* c : {&l.rebuilt[i], &l.u[i], &l.v[i]}) {
+      if (c->width() != sizes[i].first || c->height() != sizes[i].second)
+        *c = Field(sizes[i].first, sizes[i].second);
+      std::memcpy(c->data(), p, c->size() * sizeof(float));
+      p += c->size() * sizeof(float);
+      (c == &l.rebuilt[i] ? l.frame.rebuilt : c == &l.u[i] ? l.frame.u : l.frame.v).push_back(c);
+    }
+}
+
+// Everything after the decode pass: the readers of the spooled frames.
+struct ClipFrames {
+  const ClipSpools& sp;
+  const ClipCheckpoint& clip;
+  int width, height;
+  void sfs(int t, Field& f) const {
+    Field raw(width, height);
+    sp.depth.read(t, raw.data());
+    clip.norm.apply(raw, t, f);
+  }
+  void light(int t, Field& f) const {
+    if (f.width() != width || f.height() != height) f = Field(width, height);
+    sp.light.read(t, f.data());
+  }
+  std::vector<std::uint8_t> input(int t) const {
+    std::vector<std::uint8_t> b(std::size_t(width) * std::size_t(height));
+    sp.input.read(t, b.data());
+    return b;
+  }
+  VelocityInput velocity_input() const {
+    VelocityInput in;
+    in.frames = clip.frames;
+    in.sfs = [this](int t, Field& f) { sfs(t, f); };
+    in.brightness = [this](int t, Field& f) { light(t, f); };
+    return in;
+  }
+};
+
+// The velocity pass of the patch's method, resumable window by window: the frames of a
+// single-level method are written as each window is done; the multi-layer levels go to a
+// spool, summed and written once the pyramid's depth is known (write_layered_frames).
+struct MainPass {
+  FlowCheckpoint fc;
+  std::vector<std::pair<int, int>> sizes;
+  FrameSpool layers;
+  double write_s = 0, checkpoint_s = 0;
+};
+
+constexpr int kWindow = 16;  // frame pairs of the velocity stage's window
+
+void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& mask,
+                   const ResumableDir& out, MainPass& mp, const std::string& name) {
+  const int T = cf.clip.frames;
+  const bool layered =
+      opt.method == ReconMethod::Multilayer || opt.method == ReconMethod::MultilayerSum;
+  mp.sizes = velocity_levels(opt.method, cf.width, cf.height);
+  if (!(out.resumed() && read_flow_checkpoint(out.state_path("flow"), mp.sizes, T, mp.fc))) {
+    mp.fc = FlowCheckpoint();
+    mp.fc.speed.assign(std::size_t(T), 0.0);
+  }
+  if (layered)
+    mp.layers =
+        FrameSpool(out.state_path("layers"), level_record_bytes(mp.sizes), mp.fc.state.next);
+  if (mp.fc.state.done()) return;
+  VelocitySink sink;
+  std::vector<char> buf(layered ? mp.layers.record_bytes() : 0);
+  sink.frames = [&](const std::vector<VelocityFrame>& frames) {
+    const Stopwatch t;
+    if (layered) {
+      for (const VelocityFrame& f : frames) {
+        pack_levels(f, buf);
+        mp.layers.append(buf.data());
+      }
+    } else {
+      parallel_for(
+          0, int(frames.size()),
+          [&](int i0, int i1) {
+            Field sfs;
+            for (int i = i0; i < i1; ++i) {
+              const VelocityFrame& f = frames[std::size_t(i)];
+              mp.fc.speed[std::size_t(f.t)] = mean_speed(*f.u[0], *f.v[0]);
+              if (frame_done(out, f.t)) continue;
+              cf.sfs(f.t, sfs);
+              write_frame(out, opt, mask, f.t, *f.rebuilt[0], sfs, *f.u[0], *f.v[0], cf.input(f.t));
+            }
+          },
+          1);
+    }
+    mp.write_s += t.seconds();
+  };
+  sink.checkpoint = [&](const VelocityState&) {
+    const Stopwatch t;
+    write_flow_checkpoint(out.state_path("flow"), mp.fc);
+    mp.checkpoint_s += t.seconds();
+  };
+  Progress bar("recon: velocity (" + name + ")", T - 1);
+  bar.update(std::min(mp.fc.state.next, T - 1));
+  stream_velocities(cf.velocity_input(), opt.method, flow_params_for(opt.method, opt.flow),
+                    mp.fc.state, sink, kWindow, [&](int) { bar.update(1); });
+  bar.done();
+}
+
+// The multi-layer frames from the spooled levels: the kept levels summed (combine_levels),
+// frames in parallel; a frame an interrupted run wrote is not written again. Returns nothing;
+// fills speed.
+void write_layered_frames(const ClipFrames& cf, const ReconOptions& opt, const Field& mask,
+                          const ResumableDir& out, MainPass& mp, int layers) {
+  const int T = cf.clip.frames;
+  const LayerVelocity lv =
+      opt.method == ReconMethod::MultilayerSum ? LayerVelocity::Sum : LayerVelocity::Transport;
+  Progress bar("recon: write", T);
+  parallel_for(
+      0, T,
+      [&](int t0, int t1) {
+        std::vector<char> buf(mp.layers.record_bytes());
+        LevelFields l;
+        Field height, u, v, sfs;
+        for (int t = t0; t < t1; ++t) {
+          mp.layers.read(t, buf.data());
+          unpack_levels(buf, mp.sizes, l);
+          combine_levels(l.frame, layers, lv, mp.sizes, height, u, v);
+          mp.fc.speed[std::size_t(t)] = mean_speed(u, v);
+          if (!frame_done(out, t)) {
+            cf.sfs(t, sfs);
+            write_frame(out, opt, mask, t, height, sfs, u, v, cf.input(t));
+          }
+          bar.update(1);
+        }
+      },
+      1);
+  bar.done();
+}
+
+// The ED curves of --compare's other methods (no frames written), each saved in the flow
+// checkpoint once done.
+Json compare_curves(const ClipFrames& cf, const ReconOptions& opt, const ResumableDir& out,
+                    MainPass& mp, const std::string& name, const std::vector<double>& ed) {
+  Json by_method = mp.fc.meta.contains("compare") ? mp.fc.meta["compare"] : Json::object();
+  by_method[name] = ed;
+  for (ReconMethod m : {ReconMethod::Basic, ReconMethod::Advection, ReconMethod::Multilayer}) {
+    if (m == opt.method) continue;
+    const std::string other = recon_method_name(m);
+    if (by_method.contains(other)) continue;
+    VelocityState st;
+    Progress bar("recon: compare (" + other + ")", cf.clip.frames - 1);
+    stream_velocities(cf.velocity_input(), m, flow_params_for(m, opt.flow), st, {}, kWindow,
+                      [&](int) { bar.update(1); });
+    bar.done();
+    std::vector<double> e = st.ed[std::size_t(choose_layers(st).layers - 1)];
+    e[0] = 0.0;
+    by_method[other] = e;
+    mp.fc.meta["compare"] = by_method;
+    write_flow_checkpoint(out.state_path("flow"), mp.fc);
+  }
+  return by_method;
 }
 
 }  // namespace
@@ -344,51 +495,77 @@ ReconReport run_recon(const ReconOptions& opt) {
   const Field mask = load_foam_mask(opt, geo.width, geo.height);
   ResumableDir out(opt.output, "recon", recon_resume_key(opt), opt.resume);
   const std::string name = recon_method_name(opt.method);
+  const std::size_t px = std::size_t(geo.width) * std::size_t(geo.height);
+  const bool light = opt.compare || needs_brightness(opt.method);
 
-  // The clip-wide stages, or their checkpoint from an interrupted run.
-  ReconCheckpoint st;
+  // Pass 1: decode + SFS into the spools and the clip-wide normalisation, or their checkpoint.
+  ClipSpools sp;
+  ClipCheckpoint clip;
   double earlier = 0;  // seconds the interrupted run spent up to its checkpoint
-  if (out.resumed() && read_recon_checkpoint(out.state_path("clip"), st) && st.width == geo.width &&
-      st.height == geo.height && restore_recon_timings(st.meta, tm)) {
+  if (out.resumed() && read_clip_checkpoint(out.state_path("clip"), clip) &&
+      clip.norm.width == geo.width && clip.norm.height == geo.height &&
+      spooled_frames(out, px, light) >= clip.frames && restore_timings(clip.meta, tm)) {
     earlier = tm.total;
+    sp.depth = FrameSpool(out.state_path("depth"), px * sizeof(float), clip.frames);
+    sp.input = FrameSpool(out.state_path("input"), px, clip.frames);
+    if (light) sp.light = FrameSpool(out.state_path("light"), px * sizeof(float), clip.frames);
   } else {
-    st = clip_stages(video, geo, opt, name, tm);
+    clip = decode_pass(video, geo, opt, out, sp, tm);
     tm.total = t0.seconds();
-    st.meta["stage_seconds"] = timings_json(tm);
+    clip.meta["stage_seconds"] = timings_json(tm);
     const Stopwatch tc;
-    write_recon_checkpoint(out.state_path("clip"), st);
+    write_clip_checkpoint(out.state_path("clip"), clip);
     tm.checkpoint = tc.seconds();
   }
-  const int n = st.frames();
-  const FrameRange range{st.meta.at("frames").at(0).get<int>(),
-                         st.meta.at("frames").at(1).get<int>()};
-  const HeightRange hr{st.meta.at("raw_depth_range").at(0).get<float>(),
-                       st.meta.at("raw_depth_range").at(1).get<float>()};
+  const int n = clip.frames;
+  const FrameRange range{clip.meta.at("frames").at(0).get<int>(),
+                         clip.meta.at("frames").at(1).get<int>()};
+  const ClipFrames cf{sp, clip, geo.width, geo.height};
+
+  // Pass 2: the velocities over a window of frames (frames written as they are final).
+  Stopwatch t;
+  MainPass mp;
+  velocity_pass(cf, opt, mask, out, mp, name);
+  const LayerChoice choice = choose_layers(mp.fc.state);
+  std::vector<double> ed;
+  const Json stats = velocity_stats(opt.method, flow_params_for(opt.method, opt.flow), mp.fc.state,
+                                    choice, ed, t.seconds() - mp.write_s);
+  tm.velocity = t.seconds() - mp.write_s - mp.checkpoint_s;
+  tm.checkpoint += mp.checkpoint_s;
+  tm.write = mp.write_s;
+  release_free_memory();
 
   PatchInfo& info = rep.info;
-  if (!st.meta.at("ed_per_frame_by_method").is_null())
-    info.extra_metrics["ed_per_frame_by_method"] = st.meta.at("ed_per_frame_by_method");
-  info.ed_per_frame = st.ed;
-  info.extra_metrics["velocity"] = st.meta.at("velocity");
+  if (opt.compare) {
+    t.restart();
+    info.extra_metrics["ed_per_frame_by_method"] = compare_curves(cf, opt, out, mp, name, ed);
+    tm.compare = t.seconds();
+  }
+  if (mp.layers.is_open()) {
+    t.restart();
+    write_layered_frames(cf, opt, mask, out, mp, choice.layers);
+    tm.write += t.seconds();
+  }
+  double speed = 0;
+  for (double v : mp.fc.speed) speed += v / n;
 
-  Stopwatch t;
-  const double speed = write_frames(st, opt, mask, out);
-  tm.write = t.seconds();
-
+  info.ed_per_frame = ed;
+  info.extra_metrics["velocity"] = stats;
   info.width = geo.width;
   info.height = geo.height;
   info.frames = n;
   info.fps = video.info().fps > 0 ? video.info().fps : 25.0;
   info.source = source_json(opt, video, range);
   info.method = name;
-  info.parameters = parameters_json(opt, hr);
+  info.parameters = parameters_json(opt, clip.norm.range);
   info.extra_metrics["mean_speed"] = speed;
   tm.total = earlier + t0.seconds();
   info.extra_metrics["stage_seconds"] = timings_json(tm);
   info.seconds = tm.total;
   write_json_file(out.dir() / "patch.json", patch_info_to_json(info));
+  sp = ClipSpools();
+  mp.layers = FrameSpool();
   out.commit();
-  st = ReconCheckpoint();
   release_free_memory();
   return rep;
 }

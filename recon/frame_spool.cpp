@@ -1,0 +1,100 @@
+// Per-frame records on disk (frame_spool.h).
+#include "recon/frame_spool.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <system_error>
+#include <utility>
+
+#include "core/error.h"
+
+namespace wc {
+
+namespace {
+
+std::string why() {
+  return std::strerror(errno);
+}
+
+}  // namespace
+
+int FrameSpool::complete_records(const std::filesystem::path& path, std::size_t record_bytes) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || record_bytes == 0) return 0;
+  return int(size / record_bytes);
+}
+
+FrameSpool::FrameSpool(std::filesystem::path path, std::size_t record_bytes, int keep)
+    : path_(std::move(path)), record_(record_bytes) {
+  if (record_ == 0) throw Error("internal: " + path_.string() + ": empty spool records");
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(path_.string() + ": cannot open (" + why() + ")");
+  const int have = complete_records(path_, record_);
+  frames_ = keep < have ? (keep > 0 ? keep : 0) : have;
+  if (::ftruncate(fd_, off_t(std::uintmax_t(frames_) * record_)) != 0) {
+    const std::string w = why();
+    ::close(fd_);
+    fd_ = -1;
+    throw Error(path_.string() + ": cannot truncate (" + w + ")");
+  }
+}
+
+FrameSpool::~FrameSpool() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+FrameSpool::FrameSpool(FrameSpool&& o) noexcept
+    : path_(std::move(o.path_)), record_(o.record_), fd_(o.fd_), frames_(o.frames_) {
+  o.fd_ = -1;
+}
+
+FrameSpool& FrameSpool::operator=(FrameSpool&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    path_ = std::move(o.path_);
+    record_ = o.record_;
+    fd_ = o.fd_;
+    frames_ = o.frames_;
+    o.fd_ = -1;
+  }
+  return *this;
+}
+
+void FrameSpool::append(const void* data) {
+  const char* p = static_cast<const char*>(data);
+  std::size_t left = record_;
+  off_t at = off_t(std::uintmax_t(frames_) * record_);
+  while (left > 0) {
+    const ssize_t n = ::pwrite(fd_, p, left, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error(path_.string() + ": cannot write (" + why() + "; disk full?)");
+    p += n, left -= std::size_t(n), at += n;
+  }
+  ++frames_;
+}
+
+void FrameSpool::read_part(int k, std::size_t offset, std::size_t bytes, void* data) const {
+  if (k < 0 || k >= frames_ || offset + bytes > record_)
+    throw Error("internal: " + path_.string() + ": record " + std::to_string(k) + " of " +
+                std::to_string(frames_));
+  char* p = static_cast<char*>(data);
+  std::size_t left = bytes;
+  off_t at = off_t(std::uintmax_t(k) * record_ + offset);
+  while (left > 0) {
+    const ssize_t n = ::pread(fd_, p, left, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error(path_.string() + ": cannot read (" + why() + ")");
+    p += n, left -= std::size_t(n), at += n;
+  }
+}
+
+void FrameSpool::read(int k, void* data) const {
+  read_part(k, 0, record_, data);
+}
+
+}  // namespace wc

@@ -1,0 +1,302 @@
+// Velocities over a sliding window of frames (velocity_stream.h): the per-frame work of
+// recon/velocity_clip.cpp and recon/multilayer.cpp (solve_layer, multilayer_flow) cut into
+// windows of W frame pairs. Per window and level: the pairs solved in parallel (as
+// solve_layer does over the clip), the heights rebuilt in order (eq. 3.40), the next level's
+// targets halve(target - rebuilt); then per frame the ED (eq. 3.46) of every partial sum of
+// the levels, as multilayer_flow judges its candidate layers.
+#include "recon/velocity_stream.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+#include <string>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "recon/horn_schunck.h"
+#include "recon/nakajima.h"
+
+namespace wc {
+
+namespace {
+
+bool is_multilayer(ReconMethod m) {
+  return m == ReconMethod::Multilayer || m == ReconMethod::MultilayerSum;
+}
+
+bool is_baseline(ReconMethod m) {
+  return m == ReconMethod::HornSchunck || m == ReconMethod::Nakajima;
+}
+
+bool reads_brightness(ReconMethod m) {
+  return m == ReconMethod::Basic || is_baseline(m);
+}
+
+Json iterations_json(const std::vector<int>& it) {
+  Json a = Json::array();
+  for (int n : it) a.push_back(n);
+  return a;
+}
+
+// One level's pairs [a, a + n) of the window: targets tgt[0..n], brightness e[0..n] (empty
+// unless read). Runs of `run` pairs are warm-started along themselves (Jacobi), as
+// solve_layer cuts them: from global pair numbers, so the window (a multiple of 16) never
+// cuts one.
+std::vector<FlowResult> solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e,
+                                    int a, ReconMethod method, const MassFlowParams& p,
+                                    const std::function<void()>& pair_done) {
+  const int n = int(tgt.size()) - 1;
+  const int run = p.solver == FlowSolverKind::Jacobi ? 16 : 1;
+  if (a % run) throw Error("internal: velocity window starts inside a warm-started run");
+  std::vector<FlowResult> flow(static_cast<std::size_t>(n));
+  const int units = (n + run - 1) / run;
+  const Field none;
+  HornSchunckParams hs;
+  hs.scales = 1;  // the original single-scale method of Horn & Schunck (1981)
+  hs.warps = 1;
+  const NakajimaParams nk;
+  parallel_for(
+      0, units,
+      [&](int r0, int r1) {
+        for (int r = r0; r < r1; ++r)
+          for (int k = r * run; k < std::min(n, (r + 1) * run); ++k) {
+            const std::size_t i = std::size_t(k);
+            if (is_baseline(method)) {
+              FlowField f = method == ReconMethod::HornSchunck ? horn_schunck(e[i], e[i + 1], hs)
+                                                               : nakajima_flow(e[i], e[i + 1], nk);
+              flow[i].u = std::move(f.u);
+              flow[i].v = std::move(f.v);
+              flow[i].iterations = 0;
+            } else {
+              const Field& e0 = p.brightness ? e[i] : none;
+              const Field& e1 = p.brightness ? e[i + 1] : none;
+              const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
+              flow[i] = solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm);
+            }
+            if (pair_done) pair_done();
+          }
+      },
+      1);
+  return flow;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> velocity_levels(ReconMethod method, int w, int h,
+                                                 const MultilayerParams& ml) {
+  std::vector<std::pair<int, int>> sizes{{w, h}};
+  if (!is_multilayer(method)) return sizes;
+  if (ml.max_layers < 1 || ml.min_side < 1)
+    throw Error("multilayer: max_layers and min_side must be at least 1");
+  for (int layer = 0; layer + 1 < ml.max_layers; ++layer) {
+    const int nw = (sizes.back().first + 1) / 2, nh = (sizes.back().second + 1) / 2;
+    if (std::min(nw, nh) < ml.min_side) break;
+    sizes.emplace_back(nw, nh);
+  }
+  return sizes;
+}
+
+void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFlowParams& params,
+                       VelocityState& st, const VelocitySink& sink, int window,
+                       const std::function<void(int)>& progress) {
+  const int T = in.frames;
+  if (T < 2)
+    throw Error("velocity reconstruction needs at least 2 frames, got " + std::to_string(T));
+  // The method decides the terms (as reconstruct_velocities does).
+  MassFlowParams p = params;
+  p.brightness = method == ReconMethod::Basic;
+  p.advection = method == ReconMethod::Advection || is_multilayer(method);
+  const bool bright = reads_brightness(method);
+  const int W = std::max(16, (window + 15) / 16 * 16);
+
+  Field first;
+  in.sfs(std::min(st.next, T - 1), first);
+  const std::vector<std::pair<int, int>> sizes =
+      velocity_levels(method, first.width(), first.height());
+  const int L = int(sizes.size());
+  if (st.next == 0) {
+    st.ed.assign(std::size_t(L), std::vector<double>(std::size_t(T), 0.0));
+    st.iterations.assign(std::size_t(L), std::vector<int>(std::size_t(T - 1), 0));
+    st.rebuilt.clear();
+  } else if (int(st.ed.size()) != L || int(st.rebuilt.size()) != L || int(st.ed[0].size()) != T ||
+             st.next % W) {
+    throw Error("internal: velocity state does not match the clip");
+  }
+  if (st.next >= T) return;
+  // The carried frame (the window's first): targets and rebuilt heights per level.
+  std::vector<Field> carry_target(static_cast<std::size_t>(L));
+  carry_target[0] = std::move(first);
+  if (st.next == 0) st.rebuilt.assign(std::size_t(L), Field());
+  for (int i = 0; i < L; ++i) {
+    const std::size_t li = std::size_t(i);
+    if (st.next == 0) st.rebuilt[li] = carry_target[li];  // every level rebuilds frame 1 exactly
+    if (i + 1 < L) carry_target[li + 1] = halve_difference(carry_target[li], st.rebuilt[li]);
+  }
+  Field carry_e;
+  if (bright) in.brightness(st.next, carry_e);
+
+  std::mutex progress_mutex;
+  int pairs_done = st.next;
+  const std::function<void()> pair_done = [&] {
+    if (!progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(++pairs_done);
+  };
+  while (st.next < T) {
+    const int a = st.next, b = std::min(a + W, T - 1), n = b - a;
+    const std::size_t nn = std::size_t(n);
+    std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
+    std::vector<std::vector<FlowResult>> flow(tgt.size());
+    std::vector<Field> e;
+    tgt[0].resize(nn + 1);
+    tgt[0][0] = std::move(carry_target[0]);
+    if (bright) {
+      e.resize(nn + 1);
+      e[0] = std::move(carry_e);
+    }
+    parallel_for(
+        1, n + 1,
+        [&](int k0, int k1) {
+          for (int k = k0; k < k1; ++k) {
+            in.sfs(a + k, tgt[0][std::size_t(k)]);
+            if (bright) in.brightness(a + k, e[std::size_t(k)]);
+          }
+        },
+        1);
+    for (int i = 0; i < L; ++i) {
+      const std::size_t li = std::size_t(i);
+      if (i > 0) {
+        tgt[li].resize(nn + 1);
+        tgt[li][0] = std::move(carry_target[li]);
+        parallel_for(
+            1, n + 1,
+            [&](int k0, int k1) {
+              for (int k = k0; k < k1; ++k)
+                tgt[li][std::size_t(k)] =
+                    halve_difference(tgt[li - 1][std::size_t(k)], reb[li - 1][std::size_t(k)]);
+            },
+            1);
+      }
+      flow[li] = solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr);
+      reb[li].resize(nn + 1);
+      reb[li][0] = std::move(st.rebuilt[li]);
+      for (std::size_t k = 0; k < nn; ++k) {
+        reb[li][k + 1] = rebuild_height_step(reb[li][k], flow[li][k].u, flow[li][k].v, p);
+        st.iterations[li][std::size_t(a) + k] = flow[li][k].iterations;
+      }
+    }
+    // ED of every partial sum of the levels, frames a+1..b.
+    parallel_for(
+        1, n + 1,
+        [&](int k0, int k1) {
+          for (int k = k0; k < k1; ++k) {
+            const std::size_t kk = std::size_t(k), t = std::size_t(a + k);
+            const Field& sfs = tgt[0][kk];
+            st.ed[0][t] = height_error(sfs, reb[0][kk]);
+            if (L == 1) continue;
+            Field sum = reb[0][kk];
+            for (int i = 1; i < L; ++i) {
+              const std::size_t li = std::size_t(i);
+              st.ed[li][t] = height_error_of_sum(sfs, sum, reb[li][kk], i, sizes);
+              if (i + 1 < L) add_scaled_full(sum, 1.0f, reb[li][kk], 1.0f, i, sizes);
+            }
+          }
+        },
+        1);
+    const bool last = b == T - 1;
+    std::vector<VelocityFrame> out(nn + (last ? 1 : 0));
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      VelocityFrame& f = out[k];
+      f.t = a + int(k);
+      const std::size_t pair = std::min(k, nn - 1);
+      for (int i = 0; i < L; ++i) {
+        const std::size_t li = std::size_t(i);
+        f.rebuilt.push_back(&reb[li][k]);
+        f.u.push_back(&flow[li][pair].u);
+        f.v.push_back(&flow[li][pair].v);
+      }
+    }
+    if (sink.frames) sink.frames(out);
+    for (int i = 0; i < L; ++i) {
+      const std::size_t li = std::size_t(i);
+      carry_target[li] = std::move(tgt[li][nn]);
+      st.rebuilt[li] = std::move(reb[li][nn]);
+    }
+    if (bright) carry_e = std::move(e[nn]);
+    st.next = last ? T : b;
+    if (sink.checkpoint) sink.checkpoint(st);
+  }
+}
+
+LayerChoice choose_layers(const VelocityState& done) {
+  LayerChoice c;
+  const int L = int(done.ed.size());
+  if (L == 0) throw Error("internal: no velocity levels");
+  const std::size_t T = done.ed[0].size();
+  double best = 0;
+  for (int i = 0; i < L; ++i) {
+    double ed = 0;
+    for (std::size_t t = 1; t < T; ++t) ed += done.ed[std::size_t(i)][t];
+    ed /= double(T - 1);
+    c.residual.push_back(ed);
+    if (i > 0 && !(ed < best)) break;  // the residual stopped shrinking: drop this layer
+    best = ed;
+    c.layers = i + 1;
+  }
+  return c;
+}
+
+void combine_levels(const VelocityFrame& f, int layers, LayerVelocity velocity,
+                    const std::vector<std::pair<int, int>>& sizes, Field& height, Field& u,
+                    Field& v) {
+  height = *f.rebuilt[0];
+  u = *f.u[0];
+  v = *f.v[0];
+  double weight_sum = 1.0;  // Σ c_i over the layers so far (c_0 = 1)
+  for (int i = 1; i < layers; ++i) {
+    const std::size_t li = std::size_t(i);
+    const float scale = std::ldexp(1.0f, i);
+    const double c = std::ldexp(1.0, -4 * i);
+    const float keep = velocity == LayerVelocity::Sum ? 1.0f : float(weight_sum / (weight_sum + c));
+    const float s =
+        velocity == LayerVelocity::Sum ? scale : float(c * double(scale) / (weight_sum + c));
+    weight_sum += c;
+    add_scaled_full(height, 1.0f, *f.rebuilt[li], 1.0f, i, sizes);
+    add_scaled_full(u, keep, *f.u[li], s, i, sizes);
+    add_scaled_full(v, keep, *f.v[li], s, i, sizes);
+  }
+}
+
+Json velocity_stats(ReconMethod method, const MassFlowParams& params, const VelocityState& done,
+                    const LayerChoice& choice, std::vector<double>& ed, double seconds) {
+  Json stats = Json::object();
+  const int K = choice.layers;
+  if (is_multilayer(method)) {
+    Json per_layer = Json::array();
+    std::vector<int> total(done.iterations[0].size(), 0);
+    for (int i = 0; i < K; ++i) {
+      const std::vector<int>& it = done.iterations[std::size_t(i)];
+      per_layer.push_back(iterations_json(it));
+      for (std::size_t t = 0; t < it.size(); ++t) total[t] += it[t];
+    }
+    stats["layers"] = K;
+    stats["residual_per_layer"] = choice.residual;
+    stats["sweeps_per_frame_per_layer"] = per_layer;
+    stats["sweeps_per_frame"] = iterations_json(total);
+  } else {
+    stats["layers"] = 1;
+    stats["sweeps_per_frame"] = iterations_json(done.iterations[0]);
+  }
+  ed = done.ed[std::size_t(K - 1)];
+  ed[0] = 0.0;
+  stats["method"] = recon_method_name(method);
+  stats["solver"] = params.solver == FlowSolverKind::Jacobi ? "jacobi" : "fast";
+  stats["discretisation"] =
+      params.discretisation == FlowDiscretisation::Energy ? "energy" : "thesis";
+  stats["mean_ed"] = std::accumulate(ed.begin() + 1, ed.end(), 0.0) / double(ed.size() - 1);
+  stats["seconds"] = seconds;
+  return stats;
+}
+
+}  // namespace wc

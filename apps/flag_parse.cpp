@@ -40,8 +40,11 @@ float parse_float(const std::string& flag, const std::string& text, float min, b
 
 int parse_int(const std::string& flag, const std::string& text) {
   int v = 0;
-  if (!whole(text, v)) throw UsageError(flag + ": '" + text + "' is not an integer");
-  return v;
+  if (whole(text, v)) return v;
+  long double big = 0;  // a whole number too large for an int: say so, not "not an integer"
+  if (whole(text, big) && big == std::floor(big) && text.find_first_of(".eE") == std::string::npos)
+    throw UsageError(flag + ": '" + text + "' is out of range (-2147483648 to 2147483647)");
+  throw UsageError(flag + ": '" + text + "' is not an integer");
 }
 
 int parse_int(const std::string& flag, const std::string& text, int min, int max) {

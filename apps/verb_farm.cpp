@@ -24,6 +24,7 @@
 #include "core/field.h"
 #include "core/frame_range.h"
 #include "export/export_run.h"
+#include "render/render.h"
 #include "render/style.h"
 
 namespace wc::app {
@@ -77,6 +78,20 @@ std::vector<std::string> render_flags(const FarmArgs& a) {
   if (!a.threads.empty())
     v.insert(v.end(), {"--threads", std::to_string(parse_int("--threads", a.threads, 1, 1024))});
   return v;
+}
+
+// The render settings a task will use: the scene's, with the flags passed on to it.
+RenderSettings task_render_settings(const Scene& scene, const FarmArgs& a) {
+  RenderSettings rs = read_render_settings(scene);
+  if (!a.spp.empty()) rs.spp = parse_int("--spp", a.spp, 1, 1 << 20);
+  if (!a.resolution.empty()) {
+    const std::size_t x = a.resolution.find('x');
+    rs.width = parse_int("--resolution", a.resolution.substr(0, x), 1, 16384);
+    rs.height = parse_int("--resolution", a.resolution.substr(x + 1), 1, 16384);
+    check_resolution(rs.width, rs.height, "--resolution", true);
+  }
+  if (!a.style.empty()) rs.style = a.style;
+  return rs;
 }
 
 std::vector<FarmChunk> chunks_for(const FarmArgs& a, FrameRange r) {
@@ -140,6 +155,7 @@ FarmJob plan(const FarmArgs& a) {
     throw UsageError("-o " + a.out + ": needs #### for the frame number (" +
                      std::to_string(r.count()) + " frames)");
   check_writable_parent(out_path(a));
+  check_frame_pattern(a.out, "-o");
 
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -157,6 +173,22 @@ FarmJob plan(const FarmArgs& a) {
     job.pass_threads = false;                                         // export has no --threads
   }
   job.chunks = chunks_for(a, r);
+  // Everything a task would check, checked here (a script every task of which refuses is
+  // not written): render's settings as the tasks will have them, or the export's.
+  if (targets.empty()) {
+    RenderJob rj;
+    rj.pattern = out_abs.string();
+    rj.frames = r;
+    check_render_job(scene, task_render_settings(scene, a), rj);
+  } else {
+    check_export(scene, out_abs, targets);
+  }
+  // The script and the log folder: not folders / files of another kind.
+  if (fs::is_directory(job.paths.script, ec))
+    throw Error(job.paths.script.string() + ": is a folder, expected the job script's name");
+  check_output_name(job.paths.script);
+  if (fs::exists(job.paths.log_dir, ec) && !fs::is_directory(job.paths.log_dir, ec))
+    throw Error(job.paths.log_dir.string() + ": exists and is not a folder (the job's logs)");
   job.shot_cache = (job.paths.log_dir / "cache").string();
   job.partition = a.partition;
   job.time_limit = a.time;
@@ -256,6 +288,17 @@ void register_farm(CLI::App& app) {
   cmd->callback([] {
     const FarmJob job = plan(a);
     const std::vector<std::string> targets = export_targets(a);
+    // A call that fails before its script is written leaves no log folder it made.
+    std::error_code ec;
+    const bool had_logs = fs::exists(job.paths.log_dir, ec);
+    struct Cleanup {
+      fs::path dir;
+      bool armed;
+      ~Cleanup() {
+        std::error_code e;
+        if (armed) fs::remove_all(dir, e);
+      }
+    } cleanup{job.paths.log_dir, !had_logs && !a.assemble};
     const Scene scene = prepare_shot_cache(job, a.scene);
     if (a.assemble) {
       farm_export_assemble(scene, out_path(a), targets, job.chunks, job.paths);
@@ -263,6 +306,7 @@ void register_farm(CLI::App& app) {
       return;
     }
     write_script(job);
+    cleanup.armed = false;
     const FrameRange all{job.chunks.front().frames.first, job.chunks.back().frames.last};
     std::printf("%s: frames %d-%d in %zu array task(s), logs in %s/\n",
                 job.paths.script.string().c_str(), all.first, all.last, job.chunks.size(),

@@ -341,6 +341,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                {"objects", {{"file", "objects.json"}, {"count", scene.objects.size()}}},
                {"seconds", r.seconds}};
   info["loops"] = loops_json(scene);
+  info["authored_from"] = authoring_settings(scene);  // render --from checks it
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();
   return r;

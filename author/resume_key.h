@@ -13,3 +13,17 @@ namespace wc {
 Json author_resume_key(const Scene& scene, SurfaceFormat format);
 
 }  // namespace wc
+
+namespace wc {
+
+// What the frames of a folder `author` wrote are made from, recorded in its author.json
+// ("authored_from") so that `render --from DIR` can refuse a folder of another scene or other
+// settings: the scene's sections that shape the water and the objects, as written (fps,
+// frames, sources, surface, surfaces, global_flow, objects), and the absolute paths of the
+// inputs it reads. Null for a scene without a file (parsed in memory).
+Json authoring_settings(const Scene& scene);
+// The first difference between two authoring_settings, "surface.subdivision (1 there, 2
+// here)"; empty when they agree.
+std::string authoring_difference(const Json& there, const Json& here);
+
+}  // namespace wc

@@ -13,6 +13,7 @@
 #include "author/source_parse.h"
 #include "author/subdivide.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/limits.h"
 #include "core/number_text.h"
 #include "core/paths.h"
@@ -45,8 +46,12 @@ void size2(const JsonView& v, int& w, int& h) {
 fs::path existing_file(const JsonView& v, const fs::path& dir) {
   const fs::path p = dir / v.string();
   std::error_code ec;
-  if (!fs::exists(p, ec)) v.fail("no such file " + p.string());
-  if (!fs::is_regular_file(p, ec)) v.fail(p.string() + " is not a file");
+  if (!fs::exists(fs::symlink_status(p, ec))) v.fail("no such file " + p.string());
+  try {
+    check_input_file(p);  // a folder, a device, a pipe, a loop of links
+  } catch (const Error& e) {
+    v.fail(e.what());
+  }
   return fs::absolute(p, ec).lexically_normal();
 }
 
@@ -291,8 +296,14 @@ void parse_camera(const JsonView& v, CameraSettings& c) {
   if (v.has("look_at")) c.look_at = vec3(v.at("look_at"));
   if (v.has("up")) c.up = vec3(v.at("up"));
   if (length(c.position - c.look_at) < 1e-12) v.at("look_at").fail("equals the camera position");
-  if (length(cross(c.look_at - c.position, c.up)) < 1e-12)
-    v.at("up").fail("must not be parallel to the viewing direction");
+  // The same test as the renderer's camera (render/camera.cpp), so that it never fails later.
+  const Vec3d f = c.look_at - c.position;
+  if (!(length(c.up) >= 1e-12) && v.has("up")) v.at("up").fail("must not be zero");
+  if (!(length(cross(f, c.up)) >= 1e-9 * length(f) * length(c.up))) {
+    if (v.has("up")) v.at("up").fail("must not be parallel to the viewing direction");
+    v.fail("the default up [0, 0, 1] is parallel to the viewing direction (the camera looks "
+           "straight down or up): give camera.up");
+  }
   if (v.has("fov")) c.fov_deg = v.at("fov").number(1, 179);
   if (v.has("aperture")) c.aperture = v.at("aperture").number(0, 1e6);
   if (v.has("focus_distance")) c.focus_distance = v.at("focus_distance").number(0, 1e9);

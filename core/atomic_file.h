@@ -43,8 +43,23 @@ class AtomicDir {
   bool committed_ = false;
 };
 
+// "." + the target's name (its stem when !whole_name) + tail, the name shortened (and a hash
+// of the whole name added) where the file system's longest name (NAME_MAX) would not take it:
+// a temporary fits wherever its target fits.
+std::string hidden_name(const fs::path& target, const std::string& tail, bool whole_name);
+
+// The file name every temporary of AtomicFile(target) starts with (".NAME.tmp-"; shortened
+// as hidden_name does), to find a killed run's.
+std::string temp_prefix(const fs::path& target);
+
+// Throws a one-line Error when the file name is longer than the file system takes or the
+// path is too long for its temporary, before any work is done (check_writable_parent
+// calls it).
+void check_output_name(const fs::path& output);
+
 // Renames the folder `from` to `target`; an existing target is first moved aside under a
-// hidden name (and removed after), so the new folder appears in one rename.
+// hidden name (and removed after), so the new folder appears in one rename. An existing target
+// must be replaceable (core/owned_files.h: nothing in it that watercast did not write).
 void rename_dir_into_place(const fs::path& from, const fs::path& target);
 
 // Throws a one-line Error when `dir` (the parent of an output) does not exist or is not

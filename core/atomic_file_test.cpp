@@ -82,5 +82,36 @@ TEST(AtomicDir, ReplacesAWholeFolderOrNothing) {
   EXPECT_EQ(d.count(), 1u);
 }
 
+
+// A temporary's name fits wherever its target's fits (NAME_MAX 255): a 250-character name is
+// written; a 256-character one is refused before anything is written.
+TEST(AtomicFile, LongNamesGetATemporaryThatFits) {
+  TempDir d("wc_atomic");
+  const fs::path target = d.path / (std::string(246, 'n') + ".exr");
+  {
+    AtomicFile f(target);
+    EXPECT_LE(f.temp().filename().string().size(), 255u);
+    EXPECT_EQ(f.temp().extension(), ".exr");
+    EXPECT_EQ(f.temp().filename().string().rfind(temp_prefix(target), 0), 0u);
+    std::ofstream(f.temp()) << 1;
+    f.commit();
+  }
+  EXPECT_TRUE(fs::exists(target));
+  EXPECT_THROW(AtomicFile(d.path / (std::string(252, 'n') + ".exr")), Error);
+  // Two long names alike but for their end do not share a temporary's prefix.
+  EXPECT_NE(temp_prefix(d.path / (std::string(246, 'n') + "a.exr")),
+            temp_prefix(d.path / (std::string(246, 'n') + "b.exr")));
+}
+
+TEST(AtomicDir, RefusesAFolderHoldingFilesItDidNotWrite) {
+  TempDir d("wc_atomic");
+  const fs::path target = d.path / "patch";
+  fs::create_directories(target);
+  std::ofstream(target / "thesis.txt") << "mine";
+  EXPECT_THROW(AtomicDir{target}, Error);
+  EXPECT_TRUE(fs::exists(target / "thesis.txt"));
+  EXPECT_EQ(d.count(), 1u);
+}
+
 }  // namespace
 }  // namespace wc

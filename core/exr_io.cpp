@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace wc {
 
@@ -158,10 +159,7 @@ void check_window(const std::filesystem::path& path, long long w64, long long h6
 }  // namespace
 
 ExrImage read_exr(const std::filesystem::path& path, const ExrReadOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(path.string() + ": is a folder, expected an EXR file");
+  check_input_file(path, "an EXR file");  // not a device or a pipe (docs/reliability.md)
   // Checked before OpenEXR sizes anything; again below only where OpenEXR's window differs
   // (a header the pre-parse left to OpenEXR).
   const std::optional<Box> box = header_data_window(path);

@@ -46,6 +46,15 @@ bool has_frame_pattern(const std::string& pattern) {
   return pattern.find('#') != std::string::npos;
 }
 
+void check_frame_pattern(const std::string& pattern, const std::string& what) {
+  const auto first = pattern.find('#');
+  if (first == std::string::npos) return;
+  const auto after = pattern.find_first_not_of('#', first);
+  if (after != std::string::npos && pattern.find('#', after) != std::string::npos)
+    throw UsageError(what + " " + pattern +
+                     ": more than one run of # (one run, e.g. ####, is the frame number)");
+}
+
 std::string expand_frame_pattern(const std::string& pattern, int frame) {
   const auto end = pattern.rfind('#');
   if (end == std::string::npos) return pattern;

@@ -21,6 +21,9 @@ void check_frame_range(const FrameRange& r, int available, const std::string& wh
 
 // True when the path has a run of '#'.
 bool has_frame_pattern(const std::string& pattern);
+// Throws UsageError("<what> <pattern>: more than one run of #") when the pattern has two runs
+// of '#' (a.####.b.####.exr: only the last would be the frame number).
+void check_frame_pattern(const std::string& pattern, const std::string& what);
 // Replaces the (last) run of '#' by the zero-padded frame number: "a.####.exr", 7 -> "a.0007.exr".
 // A pattern with no '#' is returned unchanged.
 std::string expand_frame_pattern(const std::string& pattern, int frame);

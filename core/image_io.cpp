@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/exr_io.h"
 #include "core/image_io_png.h"
 #include "core/media.h"
@@ -96,9 +97,7 @@ Field grey_from_media(const fs::path& path) {
 }  // namespace
 
 Field read_grey_image(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path.string() + ": no such file");
-  if (fs::is_directory(path, ec)) throw Error(path.string() + ": is a folder, expected an image");
+  check_input_file(path, "an image");  // not a device or a pipe (docs/reliability.md)
   // By content: PNG and EXR without OpenImageIO (the hot paths: flow and sfs frames). A file
   // named .png or .exr that is neither is refused here too, without loading the module.
   const std::string ext = lower_extension(path);

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/number_text.h"
 
 namespace wc {
@@ -36,16 +37,7 @@ void check_depth(const std::string& text, const std::string& file) {
 }  // namespace
 
 Json read_json_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(path.string() + ": is a folder, expected a JSON file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  if (text.size() > (64u << 20)) throw Error(path.string() + ": larger than 64 MiB");
+  const std::string text = read_input_file(path, 64u << 20, "a JSON file");
   check_depth(text, path.string());
   Json j = Json::parse(text, nullptr, false);
   if (j.is_discarded()) {

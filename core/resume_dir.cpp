@@ -15,13 +15,14 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/owned_files.h"
 
 namespace wc {
 
 namespace {
 
 constexpr const char* kManifest = ".resume.json";
-constexpr const char* kRecord = ".watercast-frames.json";
+constexpr const char* kRecord = kOutputRecord;
 
 bool is_hidden(const fs::path& p) {
   const std::string n = p.filename().string();
@@ -85,10 +86,7 @@ Json resume_manifest(const std::string& command, const Json& key,
 fs::path partial_dir_for(const fs::path& target) {
   fs::path parent = target.parent_path();
   if (parent.empty()) parent = ".";
-  std::string name = ".";  // appended, not operator+: GCC 12's -Wrestrict misfires on that
-  name += target.filename().string();
-  name += ".partial";
-  return parent / name;
+  return parent / hidden_name(target, ".partial", true);  // fits where the target's name fits
 }
 
 Json file_identity(const fs::path& file) {
@@ -227,6 +225,7 @@ ResumableDir::ResumableDir(fs::path target, const std::string& command, const Js
   std::error_code ec;
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
     throw Error(target_.string() + ": exists and is not a folder");
+  check_replaceable(target_);  // nothing in it that watercast did not write (owned_files.h)
   check_target(key_);
   dir_ = partial_dir_for(target_);
   if (fs::exists(fs::symlink_status(dir_, ec)) && !fs::is_directory(fs::symlink_status(dir_, ec)))
@@ -336,15 +335,13 @@ void ResumableDir::link_kept() {
 void ResumableDir::commit() {
   clear_dir(dir_, true, false);
   link_kept();
+  Json record = {{"command", command_}, {"key", key_}};
   if (frames_) {
     Json runs = Json::array();
     for (const auto& [a, b] : frame_runs(output_frames())) runs.push_back(Json::array({a, b}));
-    write_json_file(dir_ / kRecord, {{"format", "watercast-frames"},
-                                     {"version", 1},
-                                     {"command", command_},
-                                     {"key", key_},
-                                     {"frames", runs}});
+    record["frames"] = runs;
   }
+  write_output_record(dir_, record);
   rename_dir_into_place(dir_, target_);
   committed_ = true;
   release();

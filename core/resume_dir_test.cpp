@@ -117,14 +117,46 @@ TEST(ResumableDir, TwoRunsCannotShareTheOutput) {
 TEST(ResumableDir, ReplacesAnExistingTargetOnlyAtCommit) {
   TempDir d("wc_resume");
   const fs::path target = d.path / "out";
-  fs::create_directory(target);
-  touch(target / "old");
+  {
+    ResumableDir first(target, "author", kKey, false);
+    touch(first.dir() / "old");
+    first.commit();
+  }
   ResumableDir dir(target, "author", kKey, false);
   touch(dir.dir() / "new");
   EXPECT_TRUE(fs::exists(target / "old"));
   dir.commit();
   EXPECT_FALSE(fs::exists(target / "old"));
   EXPECT_TRUE(fs::exists(target / "new"));
+}
+
+// A folder holding a file watercast did not write is refused, before and at the swap, and
+// the file is kept (core/owned_files.h).
+TEST(ResumableDir, RefusesATargetHoldingForeignFiles) {
+  TempDir d("wc_resume");
+  const fs::path target = d.path / "out";
+  fs::create_directories(target / "sub");
+  touch(target / "sub" / "notes.md", "mine");
+  try {
+    ResumableDir dir(target, "author", kKey, false);
+    FAIL() << "a folder holding sub/notes.md was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sub/notes.md"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(partial_dir_for(target)));
+  // Put there while a run writes: refused at the commit, the file kept.
+  fs::remove_all(target);
+  {
+    ResumableDir first(target, "author", kKey, false);
+    touch(first.dir() / "a");
+    first.commit();
+  }
+  ResumableDir dir(target, "author", kKey, false);
+  touch(dir.dir() / "b");
+  touch(target / "late.txt", "mine");
+  EXPECT_THROW(dir.commit(), Error);
+  EXPECT_TRUE(fs::exists(target / "late.txt"));
+  EXPECT_TRUE(fs::exists(target / "a"));
 }
 
 // A folder's identity (a patch's: patch.json and frames) changes when any of its files is

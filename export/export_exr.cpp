@@ -15,6 +15,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/exr_io.h"
+#include "core/field.h"
+#include "core/limits.h"
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/st_maps.h"
@@ -26,6 +28,18 @@ namespace {
 class ExrExporter : public Exporter {
  public:
   std::string name() const override { return "exr"; }
+  // The maps of one frame in memory (height, three velocities, foam: floats), the EXR
+  // writer's copy of each and the foam PNG: about 44 bytes a texel, refused before any work
+  // when over the memory limit (core/limits.h), naming the key.
+  void check(const ExportContext& ctx) const override {
+    const ExportSettings& e = ctx.scene.export_settings;
+    const double w = e.exr_width ? e.exr_width : ctx.base.width;
+    const double h = e.exr_height ? e.exr_height : ctx.base.height;
+    const std::string need = memory_shortfall(w * h * 44.0);
+    if (!need.empty())
+      throw Error(ctx.scene.file.string() + ": export.exr_resolution: " +
+                  size_text(int(w), int(h)) + " maps " + need);
+  }
   void configure(const ExportContext& ctx) override {
     const ExportSettings& e = ctx.scene.export_settings;
     w_ = e.exr_width ? e.exr_width : ctx.base.width;

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/owned_files.h"
 #include "core/patch_source.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
@@ -226,6 +227,23 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
     for (const fs::path& d : dirs) remove_hidden(d);
   dir.commit();
   return r;
+}
+
+void check_export(const Scene& scene, const fs::path& out_dir,
+                  const std::vector<std::string>& targets) {
+  if (targets.empty()) throw UsageError("--to: expected a target (pov, blender, vdb, exr)");
+  const fs::path out = out_dir.has_filename() ? out_dir : out_dir.parent_path();
+  check_writable_parent(out);
+  check_replaceable(out);  // nothing in it that watercast did not write (core/owned_files.h)
+  AuthoredFrames frames_in(scene);
+  for (std::size_t k = 0; k < frames_in.surface_count(); ++k)
+    for (const std::string& name : targets) {
+      const SurfaceAuthor& sa = frames_in.surface(k);
+      const ExporterPtr e = make_exporter(name);
+      const ExportContext c{scene, sa.base(), sa.subdivider(), scene.frames, fs::path(), k};
+      e->check(c);
+      e->configure(c);
+    }
 }
 
 Json export_resume_key(const Scene& scene, const std::vector<std::string>& targets) {

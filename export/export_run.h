@@ -30,6 +30,12 @@ ExportResult export_scene(const Scene& scene, const std::filesystem::path& out_d
                           const std::vector<std::string>& targets,
                           std::optional<FrameRange> frames = std::nullopt, bool resume = false);
 
+// What export_scene checks before any work, for `watercast farm --export` before it writes a
+// script: the folder (its parent writable, nothing in it watercast did not write) and every
+// target's settings for every surface (their memory included).
+void check_export(const Scene& scene, const std::filesystem::path& out_dir,
+                  const std::vector<std::string>& targets);
+
 // What an export of these targets depends on (core/resume_dir.h's key: its --resume manifest
 // adds the range; the folder's record of its frames holds it as is, so an export onto it with
 // the same key adds or replaces frames): `watercast farm --export` (apps/farm_export.cpp)

@@ -2,6 +2,7 @@
 #include "render/authored_input.h"
 
 #include "author/ply_writer.h"
+#include "author/resume_key.h"
 #include "core/error.h"
 #include "core/exr_io.h"
 #include "core/frame_range.h"
@@ -15,6 +16,16 @@ AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(
   const JsonView v(info, (dir_ / "author.json").string());
   if (v.at("format").string() != "watercast-authored")
     v.at("format").fail("expected \"watercast-authored\"");
+  // Authored from this scene's water and objects (author/resume_key.h); a folder without the
+  // record (an older author) is taken as it is.
+  if (info.contains("authored_from") && !info.at("authored_from").is_null()) {
+    const Json here = authoring_settings(scene);
+    const std::string d = here.is_null() ? "" : authoring_difference(info.at("authored_from"), here);
+    if (!d.empty())
+      throw Error(dir_.string() + ": authored from " + info.value("scene", std::string("another scene")) +
+                  " with other settings than " + scene.file.string() + ": " + d +
+                  "; author it again for this scene");
+  }
   const JsonView fr = v.at("frames");
   if (fr.size() != 2) fr.fail("expected [first, last]");
   first_ = fr.at(std::size_t(0)).integer(1, 1 << 30);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -12,6 +14,10 @@
 namespace wc {
 
 namespace fs = std::filesystem;
+
+namespace {
+constexpr float kHalfMax = 65504.0f;  // the largest finite half float
+}  // namespace
 
 Film::Film(int width, int height) : w_(width), h_(height) {
   const std::size_t n = std::size_t(width) * std::size_t(height);
@@ -172,8 +178,26 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
   const std::size_t n = std::size_t(W) * std::size_t(H);
   if (film_is_exr(file)) {  // through OpenEXR (film_exr.cpp): OpenImageIO stays unloaded
     AtomicFile af(file);
+    // Half floats end at 65504: a brighter sample would be written as Inf. Clamped to it,
+    // with a warning naming the file (docs/rendering.md "Output").
+    std::optional<Film> clamped;
+    if (opt.exr_half) {
+      std::size_t over = 0;
+      const auto big = [](float v) { return std::fabs(v) > kHalfMax; };  // Inf too, not NaN
+      for (const Rgb& c : film.beauty) over += big(c.x) || big(c.y) || big(c.z);
+      if (over > 0) {
+        clamped = film;
+        for (Rgb& c : clamped->beauty)
+          for (float* v : {&c.x, &c.y, &c.z})
+            if (!std::isnan(*v)) *v = std::clamp(*v, -kHalfMax, kHalfMax);
+        std::fprintf(stderr,
+                     "watercast: warning: %s: %zu pixel(s) brighter than the half-float maximum "
+                     "(65504), clamped to it (exr_half: false keeps them)\n",
+                     file.c_str(), over);
+      }
+    }
     try {
-      write_film_exr(film, af.temp(), opt.exr_half);
+      write_film_exr(clamped ? *clamped : film, af.temp(), opt.exr_half);
     } catch (const Error& e) {  // named after the image, not its temporary
       throw Error(file.string() + ": " + e.what());
     }

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "render/obj_text_check.h"
 #include "render/texture.h"
 
 namespace wc {
@@ -104,6 +107,7 @@ tinyobj::ObjReaderConfig config() {
 
 ObjModel parse_obj_model(const std::string& obj_text, const std::string& mtl_text,
                          const std::string& name) {
+  check_obj_text(obj_text, name);
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(obj_text, mtl_text, config()))
     throw Error(name + ": " + first_line(reader.Error()));
@@ -111,12 +115,25 @@ ObjModel parse_obj_model(const std::string& obj_text, const std::string& mtl_tex
 }
 
 ObjModel read_obj_model(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw Error(file.string() + ": no such file");
+  // A regular file under 1 GiB (not a device or a pipe), its text checked (obj_text_check.h),
+  // and every mtllib it names read here: a missing or unreadable one, or one with no
+  // material, is refused (docs/reliability.md "OBJ models").
+  const std::string text = read_input_file(file, std::uint64_t(1) << 30, "an OBJ file");
+  check_obj_text(text, file.string());
+  std::string mtl;
+  for (const std::string& lib : obj_mtllibs(text)) {
+    const std::filesystem::path p = file.parent_path() / lib;
+    std::string one;
+    try {
+      one = read_input_file(p, 64u << 20, "an MTL file");
+      check_mtl_text(one, p.string());
+    } catch (const Error& e) {
+      throw Error(file.string() + ": mtllib " + e.what());
+    }
+    mtl += one + "\n";
+  }
   tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig c = config();
-  c.mtl_search_path = file.parent_path().string();
-  if (!reader.ParseFromFile(file.string(), c))
+  if (!reader.ParseFromString(text, mtl, config()))
     throw Error(file.string() + ": " + first_line(reader.Error()));
   ObjModel m = convert(reader, file.string());
   for (ObjMaterial& mt : m.materials)

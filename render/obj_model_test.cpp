@@ -58,5 +58,49 @@ TEST(ObjModel, ErrorsNameTheFile) {
   EXPECT_THROW(read_obj_model("/nonexistent/x.obj"), Error);
 }
 
+
+// What tinyobjloader lets through (render/obj_text_check.h): a word for a coordinate (read as
+// 0 by it), a float overflow, a relative index before the first vertex (reported by it after
+// conversion: "f 1 2 -7" on three vertices as "index -3"), a missing or empty mtllib.
+TEST(ObjModel, RefusesWhatTheParserReadsSilently) {
+  auto error = [](const std::string& text) {
+    try {
+      parse_obj_model(text, "", "bad.obj");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string tri = "v 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(error("v nan 0 0\n" + tri), "bad.obj: line 1: coordinate 'nan' is not a finite number");
+  EXPECT_EQ(error("v 0 0 -inf\n" + tri), "bad.obj: line 1: coordinate '-inf' is not a finite number");
+  EXPECT_EQ(error("v 0 0 1e39\n" + tri), "bad.obj: line 1: coordinate '1e39' is not a finite number");
+  EXPECT_EQ(error("v 0 0\n" + tri), "bad.obj: line 1: 'v' needs 3 coordinate(s)");
+  EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n"),
+            "bad.obj: line 4: vertex index -7 out of range (3 vertex(s) before it)");
+  EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/-1 2 3\n"),
+            "bad.obj: line 4: texture coordinate index -1 out of range (0 texture coordinate(s) "
+            "before it)");
+  EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
+            "bad.obj: line 4: vertex index 0 (OBJ indices start at 1)");
+  // Valid relative indices, a colour after the position and a 1e38 still read.
+  EXPECT_EQ(parse_obj_model("v 0 0 0 1 0 0\nv 1e38 0 0\nv 0 1 0\nf -3 -2 -1\n", "", "ok.obj")
+                .triangles(),
+            1u);
+
+  test_support::TempDir tmp("wc_obj");
+  const auto path = tmp.write("m.obj", "mtllib none.mtl\n" + std::string("v 0 0 0\n") + tri);
+  try {
+    read_obj_model(path);
+    FAIL() << "a missing mtllib was taken";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path.string() + ": mtllib " + (tmp.path / "none.mtl").string() + ": no such file");
+  }
+  tmp.write("junk.mtl", "\x01\x02 garbage\n");
+  const auto junk = tmp.write("j.obj", "mtllib junk.mtl\n" + std::string("v 0 0 0\n") + tri);
+  EXPECT_THROW(read_obj_model(junk), Error);
+}
+
 }  // namespace
 }  // namespace wc

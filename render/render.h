@@ -83,5 +83,13 @@ void remove_stale_temporaries(const std::filesystem::path& target);
 
 RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
                              const RenderJob& job);
+// Everything render_scene checks before any work (the range, the -o pattern: one run of #, a
+// known extension; the resolution and its memory; every frame's folder and name length),
+// also run by `watercast farm` before it writes a script. Returns the frames' paths.
+std::vector<std::filesystem::path> check_render_job(const Scene& scene,
+                                                    const RenderSettings& settings,
+                                                    const RenderJob& job);
+// The resolution against its limit and the film's memory against the machine's.
+void check_render_size(const Scene& scene, const RenderSettings& settings);
 
 }  // namespace wc

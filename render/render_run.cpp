@@ -9,8 +9,11 @@
 #include "author/objects.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/field.h"
 #include "core/frame_range.h"
+#include "core/limits.h"
 #include "core/media.h"
+#include "core/output_lock.h"
 #include "core/patch_source.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
@@ -91,7 +94,7 @@ struct FrameRenderer::Impl {
 
   Impl(const Scene& s, const RenderSettings& settings, const fs::path& from_dir)
       : scene(s), rs(settings), from(from_dir) {
-    check_resolution(rs.width, rs.height, s.file.string() + ": render.resolution", false);
+    check_render_size(s, rs);
     style = make_style(rs.style);
     if (from.empty()) author = std::make_unique<AuthoredFrames>(s);
     double z = INFINITY;
@@ -198,24 +201,49 @@ RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   return render_tiles(view, film, title);
 }
 
-RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
-                             const RenderJob& job) {
-  const Stopwatch total;
+std::vector<fs::path> check_render_job(const Scene& scene, const RenderSettings& rs,
+                                       const RenderJob& job) {
   const FrameRange range = job.frames.value_or(scene.frames);
   if (range.first < scene.frames.first || range.last > scene.frames.last)
     throw UsageError("--frames: " + std::to_string(range.first) + "-" + std::to_string(range.last) +
                      " is outside the scene's frames " + std::to_string(scene.frames.first) + "-" +
                      std::to_string(scene.frames.last));
   if (job.pattern.empty()) throw UsageError("-o: expected an image path");
+  check_frame_pattern(job.pattern, "-o");
   if (!has_frame_pattern(job.pattern) && range.count() > 1)
     throw UsageError("-o " + job.pattern + ": several frames need #### in the name");
   if (!film_extension_ok(job.pattern))
     throw UsageError("-o " + job.pattern + ": unknown image type (.exr, .png, .tif, .jpg)");
+  check_render_size(scene, rs);
+  std::vector<fs::path> targets;
   for (int t = range.first; t <= range.last; ++t) {
-    const fs::path target = expand_frame_pattern(job.pattern, t);
-    check_writable_parent(target);
-    remove_stale_temporaries(target);
+    targets.push_back(expand_frame_pattern(job.pattern, t));
+    check_writable_parent(targets.back());  // also: its name and its temporary's fit
   }
+  return targets;
+}
+
+void check_render_size(const Scene& scene, const RenderSettings& rs) {
+  check_resolution(rs.width, rs.height, scene.file.string() + ": render.resolution", false);
+  // The film (beauty, normal, albedo, motion, alpha, Z, foam: 56 bytes a pixel), its
+  // per-tile accumulators and the written image's buffer: about 128 bytes a pixel, refused
+  // before any work when over the memory limit (core/limits.h). The samples per pixel add
+  // time, not memory (they are accumulated).
+  const std::string need = memory_shortfall(double(rs.width) * rs.height * 128.0);
+  if (!need.empty())
+    throw Error(scene.file.string() + ": render.resolution: a " + size_text(rs.width, rs.height) +
+                " film " + need);
+}
+
+RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
+                             const RenderJob& job) {
+  const Stopwatch total;
+  const FrameRange range = job.frames.value_or(scene.frames);
+  const std::vector<fs::path> targets = check_render_job(scene, settings, job);
+  // Every frame of the range is this run's until it ends (core/output_lock.h): a second
+  // render of the same frames is refused now; a farm's tasks write disjoint frames.
+  const OutputLocks locks(targets);
+  for (const fs::path& target : targets) remove_stale_temporaries(target);  // ours to remove
   // 8-bit images are written through OpenImageIO in the media module (core/media.h): opened
   // before the first frame renders, so a missing module is said at once, not after a frame's
   // work. EXRs go through OpenEXR (render/film_exr.cpp): the module stays unloaded (its
@@ -283,7 +311,7 @@ namespace wc {
 void remove_stale_temporaries(const fs::path& target) {
   fs::path parent = target.parent_path();
   if (parent.empty()) parent = ".";
-  const std::string prefix = "." + target.stem().string() + ".tmp-";
+  const std::string prefix = temp_prefix(target);
   const std::string ext = target.extension().string();
   std::error_code ec;
   std::vector<fs::path> stale;

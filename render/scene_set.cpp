@@ -4,6 +4,8 @@
 #include <system_error>
 
 #include "author/scene.h"
+#include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_io.h"
 
 namespace wc {
@@ -25,7 +27,12 @@ Rgb rgb(const JsonView& v) {
 fs::path existing(const JsonView& v, const fs::path& dir) {
   const fs::path p = dir / v.string();
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) v.fail("no such file " + p.string());
+  if (!fs::exists(fs::symlink_status(p, ec))) v.fail("no such file " + p.string());
+  try {
+    check_input_file(p);  // a folder, a device, a pipe, a loop of links
+  } catch (const Error& e) {
+    v.fail(e.what());
+  }
   return fs::absolute(p, ec).lexically_normal();
 }
 

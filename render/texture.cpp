@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/field.h"
 #include "core/media.h"
 
@@ -34,10 +35,7 @@ std::string lower(std::string s) {
 // The file's samples as floats, through OpenImageIO in the media module (core/media.h).
 // A movie is refused before OpenImageIO's FFmpeg reader opens it (as core/image_io.cpp does).
 media::ImageRead read_texels(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw Error(file.string() + ": no such file");
-  if (std::filesystem::is_directory(file, ec))
-    throw Error(file.string() + ": is a folder, expected an image");
+  check_input_file(file, "an image");  // not a device or a pipe (docs/reliability.md)
   media::ReadRequest request;
   request.keep_8bit = false;
   request.attributes = {"oiio:ColorSpace"};

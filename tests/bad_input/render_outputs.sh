@@ -12,8 +12,8 @@ render_scene "$T/s" || finish
 S="$T/s/scene.json"
 mkdir -p "$T/o"
 
-# The lock. A (frames 1-2 at 400 spp, a few seconds) runs in the background.
-wcast render "$S" -o "$T/o/a.####.exr" --frames 1-2 --spp 400 >"$T/a.out" 2>&1 &
+# The lock. A (frames 1-2 at 300 spp on one thread, ~1 s of CPU) runs in the background.
+"$WATERCAST" --quiet --threads 1 render "$S" -o "$T/o/a.####.exr" --frames 1-2 --spp 300 >"$T/a.out" 2>&1 &
 pa=$!
 for _ in $(seq 1 100); do [ -e "$T/o/.watercast.lock" ] && break; sleep 0.05; done
 [ -e "$T/o/.watercast.lock" ] && ok "the running render holds $T/o/.watercast.lock" || bad "no lock file"
@@ -39,8 +39,8 @@ wait $pa && ok "the first render completed" || bad "the first render failed: $(c
   bad "the lock file is left behind"
 no_leftovers "$T/o"
 # Frames 1-2 are A's (400 spp), none of B's: the same settings hash as a --resume of A skips.
-"$WATERCAST" render "$S" -o "$T/o/a.####.exr" --frames 1-2 --spp 400 --resume 2>&1 | grep -q "kept frames 1-2" &&
-  ok "frames 1-2 are the first render's" || bad "frames 1-2 are not the first render's"
+"$WATERCAST" render "$S" -o "$T/o/a.####.exr" --frames 1-2 --spp 300 --resume 2>&1 | grep -q "kept frames 1-2" &&
+  ok "frames 1-2 are the first render's (a --resume with its settings keeps them)" || bad "frames 1-2 are not the first render's"
 rm -f "$T"/*.out "$T"/*.err
 rm -rf "$T/o" && mkdir -p "$T/o"
 
@@ -71,11 +71,11 @@ grep -q "^watercast: warning: $T/o/h.exr: [0-9]* pixel(s) brighter than the half
   [ "$(wc -l <"$T/half.err")" = 1 ] && ok "one warning: $(cat "$T/half.err")" ||
   bad "no clamp warning: $(cat "$T/half.err")"
 stats=$(oiiotool --stats "$T/o/h.exr" 2>&1)
-inf=$(echo "$stats" | sed -n 's/.*Inf *: *\([0-9 ]*\).*/\1/p' | head -1)
-max=$(echo "$stats" | awk '/Max:/ {print $2; exit}')
+inf=$(echo "$stats" | sed -n 's/.*Stats InfCount: *//p')
+max=$(echo "$stats" | awk '/Stats Max:/ {print $3; exit}')
 if [ -n "$inf" ] && [ -z "$(echo "$inf" | tr -d ' 0')" ] && [ "$max" = 65504.000000 ]; then
-  ok "no Inf in the half EXR, R's maximum 65504"
+  ok "no Inf in the half EXR (InfCount $inf), R's maximum 65504"
 else
-  bad "half EXR: Inf counts '$inf', max '$max'"
+  bad "half EXR: Inf counts '$inf', R's maximum '$max'"
 fi
 finish

@@ -247,6 +247,7 @@ AuthorResult author_scene(const Scene& scene, const fs::path& out_dir,
                {"seconds", r.seconds}};
   info["loops"] = loops_json(scene);
   if (set_pieces) info["set"] = {{"file", "set.obj"}, {"material_file", "set.mtl"}};
+  info["authored_from"] = authoring_settings(scene);  // render --from checks it
   write_json_file(dir.dir() / "author.json", info);
   dir.commit();
   return r;

@@ -111,6 +111,7 @@ bool loops(const Json& def, const Json& sources, int depth = 0) {
   if (op == "loop" || op == "extend") return true;
   if (op == "crop" && (def.contains("first_frame") || def.contains("frames"))) return false;
   if (op == "stretch" && def.value("time", 1.0) != 1.0) return false;
+  if (op == "retime" && !def.value("loop", false)) return false;  // its seam is a whole frame
   if (def.contains("input")) return loops(def["input"], sources, depth + 1);
   if (def.contains("inputs") && def["inputs"].is_array()) {
     for (const Json& r : def["inputs"])

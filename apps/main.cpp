@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "export/render_conventions.h"
+#include "render/render.h"
 
 namespace {
 
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
     wc::Progress::set_quiet(quiet);
     if (threads > 0) wc::set_thread_count(threads);
   });
+
+  // export/ carries the renderer's water ambient without linking render/ (docs/architecture.md).
+  wc::set_water_ambient_source(&wc::scene_water_ambient);
 
   wc::app::register_info(app);
   wc::app::register_sfs(app);

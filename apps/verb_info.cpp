@@ -17,7 +17,7 @@
 #include "core/json_io.h"
 #include "core/number_text.h"
 #include "core/patch.h"
-#include "render/render_settings.h"
+#include "author/render_settings.h"
 
 namespace wc::app {
 

@@ -44,7 +44,7 @@ std::vector<SetPieceMesh> make_set_pieces(const Scene& scene) {
   int basins = 0, terrains = 0, troughs = 0, pillars = 0;
   for (std::size_t k = 0; k < set.size(); ++k) {
     const JsonView v = set.at(k);
-    if (!v.has("type")) continue;  // an OBJ model (render/scene_set.h)
+    if (!v.has("type")) continue;  // an OBJ model (author/scene_set.h)
     if (v.has("model")) v.at("model").fail("a set piece with a type has no model");
     const std::string type = v.at("type").string();
     // A one-surface scene's surface is "surface" and need not be named.

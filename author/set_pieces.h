@@ -6,7 +6,7 @@
 // Each rises above the surface's rest level before its footprint ends (render/water_edge.h:
 // the water body continues at its rest level beyond the footprint until the set closes it).
 // `author` writes them once as set.obj + set.mtl + one texture PNG a piece (write_set_obj), the
-// renderer reads that OBJ; entries with a `model` are OBJ files (render/scene_set.h).
+// renderer reads that OBJ; entries with a `model` are OBJ files (author/scene_set.h).
 #pragma once
 #include <array>
 #include <filesystem>

@@ -4,7 +4,7 @@
 # OpenVDB only in watercast_vdb.so (vdb_module/, export/vdb_module.h); the tests read the
 # written grids with OpenVDB themselves.
 watercast_module(export DEPS watercast_author
-                 TEST_DEPS ${OpenCV_LIBS} OpenVDB::openvdb)
+                 TEST_DEPS watercast_render ${OpenCV_LIBS} OpenVDB::openvdb)
 add_subdirectory(vdb_module)
 add_dependencies(watercast_export watercast_vdb)
 # load.py, the Blender script of `--to blender`, is a Python file in the source tree embedded at

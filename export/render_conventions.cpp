@@ -5,8 +5,7 @@
 #include <cmath>
 
 #include "author/shape.h"
-#include "render/direct_light.h"
-#include "render/lights.h"
+#include "core/error.h"
 
 namespace wc {
 
@@ -25,11 +24,17 @@ double ground_height(const Scene& scene) {
   return z - scene.environment.ground_depth;
 }
 
+namespace {
+WaterAmbientSource g_water_ambient = nullptr;
+}  // namespace
+
+void set_water_ambient_source(WaterAmbientSource source) { g_water_ambient = source; }
+
 Vec3d water_ambient(const Scene& scene) {
-  const LightSet lights(scene);
-  const Rgb a =
-      downwelling_radiance(lights, Vec3f(scene.surface.shape.placement.position) + Vec3f(0, 0, 1));
-  return {a.x, a.y, a.z};
+  if (!g_water_ambient)
+    throw Error("internal: the renderer's water ambient was not handed to export "
+                "(set_water_ambient_source)");
+  return g_water_ambient(scene);
 }
 
 }  // namespace wc

@@ -12,7 +12,12 @@ double ground_height(const Scene& scene);
 
 // A, the lights' unoccluded downwelling irradiance / pi above the first surface's centre (the
 // water's in-scatter is (1 - exp(-a d)) water_color A): the renderer's own estimate
-// (render/direct_light.h downwelling_radiance, every light and the sky or HDRI).
+// (render/render.h scene_water_ambient: every light and the sky or HDRI). export/ does not
+// link the renderer (docs/architecture.md): the program that links both (apps/main.cpp, and
+// export_tests through export/render_ambient_test.cpp) hands it in once with
+// set_water_ambient_source; without it water_ambient throws.
+using WaterAmbientSource = Vec3d (*)(const Scene& scene);
+void set_water_ambient_source(WaterAmbientSource source);
 Vec3d water_ambient(const Scene& scene);
 
 }  // namespace wc

@@ -78,6 +78,11 @@ struct RenderRunResult {
 // ".<stem>.tmp-*<ext>").
 void remove_stale_temporaries(const std::filesystem::path& target);
 
+// The lights' unoccluded downwelling radiance above the first surface's centre
+// (direct_light.h downwelling_radiance: every light and the sky or HDRI), the A of the water's
+// in-scatter (1 - exp(-a d)) water_color A; the exporters carry it (export/render_conventions.h).
+Vec3d scene_water_ambient(const Scene& scene);
+
 // `watercast render`: every frame of the job, each image written atomically; with resume,
 // frames whose file exists with the same settings hash are skipped. Prints one line per frame
 // on stdout unless quiet (wc::Progress::quiet()).

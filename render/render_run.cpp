@@ -21,6 +21,7 @@
 #include "render/authored_input.h"
 #include "render/camera.h"
 #include "render/device.h"
+#include "render/direct_light.h"
 #include "render/geometry.h"
 #include "render/lights.h"
 #include "render/render.h"
@@ -328,6 +329,13 @@ void remove_stale_temporaries(const fs::path& target) {
       stale.push_back(it->path());
   }
   for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+Vec3d scene_water_ambient(const Scene& scene) {
+  const LightSet lights(scene);
+  const Rgb a =
+      downwelling_radiance(lights, Vec3f(scene.surface.shape.placement.position) + Vec3f(0, 0, 1));
+  return {a.x, a.y, a.z};
 }
 
 }  // namespace wc

@@ -18,12 +18,13 @@ using test_support::TempDir;
 bool other_process_can_lock(const std::vector<fs::path>& files) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    bool locked = true;
     try {
-      OutputLocks l(files);
-      ::_exit(0);
+      OutputLocks l(files);  // let go (and its lock file removed) before the exit
     } catch (const Error&) {
-      ::_exit(1);
+      locked = false;
     }
+    ::_exit(locked ? 0 : 1);
   }
   int status = 0;
   ::waitpid(pid, &status, 0);

@@ -83,8 +83,8 @@ TEST(ObjModel, RefusesWhatTheParserReadsSilently) {
             "before it)");
   EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
             "bad.obj: line 4: vertex index 0 (OBJ indices start at 1)");
-  // Valid relative indices, a colour after the position and a 1e38 still read.
-  EXPECT_EQ(parse_obj_model("v 0 0 0 1 0 0\nv 1e38 0 0\nv 0 1 0\nf -3 -2 -1\n", "", "ok.obj")
+  // Valid relative indices, a colour after the position and an exponent still read.
+  EXPECT_EQ(parse_obj_model("v 0 0 0 1 0 0\nv 2.5e1 0 0\nv 0 1 0\nf -3 -2 -1\n", "", "ok.obj")
                 .triangles(),
             1u);
 

@@ -82,7 +82,6 @@ TEST(AtomicDir, ReplacesAWholeFolderOrNothing) {
   EXPECT_EQ(d.count(), 1u);
 }
 
-
 // A temporary's name fits wherever its target's fits (NAME_MAX 255): a 250-character name is
 // written; a 256-character one is refused before anything is written.
 TEST(AtomicFile, LongNamesGetATemporaryThatFits) {

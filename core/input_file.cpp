@@ -19,12 +19,18 @@ namespace {
 // The reason stat() or open() failed, in words.
 std::string why(int err) {
   switch (err) {
-    case ENOENT: return "no such file";
-    case ELOOP: return "a loop of symbolic links";
-    case ENOTDIR: return "a part of the path is not a folder";
-    case EACCES: return "permission denied";
-    case ENAMETOOLONG: return "the name is too long";
-    default: return std::error_code(err, std::generic_category()).message();
+    case ENOENT:
+      return "no such file";
+    case ELOOP:
+      return "a loop of symbolic links";
+    case ENOTDIR:
+      return "a part of the path is not a folder";
+    case EACCES:
+      return "permission denied";
+    case ENAMETOOLONG:
+      return "the name is too long";
+    default:
+      return std::error_code(err, std::generic_category()).message();
   }
 }
 
@@ -49,8 +55,8 @@ void check_input_file(const fs::path& path, const std::string& what) {
   const struct stat st = stat_of(path);
   if (S_ISDIR(st.st_mode)) throw Error(path.string() + ": is a folder, expected " + what);
   if (!S_ISREG(st.st_mode))
-    throw Error(path.string() + ": is not a regular file (a device, a pipe or a socket), expected " +
-                what);
+    throw Error(path.string() +
+                ": is not a regular file (a device, a pipe or a socket), expected " + what);
   if (::access(path.c_str(), R_OK) != 0) throw Error(path.string() + ": " + why(errno));
 }
 

@@ -28,7 +28,8 @@ TEST(InputFile, ReadsRegularFilesOnlyAndNamesThePath) {
   EXPECT_EQ(error_of(f, 3), f.string() + ": larger than 3 bytes");
   EXPECT_EQ(error_of("/dev/zero").rfind("/dev/zero: is not a regular file", 0), 0u);
   ASSERT_EQ(::mkfifo((d.path / "p").c_str(), 0600), 0);
-  EXPECT_EQ(error_of(d.path / "p").rfind((d.path / "p").string() + ": is not a regular file", 0), 0u);
+  EXPECT_EQ(error_of(d.path / "p").rfind((d.path / "p").string() + ": is not a regular file", 0),
+            0u);
   EXPECT_EQ(error_of(d.path).rfind(d.path.string() + ": is a folder", 0), 0u);
   EXPECT_EQ(error_of(d.path / "none"), (d.path / "none").string() + ": no such file");
   fs::create_symlink("l2", d.path / "l1");

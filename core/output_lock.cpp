@@ -43,7 +43,8 @@ bool try_lock(int fd, off_t start, off_t len, bool& supported) {
 }
 
 bool same_file(int fd, const fs::path& p) {
-  struct stat a {}, b {};
+  struct stat a {
+  }, b{};
   return ::fstat(fd, &a) == 0 && ::stat(p.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
          a.st_ino == b.st_ino;
 }
@@ -73,8 +74,8 @@ OutputLocks::OutputLocks(const std::vector<fs::path>& files) {
         bool supported = true;
         for (const fs::path& f : names)
           if (!try_lock(lf.fd, lock_offset(f.filename().string()), 1, supported))
-            throw Error(f.string() + ": another watercast is writing it (" +
-                        lf.lock_file.string() + ")");
+            throw Error(f.string() + ": another watercast is writing it (" + lf.lock_file.string() +
+                        ")");
         if (!supported || same_file(lf.fd, lf.lock_file) || attempt == 8) break;
         ::close(lf.fd);
         folders_.pop_back();

@@ -179,7 +179,7 @@ void write_film(const Film& film, const fs::path& file, const OutputOptions& opt
   if (film_is_exr(file)) {  // through OpenEXR (film_exr.cpp): OpenImageIO stays unloaded
     AtomicFile af(file);
     // Half floats end at 65504: a brighter sample would be written as Inf. Clamped to it,
-    // with a warning naming the file (docs/rendering.md "Output").
+    // with a warning naming the file (docs/reliability.md "Half-float EXRs").
     std::optional<Film> clamped;
     if (opt.exr_half) {
       std::size_t over = 0;

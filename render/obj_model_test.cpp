@@ -58,7 +58,6 @@ TEST(ObjModel, ErrorsNameTheFile) {
   EXPECT_THROW(read_obj_model("/nonexistent/x.obj"), Error);
 }
 
-
 // What tinyobjloader lets through (render/obj_text_check.h): a word for a coordinate (read as
 // 0 by it), a float overflow, a relative index before the first vertex (reported by it after
 // conversion: "f 1 2 -7" on three vertices as "index -3"), a missing or empty mtllib.
@@ -73,8 +72,10 @@ TEST(ObjModel, RefusesWhatTheParserReadsSilently) {
   };
   const std::string tri = "v 1 0 0\nv 0 1 0\nf 1 2 3\n";
   EXPECT_EQ(error("v nan 0 0\n" + tri), "bad.obj: line 1: coordinate 'nan' is not a finite number");
-  EXPECT_EQ(error("v 0 0 -inf\n" + tri), "bad.obj: line 1: coordinate '-inf' is not a finite number");
-  EXPECT_EQ(error("v 0 0 1e39\n" + tri), "bad.obj: line 1: coordinate '1e39' is not a finite number");
+  EXPECT_EQ(error("v 0 0 -inf\n" + tri),
+            "bad.obj: line 1: coordinate '-inf' is not a finite number");
+  EXPECT_EQ(error("v 0 0 1e39\n" + tri),
+            "bad.obj: line 1: coordinate '1e39' is not a finite number");
   EXPECT_EQ(error("v 0 0\n" + tri), "bad.obj: line 1: 'v' needs 3 coordinate(s)");
   EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n"),
             "bad.obj: line 4: vertex index -7 out of range (3 vertex(s) before it)");

@@ -81,7 +81,8 @@ void check_obj_text(const std::string& text, const std::string& name) {
       const std::size_t need = k == "vt" ? 1 : 3;
       if (w.size() < need + 1)
         throw Error(at + "'" + k + "' needs " + std::to_string(need) + " coordinate(s)");
-      const std::size_t last = k == "v" ? std::min<std::size_t>(w.size(), 7) : std::min<std::size_t>(w.size(), 4);
+      const std::size_t last =
+          k == "v" ? std::min<std::size_t>(w.size(), 7) : std::min<std::size_t>(w.size(), 4);
       for (std::size_t i = 1; i < last; ++i)
         if (!finite_float(w[i]))
           throw Error(at + "coordinate '" + w[i] + "' is not a finite number");

@@ -31,7 +31,8 @@ Json authoring_settings(const Scene& scene) {
   if (!fs::is_regular_file(scene.file, ec)) return Json();
   const Json j = read_json_file(scene.file);
   Json s = Json::object();
-  for (const char* k : {"fps", "frames", "sources", "surface", "surfaces", "global_flow", "objects"})
+  for (const char* k :
+       {"fps", "frames", "sources", "surface", "surfaces", "global_flow", "objects"})
     if (j.is_object() && j.contains(k)) s[k] = j.at(k);
   Json inputs = Json::array();
   for (const fs::path& in : scene.inputs)

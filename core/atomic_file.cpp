@@ -59,7 +59,8 @@ std::string hidden_name(const fs::path& target, const std::string& tail, bool wh
 
 std::string temp_prefix(const fs::path& target) {
   const std::string ext = target.extension().string();
-  const std::string name = hidden_name(target, ".tmp-" + std::string(kSuffixSize, '0') + ext, false);
+  const std::string name =
+      hidden_name(target, ".tmp-" + std::string(kSuffixSize, '0') + ext, false);
   return name.substr(0, name.size() - kSuffixSize - ext.size());
 }
 

@@ -20,9 +20,11 @@ AuthoredInput::AuthoredInput(fs::path dir, const Scene& scene) : dir_(std::move(
   // record (an older author) is taken as it is.
   if (info.contains("authored_from") && !info.at("authored_from").is_null()) {
     const Json here = authoring_settings(scene);
-    const std::string d = here.is_null() ? "" : authoring_difference(info.at("authored_from"), here);
+    const std::string d =
+        here.is_null() ? "" : authoring_difference(info.at("authored_from"), here);
     if (!d.empty())
-      throw Error(dir_.string() + ": authored from " + info.value("scene", std::string("another scene")) +
+      throw Error(dir_.string() + ": authored from " +
+                  info.value("scene", std::string("another scene")) +
                   " with other settings than " + scene.file.string() + ": " + d +
                   "; author it again for this scene");
   }

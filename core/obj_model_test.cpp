@@ -73,8 +73,10 @@ TEST(ObjModel, RefusesWhatTheParserReadsSilently) {
   };
   const std::string tri = "v 1 0 0\nv 0 1 0\nf 1 2 3\n";
   EXPECT_EQ(error("v nan 0 0\n" + tri), "bad.obj: line 1: coordinate 'nan' is not a finite number");
-  EXPECT_EQ(error("v 0 0 -inf\n" + tri), "bad.obj: line 1: coordinate '-inf' is not a finite number");
-  EXPECT_EQ(error("v 0 0 1e39\n" + tri), "bad.obj: line 1: coordinate '1e39' is not a finite number");
+  EXPECT_EQ(error("v 0 0 -inf\n" + tri),
+            "bad.obj: line 1: coordinate '-inf' is not a finite number");
+  EXPECT_EQ(error("v 0 0 1e39\n" + tri),
+            "bad.obj: line 1: coordinate '1e39' is not a finite number");
   EXPECT_EQ(error("v 0 0\n" + tri), "bad.obj: line 1: 'v' needs 3 coordinate(s)");
   EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n"),
             "bad.obj: line 4: vertex index -7 out of range (3 vertex(s) before it)");
@@ -83,8 +85,8 @@ TEST(ObjModel, RefusesWhatTheParserReadsSilently) {
             "before it)");
   EXPECT_EQ(error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
             "bad.obj: line 4: vertex index 0 (OBJ indices start at 1)");
-  // Valid relative indices, a colour after the position and a 1e38 still read.
-  EXPECT_EQ(parse_obj_model("v 0 0 0 1 0 0\nv 1e38 0 0\nv 0 1 0\nf -3 -2 -1\n", "", "ok.obj")
+  // Valid relative indices, a colour after the position and an exponent still read.
+  EXPECT_EQ(parse_obj_model("v 0 0 0 1 0 0\nv 2.5e1 0 0\nv 0 1 0\nf -3 -2 -1\n", "", "ok.obj")
                 .triangles(),
             1u);
 

@@ -19,8 +19,8 @@ inline void share_vertex_steps(RTCGeometry g, std::vector<float>& vertices, std:
   rtcSetGeometryTimeStepCount(g, unsigned(steps));
   for (int s = 0; s < steps; ++s)
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, unsigned(s), RTC_FORMAT_FLOAT3,
-                               vertices.data() + std::size_t(s) * (3 * n + 1), 0,
-                               3 * sizeof(float), n);
+                               vertices.data() + std::size_t(s) * (3 * n + 1), 0, 3 * sizeof(float),
+                               n);
 }
 
 }  // namespace wc

@@ -7,16 +7,18 @@ watercast_module(export DEPS watercast_author watercast_render
                  TEST_DEPS ${OpenCV_LIBS} OpenVDB::openvdb)
 add_subdirectory(vdb_module)
 add_dependencies(watercast_export watercast_vdb)
-# load.py, the Blender script of `--to blender`, is a Python file in the source tree embedded at
-# build time (the program stays one file): blender_load_py.cpp includes export/load_py.inc,
-# load.py as a raw string literal, regenerated when load.py changes.
-set(load_py_inc ${CMAKE_CURRENT_BINARY_DIR}/generated/export/load_py.inc)
-add_custom_command(
-  OUTPUT ${load_py_inc}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/load.py -DOUT=${load_py_inc}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/load.py ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
-  COMMENT "Embedding export/load.py"
-  VERBATIM)
-target_sources(watercast_export PRIVATE ${load_py_inc})
+# load.py and watercast_look.py, the Blender scripts of `--to blender`, are Python files in the
+# source tree embedded at build time (the program stays one file): blender_load_py.cpp
+# includes export/NAME.inc, each file as a raw string literal, regenerated when it changes.
+foreach(py load watercast_look)
+  set(inc ${CMAKE_CURRENT_BINARY_DIR}/generated/export/${py}_py.inc)
+  add_custom_command(
+    OUTPUT ${inc}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${py}.py -DOUT=${inc}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${py}.py ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    COMMENT "Embedding export/${py}.py"
+    VERBATIM)
+  target_sources(watercast_export PRIVATE ${inc})
+endforeach()
 target_include_directories(watercast_export PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,6 +1,8 @@
 // `--to blender` (docs/export.md "Blender"): a folder that `blender -b --python load.py`
 // turns into the scene (and `-- --save scene.blend` saves):
-//   load.py            the script (blender_load_py.cpp)
+//   load.py            the script (export/load.py, embedded by blender_load_py.cpp)
+//   watercast_look.py  the materials, world, lighting and render settings load.py makes
+//   README.md          what is here and the commands that render it
 //   blender.json       fps, frame range, counts, camera, lights, environment, render
 //                      settings, objects with their per-frame transforms, and `surfaces`: per
 //                      water surface its Blender object's name, file names and counts
@@ -151,7 +153,8 @@ std::string readme(const ExportContext& ctx) {
       "    blender -b --python load.py -- --save scene.blend          # then open it (allow its "
       "script)\n" +
       "    blender -b --python load.py -- --help\n\n" +
-      "Files: `load.py` (the script), `blender.json` (camera, lights, environment, render\n" +
+      "Files: `load.py` (the script), `watercast_look.py` (the materials, world and render\n" +
+      "settings it makes), `blender.json` (camera, lights, environment, render\n" +
       "settings, objects and their per-frame poses, the surfaces' file names); per water surface\n";
   for (std::size_t k = 0; k < sc.surface_count(); ++k) {
     const SurfaceFiles f = surface_files(sc, k);
@@ -283,6 +286,7 @@ class BlenderExporter : public Exporter {
                     {"set", set}};
     write_json_file(ctx.dir / "blender.json", j);
     write_text(ctx.dir / "load.py", kBlenderLoadPy);
+    write_text(ctx.dir / "watercast_look.py", kBlenderLookPy);
     write_text(ctx.dir / "README.md", readme(ctx));
   }
 

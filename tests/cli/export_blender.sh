@@ -18,7 +18,7 @@ sed -i 's/"global_flow": \[0.5, 0\]/"global_flow": [6, 0]/' "$T/s/scene.json"
 
 "$WATERCAST" --quiet export "$T/s/scene.json" --to blender -o "$T/bl" >/dev/null 2>"$T/err" &&
   ok "export --to blender" || { bad "export: $(cat "$T/err")"; finish; }
-for f in load.py blender.json topology.bin water.pc2 water.0001.bin water.0003.bin foam.0002.png; do
+for f in load.py watercast_look.py README.md blender.json topology.bin water.pc2 water.0001.bin water.0003.bin foam.0002.png; do
   [ -f "$T/bl/$f" ] && ok "$f" || bad "$f missing"
 done
 "$WATERCAST" --quiet author "$T/s/scene.json" -o "$T/au" >/dev/null 2>"$T/err" || bad "author: $(cat "$T/err")"

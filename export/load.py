@@ -281,13 +281,11 @@ def parse_args(argv):
     p.add_argument("--output", help="render to PATTERN (.exr linear RGBA, .png 8-bit RGBA; #### the frame)")
     p.add_argument("--render-frame", type=int, help="with --output: render this frame only")
     p.add_argument("--save", help="save the scene as FILE.blend")
-    # Words that are not options are left to a script run after this one (blender -b --python
-    # load.py --python other.py -- ... gives both the same arguments); an unknown option is an
-    # error.
-    a, rest = p.parse_known_args(argv)
-    unknown = [w for w in rest if w.startswith("-") and len(w) > 1 and not w[1].isdigit()]
-    if unknown:
-        fail("unknown option %s (--help lists them)" % unknown[0])
+    # Unknown options and words are left to a script run after this one (blender -b --python
+    # load.py --python other.py -- ... gives both the same arguments; ../shared interfaces:
+    # "Unknown options after -- are left to later scripts"); no abbreviations, so that a later
+    # script's --sample is not taken for --samples.
+    a, _ = p.parse_known_args(argv)
     first, last = M["frames"]
     if a.frames is not None:
         try:

@@ -76,7 +76,7 @@ grep -q "blender -b --python load.py" "$T/bl/README.md" && grep -q "topology.bin
 
 # load.py's options after --: --output's extension picks the format (.exr linear float RGBA,
 # .png 8-bit), --frames renders that range, --resolution and --samples are honoured; a bad
-# option is one line and exit status 2, nothing rendered.
+# value is one line and exit status 2, nothing rendered.
 timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --frames 2-3 --resolution 32x20 --samples 2 \
   --output "$T/out/f.####.exr" >"$T/opt.log" 2>&1
 for f in 2 3; do
@@ -89,7 +89,7 @@ timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --render-fr
   --output "$T/out/still.png" >"$T/opt.log" 2>&1
 oiiotool --info "$T/out/still.png" 2>/dev/null | grep -q "32 x   20, 4 channel, uint8 png" &&
   ok "--render-frame 3 --output still.png: 8-bit RGBA PNG" || bad "--output png: $(ls "$T/out") $(tail -3 "$T/opt.log")"
-for a in "--frames 7-9" "--resolution 0x5" "--samples 0" "--output $T/out/bad.tif" "--sample 4"; do
+for a in "--frames 7-9" "--resolution 0x5" "--samples 0" "--output $T/out/bad.tif"; do
   o=(--output "$T/out/bad.png")
   [ "${a#--output}" = "$a" ] || o=()
   # shellcheck disable=SC2086
@@ -99,6 +99,13 @@ for a in "--frames 7-9" "--resolution 0x5" "--samples 0" "--output $T/out/bad.ti
   [ "$rc" = 2 ] && [ "$line" = 1 ] && [ ! -e "$T/out/bad.png" ] && [ ! -e "$T/out/bad.tif" ] && ok "load.py $a: $(grep '^load.py: error' "$T/bad.log")" ||
     bad "load.py $a: exit $rc, $(tail -2 "$T/bad.log")"
 done
+
+# An unknown option is left to a later script (not an error, not taken for --samples): the
+# build goes on and --output renders at the scene's own samples.
+timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --samples 1 --resolution 16x10 --sample 1000000 \
+  --render-frame 2 --output "$T/out/unknown.png" >"$T/unk.log" 2>&1
+[ -s "$T/out/unknown.png" ] && ! grep -q '^load.py: error' "$T/unk.log" &&
+  ok "an unknown option (--sample) is left to later scripts" || bad "unknown option: $(tail -3 "$T/unk.log")"
 
 # Saved as a .blend.
 timeout 300 blender -b --factory-startup --python "$T/bl/load.py" -- --save "$T/scene.blend" >"$T/save.log" 2>&1

@@ -22,8 +22,9 @@ namespace {
 // Per pixel of a frame, what a recon holds at most: the velocity stage's window (17 frames of
 // targets, rebuilt heights, velocities and luminance, the pyramid's levels a third more), the
 // solver's buffers per thread, the frames in flight in the decode stage and in the writer
-// (docs/recon_pipeline.md "Memory"; measured ~260 bytes a pixel at 1280x720, multilayer).
-constexpr double kReconBytesPerPixel = 640;
+// (docs/recon_pipeline.md "Memory"; measured peaks at 1280x720: basic 760, multilayer 850
+// bytes a pixel, the program's own ~60 MB included).
+constexpr double kReconBytesPerPixel = 1024;
 
 void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {
   const std::string need = memory_shortfall(recon_memory_bytes(g));

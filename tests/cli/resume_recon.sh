@@ -1,7 +1,7 @@
 # watercast recon --resume (docs/reliability.md "Resume"): a run killed with kill -9 while it
 # writes the frames leaves only complete files (and hidden temporaries) in .PATCH.partial;
-# rerun with --resume it reads the checkpoint of the clip-wide stages (SFS normalised over the
-# clip, velocities, --compare) and writes only the missing frames, and the patch is identical
+# rerun with --resume it reads the checkpoints (the decode pass's spools and normalisation, the
+# velocity pass's per window) and writes only the missing frames, and the patch is identical
 # to an uninterrupted run's (every file compared with cmp; patch.json after removing its
 # wall-clock timings). Also: --resume with a changed flag or video is refused; --resume with
 # nothing to resume just runs; a run killed before its checkpoint resumes from the start.
@@ -57,6 +57,47 @@ if [ "$early" = 1 ]; then
   same_output "$T/ref" "$T/early"
 else
   bad "5 runs reached their checkpoint before they could be killed"
+fi
+
+# Killed inside the velocity pass (docs/reliability.md "Resume"): basic writes its frames
+# window by window (16 frame pairs), so a third of them are written while later windows are
+# still solved; the resumed run continues from the last window's checkpoint (.resume.flow, when
+# the kill came after the first window's) and does not write the frames it finds again.
+bargs=(--frames 1-36 --method basic)
+"${recon[@]}" "$video" -o "$T/bref" "${bargs[@]}" 2>"$T/err" || bad "basic reference: $(cat "$T/err")"
+if kill_midway "$T/bout" 36 'frame.*.exr' -- "${recon[@]}" "$video" -o "$T/bout" "${bargs[@]}"; then
+  ok "basic killed with $KILLED_AT of 36 frames written"
+  check_partial "$T/bout" "$T/bref"
+  "${recon[@]}" "$video" -o "$T/bout" "${bargs[@]}" --resume 2>"$T/err" && ok "basic --resume ran" ||
+    bad "basic --resume: $(cat "$T/err")"
+  same_output "$T/bref" "$T/bout"
+  kept_check "$T/bout"
+else
+  bad "could not kill the basic run mid-way"
+fi
+# Multilayer killed between two velocity windows (its levels spooled, no frame written yet).
+p=$(partial "$T/mid")
+mid=0
+for try in 1 2 3 4 5; do
+  rm -rf "$T/mid" "$p"
+  "${recon[@]}" "$video" -o "$T/mid" "${args[@]}" >/dev/null 2>&1 &
+  pid=$!
+  while kill -0 "$pid" 2>/dev/null && [ ! -f "$p/.resume.flow" ]; do sleep 0.01; done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  count_files "$p" 'frame.*.exr'
+  if [ ! -e "$T/mid" ] && [ -f "$p/.resume.flow" ] && [ "$COUNT" = 0 ]; then
+    mid=1
+    break
+  fi
+done
+if [ "$mid" = 1 ]; then
+  ok "multilayer killed inside its velocity pass (try $try)"
+  "${recon[@]}" "$video" -o "$T/mid" "${args[@]}" --resume 2>"$T/err" && ok "--resume inside the velocity pass" ||
+    bad "mid --resume: $(cat "$T/err")"
+  same_output "$T/ref" "$T/mid"
+else
+  bad "5 runs could not be killed inside their velocity pass"
 fi
 
 # Changed inputs: refused (exit 1, one line), the partial folder kept.

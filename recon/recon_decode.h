@@ -26,7 +26,8 @@ struct FrameGeometry {
 };
 
 // The geometry of opt's --roi / --rectify on this video, checked against its frame size; also
-// refuses a clip whose fields would not fit in memory (core/limits.h), saying how much it needs.
+// refuses frames whose window of the velocity stage would not fit in memory (core/limits.h),
+// saying how much it needs.
 FrameGeometry make_geometry(const ReconOptions& opt, const VideoReader& video);
 
 // One frame out of the decode stage: raw SFS depths, low-passed luminance, 8-bit input.

@@ -1,4 +1,4 @@
-// render/obj_model.cpp: OBJ/MTL through tinyobjloader, triangulation, materials, errors.
+// core/obj_model.cpp: OBJ/MTL through tinyobjloader, triangulation, materials, errors.
 #include <gtest/gtest.h>
 
 #include "core/error.h"

@@ -1,4 +1,4 @@
-// Set pieces through the renderer (author/set_pieces.h, render/scene_set.cpp): a disc pool
+// Set pieces through the renderer (author/set_pieces.h, author/scene_set.cpp): a disc pool
 // with a basin round it, seen straight down, one low-resolution frame. The generated OBJ, its
 // MTL and texture are read back by World: the albedo AOV shows the basin's stone on the
 // wall's top, the ground beyond it, and the beauty is lit there.

@@ -1,5 +1,5 @@
 // libFuzzer target: OBJ text (the set's and the objects' models) → parse_obj_model
-// (tinyobjloader, triangulation, index and finiteness checks, render/obj_model.cpp). The input
+// (tinyobjloader, triangulation, index and finiteness checks, core/obj_model.cpp). The input
 // is split at the first NUL byte into the OBJ and an MTL text (so materials are fuzzed too).
 // Any input must give a model or a wc::Error, never a crash, hang or sanitizer report.
 #include <cstddef>

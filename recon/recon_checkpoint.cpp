@@ -165,6 +165,8 @@ void write_flow_checkpoint(const fs::path& path, const FlowCheckpoint& c) {
   Json meta = c.meta;
   meta["next"] = c.state.next;
   meta["levels"] = int(c.state.rebuilt.size());
+  meta["failed_level"] = c.state.failed_level;
+  meta["failed_what"] = c.state.failed_what;
   BlockWriter w(path, kFlowMagic, meta);
   for (const auto& e : c.state.ed) w.vec(e);
   for (const auto& it : c.state.iterations) w.vec(it);
@@ -181,6 +183,8 @@ bool read_flow_checkpoint(const fs::path& path, const std::vector<std::pair<int,
   try {
     const int L = meta_int(r.meta, "levels");
     out.state.next = meta_int(r.meta, "next");
+    out.state.failed_level = meta_int(r.meta, "failed_level");
+    out.state.failed_what = r.meta.at("failed_what").get<std::string>();
     if (L != int(sizes.size()) || out.state.next < 0 || out.state.next > frames) return false;
     out.state.ed.resize(std::size_t(L));
     out.state.iterations.resize(std::size_t(L));

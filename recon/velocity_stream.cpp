@@ -164,7 +164,8 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
           }
         },
         1);
-    for (int i = 0; i < L; ++i) {
+    int active = st.failed_level < 0 ? L : st.failed_level;
+    for (int i = 0; i < active; ++i) {
       const std::size_t li = std::size_t(i);
       if (i > 0) {
         tgt[li].resize(nn + 1);
@@ -178,7 +179,14 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             },
             1);
       }
-      flow[li] = solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr);
+      try {
+        flow[li] = solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr);
+      } catch (const Error& err) {
+        if (i == 0) throw;
+        st.failed_level = active = i;
+        st.failed_what = err.what();
+        break;
+      }
       reb[li].resize(nn + 1);
       reb[li][0] = std::move(st.rebuilt[li]);
       for (std::size_t k = 0; k < nn; ++k) {
@@ -196,15 +204,19 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
             Field sum = reb[0][kk];
-            for (int i = 1; i < L; ++i) {
+            for (int i = 1; i < active; ++i) {
               const std::size_t li = std::size_t(i);
               st.ed[li][t] = height_error_of_sum(sfs, sum, reb[li][kk], i, sizes);
-              if (i + 1 < L) add_scaled_full(sum, 1.0f, reb[li][kk], 1.0f, i, sizes);
+              if (i + 1 < active) add_scaled_full(sum, 1.0f, reb[li][kk], 1.0f, i, sizes);
             }
           }
         },
         1);
     const bool last = b == T - 1;
+    // Levels not solved (after a failure): zeros of their size, never summed.
+    std::vector<Field> unused;
+    for (int i = active; i < L; ++i)
+      unused.emplace_back(sizes[std::size_t(i)].first, sizes[std::size_t(i)].second);
     std::vector<VelocityFrame> out(nn + (last ? 1 : 0));
     for (std::size_t k = 0; k < out.size(); ++k) {
       VelocityFrame& f = out[k];
@@ -212,6 +224,11 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
       const std::size_t pair = std::min(k, nn - 1);
       for (int i = 0; i < L; ++i) {
         const std::size_t li = std::size_t(i);
+        if (i >= active) {
+          const Field* z = &unused[std::size_t(i - active)];
+          f.rebuilt.push_back(z), f.u.push_back(z), f.v.push_back(z);
+          continue;
+        }
         f.rebuilt.push_back(&reb[li][k]);
         f.u.push_back(&flow[li][pair].u);
         f.v.push_back(&flow[li][pair].v);
@@ -220,6 +237,11 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     if (sink.frames) sink.frames(out);
     for (int i = 0; i < L; ++i) {
       const std::size_t li = std::size_t(i);
+      if (i >= active) {  // kept at its size for the checkpoint
+        if (st.rebuilt[li].width() != sizes[li].first)
+          st.rebuilt[li] = Field(sizes[li].first, sizes[li].second);
+        continue;
+      }
       carry_target[li] = std::move(tgt[li][nn]);
       st.rebuilt[li] = std::move(reb[li][nn]);
     }
@@ -236,6 +258,7 @@ LayerChoice choose_layers(const VelocityState& done) {
   const std::size_t T = done.ed[0].size();
   double best = 0;
   for (int i = 0; i < L; ++i) {
+    if (i == done.failed_level) throw Error(done.failed_what);  // where multilayer_flow fails
     double ed = 0;
     for (std::size_t t = 1; t < T; ++t) ed += done.ed[std::size_t(i)][t];
     ed /= double(T - 1);

@@ -12,6 +12,7 @@
 // recorded, and the layers handed to the sink (recon spools them, then sums the kept ones).
 #pragma once
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct VelocityState {
   std::vector<std::vector<double>> ed;       // per level, per frame: ED of the sum of
                                              // levels 0..i (eq. 3.46; frame 0: 0)
   std::vector<std::vector<int>> iterations;  // per level, per pair
+  // A level >= 1 whose solver failed (a degenerate system) is not solved further: the
+  // whole-clip code would only have met the failure had it tried that level, so
+  // choose_layers throws this error when it reaches the level (and not otherwise).
+  int failed_level = -1;
+  std::string failed_what;
   bool done() const { return !ed.empty() && next >= int(ed[0].size()); }
 };
 

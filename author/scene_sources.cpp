@@ -15,6 +15,7 @@
 #include "author/source_parse.h"
 #include "author/source_recon.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace wc {
 
@@ -56,7 +57,15 @@ namespace {
 PatchSourcePtr open_patch(const JsonView& path_view, const fs::path& dir) {
   const fs::path p = dir / path_view.string();
   std::error_code ec;
-  if (!fs::exists(p, ec)) path_view.fail("no such patch folder " + p.string());
+  if (!fs::exists(p, ec)) {
+    // Missing: say so; any other failure (a loop of links, permission): its reason.
+    if (!ec) path_view.fail("no such patch folder " + p.string());
+    try {
+      check_input_dir(p, "a patch folder");
+    } catch (const Error& e) {
+      path_view.fail(e.what());
+    }
+  }
   if (!fs::is_directory(p, ec)) path_view.fail(p.string() + " is not a patch folder");
   try {
     return std::make_shared<DiskPatchSource>(p);

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/exr_io.h"
 #include "core/frame_range.h"
 #include "core/limits.h"
@@ -111,7 +112,10 @@ PatchFrame read_patch_frame(const fs::path& path, int width, int height) {
 
 PatchReader::PatchReader(const fs::path& dir) : dir_(dir) {
   std::error_code ec;
-  if (!fs::exists(dir, ec)) throw Error(dir.string() + ": no such patch folder");
+  if (!fs::exists(dir, ec)) {
+    if (!ec) throw Error(dir.string() + ": no such patch folder");
+    check_input_dir(dir, "a patch folder");  // a loop of links, permission: its reason
+  }
   if (!fs::is_directory(dir, ec))
     throw Error(dir.string() + ": not a patch folder (expected a folder with patch.json)");
   const fs::path meta = dir / "patch.json";

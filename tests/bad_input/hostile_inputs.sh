@@ -38,4 +38,8 @@ printf 'newmtl m\nKd 1 1 1\nmap_Kd pipe.png\n' >"$T/s/tex.mtl"
 printf 'mtllib tex.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n' >"$T/s/tex.obj"
 bad_key set '[{"model": "tex.obj"}]' "$T/s/pipe.png: is not a regular file"
 
+# A patch folder given as a loop of links: its reason, not "no such patch folder".
+ln -s loop_q.patch "$T/s/loop_p.patch" && ln -s loop_p.patch "$T/s/loop_q.patch"
+bad_key sources '{"lake": "loop_p.patch"}' "sources.lake: $T/s/loop_p.patch: a loop of symbolic links"
+
 finish

@@ -41,7 +41,7 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   v.expect_object();
   v.allow_keys({"resolution", "spp", "style", "max_depth", "seed", "exposure", "shutter",
                 "caustics", "exr_half", "view_transform", "filter", "filter_radius",
-                "transparent_background"});
+                "transparent_background", "sampler", "clamp"});
   if (v.has("resolution")) {
     const JsonView res = v.at("resolution");
     if (res.size() != 2) res.fail("expected [width, height]");
@@ -76,6 +76,11 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   }
   if (v.has("filter_radius")) r.filter_radius = v.at("filter_radius").number(0.5, 4);
   r.transparent_background = v.boolean_or("transparent_background", r.transparent_background);
+  if (v.has("sampler"))
+    r.sampler = choice<SamplerChoice>(v.at("sampler"), {{"style", SamplerChoice::Style},
+                                                        {"independent", SamplerChoice::Independent},
+                                                        {"sobol", SamplerChoice::Sobol}});
+  if (v.has("clamp")) r.clamp = v.at("clamp").number(0, 1e30);
   return r;
 }
 
@@ -95,6 +100,10 @@ const char* filter_name(PixelFilter f) {
                                       : "blackman-harris";
 }
 
+const char* sampler_name(SamplerChoice s) {
+  return s == SamplerChoice::Style ? "style" : s == SamplerChoice::Sobol ? "sobol" : "independent";
+}
+
 Json render_settings_json(const RenderSettings& s) {
   return {{"resolution", Json::array({s.width, s.height})},
           {"spp", s.spp},
@@ -110,7 +119,9 @@ Json render_settings_json(const RenderSettings& s) {
           {"filter", filter_name(s.filter)},
           {"filter_radius", s.filter_radius},
           {"tile", s.tile},
-          {"transparent_background", s.transparent_background}};
+          {"transparent_background", s.transparent_background},
+          {"sampler", sampler_name(s.sampler)},
+          {"clamp", s.clamp}};
 }
 
 }  // namespace wc

@@ -20,6 +20,10 @@ enum class PixelFilter { Box, Gaussian, BlackmanHarris };
 inline constexpr int kMaxResolution = 16384;  // per side
 inline constexpr double kMaxPixels = 64.0 * 1024 * 1024;
 
+// render.sampler: the style's own choice (photoreal: sobol; the others: independent), or one
+// for every style (render/sampler.h).
+enum class SamplerChoice { Style, Independent, Sobol };
+
 struct RenderSettings {
   int width = 960, height = 540;
   int spp = 16;
@@ -39,6 +43,11 @@ struct RenderSettings {
   // convention): alpha is the coverage of geometry. false: the film is opaque (the sky is
   // rendered, alpha 1).
   bool transparent_background = false;
+  SamplerChoice sampler = SamplerChoice::Style;
+  // render.clamp: 0 off; else each contribution a path sample adds to the beauty (a light
+  // reached, a next-event estimate, the water's in-scattering) is scaled down so that the sum
+  // of its components is at most this (Cycles' sample clamp), at every bounce alike.
+  double clamp = 0.0;
 };
 
 // The settings of `scene` (its render section over the defaults). Throws wc::Error naming
@@ -52,6 +61,7 @@ void check_resolution(int w, int h, const std::string& what, bool usage);
 const char* caustics_name(Caustics c);
 const char* view_transform_name(ViewTransform v);
 const char* filter_name(PixelFilter f);
+const char* sampler_name(SamplerChoice s);
 
 // Every setting that changes pixels, as JSON (for the settings hash).
 Json render_settings_json(const RenderSettings& s);

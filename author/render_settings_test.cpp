@@ -26,12 +26,15 @@ TEST(RenderSettings, DefaultsWhenAbsent) {
   EXPECT_DOUBLE_EQ(r.shutter, 0.5);
   EXPECT_EQ(r.caustics, Caustics::Off);
   EXPECT_EQ(r.view_transform, ViewTransform::Standard);
+  EXPECT_EQ(r.sampler, SamplerChoice::Style);
+  EXPECT_DOUBLE_EQ(r.clamp, 0.0);
 }
 
 TEST(RenderSettings, ReadsEveryKey) {
   const Json j = Json::parse(R"({"resolution": [64, 36], "spp": 4, "style": "clay",
     "max_depth": 3, "seed": 9, "exposure": -1.5, "shutter": 0.25, "caustics": "path",
-    "exr_half": true, "view_transform": "filmic", "filter": "gaussian", "filter_radius": 2})");
+    "exr_half": true, "view_transform": "filmic", "filter": "gaussian", "filter_radius": 2,
+    "sampler": "independent", "clamp": 10})");
   const RenderSettings r = read_render_settings(j, "s.json");
   EXPECT_EQ(r.width, 64);
   EXPECT_EQ(r.height, 36);
@@ -46,6 +49,10 @@ TEST(RenderSettings, ReadsEveryKey) {
   EXPECT_EQ(r.view_transform, ViewTransform::Filmic);
   EXPECT_EQ(r.filter, PixelFilter::Gaussian);
   EXPECT_DOUBLE_EQ(r.filter_radius, 2.0);
+  EXPECT_EQ(r.sampler, SamplerChoice::Independent);
+  EXPECT_DOUBLE_EQ(r.clamp, 10.0);
+  EXPECT_EQ(read_render_settings(Json::parse(R"({"sampler": "sobol"})"), "s.json").sampler,
+            SamplerChoice::Sobol);
 }
 
 TEST(RenderSettings, ErrorsNameFileAndField) {
@@ -67,6 +74,10 @@ TEST(RenderSettings, ErrorsNameFileAndField) {
             std::string::npos);
   EXPECT_NE(error_of(Json::parse(R"({"view_transform": "agx"})")).find("render.view_transform"),
             std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"sampler": "halton"})"))
+                .find("render.sampler: unknown value 'halton' (style, independent, sobol)"),
+            std::string::npos);
+  EXPECT_NE(error_of(Json::parse(R"({"clamp": -1})")).find("render.clamp"), std::string::npos);
 }
 
 TEST(RenderSettings, ResolutionLimits) {

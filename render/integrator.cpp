@@ -22,6 +22,14 @@ const Bsdf& water_material(const World& w, const SurfaceHit& h, float u) {
   return u < h.foam ? w.foam() : w.water();
 }
 
+// render.clamp (Cycles' sample clamp, kernel film_clamp_light): a contribution whose
+// components sum past `limit` scaled down to that sum, its hue kept; 0: off.
+Rgb clamp_contribution(const Rgb& c, float limit) {
+  if (limit <= 0.f) return c;
+  const float sum = std::abs(c.x) + std::abs(c.y) + std::abs(c.z);
+  return sum > limit ? c * (limit / sum) : c;
+}
+
 }  // namespace
 
 Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
@@ -35,6 +43,12 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   bool in_water = false;  // the camera is in the air
   bool crossed = false;   // crossed the water by refraction since the last diffuse vertex
   bool any_diffuse = false;
+  // The radiance scaling of the refractions so far (eta^2 per entry into the water, 1/eta^2
+  // per exit): Russian roulette reads beta * eta_scale, the throughput without it (pbrt-v4's
+  // etaScale, Mitsuba 3's eta), so a path under water is not cut for the 1/eta^2 that the
+  // n-squared law puts on its radiance and that it gets back on its way out.
+  float eta_scale = 1.f;
+  const float limit = float(rs.clamp);
   for (int depth = 0;; ++depth) {
     ++rays;
     // Camera hits in full (the AOVs read the velocity); later vertices without it.
@@ -43,7 +57,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
                                         : world.intersect(ray);
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
-      L += mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient));
+      L += clamp_contribution(
+          mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
       beta = mul(beta, t);
     }
     if (depth == 0) first.hit = hit;
@@ -58,7 +73,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
           if (!is_black(e)) le += e * (specular ? 1.f : power_heuristic(last_pdf, l->pdf(ray.d)));
         }
         if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        L += mul(beta, le);
+        L += clamp_contribution(mul(beta, le), limit);
       }
       break;
     }
@@ -73,7 +88,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
       const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water}, us, ul, rays);
-      L += mul(beta, d);
+      L += clamp_contribution(mul(beta, d), limit);
     }
     const float uc = sampler.get1d();
     const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, sampler.get2d());
@@ -83,6 +98,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     last_pdf = bs.pdf;
     if (interface && bs.transmitted) {
       in_water = dot(bs.wi, hit.sp.ng) < 0.f;
+      eta_scale *= in_water ? water.ior * water.ior : 1.f / (water.ior * water.ior);
       if (any_diffuse) crossed = true;
     }
     if (!bs.specular) {
@@ -90,7 +106,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
       crossed = false;
     }
     if (depth + 1 >= rs.rr_depth) {  // Russian roulette
-      const float q = std::max(0.05f, 1.f - max_component(beta));
+      const float q = std::max(0.05f, 1.f - max_component(beta) * eta_scale);
       if (sampler.get1d() < q) break;
       beta *= 1.f / (1.f - q);
     }
@@ -123,6 +139,9 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
                   std::uint64_t& rays) {
   const RenderSettings& rs = v.settings;
   const bool primary = v.style.kind() == StyleKind::PrimaryHit;
+  const bool sobol = rs.sampler == SamplerChoice::Sobol ||
+                     (rs.sampler == SamplerChoice::Style && v.style.low_discrepancy());
+  const SampleSequence seq = sobol ? SampleSequence::Sobol : SampleSequence::Independent;
   const ShadeContext ctx{v.world, v.lights, v.camera, rs, v.frame};
   PixelAcc acc;
   int good = 0;
@@ -138,8 +157,11 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   for (int i0 = 0; i0 < rs.spp; i0 += packet) {
     const int batch = std::min(packet, rs.spp - i0);
     for (int j = 0; j < batch; ++j) {
-      Sampler& s = samplers[j] = Sampler(rs.seed, x, y, i0 + j);
-      const float dx = filter.sample(s.get1d()), dy = filter.sample(s.get1d());
+      // The camera's draws first: the pixel position and the lens as 2-D pairs, the time as
+      // a 1-D one, so under Sobol the first bounce is stratified in each.
+      Sampler& s = samplers[j] = Sampler(rs.seed, x, y, i0 + j, seq);
+      const Vec2f up = s.get2d();
+      const float dx = filter.sample(up.x), dy = filter.sample(up.y);
       const Vec2f lens = s.get2d();
       const float time = rs.shutter > 0 ? s.get1d() : 0.5f;
       cam[j] = v.camera.generate(float(x) + 0.5f + dx, float(y) + 0.5f + dy, lens, time);

@@ -10,6 +10,8 @@
 //   (5) HDRI importance sampling through the renderer against uniform sampling
 //   (6) a sun at an angle through a flat surface: Fresnel transmittance from the air side at
 //       the sun's angle and Beer–Lambert along the refracted path (caustics "off")
+//   (7) Russian roulette under water: paths not cut for the 1/n^2 of refraction
+//   (8) render.clamp on the plane of (3): a sample's contribution scaled to the limit
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -18,6 +20,7 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "author/scene.h"
@@ -237,15 +240,20 @@ TEST(Physics, BeerLambertThroughAFlatLayer) {
   look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
   const double F0 = std::pow((kIor - 1) / (kIor + 1), 2);
   const double s[3] = {sigma.x, sigma.y, sigma.z};
-  for (int max_depth : {2, 32}) {
-    const Film f = render(sc, tiny(4, 4, 1024, max_depth));
+  // max_depth 32 twice: Russian roulette from the third vertex (the default) and from the
+  // first (every vertex under water tested, the throughput there 1/n^2 of its roulette value):
+  // both unbiased.
+  for (auto [max_depth, rr_depth] : {std::pair{2, 3}, std::pair{32, 3}, std::pair{32, 1}}) {
+    RenderSettings rs = tiny(4, 4, 1024, max_depth);
+    rs.rr_depth = rr_depth;
+    const Film f = render(sc, rs);
     const Rgb m = mean_beauty(f);
     const float got[3] = {m.x, m.y, m.z};
     for (int c = 0; c < 3; ++c) {
       const double L1 = E * std::pow(1 - F0, 2) * std::exp(-2 * s[c] * d) / (kPiD * kIor * kIor);
       const double L = max_depth == 2 ? L1 : L1 / (1 - rho_internal(s[c] * d));
-      EXPECT_NEAR(got[c], L, 0.02 * L)
-          << "channel " << c << ", max_depth " << max_depth << ", single scattering " << L1;
+      EXPECT_NEAR(got[c], L, 0.02 * L) << "channel " << c << ", max_depth " << max_depth
+                                       << ", rr_depth " << rr_depth << ", single scattering " << L1;
     }
   }
 }
@@ -318,7 +326,11 @@ TEST(Physics, HdriImportanceSampling) {
   sc.environment.ground_color = {a, a, a};
   sc.environment.hdri = file;
   look(sc, {0, -1, 2}, {0, 0, 0}, 10);
-  const int spp = 16;
+  // 256 spp: the renderer's standard error under 0.3% of the mean (the 1% check below is over
+  // 3 sigma; at 16 spp it was 1.1%, one sigma). Means of seeds 1-8 at 256 spp: 5.985-5.999
+  // with the Sobol sampler (per-pixel variance 0.0093-0.0119), 5.980-6.026 with the
+  // independent one (0.063-0.072), reference 5.9945.
+  const int spp = 256;
   const Film f = render(sc, tiny(16, 16, spp, 2));
 
   // The reference and the uniform estimator's variance, by numerical integration over the
@@ -368,6 +380,71 @@ TEST(Physics, HdriImportanceSampling) {
       mean, m1, mu, var_render, var_uniform, var_uniform / var_render);
   EXPECT_GE(var_uniform / var_render, 10.0)
       << "variance per sample: uniform " << var_uniform << ", renderer " << var_render;
+}
+
+// (7) A white bed (a = 1) under clear water (no absorption), an overhead sun, the camera
+// straight down, against the same scene with ior 1 (the water optically absent: no Fresnel,
+// no bending, no radiance scaling). Every vertex of either carries a roulette throughput of 1
+// (under water beta is 1/n^2, eta_scale n^2), so with roulette from the first vertex the
+// share of rays kept (rays with roulette / rays without) must be the same in both: 0.05 cut
+// per test. Reading the raw throughput (0.56 under water) would cut 44% of the refracted
+// paths at each test and keep under 0.7 of the rays.
+TEST(Physics, RussianRouletteDoesNotCutUnderwaterPathsForRefraction) {
+  double kept[2];
+  for (int k = 0; k < 2; ++k) {
+    Scene sc = water_scene(400.0);
+    sc.environment.ground = true;
+    sc.environment.ground_depth = 1.0;
+    sc.environment.ground_color = {1, 1, 1};
+    sc.environment.water_ior = k == 0 ? kIor : 1.0;
+    LightSettings sun;
+    sun.direction = {0, 0, -1};
+    sun.intensity = 3;
+    sun.angle_deg = 0;
+    sc.lights = {sun};
+    look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+    std::uint64_t rays[2];
+    for (int rr : {0, 1}) {
+      RenderSettings rs = tiny(4, 4, 1024, 3);
+      rs.rr_depth = rr ? 1 : 64;
+      FrameRenderer fr(sc, rs);
+      Film film;
+      rays[rr] = fr.render(1, film).rays;
+    }
+    kept[k] = double(rays[1]) / double(rays[0]);
+  }
+  EXPECT_GT(kept[0], 0.85) << "under water";
+  EXPECT_NEAR(kept[0], kept[1], 0.03) << "under water " << kept[0] << ", ior 1 " << kept[1];
+}
+
+// (8) render.clamp (Cycles' sample clamp): the plane of (3) at normal incidence, whose only
+// contribution is the sun's next-event estimate a E / pi (sum of components 0.955): a limit
+// of 0.5 scales every pixel to the sum 0.5 with its hue kept; a limit of 2 (above it) and 0
+// (off) change nothing.
+TEST(Physics, ClampScalesAContributionToItsLimit) {
+  Scene sc = water_scene(0.01);
+  sc.surface.shape.placement.position = {3000, 0, 1};
+  sc.environment.ground = true;
+  sc.environment.ground_depth = 1;
+  sc.environment.ground_color = {0.6, 0.4, 0.2};
+  LightSettings sun;
+  sun.direction = {0, 0, -1};
+  sun.intensity = 2.5;
+  sun.angle_deg = 0.5;
+  sc.lights = {sun};
+  look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+  const double e = 2.5 / kPiD, sum = 1.2 * e;
+  for (double limit : {0.0, 0.5, 2.0}) {
+    RenderSettings rs = tiny(4, 4, 16);
+    rs.clamp = limit;
+    const Film f = render(sc, rs);
+    const double k = limit > 0 && limit < sum ? limit / sum : 1.0;
+    for (const Rgb& p : f.beauty) {
+      EXPECT_NEAR(p.x, 0.6 * e * k, 0.01 * 0.6 * e * k) << limit;
+      EXPECT_NEAR(p.y, 0.4 * e * k, 0.01 * 0.4 * e * k) << limit;
+      EXPECT_NEAR(p.z, 0.2 * e * k, 0.01 * 0.2 * e * k) << limit;
+    }
+  }
 }
 
 }  // namespace

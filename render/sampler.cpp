@@ -1,4 +1,5 @@
-// The deterministic sampler (pbrt-v4 IndependentSampler) and the warps of a uniform sample.
+// The deterministic sampler (pbrt-v4 IndependentSampler; the Sobol sequence in sobol.cpp) and
+// the warps of a uniform sample.
 // A sample's stream: PCG32 (O'Neill 2014, pbrt-v4 util/rng.h) on the sequence chosen by a hash
 // of (pixel, seed), advanced by sample_index * 65536 so the streams of successive samples of a
 // pixel never overlap for the first 65536 draws (pbrt's StartPixelSample).
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "render/rgb.h"
+#include "render/sobol.h"
 
 namespace wc {
 namespace {
@@ -42,7 +44,13 @@ std::uint32_t Sampler::next_u32() {
   return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31u));
 }
 
-Sampler::Sampler(std::uint64_t seed, int px, int py, int sample_index) {
+Sampler::Sampler(std::uint64_t seed, int px, int py, int sample_index, SampleSequence sequence) {
+  if (sequence == SampleSequence::Sobol) {
+    sobol_ = true;
+    key_ = hash_pixel(px, py, seed);
+    index_ = std::uint32_t(std::max(sample_index, 0));
+    return;
+  }
   // SetSequence(hash): pbrt-v4's PCG32::SetSequence with its default offset.
   const std::uint64_t seq = hash_pixel(px, py, seed);
   state_ = 0u;
@@ -67,11 +75,16 @@ Sampler::Sampler(std::uint64_t seed, int px, int py, int sample_index) {
 }
 
 float Sampler::get1d() {
+  if (sobol_) return fraction_to_float(sobol_owen_2d(index_, mix_bits(key_ + dim_++))[0]);
   constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
   return std::min(kOneMinusEpsilon, float(next_u32()) * 0x1p-32f);
 }
 
 Vec2f Sampler::get2d() {
+  if (sobol_) {
+    const auto p = sobol_owen_2d(index_, mix_bits(key_ + dim_++));
+    return {fraction_to_float(p[0]), fraction_to_float(p[1])};
+  }
   const float a = get1d();
   const float b = get1d();
   return {a, b};

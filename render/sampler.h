@@ -1,7 +1,13 @@
-// Deterministic sampling (pbrt-v4 samplers.h, IndependentSampler): the random stream of a
-// sample is a pure function of (seed, pixel, sample index), so an image is bit-identical
-// whatever the thread count and tile order, and --seed changes it. PCG32 (O'Neill 2014)
-// seeded from a hash of the four numbers.
+// Deterministic sampling (pbrt-v4 samplers.h): the values of a sample are a pure function of
+// (seed, pixel, sample index, which draw), so an image is bit-identical whatever the thread
+// count and tile order, and --seed changes it. Two sequences (render.sampler):
+//   Independent: PCG32 (O'Neill 2014) seeded from a hash of the four numbers (pbrt-v4's
+//                IndependentSampler);
+//   Sobol:       each draw (get1d or get2d) is its own dimension pair of Owen-scrambled Sobol
+//                points (sobol.h), keyed by (seed, pixel, draw number); the pixel's samples
+//                0..N-1 are the first N points of that pair: stratified in 2-D at every
+//                power-of-two N (a (0,2)-sequence), 1-D stratified for get1d, and scrambled
+//                independently per pixel and per draw (pbrt-v4's PaddedSobolSampler).
 #pragma once
 #include <cstdint>
 
@@ -9,15 +15,21 @@
 
 namespace wc {
 
+enum class SampleSequence { Independent, Sobol };
+
 class Sampler {
  public:
   Sampler() = default;  // a placeholder to assign to (integrator.cpp's per-pixel array)
-  Sampler(std::uint64_t seed, int px, int py, int sample_index);
+  Sampler(std::uint64_t seed, int px, int py, int sample_index,
+          SampleSequence seq = SampleSequence::Independent);
   float get1d();  // uniform in [0, 1)
   Vec2f get2d();
 
  private:
-  std::uint64_t state_ = 0, inc_ = 0;
+  std::uint64_t state_ = 0, inc_ = 0;  // PCG32
+  std::uint64_t key_ = 0;              // Sobol: the hash of (seed, pixel)
+  std::uint32_t index_ = 0, dim_ = 0;  // Sobol: the sample index, the next draw
+  bool sobol_ = false;
   std::uint32_t next_u32();
 };
 

@@ -41,6 +41,9 @@ class Style {
   // True when shade() returns display colours (a normal map, a colour ramp): 8-bit images get
   // them as they are (no exposure, no view transform, no sRGB curve); EXR still gets them.
   virtual bool display_referred() const { return false; }
+  // True when the style's samples come from the Owen-scrambled Sobol sequence by default
+  // (render.sampler "style"); false: the independent PCG streams.
+  virtual bool low_discrepancy() const { return false; }
   // PathTraced: the material a hit gets; `own` is the surface's own (for water: the foam mix of
   // the dielectric, already chosen). Returning `own` for water keeps refraction and absorption.
   virtual const Bsdf& material(const SurfaceHit& hit, const Bsdf& own) const {

@@ -8,6 +8,7 @@ namespace {
 class Photoreal final : public Style {
  public:
   StyleKind kind() const override { return StyleKind::PathTraced; }
+  bool low_discrepancy() const override { return true; }
 };
 }  // namespace
 

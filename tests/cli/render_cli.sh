@@ -1,6 +1,6 @@
 # watercast render (docs/rendering.md, ../shared/docs/interfaces.md "Rendered images"): a tiny scene
 # from a real patch rendered end to end: PNG and EXR per frame, the EXR's channels (oiiotool),
-# --threads 1 and 2 byte-identical, kill -9 then --resume giving the files of an uninterrupted
+# --threads 1 and 2 byte-identical (photoreal's Sobol sampler and the independent one), kill -9 then --resume giving the files of an uninterrupted
 # render, --resume re-rendering when the settings change, --from an author folder giving the
 # same pixels (idiff), the styles.
 . "$(dirname "$0")/lib.bash"
@@ -29,6 +29,15 @@ oiiotool --info "$T/a/img.0002.png" | grep -q "64 x  *36, 3 channel, uint8 png" 
   bad "PNG: $(oiiotool --info "$T/a/img.0002.png")"
 cmp -s "$T/a/img.0001.png" "$T/a/img.0002.png" && bad "frames 1 and 2 are identical (nothing moves?)" ||
   ok "frames differ"
+# render.sampler "independent" (the PCG streams): its own image, also thread-count independent.
+sed 's/"max_depth": 4}/"max_depth": 4, "sampler": "independent"}/' "$S" >"$T/s/pcg.json"
+"$WATERCAST" --threads 1 --quiet render "$T/s/pcg.json" -o "$T/a/pcg.####.png" --frames 2 2>"$T/err" &&
+  "$WATERCAST" --threads 2 --quiet render "$T/s/pcg.json" -o "$T/b/pcg.####.png" --frames 2 2>>"$T/err" ||
+  bad "render.sampler independent: $(cat "$T/err")"
+cmp -s "$T/a/pcg.0002.png" "$T/b/pcg.0002.png" && ok "independent sampler: --threads 1 = --threads 2" ||
+  bad "independent sampler: --threads 1 and 2 differ"
+cmp -s "$T/a/pcg.0002.png" "$T/a/img.0002.png" && bad "render.sampler independent changes nothing" ||
+  ok "render.sampler independent: another image than Sobol"
 
 # EXR: beauty and AOV layers (Nuke's naming), float by default, half with render.exr_half.
 "$WATERCAST" --quiet render "$S" -o "$T/e.####.exr" --frames 2 --spp 2 2>"$T/err" || bad "EXR: $(cat "$T/err")"

@@ -42,7 +42,12 @@ render() {  # SAMPLER SPP SEED OUT: prints the wall seconds
   python3 -c "print(f'{$t1 - $t0:.3f}')"
 }
 echo "reference: independent, $ref_spp spp, $res: $(render independent "$ref_spp" 1000 "$T/ref") s"
-rmse() { idiff -abs "$1" "$2" 2>/dev/null | sed -n 's/.*RMS error = *\([0-9.e+-]*\).*/\1/p' | head -1; }
+# RMSE over the beauty's R, G, B (not the AOV layers the EXR also holds).
+rmse() {
+  oiiotool "$1" --ch R,G,B -o "$1.rgb.exr" && oiiotool "$2" --ch R,G,B -o "$2.rgb.exr"
+  { idiff -abs "$1.rgb.exr" "$2.rgb.exr" 2>/dev/null || true; } |
+    sed -n 's/.*RMS error = *\([0-9.e+-]*\).*/\1/p' | head -1
+}
 for s in sobol independent; do
   for ((k = 0; k < seeds; ++k)); do
     t=$(render "$s" "$spp" "$k" "$T/$s$k")

@@ -32,6 +32,8 @@ Rgb clamp_contribution(const Rgb& c, float limit) {
 
 }  // namespace
 
+constexpr int kCameraDraws = 3, kVertexDraws = 6;
+
 Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
                std::uint64_t& rays, const SurfaceHit* camera_hit) {
   const World& world = view.world;
@@ -50,6 +52,9 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   float eta_scale = 1.f;
   const float limit = float(rs.clamp);
   for (int depth = 0;; ++depth) {
+    // Each vertex's draws (foam, light choice, light point, lobe, direction, roulette) from
+    // its own fixed range of dimensions, after the camera's (render_pixel).
+    sampler.seek(std::uint32_t(kCameraDraws + depth * kVertexDraws));
     ++rays;
     // Camera hits in full (the AOVs read the velocity); later vertices without it.
     const SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)

@@ -48,7 +48,7 @@ Sampler::Sampler(std::uint64_t seed, int px, int py, int sample_index, SampleSeq
   if (sequence == SampleSequence::Sobol) {
     sobol_ = true;
     key_ = hash_pixel(px, py, seed);
-    index_ = std::uint32_t(std::max(sample_index, 0));
+    index_ = reverse_index(std::uint32_t(std::max(sample_index, 0)));
     return;
   }
   // SetSequence(hash): pbrt-v4's PCG32::SetSequence with its default offset.
@@ -74,8 +74,12 @@ Sampler::Sampler(std::uint64_t seed, int px, int py, int sample_index, SampleSeq
   state_ = acc_mult * state_ + acc_plus;
 }
 
+void Sampler::seek(std::uint32_t dimension) {
+  dim_ = dimension;
+}
+
 float Sampler::get1d() {
-  if (sobol_) return fraction_to_float(sobol_owen_2d(index_, mix_bits(key_ + dim_++))[0]);
+  if (sobol_) return fraction_to_float(sobol_owen_1d(index_, mix_bits(key_ + dim_++)));
   constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
   return std::min(kOneMinusEpsilon, float(next_u32()) * 0x1p-32f);
 }

@@ -24,11 +24,15 @@ class Sampler {
           SampleSequence seq = SampleSequence::Independent);
   float get1d();  // uniform in [0, 1)
   Vec2f get2d();
+  // Sobol: the next draw is draw `dimension` (the integrator gives each path vertex its own
+  // fixed range, so a pixel's samples use the same pairs for the same decisions whatever the
+  // path did before). Independent: nothing (the stream goes on).
+  void seek(std::uint32_t dimension);
 
  private:
   std::uint64_t state_ = 0, inc_ = 0;  // PCG32
   std::uint64_t key_ = 0;              // Sobol: the hash of (seed, pixel)
-  std::uint32_t index_ = 0, dim_ = 0;  // Sobol: the sample index, the next draw
+  std::uint32_t index_ = 0, dim_ = 0;  // Sobol: the reversed sample index, the next draw
   bool sobol_ = false;
   std::uint32_t next_u32();
 };

@@ -2,18 +2,13 @@
 // first two dimensions: dimension 0 is the identity on the reversed bits (van der Corput),
 // dimension 1 the upper-triangular Pascal matrix mod 2, whose column k (direction number v_k)
 // is v_{k-1} xor (v_{k-1} >> 1) from v_0 = 2^31 (Joe and Kuo's m_k = 1, 3, 5, 15, 17, 51, ...).
+// A nested uniform scramble of a fraction x is reverse(P(reverse(x))), P a hash whose output
+// bit j depends only on input bits 0..j; the reversals are folded where they cancel, and the
+// Pascal matrix is applied by byte tables of its bit-reversed columns.
 #include "render/sobol.h"
 
 namespace wc {
 namespace {
-
-constexpr std::array<std::uint32_t, 32> pascal_directions() {
-  std::array<std::uint32_t, 32> v{};
-  v[0] = 0x80000000u;
-  for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
-  return v;
-}
-constexpr std::array<std::uint32_t, 32> kDim1 = pascal_directions();
 
 std::uint32_t reverse_bits(std::uint32_t x) {
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
@@ -23,18 +18,41 @@ std::uint32_t reverse_bits(std::uint32_t x) {
   return (x >> 16) | (x << 16);
 }
 
-std::uint32_t sobol_dim1(std::uint32_t index) {
-  std::uint32_t x = 0;
-  for (int k = 0; index; ++k, index >>= 1)
-    if (index & 1u) x ^= kDim1[std::size_t(k)];
-  return x;
+constexpr std::uint32_t reverse_constexpr(std::uint32_t x) {
+  std::uint32_t r = 0;
+  for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+  return r;
+}
+
+// kTable[t][byte]: the xor of the reversed direction numbers v_{8t + k} over the set bits k of
+// byte, so reverse(sobol_dim1(i)) is the xor of four lookups.
+struct PascalTables {
+  std::uint32_t t[4][256];
+};
+constexpr PascalTables make_tables() {
+  std::uint32_t v[32] = {};
+  v[0] = 0x80000000u;
+  for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+  PascalTables p{};
+  for (int t = 0; t < 4; ++t)
+    for (int b = 0; b < 256; ++b) {
+      std::uint32_t x = 0;
+      for (int k = 0; k < 8; ++k)
+        if ((b >> k) & 1) x ^= reverse_constexpr(v[8 * t + k]);
+      p.t[t][b] = x;
+    }
+  return p;
+}
+constexpr PascalTables kPascal = make_tables();
+
+std::uint32_t reversed_sobol_dim1(std::uint32_t i) {
+  return kPascal.t[0][i & 0xffu] ^ kPascal.t[1][(i >> 8) & 0xffu] ^
+         kPascal.t[2][(i >> 16) & 0xffu] ^ kPascal.t[3][i >> 24];
 }
 
 // A hash of x in which output bit j depends only on input bits 0..j (additions, products by
 // odd numbers and x ^= x * even all carry upwards only) and which is a bijection: a
-// Laine-Karras style permutation (Burley's, with the constants of Vegdahl's revision). Applied
-// to reversed bits, each digit of the fraction is flipped by a function of the digits above
-// it: a nested uniform scramble.
+// Laine-Karras style permutation (Burley's, with the constants of Vegdahl's revision).
 std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
   x ^= x * 0x3d20adeau;
   x += seed;
@@ -44,26 +62,36 @@ std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
   return x;
 }
 
-std::uint32_t nested_uniform_scramble(std::uint32_t x, std::uint32_t seed) {
-  return reverse_bits(laine_karras(reverse_bits(x), seed));
+// A 32-bit finaliser (Wellons' lowbias32): the third seed from the key.
+std::uint32_t hash32(std::uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
 }
 
-std::uint32_t hash_seed(std::uint64_t key, std::uint64_t salt) {
-  std::uint64_t v = key ^ (salt * 0x9e3779b97f4a7c15ULL);
-  v ^= v >> 31;
-  v *= 0x7fb5d329728ea185ULL;
-  v ^= v >> 27;
-  v *= 0x81dadef4bc2dd44dULL;
-  v ^= v >> 33;
-  return std::uint32_t(v);
+// The shuffled index: a nested uniform scramble of the index.
+std::uint32_t shuffled(std::uint32_t reversed_index, std::uint64_t key) {
+  return reverse_bits(laine_karras(reversed_index, std::uint32_t(key)));
 }
 
 }  // namespace
 
-std::array<std::uint32_t, 2> sobol_owen_2d(std::uint32_t index, std::uint64_t key) {
-  const std::uint32_t i = nested_uniform_scramble(index, hash_seed(key, 1));
-  return {nested_uniform_scramble(reverse_bits(i), hash_seed(key, 2)),
-          nested_uniform_scramble(sobol_dim1(i), hash_seed(key, 3))};
+std::uint32_t reverse_index(std::uint32_t index) {
+  return reverse_bits(index);
+}
+
+std::uint32_t sobol_owen_1d(std::uint32_t reversed_index, std::uint64_t key) {
+  // Dimension 0 of the shuffled index i is reverse(i); its scramble reverse(P(i)).
+  return reverse_bits(laine_karras(shuffled(reversed_index, key), std::uint32_t(key >> 32)));
+}
+
+std::array<std::uint32_t, 2> sobol_owen_2d(std::uint32_t reversed_index, std::uint64_t key) {
+  const std::uint32_t i = shuffled(reversed_index, key);
+  return {reverse_bits(laine_karras(i, std::uint32_t(key >> 32))),
+          reverse_bits(laine_karras(reversed_sobol_dim1(i), hash32(std::uint32_t(key >> 32))))};
 }
 
 }  // namespace wc

@@ -13,8 +13,14 @@
 
 namespace wc {
 
-// The 2-D point `index` of the scrambled Sobol pair `key`, as 32-bit fractions (x / 2^32).
-std::array<std::uint32_t, 2> sobol_owen_2d(std::uint32_t index, std::uint64_t key);
+// The sample index as the functions below take it: its bits reversed (computed once a sample).
+std::uint32_t reverse_index(std::uint32_t index);
+// The 2-D point of sample reverse_index(i) of the scrambled Sobol pair `key` (a well-mixed
+// 64-bit hash: its halves seed the index shuffle and the scrambles), as 32-bit fractions
+// (x / 2^32).
+std::array<std::uint32_t, 2> sobol_owen_2d(std::uint32_t reversed_index, std::uint64_t key);
+// Its first coordinate alone (the same value, less work).
+std::uint32_t sobol_owen_1d(std::uint32_t reversed_index, std::uint64_t key);
 
 // A 32-bit fraction as a float in [0, 1): its top 24 bits, exactly (no rounding up to 1 or
 // across an interval boundary).

@@ -50,7 +50,8 @@ TEST(Sobol, TheRawPairIsANetTo65536Points) {
   // 32-bit fractions, m = 16, every shape of elementary interval.
   const int m = 16, n = 1 << m;
   std::vector<std::array<std::uint32_t, 2>> pts;
-  for (int i = 0; i < n; ++i) pts.push_back(sobol_owen_2d(std::uint32_t(i), 0x1234567ULL));
+  for (int i = 0; i < n; ++i)
+    pts.push_back(sobol_owen_2d(reverse_index(std::uint32_t(i)), 0x9e3779b97f4a7c15ULL));
   for (int k = 0; k <= m; k += 4) {
     std::vector<int> cells(std::size_t(n), 0);
     for (const auto& p : pts) {

@@ -5,9 +5,11 @@
 # against a converged reference of the same renderer (REF_SPP, independent sampler, its own
 # seed); prints each render's wall time, the RMSE of each (linear EXR beauty, idiff), their
 # ratio, and the ratio at equal time (the independent sampler's RMSE scaled by
-# sqrt(its time / Sobol's time), the 1/sqrt(time) of independent samples).
-# Usage: bench/sampler_rmse.sh [WATERCAST] [SPP] [SEEDS] [REF_SPP] [WxH]
-#        (defaults: build/bin/watercast, 16, 4, 2048, 160x90)
+# sqrt(its time / Sobol's time), the 1/sqrt(time) of independent samples). The times: the
+# frames' own seconds (the summary line) of TIME_SPP renders, the two samplers interleaved,
+# 3 runs each (a 16-spp command is mostly start-up).
+# Usage: bench/sampler_rmse.sh [WATERCAST] [SPP] [SEEDS] [REF_SPP] [WxH] [TIME_SPP]
+#        (defaults: build/bin/watercast, 16, 4, 2048, 160x90, 256)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 wc_bin=$(realpath "${1:-build/bin/watercast}")
@@ -15,6 +17,7 @@ spp=${2:-16}
 seeds=${3:-4}
 ref_spp=${4:-2048}
 res=${5:-160x90}
+time_spp=${6:-256}
 [ -x "$wc_bin" ] || { echo "sampler_rmse: no program $wc_bin (build it first)" >&2; exit 1; }
 command -v idiff >/dev/null || { echo "sampler_rmse: needs idiff (openimageio-tools)" >&2; exit 1; }
 T=$(mktemp -d)
@@ -56,15 +59,24 @@ for s in sobol independent; do
     echo "$s $t $e" >>"$T/results"
   done
 done
-python3 - "$T/results" "$spp" <<'PY'
+for run in 1 2 3; do
+  for s in sobol independent; do
+    "$wc_bin" render "$T/s/scene.$s.json" -o "$T/t.####.exr" --frames 2 --resolution "$res" \
+      --spp "$time_spp" --seed 7 2>/dev/null | sed -n "s/^frame 2: \([0-9.]*\) s.*/$s \1/p" >>"$T/times"
+  done
+done
+python3 - "$T/results" "$spp" "$T/times" "$time_spp" <<'PY'
 import math, sys
 rows = [l.split() for l in open(sys.argv[1])]
+times = [l.split() for l in open(sys.argv[3])]
 def stats(name):
-    r = [(float(t), float(e)) for n, t, e in rows if n == name]
-    return sum(t for t, _ in r) / len(r), math.sqrt(sum(e * e for _, e in r) / len(r))
+    r = [float(e) for n, _, e in rows if n == name]
+    t = sorted(float(x) for n, x in times if n == name)
+    return t[len(t) // 2], math.sqrt(sum(e * e for e in r) / len(r))
 ts, es = stats("sobol")
 ti, ei = stats("independent")
-print(f"{sys.argv[2]} spp: sobol {ts:.2f} s RMSE {es:.5f}; independent {ti:.2f} s RMSE {ei:.5f}")
+print(f"{sys.argv[2]} spp: sobol RMSE {es:.5f}; independent RMSE {ei:.5f}")
+print(f"frame time at {sys.argv[4]} spp (median of 3): sobol {ts:.2f} s, independent {ti:.2f} s")
 print(f"RMSE ratio independent / sobol at equal spp: {ei / es:.2f}; "
       f"at equal time: {ei * math.sqrt(ti / ts) / es:.2f}")
 PY

@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
       bool known = false;
       for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
         known = known || sub->get_name() == a;
-      if (!known)
-        throw wc::UsageError("unknown verb '" + a + "' (watercast --help lists them)");
+      if (!known) throw wc::UsageError("unknown verb '" + a + "' (watercast --help lists them)");
       break;
     }
     app.parse(argc, argv);

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "apps/verbs.h"
+#include "author/render_settings.h"
 #include "author/scene.h"
 #include "author/source_recon.h"
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/number_text.h"
 #include "core/patch.h"
-#include "author/render_settings.h"
 
 namespace wc::app {
 

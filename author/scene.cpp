@@ -10,6 +10,7 @@
 
 #include "author/foam_layer.h"
 #include "author/operations.h"
+#include "author/scene_file_path.h"
 #include "author/source_parse.h"
 #include "author/subdivide.h"
 #include "core/error.h"
@@ -41,18 +42,6 @@ void size2(const JsonView& v, int& w, int& h) {
   if (v.size() != 2) v.fail("expected [width, height]");
   w = v.at(std::size_t(0)).integer(1, 1 << 15);
   h = v.at(std::size_t(1)).integer(1, 1 << 15);
-}
-
-fs::path existing_file(const JsonView& v, const fs::path& dir) {
-  const fs::path p = dir / v.string();
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(p, ec))) v.fail("no such file " + p.string());
-  try {
-    check_input_file(p);  // a folder, a device, a pipe, a loop of links
-  } catch (const Error& e) {
-    v.fail(e.what());
-  }
-  return fs::absolute(p, ec).lexically_normal();
 }
 
 std::vector<std::array<double, 2>> profile(const JsonView& v) {
@@ -245,7 +234,7 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
   s.name = o.has("name") ? o.at("name").string() : type + std::to_string(k + 1);
   s.surface = object_surface(o, sc);
   const SurfaceSettings& on = sc.surface_at(s.surface);
-  s.model = existing_file(o.at("model"), dir);
+  s.model = existing_scene_file(o.at("model"), dir);
   const char* at = s.kind == ObjectKind::Floating ? "start" : "root";
   const std::string at_world = std::string(at) + "_world";
   if (o.has(at) == o.has(at_world)) o.fail("give one of " + std::string(at) + " or " + at_world);
@@ -272,7 +261,8 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
     if (h != "fixed" && h != "flow") o.at("heading").fail("expected \"fixed\" or \"flow\"");
     s.heading = h == "flow" ? Heading::Flow : Heading::Fixed;
     s.offset = o.has("offset") ? o.at("offset").number(-1e6, 1e6) : 0.0;
-    if (o.has("heading_smoothing")) s.heading_smoothing_s = o.at("heading_smoothing").number(0, 1e3);
+    if (o.has("heading_smoothing"))
+      s.heading_smoothing_s = o.at("heading_smoothing").number(0, 1e3);
     if (o.has("max_turn_rate")) s.max_turn_rate_deg = o.at("max_turn_rate").number(1e-3, 1e5);
   } else {
     s.length = o.has("length") ? o.at("length").number(1e-9, 1e9) : 1.0;
@@ -280,8 +270,10 @@ ObjectSpec parse_object(const JsonView& o, std::size_t k, const fs::path& dir, c
     s.speed_ref = o.has("speed_ref") ? o.at("speed_ref").number(1e-9, 1e9) : 0.5;
     // `response` (per frame) is deprecated: it stands for a critically damped spring.
     if (o.has("response") && (o.has("natural_frequency") || o.has("damping_ratio")))
-      o.at("response").fail(
-          "deprecated per-frame lag; give natural_frequency and damping_ratio instead, not both");
+      o.at("response")
+          .fail(
+              "deprecated per-frame lag; give natural_frequency and damping_ratio instead, not "
+              "both");
     if (o.has("response")) s.response = o.at("response").number(1e-6, 1);
     if (o.has("natural_frequency"))
       s.natural_frequency_hz = o.at("natural_frequency").number(1e-3, 1e3);
@@ -301,8 +293,9 @@ void parse_camera(const JsonView& v, CameraSettings& c) {
   if (!(length(c.up) >= 1e-12) && v.has("up")) v.at("up").fail("must not be zero");
   if (!(length(cross(f, c.up)) >= 1e-9 * length(f) * length(c.up))) {
     if (v.has("up")) v.at("up").fail("must not be parallel to the viewing direction");
-    v.fail("the default up [0, 0, 1] is parallel to the viewing direction (the camera looks "
-           "straight down or up): give camera.up");
+    v.fail(
+        "the default up [0, 0, 1] is parallel to the viewing direction (the camera looks "
+        "straight down or up): give camera.up");
   }
   if (v.has("fov")) c.fov_deg = v.at("fov").number(1, 179);
   if (v.has("aperture")) c.aperture = v.at("aperture").number(0, 1e6);
@@ -331,7 +324,7 @@ void parse_environment(const JsonView& v, const fs::path& dir, EnvironmentSettin
                 "foam_color"});
   if (v.has("sky_zenith")) e.sky_zenith = color(v.at("sky_zenith"));
   if (v.has("sky_horizon")) e.sky_horizon = color(v.at("sky_horizon"));
-  if (v.has("hdri")) e.hdri = existing_file(v.at("hdri"), dir);
+  if (v.has("hdri")) e.hdri = existing_scene_file(v.at("hdri"), dir);
   if (v.has("hdri_strength")) e.hdri_strength = v.at("hdri_strength").number(0, 1e6);
   if (v.has("hdri_rotation")) e.hdri_rotation_deg = v.at("hdri_rotation").number(-360, 360);
   e.ground = v.boolean_or("ground", e.ground);

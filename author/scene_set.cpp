@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "author/scene.h"
+#include "author/scene_file_path.h"
 #include "author/set_pieces.h"
 #include "core/error.h"
 #include "core/input_file.h"
@@ -27,18 +28,6 @@ Vec3f rgb(const JsonView& v) {
   return Vec3f(vec3(v, 0, 1));
 }
 
-fs::path existing(const JsonView& v, const fs::path& dir) {
-  const fs::path p = dir / v.string();
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(p, ec))) v.fail("no such file " + p.string());
-  try {
-    check_input_file(p);  // a folder, a device, a pipe, a loop of links
-  } catch (const Error& e) {
-    v.fail(e.what());
-  }
-  return fs::absolute(p, ec).lexically_normal();
-}
-
 }  // namespace
 
 std::vector<SetItem> read_scene_set(const Scene& scene) {
@@ -51,7 +40,7 @@ std::vector<SetItem> read_scene_set(const Scene& scene) {
     if (v.has("type")) continue;  // a set piece (scene_set_items)
     v.allow_keys({"model", "material", "position", "rotation", "scale"});
     SetItem it;
-    it.model = existing(v.at("model"), scene.dir);
+    it.model = existing_scene_file(v.at("model"), scene.dir);
     if (v.has("position")) it.position = vec3(v.at("position"), -1e6, 1e6);
     if (v.has("rotation")) it.rotation_deg = vec3(v.at("rotation"), -360, 360);
     if (v.has("scale")) it.scale = v.at("scale").number(1e-6, 1e6);
@@ -63,7 +52,7 @@ std::vector<SetItem> read_scene_set(const Scene& scene) {
       if (m.has("color")) sm.color = rgb(m.at("color"));
       if (m.has("specular")) sm.specular = rgb(m.at("specular"));
       if (m.has("roughness")) sm.roughness = float(m.at("roughness").number(0.01, 1));
-      if (m.has("texture")) sm.texture = existing(m.at("texture"), scene.dir);
+      if (m.has("texture")) sm.texture = existing_scene_file(m.at("texture"), scene.dir);
       it.material = sm;
     }
     out.push_back(std::move(it));

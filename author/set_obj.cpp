@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io_png.h"
+#include "core/text_file.h"
 
 namespace wc {
 
@@ -20,16 +21,6 @@ std::uint8_t srgb8(float linear) {
   const float c = std::fmin(1.f, std::fmax(0.f, linear));
   const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1 / 2.4f) - 0.055f;
   return std::uint8_t(std::lround(s * 255));
-}
-
-void write_text(const fs::path& target, const std::string& text) {
-  AtomicFile f(target);
-  {
-    std::ofstream o(f.temp(), std::ios::binary);
-    o << text;
-    if (!o.flush()) throw Error(target.string() + ": cannot write");
-  }
-  f.commit();
 }
 
 std::string num(double v) {
@@ -78,8 +69,8 @@ void write_set_obj(const std::vector<SetPieceMesh>& pieces, const fs::path& dir)
     write_png_file(f.temp(), tx.width, tx.height, 3, 8, px.data(), {}, dir / png);
     f.commit();
   }
-  write_text(dir / "set.mtl", mtl);
-  write_text(dir / "set.obj", obj);
+  write_text_file(dir / "set.mtl", mtl);
+  write_text_file(dir / "set.obj", obj);
 }
 
 }  // namespace wc

@@ -4,9 +4,9 @@
 #include <system_error>
 
 #include "core/error.h"
-#include "core/input_file.h"
 #include "core/exr_io.h"
 #include "core/frame_range.h"
+#include "core/input_file.h"
 #include "core/limits.h"
 
 namespace wc {

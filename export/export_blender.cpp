@@ -31,6 +31,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/text_file.h"
 #include "export/blender_load_py.h"
 #include "export/exporter.h"
 #include "export/png_out.h"
@@ -58,16 +59,6 @@ void write_bin(const fs::path& path,
     bool ok = bool(f);
     for (const auto& [p, n] : parts) ok = ok && std::fwrite(p, 1, n, f.get()) == n;
     if (!ok || std::fflush(f.get()) != 0) throw Error(path.string() + ": cannot write");
-  }
-  out.commit();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.temp(), std::ios::binary);
-    f << text;
-    if (!f.good()) throw Error(path.string() + ": cannot write");
   }
   out.commit();
 }
@@ -285,9 +276,9 @@ class BlenderExporter : public Exporter {
                     {"objects", objects},
                     {"set", set}};
     write_json_file(ctx.dir / "blender.json", j);
-    write_text(ctx.dir / "load.py", kBlenderLoadPy);
-    write_text(ctx.dir / "watercast_look.py", kBlenderLookPy);
-    write_text(ctx.dir / "README.md", readme(ctx));
+    write_text_file(ctx.dir / "load.py", kBlenderLoadPy);
+    write_text_file(ctx.dir / "watercast_look.py", kBlenderLookPy);
+    write_text_file(ctx.dir / "README.md", readme(ctx));
   }
 
  private:

@@ -48,6 +48,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/obj_model.h"
+#include "core/text_file.h"
 #include "export/exporter.h"
 #include "export/png_out.h"
 #include "export/pov_text.h"
@@ -79,16 +80,6 @@ std::string image_type(const fs::path& f) {
 
 std::string rgb(const Vec3d& c) {
   return "rgb <" + pov_num(c.x) + ", " + pov_num(c.y) + ", " + pov_num(c.z) + ">";
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.temp(), std::ios::binary);
-    f << text;
-    if (!f.good()) throw Error(path.string() + ": cannot write");
-  }
-  out.commit();
 }
 
 // A POV-Ray `matrix <...>` for world = t + M (local), both in our axes: POV-Ray's rows are
@@ -152,9 +143,9 @@ class PovExporter : public Exporter {
   }
   void finish(const ExportContext& ctx) override {
     if (!first_) return;
-    write_text(ctx.dir / "scene.pov", scene_text(ctx));
-    write_text(ctx.dir / "scene.ini", ini_text(ctx));
-    write_text(ctx.dir / "README.md", readme_text(ctx));
+    write_text_file(ctx.dir / "scene.pov", scene_text(ctx));
+    write_text_file(ctx.dir / "scene.ini", ini_text(ctx));
+    write_text_file(ctx.dir / "README.md", readme_text(ctx));
   }
 
  private:
@@ -222,7 +213,7 @@ class PovExporter : public Exporter {
     std::ostringstream s;
     s << "#declare Water = height_field {\n png \"" << png << "\" smooth\n "
       << pov_matrix(M, {c00.x, c00.y, double(zmin)}) << "\n}\n";
-    write_text(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t), s.str());
+    write_text_file(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t), s.str());
   }
 
   // The water's pigment: where the foam opacity is f the water transmits T = (1 - f) / n (the
@@ -259,7 +250,7 @@ class PovExporter : public Exporter {
       }
       s << "#declare Object_" << i << "_T = transform { " << pov_matrix(M, p.position) << " }\n";
     }
-    write_text(ctx.dir / expand_frame_pattern("objects.####.inc", f.t), s.str());
+    write_text_file(ctx.dir / expand_frame_pattern("objects.####.inc", f.t), s.str());
   }
 
   std::string scene_text(const ExportContext& ctx) const {

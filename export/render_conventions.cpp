@@ -28,12 +28,15 @@ namespace {
 WaterAmbientSource g_water_ambient = nullptr;
 }  // namespace
 
-void set_water_ambient_source(WaterAmbientSource source) { g_water_ambient = source; }
+void set_water_ambient_source(WaterAmbientSource source) {
+  g_water_ambient = source;
+}
 
 Vec3d water_ambient(const Scene& scene) {
   if (!g_water_ambient)
-    throw Error("internal: the renderer's water ambient was not handed to export "
-                "(set_water_ambient_source)");
+    throw Error(
+        "internal: the renderer's water ambient was not handed to export "
+        "(set_water_ambient_source)");
   return g_water_ambient(scene);
 }
 

@@ -2,6 +2,8 @@
 # HDRIs, models and scene files: what a clone has), a fresh recon cache in $T, then author,
 # render and export with no step before them. Source after lib.bash; then scene_end_to_end NAME.
 need_tool oiiotool "the rendered frame's mean (0-255) is read with oiiotool --stats"
+. "$(dirname "${BASH_SOURCE[0]}")/scene_level0.bash"
+need_tool idiff "openimageio-tools: each scene's frame is compared with its reference"
 cp -r "$SOURCE_DIR/scenes" "$T/scenes"
 export WATERCAST_RECON_CACHE="$T/cache"
 # Once-per-shot work (blend weights, extend seams) computed by author and loaded by the others.
@@ -29,13 +31,7 @@ scene_end_to_end() {
   local name=$1 s="$T/scenes/$1.json" t0 ms n
   # Low resolution: every surface at subdivision 0 (the grid of the patches themselves); the
   # sources, and so the reconstruction and the once-per-shot work, are the scene's own.
-  python3 - "$s" <<'PY'
-import json, sys
-j = json.load(open(sys.argv[1]))
-for s in j.get("surfaces", [j.get("surface")]):
-    s["subdivision"] = 0
-json.dump(j, open(sys.argv[1], "w"), indent=1)
-PY
+  scene_level0 "$s"
   n=$(recon_sources "$s")
   [ "$n" -ge 1 ] || bad "$name: no recon source"
   t0=$(date +%s%N)
@@ -55,14 +51,29 @@ PY
   [ "$entries" -eq "$n" ] && ok "$name: $n cache entries" || bad "$name: $entries cache entries, expected $n"
   ls "$T/a"/surface*.0001.ply >/dev/null 2>&1 && ok "$name: surface PLYs written" || bad "$name: no surface PLY"
   t0=$(date +%s%N)
-  if "$WATERCAST" render "$s" -o "$T/r.####.png" --frames 1 --resolution 64x36 --spp 2 \
-    >"$T/out" 2>"$T/err"; then
+  if scene_ref_render "$s" "$T/r.####.png" >"$T/out" 2>"$T/err"; then
     ms=$((($(date +%s%N) - t0) / 1000000))
     ok "$name: render 64x36 frame 1 in $ms ms"
   else
     bad "$name: render: $(grep error "$T/err" | head -2)"
   fi
   grep -q reconstructed "$T/err" && bad "$name: render reconstructed (the cache should have served it)"
+  # Against the scene's committed reference (tests/render_refs/scenes/NAME.png, made the same
+  # way by scripts/refresh-render-refs): 64x36, 2 spp, subdivision 0, the photoreal thresholds of
+  # tests/cli/render_refs.bash (the render is deterministic: the same program gives the same
+  # pixels; the thresholds allow the sanitizer build's last-bit differences). On failure the
+  # difference image is kept ($BUILD_DIR/scene_refs/NAME.diff.png) and named.
+  local ref="$SOURCE_DIR/tests/render_refs/scenes/$name.png" keep="${BUILD_DIR:-$T}/scene_refs"
+  if [ ! -f "$ref" ]; then
+    bad "$name: no reference $ref (scripts/refresh-render-refs)"
+  elif idiff -fail 0.03 -failpercent 1.0 "$ref" "$T/r.0001.png" >"$T/idiff" 2>&1; then
+    ok "$name: frame 1 matches its reference (fail 0.03, failpercent 1)"
+  else
+    mkdir -p "$keep"
+    idiff -o "$keep/$name.diff.png" -abs -scale 10 "$ref" "$T/r.0001.png" >/dev/null 2>&1
+    cp "$T/r.0001.png" "$keep/$name.png"
+    bad "$name: frame 1 differs from its reference: $(grep -E 'pixels|Max error' "$T/idiff" | head -2 | tr '\n' ' ') diff: $keep/$name.diff.png"
+  fi
   local mean
   mean=$(oiiotool --stats "$T/r.0001.png" 2>/dev/null | sed -n 's/^ *Stats Avg: *//p' | awk '{print ($1+$2+$3)/3}')
   python3 -c "import sys; sys.exit(0 if float('${mean:-0}') > 5 else 1)" &&

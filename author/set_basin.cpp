@@ -95,10 +95,6 @@ void cap(Builder& b, const Loop& l, double z, double cx, double cy, bool up,
   }
 }
 
-double number(const JsonView& v, const char* key, double def, double lo, double hi) {
-  return v.has(key) ? v.at(key).number(lo, hi) : def;
-}
-
 }  // namespace
 
 SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::string& name) {
@@ -108,23 +104,23 @@ SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::s
   if (fp.kind == BaseKind::Strip)
     v.at("surface").fail("a basin needs a rectangle, disc or ring surface");
   const double size = fp.kind == BaseKind::Rectangle ? std::min(fp.hx, fp.hy) : fp.r_out;
-  const double inset = number(v, "inset", 0.05, 0, 1e6);
+  const double inset = set_number(v, "inset", 0.05, 0, 1e6);
   if (!(inset < size)) v.at("inset").fail("must be less than the footprint's half size");
-  const double height = number(v, "height", 0.15, 1e-6, 1e6);
-  const double thickness = number(v, "thickness", 0.2, 1e-6, 1e6);
+  const double height = set_number(v, "height", 0.15, 1e-6, 1e6);
+  const double thickness = set_number(v, "thickness", 0.2, 1e-6, 1e6);
   if (!(thickness > inset)) v.at("thickness").fail("must exceed inset (the wall covers the edge)");
-  const double depth = number(v, "depth", 0.5, 1e-6, 1e6);
-  const double base = number(v, "base", 0.1, 1e-6, 1e6);
+  const double depth = set_number(v, "depth", 0.5, 1e-6, 1e6);
+  const double base = set_number(v, "base", 0.1, 1e-6, 1e6);
   const int segments = v.has("segments") ? v.at("segments").integer(8, 4096) : 96;
   const Vec3f c1 = set_colour(v, "color", {0.56f, 0.53f, 0.48f});
   const Vec3f c2 = set_colour(v, "color2", {0.38f, 0.36f, 0.33f});
-  const unsigned seed = v.has("seed") ? unsigned(v.at("seed").integer(0, 1 << 30)) : 1u;
+  const unsigned seed = set_seed(v);
 
   SetPieceMesh m;
   m.name = name;
   m.closed = true;
   m.specular = set_colour(v, "specular", {0, 0, 0});
-  m.roughness = float(number(v, "roughness", 0.8, 0.01, 1));
+  m.roughness = float(set_number(v, "roughness", 0.8, 0.01, 1));
   // The inner face stands `inset` inside the edge; on a disc or ring the polygon's edges (not just
   // its corners) stay inside: its corners lie at r / cos(pi / n).
   const double k = fp.kind != BaseKind::Rectangle ? 1 / std::cos(3.14159265358979 / segments) : 1;

@@ -165,4 +165,12 @@ Vec3f set_colour(const JsonView& v, const char* key, Vec3f fallback) {
           float(c.at(std::size_t(2)).number(0, 1))};
 }
 
+double set_number(const JsonView& v, const char* key, double def, double lo, double hi) {
+  return v.has(key) ? v.at(key).number(lo, hi) : def;
+}
+
+unsigned set_seed(const JsonView& v) {
+  return v.has("seed") ? unsigned(v.at("seed").integer(0, 1 << 30)) : 1u;
+}
+
 }  // namespace wc

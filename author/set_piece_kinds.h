@@ -52,5 +52,9 @@ SetPieceMesh make_set_terrain(const JsonView& v, const std::vector<Footprint>& f
 void set_vertex_normals(SetPieceMesh& m);
 // A colour entry [r, g, b] in 0..1 (key `key` of v), or `fallback` when absent.
 Vec3f set_colour(const JsonView& v, const char* key, Vec3f fallback);
+// A number entry in [lo, hi] (key `key` of v), or `def` when absent.
+double set_number(const JsonView& v, const char* key, double def, double lo, double hi);
+// The texture noise's `seed` in [0, 2^30] (default 1).
+unsigned set_seed(const JsonView& v);
 
 }  // namespace wc

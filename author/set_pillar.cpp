@@ -12,14 +12,6 @@
 
 namespace wc {
 
-namespace {
-
-double number(const JsonView& v, const char* key, double def, double lo, double hi) {
-  return v.has(key) ? v.at(key).number(lo, hi) : def;
-}
-
-}  // namespace
-
 SetPieceMesh make_set_pillar(const JsonView& v, const Footprint* fp, const std::string& name) {
   v.allow_keys({"type", "surface", "position", "radius", "top", "bottom", "inset", "height",
                 "depth", "segments", "color", "color2", "specular", "roughness", "seed"});
@@ -30,13 +22,13 @@ SetPieceMesh make_set_pillar(const JsonView& v, const Footprint* fp, const std::
       v.at("surface").fail("a pillar round a surface needs a ring surface");
     for (const char* k : {"position", "radius", "top", "bottom"})
       if (v.has(k)) v.at(k).fail("not with surface (the ring places the pillar)");
-    const double inset = number(v, "inset", 0.05, 0, 1e6);
+    const double inset = set_number(v, "inset", 0.05, 0, 1e6);
     if (!(inset < fp->r_out - fp->r_in)) v.at("inset").fail("must be less than the ring's width");
     // The polygon's edges (not only its corners) at r_in + inset.
     cx = fp->cx, cy = fp->cy;
     r = (fp->r_in + inset) / std::cos(std::numbers::pi / segments);
-    top = fp->rest + number(v, "height", 0.3, 1e-6, 1e6);
-    bottom = fp->rest - number(v, "depth", 0.5, 1e-6, 1e6);
+    top = fp->rest + set_number(v, "height", 0.3, 1e-6, 1e6);
+    bottom = fp->rest - set_number(v, "depth", 0.5, 1e-6, 1e6);
   } else {
     for (const char* k : {"inset", "height", "depth"})
       if (v.has(k)) v.at(k).fail("only with surface (a pillar in a ring's hole)");
@@ -50,12 +42,12 @@ SetPieceMesh make_set_pillar(const JsonView& v, const Footprint* fp, const std::
   }
   const Vec3f c1 = set_colour(v, "color", {0.62f, 0.6f, 0.56f});
   const Vec3f c2 = set_colour(v, "color2", {0.45f, 0.43f, 0.4f});
-  const unsigned seed = v.has("seed") ? unsigned(v.at("seed").integer(0, 1 << 30)) : 1u;
+  const unsigned seed = set_seed(v);
   SetPieceMesh m;
   m.name = name;
   m.closed = true;
   m.specular = set_colour(v, "specular", {0, 0, 0});
-  m.roughness = float(number(v, "roughness", 0.8, 0.01, 1));
+  m.roughness = float(set_number(v, "roughness", 0.8, 0.01, 1));
   auto add = [&](double x, double y, double z, float u, float w) {
     m.position.push_back({float(x), float(y), float(z)});
     m.uv.push_back({u, w});

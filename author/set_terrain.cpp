@@ -22,10 +22,6 @@ double smoothstep(double a, double b, double x) {
   return t * t * (3 - 2 * t);
 }
 
-double number(const JsonView& v, const char* key, double def, double lo, double hi) {
-  return v.has(key) ? v.at(key).number(lo, hi) : def;
-}
-
 struct Terrain {
   const std::vector<Footprint>& fps;
   const std::vector<double>& insets;  // per footprint
@@ -72,17 +68,17 @@ SetPieceMesh make_set_terrain(const JsonView& v, const std::vector<Footprint>& f
   v.allow_keys({"type", "surface", "surfaces", "inset", "bank_height", "bank_width", "depth",
                 "hills", "hill_scale", "margin", "resolution", "color", "bank_color", "bed_color",
                 "specular", "roughness", "seed"});
-  const double bank_height = number(v, "bank_height", 0.2, 1e-6, 1e6);
-  const double bank_width = number(v, "bank_width", 0.3, 1e-6, 1e6);
-  const double depth = number(v, "depth", 0.4, 1e-6, 1e6);
-  const double hills = number(v, "hills", 0.4, 0, 1e6);
-  const double hill_scale = number(v, "hill_scale", 2.0, 1e-3, 1e6);
-  const double margin = number(v, "margin", 2.0, 0, 1e6);
-  const double res = number(v, "resolution", 16, 0.01, 1e4);
+  const double bank_height = set_number(v, "bank_height", 0.2, 1e-6, 1e6);
+  const double bank_width = set_number(v, "bank_width", 0.3, 1e-6, 1e6);
+  const double depth = set_number(v, "depth", 0.4, 1e-6, 1e6);
+  const double hills = set_number(v, "hills", 0.4, 0, 1e6);
+  const double hill_scale = set_number(v, "hill_scale", 2.0, 1e-3, 1e6);
+  const double margin = set_number(v, "margin", 2.0, 0, 1e6);
+  const double res = set_number(v, "resolution", 16, 0.01, 1e4);
   const Vec3f grass = set_colour(v, "color", {0.22f, 0.36f, 0.13f});
   const Vec3f bank = set_colour(v, "bank_color", {0.40f, 0.31f, 0.21f});
   const Vec3f bedc = set_colour(v, "bed_color", {0.52f, 0.46f, 0.34f});
-  const unsigned seed = v.has("seed") ? unsigned(v.at("seed").integer(0, 1 << 30)) : 1u;
+  const unsigned seed = set_seed(v);
   const Terrain tr{fps, insets, bank_height, bank_width, depth, hills, hill_scale, seed};
 
   std::array<double, 4> bb{1e300, 1e300, -1e300, -1e300};
@@ -102,7 +98,7 @@ SetPieceMesh make_set_terrain(const JsonView& v, const std::vector<Footprint>& f
   SetPieceMesh m;
   m.name = name;
   m.specular = set_colour(v, "specular", {0, 0, 0});
-  m.roughness = float(number(v, "roughness", 0.9, 0.01, 1));
+  m.roughness = float(set_number(v, "roughness", 0.9, 0.01, 1));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double x = bb[0] + ex * i / (nx - 1), y = bb[1] + ey * j / (ny - 1);

@@ -12,27 +12,19 @@
 
 namespace wc {
 
-namespace {
-
-double number(const JsonView& v, const char* key, double def, double lo, double hi) {
-  return v.has(key) ? v.at(key).number(lo, hi) : def;
-}
-
-}  // namespace
-
 SetPieceMesh make_set_trough(const JsonView& v, const Footprint& fp, const std::string& name) {
   v.allow_keys({"type", "surface", "inset", "height", "thickness", "depth", "color", "color2",
                 "specular", "roughness", "seed"});
   if (fp.kind != BaseKind::Strip) v.at("surface").fail("a trough needs a strip surface");
-  const double inset = number(v, "inset", 0.03, 0, 1e6);
+  const double inset = set_number(v, "inset", 0.03, 0, 1e6);
   if (!(inset < fp.half_width)) v.at("inset").fail("must be less than the strip's half width");
-  const double height = number(v, "height", 0.12, 1e-6, 1e6);
-  const double thickness = number(v, "thickness", 0.06, 1e-6, 1e6);
+  const double height = set_number(v, "height", 0.12, 1e-6, 1e6);
+  const double thickness = set_number(v, "thickness", 0.06, 1e-6, 1e6);
   if (!(thickness > inset)) v.at("thickness").fail("must exceed inset (the wall covers the edge)");
-  const double depth = number(v, "depth", 0.08, 1e-6, 1e6);
+  const double depth = set_number(v, "depth", 0.08, 1e-6, 1e6);
   const Vec3f c1 = set_colour(v, "color", {0.75f, 0.22f, 0.12f});
   const Vec3f c2 = set_colour(v, "color2", {0.62f, 0.18f, 0.10f});
-  const unsigned seed = v.has("seed") ? unsigned(v.at("seed").integer(0, 1 << 30)) : 1u;
+  const unsigned seed = set_seed(v);
 
   // The U's outline in (across, up) about the centre line at the rest level, counter-clockwise.
   const double ai = fp.half_width - inset, ao = ai + thickness;
@@ -45,7 +37,7 @@ SetPieceMesh make_set_trough(const JsonView& v, const Footprint& fp, const std::
   m.name = name;
   m.closed = true;
   m.specular = set_colour(v, "specular", {0, 0, 0});
-  m.roughness = float(number(v, "roughness", 0.5, 0.01, 1));
+  m.roughness = float(set_number(v, "roughness", 0.5, 0.01, 1));
   // Arc length for the texture's u.
   std::vector<double> s(std::size_t(n), 0.0);
   for (int i = 1; i < n; ++i)

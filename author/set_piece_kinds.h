@@ -44,6 +44,8 @@ double fbm(double x, double y, int octaves, unsigned seed);
 SetPieceMesh make_set_basin(const JsonView& v, const Footprint& fp, const std::string& name);
 SetPieceMesh make_set_trough(const JsonView& v, const Footprint& fp, const std::string& name);
 SetPieceMesh make_set_pillar(const JsonView& v, const Footprint* fp, const std::string& name);
+// fp: the surface whose edge the rocks follow or whose rest level is their waterline (or none).
+SetPieceMesh make_set_rocks(const JsonView& v, const Footprint* fp, const std::string& name);
 // insets[i]: how far inside footprint i its bank top stands (negative: outside).
 SetPieceMesh make_set_terrain(const JsonView& v, const std::vector<Footprint>& fps,
                               const std::vector<double>& insets, const std::string& name);

@@ -41,7 +41,7 @@ std::vector<SetPieceMesh> make_set_pieces(const Scene& scene) {
   std::vector<SetPieceMesh> out;
   if (!has_set_pieces(scene)) return out;
   const JsonView set(scene.set, scene.file.string(), "set");
-  int basins = 0, terrains = 0, troughs = 0, pillars = 0;
+  int basins = 0, terrains = 0, troughs = 0, pillars = 0, rocks = 0;
   for (std::size_t k = 0; k < set.size(); ++k) {
     const JsonView v = set.at(k);
     if (!v.has("type")) continue;  // an OBJ model (author/scene_set.h)
@@ -99,8 +99,22 @@ std::vector<SetPieceMesh> make_set_pieces(const Scene& scene) {
       } else {
         out.push_back(make_set_pillar(v, nullptr, pname));
       }
+    } else if (type == "rocks") {
+      // Along the surface's edge, or round a circle / at positions with its rest level (a
+      // one-surface scene's, unless `z` is given) as their waterline.
+      const std::string rname = "rocks" + std::to_string(++rocks);
+      if (v.has("surface") || (one && !v.has("z"))) {
+        const Footprint fp =
+            v.has("surface")
+                ? footprint(scene, v.at("surface"))
+                : surface_footprint(scene.surface, scene.file.string() + ": surface.base");
+        out.push_back(make_set_rocks(v, &fp, rname));
+      } else {
+        out.push_back(make_set_rocks(v, nullptr, rname));
+      }
     } else {
-      v.at("type").fail("unknown set piece '" + type + "' (known: basin, terrain, trough, pillar)");
+      v.at("type").fail("unknown set piece '" + type +
+                        "' (known: basin, terrain, trough, pillar, rocks)");
     }
   }
   return out;

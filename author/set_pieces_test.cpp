@@ -258,6 +258,82 @@ TEST(SetPieces, PillarFillsARingsHole) {
   EXPECT_NEAR(z, 1.0, 1e-6);
 }
 
+// Rocks (set_rocks.cpp) along a disc pond's edge, round a circle and at given points: each a
+// closed solid crossing its waterline (part above the water, part below), standing on its line
+// and clear of the others; the same seed gives the same rocks, another seed others.
+TEST(SetPieces, RocksStandOnTheirLineAcrossTheWaterline) {
+  test::TempDir d("wc_set_rocks");
+  const double rest = 0.1, R = 1.2;
+  const Scene s = scene_with(
+      d,
+      R"([{"name": "pond", "source": "p", "position": [0, 0, 0.1],
+           "base": {"type": "disc", "radius": 1.2}}])",
+      R"([{"type": "rocks", "surface": "pond", "count": 9, "size": [0.1, 0.2], "seed": 3},
+          {"type": "rocks", "surface": "pond", "circle": [0.3, 0.2, 0.5], "count": 5,
+           "size": [0.08, 0.1], "detail": 2},
+          {"type": "rocks", "positions": [[3, 1], [4, -1]], "z": 0.5, "size": [0.3, 0.3],
+           "height": 0.5, "sink": 0.4},
+          {"type": "rocks", "surface": "pond", "count": 9, "size": [0.1, 0.2], "seed": 4}])");
+  const std::vector<SetPieceMesh> p = make_set_pieces(s);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0].name, "rocks1");
+  std::string why;
+  const std::size_t verts[] = {642, 162, 642};  // an icosphere's of 3, 2, 3 subdivisions
+  const std::size_t count[] = {9, 5, 2};
+  for (int k = 0; k < 3; ++k) {
+    const SetPieceMesh& m = p[std::size_t(k)];
+    EXPECT_TRUE(m.closed);
+    EXPECT_TRUE(watertight(m, why)) << m.name << ": " << why;
+    EXPECT_GT(volume(m), 0) << m.name << ": faces point outward";
+    ASSERT_EQ(m.position.size(), verts[k] * count[k]) << m.name;
+    EXPECT_EQ(m.uv.size(), m.position.size());
+    std::vector<Vec3d> centre;
+    for (std::size_t r = 0; r < count[k]; ++r) {
+      Vec3d c{0, 0, 0};
+      double zlo = 1e9, zhi = -1e9, xlo = 1e9, xhi = -1e9;
+      for (std::size_t i = r * verts[k]; i < (r + 1) * verts[k]; ++i) {
+        const Vec3f& q = m.position[i];
+        c = c + Vec3d(q) * (1.0 / double(verts[k]));
+        zlo = std::min(zlo, double(q.z)), zhi = std::max(zhi, double(q.z));
+        xlo = std::min(xlo, double(q.x)), xhi = std::max(xhi, double(q.x));
+      }
+      const double wl = k == 2 ? 0.5 : rest;
+      EXPECT_LT(zlo, wl - 0.02) << m.name << " rock " << r << " reaches below its waterline";
+      EXPECT_GT(zhi, wl + 0.02) << m.name << " rock " << r << " stands out of the water";
+      EXPECT_LT(xhi - xlo, 2 * 1.25 * 1.15 * (k == 0 ? 0.2 : k == 1 ? 0.1 : 0.3));
+      centre.push_back(c);
+    }
+    for (std::size_t a = 0; a < centre.size(); ++a)
+      for (std::size_t b = a + 1; b < centre.size(); ++b)
+        EXPECT_GT(std::hypot(centre[a].x - centre[b].x, centre[a].y - centre[b].y), k == 2   ? 1.0
+                                                                                    : k == 0 ? 0.12
+                                                                                             : 0.09)
+            << m.name << ": rocks " << a << " and " << b << " overlap";
+    for (const Vec3d& c : centre) {
+      // The shaped rock's centroid is within a fraction of its radius of its place on the line.
+      if (k == 0) {
+        EXPECT_NEAR(std::hypot(c.x, c.y), R, 0.3 * 0.2 + 0.25 * 0.2);
+      } else if (k == 1) {
+        EXPECT_NEAR(std::hypot(c.x - 0.3, c.y - 0.2), 0.5, 0.3 * 0.1 + 0.25 * 0.1);
+      }
+    }
+    if (k == 2) {
+      EXPECT_NEAR(centre[0].x, 3, 0.1);
+      EXPECT_NEAR(centre[1].y, -1, 0.1);
+    }
+  }
+  // Deterministic in seed: the same entries again give the same rocks, another seed others.
+  const std::vector<SetPieceMesh> again = make_set_pieces(s);
+  auto same = [](const std::vector<Vec3f>& a, const std::vector<Vec3f>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].z != b[i].z) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(again[0].position, p[0].position));
+  EXPECT_FALSE(same(p[3].position, p[0].position));
+}
+
 TEST(SetPieces, WritesObjMtlAndTextures) {
   test::TempDir d("wc_set_obj");
   const Scene s =
@@ -300,7 +376,15 @@ TEST(SetPieces, BadEntriesNameTheirKey) {
     std::string surfaces, set, message;
   } cases[] = {
       {disc, R"([{"type": "fence", "surface": "pond"}])",
-       "set[0].type: unknown set piece 'fence' (known: basin, terrain, trough, pillar)"},
+       "set[0].type: unknown set piece 'fence' (known: basin, terrain, trough, pillar, rocks)"},
+      {disc,
+       R"([{"type": "rocks", "surface": "pond", "circle": [0, 0, 1], "positions": [[0, 0]]}])",
+       "set[0].positions: give circle or positions, not both"},
+      {disc, R"([{"type": "rocks", "surface": "pond", "size": [0.3, 0.1]}])",
+       "set[0].size: max below min"},
+      {disc, R"([{"type": "rocks", "surface": "pond", "z": 0.2}])", "set[0].z: not with surface"},
+      {strip + "", R"([{"type": "rocks", "positions": [[0, 0, 1]], "z": 0}])",
+       "set[0].positions[0]: expected [x, y]"},
       {disc, R"([{"type": "basin", "surface": "lake"}])", "set[0].surface: no surface 'lake'"},
       {strip, R"([{"type": "basin", "surface": "r"}])",
        "set[0].surface: a basin needs a rectangle, disc or ring"},

@@ -40,6 +40,24 @@ TEST(ObjModel, TheBundledModelsRead) {
   const ObjModel reed =
       read_obj_model(std::string(WATERCAST_SOURCE_DIR) + "/scenes/models/reed.obj");
   EXPECT_GT(reed.triangles(), 4u);
+  // Their MTL colours (scenes/models/*.mtl): a yellow body and an orange beak on the beak's
+  // triangles (at the head's front, x > 0.115); a green stalk and a brown head.
+  ASSERT_EQ(duck.materials.size(), 2u);
+  ASSERT_EQ(reed.materials.size(), 2u);
+  std::size_t beak = 0;
+  for (std::size_t t = 0; t < duck.triangles(); ++t) {
+    const ObjMaterial& m = duck.materials[std::size_t(duck.material[t])];
+    const float x =
+        (duck.position[3 * t].x + duck.position[3 * t + 1].x + duck.position[3 * t + 2].x) / 3;
+    if (m.name == "beak") {
+      ++beak;
+      EXPECT_GT(x, 0.115f) << "beak triangle " << t;
+    }
+    EXPECT_GT(m.kd.x, 5 * m.kd.z) << m.name << ": yellow or orange";
+  }
+  EXPECT_GT(beak, 20u);
+  for (const ObjMaterial& m : reed.materials)
+    EXPECT_TRUE(m.name == "stalk" ? m.kd.y > m.kd.x : m.kd.x > m.kd.y) << m.name;
 }
 
 TEST(ObjModel, ErrorsNameTheFile) {
@@ -57,7 +75,6 @@ TEST(ObjModel, ErrorsNameTheFile) {
   EXPECT_EQ(error("").rfind("bad.obj: ", 0), 0u);
   EXPECT_THROW(read_obj_model("/nonexistent/x.obj"), Error);
 }
-
 
 // What tinyobjloader lets through (core/obj_text_check.h): a word for a coordinate (read as
 // 0 by it), a float overflow, a relative index before the first vertex (reported by it after

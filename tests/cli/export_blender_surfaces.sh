@@ -21,7 +21,7 @@ need_tool blender "Blender 3.4 (Debian)"
 mkdir -p "$T/s/models"
 "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$T/s/flow.patch" \
   --roi 20,30,48,32 --frames 1-8 >/dev/null 2>"$T/err" || { bad "recon: $(cat "$T/err")"; finish; }
-cp "$SOURCE_DIR/scenes/models/duck.obj" "$T/s/models/duck.obj"
+cp "$SOURCE_DIR"/scenes/models/duck.{obj,mtl} "$T/s/models/"
 # water_slide.json with both surfaces on the reconstructed patch (its own sources reconstruct
 # the longer clips), a duck on the pool, subdivision 0, no ground (so only the water can be
 # opaque), a tiny render with motion blur.

@@ -8,7 +8,7 @@ compare_setup() {
   local d=$1
   mkdir -p "$d"
   cp "$SOURCE_DIR"/tests/export_compare/*.json "$d/"
-  cp "$SOURCE_DIR/scenes/models/duck.obj" "$SOURCE_DIR/scenes/models/reed.obj" "$d/"
+  cp "$SOURCE_DIR"/scenes/models/{duck,reed}.{obj,mtl} "$d/"
   "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$d/flow.patch" \
     --roi 20,30,48,32 --frames 1-3 >/dev/null 2>"$d/recon.err" || { bad "recon: $(cat "$d/recon.err")"; finish; }
   oiiotool --pattern fill:topleft=1.6,1.2,0.8:topright=0.6,0.9,1.6:bottomleft=0.5,0.4,0.3:bottomright=0.3,0.35,0.5 64x32 3 \

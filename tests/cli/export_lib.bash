@@ -8,7 +8,7 @@ make_real_scene() {
   mkdir -p "$d"
   "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$d/flow.patch" \
     --roi 20,30,48,32 --frames "1-$n" >/dev/null 2>"$d/recon.err" || { bad "recon: $(cat "$d/recon.err")"; finish; }
-  cp "$SOURCE_DIR/scenes/models/duck.obj" "$d/duck.obj"
+  cp "$SOURCE_DIR"/scenes/models/duck.{obj,mtl} "$d/"
   cat >"$d/scene.json" <<'JSON'
 {
   "sources": {"flow": "flow.patch"},

@@ -8,7 +8,7 @@ render_scene() {
   "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/lake_ripples_100x100.mp4" -o "$d/lake.patch" \
     --roi 10,10,48,32 --frames 1-4 --method basic 2>"$d/recon.err" ||
     { echo "FAIL: recon of the footage: $(cat "$d/recon.err")"; return 1; }
-  cp "$SOURCE_DIR/scenes/models/duck.obj" "$SOURCE_DIR/scenes/models/reed.obj" "$d/"
+  cp "$SOURCE_DIR"/scenes/models/{duck,reed}.{obj,mtl} "$d/"
   cat >"$d/scene.json" <<'JSON'
 {
   "sources": {"lake": "lake.patch"},

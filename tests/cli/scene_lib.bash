@@ -88,4 +88,49 @@ scene_end_to_end() {
   done
   entries=$(find "$T/cache" -maxdepth 1 -name '*.patch' -type d | wc -l)
   [ "$entries" -eq "$n" ] || bad "$name: $entries cache entries after render and export, expected $n"
+  scene_loop "$name"
+}
+
+# The mean absolute difference (idiff's "Mean error", 0-1) between two images.
+mean_error() {
+  idiff -v -fail 1 "$1" "$2" 2>/dev/null | sed -n 's/^ *Mean error = *//p'
+}
+
+# scene_loop NAME: the scene loops seamlessly in time. Its whole loop authored (subdivision 0,
+# the caches of scene_end_to_end) and rendered at 64x36 in the `normals` style (the surface's
+# shape, deterministic: no sampling noise to hide a jump), then the difference between the last
+# and the first frame (the wrap) against the median difference of consecutive frames: within
+# 1.5x (issue 22's criterion). As a check that the measure sees a jump, the last frame against
+# the middle one is printed beside it.
+scene_loop() {
+  local name=$1 s="$T/scenes/$1.json" t0 ms nf i
+  t0=$(date +%s%N)
+  if ! "$WATERCAST" author "$s" -o "$T/loop" >"$T/out" 2>"$T/err"; then
+    bad "$name: author the whole loop: $(grep error "$T/err" | head -2)"
+    return
+  fi
+  nf=$(find "$T/loop" -name 'surface*.ply' | sed 's/.*\.\([0-9]*\)\.ply$/\1/' | sort -u | wc -l)
+  "$WATERCAST" render "$s" --from "$T/loop" -o "$T/lp.####.png" --resolution 64x36 --spp 1 \
+    --style normals >"$T/out" 2>"$T/err" || { bad "$name: render the loop: $(grep error "$T/err" | head -2)"; return; }
+  ms=$((($(date +%s%N) - t0) / 1000000))
+  [ "$nf" -ge 8 ] || { bad "$name: a loop of $nf frames (expected at least 8)"; return; }
+  local f=() d=() wrap mid
+  for i in $(seq 1 "$nf"); do f+=("$(printf '%s/lp.%04d.png' "$T" "$i")"); done
+  for i in $(seq 0 $((nf - 2))); do d+=("$(mean_error "${f[$i]}" "${f[$((i + 1))]}")"); done
+  wrap=$(mean_error "${f[$((nf - 1))]}" "${f[0]}")
+  mid=$(mean_error "${f[$((nf - 1))]}" "${f[$((nf / 2))]}")
+  local verdict
+  verdict=$(python3 - "$wrap" "$mid" "${d[@]}" <<'PY'
+import statistics, sys
+wrap, mid, d = float(sys.argv[1]), float(sys.argv[2]), [float(x) for x in sys.argv[3:]]
+med = statistics.median(d)
+ok = med > 0 and wrap <= 1.5 * med
+print(("ok" if ok else "bad") + f" wrap {wrap:.5f} = {wrap / med:.2f}x the median consecutive "
+      f"difference {med:.5f} (range {min(d):.5f}-{max(d):.5f}); last vs middle {mid / med:.2f}x")
+PY
+)
+  case $verdict in
+    ok*) ok "$name: loops over $nf frames (${ms} ms): ${verdict#ok }" ;;
+    *) bad "$name: does not loop over $nf frames: ${verdict#bad }" ;;
+  esac
 }

@@ -96,8 +96,8 @@ mean_error() {
   idiff -v -fail 1 "$1" "$2" 2>/dev/null | sed -n 's/^ *Mean error = *//p'
 }
 
-# scene_loop NAME: the scene loops seamlessly in time. Its whole loop authored (subdivision 0,
-# the caches of scene_end_to_end) and rendered at 64x36 in the `normals` style (the surface's
+# scene_loop NAME: the scene loops seamlessly in time. Its whole loop rendered (subdivision 0,
+# the caches of scene_end_to_end) at 64x36 in the `normals` style (the surface's
 # shape, deterministic: no sampling noise to hide a jump), then the difference between the last
 # and the first frame (the wrap) against the median difference of consecutive frames: within
 # 1.5x (issue 22's criterion). As a check that the measure sees a jump, the last frame against
@@ -105,13 +105,14 @@ mean_error() {
 scene_loop() {
   local name=$1 s="$T/scenes/$1.json" t0 ms nf i
   t0=$(date +%s%N)
-  if ! "$WATERCAST" author "$s" -o "$T/loop" >"$T/out" 2>"$T/err"; then
-    bad "$name: author the whole loop: $(grep error "$T/err" | head -2)"
+  # render authors each frame in memory (no PLY written and read back): the whole loop, the
+  # scene's frames.
+  if ! "$WATERCAST" render "$s" -o "$T/lp.####.png" --resolution 64x36 --spp 1 --style normals \
+    >"$T/out" 2>"$T/err"; then
+    bad "$name: render the loop: $(grep error "$T/err" | head -2)"
     return
   fi
-  nf=$(find "$T/loop" -name 'surface*.ply' | sed 's/.*\.\([0-9]*\)\.ply$/\1/' | sort -u | wc -l)
-  "$WATERCAST" render "$s" --from "$T/loop" -o "$T/lp.####.png" --resolution 64x36 --spp 1 \
-    --style normals >"$T/out" 2>"$T/err" || { bad "$name: render the loop: $(grep error "$T/err" | head -2)"; return; }
+  nf=$(find "$T" -maxdepth 1 -name 'lp.*.png' | wc -l)
   ms=$((($(date +%s%N) - t0) / 1000000))
   [ "$nf" -ge 8 ] || { bad "$name: a loop of $nf frames (expected at least 8)"; return; }
   local f=() d=() wrap mid

@@ -13,6 +13,7 @@
 #include "apps/verbs.h"
 #include "author/render_settings.h"
 #include "author/scene.h"
+#include "author/scene_loops.h"
 #include "author/source_recon.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -98,32 +99,6 @@ std::string source_text(const Json& def) {
   return keys.empty() ? s : s + " (" + keys + ")";
 }
 
-// Whether a source's frames loop (its chain in time ends in a loop or an extend, which loops
-// its tiles).
-bool loops(const Json& def, const Json& sources, int depth = 0) {
-  if (depth > 64) return false;
-  if (def.is_string()) {
-    const std::string n = def.get<std::string>();
-    return sources.is_object() && sources.contains(n) && loops(sources[n], sources, depth + 1);
-  }
-  if (!def.is_object()) return false;
-  const std::string op = def.value("op", "");
-  if (op == "loop" || op == "extend") return true;
-  if (op == "crop" && (def.contains("first_frame") || def.contains("frames"))) return false;
-  if (op == "stretch" && def.value("time", 1.0) != 1.0) return false;
-  if (op == "retime" && !def.value("loop", false)) return false;  // its seam is a whole frame
-  if (def.contains("input")) return loops(def["input"], sources, depth + 1);
-  if (def.contains("inputs") && def["inputs"].is_array()) {
-    for (const Json& r : def["inputs"])
-      if (!loops(r, sources, depth + 1)) return false;
-    return !def["inputs"].empty();
-  }
-  if (def.contains("base"))
-    return loops(def["base"], sources, depth + 1) &&
-           loops(def.value("inner", Json()), sources, depth + 1);
-  return false;  // patch, recon: a clip as filmed
-}
-
 void info_scene(const fs::path& file, bool check) {
   const Json j = read_json_file(file);
   if (!j.is_object()) throw Error(file.string() + ": expected a scene (a JSON object)");
@@ -143,7 +118,8 @@ void info_scene(const fs::path& file, bool check) {
   const Json surfaces =
       j.contains("surfaces") ? j["surfaces"] : Json::array({j.value("surface", Json())});
   bool all_loop = true;
-  for (const Json& s : surfaces) all_loop = all_loop && loops(s.value("source", Json()), sources);
+  for (const Json& s : surfaces)
+    all_loop = all_loop && source_loops(s.value("source", Json()), sources);
   if (sc)
     std::printf("frames %d-%d (%d) at %s fps, %s s; %s\n", sc->frames.first, sc->frames.last,
                 sc->frames.count(), number_text(sc->fps).c_str(),

@@ -1,6 +1,7 @@
 // The per-frame authoring loop (see authored_frames.h).
 #include "author/authored_frames.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
@@ -39,6 +40,25 @@ void AuthoredFrames::pass_through(int t) {
   }
 }
 
+void AuthoredFrames::warm_springs() {
+  warmed_ = true;
+  if (!scene_.loops) return;
+  for (Surface& s : surfaces_) {
+    if (!s.sim->has_anchored()) continue;
+    for (int pass = 0; pass < 3; ++pass) {
+      const std::vector<Vec3d> before = s.sim->spring_state();
+      for (int k = scene_.frames.first; k <= scene_.frames.last; ++k) {
+        const PatchFrame& f = s.author->load(k);
+        s.sim->update_springs(f.u, f.v);
+      }
+      double change = 0;
+      for (std::size_t i = 0; i < before.size(); ++i)
+        change = std::max(change, length(s.sim->spring_state()[i] - before[i]));
+      if (pass > 0 && change < 1e-5) break;
+    }
+  }
+}
+
 void AuthoredFrames::visit(int t, FrameUse use) {
   visit(t, std::vector<FrameUse>(surfaces_.size(), use));
 }
@@ -48,6 +68,7 @@ void AuthoredFrames::visit(int t, const std::vector<FrameUse>& uses) {
     throw Error("internal: AuthoredFrames::visit needs one use per surface");
   if (t < next_ || !scene_.frames.contains(t))
     throw Error("internal: AuthoredFrames visits frames in increasing order, in the scene's");
+  if (!warmed_) warm_springs();
   // Objects start at the scene's first frame: the frames before t still move them.
   if (has_objects())
     for (int k = next_; k < t; ++k) pass_through(k);

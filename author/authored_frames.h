@@ -6,7 +6,10 @@
 // scene's first frame, so visiting a later frame first passes through the frames before it
 // (each read and its objects advanced, nothing else built). Callers decide per frame and per
 // surface how much they need (a frame whose files a resumed run already has only places the
-// objects). One frame per surface is held at a time.
+// objects). One frame per surface is held at a time. In a scene whose frames are one period
+// of a loop (Scene::loops), the reeds' springs first pass through the whole loop (until a
+// pass changes no tilt by more than 1e-5 rad, at most three passes), so frame 1 follows the
+// loop's last frame and their sway repeats with the water.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -51,6 +54,8 @@ class AuthoredFrames {
     std::vector<std::size_t> objects;      // their indices in scene.objects
   };
   void pass_through(int t);  // frame t's objects advanced, nothing built
+  void warm_springs();       // a looping scene's reeds through the loop before its first frame
+  bool warmed_ = false;
   const Scene& scene_;
   std::vector<Surface> surfaces_;
   std::size_t object_count_ = 0;

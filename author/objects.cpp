@@ -187,31 +187,40 @@ void ObjectSimulator::update_bend(const Field& u, const Field& v) {
   const double dt = 1.0 / shape_.fps;
   for (std::size_t k = 0; k < specs_.size(); ++k) {
     const ObjectSpec& s = specs_[k];
+    if (s.kind != ObjectKind::Floating || s.heading != Heading::Flow) continue;
     const Vec3d w = world_velocity(u, v, pos_[k]);
     const Vec3d wh = w - up * dot(w, up);
-    if (s.kind == ObjectKind::Floating) {
-      if (s.heading != Heading::Flow) continue;
-      // Exponential smoothing in seconds, then the turn-rate limit.
-      const double a = first_bend_ || s.heading_smoothing_s <= 0
-                           ? 1.0
-                           : 1 - std::exp(-dt / s.heading_smoothing_s);
-      flow_[k] = flow_[k] + (wh - flow_[k]) * a;
-      const Vec3d f = quat_rotate(quat_from_to(up, {0, 0, 1}), flow_[k]);  // in the xy plane
-      if (std::hypot(f.x, f.y) <= 1e-9) continue;
-      const double target = std::atan2(f.y, f.x);
-      if (std::isnan(yaw_[k])) {
-        yaw_[k] = target;
-        continue;
-      }
-      const double turn = std::remainder(target - yaw_[k], 2 * M_PI);
-      const double most = s.max_turn_rate_deg * M_PI / 180 * dt;
-      yaw_[k] = std::remainder(yaw_[k] + std::clamp(turn, -most, most), 2 * M_PI);
+    // Exponential smoothing in seconds, then the turn-rate limit.
+    const double a =
+        first_bend_ || s.heading_smoothing_s <= 0 ? 1.0 : 1 - std::exp(-dt / s.heading_smoothing_s);
+    flow_[k] = flow_[k] + (wh - flow_[k]) * a;
+    const Vec3d f = quat_rotate(quat_from_to(up, {0, 0, 1}), flow_[k]);  // in the xy plane
+    if (std::hypot(f.x, f.y) <= 1e-9) continue;
+    const double target = std::atan2(f.y, f.x);
+    if (std::isnan(yaw_[k])) {
+      yaw_[k] = target;
       continue;
     }
+    const double turn = std::remainder(target - yaw_[k], 2 * M_PI);
+    const double most = s.max_turn_rate_deg * M_PI / 180 * dt;
+    yaw_[k] = std::remainder(yaw_[k] + std::clamp(turn, -most, most), 2 * M_PI);
+  }
+  first_bend_ = false;
+  update_springs(u, v);
+}
+
+void ObjectSimulator::update_springs(const Field& u, const Field& v) {
+  const Vec3d up = rest_.up;
+  const double dt = 1.0 / shape_.fps;
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const ObjectSpec& s = specs_[k];
+    if (s.kind == ObjectKind::Floating) continue;
+    const Vec3d w = world_velocity(u, v, pos_[k]);
+    const Vec3d wh = w - up * dot(w, up);
     const double speed = length(wh);
     const double angle = s.max_bend_deg * M_PI / 180 * std::tanh(speed / s.speed_ref);
     const Vec3d target = speed > 1e-12 ? wh * (angle / speed) : Vec3d{0, 0, 0};
-    if (first_bend_) {
+    if (first_spring_) {
       bend_[k] = target;  // at rest in the first frame's flow
     } else {
       spring_step(bend_[k], bend_rate_[k], bend_target_[k], target, dt,
@@ -220,7 +229,13 @@ void ObjectSimulator::update_bend(const Field& u, const Field& v) {
     }
     bend_target_[k] = target;
   }
-  first_bend_ = false;
+  first_spring_ = false;
+}
+
+bool ObjectSimulator::has_anchored() const {
+  for (const ObjectSpec& s : specs_)
+    if (s.kind == ObjectKind::Anchored) return true;
+  return false;
 }
 
 bool ObjectSimulator::has_floating() const {

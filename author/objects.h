@@ -97,6 +97,13 @@ class ObjectSimulator {
   // reeds' bend (the spring advanced by one frame, 1/fps seconds) and the floating objects'
   // smoothed headings for frame t. Call once per frame, before poses() and advance().
   void update_bend(const Field& u, const Field& v);
+  // Only the reeds' springs of update_bend (the floating objects untouched): a looping scene
+  // passes its whole loop through them before its first frame (AuthoredFrames), so the sway
+  // is periodic.
+  void update_springs(const Field& u, const Field& v);
+  bool has_anchored() const;
+  // The reeds' tilt vectors (radians), to compare one pass's end with the last.
+  const std::vector<Vec3d>& spring_state() const { return bend_; }
   // Poses on frame t's shaped surface: floating objects on the bilinear grid (eq. 4.20).
   std::vector<ObjectPose> poses(const ShapedGrid& g) const;
   // Poses on frame t's written mesh (SurfaceAuthor::mesh(): the subdivided surface): floating
@@ -120,7 +127,8 @@ class ObjectSimulator {
   std::vector<Vec3d> bend_rate_, bend_target_;  // anchored: its rate (1/s), last target
   std::vector<Vec3d> flow_;                     // floating: smoothed world velocity
   std::vector<double> yaw_;                     // floating: flow heading (radians)
-  bool first_bend_ = true;
+  bool first_bend_ = true;    // floating: the first heading update snaps to the flow
+  bool first_spring_ = true;  // anchored: the first update starts at rest in the flow
   mutable std::unique_ptr<SurfaceLocator> locator_;
 };
 

@@ -12,6 +12,7 @@
 #include <limits>
 #include <vector>
 
+#include "author/authored_frames.h"
 #include "author/demo_scene_test_util.h"
 #include "author/surface_author.h"
 #include "author/test_water.h"
@@ -276,7 +277,8 @@ TEST(Objects, HeadingIsTheSameAtAnyFrameRateAndTurnsAtMostItsRate) {
 TEST(Objects, LakeReedsSwayAsSprings) {
   TempDir dir("objects_test");
   const Scene scene = test::demo_scene("lake_reeds.json", dir.path);
-  ASSERT_EQ(scene.objects.size(), 3u);
+  ASSERT_EQ(scene.objects.size(), 18u);
+  const std::size_t n = scene.objects.size();
   SurfaceAuthor sa(scene);
   ObjectSimulator sim(scene.objects, sa.base(), scene.surface.shape, "objects");
   std::vector<ObjectSpec> stiff = scene.objects;  // follows its target: the old lag on top
@@ -284,14 +286,14 @@ TEST(Objects, LakeReedsSwayAsSprings) {
   ObjectSimulator target(stiff, sa.base(), scene.surface.shape, "objects");
   const double fps = scene.fps;
   double speed = 0, swing = 0, old_speed = 0, old_swing = 0;
-  std::vector<Vec3d> last(3), old_b(3), old_last(3);
+  std::vector<Vec3d> last(n), old_b(n), old_last(n);
   for (int t = scene.frames.first; t <= scene.frames.last; ++t) {
     const PatchFrame& f = sa.load(t);
     sim.update_bend(f.u, f.v);
     target.update_bend(f.u, f.v);
     sa.build(false);
     const auto p = sim.poses(sa.shaped()), q = target.poses(sa.shaped());
-    for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t k = 0; k < n; ++k) {
       const Vec3d stalk = p[k].tip - p[k].position;
       const Vec3d aim = q[k].tip - q[k].position;
       old_b[k] = t == scene.frames.first ? aim : old_b[k] + (aim - old_b[k]) * 0.4;
@@ -316,6 +318,44 @@ TEST(Objects, LakeReedsSwayAsSprings) {
   EXPECT_LT(speed, old_speed);
   EXPECT_LT(swing, old_swing);
   EXPECT_LE(swing * 180 / M_PI, 10.0);
+}
+
+// A looping scene's reeds sway periodically (AuthoredFrames passes their springs through the
+// loop before frame 1): the step from the last frame's tips to the first's is like any other
+// frame's; with the springs started at rest in frame 1 (Scene::loops off) it is not.
+TEST(Objects, LoopingSceneReedsSwayPeriodically) {
+  TempDir dir("objects_test");
+  Scene scene = test::demo_scene("lake_reeds.json", dir.path);
+  ASSERT_TRUE(scene.loops);
+  auto wrap_over_median = [&](const Scene& sc) {
+    AuthoredFrames af(sc);
+    std::vector<std::vector<Vec3d>> tips;
+    for (int t = sc.frames.first; t <= sc.frames.last; ++t) {
+      af.visit(t, FrameUse::Poses);
+      std::vector<Vec3d> f;
+      for (const ObjectPose& p : af.poses()) f.push_back(p.tip);
+      tips.push_back(f);
+    }
+    auto step = [&](std::size_t a, std::size_t b) {
+      double m = 0;
+      for (std::size_t k = 0; k < tips[a].size(); ++k)
+        m = std::max(m, length(tips[b][k] - tips[a][k]));
+      return m;
+    };
+    std::vector<double> steps;
+    for (std::size_t t = 0; t + 1 < tips.size(); ++t) steps.push_back(step(t, t + 1));
+    std::nth_element(steps.begin(), steps.begin() + long(steps.size() / 2), steps.end());
+    return step(tips.size() - 1, 0) / steps[steps.size() / 2];
+  };
+  const double periodic = wrap_over_median(scene);
+  scene.loops = false;
+  const double once = wrap_over_median(scene);
+  std::printf(
+      "[ measure  ] lake_reeds.json: the reeds' wrap step %.2fx the median step (%.2fx "
+      "with the springs started at rest in frame 1)\n",
+      periodic, once);
+  EXPECT_LE(periodic, 1.5);
+  EXPECT_GT(once, 2 * periodic);
 }
 
 }  // namespace

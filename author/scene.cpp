@@ -11,6 +11,7 @@
 #include "author/foam_layer.h"
 #include "author/operations.h"
 #include "author/scene_file_path.h"
+#include "author/scene_loops.h"
 #include "author/source_parse.h"
 #include "author/subdivide.h"
 #include "core/error.h"
@@ -449,6 +450,15 @@ Scene parse_scene(const Json& j, const fs::path& file, const fs::path& dir) {
       f.fail(std::to_string(sc.frames.first) + "-" + std::to_string(sc.frames.last) +
              " is past the end of " + last.field + ".source (" +
              std::to_string(last.source->frames()) + " frames)");
+  }
+  sc.loops = sc.frames.first == 1;
+  {
+    const Json sources_json = j.contains("sources") ? j.at("sources") : Json();
+    for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+      const Json& sj = j.contains("surfaces") ? j.at("surfaces").at(k) : j.at("surface");
+      sc.loops = sc.loops && sc.surface_at(k).source->frames() == sc.frames.last &&
+                 source_loops(sj.value("source", Json()), sources_json);
+    }
   }
   // The bases are built here once so a base that cannot carry the grid fails at load time.
   for (std::size_t k = 0; k < sc.surface_count(); ++k) {

@@ -94,6 +94,10 @@ struct Scene {
   std::string name;
   double fps = 25;
   FrameRange frames;  // the scene's frames (1-based, of the surfaces' sources)
+  // The frames are one period of a loop: every surface's source loops (author/scene_loops.h)
+  // and has exactly the scene's frames, 1 to the last. The reeds' springs are then periodic
+  // too (author/authored_frames.cpp).
+  bool loops = false;
   std::map<std::string, PatchSourcePtr> sources;  // every named source
   // The water surfaces: `surface` is the first (the only one of a one-surface scene), and
   // other_surfaces the rest of the scene's `surfaces` list, in order.

@@ -6,13 +6,17 @@
 # stage_seconds. Peak memory is set by the frame size, not the clip length: compare a method's
 # runs at 60 and 600 frames.
 # Usage: bench/recon_memory_bench.sh [WATERCAST] [RUNS]
-#   RUNS: space-separated METHOD:FRAMES (default "basic:60 basic:600 advection:60
-#   advection:600 multilayer:60 multilayer:600"); WORK (default a temporary folder) holds the
-#   clip and the patches (~19 bytes a pixel a frame: 10 GB for 600 frames at 720p).
+#   RUNS: space-separated METHOD:FRAMES (default: every --method of recon at 60 and at 600
+#   frames, the 60-frame runs first); WORK (default a temporary folder) holds the clip and the
+#   patches (~19 bytes a pixel a frame: 10 GB for 600 frames at 720p; each removed after its
+#   run). NICE (default 0) runs recon under `nice -n NICE`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 wc_bin=${1:-build/bin/watercast}
-runs=${2:-"basic:60 basic:600 advection:60 advection:600 multilayer:60 multilayer:600"}
+methods="basic advection multilayer multilayer-sum horn-schunck nakajima"
+default_runs=""
+for n in 60 600; do for m in $methods; do default_runs+="$m:$n "; done; done
+runs=${2:-$default_runs}
 src=${WATERCAST_SHARED_DATA:-../shared/data}/video/boiling_pot_352x288.avi
 [ -x "$wc_bin" ] || { echo "recon_memory_bench: no program $wc_bin (build it first)" >&2; exit 1; }
 [ -f "$src" ] || { echo "recon_memory_bench: no $src" >&2; exit 1; }
@@ -31,18 +35,18 @@ if [ ! -f "$clip" ]; then
 fi
 echo "clip: $clip ($max frames, 1280x720)"
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-printf '%-12s %6s %12s %9s %8s  %s\n' method frames peak_rss_MB wall_s fps stage_seconds
+printf '%-14s %6s %12s %9s %8s  %s\n' method frames peak_rss_MB wall_s fps stage_seconds
 for r in $runs; do
   m=${r%%:*} n=${r#*:}
   out="$work/patch_${m}_${n}"
   rm -rf "$out"
-  /usr/bin/time -v "$wc_bin" --quiet recon "$clip" -o "$out" --frames "1-$n" --method "$m" \
+  /usr/bin/time -v nice -n "${NICE:-0}" "$wc_bin" --quiet recon "$clip" -o "$out" --frames "1-$n" --method "$m" \
     --no-inputs 2>"$work/time.txt"
   rss=$(awk -F': ' '/Maximum resident set size/ {print $2}' "$work/time.txt")
   wall=$(awk -F': ' '/Elapsed \(wall clock\)/ {print $2}' "$work/time.txt" |
     awk -F: '{ s = 0; for (i = 1; i <= NF; ++i) s = s * 60 + $i; print s }')
   stages=$(python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['metrics']['stage_seconds']; print(' '.join(f'{k}={v:.2f}' for k, v in s.items()))" "$out/patch.json")
-  printf '%-12s %6d %12.1f %9.2f %8.1f  %s\n' "$m" "$n" "$(echo "$rss / 1024" | bc -l)" "$wall" \
+  printf '%-14s %6d %12.1f %9.2f %8.1f  %s\n' "$m" "$n" "$(echo "$rss / 1024" | bc -l)" "$wall" \
     "$(echo "$n / $wall" | bc -l)" "$stages"
   rm -rf "$out"
 done

@@ -91,8 +91,10 @@ std::vector<float> values_at_ranks(int frames, const FrameReader& read, const Hi
     bin_of[k] = bin;
     offset[k] = ranks[k] - below;
   }
-  std::vector<std::uint32_t> wanted(bin_of);
-  wanted.resize(std::size_t(std::unique(wanted.begin(), wanted.end()) - wanted.begin()));
+  // The distinct bins, in order (bin_of ascends with the sorted ranks).
+  std::vector<std::uint32_t> wanted;
+  for (const std::uint32_t b : bin_of)
+    if (wanted.empty() || wanted.back() != b) wanted.push_back(b);
   using Lows = std::vector<Histogram>;
   Lows low(wanted.size(), Histogram(kBins, 0));
   over_frames(

@@ -39,6 +39,10 @@ struct PngWriteOptions {
   // Huffman coding only (Z_HUFFMAN_ONLY): on recon's frames 27 % less CPU than level 1's
   // default strategy and 16 % smaller (the PNG filters already remove what matching finds).
   bool huffman_only = false;
+  // Every row Paeth-filtered instead of libpng's per-row choice among the five filters (which
+  // tries them all): on recon's input frames with Huffman coding, 25 % less CPU for files of
+  // the same size within 1 % (the pot's first 40 frames: 0.3 % larger in all).
+  bool paeth_only = false;
 };
 
 // Writes `channels` (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA) samples of `bits` (8 or 16, host

@@ -44,42 +44,43 @@ Field oiio_grey(const fs::path& p) {
 
 TEST(PngIo, WrittenSamplesAreWhatOpenImageIOReads) {
   test_support::TempDir tmp("png_write");
-  for (int bits : {8, 16})
-    for (int nc = 1; nc <= 4; ++nc) {
-      const int w = 7, h = 5;
-      const std::size_t n = std::size_t(w) * h * nc;
-      std::vector<std::uint16_t> s16(n);
-      std::vector<std::uint8_t> s8(n);
-      // OpenImageIO associates alpha when it reads a PNG: the alpha samples are opaque so
-      // that every sample compares as stored.
-      const bool alpha = nc == 2 || nc == 4;
-      for (std::size_t i = 0; i < n; ++i) {
-        const bool is_alpha = alpha && int(i % nc) == nc - 1;
-        s16[i] = is_alpha ? 65535 : std::uint16_t((i * 2654435761u) >> 7);
-        s8[i] = is_alpha ? 255 : std::uint8_t(s16[i]);
+  for (bool paeth : {false, true})  // libpng's per-row filter choice, and recon's Paeth only
+    for (int bits : {8, 16})
+      for (int nc = 1; nc <= 4; ++nc) {
+        const int w = 7, h = 5;
+        const std::size_t n = std::size_t(w) * h * nc;
+        std::vector<std::uint16_t> s16(n);
+        std::vector<std::uint8_t> s8(n);
+        // OpenImageIO associates alpha when it reads a PNG: the alpha samples are opaque so
+        // that every sample compares as stored.
+        const bool alpha = nc == 2 || nc == 4;
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool is_alpha = alpha && int(i % nc) == nc - 1;
+          s16[i] = is_alpha ? 65535 : std::uint16_t((i * 2654435761u) >> 7);
+          s8[i] = is_alpha ? 255 : std::uint8_t(s16[i]);
+        }
+        const fs::path p = tmp.path / ("w" + std::to_string(bits) + "_" + std::to_string(nc) +
+                                       (paeth ? "_paeth" : "") + ".png");
+        write_png_file(p, w, h, nc, bits, bits == 8 ? (const void*)s8.data() : s16.data(),
+                       PngWriteOptions{1, true, paeth});
+        ASSERT_TRUE(has_png_signature(p));
+        const media::ImageRead r = oiio_read(p, false);
+        ASSERT_EQ(r.status, media::ReadStatus::Ok) << p;
+        ASSERT_EQ(r.spec.width, w);
+        ASSERT_EQ(r.spec.height, h);
+        ASSERT_EQ(r.spec.channels, nc);
+        EXPECT_EQ(r.spec.type, bits == 8 ? media::PixelType::UInt8 : media::PixelType::UInt16);
+        const double full = bits == 8 ? 255.0 : 65535.0;
+        for (std::size_t i = 0; i < n; ++i)
+          EXPECT_NEAR(r.f32[i], (bits == 8 ? double(s8[i]) : double(s16[i])) / full, 1e-6)
+              << p << " sample " << i;
+        if (alpha) continue;
+        const PngPixels back = read_png(p);
+        EXPECT_EQ(back.channels, nc);
+        EXPECT_EQ(back.bits, bits);
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_EQ(bits == 8 ? back.bytes[i] : back.sample16(i), bits == 8 ? s8[i] : s16[i]) << p;
       }
-      const fs::path p =
-          tmp.path / ("w" + std::to_string(bits) + "_" + std::to_string(nc) + ".png");
-      write_png_file(p, w, h, nc, bits, bits == 8 ? (const void*)s8.data() : s16.data(),
-                     PngWriteOptions{1, true});
-      ASSERT_TRUE(has_png_signature(p));
-      const media::ImageRead r = oiio_read(p, false);
-      ASSERT_EQ(r.status, media::ReadStatus::Ok) << p;
-      ASSERT_EQ(r.spec.width, w);
-      ASSERT_EQ(r.spec.height, h);
-      ASSERT_EQ(r.spec.channels, nc);
-      EXPECT_EQ(r.spec.type, bits == 8 ? media::PixelType::UInt8 : media::PixelType::UInt16);
-      const double full = bits == 8 ? 255.0 : 65535.0;
-      for (std::size_t i = 0; i < n; ++i)
-        EXPECT_NEAR(r.f32[i], (bits == 8 ? double(s8[i]) : double(s16[i])) / full, 1e-6)
-            << p << " sample " << i;
-      if (alpha) continue;
-      const PngPixels back = read_png(p);
-      EXPECT_EQ(back.channels, nc);
-      EXPECT_EQ(back.bits, bits);
-      for (std::size_t i = 0; i < n; ++i)
-        ASSERT_EQ(bits == 8 ? back.bytes[i] : back.sample16(i), bits == 8 ? s8[i] : s16[i]) << p;
-    }
 }
 
 TEST(PngIo, FootageBrightnessIsOpenImageIOs) {

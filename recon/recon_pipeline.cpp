@@ -72,8 +72,10 @@ std::string number_text(double v) {
 }
 
 void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
-  // zlib level 1, Huffman coding only (core/image_io_png.h): the cheapest of what was measured.
-  write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{1, true});
+  // zlib level 1, Huffman coding only, every row Paeth-filtered (core/image_io_png.h): the
+  // cheapest of what was measured (3.3 ms a 352x288 frame with libpng's per-row filter choice,
+  // 2.5 ms Paeth; 1.6 ms Sub, but 21 % larger).
+  write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{1, true, true});
 }
 
 Field load_foam_mask(const ReconOptions& opt, int w, int h) {

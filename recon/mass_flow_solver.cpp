@@ -28,6 +28,7 @@
 #include "core/field_buffer.h"
 #include "core/parallel.h"
 #include "core/thread_buffer.h"
+#include "recon/cg_vectors.h"
 
 namespace wc {
 
@@ -144,13 +145,6 @@ class DenseLevel {
   int n_;
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver_;
 };
-
-double dot(const Field& a, const Field& b, const Field& c, const Field& d) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    s += double(a.data()[i]) * b.data()[i] + double(c.data()[i]) * d.data()[i];
-  return s;
-}
 
 }  // namespace
 
@@ -384,7 +378,7 @@ SolveStats conjugate_gradients(const MultigridParams& p, MultigridWorkspace& ws)
   ws.work += 1;
   ws.vcycle(0, ws.du, ws.dv, ws.ru, ws.rv, p, false);
   ++st.cycles;
-  double rho = dot(ws.ru, ws.du, ws.rv, ws.dv);
+  double rho = cg_dot(ws.ru, ws.du, ws.rv, ws.dv);
   // rho = r·Mr and pq = p·Ap are >= 0 in exact arithmetic (A and the V-cycle M are symmetric
   // positive semi-definite). Once the residual is at float rounding level they are rounding
   // noise of either sign (measured on an 8x8 residual layer of the waterfall clip: rho0
@@ -397,31 +391,19 @@ SolveStats conjugate_gradients(const MultigridParams& p, MultigridWorkspace& ws)
     if (!(rho > 0) && std::abs(rho) <= noise) break;
     flow_operator(s, ws.pu, ws.pv, nullptr, nullptr, ws.qu, ws.qv, S);
     ws.work += 1;
-    const double pq = dot(ws.pu, ws.qu, ws.pv, ws.qv);
+    const double pq = cg_dot(ws.pu, ws.qu, ws.pv, ws.qv);
     if (!(pq > 0) && std::abs(rho) <= noise) break;
     if (!(pq > 0) || !(rho > 0)) diverged("conjugate-gradient", st.cycles, pq);
     const float alpha = float(rho / pq);
-    std::uint32_t c = 0;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      const float du = alpha * ws.pu.data()[i], dv = alpha * ws.pv.data()[i];
-      u.data()[i] += du;
-      v.data()[i] += dv;
-      ws.ru.data()[i] -= alpha * ws.qu.data()[i];
-      ws.rv.data()[i] -= alpha * ws.qv.data()[i];
-      c = std::max(c, std::max(abs_bits(du), abs_bits(dv)));
-    }
-    st.last_change = std::bit_cast<float>(c);
+    st.last_change = cg_step(alpha, ws.pu, ws.pv, ws.qu, ws.qv, u, v, ws.ru, ws.rv);
     if (!(st.last_change < 1e6)) diverged("conjugate-gradient", st.cycles, st.last_change);
     if (st.last_change < p.epsilon || st.cycles >= p.max_cycles) break;
     ws.vcycle(0, ws.du, ws.dv, ws.ru, ws.rv, p, false);
     ++st.cycles;
-    const double rho_new = dot(ws.ru, ws.du, ws.rv, ws.dv);
+    const double rho_new = cg_dot(ws.ru, ws.du, ws.rv, ws.dv);
     const float beta = float(rho_new / rho);
     rho = rho_new;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      ws.pu.data()[i] = ws.du.data()[i] + beta * ws.pu.data()[i];
-      ws.pv.data()[i] = ws.dv.data()[i] + beta * ws.pv.data()[i];
-    }
+    cg_direction(beta, ws.du, ws.dv, ws.pu, ws.pv);
   }
   return st;
 }

@@ -159,6 +159,21 @@ void add_scaled_full(Field& a, float k, const Field& b, float s, int level,
   });
 }
 
+double add_full_and_error(const Field& sfs, Field& a, const Field& b, int level,
+                          const std::vector<std::pair<int, int>>& sizes) {
+  double sum = 0;
+  const int w = sfs.width();
+  for_full_rows(b, level, sizes, [&](int y, const float* r) {
+    const float* s = sfs.row(y);
+    float* o = a.row(y);
+    for (int x = 0; x < w; ++x) {
+      o[x] = o[x] + 1.0f * r[x];
+      sum += std::abs(double(s[x]) - double(o[x]));
+    }
+  });
+  return sum / double(sfs.size());
+}
+
 LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>& brightness,
                       const MassFlowParams& params, const std::function<void(int)>& progress) {
   check_clip(target, "heights");

@@ -45,6 +45,10 @@ double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int
 // a = k * a + s * up(b), up() through the intermediate levels, a row at a time.
 void add_scaled_full(Field& a, float k, const Field& b, float s, int level,
                      const std::vector<std::pair<int, int>>& sizes);
+// a += up(b) and eq. 3.46 of the new a against sfs, in one pass (b brought up once): the same
+// floats as height_error_of_sum(sfs, a, b) then add_scaled_full(a, 1, b, 1).
+double add_full_and_error(const Field& sfs, Field& a, const Field& b, int level,
+                          const std::vector<std::pair<int, int>>& sizes);
 
 // How the layers' velocities become the patch's one velocity (docs/recon_mass.md, "Multi-layer"):
 //   Transport - the water's transport velocity: every layer is the same water, so one velocity

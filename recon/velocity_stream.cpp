@@ -204,11 +204,9 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
             Field sum = reb[0][kk];
-            for (int i = 1; i < active; ++i) {
-              const std::size_t li = std::size_t(i);
-              st.ed[li][t] = height_error_of_sum(sfs, sum, reb[li][kk], i, sizes);
-              if (i + 1 < active) add_scaled_full(sum, 1.0f, reb[li][kk], 1.0f, i, sizes);
-            }
+            for (int i = 1; i < active; ++i)  // sum += level i, and its ED, in one pass
+              st.ed[std::size_t(i)][t] =
+                  add_full_and_error(sfs, sum, reb[std::size_t(i)][kk], i, sizes);
           }
         },
         1);

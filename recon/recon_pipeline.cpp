@@ -322,7 +322,8 @@ struct MainPass {
   std::vector<std::pair<int, int>> sizes;
   FrameSpool layers;
   double write_s = 0, checkpoint_s = 0;  // on the writer thread
-  double wait_s = 0;  // the velocity stage's own time copying frames and waiting for the writer
+  double spool_s = 0;                    // the multi-layer levels spooled by the velocity stage
+  double wait_s = 0;  // the velocity stage's own time handing frames over and waiting for them
 };
 
 // One frame of a single-level method, copied for the writer thread.
@@ -348,24 +349,24 @@ void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& m
         FrameSpool(out.state_path("layers"), level_record_bytes(mp.sizes), mp.fc.state.next);
   if (mp.fc.state.done()) return;
   // The writing runs on the writer thread while the next window is computed: one job per
-  // window, its frames (copied: the window's fields are reused) and then its checkpoint, so a
-  // checkpoint never claims a frame not yet written. One job in flight: the frames held for
-  // writing are one window's, and the next window waits for it only if its own compute was
-  // quicker than the writing.
+  // window, its frames (copied: the window's fields are not kept past the sink) and then its
+  // checkpoint, so a checkpoint never claims a frame not yet written. One job in flight: the
+  // frames held for writing are one window's (12 bytes a pixel a frame), and the next window
+  // waits for it only if its own compute was quicker than the writing.
   WriteQueue queue(1);
   std::function<void()> write_window;  // the frames of the window being handed over
+  std::vector<char> buf(layered ? mp.layers.record_bytes() : 0);
   VelocitySink sink;
   sink.frames = [&](const std::vector<VelocityFrame>& frames) {
     const Stopwatch t;
     if (layered) {
-      auto packed = std::make_shared<std::vector<std::vector<char>>>(frames.size());
-      for (std::size_t i = 0; i < frames.size(); ++i) {
-        (*packed)[i].resize(mp.layers.record_bytes());
-        pack_levels(frames[i], (*packed)[i]);
+      // The levels go to their spool here (a copy into the page cache, ~1 ms a frame at
+      // 352x288): a copy for the writer thread would cost as much and hold a window more.
+      for (const VelocityFrame& f : frames) {
+        pack_levels(f, buf);
+        mp.layers.append(buf.data());
       }
-      write_window = [&mp, packed] {
-        for (const std::vector<char>& b : *packed) mp.layers.append(b.data());
-      };
+      mp.spool_s += t.seconds();
     } else {
       auto window = std::make_shared<std::vector<WindowFrame>>(frames.size());
       for (std::size_t i = 0; i < frames.size(); ++i)
@@ -574,7 +575,7 @@ ReconReport run_recon(const ReconOptions& opt) {
                                     choice, ed, t.seconds() - mp.wait_s);
   tm.velocity = t.seconds() - mp.wait_s;
   tm.checkpoint += mp.checkpoint_s;
-  tm.write = mp.write_s;
+  tm.write = mp.write_s + mp.spool_s;
   release_free_memory();
 
   PatchInfo& info = rep.info;

@@ -270,8 +270,16 @@ MultilayerResult multilayer_flow(const std::vector<Field>& sfs, const MassFlowPa
   double best = std::numeric_limits<double>::infinity();
   double weight_sum = 0;  // Σ c_i over the layers kept (LayerVelocity::Transport)
   for (int layer = 0; layer < ml.max_layers; ++layer) {
-    LayerFlow L =
-        solve_layer(layer == 0 ? sfs : target, {}, params, layer == 0 ? progress : nullptr);
+    LayerFlow L;
+    try {
+      L = solve_layer(layer == 0 ? sfs : target, {}, params, layer == 0 ? progress : nullptr);
+    } catch (const Error&) {
+      // A residual layer whose solver breaks down (a degenerate system: met on the 1280x720
+      // pot looped to 600 frames) cannot lower the ED: the pyramid ends with the layers before
+      // it. The image's own layer must solve.
+      if (layer == 0) throw;
+      break;
+    }
     // The candidate sum with this layer, at full resolution: its mean ED first.
     const float scale = std::ldexp(1.0f, layer);
     // Frames in parallel, each one's sum in index order, added up in frame order: the same

@@ -256,7 +256,9 @@ LayerChoice choose_layers(const VelocityState& done) {
   const std::size_t T = done.ed[0].size();
   double best = 0;
   for (int i = 0; i < L; ++i) {
-    if (i == done.failed_level) throw Error(done.failed_what);  // where multilayer_flow fails
+    // A residual layer whose solver broke down cannot lower the ED: the pyramid ends before it
+    // (as multilayer_flow stops there).
+    if (i == done.failed_level) break;
     double ed = 0;
     for (std::size_t t = 1; t < T; ++t) ed += done.ed[std::size_t(i)][t];
     ed /= double(T - 1);
@@ -303,6 +305,8 @@ Json velocity_stats(ReconMethod method, const MassFlowParams& params, const Velo
     }
     stats["layers"] = K;
     stats["residual_per_layer"] = choice.residual;
+    if (done.failed_level == K)  // the layer that ended the pyramid, and why
+      stats["failed_layer"] = {{"layer", K + 1}, {"error", done.failed_what}};
     stats["sweeps_per_frame_per_layer"] = per_layer;
     stats["sweeps_per_frame"] = iterations_json(total);
   } else {

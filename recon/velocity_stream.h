@@ -43,9 +43,9 @@ struct VelocityState {
   std::vector<std::vector<double>> ed;       // per level, per frame: ED of the sum of
                                              // levels 0..i (eq. 3.46; frame 0: 0)
   std::vector<std::vector<int>> iterations;  // per level, per pair
-  // A level >= 1 whose solver failed (a degenerate system) is not solved further: the
-  // whole-clip code would only have met the failure had it tried that level, so
-  // choose_layers throws this error when it reaches the level (and not otherwise).
+  // A level >= 1 whose solver failed (a degenerate system) is not solved further, and when
+  // the layer choice reaches it the pyramid ends there (choose_layers; the whole-clip
+  // multilayer_flow stops at such a layer too); velocity_stats records it as failed_layer.
   int failed_level = -1;
   std::string failed_what;
   bool done() const { return !ed.empty() && next >= int(ed[0].size()); }

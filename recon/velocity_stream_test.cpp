@@ -201,3 +201,41 @@ TEST(VelocityStream, JacobiRunsAreNotCutByTheWindow) {
 
 }  // namespace
 }  // namespace wc
+
+namespace wc {
+namespace {
+
+// A residual layer whose solver broke down ends the pyramid before it (instead of failing the
+// run), and the patch's statistics say which layer and why; a failure past the layer the ED
+// chooses changes nothing.
+TEST(VelocityStream, AFailedResidualLayerEndsThePyramid) {
+  VelocityState st;
+  const int T = 4;
+  // Mean ED of the partial sums over frames 2..4: 0.4, 0.3, 0.2, 0.1 (each layer helps).
+  for (double e : {0.4, 0.3, 0.2, 0.1}) st.ed.push_back(std::vector<double>(T, e));
+  st.iterations.assign(4, std::vector<int>(T - 1, 1));
+  st.next = T;
+  const MassFlowParams p;
+  std::vector<double> ed;
+  LayerChoice c = choose_layers(st);
+  EXPECT_EQ(c.layers, 4);
+  st.failed_level = 2;
+  st.failed_what = "mass flow: the conjugate-gradient iteration diverged";
+  c = choose_layers(st);
+  EXPECT_EQ(c.layers, 2);
+  Json stats = velocity_stats(ReconMethod::Multilayer, p, st, c, ed, 0.0);
+  ASSERT_TRUE(stats.contains("failed_layer"));
+  EXPECT_EQ(stats["failed_layer"]["layer"], 3);
+  EXPECT_EQ(stats["failed_layer"]["error"], st.failed_what);
+  EXPECT_DOUBLE_EQ(ed[1], 0.3);  // the ED of the two layers kept
+  // The ED stops shrinking at the third layer: the failure at the fourth is never reached.
+  st.ed[2].assign(T, 0.35);
+  st.failed_level = 3;
+  c = choose_layers(st);
+  EXPECT_EQ(c.layers, 2);
+  stats = velocity_stats(ReconMethod::Multilayer, p, st, c, ed, 0.0);
+  EXPECT_FALSE(stats.contains("failed_layer"));
+}
+
+}  // namespace
+}  // namespace wc

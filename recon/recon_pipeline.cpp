@@ -33,6 +33,7 @@
 #include "core/progress.h"
 #include "core/resume_dir.h"
 #include "recon/frame_spool.h"
+#include "recon/level_record.h"
 #include "recon/normalise_heights.h"
 #include "recon/recon_checkpoint.h"
 #include "recon/recon_decode.h"
@@ -247,43 +248,6 @@ void write_frame(const ResumableDir& out, const ReconOptions& opt, const Field& 
 // Frame t's patch frame is there from an interrupted run.
 bool frame_done(const ResumableDir& out, int t) {
   return out.resumed() && out.has(patch_frame_path(out.dir(), t + 1).filename().string());
-}
-
-// The levels of one frame packed into a spool record: per level rebuilt, u, v.
-std::size_t level_record_bytes(const std::vector<std::pair<int, int>>& sizes) {
-  std::size_t n = 0;
-  for (const auto& [w, h] : sizes) n += 3 * std::size_t(w) * std::size_t(h) * sizeof(float);
-  return n;
-}
-
-void pack_levels(const VelocityFrame& f, std::vector<char>& buf) {
-  char* p = buf.data();
-  for (std::size_t i = 0; i < f.rebuilt.size(); ++i)
-    for (const Field* c : {f.rebuilt[i], f.u[i], f.v[i]}) {
-      std::memcpy(p, c->data(), c->size() * sizeof(float));
-      p += c->size() * sizeof(float);
-    }
-}
-
-// The fields of one spooled frame (one per level and kind) and a VelocityFrame over them.
-struct LevelFields {
-  std::vector<Field> rebuilt, u, v;
-  VelocityFrame frame;
-};
-void unpack_levels(const std::vector<char>& buf, const std::vector<std::pair<int, int>>& sizes,
-                   LevelFields& l) {
-  const std::size_t L = sizes.size();
-  l.rebuilt.resize(L), l.u.resize(L), l.v.resize(L);
-  l.frame.rebuilt.clear(), l.frame.u.clear(), l.frame.v.clear();
-  const char* p = buf.data();
-  for (std::size_t i = 0; i < L; ++i)
-    for (Field* c : {&l.rebuilt[i], &l.u[i], &l.v[i]}) {
-      if (c->width() != sizes[i].first || c->height() != sizes[i].second)
-        *c = Field(sizes[i].first, sizes[i].second);
-      std::memcpy(c->data(), p, c->size() * sizeof(float));
-      p += c->size() * sizeof(float);
-      (c == &l.rebuilt[i] ? l.frame.rebuilt : c == &l.u[i] ? l.frame.u : l.frame.v).push_back(c);
-    }
 }
 
 // Everything after the decode pass: the readers of the spooled frames.

@@ -204,11 +204,9 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
             Field sum = reb[0][kk];
-            for (int i = 1; i < active; ++i) {
-              const std::size_t li = std::size_t(i);
-              st.ed[li][t] = height_error_of_sum(sfs, sum, reb[li][kk], i, sizes);
-              if (i + 1 < active) add_scaled_full(sum, 1.0f, reb[li][kk], 1.0f, i, sizes);
-            }
+            for (int i = 1; i < active; ++i)  // sum += level i, and its ED, in one pass
+              st.ed[std::size_t(i)][t] =
+                  add_full_and_error(sfs, sum, reb[std::size_t(i)][kk], i, sizes);
           }
         },
         1);
@@ -258,7 +256,9 @@ LayerChoice choose_layers(const VelocityState& done) {
   const std::size_t T = done.ed[0].size();
   double best = 0;
   for (int i = 0; i < L; ++i) {
-    if (i == done.failed_level) throw Error(done.failed_what);  // where multilayer_flow fails
+    // A residual layer whose solver broke down cannot lower the ED: the pyramid ends before it
+    // (as multilayer_flow stops there).
+    if (i == done.failed_level) break;
     double ed = 0;
     for (std::size_t t = 1; t < T; ++t) ed += done.ed[std::size_t(i)][t];
     ed /= double(T - 1);
@@ -305,6 +305,8 @@ Json velocity_stats(ReconMethod method, const MassFlowParams& params, const Velo
     }
     stats["layers"] = K;
     stats["residual_per_layer"] = choice.residual;
+    if (done.failed_level == K)  // the layer that ended the pyramid, and why
+      stats["failed_layer"] = {{"layer", K + 1}, {"error", done.failed_what}};
     stats["sweeps_per_frame_per_layer"] = per_layer;
     stats["sweeps_per_frame"] = iterations_json(total);
   } else {

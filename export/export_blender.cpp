@@ -2,7 +2,8 @@
 // turns into the scene (and `-- --save scene.blend` saves):
 //   load.py            the script (export/load.py, embedded by blender_load_py.cpp)
 //   watercast_look.py  the materials, world, lighting and render settings load.py makes
-//   README.md          what is here and the commands that render it
+//   README.md          its section (readme(); the run writes the file): the commands
+//                      that render it
 //   blender.json       fps, frame range, counts, camera, lights, environment, render
 //                      settings, objects with their per-frame transforms, and `surfaces`: per
 //                      water surface its Blender object's name, file names and counts
@@ -127,15 +128,14 @@ Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uint
   return out;
 }
 
-// README.md of the folder: what is in it and the commands that render it.
-std::string readme(const ExportContext& ctx) {
+// Its section of the folder's README.md: its files and the commands that render them.
+std::string readme_section(const ExportContext& ctx) {
   const Scene& sc = ctx.scene;
   const FrameRange span = ctx.span();
   const std::string frames = std::to_string(span.first) + "-" + std::to_string(span.last);
   std::string s =
-      "# " + sc.name + ": watercast export for Blender (Cycles)\n\n" + "Frames " + frames +
-      " of `" + sc.file.filename().string() +
-      "`. Build the scene in Blender 3.4 or later and render it:\n\n" +
+      std::string("## Blender, Cycles (`--to blender`)\n\n") +
+      "Build the scene in Blender 3.4 or later and render it:\n\n" +
       "    blender -b --python load.py -- --output render.####.exr   # every frame, linear EXR\n" +
       "    blender -b --python load.py -- --frames " + frames +
       " --resolution 480x270 --samples 64 --output render.####.png\n" +
@@ -153,6 +153,9 @@ std::string readme(const ExportContext& ctx) {
          "` (positions, velocities), `" + f.cache + "` (the point cache of every frame), `" +
          f.foam + "` (foam opacity)\n";
   }
+  if (!ctx.set_obj.empty())
+    s += "- the set: `set.obj` imported with its `set.mtl` images as Lambertian materials "
+         "(objects `Set" + std::to_string(read_scene_set(sc).size()) + "` and its children)\n";
   s += "\nMaterials, lights and render settings follow watercast's renderer; what Cycles cannot\n"
        "carry is listed in watercast's docs/export.md (\"Blender\").\n";
   return s;
@@ -230,6 +233,14 @@ class BlenderExporter : public Exporter {
                             {"texture", it.material->texture.string()}};
       set.push_back(item);
     }
+    // The set pieces: the run's set.obj in this folder (a path relative to it), with its MTL
+    // materials (set.mtl's map_Kd images), at the identity placement: world units, +z up.
+    if (!ctx.set_obj.empty())
+      set.push_back({{"model", ctx.set_obj},
+                     {"pieces", true},
+                     {"position", vec(Vec3d{0, 0, 0})},
+                     {"rotation", vec(Vec3d{0, 0, 0})},
+                     {"scale", 1.0}});
     const double focus = c.focus_distance > 0 ? c.focus_distance : length(c.look_at - c.position);
     const Json j = {{"format", "watercast-blender"},
                     {"version", 2},
@@ -278,7 +289,9 @@ class BlenderExporter : public Exporter {
     write_json_file(ctx.dir / "blender.json", j);
     write_text_file(ctx.dir / "load.py", kBlenderLoadPy);
     write_text_file(ctx.dir / "watercast_look.py", kBlenderLookPy);
-    write_text_file(ctx.dir / "README.md", readme(ctx));
+  }
+  std::string readme(const ExportContext& ctx) const override {
+    return ctx.surface == 0 ? readme_section(ctx) : std::string();
   }
 
  private:

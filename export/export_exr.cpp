@@ -6,7 +6,8 @@
 //   displacement.####.exr  the height alone, one float channel `Y` (Blender's displacement
 //                          modifier, a game engine's height map)
 //   velocity.####.exr      velocity as float `R G B` = world x, y, z (units/s)
-//   foam.####.png          foam as 8-bit grey
+//   maps_foam.####.png     the maps' foam as 8-bit grey (a preview; the folder is shared with
+//                          the other targets, whose foam.####.png is Blender's)
 // Scene keys: export.exr_resolution [w, h].
 #include <cmath>
 #include <vector>
@@ -51,7 +52,7 @@ class ExrExporter : public Exporter {
   std::vector<std::string> frame_files(int t) const override {
     std::vector<std::string> out;
     for (const char* p :
-         {"maps.####.exr", "displacement.####.exr", "velocity.####.exr", "foam.####.png"})
+         {"maps.####.exr", "displacement.####.exr", "velocity.####.exr", "maps_foam.####.png"})
       out.push_back(expand_frame_pattern(surface_file_pattern(*scene_, surface_, p), t));
     return out;
   }
@@ -70,6 +71,35 @@ class ExrExporter : public Exporter {
     write_grey_png(ctx.dir / names[3], m.foam);
   }
   void finish(const ExportContext&) override {}
+  std::string readme(const ExportContext& ctx) const override {
+    if (ctx.surface != 0) return {};
+    const Scene& sc = ctx.scene;
+    std::string s = "## EXR maps (`--to exr`)\n\nPer frame and surface, in the surface's (s,t) "
+                    "space (pixel (i, j) at s = i/(w-1), t = 1 - j/(h-1)), " +
+                    std::to_string(w_) + "x" + std::to_string(h_) + " for the first:\n";
+    for (std::size_t k = 0; k < sc.surface_count(); ++k) {
+      auto f = [&](const char* p) {  // appended piece by piece (GCC 12 -Wrestrict false positive)
+        std::string r = "`";
+        r += surface_file_pattern(sc, k, p);
+        r += "`";
+        return r;
+      };
+      s += "- " + (sc.surface_count() > 1 ? sc.surface_at(k).name + ": " : std::string()) +
+           f("maps.####.exr") +
+           " (float `height`, world units along the base normal; float `vel.u vel.v vel.w`, "
+           "world velocity x y z in units/s; half `foam`, 0..1), " +
+           f("displacement.####.exr") + " (float `Y`: the height alone), " +
+           f("velocity.####.exr") + " (float `R G B` = velocity x y z), " +
+           f("maps_foam.####.png") + " (the foam, 8-bit grey)\n";
+    }
+    const std::string first =
+        expand_frame_pattern(surface_file_pattern(sc, 0, "maps.####.exr"), ctx.span().first);
+    s += "\n    oiiotool --info -v " + first + "     # the channels\n"
+         "    oiiotool " + first + " --ch height -o height.exr\n\n"
+         "In Blender, a displacement modifier or shader reads `displacement.####.exr` (Non-Color, "
+         "an image sequence) over the water's (s,t) UVs; a game engine reads it as a height map.\n";
+    return s;
+  }
 
  private:
   static void write(const fs::path& path, const std::vector<ExrChannelOut>& ch) {

@@ -71,9 +71,9 @@ TEST(ExportMerge, PiecesGiveTheFolderOfOneRun) {
     ASSERT_TRUE(pieces.count(name)) << name;
     EXPECT_TRUE(pieces.at(name) == bytes) << name;
   }
-  EXPECT_TRUE(one.count("pov/water.pool.0004.inc") && one.count("exr/maps.slide.0001.exr") &&
-              one.count("pov/objects.0002.inc") && one.count(".watercast-frames.json"));
-  EXPECT_NE(one.at("pov/scene.ini").find("Initial_Frame=1\nFinal_Frame=4\n"), std::string::npos);
+  EXPECT_TRUE(one.count("water.pool.0004.inc") && one.count("maps.slide.0001.exr") &&
+              one.count("objects.0002.inc") && one.count(".watercast-frames.json"));
+  EXPECT_NE(one.at("scene.ini").find("Initial_Frame=1\nFinal_Frame=4\n"), std::string::npos);
 }
 
 TEST(ExportMerge, AGapIsListedAndTheSceneFilesCoverItsSpan) {
@@ -83,10 +83,10 @@ TEST(ExportMerge, AGapIsListedAndTheSceneFilesCoverItsSpan) {
   const Json info = read_json_file(f.dir.path / "gap" / "export.json");
   EXPECT_EQ(info.at("frames"), Json::array({1, 4}));
   EXPECT_EQ(info.at("frames_present"), Json::parse("[[1, 1], [4, 4]]"));
-  EXPECT_TRUE(fs::exists(f.dir.path / "gap" / "exr" / "maps.pool.0004.exr"));
-  EXPECT_FALSE(fs::exists(f.dir.path / "gap" / "exr" / "maps.pool.0002.exr"));
+  EXPECT_TRUE(fs::exists(f.dir.path / "gap" / "maps.pool.0004.exr"));
+  EXPECT_FALSE(fs::exists(f.dir.path / "gap" / "maps.pool.0002.exr"));
   const auto g = files(f.dir.path / "gap");
-  EXPECT_NE(g.at("pov/scene.ini").find("Initial_Frame=1\nFinal_Frame=4\n"), std::string::npos);
+  EXPECT_NE(g.at("scene.ini").find("Initial_Frame=1\nFinal_Frame=4\n"), std::string::npos);
 }
 
 TEST(ExportMerge, OtherTargetsAreRefusedAndTheFolderKept) {
@@ -107,7 +107,7 @@ TEST(ExportMerge, OtherTargetsAreRefusedAndTheFolderKept) {
   EXPECT_FALSE(fs::exists(out.parent_path() / ".out.partial"));
   // Every frame it holds written again: replaced as a whole, by the exr export alone.
   f.run("out", 1, 3, {"exr"});
-  EXPECT_FALSE(fs::exists(out / "pov"));
+  EXPECT_FALSE(fs::exists(out / "scene.pov"));
   EXPECT_TRUE(fs::exists(out / "maps.slide.0003.exr"));
 }
 

@@ -8,11 +8,14 @@
 //                        export.pov_surface "height_field" `#declare Water = height_field
 //                        { png "water.####.png" smooth ... }` placed by a matrix
 //   water.####.png       height_field only: 16-bit grey heights of the subdivided grid
-//   foam.####.png        RGBA: foam colour, alpha = foam opacity, uv-mapped over the water
+//   pigment.####.png     RGBA: the water's pigment, foam colour (sRGB), alpha = the opacity
+//                        of foam and the 1 - 1/n the water does not transmit, uv-mapped
 //   objects.####.inc     per-frame transforms of the scene's objects (when there are any)
-//   (a scene with several surfaces: water.NAME.####.inc and foam.NAME.####.png for each,
+//   (a scene with several surfaces: water.NAME.####.inc and pigment.NAME.####.png for each,
 //   every surface an object of scene.pov)
-//   object.NAME.inc      each object's OBJ model as a mesh2, converted once
+//   object.NAME.inc      each object's OBJ model as mesh2s (one a material), converted once
+//   set.K.inc            each set item's model likewise; the set pieces from the run's set.obj
+//                        (their MTL images uv-mapped: set_NAME.png)
 // Axes: POV-Ray is left-handed with y up; a world point <x, y, z> (ours: right-handed, z up) is
 // written <x, z, y>. The camera's vertical fov becomes POV-Ray's horizontal `angle` through
 // the image's aspect ratio. Radiometry as watercast's renderer (docs/rendering.md): every
@@ -23,11 +26,11 @@
 // radiosity, as light (POV-Ray's radiosity gathers the sky_sphere: a diffuse surface gets
 // albedo x the mean cosine-weighted radiance). Water: an interior with the scene's IOR,
 // Fresnel reflection (reflection { 0, 1 fresnel on } conserve_energy), and per-channel
-// Beer-Lambert absorption as POV-Ray's exponential fade (fade_power 1001 transmits
-// exp(-(1 - fade_color) d / fade_distance): fade_distance 1 / max(a), fade_color 1 - a /
-// max(a)); it transmits 1/n (the foam image's alpha, write_foam) so that the bed seen through it,
+// Beer-Lambert absorption as a media in the closed body under the surface (the mesh2's
+// inside_vector y: every point below the surface inside its footprint is inside; water_media);
+// it transmits 1/n (the foam image's alpha, write_foam) so that the bed seen through it,
 // lit through it, gets watercast's (1 - F) / n^2 (POV-Ray's refraction does not scale radiance, and
-// its shadow rays pass the water unbent, attenuated by the transmit and the fade, as watercast's
+// its shadow rays pass the water unbent, attenuated by the transmit and the media, as watercast's
 // with caustics off). The foam image's alpha is its opacity (one texture: POV-Ray cannot layer over
 // a uv-mapped one). Sun: a parallel light 1000 units away along -direction, an area light (5x5,
 // circular, orient) of the sun's apparent diameter when its angle is not 0. What POV-Ray cannot
@@ -40,6 +43,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "author/render_settings.h"
@@ -110,7 +114,7 @@ class PovExporter : public Exporter {
     // The exporter of the first surface writes the scene-wide files (objects, scene.pov).
     first_ = ctx.surface == 0;
     objects_ = first_ && !ctx.scene.objects.empty();
-    for (const char* p : {"water.####.inc", "foam.####.png", "water.####.png"})
+    for (const char* p : {"water.####.inc", "pigment.####.png", "water.####.png"})
       pattern_[p] = surface_file_pattern(ctx.scene, ctx.surface, p);
     const int k = 1 << ctx.sub.level();
     hf_w_ = k * (ctx.base.width - 1) + 1, hf_h_ = k * (ctx.base.height - 1) + 1;
@@ -119,16 +123,21 @@ class PovExporter : public Exporter {
     if (!first_) return;
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
       const ObjectSpec& o = ctx.scene.objects[i];
-      write_model(ctx.dir / ("object." + o.name + ".inc"), "Object_" + std::to_string(i), o.model);
+      write_model(ctx.dir, "object." + o.name + ".inc", "Object_" + std::to_string(i), o.model);
     }
     set_ = read_scene_set(ctx.scene);
+    if (!ctx.set_obj.empty()) {  // the set pieces, as the run wrote them (the same set.obj)
+      SetItem pieces;
+      pieces.model = ctx.dir / ctx.set_obj;
+      set_.push_back(std::move(pieces));
+    }
     for (std::size_t i = 0; i < set_.size(); ++i)
-      write_model(ctx.dir / ("set." + std::to_string(i) + ".inc"), "Set_" + std::to_string(i),
+      write_model(ctx.dir, "set." + std::to_string(i) + ".inc", "Set_" + std::to_string(i),
                   set_[i].model);
   }
   std::vector<std::string> frame_files(int t) const override {
     std::vector<std::string> f = {expand_frame_pattern(pattern_.at("water.####.inc"), t),
-                                  expand_frame_pattern(pattern_.at("foam.####.png"), t)};
+                                  expand_frame_pattern(pattern_.at("pigment.####.png"), t)};
     if (hf_) f.push_back(expand_frame_pattern(pattern_.at("water.####.png"), t));
     if (objects_) f.push_back(expand_frame_pattern("objects.####.inc", t));
     return f;
@@ -145,26 +154,69 @@ class PovExporter : public Exporter {
     if (!first_) return;
     write_text_file(ctx.dir / "scene.pov", scene_text(ctx));
     write_text_file(ctx.dir / "scene.ini", ini_text(ctx));
-    write_text_file(ctx.dir / "README.md", readme_text(ctx));
+  }
+  std::string readme(const ExportContext& ctx) const override {
+    return first_ ? readme_text(ctx) : std::string();
   }
 
  private:
-  // An OBJ model as a mesh2 (its axes converted like every world vector), its colour the
-  // first material's Kd.
-  void write_model(const fs::path& path, const std::string& name, const fs::path& model) {
+  // An OBJ model as one mesh2 a material (NAME_0, NAME_1, ...: its axes converted like every
+  // world vector), each part a Lambertian of its material's Kd or, with a map_Kd, of that
+  // image over the model's uv (named relative to the export folder when the model is in it,
+  // as the set pieces' set.obj, else by its absolute path).
+  void write_model(const fs::path& dir, const std::string& file, const std::string& name,
+                   const fs::path& model) {
     const ObjModel m = read_obj_model(model);
-    std::vector<std::array<int, 3>> tri(m.triangles());
-    for (std::size_t k = 0; k < tri.size(); ++k)
-      tri[k] = {int(3 * k), int(3 * k + 1), int(3 * k + 2)};
-    AtomicFile out(path);
+    std::map<int, std::vector<std::size_t>> groups;  // material -> its triangles
+    for (std::size_t k = 0; k < m.triangles(); ++k) groups[m.material[k]].push_back(k);
+    std::vector<ModelPart>& parts = parts_[name];
+    AtomicFile out(dir / file);
     {
       std::unique_ptr<std::FILE, FileCloser> f(std::fopen(out.temp().c_str(), "wb"));
-      if (!f || !write_pov_mesh2(f.get(), name.c_str(), m.position, m.normal, {}, tri))
-        throw Error(path.string() + ": cannot write");
+      bool ok = bool(f);
+      for (const auto& [mat, tris] : groups) {
+        ModelPart part{name + "_" + std::to_string(parts.size()), {0.8, 0.8, 0.8}, {}};
+        if (mat >= 0) {
+          const ObjMaterial& om = m.materials[std::size_t(mat)];
+          part.color = Vec3d(om.kd);
+          if (!om.map_kd.empty()) {
+            const fs::path img = model.parent_path() / om.map_kd;
+            part.image = model.parent_path() == dir ? om.map_kd : img.string();
+          }
+        }
+        std::vector<Vec3f> pos, nrm;
+        std::vector<Vec2f> uv;
+        std::vector<std::array<int, 3>> tri;
+        for (std::size_t k : tris) {
+          const int b = int(pos.size());
+          for (std::size_t c = 0; c < 3; ++c) {
+            pos.push_back(m.position[3 * k + c]), nrm.push_back(m.normal[3 * k + c]);
+            if (!part.image.empty()) uv.push_back(m.uv[3 * k + c]);
+          }
+          tri.push_back({b, b + 1, b + 2});
+        }
+        ok = ok && write_pov_mesh2(f.get(), part.decl.c_str(), pos, nrm, uv, tri);
+        parts.push_back(std::move(part));
+      }
+      if (!ok) throw Error((dir / file).string() + ": cannot write");
     }
     out.commit();
-    const Vec3f kd = m.materials.empty() ? Vec3f{0.8f, 0.8f, 0.8f} : m.materials[0].kd;
-    colors_[name] = Vec3d(kd);
+  }
+
+  // A model drawn: the union of its parts, each with its Lambertian texture (or `override`, a
+  // set item's own colour), then `placement` (a matrix or a transform).
+  std::string draw_model(const std::string& name, const std::optional<Vec3d>& override,
+                         const std::string& placement) const {
+    const std::vector<ModelPart>& parts = parts_.at(name);
+    std::string s = parts.size() > 1 ? "union {\n" : "object {\n";
+    for (const ModelPart& p : parts) {
+      std::string pigment = "pigment { color " + rgb(override.value_or(p.color)) + " }";
+      if (!override && !p.image.empty())
+        pigment = "uv_mapping pigment { image_map { " + image_type(p.image) + " \"" + p.image +
+                  "\" interpolate 2 } }";
+      s += " object { " + p.decl + " texture { " + pigment + " finish { " + kLambert + " } } }\n";
+    }
+    return s + " " + placement + "\n}\n";
   }
 
   void write_mesh(const ExportContext& ctx, const FrameData& f) {
@@ -175,7 +227,7 @@ class PovExporter : public Exporter {
       if (file) std::setvbuf(file.get(), buf.data(), _IOFBF, buf.size());
       if (!file ||
           !write_pov_mesh2(file.get(), "Water", f.mesh.position, f.mesh.normal, f.mesh.st,
-                           f.mesh.triangles) ||
+                           f.mesh.triangles, " inside_vector y\n") ||
           std::fflush(file.get()) != 0)
         throw Error(out.target().string() + ": cannot write");
     }
@@ -225,15 +277,20 @@ class PovExporter : public Exporter {
     const double n = ctx.scene.environment.water_ior;
     std::vector<unsigned char> px(foam.size() * 4);
     auto byte = [](double v) { return (unsigned char)std::lround(std::clamp(v, 0.0, 1.0) * 255); };
+    // POV-Ray decodes a PNG's colour as sRGB (measured: byte 128 reads 0.2158), its alpha as is.
+    auto srgb = [](double v) {
+      v = std::clamp(v, 0.0, 1.0);
+      return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+    };
     for (std::size_t k = 0; k < foam.size(); ++k) {
       const double fo = std::clamp(double(foam.data()[k]), 0.0, 1.0);
       const double opaque = 1 - (1 - fo) / n;
-      px[k * 4 + 0] = byte(c.x * fo / opaque);
-      px[k * 4 + 1] = byte(c.y * fo / opaque);
-      px[k * 4 + 2] = byte(c.z * fo / opaque);
+      px[k * 4 + 0] = byte(srgb(c.x * fo / opaque));
+      px[k * 4 + 1] = byte(srgb(c.y * fo / opaque));
+      px[k * 4 + 2] = byte(srgb(c.z * fo / opaque));
       px[k * 4 + 3] = byte(opaque);
     }
-    write_png(ctx.dir / expand_frame_pattern(pattern_.at("foam.####.png"), f.t), foam.width(),
+    write_png(ctx.dir / expand_frame_pattern(pattern_.at("pigment.####.png"), f.t), foam.width(),
               foam.height(), 4, 8, px.data());
   }
 
@@ -269,7 +326,7 @@ class PovExporter : public Exporter {
       // The sky as light: radiosity gathers the sky_sphere (and the surfaces' diffuse light).
       << " radiosity {\n  pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 10\n"
       << "  error_bound 0.5 recursion_limit 2 low_error_factor 0.5 gray_threshold 0\n"
-      << "  minimum_reuse 0.005 brightness 1 adc_bailout 0.005 normal on media off\n }\n}\n"
+      << "  minimum_reuse 0.005 brightness 1 adc_bailout 0.005 normal on media on\n }\n}\n"
       << "#declare Frame = concat(str(frame_number, -4, 0));\n"
       << "camera {\n perspective\n location " << pov_vec(cam.position) << "\n sky "
       << pov_vec(cam.up) << "\n up y\n right x*" << pov_num(aspect) << "\n angle " << pov_num(hfov)
@@ -311,24 +368,19 @@ class PovExporter : public Exporter {
     if (env.ground)
       s << "plane { y, " << pov_num(ground_height(sc)) << "\n pigment { color "
         << rgb(env.ground_color) << " }\n finish { " << kLambert << " }\n}\n";
-    const Vec3d a = env.water_absorption;
     s << "#end\n";
-    const double max_a = std::max({a.x, a.y, a.z});
-    std::string fade;  // per-channel Beer-Lambert
-    if (max_a > 0)
-      fade = " fade_distance " + pov_num(1 / max_a) + " fade_power 1001 fade_color " +
-             rgb(Vec3d{1 - a.x / max_a, 1 - a.y / max_a, 1 - a.z / max_a});
+    const std::string media = water_media(sc);
     // Every surface: its frame's Water (each include declares it anew) and its foam.
     for (std::size_t k = 0; k < sc.surface_count(); ++k) {
       s << "#include " << pov_frame_file(surface_file_pattern(sc, k, "water.####.inc")) << "\n"
         << "#if (Mask)\nobject { Water pigment { color rgb 1 } finish { ambient 1 diffuse 0 } }\n"
         << "#else\nobject {\n Water\n"
         << " texture {\n  " << (hf_ ? "" : "uv_mapping ") << "pigment { image_map { png "
-        << pov_frame_file(surface_file_pattern(sc, k, "foam.####.png")) << " interpolate 2 }"
+        << pov_frame_file(surface_file_pattern(sc, k, "pigment.####.png")) << " interpolate 2 }"
         << (hf_ ? " rotate x*90" : "") << " }\n"
         << "  finish { ambient 0 emission 0 diffuse 1\n"
         << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
-        << " interior { ior " << pov_num(env.water_ior) << fade << " }\n"
+        << " hollow\n interior { ior " << pov_num(env.water_ior) << media << " }\n"
         << "}\n";
       // The last surface's #if (Mask) closes at the end of the scene (objects, set inside).
       if (k + 1 < sc.surface_count()) s << "#end\n";
@@ -339,36 +391,31 @@ class PovExporter : public Exporter {
       for (std::size_t i = 0; i < sc.objects.size(); ++i) {
         const std::string n = "Object_" + std::to_string(i);
         s << "#include \"object." << sc.objects[i].name << ".inc\"\n"
-          << "object { " << n << "\n texture { pigment { color " << rgb(colors_.at(n))
-          << " } finish { " << kLambert << " } }\n transform { " << n << "_T }\n}\n";
+          << draw_model(n, std::nullopt, "transform { " + n + "_T }");
       }
     }
     for (std::size_t i = 0; i < set_.size(); ++i) {
       const SetItem& it = set_[i];
       const std::string n = "Set_" + std::to_string(i);
-      Vec3d c = colors_.at(n);
+      std::optional<Vec3d> c;
       if (it.material) c = Vec3d(it.material->color);
       const Mat3 R = euler_xyz_degrees(it.rotation_deg);
       double M[3][3];
       for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) M[r][k] = R.m[r][k] * it.scale;
-      s << "#include \"set." << i << ".inc\"\nobject { " << n << "\n texture { pigment { color "
-        << rgb(c) << " } finish { " << kLambert << " } }\n " << pov_matrix(M, it.position)
-        << "\n}\n";
+      s << "#include \"set." << i << ".inc\"\n" << draw_model(n, c, pov_matrix(M, it.position));
     }
     if (!sc.objects.empty() || !set_.empty()) s << "#end\n";
     s << "#end\n";
     return s.str();
   }
 
-  // README.md: what is in the folder and the commands that render it.
+  // Its section of README.md: its files and the commands that render them.
   std::string readme_text(const ExportContext& ctx) const {
-    const Scene& sc = ctx.scene;
     const FrameRange span = ctx.span();
     std::ostringstream s;
-    s << "# " << sc.name << ": watercast export for POV-Ray 3.7\n\n"
-      << "Frames " << span.first << "-" << span.last << " of `" << sc.file.filename().string()
-      << "`. Render them headless (`-D`: Debian's povray.ini opens a display):\n\n"
+    s << "## POV-Ray 3.7 (`--to pov`)\n\n"
+      << "Render headless (`-D`: Debian's povray.ini opens a display):\n\n"
       << "    povray scene.ini -D                       # render_<frame>.png, the scene's size\n"
       << "    povray scene.ini -D +FE +W480 +H270       # linear OpenEXR, another size\n"
       << "    povray scene.ini -D +SF" << span.first << " +EF" << span.first
@@ -377,12 +424,15 @@ class PovExporter : public Exporter {
       << "Files: `scene.pov` (camera, lights, sky, ground, the water's material, objects and set), "
          "`scene.ini` (frames, size, antialiasing), per frame and surface `"
       << pattern_.at("water.####.inc") << "` (the water)" << (hf_ ? " with its height PNG" : "")
-      << " and `" << pattern_.at("foam.####.png") << "` (its pigment: foam and transmission)"
+      << " and `" << pattern_.at("pigment.####.png")
+      << "` (its pigment: foam and transmission, sRGB colour, alpha the opacity)"
       << (objects_ ? ", `objects.####.inc` (the objects' transforms)" : "")
-      << "; `object.NAME.inc` / `set.K.inc` the models.\n\n"
+      << "; `object.NAME.inc` and `set.K.inc` the models as mesh2, one a material"
+      << (ctx.set_obj.empty() ? "" : " (the set pieces' from `set.obj`, textured by `set_NAME.png`)")
+      << ".\n\n"
       << "The lights, sky, materials and absorption follow watercast's renderer; what POV-Ray "
-         "cannot express (motion blur, caustics, absorption on the open water surface, a "
-         "bottomless water) is listed in watercast's docs/export.md (\"POV-Ray\").\n";
+         "cannot express (motion blur, caustics, a bottomless water under a sky) is listed in "
+         "watercast's docs/export.md (\"POV-Ray\").\n";
     return s.str();
   }
 
@@ -402,6 +452,24 @@ class PovExporter : public Exporter {
     return s.str();
   }
 
+  // The water body's media (docs/export.md "POV-Ray"): per-channel Beer-Lambert absorption a
+  // per unit length, exp(-a d) along every ray inside the body (camera, shadow and radiosity
+  // rays alike: POV-Ray integrates a container's media over each segment inside it, up to
+  // whatever the segment meets, where an interior's fade only counts segments that leave
+  // through the object itself), and water_color's in-scatter (1 - exp(-a d)) water_color A as
+  // an emission of a water_color A per unit length under it (the integral of e exp(-a s) ds),
+  // divided by n: the surface transmits 1/n where watercast's refraction carries 1/n^2.
+  static std::string water_media(const Scene& sc) {
+    const EnvironmentSettings& env = sc.environment;
+    const Vec3d a = env.water_absorption;
+    if (std::max({a.x, a.y, a.z}) <= 0) return "";
+    std::string s = "\n  media { method 3 absorption " + rgb(a);
+    const Vec3d A = water_ambient(sc), c = env.water_color;
+    const Vec3d e = Vec3d{a.x * c.x * A.x, a.y * c.y * A.y, a.z * c.z * A.z} / env.water_ior;
+    if (std::max({e.x, e.y, e.z}) > 0) s += " emission " + rgb(e);
+    return s + " }";
+  }
+
   // A frame's file name in POV-Ray: concat("water.", Frame, ".inc") for "water.####.inc".
   static std::string pov_frame_file(const std::string& pattern) {
     const std::size_t at = pattern.find("####");
@@ -411,7 +479,13 @@ class PovExporter : public Exporter {
   std::vector<SetItem> set_;
   std::map<std::string, std::string> pattern_;  // this surface's per-frame file names
   bool first_ = true;
-  std::map<std::string, Vec3d> colors_;  // each model's colour
+  // One material's triangles of a model: its mesh2's name and its Lambertian colour or image.
+  struct ModelPart {
+    std::string decl;
+    Vec3d color;
+    std::string image;  // map_Kd as POV-Ray opens it (empty: the colour)
+  };
+  std::map<std::string, std::vector<ModelPart>> parts_;  // each model's parts
   bool hf_ = false, objects_ = false;
   int hf_w_ = 0, hf_h_ = 0;
 };

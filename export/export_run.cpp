@@ -8,6 +8,7 @@
 
 #include "author/authored_frames.h"
 #include "author/objects.h"
+#include "author/set_pieces.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_io.h"
@@ -15,6 +16,8 @@
 #include "core/patch_source.h"
 #include "core/progress.h"
 #include "core/resume_dir.h"
+#include "core/text_file.h"
+#include "export/export_readme.h"
 #include "export/exporter.h"
 
 namespace wc {
@@ -60,32 +63,28 @@ Json resume_key(const Scene& scene, const std::vector<std::string>& t) {
           {"program", program_identity()}};
 }
 
-// Hidden files (temporaries of a killed run) in the targets' subfolders.
-void remove_hidden(const fs::path& dir) {
-  std::error_code ec;
-  std::vector<fs::path> doomed;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string n = e.path().filename().string();
-    if (!n.empty() && n[0] == '.') doomed.push_back(e.path());
-  }
-  for (const fs::path& p : doomed) fs::remove_all(p, ec);
-}
-
-bool frame_done(const ResumableDir& dir, const std::string& sub, const Exporter& e, int t) {
+bool frame_done(const ResumableDir& dir, const Exporter& e, int t) {
   for (const std::string& f : e.frame_files(t))
-    if (!dir.has(sub.empty() ? f : sub + "/" + f)) return false;
+    if (!dir.has(f)) return false;
   return true;
 }
 
-// The files of frame t, every target's and surface's (relative to the output folder).
-std::vector<std::string> frame_files(const std::vector<std::vector<ExporterPtr>>& ex,
-                                     const std::vector<std::string>& targets, int t) {
+// The files of frame t, every target's and surface's (in the one output folder).
+std::vector<std::string> frame_files(const std::vector<std::vector<ExporterPtr>>& ex, int t) {
   std::vector<std::string> out;
   for (const auto& list : ex)
-    for (std::size_t e = 0; e < list.size(); ++e)
-      for (const std::string& f : list[e]->frame_files(t))
-        out.push_back(targets.size() > 1 ? targets[e] + "/" + f : f);
+    for (const ExporterPtr& e : list)
+      for (const std::string& f : e->frame_files(t)) out.push_back(f);
   return out;
+}
+
+// Every target writes into the same folder: two exporters naming the same file would
+// overwrite each other (a programming error, caught by every export of those targets).
+void check_distinct(std::vector<std::string> files) {
+  std::sort(files.begin(), files.end());
+  const auto twice = std::adjacent_find(files.begin(), files.end());
+  if (twice != files.end())
+    throw Error("export: two targets name the same file " + *twice + " (docs/export.md \"Layout\")");
 }
 
 }  // namespace
@@ -110,7 +109,6 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   for (auto& list : ex)
     for (const std::string& name : targets) list.push_back(make_exporter(name));
   const std::size_t m = targets.size();
-  const bool several = m > 1;
   auto context = [&](std::size_t k, const fs::path& d) {
     const SurfaceAuthor& sa = frames_in.surface(k);
     return ExportContext{scene, sa.base(), sa.subdivider(), range, d, k};
@@ -124,34 +122,29 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
 
   // Onto an existing export of the same scene and targets the frames outside the range are
   // kept (core/resume_dir.h): a render farm writes frames in pieces.
-  const std::vector<std::string> named = frame_files(ex, targets, range.first);
-  ResumableDir dir(
-      out, "export", resume_key(scene, targets), resume,
-      FrameFiles{range, [&ex, &targets](int t) { return frame_files(ex, targets, t); }});
+  const std::vector<std::string> named = frame_files(ex, range.first);
+  check_distinct(named);
+  ResumableDir dir(out, "export", resume_key(scene, targets), resume,
+                   FrameFiles{range, [&ex](int t) { return frame_files(ex, t); }});
   if (dir.resumed()) std::printf("%s\n", resume_summary(range, dir.resumed_frames()).c_str());
   if (!dir.kept_frames().empty()) std::printf("%s\n", dir.kept_line().c_str());
   std::fflush(stdout);
   const std::vector<int> held = dir.output_frames();
   const FrameRange span{held.front(), held.back()};
-  std::vector<fs::path> dirs;
-  for (const std::string& name : targets) {
-    const fs::path d = several ? dir.dir() / name : dir.dir();
-    std::error_code ec;
-    fs::create_directories(d, ec);
-    if (ec) throw Error(d.string() + ": cannot create (" + ec.message() + ")");
-    if (several) remove_hidden(d);
-    dirs.push_back(d);
-  }
+  // The set pieces once, for every target, as `author` writes them (the same bytes).
+  const bool set_pieces = has_set_pieces(scene);
+  if (set_pieces) write_set_obj(make_set_pieces(scene), dir.dir());
   std::vector<std::vector<ExportContext>> ctx(n);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t e = 0; e < m; ++e) {
-      ctx[k].push_back(context(k, dirs[e]));
+      ctx[k].push_back(context(k, dir.dir()));
       ctx[k][e].present = held;
+      if (set_pieces) ctx[k][e].set_obj = "set.obj";
       ex[k][e]->begin(ctx[k][e]);
     }
   // The merge above used the names configure() gave: an exporter that names its files only in
   // begin() would lose the kept frames (a programming error, caught by every export).
-  if (frame_files(ex, targets, range.first) != named)
+  if (frame_files(ex, range.first) != named)
     throw Error("export: an exporter named its frame files in begin(), not configure()");
 
   ExportResult r;
@@ -172,7 +165,7 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
     for (std::size_t k = 0; k < n; ++k) {
       bool done = !range.contains(t) || dir.resumed();
       for (std::size_t e = 0; e < m && range.contains(t); ++e)
-        done = done && frame_done(dir, several ? targets[e] : "", *ex[k][e], t);
+        done = done && frame_done(dir, *ex[k][e], t);
       uses[k] = done ? FrameUse::Poses : FrameUse::Surface;
       all_done = all_done && done;
     }
@@ -194,6 +187,10 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
   dir.link_kept();  // finish() reads every frame the folder holds (blender's water.pc2)
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t e = 0; e < m; ++e) ex[k][e]->finish(ctx[k][e]);
+  std::vector<std::string> sections;
+  for (std::size_t e = 0; e < m; ++e) sections.push_back(ex[0][e]->readme(ctx[0][e]));
+  write_text_file(dir.dir() / "README.md",
+                  export_readme(scene, span, targets, sections, set_pieces));
   r.frames = range;
   r.targets = targets;
   for (std::size_t k = 0; k < n; ++k) {
@@ -208,7 +205,7 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
                {"frames", Json::array({span.first, span.last})},
                {"frames_present", frame_runs_json(held)},
                {"targets", targets},
-               {"layout", several ? "one folder per target" : "this folder"},
+               {"layout", "one folder"},  // every target's files in this folder
                {"vertices", r.vertices},
                {"triangles", r.triangles}};
   if (n > 1) {  // the names in each surface's file names
@@ -216,9 +213,8 @@ ExportResult export_scene(const Scene& scene, const fs::path& out_dir,
     for (std::size_t k = 0; k < n; ++k) names.push_back(scene.surface_at(k).name);
     info["surfaces"] = names;
   }
+  if (set_pieces) info["set"] = {{"file", "set.obj"}, {"material_file", "set.mtl"}};
   write_json_file(dir.dir() / "export.json", info);
-  if (several)
-    for (const fs::path& d : dirs) remove_hidden(d);
   dir.commit();
   return r;
 }

@@ -1,7 +1,8 @@
 // The export frame loop (`watercast export`, docs/export.md): authors each frame of the range
 // once, in memory (AuthoredFrames, the loop `author` and `render` use), and hands every
-// surface of it to every requested exporter (exporter.h: one per target and surface). One target
-// writes into DIR itself, several into DIR/<target>/. The folder appears only when complete
+// surface of it to every requested exporter (exporter.h: one per target and surface). Every
+// target writes into DIR itself, whatever their number (docs/export.md "Layout"), with the set
+// pieces (set.obj), README.md and export.json once. The folder appears only when complete
 // (ResumableDir: built as .DIR.partial, resumable after a kill with resume = true). Onto an
 // existing export of the same scene, inputs and targets, a range adds or replaces its frames
 // and keeps the others (refused, one line, when they differ unless the range covers every

@@ -75,9 +75,9 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
     export_scene(su.scene(alone(k)), one, {"pov", "blender", "exr"}, frames);
     for (int t = 2; t <= 3; ++t)
       for (const std::string f :
-           {"exr/maps.####.exr", "exr/displacement.####.exr", "exr/velocity.####.exr",
-            "exr/foam.####.png", "pov/water.####.inc", "pov/foam.####.png",
-            "blender/water.####.bin", "blender/foam.####.png"}) {
+           {"maps.####.exr", "displacement.####.exr", "velocity.####.exr",
+            "maps_foam.####.png", "water.####.inc", "pigment.####.png", "water.####.bin",
+            "foam.####.png"}) {
         const std::string plain = expand_frame_pattern(f, t);
         const std::size_t at = f.find("####");
         const std::string named =
@@ -90,26 +90,26 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
     // alone: topology.bin, water.pc2).
     for (const std::string f : {"topology", "water"}) {
       const std::string ext = f == "water" ? ".pc2" : ".bin";
-      ASSERT_TRUE(fs::exists(two / "blender" / (f + "." + name + ext))) << f << ext;
-      EXPECT_EQ(bytes(two / "blender" / (f + "." + name + ext)),
-                bytes(one / "blender" / (f + ext)));
+      ASSERT_TRUE(fs::exists(two / (f + "." + name + ext))) << f << ext;
+      EXPECT_EQ(bytes(two / (f + "." + name + ext)),
+                bytes(one / (f + ext)));
     }
-    EXPECT_FALSE(fs::exists(two / "blender/water.pc2"));
+    EXPECT_FALSE(fs::exists(two / "water.pc2"));
     // The maps are the surface's own grid: 30×24 and the disc's 16×12.
-    const ExrImage m = read_exr(two / ("exr/maps." + name + ".0002.exr"));
+    const ExrImage m = read_exr(two / ("maps." + name + ".0002.exr"));
     EXPECT_EQ(m.channels.at("height").width(), k == 0 ? 30 : 16);
     EXPECT_EQ(m.channels.at("height").height(), k == 0 ? 24 : 12);
   }
   // The objects, once, and the duck as posed on the pool alone.
-  EXPECT_EQ(bytes(two / "pov/objects.0002.inc"),
-            bytes(su.dir.path / "alone_pool/pov/objects.0002.inc"));
+  EXPECT_EQ(bytes(two / "objects.0002.inc"),
+            bytes(su.dir.path / "alone_pool/objects.0002.inc"));
   // scene.pov includes and draws both surfaces' frames.
-  const std::string pov = bytes(two / "pov/scene.pov");
+  const std::string pov = bytes(two / "scene.pov");
   for (const char* name : {"slide", "pool"}) {
     EXPECT_NE(pov.find(std::string("#include concat(\"water.") + name + ".\", Frame, \".inc\")"),
               std::string::npos)
         << pov;
-    EXPECT_NE(pov.find(std::string("png concat(\"foam.") + name + ".\", Frame, \".png\")"),
+    EXPECT_NE(pov.find(std::string("png concat(\"pigment.") + name + ".\", Frame, \".png\")"),
               std::string::npos);
   }
 }

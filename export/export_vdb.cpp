@@ -72,6 +72,12 @@ int level_for_voxel(double edge, double voxel, int scene_level) {
   return l;
 }
 
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 class VdbExporter : public Exporter {
  public:
   std::string name() const override { return "vdb"; }
@@ -127,6 +133,25 @@ class VdbExporter : public Exporter {
     out.commit();
   }
   void finish(const ExportContext&) override {}
+  std::string readme(const ExportContext& ctx) const override {
+    if (ctx.surface != 0) return {};
+    const ExportSettings& e = ctx.scene.export_settings;
+    std::string files;
+    for (std::size_t k = 0; k < ctx.scene.surface_count(); ++k)
+      files += std::string(files.empty() ? "" : ", ") + "`" +
+               surface_file_pattern(ctx.scene, k, "water.####.vdb") + "`";
+    return "## OpenVDB (`--to vdb`)\n\n"
+           "Per frame " + files + ": the closed water body (the surface, a floor " +
+           num(e.vdb_depth) + " below it, walls along its edge) as grid `surface` (a level "
+           "set, half-width 3 voxels), its velocity `vel` (vec3s, world units/s) and `foam` (a "
+           "fog volume, 0..1); voxel size " + num(e.vdb_voxel_size) +
+           ", world axes (+z up: Blender's; in Houdini rotate -90 degrees about x).\n\n"
+           "    vdb_print -l " + expand_frame_pattern(surface_file_pattern(ctx.scene, 0, "water.####.vdb"),
+                                                 ctx.span().first) +
+           "       # the grids\n"
+           "\nIn Blender: Add > Volume > Import OpenVDB, the first frame's file (it reads the "
+           "numbered files as a sequence); in Houdini: a File SOP of `water.$F4.vdb`.\n";
+  }
 
  private:
   std::unique_ptr<SurfaceSubdivider> coarse_;  // null when the scene's level is needed

@@ -9,7 +9,11 @@
 // run (frame_files() says which files make a frame complete), finish() once (the scene files
 // that name every frame the folder holds: ExportContext::present, which also has the frames
 // kept from an existing export of the same scene, docs/export.md "Adding frames").
-// Every file is written atomically (AtomicFile) into ExportContext::dir.
+// Every file is written atomically (AtomicFile) into ExportContext::dir, the one output folder
+// of every target (docs/export.md "Layout"): file names differ between targets, and the run
+// checks that no two exporters name the same frame file. The run writes what is shared: the
+// set pieces (set.obj, set.mtl, set_NAME.png, as `author` writes them), README.md (each
+// exporter's section, readme()) and export.json.
 #pragma once
 #include <filesystem>
 #include <memory>
@@ -35,11 +39,14 @@ struct ExportContext {
   const BaseGrid& base;          // the surface's base at rest (local, before placement)
   const SurfaceSubdivider& sub;  // topology of every frame's mesh (prepare() gives st, faces)
   FrameRange range;              // the frames exported
-  std::filesystem::path dir;     // where this exporter writes (its own folder)
+  std::filesystem::path dir;     // the output folder (every target's files)
   std::size_t surface = 0;       // which of the scene's surfaces (Scene::surface_at)
   // Every frame the folder holds once done (sorted): the range and the frames kept from an
   // existing export (their files are in dir by finish()); empty before begin().
   std::vector<int> present = {};
+  // The scene's set pieces as `author` writes them (author/set_pieces.h), written by the run
+  // into dir before begin(): "set.obj" (its MTL and textures beside it); empty without pieces.
+  std::string set_obj = {};
   // Its first to last frame (the range while present is empty).
   FrameRange span() const {
     return present.empty() ? range : FrameRange{present.front(), present.back()};
@@ -75,6 +82,9 @@ class Exporter {
   // (for exporters that gather them into one file).
   virtual void note_poses(int /*t*/, const std::vector<ObjectPose>& /*poses*/) {}
   virtual void finish(const ExportContext& ctx) = 0;
+  // After finish(): this target's section of the folder's README.md (markdown, from a "## "
+  // heading: its files and the commands that use them); the exporter of surface 0 gives it.
+  virtual std::string readme(const ExportContext& /*ctx*/) const { return {}; }
 };
 
 using ExporterPtr = std::unique_ptr<Exporter>;

@@ -215,7 +215,8 @@ def import_model(scene, path, name):
 
 def build_set(scene):
     for k, it in enumerate(M["set"]):
-        root, parts = import_model(scene, it["model"], "Set%d" % k)
+        # A relative path (the set pieces' set.obj) is in this folder.
+        root, parts = import_model(scene, os.path.join(HERE, it["model"]), "Set%d" % k)
         look.lambertian_materials(parts, it.get("material"))
         root.location = it["position"]
         root.rotation_mode = "XYZ"

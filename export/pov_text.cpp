@@ -95,7 +95,7 @@ std::string pov_vec(const Vec3d& v) {
 
 bool write_pov_mesh2(std::FILE* f, const char* name, const std::vector<Vec3f>& position,
                      const std::vector<Vec3f>& normal, const std::vector<Vec2f>& st,
-                     const std::vector<std::array<int, 3>>& tri) {
+                     const std::vector<std::array<int, 3>>& tri, const char* extra) {
   const std::size_t nv = position.size();
   bool ok = std::fprintf(f, "#declare %s = mesh2 {\n vertex_vectors { %zu,\n", name, nv) > 0;
   ok = ok && write_blocks(f, nv, 48, [&](Buf& b, std::size_t i) { vec_swapped(b, position[i]); });
@@ -125,7 +125,7 @@ bool write_pov_mesh2(std::FILE* f, const char* name, const std::vector<Vec3f>& p
          b.num(tri[i][1]);
          b.put('>');
        });
-  ok = ok && std::fprintf(f, "\n }\n}\n") > 0;
+  ok = ok && std::fprintf(f, "\n }\n%s}\n", extra) > 0;
   return ok;
 }
 

@@ -17,9 +17,10 @@ std::string pov_vec(const Vec3d& v);
 std::string pov_num(double v);
 
 // Writes `#declare NAME = mesh2 { vertex_vectors normal_vectors [uv_vectors] face_indices }`
-// of the mesh (positions, normals and (s,t) when present) to f. Returns false on a write error.
+// of the mesh (positions, normals and (s,t) when present) to f, `extra` (e.g. " inside_vector
+// y\n") before its closing brace. Returns false on a write error.
 bool write_pov_mesh2(std::FILE* f, const char* name, const std::vector<Vec3f>& position,
                      const std::vector<Vec3f>& normal, const std::vector<Vec2f>& st,
-                     const std::vector<std::array<int, 3>>& triangles);
+                     const std::vector<std::array<int, 3>>& triangles, const char* extra = "");
 
 }  // namespace wc

@@ -13,7 +13,10 @@
 # Monte Carlo error of a mean since it includes the region's own variation). A channel of a
 # region passes when |other - watercast| <= TOL x watercast + K x SE. EXPECT "region=v,tol"
 # (e.g. water=1,0.02) also checks watercast's and the other's means against v within tol
-# (relative). Prints WATERCAST_COMPARE lines and WATERCAST_COMPARE_RESULT PASS|FAIL.
+# (relative). A scene with set pieces: "objects=R,G,B[/R,G,B...]" gives the objects' albedos
+# (each within 0.03) and "set" makes every other opaque pixel (not water, sky, ground or an
+# object: the set pieces' textured albedo) the region `set`.
+# Prints WATERCAST_COMPARE lines and WATERCAST_COMPARE_RESULT PASS|FAIL.
 import sys
 
 import bpy
@@ -23,7 +26,14 @@ args = sys.argv[sys.argv.index("--") + 1 :]
 wc_path, aov_path, other_path, label = args[0], args[1], args[2], args[3]
 tol, k = float(args[4]), float(args[5])
 expect = {}
+object_albedos, with_set = None, False
 for e in args[6:]:
+    if e == "set":
+        with_set = True
+        continue
+    if e.startswith("objects="):
+        object_albedos = [[float(x) for x in c.split(",")] for c in e[8:].split("/") if c]
+        continue
     name, v = e.split("=")
     value, t = v.split(",")
     expect[name] = (float(value), float(t))
@@ -54,7 +64,12 @@ if ground_color is not None:
 # An object's albedo is one of few values (its MTL's); a pixel whose mean albedo is more than
 # 0.03 from every value that at least 5% of the object pixels share is an edge (a mix).
 obj = cls == 3
-if obj.any():
+if object_albedos is not None:  # the objects' albedos given: the rest is the set (or edges)
+    ok = np.zeros(z.shape, dtype=bool)
+    for v in object_albedos:
+        ok |= np.all(np.abs(albedo - np.array(v)) < 0.03, axis=-1)
+    cls[obj & ~ok] = 4 if with_set else -1
+elif obj.any():
     vals, counts = np.unique(np.round(albedo[obj], 2), axis=0, return_counts=True)
     main = vals[counts >= max(3, 0.05 * counts.sum())]
     ok = np.zeros(z.shape, dtype=bool)
@@ -67,7 +82,7 @@ inner[1:-1, 1:-1] = True
 for dy in (-1, 0, 1):
     for dx in (-1, 0, 1):
         inner[1:-1, 1:-1] &= cls[1 + dy : h - 1 + dy, 1 + dx : w - 1 + dx] == cls[1:-1, 1:-1]
-names = {0: "sky", 1: "water", 2: "ground", 3: "objects"}
+names = {0: "sky", 1: "water", 2: "ground", 3: "objects", 4: "set"}
 passed = True
 for c, name in names.items():
     m = inner & (cls == c)

@@ -20,7 +20,7 @@ python3 - "$T/au/objects.json" "$T/ex" >"$T/cmp" 2>&1 <<'PY'
 import json, math, re, sys
 author = {o["name"]: o for o in json.load(open(sys.argv[1]))["objects"]}
 ex = sys.argv[2]
-blender = {o["name"]: o for o in json.load(open(ex + "/blender/blender.json"))["objects"]}
+blender = {o["name"]: o for o in json.load(open(ex + "/blender.json"))["objects"]}
 
 def rot(q):  # unit quaternion [w, x, y, z] -> rows of the rotation matrix
     w, x, y, z = q
@@ -30,7 +30,7 @@ def rot(q):  # unit quaternion [w, x, y, z] -> rows of the rotation matrix
 
 def pov_transform(t, index):
     """Object `index`'s matrix in objects.####.inc, in our axes: (M, position)."""
-    text = open("%s/pov/objects.%04d.inc" % (ex, t)).read()
+    text = open("%s/objects.%04d.inc" % (ex, t)).read()
     m = re.search(r"#declare Object_%d_T = transform \{ matrix <([^>]*)>" % index, text)
     v = [float(a) for a in m.group(1).split(",")]
     s = [0, 2, 1]  # POV axis <-> our axis

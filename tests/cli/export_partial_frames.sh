@@ -53,7 +53,7 @@ while read -r f sum ino; do
     *) other=$((other + 1)) ;;
   esac
 done <"$T/state.2"
-# 8 files a frame: pov water, foam, objects; vdb water; exr maps, displacement, velocity, foam.
+# 8 files a frame: pov water, pigment, objects; vdb water; exr maps, displacement, velocity, maps_foam.
 [ "$kept" = 16 ] && [ "$rewritten" = 8 ] &&
   ok "frame 2 rewritten ($rewritten files), frames 1 and 3 kept as they were ($kept files: same bytes, same inodes)" ||
   bad "kept $kept (expected 16), rewritten $rewritten (expected 8)"
@@ -63,16 +63,16 @@ grep -qx "$T/m: kept frames 1-3 of the existing output, writing 4-5" "$T/out" &&
 why=$(same_dirs "$T/ref" "$T/m" '\.vdb$') && ok "pieces 1-3, 2, 4-5 = the one-shot export of 1-5 ($(find "$T/ref" -type f | wc -l) files, cmp; vdb counted)" ||
   bad "pieces vs one-shot: $why"
 for t in 0001 0003; do
-  grep -q "^./vdb/water.$t.vdb $(md5sum <"$T/m/vdb/water.$t.vdb" | cut -c1-32) " "$T/state.1" &&
-    ok "vdb/water.$t.vdb kept from the first piece" || bad "vdb/water.$t.vdb not the first piece's"
+  grep -q "^./water.$t.vdb $(md5sum <"$T/m/water.$t.vdb" | cut -c1-32) " "$T/state.1" &&
+    ok "water.$t.vdb kept from the first piece" || bad "water.$t.vdb not the first piece's"
 done
 python3 - "$T/m/export.json" <<'PY' && ok "export.json: frames 1-5, all present" || bad "export.json: $(cat "$T/m/export.json")"
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["frames"] == [1, 5] and j["frames_present"] == [[1, 5]], j
 PY
-grep -q "Initial_Frame=1" "$T/m/pov/scene.ini" && grep -q "Final_Frame=5" "$T/m/pov/scene.ini" &&
-  ok "pov/scene.ini renders frames 1-5" || bad "scene.ini: $(grep Frame "$T/m/pov/scene.ini")"
+grep -q "Initial_Frame=1" "$T/m/scene.ini" && grep -q "Final_Frame=5" "$T/m/scene.ini" &&
+  ok "scene.ini renders frames 1-5" || bad "scene.ini: $(grep Frame "$T/m/scene.ini")"
 
 # Refused: other targets, other inputs (the scene edited); the folder unchanged.
 state "$T/m" >"$T/before"

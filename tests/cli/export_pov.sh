@@ -12,7 +12,7 @@ make_real_scene "$T/s" 3
 
 "$WATERCAST" --quiet export "$T/s/scene.json" --to pov -o "$T/pov" --frames 2-3 >/dev/null 2>"$T/err" &&
   ok "export --to pov" || { bad "export: $(cat "$T/err")"; finish; }
-for f in scene.pov scene.ini water.0002.inc water.0003.inc foam.0002.png objects.0003.inc object.duck.inc; do
+for f in scene.pov scene.ini water.0002.inc water.0003.inc pigment.0002.png objects.0003.inc object.duck.inc; do
   [ -f "$T/pov/$f" ] && ok "$f" || bad "$f missing"
 done
 grep -q '^Initial_Frame=2$' "$T/pov/scene.ini" && grep -q '^Final_Frame=3$' "$T/pov/scene.ini" &&

@@ -18,13 +18,13 @@ sed -i 's/"subdivision": 1/"subdivision": 2/' "$T/s/scene.json"
 run_export() { "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$@"; }
 
 run_export "$T/ref" >/dev/null 2>"$T/err" && ok "uninterrupted export" || { bad "reference: $(cat "$T/err")"; finish; }
-count_files "$T/ref" 'blender/water.*.bin'
+count_files "$T/ref" 'water.*.bin'
 [ "$COUNT" = 8 ] && ok "8 frames" || bad "$COUNT frames in the reference"
 
 # every_file DIR: the files under DIR (relative, sorted), hidden ones included.
 every_file() { (cd "$1" && find . -type f | sort); }
 
-if kill_midway "$T/out" 8 'blender/water.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$T/out"; then
+if kill_midway "$T/out" 8 'water.*.bin' -- "$WATERCAST" --quiet export "$T/s/scene.json" --to pov,blender -o "$T/out"; then
   ok "killed with $KILLED_AT of 8 frames written"
   p=$(partial "$T/out")
   [ ! -e "$T/out" ] && ok "no $T/out after the kill" || bad "$T/out exists after the kill"

@@ -27,7 +27,7 @@ for k in (0, 1):
                    for n in m.node_tree.nodes if n.type == "BSDF_DIFFUSE"})
     print("WATERCAST_SET", k, len(root.children), ",".join(kinds), cols)
 PY
-timeout 300 blender -b --factory-startup --python "$d/ex/blender/load.py" --python "$d/check.py" >"$d/check.log" 2>&1
+timeout 300 blender -b --factory-startup --python "$d/ex/load.py" --python "$d/check.py" >"$d/check.log" 2>&1
 grep -q '^WATERCAST_SURFACES True' "$d/check.log" && ok "Blender: water objects left, middle, right" || bad "surfaces: $(tail -3 "$d/check.log")"
 grep -q '^WATERCAST_SET 0 [1-9][0-9]* BSDF_DIFFUSE \[(0.8, 0.8, 0.8)\]' "$d/check.log" &&
   grep -q '^WATERCAST_SET 1 [1-9][0-9]* BSDF_DIFFUSE \[(0.2, 0.6, 0.1)\]' "$d/check.log" &&
@@ -36,10 +36,10 @@ grep -q '^WATERCAST_SET 0 [1-9][0-9]* BSDF_DIFFUSE \[(0.8, 0.8, 0.8)\]' "$d/chec
 # Cycles against watercast (render_other's export is the blender target alone, same scene).
 watercast_reference "$d" three_surfaces && render_other "$d" three_surfaces blender &&
   compare_regions "$d" three_surfaces blender 0.05 4
-(cd "$d/ex/pov" && timeout 300 povray scene.ini -D +O"$d/pov.png" >"$d/pov.log" 2>&1) && [ -s "$d/pov2.png" ] &&
+(cd "$d/ex" && timeout 300 povray scene.ini -D +O"$d/pov.png" >"$d/pov.log" 2>&1) && [ -s "$d/pov2.png" ] &&
   oiiotool --info "$d/pov2.png" | grep -q "96 x   60" && ok "POV-Ray rendered the three surfaces and the set (96 x 60)" ||
   bad "povray: $(tail -3 "$d/pov.log")"
 for f in water.left water.middle water.right set.0 set.1; do
-  grep -q "$f" "$d/ex/pov/scene.pov" && ok "scene.pov draws $f" || bad "scene.pov lacks $f"
+  grep -q "$f" "$d/ex/scene.pov" && ok "scene.pov draws $f" || bad "scene.pov lacks $f"
 done
 finish

@@ -210,7 +210,7 @@ rc=$?
   bad "farm --export exit $rc: $(cat "$T/farm5.err" "$T/farm5.out" "$T"/exp.farm/task.1.log)"
 grep -qF -- " -o $T/exp.farm/part.\"\$task\" --frames \"\$frames\" --resume" "$T/exp.farm.sh" &&
   ok "each export task writes its own part folder" || bad "export script: $(cat "$T/exp.farm.sh")"
-[ "$(find "$T/exp/pov" -name 'water.*.inc' | wc -l)" = 6 ] && diff -r "$T/exp_ref" "$T/exp" >"$T/exp.diff" &&
+[ "$(find "$T/exp" -name 'water.*.inc' | wc -l)" = 6 ] && diff -r "$T/exp_ref" "$T/exp" >"$T/exp.diff" &&
   ok "farm export identical (diff -r) to one process's export (pov, blender, 6 frames)" ||
   bad "farm export differs: $(head -c 600 "$T/exp.diff")"
 [ -z "$(ls -d "$T"/exp.farm/part.* "$T"/.exp.partial 2>/dev/null)" ] && no_leftovers "$T/exp" &&

@@ -62,7 +62,7 @@ z_mask() {  # EXR OUT: 1 where a camera ray hit (Z < 1e9)
 
 "$WATERCAST" --quiet export "$T/scene.json" --to pov -o "$T/pov" --frames 2-3 2>"$T/err" && ok "export --to pov" ||
   { bad "export: $(cat "$T/err")"; finish; }
-for f in water.left.0002.inc water.right.0002.inc foam.left.0002.png foam.right.0002.png; do
+for f in water.left.0002.inc water.right.0002.inc pigment.left.0002.png pigment.right.0002.png; do
   [ -f "$T/pov/$f" ] && ok "pov: $f" || bad "pov: $f missing"
 done
 (cd "$T/pov" && timeout 300 povray scene.ini -D +W48 +H24 +UA +SF2 +EF2 +Omask Declare=Mask=1 >"$T/pov.log" 2>&1) &&

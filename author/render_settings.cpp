@@ -59,8 +59,6 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
     r.caustics = choice<Caustics>(
         v.at("caustics"),
         {{"off", Caustics::Off}, {"path", Caustics::Path}, {"manifold", Caustics::Manifold}});
-    if (r.caustics == Caustics::Manifold)
-      v.at("caustics").fail("'manifold' is not implemented yet (off, path)");
   }
   r.exr_half = v.boolean_or("exr_half", r.exr_half);
   if (v.has("view_transform"))

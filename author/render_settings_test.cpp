@@ -57,9 +57,9 @@ TEST(RenderSettings, ReadsEveryKey) {
 
 TEST(RenderSettings, ErrorsNameFileAndField) {
   EXPECT_NE(error_of(Json::parse(R"({"style": 3})")).find("render.style"), std::string::npos);
-  EXPECT_NE(error_of(Json::parse(R"({"caustics": "manifold"})"))
-                .find("render.caustics: 'manifold' is not implemented yet"),
-            std::string::npos);
+  // "manifold" parses (the exporters treat it as "path"; the renderer refuses it until it
+  // has it, render/direct_light.cpp).
+  EXPECT_EQ(error_of(Json::parse(R"({"caustics": "manifold"})")), "");
   EXPECT_NE(error_of(Json::parse(R"({"caustics": "some"})"))
                 .find("render.caustics: unknown value 'some' (off, path, manifold)"),
             std::string::npos);

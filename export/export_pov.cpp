@@ -353,6 +353,18 @@ class PovExporter : public Exporter {
     // Declare=Mask=1 on POV-Ray's command line renders a matte of the water (with +UA: alpha
     // 1 on the water, 0 elsewhere): no sky, no ground, no objects, the water plain white.
     s << "#ifndef (Mask) #declare Mask = 0; #end\n#if (!Mask)\n";
+    // Each sun of a size as its disc, of watercast's radiance E / (pi sin^2(angle/2)), seen by
+    // camera and mirror rays (the glint on the water: a POV-Ray light is not seen in
+    // reflections), casting no shadow and unseen by radiosity (the light source lights).
+    for (const LightSettings& l : sc.lights) {
+      if (l.type != "sun" || !(l.angle_deg > 0)) continue;
+      const double half = l.angle_deg * pi / 360, D = 2000, sh = std::sin(half);
+      const Vec3d to_sun = normalize(-l.direction);
+      s << "disc { " << pov_vec(centre + to_sun * D) << ", " << pov_vec(-to_sun) << ", "
+        << pov_num(D * std::tan(half)) << "\n texture { pigment { color "
+        << rgb(l.color * (l.intensity / (pi * sh * sh)))
+        << " } finish { ambient 0 diffuse 0 emission 1 } }\n no_shadow no_radiosity\n}\n";
+    }
     // The HDRI in watercast's (Blender's) lat-long mapping: POV-Ray's map_type 1 puts the
     // centre column along its -x with u growing the other way round, hence the turn and the
     // mirror; then hdri_rotation counter-clockwise seen from above (POV-Ray's rotate y*-r).

@@ -124,8 +124,9 @@ def water_material(m, s, here):
 def caustics_off_lighting(scene):
     """render.caustics "off" (watercast's default): the suns and points light what lies under
     the water only through shadow rays that pass the surface (water_material), never through
-    paths refracted by it; so a sun gets no multiple importance sampling (Cycles then counts
-    it by its shadow rays alone, not also by a path that hits its disc after a refraction) and
+    paths refracted by it; so a sun is invisible to transmission rays (Cycles then counts it
+    under the water by its shadow rays alone, not also by a path that hits its disc after a
+    refraction; reflected paths, the glint, and diffuse ones still see it, with MIS) and
     the sky is not sampled as a light (its shadow rays would pass the water too, and count
     the sky once more besides the paths that refract out to it, which Cycles weights 1 after
     a sharp refraction). The sky then lights everything through the paths: under the water
@@ -134,7 +135,10 @@ def caustics_off_lighting(scene):
     scene.world.cycles.sampling_method = "NONE"
     for obj in scene.objects:
         if obj.type == "LIGHT" and obj.data.type == "SUN":
-            obj.data.cycles.use_multiple_importance_sampling = False
+            # The disc stays visible to camera, diffuse and glossy rays (the glint: watercast's
+            # mirror-reflected paths see the sun's disc), not to transmission rays, which have
+            # crossed the water, where the shadow rays through it already count the sun.
+            obj.visible_transmission = False
 
 
 def build_world(m, scene):

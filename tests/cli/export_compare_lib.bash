@@ -2,12 +2,15 @@
 # "Comparison"); source after lib.bash.
 # compare_setup DIR: the comparison scenes (tests/export_compare) in DIR with what they read:
 # flow.patch (watercast recon of the bundled flowing-water clip, 48x32, frames 1-3),
-# duck.obj, reed.obj, and sky.exr (a 64x32 HDRI: warm towards u = 0, cool towards u = 1, brighter
-# up).
+# duck.obj, reed.obj, sky.exr (a 64x32 HDRI: warm towards u = 0, cool towards u = 1, brighter
+# up) and scenes/ (the example scenes' footage, HDRIs and models, which demo.json and
+# fountain.json read; their recon sources go to a cache in DIR).
 compare_setup() {
   local d=$1
   mkdir -p "$d"
   cp "$SOURCE_DIR"/tests/export_compare/*.json "$d/"
+  cp -r "$SOURCE_DIR/scenes" "$d/scenes"
+  export WATERCAST_RECON_CACHE="$d/cache" WATERCAST_SHOT_CACHE="$d/shot"
   cp "$SOURCE_DIR/scenes/models/duck.obj" "$SOURCE_DIR/scenes/models/reed.obj" "$d/"
   "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$d/flow.patch" \
     --roi 20,30,48,32 --frames 1-3 >/dev/null 2>"$d/recon.err" || { bad "recon: $(cat "$d/recon.err")"; finish; }

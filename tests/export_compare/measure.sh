@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The converged comparison (docs/export.md "Comparison"), not part of the suite:
 #   WATERCAST=build/bin/watercast tests/export_compare/measure.sh OUT TARGET WC_SPP OTHER_SPP [SCENES...]
-# renders the comparison scenes (default: furnace opaque lake lake_hdri) with watercast at
-# WC_SPP and with TARGET (blender: Cycles at OTHER_SPP samples; pov: POV-Ray, OTHER_SPP
-# ignored) at the scenes' 64x40, prints the region means (tests/cli/export_compare.py, TOL
-# 0.05 for blender, 0.15 for pov, K 4) and keeps the images in OUT (SCENE.beauty.exr,
-# SCENE.TARGET.exr and side-by-side PNGs SCENE.side.png: watercast | TARGET, 4x, sRGB).
+# renders the comparison scenes (default: furnace opaque lake lake_hdri; also demo fountain)
+# with watercast at WC_SPP and with TARGET (blender: Cycles at OTHER_SPP samples; pov:
+# POV-Ray, OTHER_SPP ignored) at the scenes' sizes (64x40, 96x60, 160x90), prints the region
+# means (tests/cli/export_compare.py, TOL 0.05 for blender, 0.15 for pov, K 4) and keeps the
+# images in OUT (SCENE.beauty.exr, SCENE.TARGET.exr and 2x sRGB PNGs SCENE.beauty.png and
+# SCENE.TARGET.png).
 set -u
 out=$1 target=$2 wc_spp=$3 other_spp=$4
 shift 4
@@ -25,8 +26,15 @@ for s in $scenes; do
   start=$(date +%s)
   render_other "$out" "$s" "$target" "$other_spp" || continue
   echo "$target $s: rendered in $(($(date +%s) - start)) s"
-  compare_regions "$out" "$s" "$target" "$tol" 4
-  oiiotool "$out/$s.beauty.exr" --resize 256x160 --colorconvert linear sRGB -d uint8 -o "$out/$s.wc.png" >/dev/null 2>&1
-  oiiotool "$out/$s.$target.exr" --ch R,G,B --resize 256x160 --colorconvert linear sRGB -d uint8 -o "$out/$s.$target.png" >/dev/null 2>&1
+  case $s in  # the set pieces' region: every opaque pixel not an object's (the ducks' 0.8)
+    demo) compare_regions "$out" "$s" "$target" "$tol" 4 objects=0.8,0.8,0.8 set ;;
+    fountain) compare_regions "$out" "$s" "$target" "$tol" 4 objects= set ;;
+    *) compare_regions "$out" "$s" "$target" "$tol" 4 ;;
+  esac
+  size=$(oiiotool --info "$out/$s.beauty.exr" | awk '{print $3 * 2 "x" $5 * 2}')
+  for im in beauty "$target"; do
+    oiiotool "$out/$s.$im.exr" --ch R,G,B --resize "$size" --colorconvert linear sRGB -d uint8 \
+      -o "$out/$s.$im.png" >/dev/null 2>&1
+  done
 done
 finish

@@ -155,7 +155,8 @@ std::string readme_section(const ExportContext& ctx) {
   }
   if (!ctx.set_obj.empty())
     s += "- the set: `set.obj` imported with its `set.mtl` images as Lambertian materials "
-         "(objects `Set" + std::to_string(read_scene_set(sc).size()) + "` and its children)\n";
+         "(objects `Set" +
+         std::to_string(read_scene_set(sc).size()) + "` and its children)\n";
   s += "\nMaterials, lights and render settings follow watercast's renderer; what Cycles cannot\n"
        "carry is listed in watercast's docs/export.md (\"Blender\").\n";
   return s;

@@ -38,8 +38,8 @@ class ExrExporter : public Exporter {
     const double h = e.exr_height ? e.exr_height : ctx.base.height;
     const std::string need = memory_shortfall(w * h * 44.0);
     if (!need.empty())
-      throw Error(ctx.scene.file.string() + ": export.exr_resolution: " +
-                  size_text(int(w), int(h)) + " maps " + need);
+      throw Error(ctx.scene.file.string() +
+                  ": export.exr_resolution: " + size_text(int(w), int(h)) + " maps " + need);
   }
   void configure(const ExportContext& ctx) override {
     const ExportSettings& e = ctx.scene.export_settings;
@@ -74,9 +74,10 @@ class ExrExporter : public Exporter {
   std::string readme(const ExportContext& ctx) const override {
     if (ctx.surface != 0) return {};
     const Scene& sc = ctx.scene;
-    std::string s = "## EXR maps (`--to exr`)\n\nPer frame and surface, in the surface's (s,t) "
-                    "space (pixel (i, j) at s = i/(w-1), t = 1 - j/(h-1)), " +
-                    std::to_string(w_) + "x" + std::to_string(h_) + " for the first:\n";
+    std::string s =
+        "## EXR maps (`--to exr`)\n\nPer frame and surface, in the surface's (s,t) "
+        "space (pixel (i, j) at s = i/(w-1), t = 1 - j/(h-1)), " +
+        std::to_string(w_) + "x" + std::to_string(h_) + " for the first:\n";
     for (std::size_t k = 0; k < sc.surface_count(); ++k) {
       auto f = [&](const char* p) {  // appended piece by piece (GCC 12 -Wrestrict false positive)
         std::string r = "`";
@@ -94,8 +95,11 @@ class ExrExporter : public Exporter {
     }
     const std::string first =
         expand_frame_pattern(surface_file_pattern(sc, 0, "maps.####.exr"), ctx.span().first);
-    s += "\n    oiiotool --info -v " + first + "     # the channels\n"
-         "    oiiotool " + first + " --ch height -o height.exr\n\n"
+    s += "\n    oiiotool --info -v " + first +
+         "     # the channels\n"
+         "    oiiotool " +
+         first +
+         " --ch height -o height.exr\n\n"
          "In Blender, a displacement modifier or shader reads `displacement.####.exr` (Non-Color, "
          "an image sequence) over the water's (s,t) UVs; a game engine reads it as a height map.\n";
     return s;

@@ -440,7 +440,8 @@ class PovExporter : public Exporter {
       << "` (its pigment: foam and transmission, sRGB colour, alpha the opacity)"
       << (objects_ ? ", `objects.####.inc` (the objects' transforms)" : "")
       << "; `object.NAME.inc` and `set.K.inc` the models as mesh2, one a material"
-      << (ctx.set_obj.empty() ? "" : " (the set pieces' from `set.obj`, textured by `set_NAME.png`)")
+      << (ctx.set_obj.empty() ? ""
+                              : " (the set pieces' from `set.obj`, textured by `set_NAME.png`)")
       << ".\n\n"
       << "The lights, sky, materials and absorption follow watercast's renderer; what POV-Ray "
          "cannot express (motion blur, caustics, a bottomless water under a sky) is listed in "

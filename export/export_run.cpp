@@ -84,7 +84,8 @@ void check_distinct(std::vector<std::string> files) {
   std::sort(files.begin(), files.end());
   const auto twice = std::adjacent_find(files.begin(), files.end());
   if (twice != files.end())
-    throw Error("export: two targets name the same file " + *twice + " (docs/export.md \"Layout\")");
+    throw Error("export: two targets name the same file " + *twice +
+                " (docs/export.md \"Layout\")");
 }
 
 }  // namespace

@@ -75,9 +75,8 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
     export_scene(su.scene(alone(k)), one, {"pov", "blender", "exr"}, frames);
     for (int t = 2; t <= 3; ++t)
       for (const std::string f :
-           {"maps.####.exr", "displacement.####.exr", "velocity.####.exr",
-            "maps_foam.####.png", "water.####.inc", "pigment.####.png", "water.####.bin",
-            "foam.####.png"}) {
+           {"maps.####.exr", "displacement.####.exr", "velocity.####.exr", "maps_foam.####.png",
+            "water.####.inc", "pigment.####.png", "water.####.bin", "foam.####.png"}) {
         const std::string plain = expand_frame_pattern(f, t);
         const std::size_t at = f.find("####");
         const std::string named =
@@ -91,8 +90,7 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
     for (const std::string f : {"topology", "water"}) {
       const std::string ext = f == "water" ? ".pc2" : ".bin";
       ASSERT_TRUE(fs::exists(two / (f + "." + name + ext))) << f << ext;
-      EXPECT_EQ(bytes(two / (f + "." + name + ext)),
-                bytes(one / (f + ext)));
+      EXPECT_EQ(bytes(two / (f + "." + name + ext)), bytes(one / (f + ext)));
     }
     EXPECT_FALSE(fs::exists(two / "water.pc2"));
     // The maps are the surface's own grid: 30×24 and the disc's 16×12.
@@ -101,8 +99,7 @@ TEST(ExportSurfaces, EverySurfaceUnderItsNameAsIfAlone) {
     EXPECT_EQ(m.channels.at("height").height(), k == 0 ? 24 : 12);
   }
   // The objects, once, and the duck as posed on the pool alone.
-  EXPECT_EQ(bytes(two / "objects.0002.inc"),
-            bytes(su.dir.path / "alone_pool/objects.0002.inc"));
+  EXPECT_EQ(bytes(two / "objects.0002.inc"), bytes(su.dir.path / "alone_pool/objects.0002.inc"));
   // scene.pov includes and draws both surfaces' frames.
   const std::string pov = bytes(two / "scene.pov");
   for (const char* name : {"slide", "pool"}) {

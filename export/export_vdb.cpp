@@ -141,13 +141,16 @@ class VdbExporter : public Exporter {
       files += std::string(files.empty() ? "" : ", ") + "`" +
                surface_file_pattern(ctx.scene, k, "water.####.vdb") + "`";
     return "## OpenVDB (`--to vdb`)\n\n"
-           "Per frame " + files + ": the closed water body (the surface, a floor " +
-           num(e.vdb_depth) + " below it, walls along its edge) as grid `surface` (a level "
+           "Per frame " +
+           files + ": the closed water body (the surface, a floor " + num(e.vdb_depth) +
+           " below it, walls along its edge) as grid `surface` (a level "
            "set, half-width 3 voxels), its velocity `vel` (vec3s, world units/s) and `foam` (a "
-           "fog volume, 0..1); voxel size " + num(e.vdb_voxel_size) +
+           "fog volume, 0..1); voxel size " +
+           num(e.vdb_voxel_size) +
            ", world axes (+z up: Blender's; in Houdini rotate -90 degrees about x).\n\n"
-           "    vdb_print -l " + expand_frame_pattern(surface_file_pattern(ctx.scene, 0, "water.####.vdb"),
-                                                 ctx.span().first) +
+           "    vdb_print -l " +
+           expand_frame_pattern(surface_file_pattern(ctx.scene, 0, "water.####.vdb"),
+                                ctx.span().first) +
            "       # the grids\n"
            "\nIn Blender: Add > Volume > Import OpenVDB, the first frame's file (it reads the "
            "numbered files as a sequence); in Houdini: a File SOP of `water.$F4.vdb`.\n";

@@ -1,7 +1,7 @@
 # The set pieces in every export (issue 22 item 3, docs/export.md "The set"): scenes/demo.json
 # (the smallest scene with set pieces to author: one surface and one terrain piece; its two
-# recon sources take seconds, made here in a fresh cache) authored and exported to every
-# target at once, frame 2. The export's set.obj, set.mtl and set_NAME.png are the bytes author
+# recon sources take seconds, made here in a fresh cache) authored and exported to pov,
+# blender and exr at once (the set's files are the run's, not a target's), frame 2. The export's set.obj, set.mtl and set_NAME.png are the bytes author
 # writes (cmp); the README names them. Blender (load.py, then export_set_check.py) builds the
 # set from set.obj with each piece's vertex count, the set's bounding box within float rounding
 # (1e-6 of its size) and Lambertian materials of set.mtl's images. POV-Ray renders the export
@@ -20,8 +20,8 @@ export WATERCAST_RECON_CACHE="$T/cache" WATERCAST_SHOT_CACHE="$T/shot"
 S=$T/scenes/demo.json
 "$WATERCAST" --quiet author "$S" -o "$T/au" --frames 2-2 >/dev/null 2>"$T/err" &&
   ok "author demo frame 2" || { bad "author: $(cat "$T/err")"; finish; }
-"$WATERCAST" --quiet export "$S" --to pov,blender,exr,vdb -o "$T/ex" --frames 2-2 >/dev/null 2>"$T/err" &&
-  ok "export --to pov,blender,exr,vdb" || { bad "export: $(cat "$T/err")"; finish; }
+"$WATERCAST" --quiet export "$S" --to pov,blender,exr -o "$T/ex" --frames 2-2 >/dev/null 2>"$T/err" &&
+  ok "export --to pov,blender,exr" || { bad "export: $(cat "$T/err")"; finish; }
 n=0
 for f in "$T/au"/set.obj "$T/au"/set.mtl "$T/au"/set_*.png; do
   cmp -s "$f" "$T/ex/$(basename "$f")" && n=$((n + 1)) || bad "$(basename "$f"): not author's"

@@ -9,7 +9,10 @@
 # have too few whole pixels at this size) its means agree with watercast's render (64x36,
 # 64 spp) within 15% (the issue's figure for POV-Ray) + 4 standard errors of the difference
 # of the means (tests/cli/export_compare.py: each image's pixel spread over the region /
-# sqrt(pixels), at 64 spp about 1-3% of the set's mean).
+# sqrt(pixels), at 64 spp about 1-3% of the set's mean; measured: set +1.3 +0.6 +0.7%, sky
+# -1.2 -1.0 -1.9%). The water's region is printed and checked too, but at this size its mean
+# is the sun's glint in a few pixels and its 4 SE allowance twice the mean, so the set (and the
+# sky) carry the claim; docs/export.md has the converged water.
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/export_compare_lib.bash"
 need_tool blender "Blender 3.4 (Debian)"

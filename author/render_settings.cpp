@@ -55,13 +55,10 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   if (v.has("seed")) r.seed = std::uint64_t(v.at("seed").integer(0, 2147483647));
   if (v.has("exposure")) r.exposure = v.at("exposure").number(-20, 20);
   if (v.has("shutter")) r.shutter = v.at("shutter").number(0, 1);
-  if (v.has("caustics")) {
+  if (v.has("caustics"))
     r.caustics = choice<Caustics>(
         v.at("caustics"),
         {{"off", Caustics::Off}, {"path", Caustics::Path}, {"manifold", Caustics::Manifold}});
-    if (r.caustics == Caustics::Manifold)
-      v.at("caustics").fail("'manifold' is not implemented yet (off, path)");
-  }
   r.exr_half = v.boolean_or("exr_half", r.exr_half);
   if (v.has("view_transform"))
     r.view_transform = choice<ViewTransform>(

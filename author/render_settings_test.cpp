@@ -53,13 +53,12 @@ TEST(RenderSettings, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(r.clamp, 10.0);
   EXPECT_EQ(read_render_settings(Json::parse(R"({"sampler": "sobol"})"), "s.json").sampler,
             SamplerChoice::Sobol);
+  EXPECT_EQ(read_render_settings(Json::parse(R"({"caustics": "manifold"})"), "s.json").caustics,
+            Caustics::Manifold);
 }
 
 TEST(RenderSettings, ErrorsNameFileAndField) {
   EXPECT_NE(error_of(Json::parse(R"({"style": 3})")).find("render.style"), std::string::npos);
-  EXPECT_NE(error_of(Json::parse(R"({"caustics": "manifold"})"))
-                .find("render.caustics: 'manifold' is not implemented yet"),
-            std::string::npos);
   EXPECT_NE(error_of(Json::parse(R"({"caustics": "some"})"))
                 .find("render.caustics: unknown value 'some' (off, path, manifold)"),
             std::string::npos);

@@ -66,6 +66,8 @@ class World {
   // Water surfaces Embree has as grids (render/water_grid.h), of water_surfaces().
   int grid_surfaces() const;
   int water_surfaces() const { return int(water_geoms_.size()); }
+  // Water surface k of the frame (k < water_surfaces()).
+  const WaterGeometry& water_geometry(int k) const { return *water_geoms_[std::size_t(k)]; }
   // The surface index of the water geometry with Embree id `geom` (WaterCrossing::geom), or -1.
   int water_surface_of(unsigned geom) const {
     return geom < records_.size() && records_[geom].kind == Rec::Water ? records_[geom].index : -1;

@@ -32,6 +32,7 @@ class PointLight final : public Light {
     s.delta = true;
     return s;
   }
+  bool is_compact() const override { return true; }
   bool is_delta() const override { return true; }
   // The irradiance at the reference distance (the camera's look_at, see light_set.cpp).
   float power() const override { return luminance(intensity_) / reference2_; }

@@ -54,6 +54,7 @@ class Sun final : public Light {
     if (delta_ || dot(wi, to_sun_) < cos_max_) return 0.f;
     return 1.f / solid_angle_;
   }
+  bool is_compact() const override { return true; }
   bool is_delta() const override { return delta_; }
   float power() const override { return luminance(irradiance_); }
 

@@ -18,9 +18,9 @@ struct Scene;
 struct LightSample {
   Vec3f wi;  // unit direction from the shading point towards the light
   float distance = std::numeric_limits<float>::infinity();  // to the light (inf: at infinity)
-  Rgb L;            // radiance arriving along -wi (point light: intensity / distance^2)
-  float pdf = 0.f;  // solid-angle density of wi, including the light's selection probability;
-                    // for a delta light the selection probability alone
+  Rgb L;               // radiance arriving along -wi (point light: intensity / distance^2)
+  float pdf = 0.f;     // solid-angle density of wi, including the light's selection probability;
+                       // for a delta light the selection probability alone
   bool delta = false;  // point light, or a sun of zero angle: no MIS with BSDF sampling
 };
 
@@ -29,10 +29,20 @@ class Light {
   virtual ~Light() = default;
   virtual LightSample sample(const Vec3f& p, Vec2f u) const = 0;  // pdf without selection
   // Radiance a ray leaving the scene in direction wi receives from this light (0 for a point).
-  virtual Rgb eval_escaped(const Vec3f& wi) const { (void)wi; return {}; }
+  virtual Rgb eval_escaped(const Vec3f& wi) const {
+    (void)wi;
+    return {};
+  }
   // Solid-angle density with which sample() picks wi (0 for delta lights).
-  virtual float pdf(const Vec3f& wi) const { (void)wi; return 0.f; }
+  virtual float pdf(const Vec3f& wi) const {
+    (void)wi;
+    return 0.f;
+  }
   virtual bool is_delta() const = 0;
+  // A light of small extent (a sun, a point): light from it through the water's surface is
+  // focused into caustics, and caustics "manifold" connects to it through the surface
+  // (render/manifold_light.h); the sky and an HDRI are not.
+  virtual bool is_compact() const { return false; }
   // Rough total power weight for light selection (e.g. irradiance for a sun, mean radiance x
   // 4 pi for an environment); must be > 0 for a light that emits anything.
   virtual float power() const = 0;

@@ -42,6 +42,9 @@ class FrameRenderer {
   double last_frame_overhead_seconds() const;  // authoring + BVH update of the last frame
   double last_frame_world_seconds() const;     // of which the World's update (BVH build)
   bool display_referred() const;               // the style's (film.h OutputOptions)
+  // The next-event strategy of render.caustics (render/direct_light.h; manifold_stats reads
+  // the manifold solver's counts from it).
+  const DirectLight& direct_light() const;
 
  private:
   struct Impl;

@@ -174,6 +174,9 @@ double FrameRenderer::last_frame_world_seconds() const {
 bool FrameRenderer::display_referred() const {
   return impl_->style->display_referred();
 }
+const DirectLight& FrameRenderer::direct_light() const {
+  return *impl_->direct;
+}
 
 RenderStats FrameRenderer::render(int t, Film& film, const std::string& title) {
   Impl& m = *impl_;

@@ -29,17 +29,20 @@ bool same_film(const Film& a, const Film& b) {
          eq(a.albedo, b.albedo) && eq(a.foam, b.foam) && eq(a.motion, b.motion);
 }
 
-TEST(RenderRun, IdenticalForAnyThreadCount) {
+// The same frame with one and two threads, caustics "off" and "manifold" (whose solver's seeds
+// come from the sample's own numbers), with motion blur (the default shutter).
+void expect_identical_for_any_thread_count(const std::string& caustics) {
   test_support::TempDir tmp("rr");
   test::PatchSpec p;
   p.height_fn = [](int x, int y, int t) { return 0.05f * std::sin(0.9f * x - 0.4f * y + t); };
   p.u_fn = [](int, int, int) { return 0.3f; };
   p.foam_fn = [](int x, int y, int) { return (x + y) % 5 == 0 ? 1.f : 0.f; };
-  const Scene scene =
-      test::make_test_scene(tmp, p,
-                            {{"camera", {{"position", {0, -4, 3}}, {"look_at", {0, 0, 0}}}},
-                             {"render", {{"resolution", {24, 16}}, {"spp", 4}, {"max_depth", 4}}}},
-                            2.0);
+  const Scene scene = test::make_test_scene(
+      tmp, p,
+      {{"camera", {{"position", {0, -4, 3}}, {"look_at", {0, 0, 0}}}},
+       {"render",
+        {{"resolution", {24, 16}}, {"spp", 4}, {"max_depth", 4}, {"caustics", caustics}}}},
+      2.0);
   const RenderSettings rs = read_render_settings(scene);
   Film one, two;
   set_thread_count(1);
@@ -47,10 +50,15 @@ TEST(RenderRun, IdenticalForAnyThreadCount) {
   set_thread_count(2);
   FrameRenderer(scene, rs).render(2, two);
   set_thread_count(0);
-  EXPECT_TRUE(same_film(one, two));
+  EXPECT_TRUE(same_film(one, two)) << caustics;
   double sum = 0;
   for (const Rgb& c : one.beauty) sum += c.x + c.y + c.z;
   EXPECT_GT(sum, 0);
+}
+
+TEST(RenderRun, IdenticalForAnyThreadCount) {
+  expect_identical_for_any_thread_count("off");
+  expect_identical_for_any_thread_count("manifold");
 }
 
 TEST(RenderRun, SettingsHashFollowsTheSettings) {

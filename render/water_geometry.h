@@ -49,6 +49,19 @@ class WaterGeometry {
   // commits the geometry. Throws when the mesh's topology is not the first frame's.
   void update(const SurfaceFrame& frame, float dt);
 
+  // What specular manifold sampling reads (render/manifold_surface.h): the grid (nullptr:
+  // triangles), the time steps' vertices in Embree's order (3 floats each, step s at
+  // vertex_step(s)), the vertex normals in the same order, and the frame's bounds on the
+  // normals' slope (max |n_xy| / n_z) and on the vertices' height (both steps).
+  const WaterGrid* grid() const { return grid_.get(); }
+  int steps() const { return steps_; }
+  const float* vertex_step(int s) const {
+    return vertices_.data() + std::size_t(s) * (3 * nv_ + 1);
+  }
+  const ShadeVertex* shade() const { return shade_.data(); }
+  float max_slope() const { return max_slope_; }
+  float max_z() const { return max_z_; }
+
   // Hit `h` (position and distance set) on primitive `prim` at Embree's (u, v) with Embree's
   // geometric normal `ng_raw`: the water's normals, and per `detail` its (s, t), foam, height
   // above `rest_z` and velocity.
@@ -71,6 +84,7 @@ class WaterGeometry {
   // where it lies. How many the mesh has.
   const void* indices_ = nullptr;
   std::size_t triangles_ = 0;
+  float max_slope_ = 0.f, max_z_ = 0.f;  // this frame's (update)
 };
 
 }  // namespace wc

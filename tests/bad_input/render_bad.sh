@@ -44,7 +44,7 @@ bad_case 2 "unknown image type" -- r "$S" -o "$T/o/a.####.bmpx" --frames 1
 bad_key render '{"style": "oil"}' "e.json: render.style: unknown style 'oil'"
 bad_key render '{"resolution": [0, 36]}' "render.resolution[0]"
 bad_key render '{"resolution": [20000, 20000]}' "render.resolution"
-bad_key render '{"caustics": "manifold"}' "render.caustics: 'manifold' is not implemented yet"
+bad_key render '{"caustics": "glass"}' "render.caustics: unknown value 'glass'"
 bad_key render '{"sampler": "halton"}' "render.sampler: unknown value 'halton'"
 bad_key render '{"clamp": -2}' "render.clamp"
 bad_key render '{"spp": 0}' "render.spp"

@@ -1,0 +1,235 @@
+// Caustics "manifold": next-event estimation through the water's surface (see manifold_light.h).
+#include "render/manifold_light.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "render/bsdf.h"
+#include "render/geometry.h"
+#include "render/lights.h"
+#include "render/manifold_solver.h"
+#include "render/next_event.h"
+#include "render/sampler.h"
+#include "render/water_edge.h"
+
+namespace wc {
+
+namespace {
+
+constexpr int kMaxTrials = 64;
+
+std::uint64_t mix(std::uint64_t h, float f) {
+  std::uint32_t b;
+  std::memcpy(&b, &f, 4);
+  h ^= b + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  h ^= h >> 31;
+  h *= 0xbf58476d1ce4e5b9ull;
+  return h ^ (h >> 29);
+}
+
+struct Counts {
+  std::uint64_t connections = 0, solves = 0, converged = 0, iterations = 0, solutions = 0,
+                trials = 0, capped = 0;
+};
+
+class ManifoldLight final : public DirectLight {
+ public:
+  ManifoldLight(const World& w, const LightSet& l, const WaterOptics& o)
+      : world_(w), lights_(l), water_(o), off_(Caustics::Off, w, l, o) {}
+
+  bool counts_light_through_water() const override { return false; }
+
+  Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
+               std::uint64_t& rays) const override {
+    const bool below = v.in_water && v.hit.kind != SurfaceKind::Water && v.body >= 0 &&
+                       v.body < world_.water_surfaces();
+    if (!below) return off_.estimate(v, u_select, u, rays);
+    Counts n;
+    Rgb sum{};
+    for (const auto& light : lights_.lights())
+      sum += light->is_compact() ? through_surface(*light, v, u_select, u, n, rays)
+                                 : off_.estimate_one(*light, v, u, rays);
+    if (n.connections) add(n);
+    return sum;
+  }
+
+  ManifoldStats stats() const {
+    ManifoldStats s;
+    s.connections = c_[0].load(), s.solves = c_[1].load(), s.converged = c_[2].load();
+    s.iterations = c_[3].load(), s.solutions = c_[4].load(), s.trials = c_[5].load();
+    s.capped = c_[6].load();
+    return s;
+  }
+
+ private:
+  struct Target {
+    ManifoldTarget t;
+    Rgb Le;  // the sun's radiance over its pdf, or a point's intensity
+    float distance;
+  };
+
+  void add(const Counts& n) const {
+    const std::uint64_t v[7] = {n.connections, n.solves, n.converged, n.iterations,
+                                n.solutions,   n.trials, n.capped};
+    for (int i = 0; i < 7; ++i)
+      if (v[i]) c_[i].fetch_add(v[i], std::memory_order_relaxed);
+  }
+
+  bool solve(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
+             ManifoldSolution& out, Counts& n) const {
+    int it = 0;
+    ++n.solves;
+    const bool ok =
+        solve_manifold(s, x, l.t, water_.ior, seed, out, it) && is_refraction(out.at, x, l.t);
+    n.iterations += std::uint64_t(it);
+    n.converged += ok ? 1 : 0;
+    return ok;
+  }
+
+  Rgb through_surface(const Light& light, const ShadingVertex& v, float u_select, Vec2f u,
+                      Counts& n, std::uint64_t& rays) const {
+    const WaterGeometry& wg = world_.water_geometry(v.body);
+    if (!wg.grid()) return off_.estimate_one(light, v, u, rays);
+    const SurfacePoint& sp = v.hit.sp;
+    const LightSample ls = light.sample(sp.p, u);
+    if (!(ls.pdf > 0.f) || is_black(ls.L) || !(ls.wi.z > 0.f)) return {};
+    const float eta = water_.ior;
+    const Vec3d x(sp.p);
+    Target l;
+    l.t.directional = !std::isfinite(ls.distance);
+    l.t.w = Vec3d(ls.wi);
+    l.distance = ls.distance;
+    if (l.t.directional) {
+      l.Le = ls.L / ls.pdf;
+    } else {
+      l.t.y = x + Vec3d(ls.wi) * double(ls.distance);
+      l.Le = ls.L * (ls.distance * ls.distance / ls.pdf);
+    }
+    // The seed ray: the flat surface's refraction of the sun's direction, the straight line
+    // to a point light.
+    Vec3f ws = ls.wi;
+    if (l.t.directional) {
+      ws = {ls.wi.x / eta, ls.wi.y / eta, 0.f};
+      ws.z = std::sqrt(std::max(0.f, 1.f - ws.x * ws.x - ws.y * ws.y));
+    }
+    Ray r;
+    r.o = offset_origin(sp, ws);
+    r.d = ws;
+    r.time = v.time;
+    ++rays;
+    const SurfaceHit h = world_.intersect_shape(r);
+    const SegmentEnd what = !h.valid                       ? SegmentEnd::Nothing
+                            : h.kind != SurfaceKind::Water ? SegmentEnd::Opaque
+                            : dot(ws, h.sp.ng) > 0.f       ? SegmentEnd::LeavesWater
+                                                           : SegmentEnd::EntersWater;
+    const float rest = water_.rest_level_of(v.body);
+    const EdgeCrossing e = water_edge_exit(r.o, ws, rest, h.distance, what);
+    ManifoldSolution s0;
+    if (e.kind == EdgeExit::Continuation) {  // the flat continuation: one solution
+      ++n.connections;
+      const PlaneManifold plane(rest);
+      const Vec3f q = r.o + ws * e.t;
+      if (!solve(plane, x, l, {q.x, q.y}, s0, n)) return {};
+      ++n.solutions;
+      return connect(s0.at, x, l, v, rays);
+    }
+    if (e.kind != EdgeExit::None || what != SegmentEnd::LeavesWater || h.surface != v.body)
+      return {};
+    ++n.connections;
+    const GridManifold s(wg, v.time);
+    const GridCoords g0 = s.coords(h.prim_id, h.bary.x, h.bary.y);
+    Rgb sum{};
+    const bool have0 = solve(s, x, l, g0, s0, n);
+    if (have0) {
+      ++n.solutions;
+      sum += connect(s0.at, x, l, v, rays);
+    }
+    // The random part: seeds uniform on a disc about g0 that holds every solution. A solution
+    // refracts towards x along a direction within 2 alpha of the flat one (alpha: the frame's
+    // steepest normal), from no higher than the surface's top.
+    const double H = std::max(0.0, double(wg.max_z()) - x.z);
+    const double theta0 = std::acos(std::clamp(double(ws.z), -1.0, 1.0));
+    const double spread = std::min(theta0 + 2.0 * std::atan(double(wg.max_slope())), 1.4);
+    const double cell = s.spacing(g0.x, g0.y);
+    const double radius = (2.0 * H * std::tan(spread) + 0.05 * H) / cell;
+    std::uint64_t key = mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select), u.x), u.y), v.time);
+    key = mix(key, sp.p.x + sp.p.y);
+    Sampler rng(key, 0, 0, 0);
+    auto draw = [&] {
+      const Vec2f d = sample_uniform_disk(rng.get2d());
+      return GridCoords{g0.x + radius * d.x, g0.y + radius * d.y};
+    };
+    auto same = [](const ManifoldSolution& a, const ManifoldSolution& b) {
+      return std::fabs(a.g.x - b.g.x) < 1e-3 && std::fabs(a.g.y - b.g.y) < 1e-3;
+    };
+    ManifoldSolution s1;
+    if (!solve(s, x, l, draw(), s1, n) || (have0 && same(s1, s0))) return sum;
+    ++n.solutions;
+    const Rgb c1 = connect(s1.at, x, l, v, rays);
+    if (is_black(c1)) return sum;
+    for (int k = 1; k <= kMaxTrials; ++k) {
+      ++n.trials;
+      ManifoldSolution t;
+      if (solve(s, x, l, draw(), t, n) && same(t, s1)) return sum + c1 * float(k);
+    }
+    ++n.capped;
+    return sum;
+  }
+
+  // The contribution of the solution at m: f L T G absorption, if both segments are clear.
+  Rgb connect(const ManifoldPoint& m, const Vec3d& x, const Target& l, const ShadingVertex& v,
+              std::uint64_t& rays) const {
+    const SurfacePoint& sp = v.hit.sp;
+    const Vec3f p(m.p);
+    const Vec3f to_p = p - sp.p;
+    const float dist = length(to_p);
+    if (!(dist > 0.f)) return {};
+    const Vec3f wi = to_p / dist;
+    const Rgb f = v.bsdf.f(v.wo, wi, sp);
+    if (is_black(f)) return {};
+    const Vec3d wl = l.t.directional ? l.t.w : normalize(l.t.y - m.p);
+    const float cos_a = float(dot(wl, normalize(m.n)));
+    const float T = 1.f - fresnel_dielectric(cos_a, water_.ior);
+    const ShadingFrame fr(sp.ng);
+    const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, water_.ior);
+    if (!(G > 0.0) || !std::isfinite(G) || !(T > 0.f)) return {};
+    // x to p: nothing in between, the water's surface included (one refraction).
+    Ray a;
+    a.o = offset_origin(sp, wi);
+    a.d = wi;
+    a.time = v.time;
+    a.tmax = length(p - a.o) * (1.f - 1e-3f);
+    ++rays;
+    if (world_.occluded(a)) return {};
+    // p to the light, from just above the surface.
+    Ray b;
+    const float scale = std::max({1.f, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    b.o = p + Vec3f(m.ng) * (1e-4f * scale);
+    b.d = Vec3f(wl);
+    b.time = v.time;
+    b.tmax = l.t.directional ? INFINITY : float(length(l.t.y - Vec3d(b.o))) * (1.f - 1e-4f);
+    ++rays;
+    if (world_.occluded(b)) return {};
+    return mul(mul(f, l.Le), absorb(water_.sigma_a, dist)) * float(T * G);
+  }
+
+  const World& world_;
+  const LightSet& lights_;
+  WaterOptics water_;
+  NextEvent off_;
+  mutable std::atomic<std::uint64_t> c_[7] = {};
+};
+
+}  // namespace
+
+std::unique_ptr<DirectLight> make_manifold_light(const World& world, const LightSet& lights,
+                                                 const WaterOptics& water) {
+  return std::make_unique<ManifoldLight>(world, lights, water);
+}
+
+ManifoldStats manifold_stats(const DirectLight& d) {
+  if (const auto* m = dynamic_cast<const ManifoldLight*>(&d)) return m->stats();
+  return {};
+}
+
+}  // namespace wc

@@ -1,0 +1,296 @@
+// Caustics "manifold" (render/manifold_*.cpp, docs/rendering.md "Caustics"):
+//   (1) Newton on an analytic wavy surface converges from the flat-water seed to the known
+//       refraction point, for a sun and for a point light, and the generalised geometry term
+//       equals the one from finite differences of re-solved chains;
+//   (2) through flat water the bed's irradiance is the closed form E cos(theta) (1 - F(theta))
+//       exp(-sigma d / cos theta_w) at 0, 30 and 60 degrees, exactly one solution a connection;
+//   (3) unbiased: with a 10 degree sun over wavy water, where "path" converges, "manifold" and
+//       "path" agree on the bed's mean within 2%, and the per-pixel RMSE between them falls as
+//       1 / sqrt(spp) (no bias floor) over 64, 256 and 1024 spp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "author/scene.h"
+#include "core/patch_source.h"
+#include "render/manifold_light.h"
+#include "render/manifold_solver.h"
+#include "render/render.h"
+
+namespace wc {
+namespace {
+
+constexpr double kPiD = std::numbers::pi;
+constexpr double kEta = 1.333;
+
+// z = A sin(k x) cos(k y), g = (x, y), exact derivatives and normal.
+class WavySurface final : public ManifoldSurface {
+ public:
+  WavySurface(double a, double k) : a_(a), k_(k) {}
+  bool eval(double x, double y, ManifoldPoint& m) const override {
+    const double sx = std::sin(k_ * x), cx = std::cos(k_ * x);
+    const double sy = std::sin(k_ * y), cy = std::cos(k_ * y);
+    const double zx = a_ * k_ * cx * cy, zy = -a_ * k_ * sx * sy;
+    const double zxx = -a_ * k_ * k_ * sx * cy, zyy = zxx, zxy = -a_ * k_ * k_ * cx * sy;
+    m.p = {x, y, a_ * sx * cy};
+    m.dp[0] = {1, 0, zx};
+    m.dp[1] = {0, 1, zy};
+    m.n = {-zx, -zy, 1};
+    m.dn[0] = {-zxx, -zxy, 0};
+    m.dn[1] = {-zxy, -zyy, 0};
+    m.ng = normalize(m.n);
+    return true;
+  }
+  double spacing(double, double) const override { return 1.0; }
+
+ private:
+  double a_, k_;
+};
+
+// The refraction of the downward direction d at unit normal n (up) into the water.
+Vec3d refract_down(const Vec3d& d, const Vec3d& n, double eta) {
+  const double r = 1.0 / eta, c = -dot(n, d);
+  const double k = 1.0 - r * r * (1.0 - c * c);
+  return normalize(d * r + n * (r * c - std::sqrt(k)));
+}
+
+// (1) Random points on a wave of slope up to 0.31 (amplitude 0.05, wavelength 1), lit by a sun
+// up to 40 degrees from the zenith or a point light 3 units up; x 0.3 below the point along the
+// refracted ray (well inside the waves' focal distance of about 2: one solution).
+TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheRefractionPoint) {
+  const WavySurface s(0.05, 2 * kPiD);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0, 1);
+  int worst = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double gx = 2 * U(rng), gy = 2 * U(rng);
+    ManifoldPoint at;
+    ASSERT_TRUE(s.eval(gx, gy, at));
+    const Vec3d n = normalize(at.n);
+    ManifoldTarget l;
+    l.directional = i % 2 == 0;
+    if (l.directional) {
+      const double th = 40.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
+      l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    } else {
+      l.y = at.p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
+    }
+    const Vec3d wl = l.directional ? l.w : normalize(l.y - at.p);
+    const Vec3d down = refract_down(-wl, n, kEta);
+    const Vec3d x = at.p + down * (0.3 / -down.z);
+    // The seed: the flat-water refraction (sun) or the straight line (point) from x to z = 0.
+    Vec3d ws = wl;
+    if (l.directional) {
+      ws = {wl.x / kEta, wl.y / kEta, 0};
+      ws.z = std::sqrt(1 - ws.x * ws.x - ws.y * ws.y);
+    }
+    const Vec3d q = x + ws * (-x.z / ws.z);
+    ManifoldSolution sol;
+    int it = 0;
+    ASSERT_TRUE(solve_manifold(s, x, l, kEta, {q.x, q.y}, sol, it)) << i;
+    EXPECT_TRUE(is_refraction(sol.at, x, l));
+    EXPECT_NEAR(sol.g.x, gx, 1e-5) << i;
+    EXPECT_NEAR(sol.g.y, gy, 1e-5) << i;
+    worst = std::max(worst, it);
+    // The geometry term against finite differences: x moved by h along e1, e2, re-solved.
+    const Vec3d e1{1, 0, 0}, e2{0, 1, 0};
+    const double G = manifold_geometry(sol.at, x, e1, e2, l, kEta);
+    const double h = 1e-5;
+    Vec3d dp[2];
+    const Vec3d e[2] = {e1, e2};
+    for (int k = 0; k < 2; ++k) {
+      ManifoldSolution a, b;
+      ManifoldSolverOptions tight;
+      tight.tolerance = 1e-12;
+      ASSERT_TRUE(solve_manifold(s, x + e[k] * h, l, kEta, sol.g, a, it, tight));
+      ASSERT_TRUE(solve_manifold(s, x - e[k] * h, l, kEta, sol.g, b, it, tight));
+      dp[k] = (a.at.p - b.at.p) * (0.5 / h);
+    }
+    double Gfd = std::fabs(dot(cross(dp[0], dp[1]), wl));
+    if (!l.directional) Gfd /= dot(l.y - sol.at.p, l.y - sol.at.p);
+    EXPECT_NEAR(G, Gfd, 1e-4 * Gfd) << i;
+  }
+  EXPECT_LE(worst, 8);
+}
+
+// A square water surface of side `size` centred on the origin, heights amplitude * sin * cos
+// on an n x n patch, a bed `depth` below (white), a black sky, no absorption unless set.
+Scene water_scene(double size, double amplitude, double wavelength, int n, double depth) {
+  Scene sc;
+  sc.file = "manifold_test.json";
+  sc.name = "manifold";
+  sc.fps = 25;
+  sc.frames = {1, 1};
+  PatchFrame f(n, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double px = size * x / (n - 1), py = size * y / (n - 1);
+      f.height(x, y) = float(amplitude * std::sin(2 * kPiD * px / wavelength) *
+                             std::cos(2 * kPiD * py / wavelength));
+    }
+  std::vector<PatchFrame> frames;
+  frames.push_back(std::move(f));
+  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
+  sc.surface.base.size_x = sc.surface.base.size_y = size;
+  sc.surface.shape.height_scale = 1;
+  sc.surface.shape.fps = 25;
+  sc.surface.subdivision = 0;
+  EnvironmentSettings& e = sc.environment;
+  e.sky_zenith = e.sky_horizon = {0, 0, 0};
+  e.ground = true;
+  e.ground_depth = depth;
+  e.ground_color = {1, 1, 1};
+  e.water_ior = kEta;
+  e.water_absorption = {0, 0, 0};
+  e.water_color = {0, 0, 0};
+  return sc;
+}
+
+LightSettings sun(double theta_deg, double intensity, double angle_deg) {
+  LightSettings s;
+  const double t = theta_deg * kPiD / 180;
+  s.direction = {std::sin(t), 0, -std::cos(t)};
+  s.intensity = intensity;
+  s.angle_deg = angle_deg;
+  return s;
+}
+
+void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up) {
+  sc.camera.position = eye;
+  sc.camera.look_at = at;
+  sc.camera.up = up;
+  sc.camera.fov_deg = fov;
+}
+
+RenderSettings tiny(int w, int h, int spp, Caustics c, int max_depth, std::uint64_t seed = 1) {
+  RenderSettings rs;
+  rs.width = w;
+  rs.height = h;
+  rs.spp = spp;
+  rs.max_depth = max_depth;
+  rs.filter = PixelFilter::Box;
+  rs.filter_radius = 0.5;
+  rs.shutter = 0;
+  rs.seed = seed;
+  rs.style = "photoreal";
+  rs.caustics = c;
+  return rs;
+}
+
+double fresnel(double theta_i, double eta) {
+  if (theta_i == 0) return std::pow((eta - 1) / (eta + 1), 2);
+  const double theta_t = std::asin(std::sin(theta_i) / eta);
+  const double rs = std::sin(theta_i - theta_t) / std::sin(theta_i + theta_t);
+  const double rp = std::tan(theta_i - theta_t) / std::tan(theta_i + theta_t);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+// (2) Flat water, depth 1 over a white bed, absorbing (0.4, 0.1, 0) per unit, a delta sun of
+// irradiance 3 and one of 0.53 degrees (its cone's mean cosine differs from 1 by 1e-5), the
+// camera straight down: L = (1 - F0) exp(-sigma d) a E_b / (pi n^2) with
+// E_b = E cos(theta) (1 - F(theta)) exp(-sigma d / cos theta_w).
+TEST(Manifold, FlatWaterGivesTheClosedFormIrradianceWithOneSolution) {
+  const double d = 1.0, E = 3.0;
+  const double sigma[3] = {0.4, 0.1, 0.0};
+  for (double angle : {0.0, 0.53})
+    for (double theta : {0.0, 30.0, 60.0}) {
+      if (angle > 0 && theta == 0) continue;  // the camera would see the sun's glint
+      Scene sc = water_scene(400.0, 0, 1, 16, d);
+      sc.environment.water_absorption = {sigma[0], sigma[1], sigma[2]};
+      sc.lights = {sun(theta, E, angle)};
+      look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+      FrameRenderer fr(sc, tiny(4, 4, 64, Caustics::Manifold, 2));
+      Film film;
+      fr.render(1, film);
+      Rgb m{};
+      for (const Rgb& p : film.beauty) m += p / float(film.beauty.size());
+      const double th = theta * kPiD / 180;
+      const double F0 = fresnel(0, kEta), F = fresnel(th, kEta);
+      const double cos_w = std::cos(std::asin(std::sin(th) / kEta));
+      const float got[3] = {m.x, m.y, m.z};
+      for (int c = 0; c < 3; ++c) {
+        const double Eb = E * std::cos(th) * (1 - F) * std::exp(-sigma[c] * d / cos_w);
+        const double L = (1 - F0) * std::exp(-sigma[c] * d) * Eb / (kPiD * kEta * kEta);
+        EXPECT_NEAR(got[c], L, 0.005 * L)
+            << theta << " degrees, sun " << angle << ", channel " << c;
+      }
+      const ManifoldStats st = manifold_stats(fr.direct_light());
+      EXPECT_GT(st.connections, 0u);
+      EXPECT_EQ(st.solutions, st.connections) << theta;  // exactly one solution each
+      EXPECT_EQ(st.capped, 0u);
+    }
+}
+
+// (3) Wavy water (amplitude 0.04, wavelength 1: slopes up to 0.25) 0.3 above a grey bed
+// (albedo 0.5, so that the interreflections under the surface, which "path" reaches one vertex
+// later than the NEE modes, fade within max_depth 12), absorbing, a sun of 10 degrees 20 degrees
+// from the zenith, no sky; the camera looks down at the bed through the water (16 x 16 pixels).
+// "path" finds the sun through the surface by BSDF sampling (a 10 degree sun: converging),
+// "manifold" by its connections. The means at 4096 spp (Sobol: path's own spread between
+// seeds is under 1% there); the RMSE between the two at equal spp (independent samples, 32 x
+// 32 pixels) at 16, 64 and 256 spp must halve with each fourfold (the sum of both variances over
+// spp; a bias between them would hold it up).
+Scene sunlit_waves() {
+  Scene sc = water_scene(4.0, 0.04, 1.0, 41, 0.3);
+  sc.environment.water_absorption = {0.3, 0.1, 0.05};
+  sc.environment.ground_color = {0.5, 0.5, 0.5};
+  sc.lights = {sun(20, 3, 10)};
+  look(sc, {0.3, -0.2, 2.5}, {0.3, -0.2, -0.3}, 30, {0, 1, 0});
+  return sc;
+}
+
+std::vector<Rgb> frame(const Scene& sc, Caustics c, int spp, std::uint64_t seed, bool sobol,
+                       int size = 16) {
+  RenderSettings rs = tiny(size, size, spp, c, 12, seed);
+  if (sobol) rs.sampler = SamplerChoice::Sobol;
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  return film.beauty;
+}
+
+double mean_luminance(const std::vector<Rgb>& v) {
+  double m = 0;
+  for (const Rgb& p : v) m += luminance(p) / double(v.size());
+  return m;
+}
+
+TEST(Manifold, AgreesWithPathTracingOnTheBedMean) {
+  const Scene sc = sunlit_waves();
+  const double m = mean_luminance(frame(sc, Caustics::Manifold, 4096, 5, true));
+  const double p = mean_luminance(frame(sc, Caustics::Path, 4096, 6, true));
+  EXPECT_NEAR(m, p, 0.02 * p);
+  RecordProperty("bed_mean_manifold", std::to_string(m));
+  RecordProperty("bed_mean_path", std::to_string(p));
+}
+
+TEST(Manifold, RmseAgainstPathTracingFallsAsOneOverSqrtSpp) {
+  const Scene sc = sunlit_waves();
+  const int spp[3] = {16, 64, 256};
+  double rmse[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto m = frame(sc, Caustics::Manifold, spp[k], 11 + k, false, 32);
+    const auto p = frame(sc, Caustics::Path, spp[k], 21 + k, false, 32);
+    double se = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double d = luminance(m[i]) - luminance(p[i]);
+      se += d * d;
+    }
+    rmse[k] = std::sqrt(se / double(m.size()));
+    RecordProperty("rmse_" + std::to_string(spp[k]), std::to_string(rmse[k]));
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double ratio = rmse[k] / rmse[k + 1];
+    EXPECT_GT(ratio, 1.6) << spp[k] << " -> " << spp[k + 1] << " spp: " << rmse[k] << " -> "
+                          << rmse[k + 1];
+    EXPECT_LT(ratio, 2.5) << spp[k] << " -> " << spp[k + 1] << " spp";
+  }
+}
+
+}  // namespace
+}  // namespace wc

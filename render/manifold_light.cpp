@@ -16,7 +16,15 @@ namespace wc {
 
 namespace {
 
-constexpr int kMaxTrials = 64;
+// Bernoulli trials before giving up (counted 0: a bias). The expected trials a connection are
+// at most its number of solutions whatever the cap (a solution of probability p is found with
+// p and then takes 1 / p trials), so the cap is set high: with 64 the folded bed of
+// Manifold.AgreesWithPathTracingWhereTheCausticFolds lost 1% of its light (12 cut estimates in
+// 0.66 M connections, each worth 64 and more), and 19% with a seed disc three times as large.
+constexpr int kMaxTrials = 1000;
+// The probability of the random part of a connection (manifold_light.h), drawn with the
+// vertex's light-choice number (u_select, unused otherwise), which then seeds its draws.
+constexpr float kRandomPart = 0.25f;
 
 std::uint64_t mix(std::uint64_t h, float f) {
   std::uint32_t b;
@@ -144,15 +152,24 @@ class ManifoldLight final : public DirectLight {
       ++n.solutions;
       sum += connect(s0.at, x, l, v, rays);
     }
-    // The random part: seeds uniform on a disc about g0 that holds every solution. A solution
-    // refracts towards x along a direction within 2 alpha of the flat one (alpha: the frame's
-    // steepest normal), from no higher than the surface's top.
+    // The random part, taken with probability kRandomPart and then weighted by its inverse
+    // (unbiased; on the lake the deterministic seed finds the one solution of nearly every
+    // connection): seeds uniform on a disc about g0 that holds every solution. A normal
+    // tilted by alpha turns the refracted direction by at most (eta cos theta_w - cos theta_a)
+    // / eta alpha plus the change of that factor, under 1.2 alpha at any incidence; so a
+    // solution lies within 1.2 alpha_max (the frame's steepest normal) of the seed ray's
+    // direction, between the surface's lowest and highest points: at most (top - bottom)
+    // tan theta0 + H (tan(theta0 + 1.2 alpha_max) - tan theta0) from the seed point
+    // horizontally, H the top's height above x.
+    if (u_select >= kRandomPart) return sum;
     const double H = std::max(0.0, double(wg.max_z()) - x.z);
     const double theta0 = std::acos(std::clamp(double(ws.z), -1.0, 1.0));
-    const double spread = std::min(theta0 + 2.0 * std::atan(double(wg.max_slope())), 1.4);
-    const double cell = s.spacing(g0.x, g0.y);
-    const double radius = (2.0 * H * std::tan(spread) + 0.05 * H) / cell;
-    std::uint64_t key = mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select), u.x), u.y), v.time);
+    const double spread = std::min(theta0 + 1.2 * std::atan(double(wg.max_slope())), 1.4);
+    const double t0 = std::tan(theta0);
+    const double world = double(wg.max_z() - wg.min_z()) * t0 + H * (std::tan(spread) - t0);
+    const double radius = (world + 0.02 * H) / s.spacing(g0.x, g0.y);
+    std::uint64_t key =
+        mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / kRandomPart), u.x), u.y), v.time);
     key = mix(key, sp.p.x + sp.p.y);
     Sampler rng(key, 0, 0, 0);
     auto draw = [&] {
@@ -170,7 +187,7 @@ class ManifoldLight final : public DirectLight {
     for (int k = 1; k <= kMaxTrials; ++k) {
       ++n.trials;
       ManifoldSolution t;
-      if (solve(s, x, l, draw(), t, n) && same(t, s1)) return sum + c1 * float(k);
+      if (solve(s, x, l, draw(), t, n) && same(t, s1)) return sum + c1 * (float(k) / kRandomPart);
     }
     ++n.capped;
     return sum;

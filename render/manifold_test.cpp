@@ -235,8 +235,8 @@ TEST(Manifold, FlatWaterGivesTheClosedFormIrradianceWithOneSolution) {
 // seeds is under 1% there); the RMSE between the two at equal spp (independent samples, 32 x
 // 32 pixels) at 16, 64 and 256 spp must halve with each fourfold (the sum of both variances over
 // spp; a bias between them would hold it up).
-Scene sunlit_waves() {
-  Scene sc = water_scene(4.0, 0.04, 1.0, 41, 0.3);
+Scene sunlit_waves(double wavelength = 1.0, double depth = 0.3) {
+  Scene sc = water_scene(4.0, 0.04, wavelength, 81, depth);
   sc.environment.water_absorption = {0.3, 0.1, 0.05};
   sc.environment.ground_color = {0.5, 0.5, 0.5};
   sc.lights = {sun(20, 3, 10)};
@@ -267,6 +267,33 @@ TEST(Manifold, AgreesWithPathTracingOnTheBedMean) {
   EXPECT_NEAR(m, p, 0.02 * p);
   RecordProperty("bed_mean_manifold", std::to_string(m));
   RecordProperty("bed_mean_path", std::to_string(p));
+}
+
+// (4) The same over shorter waves (wavelength 0.5, slopes up to 0.5: the crests focus about
+// 0.6 below the surface) and a bed 1 unit deep: past the focus the caustic folds, several
+// refraction points light one bed point, and the random part's Bernoulli-weighted solutions
+// carry their share (the deterministic seed's Newton alone finds 0.8 a connection). Manifold
+// connects one refraction only; path tracing also brings the light that is reflected inside
+// the water by the next wave's underside (total internal reflection off slopes of 0.5) and
+// that crosses a crest twice: measured 2.6-4.5% less here (docs/rendering.md "Caustics"), so
+// the bound is 5%.
+TEST(Manifold, AgreesWithPathTracingWhereTheCausticFolds) {
+  const Scene sc = sunlit_waves(0.5, 1.0);
+  RenderSettings rs = tiny(16, 16, 4096, Caustics::Manifold, 12, 5);
+  rs.sampler = SamplerChoice::Sobol;
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  const double m = mean_luminance(film.beauty);
+  const double p = mean_luminance(frame(sc, Caustics::Path, 4096, 6, true));
+  EXPECT_NEAR(m, p, 0.05 * p);
+  const ManifoldStats st = manifold_stats(fr.direct_light());
+  EXPECT_GT(st.trials, st.connections / 10);  // other solutions were found and weighted
+  EXPECT_EQ(st.capped, 0u);
+  RecordProperty("bed_mean_manifold", std::to_string(m));
+  RecordProperty("bed_mean_path", std::to_string(p));
+  RecordProperty("trials_per_connection",
+                 std::to_string(double(st.trials) / double(st.connections)));
 }
 
 TEST(Manifold, RmseAgainstPathTracingFallsAsOneOverSqrtSpp) {

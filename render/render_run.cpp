@@ -24,6 +24,7 @@
 #include "render/direct_light.h"
 #include "render/geometry.h"
 #include "render/lights.h"
+#include "render/manifold_light.h"
 #include "render/render.h"
 #include "render/style.h"
 
@@ -32,6 +33,18 @@ namespace wc {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Caustics "manifold": one line a frame on what the solver did (the counts since `b`).
+void print_manifold_stats(int t, const ManifoldStats& a, const ManifoldStats& b) {
+  const double c = double(a.connections - b.connections), n = double(a.solves - b.solves);
+  if (!(c > 0) || !(n > 0)) return;
+  std::printf(
+      "frame %d: manifold %.0f connections, %.2f solutions each, %.2f Newton steps a solve, "
+      "%.1f%% of solves converged, %.2f Bernoulli trials a connection (%llu cut)\n",
+      t, c, double(a.solutions - b.solutions) / c, double(a.iterations - b.iterations) / n,
+      100.0 * double(a.converged - b.converged) / n, double(a.trials - b.trials) / c,
+      static_cast<unsigned long long>(a.capped - b.capped));
+}
 
 // The lowest point of surface k's water at rest (its placed base), where the bed's depth
 // counts from (the minimum over every surface).
@@ -265,6 +278,7 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
   r.frames = range;
   r.setup_seconds = total.seconds();
   std::vector<int> kept;  // for the --resume line (core/frame_range.h)
+  ManifoldStats before;   // caustics "manifold": the solver's counts before this frame
   for (int t = range.first; t <= range.last; ++t) {
     const fs::path target = expand_frame_pattern(job.pattern, t);
     if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
@@ -304,6 +318,12 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
       std::printf("frame %d: %.2f s, %d spp, %.2f Mrays/s, %s\n", t,
                   st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second(),
                   target.c_str());
+    if (!Progress::quiet() && rs.caustics == Caustics::Manifold) {
+      // The solver's work on this frame (render/manifold_light.h ManifoldStats).
+      const ManifoldStats now = manifold_stats(fr.direct_light());
+      print_manifold_stats(t, now, before);
+      before = now;
+    }
     std::fflush(stdout);
     if (job.on_frame) job.on_frame(ft);
     ++r.rendered;

@@ -92,15 +92,16 @@ void WaterGeometry::update(const SurfaceFrame& frame, float dt) {
       },
       16384);
   // The frame's bounds for the manifold solver's seeds (render/manifold_light.cpp): one pass.
-  float slope = 0.f, top = -INFINITY;
+  float slope = 0.f, top = -INFINITY, bottom = INFINITY;
   for (std::size_t j = 0; j < nv_; ++j) {
     const Vec3f& n = shade_[j].n;
     const float h = std::sqrt(n.x * n.x + n.y * n.y);
     slope = std::max(slope, n.z > 1e-3f ? h / n.z : 1e3f);
     top = std::max(top, out0[3 * j + 2]);
-    if (two) top = std::max(top, out1[3 * j + 2]);
+    bottom = std::min(bottom, out0[3 * j + 2]);
+    if (two) top = std::max(top, out1[3 * j + 2]), bottom = std::min(bottom, out1[3 * j + 2]);
   }
-  max_slope_ = slope, max_z_ = top;
+  max_slope_ = slope, max_z_ = top, min_z_ = bottom;
   for (int s = 0; s < steps_; ++s)
     rtcUpdateGeometryBuffer(geom_.get(), RTC_BUFFER_TYPE_VERTEX, unsigned(s));
   rtcCommitGeometry(geom_.get());

@@ -52,7 +52,7 @@ class WaterGeometry {
   // What specular manifold sampling reads (render/manifold_surface.h): the grid (nullptr:
   // triangles), the time steps' vertices in Embree's order (3 floats each, step s at
   // vertex_step(s)), the vertex normals in the same order, and the frame's bounds on the
-  // normals' slope (max |n_xy| / n_z) and on the vertices' height (both steps).
+  // normals' slope (max |n_xy| / n_z) and on the vertices' heights (both steps).
   const WaterGrid* grid() const { return grid_.get(); }
   int steps() const { return steps_; }
   const float* vertex_step(int s) const {
@@ -61,6 +61,7 @@ class WaterGeometry {
   const ShadeVertex* shade() const { return shade_.data(); }
   float max_slope() const { return max_slope_; }
   float max_z() const { return max_z_; }
+  float min_z() const { return min_z_; }
 
   // Hit `h` (position and distance set) on primitive `prim` at Embree's (u, v) with Embree's
   // geometric normal `ng_raw`: the water's normals, and per `detail` its (s, t), foam, height
@@ -84,7 +85,7 @@ class WaterGeometry {
   // where it lies. How many the mesh has.
   const void* indices_ = nullptr;
   std::size_t triangles_ = 0;
-  float max_slope_ = 0.f, max_z_ = 0.f;  // this frame's (update)
+  float max_slope_ = 0.f, max_z_ = 0.f, min_z_ = 0.f;  // this frame's (update)
 };
 
 }  // namespace wc

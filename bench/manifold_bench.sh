@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Caustics "manifold" against "path" and "off" (issue 24, docs/rendering.md "Caustics"): the
+# sun-lit shallow lake (the real patch of tests/cli/render_lib.bash stretched over 5 x 5 units,
+# height scale 0.15, a sand bed 0.3 below the rest level, a sun of intensity 3 and 0.53 degrees,
+# the default sky, a low camera, photoreal, max_depth 8) rendered SEEDS times with independent
+# seeds at SPP in each mode, the modes interleaved. Prints per mode: the frame's render time
+# (the summary line's seconds, mean over the seeds), the image mean, and the per-pixel
+# variance over the seeds (of the luminance, unbiased, averaged over the pixels; also over the
+# pixels that see the water, where "off" and "manifold" differ from the dry sand and sky);
+# then the variance ratio path / manifold, the cost a sample of manifold relative to off, and
+# the solver's figures (the per-frame line of `watercast render` in manifold mode).
+# Usage: bench/manifold_bench.sh [WATERCAST] [SPP] [SEEDS] [WxH]
+#        (defaults: build/bin/watercast, 16, 4, 240x135)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+wc_bin=$(realpath "${1:-build/bin/watercast}")
+spp=${2:-16}
+seeds=${3:-4}
+res=${4:-240x135}
+[ -x "$wc_bin" ] || { echo "manifold_bench: no program $wc_bin (build it first)" >&2; exit 1; }
+command -v oiiotool >/dev/null || { echo "manifold_bench: needs oiiotool" >&2; exit 1; }
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+export WATERCAST="$wc_bin" SOURCE_DIR="$PWD"
+. tests/cli/render_lib.bash
+render_scene "$T/s" >/dev/null
+for mode in off path manifold; do
+  python3 - "$T/s/scene.json" "$T/s/$mode.json" "$mode" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+for k in ("objects", "set"):
+    s.pop(k, None)
+s["surface"]["base"] = {"type": "rectangle", "size": [5, 5]}
+s["camera"] = {"position": [0, -3.4, 0.8], "look_at": [0, 0, -0.25], "fov": 50}
+s["lights"] = [{"type": "sun", "direction": [-0.4, 0.6, -1], "intensity": 3, "angle": 0.53}]
+s["environment"] = {"ground_depth": 0.3, "ground_color": [0.76, 0.66, 0.48]}
+s["render"] = {"max_depth": 8, "caustics": sys.argv[3]}
+json.dump(s, open(sys.argv[2], "w"))
+PY
+done
+echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg); $res, $spp spp, $seeds seeds"
+for seed in $(seq 1 "$seeds"); do
+  for mode in off path manifold; do
+    "$wc_bin" render "$T/s/$mode.json" -o "$T/$mode.$seed.####.exr" --frames 2 --resolution "$res" \
+      --spp "$spp" --seed "$seed" 2>/dev/null >"$T/$mode.$seed.log"
+    awk -v m="$mode" '/^frame 2: [0-9.]+ s,/ {print m, $3}' "$T/$mode.$seed.log" >>"$T/times"
+    grep "^frame 2: manifold" "$T/$mode.$seed.log" >>"$T/solver" || true
+    oiiotool --dumpdata "$T/$mode.$seed.0002.exr" >"$T/$mode.$seed.txt"
+  done
+done
+python3 - "$T" "$seeds" <<'PY'
+import sys
+T, S = sys.argv[1], int(sys.argv[2])
+def read_dump(path):  # oiiotool --dumpdata: "Pixel (x, y): R G B A ...", row by row
+    out = []
+    for line in open(path):
+        if "Pixel (" in line:
+            v = line.split(":", 1)[1].split()
+            out.append(0.2126 * float(v[0]) + 0.7152 * float(v[1]) + 0.0722 * float(v[2]))
+    return out
+img = {m: [read_dump(f"{T}/{m}.{s}.txt") for s in range(1, S + 1)] for m in ("off", "path", "manifold")}
+times = {}
+for line in open(f"{T}/times"):
+    m, t = line.split()
+    times.setdefault(m, []).append(float(t))
+n = len(img["off"][0])
+mean = {m: [sum(im[i] for im in v) / S for i in range(n)] for m, v in img.items()}
+# The water: pixels where the "off" image is not the sky or the dry sand beside the footprint
+# (those are the same in every mode: off and manifold differ there by under 1e-6).
+water = [i for i in range(n) if abs(mean["manifold"][i] - mean["off"][i]) > 1e-6]
+def var(m, idx):
+    v = img[m]
+    tot = 0.0
+    for i in idx:
+        mu = mean[m][i]
+        tot += sum((im[i] - mu) ** 2 for im in v) / (S - 1)
+    return tot / max(1, len(idx))
+allpx = range(n)
+res = {}
+for m in ("off", "path", "manifold"):
+    res[m] = (var(m, allpx), var(m, water))
+    print(f"{m:9s} {sum(times[m]) / len(times[m]):6.2f} s a frame (runs {' '.join(f'{t:.2f}' for t in times[m])}), "
+          f"image mean {sum(mean[m]) / n:.4f}, water mean {sum(mean[m][i] for i in water) / max(1, len(water)):.4f}, "
+          f"per-pixel variance {res[m][0]:.4g} (water pixels, {len(water)} of {n}: {res[m][1]:.4g})")
+print(f"variance path / manifold: {res['path'][0] / res['manifold'][0]:.1f}x (water pixels {res['path'][1] / res['manifold'][1]:.1f}x)")
+print(f"time a sample manifold / off: {sum(times['manifold']) / sum(times['off']):.2f}x; path / off: {sum(times['path']) / sum(times['off']):.2f}x")
+PY
+awk '{c += $4; sol += $6 * $4; st += $9 * $4; cv += $14 * $4; tr += $18 * $4; cut += substr($24, 2)}
+  END {if (c > 0) printf "manifold solver: %.0f connections a frame, %.3f solutions each, %.2f Newton steps a solve, %.1f%% of solves converged, %.3f Bernoulli trials a connection, %d cut\n", c / NR, sol / c, st / c, cv / c, tr / c, cut}' "$T/solver"

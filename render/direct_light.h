@@ -4,8 +4,8 @@
 // rays pass the water surface with Fresnel transmittance and Beer–Lambert absorption (the bed
 // is sunlit, no caustic pattern) and light reached through a refraction after a diffuse bounce
 // is not counted again; "path": the water is opaque to shadow rays, caustics come from plain
-// path tracing. A "manifold" mode (specular manifold sampling through the surface) is one more
-// DirectLight: it answers estimate() by finding the refracted connection to the light.
+// path tracing; "manifold" (render/manifold_light.h): the sun and point lights connected
+// through one refraction at the surface by specular manifold solving, the rest as in "off".
 #pragma once
 #include <cstdint>
 #include <limits>

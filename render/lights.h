@@ -2,8 +2,8 @@
 // light_hdri.cpp) and the set of them a scene has (light_set.cpp). Each file lists the scene
 // keys it reads at its top. Every light answers one sample() for next-event estimation; the
 // ones a ray can hit by escaping the scene (the sun's cone, the sky, the HDRI) also answer
-// eval_escaped() and pdf() so the integrator can weight BSDF-sampled rays by MIS. A future
-// caustics mode plugs in as another consumer of the same interface.
+// eval_escaped() and pdf() so the integrator can weight BSDF-sampled rays by MIS. Caustics
+// "manifold" (render/manifold_light.h) samples the compact ones (is_compact) through the surface.
 #pragma once
 #include <limits>
 #include <memory>

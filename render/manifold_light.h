@@ -8,13 +8,15 @@
 // direction (the straight line to a point light) finds the seed g0 where it meets the surface;
 //  - deterministic part: Newton from g0; its solution s0, if it is a refraction, counted with
 //    weight 1;
-//  - random part (the other caustic folds, without bias): one seed drawn uniformly from a
+//  - random part (the other caustic folds, without bias), taken with probability 1/4 and then
+//    weighted by 4 (the vertex's light-choice number decides and seeds it): one seed drawn
+//    uniformly from a
 //    disc about g0 whose radius bounds where any solution can lie (from the frame's steepest
 //    normal and the surface's highest point above x); where it converges to a solution s1
 //    other than s0, s1 is counted with weight K, the number of further seeds drawn from the
 //    same disc until one converges to s1 again (SMS's unbiased Bernoulli-trial estimate of
-//    1 / p(s1); E[K] = 1 / p(s1)), cut at kMaxTrials (counted as 0: a bias where a solution is
-//    found by fewer than 1 in kMaxTrials seeds).
+//    1 / p(s1); E[K] = 1 / p(s1)), cut at 1000 trials (counted as 0: a bias where a solution is
+//    found by fewer than 1 in 1000 seeds).
 // So E = f(s0) + sum over s != s0 of p(s) f(s) / p(s) = the sum over every solution.
 // A solution contributes f * L T G exp(-sigma |x - p|) with L the sun's radiance over its pdf
 // (or a point's intensity), T = 1 - F at the surface (air side), G the chain's generalised

@@ -43,20 +43,23 @@ bool NextEvent::counts_light_through_water() const {
 
 Rgb NextEvent::estimate(const ShadingVertex& v, float u_select, Vec2f u,
                         std::uint64_t& rays) const {
-  // Every light is sampled once (the scenes have a few lights: a sun, the sky, a point or
-  // two). Choosing one light by power instead made a sunlit diffuse plane under a sky
-  // binary-noisy (the sun picked in ~40% of the samples: 13% mean per-pixel difference
-  // between two seeds at 16 spp on the test lake, clay style). The BSDF-sampled rays that
-  // escape are weighted per light the same way (integrator.cpp), so MIS stays unbiased.
+  // THE strategy (LightSet::strategy_pmf): every light sampled once (the scenes have a few
+  // lights: a sun, the sky, a point or two). Choosing one light by power instead made a sunlit
+  // diffuse plane under a sky binary-noisy (the sun picked in ~40% of the samples: 13% mean
+  // per-pixel difference between two seeds at 16 spp on the test lake, clay style). The
+  // BSDF-sampled rays that escape are weighted against the same densities (integrator.cpp,
+  // LightSet::escaped_mis), so MIS stays unbiased.
   (void)u_select;
   Rgb sum{};
-  for (const auto& light : lights_.lights()) sum += estimate_one(*light, v, u, rays);
+  for (std::size_t i = 0; i < lights_.lights().size(); ++i) sum += estimate_one(i, v, u, rays);
   return sum;
 }
 
-Rgb NextEvent::estimate_one(const Light& light, const ShadingVertex& v, Vec2f u,
+Rgb NextEvent::estimate_one(std::size_t i, const ShadingVertex& v, Vec2f u,
                             std::uint64_t& rays) const {
-  const LightSample ls = light.sample(v.hit.sp.p, u);
+  const Light& light = *lights_.lights()[i];
+  LightSample ls = light.sample(v.hit.sp.p, u);
+  ls.pdf *= lights_.strategy_pmf(i);
   if (!(ls.pdf > 0.f) || is_black(ls.L)) return {};
   const Rgb f = v.bsdf.f(v.wo, ls.wi, v.hit.sp);
   if (is_black(f)) return {};

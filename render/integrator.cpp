@@ -84,13 +84,9 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!hit.valid) {
       const bool counted = !crossed || view.direct.counts_light_through_water();
       if (counted && !view.lights.empty()) {
-        // Each light weighted against the BSDF sample by its own density: NEE samples every
-        // light once (direct_light.cpp).
-        Rgb le{};
-        for (const auto& l : view.lights.lights()) {
-          const Rgb e = l->eval_escaped(ray.d);
-          if (!is_black(e)) le += e * (specular ? 1.f : power_heuristic(last_pdf, l->pdf(ray.d)));
-        }
+        // Each light weighted against the BSDF sample by NEE's density for it (the one
+        // strategy, LightSet::strategy_pdf).
+        Rgb le = view.lights.escaped_mis(ray.d, last_pdf, specular);
         if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
         L += clamp_contribution(mul(beta, le), limit);
       }

@@ -9,13 +9,15 @@
 //   environment  hdri / hdri_strength / hdri_rotation (light_hdri.cpp) when hdri is set,
 //                else sky_zenith / sky_horizon (light_sky.cpp)
 //   camera.look_at  the reference point sizing a point light's selection weight
-// Selection: each light with probability power() / sum of powers; lights that emit nothing
-// (power 0) are left out.
+// Next-event estimation samples every light once (lights.h, the strategy); selection by power
+// (sample, pdf: each light with probability power() / sum of powers) serves the downwelling
+// estimate and tests. Lights that emit nothing (power 0) are left out.
 #include <numeric>
 
 #include "author/scene.h"
 #include "core/error.h"
 #include "render/lights.h"
+#include "render/sampler.h"
 #include "render/texture.h"
 
 namespace wc {
@@ -84,6 +86,15 @@ LightSample LightSet::sample(const Vec3f& p, float u_select, Vec2f u) const {
   LightSample s = lights_[i]->sample(p, u);
   s.pdf *= select;
   return s;
+}
+
+Rgb LightSet::escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular) const {
+  Rgb le{};
+  for (std::size_t i = 0; i < lights_.size(); ++i) {
+    const Rgb e = lights_[i]->eval_escaped(wi);
+    if (!is_black(e)) le += e * (specular ? 1.f : power_heuristic(bsdf_pdf, strategy_pdf(i, wi)));
+  }
+  return le;
 }
 
 Rgb LightSet::escaped(const Vec3f& wi) const {

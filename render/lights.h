@@ -18,16 +18,18 @@ struct Scene;
 struct LightSample {
   Vec3f wi;  // unit direction from the shading point towards the light
   float distance = std::numeric_limits<float>::infinity();  // to the light (inf: at infinity)
-  Rgb L;               // radiance arriving along -wi (point light: intensity / distance^2)
-  float pdf = 0.f;     // solid-angle density of wi, including the light's selection probability;
-                       // for a delta light the selection probability alone
+  Rgb L;  // radiance arriving along -wi (point light: intensity / distance^2)
+  // Solid-angle density of wi: Light::sample's of that light alone (a delta light: 1);
+  // LightSet::sample's times the probability of choosing that light.
+  float pdf = 0.f;
   bool delta = false;  // point light, or a sun of zero angle: no MIS with BSDF sampling
 };
 
 class Light {
  public:
   virtual ~Light() = default;
-  virtual LightSample sample(const Vec3f& p, Vec2f u) const = 0;  // pdf without selection
+  // A direction towards the light from p (pdf: this light's alone, no selection).
+  virtual LightSample sample(const Vec3f& p, Vec2f u) const = 0;
   // Radiance a ray leaving the scene in direction wi receives from this light (0 for a point).
   virtual Rgb eval_escaped(const Vec3f& wi) const {
     (void)wi;
@@ -68,18 +70,39 @@ std::unique_ptr<Light> make_hdri(std::shared_ptr<const Texture> map, float stren
                                  float rotation_deg);
 
 // Every light of a scene: scene.lights (sun, point) and the environment (the sky gradient, or
-// the HDRI when environment.hdri is set), chosen for NEE in proportion to power().
+// the HDRI when environment.hdri is set), and THE next-event strategy over them.
 class LightSet {
  public:
   // Throws wc::Error naming the file for a missing or unreadable HDRI.
   explicit LightSet(const Scene& scene);
   LightSet(std::vector<std::unique_ptr<Light>> lights);  // tests
   bool empty() const { return lights_.empty(); }
-  // Picks one light with u_select and samples it; pdf includes the selection probability.
+  // THE next-event strategy (pbrt-v4's LightSampler PMF x Light::PDF_Li): at each
+  // non-specular vertex every light is sampled once, light i with "probability" (expected
+  // samples) strategy_pmf(i) = 1, so NEE produces wi from light i with density
+  // strategy_pmf(i) * lights()[i]->pdf(wi) (strategy_pdf). Next-event estimation draws those
+  // samples (render/direct_light.cpp, and the lights caustics "manifold" does not connect
+  // through the surface, render/manifold_light.cpp), and the integrator weights a BSDF-sampled
+  // ray that escapes against the same densities (escaped_mis). (One light chosen by power
+  // instead was 4-6x noisier on a sunlit plane under the sky: docs/rendering.md "Integrator".)
+  float strategy_pmf(std::size_t i) const {
+    (void)i;
+    return 1.f;
+  }
+  float strategy_pdf(std::size_t i, const Vec3f& wi) const {
+    return strategy_pmf(i) * lights_[i]->pdf(wi);
+  }
+  // What a BSDF-sampled ray escaping along wi receives from every light, each weighted by the
+  // power heuristic of the BSDF's density `bsdf_pdf` against strategy_pdf (1 after a specular
+  // bounce, which NEE cannot produce).
+  Rgb escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular) const;
+
+  // Selection by power (the downwelling estimate, tests): picks one light with u_select in
+  // proportion to power() and samples it; pdf includes the selection probability.
   LightSample sample(const Vec3f& p, float u_select, Vec2f u) const;
   // What a ray escaping the scene along wi sees: the sum of every light's eval_escaped().
   Rgb escaped(const Vec3f& wi) const;
-  // The density with which sample() would have produced wi (selection included), for MIS.
+  // The density with which sample() (selection by power) would have produced wi.
   float pdf(const Vec3f& wi) const;
   const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
 

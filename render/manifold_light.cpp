@@ -54,9 +54,13 @@ class ManifoldLight final : public DirectLight {
     if (!below) return off_.estimate(v, u_select, u, rays);
     Counts n;
     Rgb sum{};
-    for (const auto& light : lights_.lights())
-      sum += light->is_compact() ? through_surface(*light, v, u_select, u, n, rays)
-                                 : off_.estimate_one(*light, v, u, rays);
+    // The one strategy (LightSet::strategy_pmf): every light once, the compact ones through
+    // the surface (no MIS: BSDF paths through the water are not counted).
+    for (std::size_t i = 0; i < lights_.lights().size(); ++i) {
+      const Light& light = *lights_.lights()[i];
+      sum += light.is_compact() ? through_surface(i, v, u_select, u, n, rays)
+                                : off_.estimate_one(i, v, u, rays);
+    }
     if (n.connections) add(n);
     return sum;
   }
@@ -94,12 +98,13 @@ class ManifoldLight final : public DirectLight {
     return ok;
   }
 
-  Rgb through_surface(const Light& light, const ShadingVertex& v, float u_select, Vec2f u,
-                      Counts& n, std::uint64_t& rays) const {
+  Rgb through_surface(std::size_t i, const ShadingVertex& v, float u_select, Vec2f u, Counts& n,
+                      std::uint64_t& rays) const {
     const WaterGeometry& wg = world_.water_geometry(v.body);
-    if (!wg.grid()) return off_.estimate_one(light, v, u, rays);
+    if (!wg.grid()) return off_.estimate_one(i, v, u, rays);
     const SurfacePoint& sp = v.hit.sp;
-    const LightSample ls = light.sample(sp.p, u);
+    LightSample ls = lights_.lights()[i]->sample(sp.p, u);
+    ls.pdf *= lights_.strategy_pmf(i);
     if (!(ls.pdf > 0.f) || is_black(ls.L) || !(ls.wi.z > 0.f)) return {};
     const float eta = water_.ior;
     const Vec3d x(sp.p);

@@ -6,15 +6,13 @@
 
 namespace wc {
 
-class Light;
-
 class NextEvent : public DirectLight {
  public:
   NextEvent(Caustics mode, const World& w, const LightSet& l, const WaterOptics& o);
   bool counts_light_through_water() const override;
   Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u, std::uint64_t& rays) const override;
-  // One light's sample at v, MIS-weighted where no water is crossed.
-  Rgb estimate_one(const Light& light, const ShadingVertex& v, Vec2f u, std::uint64_t& rays) const;
+  // The sample of light i (of the LightSet) at v, MIS-weighted where no water is crossed.
+  Rgb estimate_one(std::size_t i, const ShadingVertex& v, Vec2f u, std::uint64_t& rays) const;
 
  private:
   Rgb transmittance(const ShadingVertex& v, const Vec3f& wi, float dist, bool& crossed,

@@ -272,11 +272,11 @@ TEST(Manifold, AgreesWithPathTracingOnTheBedMean) {
 // (4) The same over shorter waves (wavelength 0.5, slopes up to 0.5: the crests focus about
 // 0.6 below the surface) and a bed 1 unit deep: past the focus the caustic folds, several
 // refraction points light one bed point, and the random part's Bernoulli-weighted solutions
-// carry their share (the deterministic seed's Newton alone finds 0.8 a connection). Manifold
-// connects one refraction only; path tracing also brings the light that is reflected inside
-// the water by the next wave's underside (total internal reflection off slopes of 0.5) and
-// that crosses a crest twice: measured 2.6-4.5% less here (docs/rendering.md "Caustics"), so
-// the bound is 5%.
+// carry their share (the deterministic seed's Newton alone finds 0.8 a connection). Measured
+// (docs/rendering.md "Caustics"): manifold 4.5% under path here; with max_depth 3 (one
+// refraction in both, no interreflection) -3.8%, -3.2% and +0.1% over three seed pairs, each
+// estimator spreading by about 2% at 4096 spp: a deficit of up to about 2% where the caustic
+// folds is not excluded, so the bound is 5%.
 TEST(Manifold, AgreesWithPathTracingWhereTheCausticFolds) {
   const Scene sc = sunlit_waves(0.5, 1.0);
   RenderSettings rs = tiny(16, 16, 4096, Caustics::Manifold, 12, 5);

@@ -167,12 +167,9 @@ class ManifoldLight final : public DirectLight {
     // tan theta0 + H (tan(theta0 + 1.2 alpha_max) - tan theta0) from the seed point
     // horizontally, H the top's height above x.
     if (u_select >= kRandomPart) return sum;
-    const double H = std::max(0.0, double(wg.max_z()) - x.z);
     const double theta0 = std::acos(std::clamp(double(ws.z), -1.0, 1.0));
-    const double spread = std::min(theta0 + 1.2 * std::atan(double(wg.max_slope())), 1.4);
-    const double t0 = std::tan(theta0);
-    const double world = double(wg.max_z() - wg.min_z()) * t0 + H * (std::tan(spread) - t0);
-    const double radius = (world + 0.02 * H) / s.spacing(g0.x, g0.y);
+    const double radius = seed_disc_radius(wg.max_z(), wg.min_z(), x.z, theta0, wg.max_slope()) /
+                          s.spacing(g0.x, g0.y);
     std::uint64_t key =
         mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / kRandomPart), u.x), u.y), v.time);
     key = mix(key, sp.p.x + sp.p.y);

@@ -1,6 +1,7 @@
 // Newton's method on the refraction constraint (see manifold_solver.h).
 #include "render/manifold_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wc {
@@ -115,6 +116,13 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
     return true;
   }
   return false;
+}
+
+double seed_disc_radius(double top, double bottom, double xz, double theta0, double max_slope) {
+  const double H = std::max(0.0, top - xz);
+  const double spread = std::min(theta0 + 1.2 * std::atan(max_slope), 1.4);
+  const double t0 = std::tan(theta0);
+  return (top - bottom) * t0 + H * (std::tan(spread) - t0) + 0.02 * H;
 }
 
 bool is_refraction(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l) {

@@ -44,6 +44,15 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
                     GridCoords seed, ManifoldSolution& out, int& iterations,
                     const ManifoldSolverOptions& o = {});
 
+// The radius (world units, horizontal) about the seed ray's point on the surface within which
+// every solution lies, for x at height xz below a surface between heights bottom and top whose
+// normals tilt at most atan(max_slope), the seed ray at theta0 from the zenith: a normal
+// tilted by alpha turns the refracted direction by under 1.2 alpha, so a solution's direction
+// from x lies within 1.2 alpha_max of the seed ray's, below the top: (top - bottom) tan theta0
+// + H (tan(theta0 + 1.2 alpha_max) - tan theta0) + 0.02 H, H = top - xz
+// (Manifold.EverySolutionLiesInTheSeedDisc).
+double seed_disc_radius(double top, double bottom, double xz, double theta0, double max_slope);
+
 // Whether the solution is a refraction from the light down to x: the light above the
 // triangle and x below it.
 bool is_refraction(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l);

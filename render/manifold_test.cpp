@@ -118,6 +118,50 @@ TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheRefractionPoint) {
   EXPECT_LE(worst, 8);
 }
 
+// (1b) The seed disc holds every solution: over waves that fold (amplitude 0.04, wavelength
+// 0.5, slopes up to 0.5; x 1 below, past the focus) every solution that Newton finds from a
+// dense lattice of seeds over 3 x 3 units lies within seed_disc_radius of the seed point, for
+// suns up to 40 degrees from the zenith.
+TEST(Manifold, EverySolutionLiesInTheSeedDisc) {
+  const double A = 0.04, k = 2 * kPiD / 0.5;
+  const WavySurface s(A, k);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  int several = 0;
+  double worst = 0;
+  for (int i = 0; i < 12; ++i) {
+    const Vec3d x{U(rng), U(rng), -1.0};
+    ManifoldTarget l;
+    const double th = 40.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
+    l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    Vec3d ws{l.w.x / kEta, l.w.y / kEta, 0};
+    ws.z = std::sqrt(1 - ws.x * ws.x - ws.y * ws.y);
+    const Vec3d q = x + ws * (-x.z / ws.z);  // the seed ray at the mean level (within A)
+    const double r = seed_disc_radius(A, -A, x.z, std::acos(ws.z), A * k);
+    std::vector<ManifoldSolution> found;
+    for (int a = 0; a <= 60; ++a)
+      for (int b = 0; b <= 60; ++b) {
+        ManifoldSolution sol;
+        int it = 0;
+        const GridCoords seed{q.x - 1.5 + 0.05 * a, q.y - 1.5 + 0.05 * b};
+        if (!solve_manifold(s, x, l, kEta, seed, sol, it) || !is_refraction(sol.at, x, l)) continue;
+        bool known = false;
+        for (const auto& f : found)
+          known = known || (std::fabs(f.g.x - sol.g.x) < 1e-4 && std::fabs(f.g.y - sol.g.y) < 1e-4);
+        if (!known) found.push_back(sol);
+      }
+    ASSERT_FALSE(found.empty()) << i;
+    several += found.size() > 1 ? 1 : 0;
+    for (const auto& f : found) {
+      const double d = std::hypot(f.g.x - q.x, f.g.y - q.y);
+      worst = std::max(worst, d / r);
+      EXPECT_LT(d, r) << i << ": a solution " << d << " from the seed point, radius " << r;
+    }
+  }
+  EXPECT_GT(several, 0);  // the configuration folds
+  RecordProperty("farthest_solution_over_radius", std::to_string(worst));
+}
+
 // A square water surface of side `size` centred on the origin, heights amplitude * sin * cos
 // on an n x n patch, a bed `depth` below (white), a black sky, no absorption unless set.
 Scene water_scene(double size, double amplitude, double wavelength, int n, double depth) {

@@ -16,11 +16,17 @@
 #include <utility>
 #include <vector>
 
+#include "author/render_settings.h"
 #include "author/scene.h"
+#include "author/surface_author.h"
 #include "core/patch_source.h"
+#include "render/device.h"
+#include "render/geometry.h"
 #include "render/manifold_light.h"
 #include "render/manifold_solver.h"
 #include "render/render.h"
+#include "render/render_test_util.h"
+#include "render/water_geometry.h"
 
 namespace wc {
 namespace {
@@ -160,6 +166,47 @@ TEST(Manifold, EverySolutionLiesInTheSeedDisc) {
   }
   EXPECT_GT(several, 0);  // the configuration folds
   RecordProperty("farthest_solution_over_radius", std::to_string(worst));
+}
+
+// (1c) The solver's surface is the one the rays hit: on a wavy patch moving at 2 units/s with
+// motion blur, for rays at random times, GridManifold at the ray's time evaluated at the hit's
+// grid coordinates gives Embree's hit point and its shading normal.
+TEST(Manifold, GridSurfaceIsWhatTheRaysHitAtTheirTime) {
+  test_support::TempDir tmp("manifold");
+  test::PatchSpec p;
+  p.width = 17, p.height = 13;
+  p.height_fn = [](int x, int y, int t) { return 0.05f * std::sin(0.9f * x - 0.5f * y + t); };
+  p.u_fn = [](int, int, int) { return 2.f; };
+  const Scene scene = test::make_test_scene(tmp, p, {{"environment", {{"ground", false}}}}, 2.0);
+  RenderSettings rs;
+  rs.shutter = 0.5;
+  EmbreeDevice device;
+  World w(device, scene, rs, 0.0);
+  SurfaceAuthor sa(scene);
+  sa.load(2);
+  sa.build();
+  w.update({{&sa.mesh(), nullptr, false}}, {}, {});
+  ASSERT_EQ(w.grid_surfaces(), 1);
+  const WaterGeometry& g = w.water_geometry(0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(0, 1);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    Ray r;
+    r.o = {1.6f * U(rng) - 0.8f, 1.6f * U(rng) - 0.8f, 1.f};
+    r.d = normalize(Vec3f{0.3f * U(rng) - 0.15f, 0.3f * U(rng) - 0.15f, -1.f});
+    r.time = U(rng);
+    const SurfaceHit h = w.intersect(r);
+    if (!h.valid || h.kind != SurfaceKind::Water) continue;
+    ++hits;
+    const GridManifold m(g, r.time);
+    const GridCoords c = m.coords(h.prim_id, h.bary.x, h.bary.y);
+    ManifoldPoint at;
+    ASSERT_TRUE(m.eval(c.x, c.y, at));
+    EXPECT_LT(length(Vec3f(at.p) - h.sp.p), 2e-5f) << i;
+    EXPECT_GT(dot(Vec3f(normalize(at.n)), h.sp.n), 1.f - 1e-5f) << i;
+  }
+  EXPECT_GT(hits, 150);
 }
 
 // A square water surface of side `size` centred on the origin, heights amplitude * sin * cos

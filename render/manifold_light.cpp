@@ -146,6 +146,11 @@ class ManifoldLight final : public DirectLight {
       ++n.solutions;
       return connect(s0.at, x, l, v, rays);
     }
+    // A vertex that is in the air after all (under a crest at the footprint's edge the seed
+    // ray leaves sideways: render/water_edge.h), or whose line to the light meets no surface:
+    // as "off", whose shadow ray follows the same edge rules.
+    if (e.kind == EdgeExit::Air || (e.kind == EdgeExit::None && what == SegmentEnd::Nothing))
+      return off_.estimate_one(i, v, u, rays);
     if (e.kind != EdgeExit::None || what != SegmentEnd::LeavesWater || h.surface != v.body)
       return {};
     ++n.connections;

@@ -317,6 +317,36 @@ TEST(Manifold, FlatWaterGivesTheClosedFormIrradianceWithOneSolution) {
     }
 }
 
+// (2b) A point light of intensity I at height h above flat water, the bed d below, seen straight
+// down at the point under the light: a ray leaving the light at a small angle phi meets the
+// surface at h phi from the axis and the bed at (h + d / n) phi (refracted to phi / n), so
+// E = I T(0) exp(-sigma d) / (h + d / n)^2, and the camera gets (1 - F0) exp(-sigma d) a E /
+// (pi n^2); 0.5% (a 0.2 degree view: the irradiance varies by 1e-5 across it).
+TEST(Manifold, PointLightThroughFlatWaterGivesTheClosedForm) {
+  const double d = 0.8, h = 2.0, I = 5.0;
+  const double sigma[3] = {0.4, 0.1, 0.0};
+  Scene sc = water_scene(400.0, 0, 1, 16, d);
+  sc.environment.water_absorption = {sigma[0], sigma[1], sigma[2]};
+  LightSettings pt;
+  pt.type = "point";
+  pt.position = {0, 0, h};
+  pt.intensity = I;
+  sc.lights = {pt};
+  look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
+  FrameRenderer fr(sc, tiny(4, 4, 16, Caustics::Manifold, 2));
+  Film film;
+  fr.render(1, film);
+  Rgb m{};
+  for (const Rgb& p : film.beauty) m += p / float(film.beauty.size());
+  const double F0 = fresnel(0, kEta);
+  const float got[3] = {m.x, m.y, m.z};
+  for (int c = 0; c < 3; ++c) {
+    const double E = I * (1 - F0) * std::exp(-sigma[c] * d) / std::pow(h + d / kEta, 2);
+    const double L = (1 - F0) * std::exp(-sigma[c] * d) * E / (kPiD * kEta * kEta);
+    EXPECT_NEAR(got[c], L, 0.005 * L) << "channel " << c;
+  }
+}
+
 // (3) Wavy water (amplitude 0.04, wavelength 1: slopes up to 0.25) 0.3 above a grey bed
 // (albedo 0.5, so that the interreflections under the surface, which "path" reaches one vertex
 // later than the NEE modes, fade within max_depth 12), absorbing, a sun of 10 degrees 20 degrees

@@ -2,8 +2,8 @@
 # exports to blender and pov; its POV-Ray files are those of the same scene with "path" (cmp),
 # blender.json keeps "manifold", and in Blender the water is plain glass as with "path" (no
 # Light Path "Is Shadow Ray" mix, the suns visible to transmission rays, the sky sampled as a
-# light), where "off" has the mix. The renderer still refuses "manifold" (one line) until it
-# has it.
+# light), where "off" has the mix. watercast renders the same scene in manifold mode (its
+# solver line printed).
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/export_compare_lib.bash"
 need_tool blender "Blender 3.4 (Debian)"
@@ -40,6 +40,10 @@ for mode in manifold path off; do
       bad "$mode: '$lp $vt $ws' $(tail -3 "$d/$mode.log")" ;;
   esac
 done
-expect_error 1 "render.caustics: 'manifold' is not implemented yet" -- \
-  "$WATERCAST" --quiet render "$d/lake_manifold.json" -o "$d/r.####.png" --frames 2-2
+if "$WATERCAST" render "$d/lake_manifold.json" -o "$d/r.####.png" --frames 2-2 --resolution 32x18 \
+  --spp 2 >"$d/r.out" 2>"$d/r.err" && [ -s "$d/r.0002.png" ]; then
+  ok "watercast renders it in manifold mode: $(grep -i -m1 manifold "$d/r.err" "$d/r.out" | cut -c1-160)"
+else
+  bad "watercast render in manifold mode: $(grep error "$d/r.err" | head -2)"
+fi
 finish

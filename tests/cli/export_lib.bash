@@ -9,6 +9,9 @@ make_real_scene() {
   "$WATERCAST" --quiet recon "$SOURCE_DIR/scenes/footage/flowing_water_100x100.mp4" -o "$d/flow.patch" \
     --roi 20,30,48,32 --frames "1-$n" >/dev/null 2>"$d/recon.err" || { bad "recon: $(cat "$d/recon.err")"; finish; }
   cp "$SOURCE_DIR"/scenes/models/duck.{obj,mtl} "$d/"
+  # A grey duck (the model's default before its MTL colours): the checks here are of the export's
+  # mechanics, and export_blender's motion-blur direction check is measured with it.
+  printf 'newmtl body\nKd 0.8 0.8 0.8\nnewmtl beak\nKd 0.8 0.8 0.8\n' >"$d/duck.mtl"
   cat >"$d/scene.json" <<'JSON'
 {
   "sources": {"flow": "flow.patch"},

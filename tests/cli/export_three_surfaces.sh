@@ -1,7 +1,8 @@
 # A scene of three surfaces with a set exports to blender and pov at once and renders in both
 # (tests/export_compare/three_surfaces.json: two rectangles and a disc with the floating duck,
 # two reeds in the set, one with its own material colour): Blender builds the three water
-# objects and the set with Lambertian materials (the second reed's colour its material's),
+# objects and the set with Lambertian materials (the first reed's reed.mtl colours, the
+# second's its material's),
 # Cycles renders it (load.py --output .exr), and per region (water, ground, objects: the duck
 # and the reeds) its means agree with watercast's within 5% + 4 standard errors (64 spp each,
 # tests/cli/export_compare.py); POV-Ray renders it too (exit 0, the scene's size) with every
@@ -29,9 +30,9 @@ for k in (0, 1):
 PY
 timeout 300 blender -b --factory-startup --python "$d/ex/load.py" --python "$d/check.py" >"$d/check.log" 2>&1
 grep -q '^WATERCAST_SURFACES True' "$d/check.log" && ok "Blender: water objects left, middle, right" || bad "surfaces: $(tail -3 "$d/check.log")"
-grep -q '^WATERCAST_SET 0 [1-9][0-9]* BSDF_DIFFUSE \[(0.8, 0.8, 0.8)\]' "$d/check.log" &&
+grep -q '^WATERCAST_SET 0 [1-9][0-9]* BSDF_DIFFUSE \[(0.16, 0.26, 0.06), (0.22, 0.11, 0.04)\]' "$d/check.log" &&
   grep -q '^WATERCAST_SET 1 [1-9][0-9]* BSDF_DIFFUSE \[(0.2, 0.6, 0.1)\]' "$d/check.log" &&
-  ok "Blender: the set's reeds Lambertian, the OBJ's default 0.8 and the item's own 0.2 0.6 0.1" ||
+  ok "Blender: the set's reeds Lambertian, reed.mtl's stalk and head colours and the item's own 0.2 0.6 0.1" ||
   bad "set: $(grep WATERCAST_SET "$d/check.log")"
 # Cycles against watercast (render_other's export is the blender target alone, same scene).
 watercast_reference "$d" three_surfaces && render_other "$d" three_surfaces blender &&

@@ -20,7 +20,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <initializer_list>
-#include <memory>
 #include <system_error>
 #include <utility>
 
@@ -40,7 +39,6 @@
 #include "recon/streaming_normalise.h"
 #include "recon/velocity_stream.h"
 #include "recon/video_reader.h"
-#include "recon/write_queue.h"
 
 namespace wc {
 
@@ -285,15 +283,7 @@ struct MainPass {
   FlowCheckpoint fc;
   std::vector<std::pair<int, int>> sizes;
   FrameSpool layers;
-  double write_s = 0, checkpoint_s = 0;  // on the writer thread
-  double spool_s = 0;                    // the multi-layer levels spooled by the velocity stage
-  double wait_s = 0;  // the velocity stage's own time handing frames over and waiting for them
-};
-
-// One frame of a single-level method, copied for the writer thread.
-struct WindowFrame {
-  int t = 0;
-  Field height, u, v;
+  double write_s = 0, checkpoint_s = 0;
 };
 
 constexpr int kWindow = 16;  // frame pairs of the velocity stage's window
@@ -312,72 +302,41 @@ void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& m
     mp.layers =
         FrameSpool(out.state_path("layers"), level_record_bytes(mp.sizes), mp.fc.state.next);
   if (mp.fc.state.done()) return;
-  // The writing runs on the writer thread while the next window is computed: one job per
-  // window, its frames (copied: the window's fields are not kept past the sink) and then its
-  // checkpoint, so a checkpoint never claims a frame not yet written. One job in flight: the
-  // frames held for writing are one window's (12 bytes a pixel a frame), and the next window
-  // waits for it only if its own compute was quicker than the writing.
-  WriteQueue queue(1);
-  std::function<void()> write_window;  // the frames of the window being handed over
-  std::vector<char> buf(layered ? mp.layers.record_bytes() : 0);
   VelocitySink sink;
+  std::vector<char> buf(layered ? mp.layers.record_bytes() : 0);
   sink.frames = [&](const std::vector<VelocityFrame>& frames) {
     const Stopwatch t;
     if (layered) {
-      // The levels go to their spool here (a copy into the page cache, ~1 ms a frame at
-      // 352x288): a copy for the writer thread would cost as much and hold a window more.
       for (const VelocityFrame& f : frames) {
         pack_levels(f, buf);
         mp.layers.append(buf.data());
       }
-      mp.spool_s += t.seconds();
     } else {
-      auto window = std::make_shared<std::vector<WindowFrame>>(frames.size());
-      for (std::size_t i = 0; i < frames.size(); ++i)
-        (*window)[i] = {frames[i].t, *frames[i].rebuilt[0], *frames[i].u[0], *frames[i].v[0]};
-      write_window = [&, window] {
-        parallel_for(
-            0, int(window->size()),
-            [&](int i0, int i1) {
-              Field sfs;
-              for (int i = i0; i < i1; ++i) {
-                const WindowFrame& f = (*window)[std::size_t(i)];
-                mp.fc.speed[std::size_t(f.t)] = mean_speed(f.u, f.v);
-                if (frame_done(out, f.t)) continue;
-                cf.sfs(f.t, sfs);
-                write_frame(out, opt, mask, f.t, f.height, sfs, f.u, f.v, cf.input(f.t));
-              }
-            },
-            1);
-      };
+      parallel_for(
+          0, int(frames.size()),
+          [&](int i0, int i1) {
+            Field sfs;
+            for (int i = i0; i < i1; ++i) {
+              const VelocityFrame& f = frames[std::size_t(i)];
+              mp.fc.speed[std::size_t(f.t)] = mean_speed(*f.u[0], *f.v[0]);
+              if (frame_done(out, f.t)) continue;
+              cf.sfs(f.t, sfs);
+              write_frame(out, opt, mask, f.t, *f.rebuilt[0], sfs, *f.u[0], *f.v[0], cf.input(f.t));
+            }
+          },
+          1);
     }
-    mp.wait_s += t.seconds();
+    mp.write_s += t.seconds();
   };
-  sink.checkpoint = [&](const VelocityState& st) {
+  sink.checkpoint = [&](const VelocityState&) {
     const Stopwatch t;
-    auto state = std::make_shared<VelocityState>(st);
-    queue.submit([&mp, &out, state, frames = std::move(write_window)] {
-      Stopwatch tw;
-      if (frames) frames();
-      mp.write_s += tw.seconds();
-      tw.restart();
-      FlowCheckpoint fc;
-      fc.state = std::move(*state);
-      fc.speed = mp.fc.speed;
-      fc.meta = mp.fc.meta;
-      write_flow_checkpoint(out.state_path("flow"), fc);
-      mp.checkpoint_s += tw.seconds();
-    });
-    write_window = nullptr;
-    mp.wait_s += t.seconds();
+    write_flow_checkpoint(out.state_path("flow"), mp.fc);
+    mp.checkpoint_s += t.seconds();
   };
   Progress bar("recon: velocity (" + name + ")", T - 1);
   bar.update(std::min(mp.fc.state.next, T - 1));
   stream_velocities(cf.velocity_input(), opt.method, flow_params_for(opt.method, opt.flow),
                     mp.fc.state, sink, kWindow, [&](int) { bar.update(1); });
-  const Stopwatch t;
-  queue.finish();
-  mp.wait_s += t.seconds();
   bar.done();
 }
 
@@ -536,10 +495,10 @@ ReconReport run_recon(const ReconOptions& opt) {
   const LayerChoice choice = choose_layers(mp.fc.state);
   std::vector<double> ed;
   const Json stats = velocity_stats(opt.method, flow_params_for(opt.method, opt.flow), mp.fc.state,
-                                    choice, ed, t.seconds() - mp.wait_s);
-  tm.velocity = t.seconds() - mp.wait_s;
+                                    choice, ed, t.seconds() - mp.write_s);
+  tm.velocity = t.seconds() - mp.write_s - mp.checkpoint_s;
   tm.checkpoint += mp.checkpoint_s;
-  tm.write = mp.write_s + mp.spool_s;
+  tm.write = mp.write_s;
   release_free_memory();
 
   PatchInfo& info = rep.info;

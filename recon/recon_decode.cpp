@@ -21,10 +21,9 @@ namespace {
 
 // Per pixel of a frame, what a recon holds at most: the velocity stage's window (17 frames of
 // targets, rebuilt heights, velocities and luminance, the pyramid's levels a third more), the
-// solver's buffers per thread, the frames in flight in the decode stage, and the previous
-// window's frames held by the writer thread (single-level methods: 16 x 12 bytes)
-// (docs/recon_pipeline.md "Memory"; measured peaks at 1280x720: basic 920, advection 900,
-// multilayer 850 bytes a pixel, the program's own ~60 MB included).
+// solver's buffers per thread, the frames in flight in the decode stage and in the writer
+// (docs/recon_pipeline.md "Memory"; measured peaks at 1280x720: basic 760, multilayer 850
+// bytes a pixel, the program's own ~60 MB included).
 constexpr double kReconBytesPerPixel = 1024;
 
 void check_clip_memory(const ReconOptions& opt, const VideoReader& video, const FrameGeometry& g) {

@@ -1,9 +1,9 @@
-# Recon's patch does not depend on the thread count or on when the writer thread runs
-# (issue 25, docs/recon_pipeline.md "Speed"): the lake clip's first 40 frames (three velocity
-# windows, the frames of each written by the writer thread while the next is solved) with 1
-# and with 2 threads, basic (single-level, frames through the writer thread) and multilayer
-# (levels spooled, frames written at the end): every frame.####.exr and input.####.png the
-# same bytes, patch.json the same but for its times.
+# Recon's patch does not depend on the thread count (issue 25, docs/recon_pipeline.md
+# "Speed"): the lake clip's first 40 frames (three velocity windows, pairs solved in
+# parallel, frames written in parallel) with 1 and with 2 threads, basic (single-level, frames
+# written as each window is done) and multilayer (levels spooled, frames written at the end):
+# every frame.####.exr and input.####.png the same bytes, patch.json the same but for its
+# times.
 . "$(dirname "$0")/lib.bash"
 video="$SHARED_DATA/video/lake_ripples_100x100.mp4"
 need_data "$video"

@@ -212,33 +212,11 @@ TEST(Manifold, GridSurfaceIsWhatTheRaysHitAtTheirTime) {
 // A square water surface of side `size` centred on the origin, heights amplitude * sin * cos
 // on an n x n patch, a bed `depth` below (white), a black sky, no absorption unless set.
 Scene water_scene(double size, double amplitude, double wavelength, int n, double depth) {
-  Scene sc;
-  sc.file = "manifold_test.json";
-  sc.name = "manifold";
-  sc.fps = 25;
-  sc.frames = {1, 1};
-  PatchFrame f(n, n);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const double px = size * x / (n - 1), py = size * y / (n - 1);
-      f.height(x, y) = float(amplitude * std::sin(2 * kPiD * px / wavelength) *
-                             std::cos(2 * kPiD * py / wavelength));
-    }
-  std::vector<PatchFrame> frames;
-  frames.push_back(std::move(f));
-  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
-  sc.surface.base.size_x = sc.surface.base.size_y = size;
-  sc.surface.shape.height_scale = 1;
-  sc.surface.shape.fps = 25;
-  sc.surface.subdivision = 0;
+  Scene sc = test::wavy_water_scene("manifold", size, amplitude, wavelength, n, kEta);
   EnvironmentSettings& e = sc.environment;
-  e.sky_zenith = e.sky_horizon = {0, 0, 0};
   e.ground = true;
   e.ground_depth = depth;
   e.ground_color = {1, 1, 1};
-  e.water_ior = kEta;
-  e.water_absorption = {0, 0, 0};
-  e.water_color = {0, 0, 0};
   return sc;
 }
 
@@ -273,14 +251,6 @@ RenderSettings tiny(int w, int h, int spp, Caustics c, int max_depth, std::uint6
   return rs;
 }
 
-double fresnel(double theta_i, double eta) {
-  if (theta_i == 0) return std::pow((eta - 1) / (eta + 1), 2);
-  const double theta_t = std::asin(std::sin(theta_i) / eta);
-  const double rs = std::sin(theta_i - theta_t) / std::sin(theta_i + theta_t);
-  const double rp = std::tan(theta_i - theta_t) / std::tan(theta_i + theta_t);
-  return 0.5 * (rs * rs + rp * rp);
-}
-
 // (2) Flat water, depth 1 over a white bed, absorbing (0.4, 0.1, 0) per unit, a delta sun of
 // irradiance 3 and one of 0.53 degrees (its cone's mean cosine differs from 1 by 1e-5), the
 // camera straight down: L = (1 - F0) exp(-sigma d) a E_b / (pi n^2) with
@@ -301,7 +271,7 @@ TEST(Manifold, FlatWaterGivesTheClosedFormIrradianceWithOneSolution) {
       Rgb m{};
       for (const Rgb& p : film.beauty) m += p / float(film.beauty.size());
       const double th = theta * kPiD / 180;
-      const double F0 = fresnel(0, kEta), F = fresnel(th, kEta);
+      const double F0 = test::fresnel_reference(0, kEta), F = test::fresnel_reference(th, kEta);
       const double cos_w = std::cos(std::asin(std::sin(th) / kEta));
       const float got[3] = {m.x, m.y, m.z};
       for (int c = 0; c < 3; ++c) {
@@ -338,7 +308,7 @@ TEST(Manifold, PointLightThroughFlatWaterGivesTheClosedForm) {
   fr.render(1, film);
   Rgb m{};
   for (const Rgb& p : film.beauty) m += p / float(film.beauty.size());
-  const double F0 = fresnel(0, kEta);
+  const double F0 = test::fresnel_reference(0, kEta);
   const float got[3] = {m.x, m.y, m.z};
   for (int c = 0; c < 3; ++c) {
     const double E = I * (1 - F0) * std::exp(-sigma[c] * d) / std::pow(h + d / kEta, 2);

@@ -30,6 +30,7 @@
 #include "render/bsdf.h"
 #include "render/lights.h"
 #include "render/render.h"
+#include "render/render_test_util.h"
 #include "render/sampler.h"
 #include "render/texture.h"
 #include "tests/support/temp_dir.h"
@@ -48,33 +49,7 @@ double deg(double d) {
 // (wavelength `wavelength`) on an n x n patch; no lights, a black sky, no ground, water that
 // neither absorbs nor tints.
 Scene water_scene(double size, double amplitude = 0, double wavelength = 1, int n = 16) {
-  Scene sc;
-  sc.file = "physics_test.json";
-  sc.name = "physics";
-  sc.fps = 25;
-  sc.frames = {1, 1};
-  PatchFrame f(n, n);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const double px = size * x / (n - 1), py = size * y / (n - 1);
-      f.height(x, y) = float(amplitude * std::sin(2 * kPiD * px / wavelength) *
-                             std::cos(2 * kPiD * py / wavelength));
-    }
-  std::vector<PatchFrame> frames;
-  frames.push_back(std::move(f));
-  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
-  sc.surface.base.size_x = sc.surface.base.size_y = size;
-  sc.surface.shape.height_scale = 1;
-  sc.surface.shape.fps = 25;
-  sc.surface.subdivision = 0;
-  sc.lights.clear();  // no light but the environment
-  EnvironmentSettings& e = sc.environment;
-  e.sky_zenith = e.sky_horizon = {0, 0, 0};
-  e.ground = false;
-  e.water_ior = kIor;
-  e.water_absorption = {0, 0, 0};
-  e.water_color = {0, 0, 0};
-  return sc;
+  return test::wavy_water_scene("physics", size, amplitude, wavelength, n, kIor);
 }
 
 void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up = {0, 0, 1}) {
@@ -130,15 +105,6 @@ TEST(Physics, WhiteFurnace) {
   }
 }
 
-// Fresnel reflectance by the textbook form (sines and tangents), in double.
-double fresnel_reference(double theta_i, double eta) {
-  if (theta_i == 0) return std::pow((eta - 1) / (eta + 1), 2);
-  const double theta_t = std::asin(std::sin(theta_i) / eta);
-  const double rs = std::sin(theta_i - theta_t) / std::sin(theta_i + theta_t);
-  const double rp = std::tan(theta_i - theta_t) / std::tan(theta_i + theta_t);
-  return 0.5 * (rs * rs + rp * rp);
-}
-
 // (2) Water that absorbs everything entering it, under a uniform white sky of radiance 1:
 // the only light the camera gets is the sky reflected by the surface, F(theta) * 1. Each
 // camera sample reflects with probability F (value 1) or refracts and is absorbed (0), so the
@@ -160,7 +126,7 @@ TEST(Physics, FresnelReflectanceOfAbsorbingWater) {
     else
       look(sc, {0, -5 * std::sin(a), 5 * std::cos(a)}, {0, 0, 0}, 0.2);
     const Film f = render(sc, tiny(4, 4, c.spp));
-    const double F = fresnel_reference(a, kIor);
+    const double F = test::fresnel_reference(a, kIor);
     const Rgb m = mean_beauty(f);
     EXPECT_NEAR(m.x, F, 0.02 * F) << c.angle << " degrees";
     EXPECT_NEAR(m.y, F, 0.02 * F) << c.angle << " degrees";
@@ -288,7 +254,8 @@ TEST(Physics, SunThroughAFlatSurfaceAtAnAngle) {
     look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
     const Film f = render(sc, tiny(4, 4, 256, 2));
     const Rgb m = mean_beauty(f);
-    const double F0 = fresnel_reference(0, kIor), F = fresnel_reference(deg(theta), kIor);
+    const double F0 = test::fresnel_reference(0, kIor),
+                 F = test::fresnel_reference(deg(theta), kIor);
     const double cos_w = std::cos(std::asin(std::sin(deg(theta)) / kIor));
     const double s[3] = {sigma.x, sigma.y, sigma.z};
     const float got[3] = {m.x, m.y, m.z};
@@ -339,7 +306,7 @@ TEST(Physics, PoolBedAsBrightAtTheFootprintEdgeAsAtTheCentre) {
   // back from the surface (total internal reflection past 48.6 degrees included, which the
   // continuation sends back where the footprint ends: without it the centre was 0.424 in red
   // against this 0.62).
-  const double F0 = fresnel_reference(0, kIor), F = fresnel_reference(deg(theta), kIor);
+  const double F0 = test::fresnel_reference(0, kIor), F = test::fresnel_reference(deg(theta), kIor);
   const double cos_w = std::cos(std::asin(std::sin(deg(theta)) / kIor));
   const double sigma[3] = {0.05, 0.1, 0.3};
   const float got[3] = {centre.x, centre.y, centre.z};

@@ -5,13 +5,63 @@
 #pragma once
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "author/scene.h"
 #include "core/patch.h"
+#include "core/patch_source.h"
 #include "tests/support/temp_dir.h"
 
 namespace wc::test {
+
+// Fresnel reflectance of unpolarised light by the textbook form (sines and tangents), in
+// double: an independent reference for the renderer's dielectric.
+inline double fresnel_reference(double theta_i, double eta) {
+  if (theta_i == 0) return std::pow((eta - 1) / (eta + 1), 2);
+  const double theta_t = std::asin(std::sin(theta_i) / eta);
+  const double rs = std::sin(theta_i - theta_t) / std::sin(theta_i + theta_t);
+  const double rp = std::tan(theta_i - theta_t) / std::tan(theta_i + theta_t);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+// A square water surface of side `size` centred on the origin, heights amplitude *
+// sin(2 pi x / wavelength) * cos(2 pi y / wavelength) on an n x n patch held in memory (one
+// frame at 25 fps, height scale 1, subdivision 0); no lights, a black sky, no ground, water of
+// index `ior` that neither absorbs nor tints. `name` names the scene (and its file).
+inline Scene wavy_water_scene(const std::string& name, double size, double amplitude,
+                              double wavelength, int n, double ior) {
+  Scene sc;
+  sc.file = name + "_test.json";
+  sc.name = name;
+  sc.fps = 25;
+  sc.frames = {1, 1};
+  PatchFrame f(n, n);
+  const double pi = std::numbers::pi;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double px = size * x / (n - 1), py = size * y / (n - 1);
+      f.height(x, y) = float(amplitude * std::sin(2 * pi * px / wavelength) *
+                             std::cos(2 * pi * py / wavelength));
+    }
+  std::vector<PatchFrame> frames;
+  frames.push_back(std::move(f));
+  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
+  sc.surface.base.size_x = sc.surface.base.size_y = size;
+  sc.surface.shape.height_scale = 1;
+  sc.surface.shape.fps = 25;
+  sc.surface.subdivision = 0;
+  sc.lights.clear();
+  EnvironmentSettings& e = sc.environment;
+  e.sky_zenith = e.sky_horizon = {0, 0, 0};
+  e.ground = false;
+  e.water_ior = ior;
+  e.water_absorption = {0, 0, 0};
+  e.water_color = {0, 0, 0};
+  return sc;
+}
 
 struct PatchSpec {
   int width = 16, height = 12, frames = 3;

@@ -229,28 +229,6 @@ LightSettings sun(double theta_deg, double intensity, double angle_deg) {
   return s;
 }
 
-void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up) {
-  sc.camera.position = eye;
-  sc.camera.look_at = at;
-  sc.camera.up = up;
-  sc.camera.fov_deg = fov;
-}
-
-RenderSettings tiny(int w, int h, int spp, Caustics c, int max_depth, std::uint64_t seed = 1) {
-  RenderSettings rs;
-  rs.width = w;
-  rs.height = h;
-  rs.spp = spp;
-  rs.max_depth = max_depth;
-  rs.filter = PixelFilter::Box;
-  rs.filter_radius = 0.5;
-  rs.shutter = 0;
-  rs.seed = seed;
-  rs.style = "photoreal";
-  rs.caustics = c;
-  return rs;
-}
-
 // (2) Flat water, depth 1 over a white bed, absorbing (0.4, 0.1, 0) per unit, a delta sun of
 // irradiance 3 and one of 0.53 degrees (its cone's mean cosine differs from 1 by 1e-5), the
 // camera straight down: L = (1 - F0) exp(-sigma d) a E_b / (pi n^2) with
@@ -264,8 +242,8 @@ TEST(Manifold, FlatWaterGivesTheClosedFormIrradianceWithOneSolution) {
       Scene sc = water_scene(400.0, 0, 1, 16, d);
       sc.environment.water_absorption = {sigma[0], sigma[1], sigma[2]};
       sc.lights = {sun(theta, E, angle)};
-      look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
-      FrameRenderer fr(sc, tiny(4, 4, 64, Caustics::Manifold, 2));
+      test::look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+      FrameRenderer fr(sc, test::tiny(4, 4, 64, Caustics::Manifold, 2));
       Film film;
       fr.render(1, film);
       Rgb m{};
@@ -302,8 +280,8 @@ TEST(Manifold, PointLightThroughFlatWaterGivesTheClosedForm) {
   pt.position = {0, 0, h};
   pt.intensity = I;
   sc.lights = {pt};
-  look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
-  FrameRenderer fr(sc, tiny(4, 4, 16, Caustics::Manifold, 2));
+  test::look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
+  FrameRenderer fr(sc, test::tiny(4, 4, 16, Caustics::Manifold, 2));
   Film film;
   fr.render(1, film);
   Rgb m{};
@@ -331,13 +309,13 @@ Scene sunlit_waves(double wavelength = 1.0, double depth = 0.3) {
   sc.environment.water_absorption = {0.3, 0.1, 0.05};
   sc.environment.ground_color = {0.5, 0.5, 0.5};
   sc.lights = {sun(20, 3, 10)};
-  look(sc, {0.3, -0.2, 2.5}, {0.3, -0.2, -0.3}, 30, {0, 1, 0});
+  test::look(sc, {0.3, -0.2, 2.5}, {0.3, -0.2, -0.3}, 30, {0, 1, 0});
   return sc;
 }
 
 std::vector<Rgb> frame(const Scene& sc, Caustics c, int spp, std::uint64_t seed, bool sobol,
                        int size = 16) {
-  RenderSettings rs = tiny(size, size, spp, c, 12, seed);
+  RenderSettings rs = test::tiny(size, size, spp, c, 12, seed);
   if (sobol) rs.sampler = SamplerChoice::Sobol;
   FrameRenderer fr(sc, rs);
   Film film;
@@ -370,7 +348,7 @@ TEST(Manifold, AgreesWithPathTracingOnTheBedMean) {
 // folds is not excluded, so the bound is 5%.
 TEST(Manifold, AgreesWithPathTracingWhereTheCausticFolds) {
   const Scene sc = sunlit_waves(0.5, 1.0);
-  RenderSettings rs = tiny(16, 16, 4096, Caustics::Manifold, 12, 5);
+  RenderSettings rs = test::tiny(16, 16, 4096, Caustics::Manifold, 12, 5);
   rs.sampler = SamplerChoice::Sobol;
   FrameRenderer fr(sc, rs);
   Film film;

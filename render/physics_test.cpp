@@ -52,28 +52,6 @@ Scene water_scene(double size, double amplitude = 0, double wavelength = 1, int 
   return test::wavy_water_scene("physics", size, amplitude, wavelength, n, kIor);
 }
 
-void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up = {0, 0, 1}) {
-  sc.camera.position = eye;
-  sc.camera.look_at = at;
-  sc.camera.up = up;
-  sc.camera.fov_deg = fov;
-}
-
-RenderSettings tiny(int w, int h, int spp, int max_depth = 8) {
-  RenderSettings rs;
-  rs.width = w;
-  rs.height = h;
-  rs.spp = spp;
-  rs.max_depth = max_depth;
-  rs.filter = PixelFilter::Box;
-  rs.filter_radius = 0.5;
-  rs.shutter = 0;
-  rs.seed = 1;
-  rs.style = "photoreal";
-  rs.caustics = Caustics::Off;
-  return rs;
-}
-
 Film render(const Scene& sc, const RenderSettings& rs) {
   FrameRenderer fr(sc, rs);
   Film film;
@@ -96,8 +74,8 @@ TEST(Physics, WhiteFurnace) {
   Scene sc = water_scene(4.0, 0.12, 1.0, 24);
   sc.environment.sky_zenith = sc.environment.sky_horizon = {1, 1, 1};
   sc.surface.subdivision = 1;
-  look(sc, {0, -4, 3.5}, {0, 0, 0}, 20);
-  const Film f = render(sc, tiny(6, 4, 256));
+  test::look(sc, {0, -4, 3.5}, {0, 0, 0}, 20);
+  const Film f = render(sc, test::tiny(6, 4, 256));
   for (std::size_t k = 0; k < f.beauty.size(); ++k) {
     EXPECT_NEAR(f.beauty[k].x, 1.f, 0.01f) << "pixel " << k;
     EXPECT_NEAR(f.beauty[k].y, 1.f, 0.01f) << "pixel " << k;
@@ -122,10 +100,10 @@ TEST(Physics, FresnelReflectanceOfAbsorbingWater) {
     const double a = deg(c.angle);
     // fov 0.2 degrees: every ray within 0.1 degrees of the nominal incidence.
     if (c.angle == 0)
-      look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
+      test::look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
     else
-      look(sc, {0, -5 * std::sin(a), 5 * std::cos(a)}, {0, 0, 0}, 0.2);
-    const Film f = render(sc, tiny(4, 4, c.spp));
+      test::look(sc, {0, -5 * std::sin(a), 5 * std::cos(a)}, {0, 0, 0}, 0.2);
+    const Film f = render(sc, test::tiny(4, 4, c.spp));
     const double F = test::fresnel_reference(a, kIor);
     const Rgb m = mean_beauty(f);
     EXPECT_NEAR(m.x, F, 0.02 * F) << c.angle << " degrees";
@@ -152,8 +130,8 @@ TEST(Physics, LambertianPlaneUnderTheSun) {
     sun.color = {1, 1, 1};
     sun.angle_deg = 0.5;
     sc.lights = {sun};
-    look(sc, {0, -1, 2}, {0, 0, 0}, 10);
-    const Film f = render(sc, tiny(4, 4, 16));
+    test::look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+    const Film f = render(sc, test::tiny(4, 4, 16));
     for (const Rgb& p : f.beauty) {
       const double e = 2.5 * std::cos(deg(theta)) / kPiD;
       EXPECT_NEAR(p.x, 0.6 * e, 0.01 * 0.6 * e) << theta;
@@ -205,14 +183,14 @@ TEST(Physics, BeerLambertThroughAFlatLayer) {
   sun.intensity = E;
   sun.angle_deg = 0;
   sc.lights = {sun};
-  look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+  test::look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
   const double F0 = std::pow((kIor - 1) / (kIor + 1), 2);
   const double s[3] = {sigma.x, sigma.y, sigma.z};
   // max_depth 32 twice: Russian roulette from the third vertex (the default) and from the
   // first (every vertex under water tested, the throughput there 1/n^2 of its roulette value):
   // both unbiased.
   for (auto [max_depth, rr_depth] : {std::pair{2, 3}, std::pair{32, 3}, std::pair{32, 1}}) {
-    RenderSettings rs = tiny(4, 4, 1024, max_depth);
+    RenderSettings rs = test::tiny(4, 4, 1024, Caustics::Off, max_depth);
     rs.rr_depth = rr_depth;
     const Film f = render(sc, rs);
     const Rgb m = mean_beauty(f);
@@ -251,8 +229,8 @@ TEST(Physics, SunThroughAFlatSurfaceAtAnAngle) {
     sun.intensity = E;
     sun.angle_deg = 0;
     sc.lights = {sun};
-    look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
-    const Film f = render(sc, tiny(4, 4, 256, 2));
+    test::look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+    const Film f = render(sc, test::tiny(4, 4, 256, Caustics::Off, 2));
     const Rgb m = mean_beauty(f);
     const double F0 = test::fresnel_reference(0, kIor),
                  F = test::fresnel_reference(deg(theta), kIor);
@@ -291,9 +269,9 @@ TEST(Physics, PoolBedAsBrightAtTheFootprintEdgeAsAtTheCentre) {
   sun.angle_deg = 0;
   sc.lights = {sun};
   const double fov = 2 * std::atan(0.98 * side / 2 / height) * 180 / kPiD;
-  look(sc, {0, 0, height}, {0, 0, 0}, fov, {0, 1, 0});
+  test::look(sc, {0, 0, height}, {0, 0, 0}, fov, {0, 1, 0});
   const int n = 16;
-  const Film f = render(sc, tiny(n, n, 256, 32));
+  const Film f = render(sc, test::tiny(n, n, 256, Caustics::Off, 32));
   auto mean = [&](int x0, int x1, int y0, int y1) {
     Rgb s{};
     for (int y = y0; y < y1; ++y)
@@ -361,13 +339,13 @@ TEST(Physics, HdriImportanceSampling) {
   sc.environment.ground_depth = 1;
   sc.environment.ground_color = {a, a, a};
   sc.environment.hdri = file;
-  look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+  test::look(sc, {0, -1, 2}, {0, 0, 0}, 10);
   // 256 spp: the renderer's standard error under 0.3% of the mean (the 1% check below is over
   // 3 sigma; at 16 spp it was 1.1%, one sigma). Means of seeds 1-8 at 256 spp: 5.985-5.999
   // with the Sobol sampler (per-pixel variance 0.0093-0.0119), 5.980-6.026 with the
   // independent one (0.063-0.072), reference 5.9945.
   const int spp = 256;
-  const Film f = render(sc, tiny(16, 16, spp, 2));
+  const Film f = render(sc, test::tiny(16, 16, spp, Caustics::Off, 2));
 
   // The reference and the uniform estimator's variance, by numerical integration over the
   // sphere of the map's radiance (as the renderer looks it up).
@@ -438,10 +416,10 @@ TEST(Physics, RussianRouletteDoesNotCutUnderwaterPathsForRefraction) {
     sun.intensity = 3;
     sun.angle_deg = 0;
     sc.lights = {sun};
-    look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
+    test::look(sc, {0, 0, 5}, {0, 0, 0}, 1, {0, 1, 0});
     std::uint64_t rays[2];
     for (int rr : {0, 1}) {
-      RenderSettings rs = tiny(4, 4, 1024, 3);
+      RenderSettings rs = test::tiny(4, 4, 1024, Caustics::Off, 3);
       rs.rr_depth = rr ? 1 : 64;
       FrameRenderer fr(sc, rs);
       Film film;
@@ -468,10 +446,10 @@ TEST(Physics, ClampScalesAContributionToItsLimit) {
   sun.intensity = 2.5;
   sun.angle_deg = 0.5;
   sc.lights = {sun};
-  look(sc, {0, -1, 2}, {0, 0, 0}, 10);
+  test::look(sc, {0, -1, 2}, {0, 0, 0}, 10);
   const double e = 2.5 / kPiD, sum = 1.2 * e;
   for (double limit : {0.0, 0.5, 2.0}) {
-    RenderSettings rs = tiny(4, 4, 16);
+    RenderSettings rs = test::tiny(4, 4, 16);
     rs.clamp = limit;
     const Film f = render(sc, rs);
     const double k = limit > 0 && limit < sum ? limit / sum : 1.0;

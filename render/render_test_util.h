@@ -4,18 +4,46 @@
 // caller's (JSON merged over the defaults below).
 #pragma once
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "author/render_settings.h"
 #include "author/scene.h"
 #include "core/patch.h"
 #include "core/patch_source.h"
 #include "tests/support/temp_dir.h"
 
 namespace wc::test {
+
+// Points the scene's camera from `eye` at `at` (field of view `fov` degrees).
+inline void look(Scene& sc, Vec3d eye, Vec3d at, double fov, Vec3d up = {0, 0, 1}) {
+  sc.camera.position = eye;
+  sc.camera.look_at = at;
+  sc.camera.up = up;
+  sc.camera.fov_deg = fov;
+}
+
+// Photoreal settings for the physics checks: w x h at `spp`, a box pixel filter of radius 0.5
+// (each pixel its own samples), no motion blur, caustics `c`.
+inline RenderSettings tiny(int w, int h, int spp, Caustics c = Caustics::Off, int max_depth = 8,
+                           std::uint64_t seed = 1) {
+  RenderSettings rs;
+  rs.width = w;
+  rs.height = h;
+  rs.spp = spp;
+  rs.max_depth = max_depth;
+  rs.filter = PixelFilter::Box;
+  rs.filter_radius = 0.5;
+  rs.shutter = 0;
+  rs.seed = seed;
+  rs.style = "photoreal";
+  rs.caustics = c;
+  return rs;
+}
 
 // Fresnel reflectance of unpolarised light by the textbook form (sines and tangents), in
 // double: an independent reference for the renderer's dielectric.

@@ -5,5 +5,5 @@ watercast_module(core
   DEPS TBB::tbb OpenEXR::OpenEXR Imath::Imath PNG::PNG nlohmann_json::nlohmann_json
        tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})
 add_subdirectory(media_module)
-# Whatever links core finds the module built beside it.
-add_dependencies(watercast_core watercast_media)
+# Whatever links core finds the modules built beside it.
+add_dependencies(watercast_core watercast_media watercast_video)

@@ -1,6 +1,8 @@
-// Video input (thesis Section 3.1) through OpenCV's VideoCapture in the media module
-// (core/media.h: FFMPEG first, then GStreamer; ffmpeg's and OpenCV's log lines silenced there
-// so that a failure is the one "watercast: error:" line of ../shared/docs/interfaces.md).
+// Video input (thesis Section 3.1) through FFmpeg's libraries in the video module
+// (core/media_libav.h: the pixels and properties OpenCV gives, without loading OpenCV), else
+// OpenCV's VideoCapture in the media module (core/media.h: FFMPEG first, then GStreamer) for
+// what the video module declines or when it is missing; the libraries' log lines silenced
+// so that a failure is the one "watercast: error:" line of ../shared/docs/interfaces.md.
 #include "recon/video_reader.h"
 
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/media.h"
+#include "core/media_libav.h"
 
 namespace wc {
 
@@ -39,7 +42,12 @@ struct VideoReader::Impl {
 VideoReader::VideoReader(const fs::path& path) : path_(path), impl_(std::make_unique<Impl>()) {
   check_video_file(path);
   media::VideoProps props;
-  impl_->decoder = media::module("to read videos").open_video(path.string(), props);
+  if (const media::VideoModule* libav = media::video_module())
+    impl_->decoder = libav->open_video(path.string(), props);
+  if (!impl_->decoder) {
+    props = media::VideoProps();
+    impl_->decoder = media::module("to read videos").open_video(path.string(), props);
+  }
   if (!impl_->decoder)
     throw Error(path.string() + ": not a video file, or damaged (no decoder could open it)");
   info_.width = safe_int(props.width);

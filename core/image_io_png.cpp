@@ -86,6 +86,8 @@ bool write_all(Writer& wr, std::FILE* fp, int w, int h, int channels, int bits,
   png_set_compression_level(wr.png, o.compression_level);
   if (o.huffman_only) png_set_compression_strategy(wr.png, Z_HUFFMAN_ONLY);
   if (o.paeth_only) png_set_filter(wr.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
+  // Stored (level 0): the rows as they are, a filter would only cost time.
+  if (o.compression_level == 0) png_set_filter(wr.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_IHDR(wr.png, wr.info, png_uint_32(w), png_uint_32(h), bits, types[channels - 1],
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(wr.png, wr.info);

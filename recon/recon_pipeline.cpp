@@ -71,10 +71,12 @@ std::string number_text(double v) {
 }
 
 void write_grey_png(const fs::path& path, const std::vector<std::uint8_t>& bytes, int w, int h) {
-  // zlib level 1, Huffman coding only, every row Paeth-filtered (core/image_io_png.h): the
-  // cheapest of what was measured (3.3 ms a 352x288 frame with libpng's per-row filter choice,
-  // 2.5 ms Paeth; 1.6 ms Sub, but 21 % larger).
-  write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{1, true, true});
+  // Stored (zlib level 0, rows unfiltered): 0.62 ms of CPU a 352x288 frame, write included,
+  // against 2.25 ms for level 1 Huffman-only with every row Paeth-filtered (the cheapest
+  // compressed form measured; 1.5 ms Sub or Up, 11 % larger). The file is 2.1 times larger
+  // (102 against 48 KB), 3 % more of the patch folder, whose EXR frames are 1.8 MB each
+  // (docs/recon_pipeline.md "Speed"). The same pixels.
+  write_png_file(path, w, h, 1, 8, bytes.data(), PngWriteOptions{0, false, false});
 }
 
 Field load_foam_mask(const ReconOptions& opt, int w, int h) {

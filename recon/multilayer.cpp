@@ -86,29 +86,70 @@ UpsampleTaps upsample_taps(const Field& coarse, int w, int h) {
   return {axis_taps(w, coarse.width()), axis_taps(h, coarse.height())};
 }
 
+// One coarse row interpolated along x onto the fine axis: a[x] = c[i0] (1 - f) + c[i1] f with
+// the taps of axis_taps. Inside, the taps follow the pattern of the half-pixel grid (x = 2j:
+// c[j - 1] and c[j] with weights 0.25 and 0.75; x = 2j + 1: c[j] and c[j + 1] with 0.75 and
+// 0.25, the same floats as 1 - f and f), computed without reading the taps, which lets the
+// loop vectorise; the clamped ends go through the taps.
+void interpolate_row(const float* __restrict c, const std::vector<Tap>& tx, int n,
+                     float* __restrict a) {
+  const int w = int(tx.size());
+  const auto by_taps = [&](int x) {
+    const Tap& t = tx[std::size_t(x)];
+    a[x] = c[t.i0] * (1 - t.f) + c[t.i1] * t.f;
+  };
+  // The pattern holds for 1 <= x <= 2n - 2 (x < w): j from 1 to n - 2 gives both x = 2j and
+  // 2j + 1; x = 1 and x = 2n - 2 are the taps' own.
+  if (n < 3 || w < 2 * n - 1) {
+    for (int x = 0; x < w; ++x) by_taps(x);
+    return;
+  }
+  by_taps(0);
+  by_taps(1);
+  for (int j = 1; j <= n - 2; ++j) {
+    a[2 * j] = c[j - 1] * 0.25f + c[j] * 0.75f;
+    a[2 * j + 1] = c[j] * 0.75f + c[j + 1] * 0.25f;
+  }
+  for (int x = 2 * n - 2; x < w; ++x) by_taps(x);
+}
+
 // The rows of upsample(coarse, w, h), one at a time: separable, the rows interpolated first
 // and then combined, the same float operations in the same order as
-// coarse.sample(x/2 - 1/4, y/2 - 1/4). One per thread (it holds two rows of scratch).
+// coarse.sample(x/2 - 1/4, y/2 - 1/4). Each coarse row's interpolation is kept for the next
+// output rows that read it (rows in order read each about four times). One per thread (it
+// holds two rows of scratch).
 class RowUpsampler {
  public:
   RowUpsampler(const Field& coarse, const UpsampleTaps& taps)
-      : coarse_(coarse), taps_(taps), a_(taps.x.size()), b_(taps.x.size()) {}
+      : coarse_(coarse),
+        taps_(taps),
+        rows_{std::vector<float>(taps.x.size()), std::vector<float>(taps.x.size())} {}
   void row(int y, float* o) {
     const int w = int(taps_.x.size());
     const Tap& k = taps_.y[std::size_t(y)];
-    const float *c0 = coarse_.row(k.i0), *c1 = coarse_.row(k.i1);
-    for (int x = 0; x < w; ++x) {
-      const Tap& t = taps_.x[std::size_t(x)];
-      a_[std::size_t(x)] = c0[t.i0] * (1 - t.f) + c0[t.i1] * t.f;
-      b_[std::size_t(x)] = c1[t.i0] * (1 - t.f) + c1[t.i1] * t.f;
-    }
-    for (int x = 0; x < w; ++x) o[x] = a_[std::size_t(x)] * (1 - k.f) + b_[std::size_t(x)] * k.f;
+    const int s0 = slot(k.i0, -1);
+    const float* __restrict a = rows_[s0].data();
+    const float* __restrict b = rows_[slot(k.i1, s0)].data();
+    float* __restrict out = o;
+    const float k0 = 1 - k.f, k1 = k.f;
+    for (int x = 0; x < w; ++x) out[x] = a[x] * k0 + b[x] * k1;
   }
 
  private:
+  // The slot holding coarse row j interpolated, filled when it does not; never `keep`.
+  int slot(int j, int keep) {
+    for (int s = 0; s < 2; ++s)
+      if (row_of_[s] == j) return s;
+    const int s = keep == 0 ? 1 : keep == 1 ? 0 : row_of_[0] < row_of_[1] ? 0 : 1;
+    interpolate_row(coarse_.row(j), taps_.x, coarse_.width(), rows_[s].data());
+    row_of_[s] = j;
+    return s;
+  }
+
   const Field& coarse_;
   const UpsampleTaps& taps_;
-  std::vector<float> a_, b_;
+  std::vector<float> rows_[2];
+  int row_of_[2] = {-1, -1};
 };
 
 // Field f of level `level` >= 1 brought to level 0 through the pyramid's sizes, handed to

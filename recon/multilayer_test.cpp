@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +53,57 @@ TEST(Multilayer, HalveAndUpsampleAreCellAligned) {
             << x << "," << y;
   }
   EXPECT_THROW(upsample(Field(5, 5), 12, 10), Error);
+}
+
+// The upsampling's fast row interpolation (the half-pixel pattern inside, the taps at the
+// clamped ends, each coarse row interpolated once for the rows that read it) against
+// Field::sample bit for bit, on random values (signed zeros among them) at every small size,
+// odd and even, and the pot's levels; and the full-resolution sums built from its rows
+// against the same sums of the formed upsampled field.
+TEST(Multilayer, UpsampleIsSampleBitForBitAtEverySize) {
+  std::uint32_t seed = 12345;
+  const auto next = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return float(int(seed >> 8) % 20001 - 10000) / 997.0f;
+  };
+  std::vector<std::pair<int, int>> sizes;
+  for (int w = 1; w <= 9; ++w)
+    for (int h = 1; h <= 9; ++h) sizes.emplace_back(w, h);
+  sizes.insert(sizes.end(), {{352, 288}, {176, 144}, {88, 72}, {101, 57}});
+  for (auto [w, h] : sizes) {
+    Field coarse((w + 1) / 2, (h + 1) / 2);
+    for (std::size_t i = 0; i < coarse.size(); ++i) coarse.data()[i] = i % 7 == 3 ? -0.0f : next();
+    const Field up = upsample(coarse, w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float want = coarse.sample(0.5f * float(x) - 0.25f, 0.5f * float(y) - 0.25f);
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(up(x, y)), std::bit_cast<std::uint32_t>(want))
+            << w << "x" << h << " at " << x << "," << y;
+      }
+  }
+  // Level 2 of a 352x288 pyramid into level 0, through the rows, against the formed fields.
+  const std::vector<std::pair<int, int>> pyr{{352, 288}, {176, 144}, {88, 72}};
+  Field l2(88, 72), a(352, 288), sfs(352, 288);
+  for (std::size_t i = 0; i < l2.size(); ++i) l2.data()[i] = next();
+  for (std::size_t i = 0; i < a.size(); ++i) a.data()[i] = next(), sfs.data()[i] = next();
+  const Field full = upsample(upsample(l2, 176, 144), 352, 288);
+  Field scaled = a, want = a;
+  add_scaled_full(scaled, 0.75f, l2, 3.0f, 2, pyr);
+  for (std::size_t i = 0; i < want.size(); ++i)
+    want.data()[i] = 0.75f * want.data()[i] + 3.0f * full.data()[i];
+  for (std::size_t i = 0; i < want.size(); ++i)
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(scaled.data()[i]),
+              std::bit_cast<std::uint32_t>(want.data()[i]))
+        << i;
+  Field sum = a, sum_want = a;
+  const double ed = add_full_and_error(sfs, sum, l2, 2, pyr);
+  for (std::size_t i = 0; i < sum_want.size(); ++i)
+    sum_want.data()[i] = sum_want.data()[i] + 1.0f * full.data()[i];
+  EXPECT_EQ(ed, height_error(sfs, sum_want));
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(sum.data()[i]),
+              std::bit_cast<std::uint32_t>(sum_want.data()[i]))
+        << i;
 }
 
 // The same smooth standing wave reconstructed at full and at half resolution: the half-

@@ -60,7 +60,9 @@ class LibavDecoder final : public VideoDecoder {
       if (!codec) continue;
       context_ = avcodec_alloc_context3(codec);
       if (!context_) return false;
-      context_->thread_count = 0;  // libavcodec's choice (the output does not depend on it)
+      // One thread: the decode is a small part of a frame's work and the other core is busy with
+      // the frames before it (the output does not depend on it).
+      context_->thread_count = 1;
       if (avcodec_parameters_to_context(context_, par) < 0 ||
           avcodec_open2(context_, codec, nullptr) < 0)
         return false;  // OpenCV gives up here too

@@ -306,13 +306,41 @@ class MultigridWorkspace {
         const Tap& k = L.ty[std::size_t(y)];
         const float *c0 = coarse.row(k.i0), *c1 = coarse.row(k.i1);
         for (int i = 0; i < cw; ++i) row[std::size_t(i)] = k.w0 * c0[i] + k.w1 * c1[i];
-        float* o = fine.row(y);
-        for (int q = 0; q < w; ++q) {
-          const Tap& t = L.tx[std::size_t(q)];
-          o[q] += t.w0 * row[std::size_t(t.i0)] + t.w1 * row[std::size_t(t.i1)];
-        }
+        add_prolonged_row(L.tx, row.data(), cw, fine.row(y), w);
       }
     });
+  }
+
+  // o += the row taps of `row` (coarse, split layout) at every fine position. Away from the
+  // borders the taps follow the half-pixel pattern: natural fine columns 4k..4k+3 read the
+  // coarse columns 2k-1..2k+2, i.e. the split halves E (even) and O (odd) at k-1, k, k+1,
+  // with the weights 0.25 and 0.75 (the taps' own 1 - w1 and w1): written out so the loop
+  // vectorises, the same floats in the same order; the border columns use the taps.
+  static void add_prolonged_row(const std::vector<Tap>& tx, const float* __restrict row, int cw,
+                                float* __restrict o, int w) {
+    const auto by_taps = [&](int i) {
+      const Tap& t = tx[std::size_t(split_pos(i, w))];
+      o[split_pos(i, w)] += t.w0 * row[std::size_t(t.i0)] + t.w1 * row[std::size_t(t.i1)];
+    };
+    // Interior groups k: 1 <= k, fine 4k + 3 < w and coarse 2k + 2 <= cw - 1 (no clamping).
+    const int k1 = cw >= 3 ? std::min((cw - 3) / 2, (w - 4) / 4) : 0;
+    if (k1 < 1) {
+      for (int i = 0; i < w; ++i) by_taps(i);
+      return;
+    }
+    const int ne = (w + 1) / 2, cne = (cw + 1) / 2;
+    const float* __restrict E = row;
+    const float* __restrict O = row + cne;
+    float* __restrict oe = o;       // fine even columns 2m at m
+    float* __restrict oo = o + ne;  // fine odd columns 2m + 1 at m
+    for (int i = 0; i < 4; ++i) by_taps(i);
+    for (int k = 1; k <= k1; ++k) {
+      oe[2 * k] += 0.25f * O[k - 1] + 0.75f * E[k];      // fine 4k
+      oe[2 * k + 1] += 0.25f * E[k] + 0.75f * O[k];      // fine 4k + 2
+      oo[2 * k] += 0.75f * E[k] + 0.25f * O[k];          // fine 4k + 1
+      oo[2 * k + 1] += 0.75f * O[k] + 0.25f * E[k + 1];  // fine 4k + 3
+    }
+    for (int i = 4 * (k1 + 1); i < w; ++i) by_taps(i);
   }
 };
 

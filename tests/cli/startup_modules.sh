@@ -21,6 +21,11 @@ for m in watercast_media.so watercast_vdb.so; do
 done
 ldd "$bin/watercast_media.so" | grep -q libOpenImageIO && ok "the media module links OpenImageIO" ||
   bad "watercast_media.so does not link OpenImageIO"
+# The video module (recon's decoding): FFmpeg's libraries, none of the heavy ones.
+vlibs=$(ldd "$bin/watercast_video.so")
+echo "$vlibs" | grep -q libavcodec && ! echo "$vlibs" | grep -E -q 'lib(OpenImageIO|opencv_|gdal|gst)' &&
+  ok "the video module links libavcodec and none of OpenImageIO, OpenCV, GDAL, GStreamer" ||
+  bad "watercast_video.so: $(echo "$vlibs" | grep -E -o 'lib(avcodec|OpenImageIO|opencv_[a-z]+|gdal|gst[a-z]+)[^ ]*' | sort -u | tr '\n' ' ')"
 
 # A copy of the program alone in a folder: --help and PNG flow need no module...
 mkdir "$T/alone"

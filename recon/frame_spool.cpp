@@ -2,6 +2,7 @@
 #include "recon/frame_spool.h"
 
 #include <fcntl.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,8 +10,10 @@
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace wc {
 
@@ -65,17 +68,37 @@ FrameSpool& FrameSpool::operator=(FrameSpool&& o) noexcept {
   return *this;
 }
 
-void FrameSpool::append(const void* data) {
+void FrameSpool::write_record(int k, const void* data) const {
   const char* p = static_cast<const char*>(data);
   std::size_t left = record_;
-  off_t at = off_t(std::uintmax_t(frames_) * record_);
+  off_t at = off_t(std::uintmax_t(k) * record_);
   while (left > 0) {
     const ssize_t n = ::pwrite(fd_, p, left, at);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw Error(path_.string() + ": cannot write (" + why() + "; disk full?)");
     p += n, left -= std::size_t(n), at += n;
   }
+}
+
+void FrameSpool::append(const void* data) {
+  write_record(frames_, data);
   ++frames_;
+}
+
+void FrameSpool::append_parallel(int n, const std::function<void(int, char*)>& fill) {
+  tbb::enumerable_thread_specific<std::vector<char>> buffers(
+      [this] { return std::vector<char>(record_); });
+  parallel_for(
+      0, n,
+      [&](int i0, int i1) {
+        std::vector<char>& buf = buffers.local();
+        for (int i = i0; i < i1; ++i) {
+          fill(i, buf.data());
+          write_record(frames_ + i, buf.data());
+        }
+      },
+      1);
+  frames_ += n;
 }
 
 void FrameSpool::read_part(int k, std::size_t offset, std::size_t bytes, void* data) const {

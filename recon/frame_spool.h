@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
 namespace wc {
 
@@ -28,6 +29,12 @@ class FrameSpool {
   bool is_open() const { return fd_ >= 0; }
   // Appends one record (record_bytes() bytes). Throws Error naming the file (disk full...).
   void append(const void* data);
+  // Appends records frames() .. frames() + n - 1: fill(i, record) writes record frames() + i
+  // into a buffer of record_bytes() bytes; the records are filled and written in parallel.
+  // A run killed inside may leave a later record written before an earlier one: a file is
+  // reopened keeping only the records its caller's checkpoint counts (recon's flow
+  // checkpoint for the layers), never those of an unfinished call.
+  void append_parallel(int n, const std::function<void(int, char*)>& fill);
   // Reads record k (0-based, < frames()) into data; safe from several threads at once.
   void read(int k, void* data) const;
   // Reads `bytes` bytes at `offset` inside record k.
@@ -41,6 +48,8 @@ class FrameSpool {
   std::size_t record_ = 0;
   int fd_ = -1;
   int frames_ = 0;
+
+  void write_record(int k, const void* data) const;
 };
 
 }  // namespace wc

@@ -11,8 +11,8 @@ std::size_t level_record_bytes(const std::vector<std::pair<int, int>>& sizes) {
   return n;
 }
 
-void pack_levels(const VelocityFrame& f, std::vector<char>& buf) {
-  char* p = buf.data();
+void pack_levels(const VelocityFrame& f, char* record) {
+  char* p = record;
   for (std::size_t i = 0; i < f.rebuilt.size(); ++i)
     for (const Field* c : {f.rebuilt[i], f.u[i], f.v[i]}) {
       std::memcpy(p, c->data(), c->size() * sizeof(float));

@@ -14,8 +14,8 @@ namespace wc {
 // Bytes of one frame's record for levels of these sizes.
 std::size_t level_record_bytes(const std::vector<std::pair<int, int>>& sizes);
 
-// f's levels into buf (level_record_bytes(sizes) bytes).
-void pack_levels(const VelocityFrame& f, std::vector<char>& buf);
+// f's levels into `record` (level_record_bytes(sizes) bytes).
+void pack_levels(const VelocityFrame& f, char* record);
 
 // The fields of one spooled frame (one per level and kind) and a VelocityFrame over them.
 struct LevelFields {

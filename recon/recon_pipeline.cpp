@@ -305,14 +305,13 @@ void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& m
         FrameSpool(out.state_path("layers"), level_record_bytes(mp.sizes), mp.fc.state.next);
   if (mp.fc.state.done()) return;
   VelocitySink sink;
-  std::vector<char> buf(layered ? mp.layers.record_bytes() : 0);
   sink.frames = [&](const std::vector<VelocityFrame>& frames) {
     const Stopwatch t;
     if (layered) {
-      for (const VelocityFrame& f : frames) {
-        pack_levels(f, buf);
-        mp.layers.append(buf.data());
-      }
+      // Frames packed and written in parallel (1.6 MB a 352x288 frame's four levels).
+      mp.layers.append_parallel(int(frames.size()), [&](int i, char* record) {
+        pack_levels(frames[std::size_t(i)], record);
+      });
     } else {
       parallel_for(
           0, int(frames.size()),

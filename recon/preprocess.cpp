@@ -105,8 +105,17 @@ Field gaussian_lowpass(const Field& f, float sigma) {
 std::vector<std::uint8_t> to_grey_bytes(const Field& f) {
   std::vector<std::uint8_t> b(f.size());
   const float* d = f.data();
-  for (std::size_t i = 0; i < f.size(); ++i)
-    b[i] = std::uint8_t(std::lround(std::clamp(d[i], 0.0f, 1.0f) * 255.0f));
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const float x = std::clamp(d[i], 0.0f, 1.0f) * 255.0f;
+    // std::lround (halves away from zero) without the library call: for 0 <= x <= 255, x - r
+    // is exact, so r + (x - r >= 0.5) is lround's result; NaN keeps lround's own.
+    if (x >= 0.0f) {
+      const int r = int(x);
+      b[i] = std::uint8_t(r + (x - float(r) >= 0.5f ? 1 : 0));
+    } else {
+      b[i] = std::uint8_t(std::lround(x));
+    }
+  }
   return b;
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -119,6 +121,24 @@ TEST(Preprocess, GreyBytesRoundTripAndClamp) {
   clamp_unit(c);
   EXPECT_EQ(c(0, 0), 0.0f);
   EXPECT_EQ(c(3, 0), 1.0f);
+}
+
+// The rounding without the library call against std::lround itself: at the floats around
+// every half step (where the two could part), on a fine grid, and outside [0, 1] and NaN.
+TEST(Preprocess, GreyBytesRoundLikeLround) {
+  std::vector<float> xs = {-1.0f, -0.0f, 0.0f, 1.0f, 2.0f, std::nanf("")};
+  for (int k = 0; k < 256; ++k) {
+    float v = (float(k) + 0.5f) / 255.0f;
+    for (int i = 0; i < 8; ++i) v = std::nextafter(v, 0.0f);
+    for (int i = 0; i < 17; ++i, v = std::nextafter(v, 2.0f)) xs.push_back(v);
+  }
+  for (int i = 0; i <= 100000; ++i) xs.push_back(float(i) / 100000.0f);
+  Field f(int(xs.size()), 1);
+  for (std::size_t i = 0; i < xs.size(); ++i) f.data()[i] = xs[i];
+  const auto b = to_grey_bytes(f);
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    ASSERT_EQ(b[i], std::uint8_t(std::lround(std::clamp(xs[i], 0.0f, 1.0f) * 255.0f)))
+        << "x = " << xs[i];
 }
 
 }  // namespace

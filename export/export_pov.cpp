@@ -111,6 +111,7 @@ class PovExporter : public Exporter {
   }
   void configure(const ExportContext& ctx) override {
     hf_ = ctx.scene.export_settings.pov_surface == "height_field";
+    deep_ = deep_emission(ctx.scene, ctx.scene.set.is_null() || ctx.scene.set.empty());
     // The exporter of the first surface writes the scene-wide files (objects, scene.pov).
     first_ = ctx.surface == 0;
     objects_ = first_ && !ctx.scene.objects.empty();
@@ -228,6 +229,7 @@ class PovExporter : public Exporter {
       if (!file ||
           !write_pov_mesh2(file.get(), "Water", f.mesh.position, f.mesh.normal, f.mesh.st,
                            f.mesh.triangles, " inside_vector y\n") ||
+          (deep_ && std::fputs(deep_declaration(f.mesh).c_str(), file.get()) < 0) ||
           std::fflush(file.get()) != 0)
         throw Error(out.target().string() + ": cannot write");
     }
@@ -265,6 +267,7 @@ class PovExporter : public Exporter {
     std::ostringstream s;
     s << "#declare Water = height_field {\n png \"" << png << "\" smooth\n "
       << pov_matrix(M, {c00.x, c00.y, double(zmin)}) << "\n}\n";
+    if (deep_) s << deep_declaration(m);
     write_text_file(ctx.dir / expand_frame_pattern(pattern_.at("water.####.inc"), f.t), s.str());
   }
 
@@ -394,6 +397,9 @@ class PovExporter : public Exporter {
         << "   reflection { 0, 1 fresnel on } conserve_energy }\n }\n"
         << " hollow\n interior { ior " << pov_num(env.water_ior) << media << " }\n"
         << "}\n";
+      if (deep_)  // the half-space's depths (deep_emission)
+        s << "object { Deep\n texture { pigment { color rgb 1 } finish { ambient 0 diffuse 0 "
+          << "emission " << rgb(*deep_) << " } }\n no_shadow\n}\n";
       // The last surface's #if (Mask) closes at the end of the scene (objects, set inside).
       if (k + 1 < sc.surface_count()) s << "#end\n";
     }
@@ -483,6 +489,41 @@ class PovExporter : public Exporter {
     return s + " }";
   }
 
+  // `ground: false` with nothing under the water (no set): watercast's water is a half-space, a
+  // ray going down in it is absorbed on its infinite way, gathering the in-scatter, or, where
+  // a channel does not absorb, sees the sky below the horizon x n^2 (docs/rendering.md). POV-Ray's
+  // body is the open column under the footprint, which such a ray leaves unabsorbed for the
+  // sky_sphere. So the export closes it: the surface's footprint flattened just under its
+  // lowest point (`Deep`, each frame's include), emitting what the rest of the infinite path
+  // would give: per channel, where a > 0, the media's in-scatter integral beyond it, water_color
+  // A / n (water_media's emission / a: POV-Ray attenuates it by the media over the gap), and
+  // where a = 0 the horizon colour x n (POV-Ray's water transmits 1/n, write_foam), so that clear
+  // water under a white sky is F + (1 - F) = 1 as in watercast. None with an HDRI and a clear
+  // channel (a surface cannot look the HDRI up by the ray's direction): as before, listed in
+  // docs/export.md.
+  static std::optional<Vec3d> deep_emission(const Scene& sc, bool no_set) {
+    const EnvironmentSettings& env = sc.environment;
+    if (env.ground || !no_set) return std::nullopt;
+    const Vec3d a = env.water_absorption;
+    const double n = env.water_ior;
+    if (!env.hdri.empty() && std::min({a.x, a.y, a.z}) <= 0) return std::nullopt;
+    const bool absorbs = std::max({a.x, a.y, a.z}) > 0;
+    const Vec3d A = absorbs ? water_ambient(sc) : Vec3d{}, c = env.water_color, h = env.sky_horizon;
+    auto channel = [&](double ac, double cc, double Ac, double hc) {
+      return ac > 0 ? cc * Ac / n : hc * n;
+    };
+    return Vec3d{channel(a.x, c.x, A.x, h.x), channel(a.y, c.y, A.y, h.y),
+                 channel(a.z, c.z, A.z, h.z)};
+  }
+  // The frame's Deep: its Water flattened to a millionth of its relief, 1e-3 units under its
+  // lowest point (inside the media's column, so the gap is absorbed as watercast's water).
+  static std::string deep_declaration(const Mesh& m) {
+    float zmin = 1e30f;
+    for (const Vec3f& p : m.position) zmin = std::min(zmin, p.z);
+    return "#declare Deep = object { Water translate <0, " + pov_num(-double(zmin)) +
+           ", 0> scale <1, 1e-6, 1> translate <0, " + pov_num(double(zmin) - 1e-3) + ", 0> }\n";
+  }
+
   // A frame's file name in POV-Ray: concat("water.", Frame, ".inc") for "water.####.inc".
   static std::string pov_frame_file(const std::string& pattern) {
     const std::size_t at = pattern.find("####");
@@ -500,6 +541,7 @@ class PovExporter : public Exporter {
   };
   std::map<std::string, std::vector<ModelPart>> parts_;  // each model's parts
   bool hf_ = false, objects_ = false;
+  std::optional<Vec3d> deep_;  // the half-space's depths drawn, of this emission (deep_emission)
   int hf_w_ = 0, hf_h_ = 0;
 };
 

@@ -1,6 +1,6 @@
 # The Blender export looks as watercast's render (docs/export.md "Comparison"): the comparison
 # scenes (tests/export_compare: white furnace, opaque water, the sun-lit lake with the duck,
-# the lake under an HDRI) rendered by watercast and by Cycles from the export (`blender -b
+# the same lake without a bed (deep), the lake under an HDRI) rendered by watercast and by Cycles from the export (`blender -b
 # load.py -- --render-frame 2 --output x.exr`), both at 64x40 and 64 spp; per region (water,
 # ground, sky, objects: masks from watercast's albedo and Z AOVs) and channel the means agree
 # within 5% (the converged figure) + 4 standard errors of the difference of the means
@@ -12,7 +12,7 @@
 need_tool blender "Blender 3.4 (Debian)"
 need_tool oiiotool "openimageio-tools"
 compare_setup "$T/c"
-for s in furnace opaque lake lake_hdri; do
+for s in furnace opaque lake deep lake_hdri; do
   watercast_reference "$T/c" "$s" && render_other "$T/c" "$s" blender || continue
   case $s in
     furnace) compare_regions "$T/c" "$s" blender 0.05 4 water=1,0.02 sky=1,0.02 ;;

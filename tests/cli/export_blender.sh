@@ -4,9 +4,13 @@
 # `watercast author` writes for that frame (its PLY, to float precision), with no velocity
 # attribute (load.py loads it only as a render with motion blur on starts: then it equals the
 # PLY's velocities, and it is gone after the render); Cycles renders a frame headless at 4
-# spp; with motion blur on the frame differs from the sharp one, smeared along the flow (the image's
-# gradient drops more along x, the flow's direction on screen, than along y); the scene saves
-# as a .blend.
+# spp; with motion blur on the frame differs from the sharp one, and a pair of renders of the
+# water as an emitting checker of its UVs (32 spp, no shading noise) shows the blur along the
+# flow: the blurred checker is the sharp one averaged over some pixels along x (the flow's
+# direction on screen) within less than 0.9x the error of any average along y and of none
+# (measured: 0.050 over 3 px, against 0.067 for none and for the best across). The old measure (the shaded 4-spp frames'
+# mean gradients along x and y) was noise-bound: both rose with the blur. The scene saves as
+# a .blend.
 . "$(dirname "$0")/lib.bash"
 . "$(dirname "$0")/author_lib.bash"
 . "$(dirname "$0")/export_lib.bash"
@@ -46,12 +50,13 @@ awk -v s="$vs" -v b="$vb" 'BEGIN {exit !(s == -1 && b >= 0 && b <= 1e-5)}' && [ 
 for k in sharp blur mask; do
   oiiotool --info "$T/img_$k.png" 2>/dev/null | grep -q "96 x   64" && ok "Cycles rendered img_$k.png" || bad "no render $k"
 done
-read -r _ _ diff _ gx0 gx1 _ gy0 gy1 < <(grep '^WATERCAST_BLUR' "$T/blender.log")
+read -r _ _ diff _ < <(grep '^WATERCAST_BLUR' "$T/blender.log")
 awk -v d="$diff" 'BEGIN {exit !(d > 0.002)}' && ok "motion blur changes the frame (mean |difference| $diff)" ||
   bad "motion blur: mean difference $diff"
-awk -v a0="$gx0" -v a1="$gx1" -v b0="$gy0" -v b1="$gy1" 'BEGIN {exit !((a0 - a1) / a0 > (b0 - b1) / b0 + 0.02)}' &&
-  ok "blurred along the flow: gradient along x $gx0 -> $gx1, along y $gy0 -> $gy1" ||
-  bad "not blurred along the flow: x $gx0 -> $gx1, y $gy0 -> $gy1"
+read -r _ _ px _ ex lx _ ey ly _ e1 < <(grep '^WATERCAST_BLUR_FIT' "$T/blender.log")
+awk -v ex="$ex" -v ey="$ey" -v e1="$e1" -v lx="$lx" 'BEGIN {exit !(lx > 1 && ex < 0.9 * ey && ex < 0.9 * e1)}' &&
+  ok "the blurred frame is the sharp one smeared along the flow over $lx px (mean error $ex on $px water pixels; across it at best $ey over $ly px, unsmeared $e1)" ||
+  bad "blur fit over $px px: along the flow $ex ($lx px), across $ey ($ly px), unsmeared $e1"
 
 # The look (export_blender_look_check.py): the duck's head where blender.json's pose puts it,
 # absorption exp(-a) through 1 unit, dielectric water, Lambertian ground and duck, caustics

@@ -6,8 +6,9 @@
 # `velocity` attribute (-1 where the mesh has none: load.py loads it only for renders with
 # motion blur on), and the frame change's time; with OUT "-" stops there (prints
 # WATERCAST_DONE); otherwise renders frame FRAMES[0] with Cycles (4 spp) with motion blur off and on, and a mask
-# (the water white on a transparent film), into OUT_*.png, and prints how much the blur
-# lowered the image's gradient along x (the flow's direction on screen) and along y, the
+# (the water white on a transparent film), into OUT_*.png, then the water as an emitting
+# checker of its UVs sharp and blurred (OUT_checker_*.png) and how well the blurred one fits
+# the sharp one averaged along x (the flow's direction on screen) and along y, the
 # largest difference between the velocity attribute as the blurred render starts (a render_pre
 # handler after load.py's) and the PLY's, and whether the attribute is left after the render.
 import os
@@ -118,6 +119,48 @@ def render_checks():
     scene.render.resolution_x, scene.render.resolution_y = args[3:5] and (int(args[3]), int(args[4])) or (96, 64)
     scene.render.filepath = out + "_mask.png"
     bpy.ops.render.render(write_still=True)
+    # Which smear of the sharp frame the blurred one is. A pair of renders with the water an
+    # emitting checker of its UVs (st: they move with the vertices as the velocity attribute
+    # moves them over the shutter) and nothing else (the mask's set-up), free of the shading's
+    # Monte Carlo noise; over the water (the mask, shrunk by 4 px: no edge in it), the mean
+    # |blurred - S_a,L| for S_a,L the sharp frame averaged over L pixels along axis a (L = 1:
+    # the sharp frame itself), the best L per axis. The blur is along the flow (x on screen)
+    # where the smear along x fits better than any across it and better than none.
+    if scene.render.resolution_x == 96:
+        img = bpy.data.images.load(out + "_mask.png")
+        m = np.array(img.pixels[:], dtype=np.float32).reshape(img.size[1], img.size[0], 4)[..., 3] > 0.5
+        bpy.data.images.remove(img)
+        inner = m.copy()
+        for d in range(1, 5):
+            for ax in (0, 1):
+                inner &= np.roll(m, d, axis=ax) & np.roll(m, -d, axis=ax)
+        uv = nt.nodes.new("ShaderNodeUVMap")
+        uv.uv_map = "st"
+        checker = nt.nodes.new("ShaderNodeTexChecker")
+        checker.inputs["Scale"].default_value = 6.0
+        checker.inputs["Color1"].default_value = (1, 1, 1, 1)
+        checker.inputs["Color2"].default_value = (0, 0, 0, 1)
+        nt.links.new(uv.outputs["UV"], checker.inputs["Vector"])
+        nt.links.new(checker.outputs["Color"], em.inputs["Color"])
+        scene.cycles.samples = 32
+        c_sharp = render(out + "_checker_sharp.png", False)
+        c_blur = render(out + "_checker_blur.png", True)
+
+        def smear(a, ax, n):
+            acc = np.zeros_like(a)
+            for k in range(n):
+                acc += np.roll(a, k - n // 2, axis=ax)
+            return acc / n
+
+        def fit(ax):
+            errs = [float(np.abs(c_blur[..., :3] - smear(c_sharp[..., :3], ax, n))[inner].mean())
+                    for n in range(1, 12)]
+            best = int(np.argmin(errs))
+            return errs[best], best + 1, errs[0]
+
+        ex, lx, e1 = fit(1)
+        ey, ly, _ = fit(0)
+        print("WATERCAST_BLUR_FIT pixels", int(inner.sum()), "x", ex, lx, "y", ey, ly, "none", e1, flush=True)
     print("WATERCAST_DONE", flush=True)
 
 

@@ -16,8 +16,11 @@
 //                      Mesh Cache modifier deforms the water from it
 //   foam.####.png      the foam opacity in (s,t) space, 8-bit grey (an image sequence in the
 //                      water's material)
+//   footprint.png      where the water column is, seen from above (footprint_mask.h): 8-bit
+//                      grey over the world x-y bounds blender.json gives; the volume's density
 // A scene with several surfaces has these per surface under author/surface_files.h's rule
-// (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png), each surface
+// (topology.NAME.bin, water.NAME.####.bin, water.NAME.pc2, foam.NAME.####.png,
+// footprint.NAME.png), each surface
 // its own exporter (exporter.h); that of surface 0 writes blender.json and load.py, which
 // build one water object per surface, named after it (one surface: "Water", as before).
 #include <bit>
@@ -35,6 +38,7 @@
 #include "core/text_file.h"
 #include "export/blender_load_py.h"
 #include "export/exporter.h"
+#include "export/footprint_mask.h"
 #include "export/png_out.h"
 #include "export/point_cache_pc2.h"
 #include "export/render_conventions.h"
@@ -75,13 +79,16 @@ struct SurfaceFiles {
   std::string positions;  // water.####.bin / water.NAME.####.bin
   std::string cache;      // water.pc2 / water.NAME.pc2
   std::string foam;       // foam.####.png / foam.NAME.####.png
+  std::string footprint;  // footprint.png / footprint.NAME.png (footprint_mask.h)
 };
 
 SurfaceFiles surface_files(const Scene& sc, std::size_t k) {
   return {sc.surface_count() == 1 ? "Water" : sc.surface_at(k).name,
           surface_file_stem(sc, k, "topology") + ".bin",
-          surface_file_pattern(sc, k, "water.####.bin"), surface_file_stem(sc, k, "water") + ".pc2",
-          surface_file_pattern(sc, k, "foam.####.png")};
+          surface_file_pattern(sc, k, "water.####.bin"),
+          surface_file_stem(sc, k, "water") + ".pc2",
+          surface_file_pattern(sc, k, "foam.####.png"),
+          surface_file_stem(sc, k, "footprint") + ".png"};
 }
 
 std::uintmax_t file_bytes(const fs::path& p) {
@@ -117,7 +124,12 @@ Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uint
                                        ctx.sub.vertex_count(), ctx.sub.triangle_count())
                                  : written_counts(ctx.dir, f, ctx.range.first);
     vertices += n, triangles += tri;
+    const FootprintMask fm = footprint_mask(ctx.scene, k);
     out.push_back({{"object", f.object},
+                   {"footprint",
+                    {{"image", f.footprint},
+                     {"min", Json::array({fm.x0, fm.y0})},
+                     {"max", Json::array({fm.x1, fm.y1})}}},
                    {"topology", f.topology},
                    {"positions", f.positions},
                    {"cache", f.cache},
@@ -151,7 +163,8 @@ std::string readme_section(const ExportContext& ctx) {
     const SurfaceFiles f = surface_files(sc, k);
     s += "- object `" + f.object + "`: `" + f.topology + "` (triangles, (s,t)), `" + f.positions +
          "` (positions, velocities), `" + f.cache + "` (the point cache of every frame), `" +
-         f.foam + "` (foam opacity)\n";
+         f.foam + "` (foam opacity), `" + f.footprint +
+         "` (where its water column is, seen from above: the volume's density)\n";
   }
   if (!ctx.set_obj.empty())
     s += "- the set: `set.obj` imported with its `set.mtl` images as Lambertian materials "
@@ -174,6 +187,8 @@ class BlenderExporter : public Exporter {
     static_assert(sizeof(std::array<int, 3>) == 12 && sizeof(Vec2f) == 8);
     write_bin(ctx.dir / files_.topology,
               {{m.triangles.data(), m.triangles.size() * 12}, {m.st.data(), m.st.size() * 8}});
+    const FootprintMask fm = footprint_mask(ctx.scene, ctx.surface);
+    write_png(ctx.dir / files_.footprint, fm.width, fm.height, 1, 8, fm.pixels.data());
     // The objects' poses reach the exporter of surface 0 (export_run.cpp), which writes them.
     poses_.assign(ctx.surface == 0 ? ctx.scene.objects.size() : 0, Json::array());
   }

@@ -25,6 +25,35 @@ def rgba(c):
     return tuple(float(x) for x in c) + (1.0,)
 
 
+def footprint_mask(nt, s, here):
+    """1 inside surface s's footprint seen from above, 0 outside (a float socket): its mask
+    image (footprint.png) looked up at the shading point's object position (the water objects
+    have the identity transform: world x, y) mapped from the image's world bounds, nearest
+    pixel, nothing beyond the image. None where blender.json gives no footprint."""
+    f = s.get("footprint")
+    if f is None:
+        return None
+    coord = nt.nodes.new("ShaderNodeTexCoord")
+    lo, hi = f["min"] + [0.0], f["max"] + [1.0]
+    shift = nt.nodes.new("ShaderNodeVectorMath")
+    shift.operation = "SUBTRACT"
+    shift.inputs[1].default_value = lo
+    nt.links.new(coord.outputs["Object"], shift.inputs[0])
+    scale = nt.nodes.new("ShaderNodeVectorMath")
+    scale.operation = "DIVIDE"
+    scale.inputs[1].default_value = [h - l for h, l in zip(hi, lo)]
+    nt.links.new(shift.outputs["Vector"], scale.inputs[0])
+    tex = nt.nodes.new("ShaderNodeTexImage")
+    tex.image = bpy.data.images.load(os.path.join(here, f["image"]), check_existing=True)
+    tex.image.colorspace_settings.name = "Non-Color"
+    tex.interpolation = "Closest"
+    tex.extension = "CLIP"
+    nt.links.new(scale.outputs["Vector"], tex.inputs["Vector"])
+    grey = nt.nodes.new("ShaderNodeRGBToBW")
+    nt.links.new(tex.outputs["Color"], grey.inputs["Color"])
+    return grey.outputs["Val"]
+
+
 def water_material(m, s, here):
     """The water as watercast's renderer has it (docs/rendering.md "Water, ground and
     absorption"): a perfect dielectric (sharp glass of the scene's IOR), foam a Lambertian of
@@ -104,15 +133,33 @@ def water_material(m, s, here):
     # density m = max(a) and colour 1 - a/m give exp(-a d) per channel. The in-scatter
     # (1 - exp(-a d)) water_color A (A the lights' downwelling irradiance / pi) is what a
     # volume emitting a x water_color x A per unit length under that absorption adds.
+    # Both only inside the footprint's column (s["footprint"], export/footprint_mask.h): the
+    # sheet is open, so a path that leaves the column sideways keeps the volume until it
+    # crosses the sheet again, which it may never do (its shadow ray to the sun then sees the
+    # volume for ever: dark bands along the far edges). Outside the footprint's mask the density
+    # is 0 (watercast continues the body there at rest level, docs/rendering.md "The water's
+    # edge", absorbing up to that level: the difference is docs/export.md's).
     a = env["water_absorption"]
     m = max(a)
     if m > 0:
         vol = node(nt, "ShaderNodeVolumeAbsorption", Density=m)
         vol.inputs["Color"].default_value = rgba([1 - x / m for x in a])
         volume = vol.outputs["Volume"]
+        inside = footprint_mask(nt, s, here)
+        if inside is not None:
+            # A textured volume: Cycles marches it (measured: three_surfaces at 1024 spp 38 s
+            # against 12 s unmasked; marked homogeneous, each segment taking the mask at its
+            # start, 16 s but the water's green -5.4% against -4.6%, a band back on one edge).
+            density = nt.nodes.new("ShaderNodeMath")
+            density.operation = "MULTIPLY"
+            density.inputs[1].default_value = m
+            nt.links.new(inside, density.inputs[0])
+            nt.links.new(density.outputs["Value"], vol.inputs["Density"])
         e = [ai * ci * ai_ for ai, ci, ai_ in zip(a, env["water_color"], env["water_ambient"])]
         if max(e) > 0:
             emit = node(nt, "ShaderNodeEmission", Color=rgba(e), Strength=1.0)
+            if inside is not None:
+                nt.links.new(inside, emit.inputs["Strength"])
             add = nt.nodes.new("ShaderNodeAddShader")
             nt.links.new(volume, add.inputs[0])
             nt.links.new(emit.outputs["Emission"], add.inputs[1])

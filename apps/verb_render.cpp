@@ -1,7 +1,7 @@
 // watercast render SCENE.json -o IMAGE_PATTERN [--frames A-B] [--spp N] [--resolution WxH]
-// [--style S] [--seed N] [--resume] [--from DIR] (plus the global --threads N, --quiet): one
-// image per frame, EXR or PNG/TIFF/JPEG by the extension (../shared/docs/interfaces.md "Rendered
-// images"; docs/rendering.md).
+// [--style S] [--seed N] [--adaptive T] [--resume] [--from DIR] (plus the global --threads N,
+// --quiet): one image per frame, EXR or PNG/TIFF/JPEG by the extension
+// (../shared/docs/interfaces.md "Rendered images"; docs/rendering.md).
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -19,7 +19,7 @@ namespace wc::app {
 
 namespace {
 struct RenderArgs {
-  std::string scene, out, frames, spp, resolution, style, seed, from;
+  std::string scene, out, frames, spp, resolution, style, seed, adaptive, from;
   bool resume = false;
 };
 
@@ -47,6 +47,9 @@ void register_render(CLI::App& app) {
   cmd->add_option("--resolution", a.resolution, "WxH (default: render.resolution)");
   cmd->add_option("--style", a.style, "Style: " + style_names() + " (default: render.style)");
   cmd->add_option("--seed", a.seed, "Sampler seed (default: render.seed)");
+  cmd->add_option("--adaptive", a.adaptive,
+                  "Adaptive sampling: a pixel stops once its relative error is below T "
+                  "(e.g. 0.01; 0: off; default: render.adaptive)");
   cmd->add_flag("--resume", a.resume,
                 "Skip frames already written with the same settings (a killed render continues)");
   cmd->add_option("--from", a.from, "Render a folder written by `watercast author` for this scene");
@@ -58,6 +61,12 @@ void register_render(CLI::App& app) {
     if (!a.spp.empty()) spp = parse_int("--spp", a.spp, 1, 1 << 20);
     if (!a.resolution.empty()) parse_resolution(a.resolution, w, h);
     if (!a.seed.empty()) seed = parse_int("--seed", a.seed, 0, 2147483647);
+    double adaptive = -1;
+    if (!a.adaptive.empty()) {
+      adaptive = parse_number("--adaptive", a.adaptive);
+      if (adaptive < 0 || adaptive > 1)
+        throw UsageError("--adaptive '" + a.adaptive + "': expected a threshold from 0 to 1");
+    }
     if (!a.style.empty() && !style_known(a.style))
       throw UsageError("--style: unknown style '" + a.style + "' (" + style_names() + ")");
     const Scene scene = load_scene(a.scene);
@@ -65,6 +74,7 @@ void register_render(CLI::App& app) {
     if (spp) rs.spp = spp;
     if (w) rs.width = w, rs.height = h;
     if (seed >= 0) rs.seed = std::uint64_t(seed);
+    if (adaptive >= 0) rs.adaptive_threshold = adaptive;
     if (!a.style.empty()) rs.style = a.style;
     RenderJob job;
     job.pattern = a.out;

@@ -41,7 +41,7 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
   v.expect_object();
   v.allow_keys({"resolution", "spp", "style", "max_depth", "seed", "exposure", "shutter",
                 "caustics", "exr_half", "view_transform", "filter", "filter_radius",
-                "transparent_background", "sampler", "clamp"});
+                "transparent_background", "sampler", "clamp", "adaptive"});
   if (v.has("resolution")) {
     const JsonView res = v.at("resolution");
     if (res.size() != 2) res.fail("expected [width, height]");
@@ -78,6 +78,14 @@ RenderSettings read_render_settings(const Json& render, const std::string& file)
                                                         {"independent", SamplerChoice::Independent},
                                                         {"sobol", SamplerChoice::Sobol}});
   if (v.has("clamp")) r.clamp = v.at("clamp").number(0, 1e30);
+  if (v.has("adaptive")) {
+    const JsonView a = v.at("adaptive");
+    a.expect_object();
+    a.allow_keys({"threshold", "min_spp"});
+    if (!a.has("threshold")) a.fail("expected a threshold (e.g. {\"threshold\": 0.01})");
+    r.adaptive_threshold = a.at("threshold").number(0, 1);
+    if (a.has("min_spp")) r.adaptive_min_spp = a.at("min_spp").integer(2, 1 << 20);
+  }
   return r;
 }
 
@@ -102,23 +110,28 @@ const char* sampler_name(SamplerChoice s) {
 }
 
 Json render_settings_json(const RenderSettings& s) {
-  return {{"resolution", Json::array({s.width, s.height})},
-          {"spp", s.spp},
-          {"style", s.style},
-          {"max_depth", s.max_depth},
-          {"rr_depth", s.rr_depth},
-          {"seed", s.seed},
-          {"exposure", s.exposure},
-          {"shutter", s.shutter},
-          {"caustics", caustics_name(s.caustics)},
-          {"exr_half", s.exr_half},
-          {"view_transform", view_transform_name(s.view_transform)},
-          {"filter", filter_name(s.filter)},
-          {"filter_radius", s.filter_radius},
-          {"tile", s.tile},
-          {"transparent_background", s.transparent_background},
-          {"sampler", sampler_name(s.sampler)},
-          {"clamp", s.clamp}};
+  Json j = {{"resolution", Json::array({s.width, s.height})},
+            {"spp", s.spp},
+            {"style", s.style},
+            {"max_depth", s.max_depth},
+            {"rr_depth", s.rr_depth},
+            {"seed", s.seed},
+            {"exposure", s.exposure},
+            {"shutter", s.shutter},
+            {"caustics", caustics_name(s.caustics)},
+            {"exr_half", s.exr_half},
+            {"view_transform", view_transform_name(s.view_transform)},
+            {"filter", filter_name(s.filter)},
+            {"filter_radius", s.filter_radius},
+            {"tile", s.tile},
+            {"transparent_background", s.transparent_background},
+            {"sampler", sampler_name(s.sampler)},
+            {"clamp", s.clamp}};
+  // Only when on: the settings (and so the images' settings hash) of a render without it are
+  // those of before it existed.
+  if (s.adaptive_threshold > 0)
+    j["adaptive"] = {{"threshold", s.adaptive_threshold}, {"min_spp", s.adaptive_min_spp}};
+  return j;
 }
 
 }  // namespace wc

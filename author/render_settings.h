@@ -48,6 +48,11 @@ struct RenderSettings {
   // reached, a next-event estimate, the water's in-scattering) is scaled down so that the sum
   // of its components is at most this (Cycles' sample clamp), at every bounce alike.
   double clamp = 0.0;
+  // render.adaptive (render/adaptive.h): 0 off (every pixel takes spp samples); else a pixel
+  // stops once the relative standard error of its mean is below this threshold, checked after
+  // adaptive_min_spp samples and every 16 after, spp the most it takes.
+  double adaptive_threshold = 0.0;
+  int adaptive_min_spp = 16;
 };
 
 // The settings of `scene` (its render section over the defaults). Throws wc::Error naming

@@ -40,6 +40,9 @@ class Film {
   std::vector<Rgb> albedo;    // the first hit's albedo (mean)
   std::vector<float> foam;    // the first hit's foam opacity (mean)
   std::vector<Vec2f> motion;  // screen motion of the first hit, pixels per frame (x right, y down)
+  // render.adaptive only (else empty): the samples each pixel took (the EXR's `samples`
+  // layer) and the relative standard error of its mean when it stopped (render/adaptive.h).
+  std::vector<float> samples, error;
   std::map<std::string, std::string> metadata;  // written as string attributes
   // render.transparent_background: 8-bit files that can (PNG, TIFF) get an alpha channel.
   bool transparent = false;

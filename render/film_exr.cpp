@@ -38,20 +38,23 @@ void write_film_exr(const Film& film, const fs::path& file, bool half) {
   const float* n = &film.normal.data()->x;
   const float* al = &film.albedo.data()->x;
   const float* m = &film.motion.data()->x;
-  const std::vector<ExrStridedChannel> channels = {ch("R", b, 3),
-                                                   ch("G", b + 1, 3),
-                                                   ch("B", b + 2, 3),
-                                                   ch("A", film.alpha.data(), 1),
-                                                   ch("Z", film.z.data(), 1),
-                                                   ch("N.X", n, 3),
-                                                   ch("N.Y", n + 1, 3),
-                                                   ch("N.Z", n + 2, 3),
-                                                   ch("albedo.R", al, 3),
-                                                   ch("albedo.G", al + 1, 3),
-                                                   ch("albedo.B", al + 2, 3),
-                                                   ch("foam", film.foam.data(), 1),
-                                                   ch("motion.X", m, 2),
-                                                   ch("motion.Y", m + 1, 2)};
+  std::vector<ExrStridedChannel> channels = {ch("R", b, 3),
+                                             ch("G", b + 1, 3),
+                                             ch("B", b + 2, 3),
+                                             ch("A", film.alpha.data(), 1),
+                                             ch("Z", film.z.data(), 1),
+                                             ch("N.X", n, 3),
+                                             ch("N.Y", n + 1, 3),
+                                             ch("N.Z", n + 2, 3),
+                                             ch("albedo.R", al, 3),
+                                             ch("albedo.G", al + 1, 3),
+                                             ch("albedo.B", al + 2, 3),
+                                             ch("foam", film.foam.data(), 1),
+                                             ch("motion.X", m, 2),
+                                             ch("motion.Y", m + 1, 2)};
+  // render.adaptive: the samples per pixel, always float (exact counts past half's 2048).
+  if (!film.samples.empty())
+    channels.push_back(ExrStridedChannel{"samples", film.samples.data(), 1, ChannelType::Float});
   std::vector<std::pair<std::string, std::string>> strings = {{"capDate", ""}};
   for (const auto& [k, v] : film.metadata) strings.emplace_back(exr_attribute_name(k), v);
   const auto it = film.metadata.find(kSettingsKey);

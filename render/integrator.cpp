@@ -7,6 +7,7 @@
 
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "render/adaptive.h"
 #include "render/bsdf.h"
 #include "render/camera.h"
 #include "render/geometry.h"
@@ -151,8 +152,10 @@ Vec2f screen_motion(const Camera& cam, const SurfaceHit& h, double fps) {
   return {x1 - x0, y1 - y0};
 }
 
-void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y, Film& film,
-                  std::uint64_t& rays) {
+// Renders pixel (x, y) into the film; returns the samples it took (render.spp, or fewer under
+// render.adaptive: checked at next_adaptive_check's counts, the packets cut to end there).
+int render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y, Film& film,
+                 std::uint64_t& rays) {
   const RenderSettings& rs = v.settings;
   const bool primary = v.style.kind() == StyleKind::PrimaryHit;
   const bool sobol = rs.sampler == SamplerChoice::Sobol ||
@@ -170,8 +173,16 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   Sampler samplers[kPacket];
   Ray cam[kPacket];
   SurfaceHit cam_hit[kPacket];
-  for (int i0 = 0; i0 < rs.spp; i0 += packet) {
-    const int batch = std::min(packet, rs.spp - i0);
+  const bool adaptive = rs.adaptive_threshold > 0;
+  PixelError err;
+  int taken = 0, check = adaptive ? next_adaptive_check(0, rs.adaptive_min_spp, rs.spp) : rs.spp;
+  for (int i0 = 0, batch = 0; i0 < rs.spp; i0 += batch) {
+    if (adaptive && i0 == check) {
+      if (adaptive_converged(err, rs.adaptive_threshold, rs.adaptive_min_spp)) break;
+      check = next_adaptive_check(i0, rs.adaptive_min_spp, rs.spp);
+    }
+    batch = std::min({packet, rs.spp - i0, check - i0});
+    taken = i0 + batch;
     for (int j = 0; j < batch; ++j) {
       // The camera's draws first: the pixel position and the lens as 2-D pairs, the time as
       // a 1-D one, so under Sobol the first bounce is stratified in each.
@@ -208,6 +219,7 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
         acc.beauty += L;
         acc.cover += first.hit.valid ? 1.f : 0.f;
         ++good;
+        if (adaptive) err.add(L);
       }
       const SurfaceHit& h = first.hit;
       if (h.valid) {
@@ -222,8 +234,12 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
       }
     }
   }
-  const float inv = 1.f / float(rs.spp);
+  const float inv = 1.f / float(taken);
   const std::size_t k = film.index(x, y);
+  if (adaptive) {
+    film.samples[k] = float(taken);
+    film.error[k] = float(relative_error(err));
+  }
   film.beauty[k] = good ? acc.beauty * (1.f / float(good)) : Rgb{};
   film.alpha[k] = !rs.transparent_background ? 1.f : good ? acc.cover / float(good) : 0.f;
   film.z[k] = acc.z;
@@ -231,6 +247,7 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   film.albedo[k] = acc.albedo * inv;
   film.foam[k] = acc.foam * inv;
   film.motion[k] = {acc.mx * inv, acc.my * inv};
+  return taken;
 }
 
 }  // namespace
@@ -240,11 +257,15 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
   const RenderSettings& rs = v.settings;
   film = Film(rs.width, rs.height);
   film.transparent = rs.transparent_background;
+  if (rs.adaptive_threshold > 0) {
+    film.samples.assign(film.beauty.size(), 0.f);
+    film.error.assign(film.beauty.size(), 0.f);
+  }
   const FilterSampler filter(rs.filter, float(rs.filter_radius));
   const int T = std::max(1, rs.tile);
   const int tx = (rs.width + T - 1) / T, ty = (rs.height + T - 1) / T;
   const int tiles = tx * ty;
-  std::atomic<std::uint64_t> rays{0};
+  std::atomic<std::uint64_t> rays{0}, samples{0};
   std::unique_ptr<Progress> progress;
   if (!title.empty())
     progress = std::make_unique<Progress>(title, tiles, ProgressOptions{"tiles", "Mrays/s", 1e-6});
@@ -252,12 +273,13 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
       0, tiles,
       [&](int t0, int t1) {
         for (int t = t0; t < t1; ++t) {
-          std::uint64_t local = 0;
+          std::uint64_t local = 0, taken = 0;
           const int x0 = (t % tx) * T, y0 = (t / tx) * T;
           for (int y = y0; y < std::min(y0 + T, rs.height); ++y)
             for (int x = x0; x < std::min(x0 + T, rs.width); ++x)
-              render_pixel(v, filter, x, y, film, local);
+              taken += std::uint64_t(render_pixel(v, filter, x, y, film, local));
           rays += local;
+          samples += taken;
           if (progress) progress->update(1, local);
         }
       },
@@ -268,7 +290,7 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
   RenderStats st;
   st.seconds = sw.seconds();
   st.rays = rays.load();
-  st.samples = std::uint64_t(rs.width) * rs.height * rs.spp;
+  st.samples = samples.load();
   st.tiles = tiles;
   return st;
 }

@@ -318,6 +318,10 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
       std::printf("frame %d: %.2f s, %d spp, %.2f Mrays/s, %s\n", t,
                   st.seconds + fr.last_frame_overhead_seconds(), rs.spp, st.mrays_per_second(),
                   target.c_str());
+    if (!Progress::quiet() && rs.adaptive_threshold > 0)  // render.adaptive's spend
+      std::printf("frame %d: adaptive %g: %.1f spp a pixel on average (%.1f%% of %d)\n", t,
+                  rs.adaptive_threshold, double(st.samples) / (double(rs.width) * rs.height),
+                  100.0 * double(st.samples) / (double(rs.width) * rs.height * rs.spp), rs.spp);
     if (!Progress::quiet() && rs.caustics == Caustics::Manifold) {
       // The solver's work on this frame (render/manifold_light.h ManifoldStats).
       const ManifoldStats now = manifold_stats(fr.direct_light());

@@ -36,12 +36,11 @@ Rgb clamp_contribution(const Rgb& c, float limit) {
 
 constexpr int kCameraDraws = 3, kVertexDraws = 6;
 
-Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
-               std::uint64_t& rays, const SurfaceHit* camera_hit) {
-  const World& world = view.world;
-  const RenderSettings& rs = view.settings;
-  const WaterOptics& water = view.water;
-  Rgb L, beta{1, 1, 1};
+namespace {
+
+// A path's state between two vertices.
+struct PathState {
+  Rgb beta{1, 1, 1};
   bool specular = true;   // the last bounce was a delta lobe (or the camera)
   float last_pdf = 0.f;   // solid-angle pdf of the last BSDF sample
   bool in_water = false;  // the camera is in the air
@@ -52,9 +51,51 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   // per exit): Russian roulette reads beta * eta_scale, the throughput without it (pbrt-v4's
   // etaScale, Mitsuba 3's eta), so a path under water is not cut for the 1/eta^2 that the
   // n-squared law puts on its radiance and that it gets back on its way out.
+  // Also 1 / the lobe's probability of a split (continue_path: both lobes of the water
+  // followed at the camera's hit), so a branch is rouletted as the path that chose it.
   float eta_scale = 1.f;
+};
+
+// The state after a BSDF sample `bs` at `hit` (scaled by `scale`: the lobe's probability when
+// both lobes of the water are followed), the next ray in `ray`; false: the path ends (Russian
+// roulette).
+bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const SurfaceHit& hit,
+                   bool interface, int depth, const RenderSettings& rs, float ior, Sampler& sampler,
+                   Ray& ray) {
+  s.beta = mul(s.beta, bs.weight) * scale;
+  s.eta_scale /= scale;
+  s.specular = bs.specular;
+  s.last_pdf = bs.pdf;
+  if (interface && bs.transmitted) {
+    s.in_water = dot(bs.wi, hit.sp.ng) < 0.f;
+    s.body = s.in_water ? hit.surface : -1;
+    s.eta_scale *= s.in_water ? ior * ior : 1.f / (ior * ior);
+    if (s.any_diffuse) s.crossed = true;
+  }
+  if (!bs.specular) {
+    s.any_diffuse = true;
+    s.crossed = false;
+  }
+  if (depth + 1 >= rs.rr_depth) {  // Russian roulette
+    const float q = std::max(0.05f, 1.f - max_component(s.beta) * s.eta_scale);
+    if (sampler.get1d() < q) return false;
+    s.beta *= 1.f / (1.f - q);
+  }
+  ray.o = offset_origin(hit.sp, bs.wi);
+  ray.d = bs.wi;
+  ray.tmax = std::numeric_limits<float>::infinity();
+  return true;
+}
+
+// The radiance along `ray` from vertex `depth` on, the path's state `s` before it.
+Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
+                  std::uint64_t& rays, const SurfaceHit* camera_hit, PathState s, int depth0) {
+  const World& world = view.world;
+  const RenderSettings& rs = view.settings;
+  const WaterOptics& water = view.water;
+  Rgb L;
   const float limit = float(rs.clamp);
-  for (int depth = 0;; ++depth) {
+  for (int depth = depth0;; ++depth) {
     // Each vertex's draws (foam, light choice, light point, lobe, direction, roulette) from
     // its own fixed range of dimensions, after the camera's (render_pixel).
     sampler.seek(std::uint32_t(kCameraDraws + depth * kVertexDraws));
@@ -63,33 +104,33 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)
                      : camera_hit ? *camera_hit
                                   : world.intersect(ray);
-    if (in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
+    if (s.in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
       const SegmentEnd what = !hit.valid                       ? SegmentEnd::Nothing
                               : hit.kind != SurfaceKind::Water ? SegmentEnd::Opaque
                               : dot(ray.d, hit.sp.ng) > 0.f    ? SegmentEnd::LeavesWater
                                                                : SegmentEnd::EntersWater;
-      const float rest = water.rest_level_of(body);
+      const float rest = water.rest_level_of(s.body);
       const EdgeCrossing e = water_edge_exit(ray.o, ray.d, rest, hit.distance, what);
       if (e.kind == EdgeExit::Continuation)
-        hit = continuation_hit(ray, e.t, rest, body, world.rest_z());
+        hit = continuation_hit(ray, e.t, rest, s.body, world.rest_z());
       else if (e.kind == EdgeExit::Air)
-        in_water = false;
+        s.in_water = false;
     }
-    if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
+    if (s.in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
       L += clamp_contribution(
-          mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
-      beta = mul(beta, t);
+          mul(mul(s.beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
+      s.beta = mul(s.beta, t);
     }
     if (depth == 0) first.hit = hit;
     if (!hit.valid) {
-      const bool counted = !crossed || view.direct.counts_light_through_water();
+      const bool counted = !s.crossed || view.direct.counts_light_through_water();
       if (counted && !view.lights.empty()) {
         // Each light weighted against the BSDF sample by NEE's density for it (the one
         // strategy, LightSet::strategy_pdf).
-        Rgb le = view.lights.escaped_mis(ray.d, last_pdf, specular);
-        if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        L += clamp_contribution(mul(beta, le), limit);
+        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular);
+        if (s.in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
+        L += clamp_contribution(mul(s.beta, le), limit);
       }
       break;
     }
@@ -103,35 +144,45 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!bsdf.is_specular()) {
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
-      const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
-      L += clamp_contribution(mul(beta, d), limit);
+      const Rgb d =
+          view.direct.estimate({hit, bsdf, wo, ray.time, s.in_water, s.body}, us, ul, rays);
+      L += clamp_contribution(mul(s.beta, d), limit);
     }
     const float uc = sampler.get1d();
-    const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, sampler.get2d());
+    const Vec2f u2 = sampler.get2d();
+    if (depth == 0 && interface) {
+      // The camera's first hit on the water: both lobes followed, each weighted by its
+      // probability (Fresnel's F and 1 - F), instead of one chosen with that probability —
+      // the expectation over the choice, so unbiased, without the variance of a pixel's
+      // samples being either the reflected sky or the bed seen through the water.
+      const BsdfSample r = bsdf.sample(wo, hit.sp, 0.f, u2);
+      const BsdfSample t = bsdf.sample(wo, hit.sp, std::nextafter(1.f, 0.f), u2);
+      if (r.transmitted != t.transmitted) {    // both lobes exist (not total reflection)
+        if (r.valid && !is_black(r.weight)) {  // the reflection, on a copy of the sampler
+          PathState sr = s;
+          Ray rr = ray;
+          Sampler su = sampler;
+          if (follow_sample(sr, r, r.pdf, hit, interface, depth, rs, water.ior, su, rr))
+            L += continue_path(view, rr, su, first, rays, nullptr, sr, depth + 1);
+        }
+        if (!t.valid || is_black(t.weight)) break;
+        // The refraction goes on as a path of its own, with the draws it would have had.
+        if (!follow_sample(s, t, t.pdf, hit, interface, depth, rs, water.ior, sampler, ray)) break;
+        continue;
+      }
+    }
+    const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, u2);
     if (!bs.valid || is_black(bs.weight)) break;
-    beta = mul(beta, bs.weight);
-    specular = bs.specular;
-    last_pdf = bs.pdf;
-    if (interface && bs.transmitted) {
-      in_water = dot(bs.wi, hit.sp.ng) < 0.f;
-      body = in_water ? hit.surface : -1;
-      eta_scale *= in_water ? water.ior * water.ior : 1.f / (water.ior * water.ior);
-      if (any_diffuse) crossed = true;
-    }
-    if (!bs.specular) {
-      any_diffuse = true;
-      crossed = false;
-    }
-    if (depth + 1 >= rs.rr_depth) {  // Russian roulette
-      const float q = std::max(0.05f, 1.f - max_component(beta) * eta_scale);
-      if (sampler.get1d() < q) break;
-      beta *= 1.f / (1.f - q);
-    }
-    ray.o = offset_origin(hit.sp, bs.wi);
-    ray.d = bs.wi;
-    ray.tmax = std::numeric_limits<float>::infinity();
+    if (!follow_sample(s, bs, 1.f, hit, interface, depth, rs, water.ior, sampler, ray)) break;
   }
   return L;
+}
+
+}  // namespace
+
+Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
+               std::uint64_t& rays, const SurfaceHit* camera_hit) {
+  return continue_path(view, ray, sampler, first, rays, camera_hit, PathState{}, 0);
 }
 
 namespace {

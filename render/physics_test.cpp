@@ -84,10 +84,10 @@ TEST(Physics, WhiteFurnace) {
 }
 
 // (2) Water that absorbs everything entering it, under a uniform white sky of radiance 1:
-// the only light the camera gets is the sky reflected by the surface, F(theta) * 1. Each
-// camera sample reflects with probability F (value 1) or refracts and is absorbed (0), so the
-// sample count sets the statistical error: sqrt((1 - F) / (F N)) is under 0.62% for each
-// angle (N = 16 pixels x spp), so the tolerance of 2% (the issue's) is over 3 sigma.
+// the only light the camera gets is the sky reflected by the surface, F(theta) * 1. (Written
+// when each camera sample reflected with probability F (value 1) or refracted and was absorbed
+// (0): sqrt((1 - F) / (F N)) under 0.62% for each angle, N = 16 pixels x spp, the tolerance
+// of 2% (the issue's) over 3 sigma; now both lobes are followed, (2b).)
 TEST(Physics, FresnelReflectanceOfAbsorbingWater) {
   struct Case {
     double angle;
@@ -111,6 +111,27 @@ TEST(Physics, FresnelReflectanceOfAbsorbingWater) {
     if (c.angle == 0) {
       EXPECT_NEAR(m.z, 0.0204, 0.02 * 0.0204);  // the number
     }
+  }
+}
+
+// (2b) The same at 4 samples a pixel: the camera's hit on the water follows both lobes, each
+// weighted by its Fresnel probability (render/integrator.cpp continue_path), so every sample
+// is F(theta) itself; one lobe chosen with probability F would leave a pixel of 4 samples
+// anywhere in {0, 1/4, ..., 1} (relative standard deviation sqrt((1 - F) / (4 F)) >= 0.9).
+TEST(Physics, CameraHitOnTheWaterFollowsBothLobes) {
+  for (const double angle : {0.0, 30.0, 60.0, 80.0}) {
+    Scene sc = water_scene(400.0);
+    sc.environment.sky_zenith = sc.environment.sky_horizon = {1, 1, 1};
+    sc.environment.water_absorption = {1e3, 1e3, 1e3};
+    const double a = deg(angle);
+    if (angle == 0)
+      test::look(sc, {0, 0, 5}, {0, 0, 0}, 0.2, {0, 1, 0});
+    else
+      test::look(sc, {0, -5 * std::sin(a), 5 * std::cos(a)}, {0, 0, 0}, 0.2);
+    const Film f = render(sc, test::tiny(4, 4, 4));
+    const double F = test::fresnel_reference(a, kIor);
+    // 2% (test (2)'s tolerance; F varies over the 0.2 degree field at 60 and 80 degrees).
+    for (const Rgb& p : f.beauty) EXPECT_NEAR(p.x, F, 0.02 * F) << angle << " degrees";
   }
 }
 

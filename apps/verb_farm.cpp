@@ -36,7 +36,7 @@ namespace {
 
 struct FarmArgs {
   std::string scene, out, frames, tasks, per_task, partition, time, cpus = "1";
-  std::string spp, resolution, style, threads, seed;
+  std::string spp, resolution, style, threads, seed, adaptive;
   std::string exports;  // --export targets, as export's --to (empty: render)
   bool submit = false, wait = false, assemble = false;
 };
@@ -78,6 +78,12 @@ std::vector<std::string> render_flags(const FarmArgs& a) {
     v.insert(v.end(), {"--seed", std::to_string(parse_int("--seed", a.seed, 0, 2147483647))});
   if (!a.threads.empty())
     v.insert(v.end(), {"--threads", std::to_string(parse_int("--threads", a.threads, 1, 1024))});
+  if (!a.adaptive.empty()) {
+    const double t = parse_number("--adaptive", a.adaptive);
+    if (t < 0 || t > 1)
+      throw UsageError("--adaptive '" + a.adaptive + "': expected a threshold from 0 to 1");
+    v.insert(v.end(), {"--adaptive", a.adaptive});
+  }
   return v;
 }
 
@@ -92,6 +98,7 @@ RenderSettings task_render_settings(const Scene& scene, const FarmArgs& a) {
     check_resolution(rs.width, rs.height, "--resolution", true);
   }
   if (!a.style.empty()) rs.style = a.style;
+  if (!a.adaptive.empty()) rs.adaptive_threshold = parse_number("--adaptive", a.adaptive);
   return rs;
 }
 
@@ -113,7 +120,8 @@ std::vector<std::string> export_targets(const FarmArgs& a) {
                                 {"--resolution", &a.resolution},
                                 {"--style", &a.style},
                                 {"--seed", &a.seed},
-                                {"--threads", &a.threads}})
+                                {"--threads", &a.threads},
+                                {"--adaptive", &a.adaptive}})
     if (!v->empty()) throw UsageError(std::string(flag) + ": a render setting (not with --export)");
   if (a.assemble && a.submit)
     throw UsageError("--assemble: not with --submit (it runs after the job)");
@@ -282,6 +290,7 @@ void register_farm(CLI::App& app) {
   cmd->add_option("--resolution", a.resolution, "render: WxH");
   cmd->add_option("--style", a.style, "render: style");
   cmd->add_option("--seed", a.seed, "render: sampler seed");
+  cmd->add_option("--adaptive", a.adaptive, "render: adaptive sampling threshold (0: off)");
   cmd->add_option("--threads", a.threads,
                   "render: threads per task (default: the task's CPUs, $SLURM_CPUS_PER_TASK)");
   cmd->add_option("--export", a.exports,

@@ -74,6 +74,12 @@ grep -qx '#SBATCH --array=1-3' "$S" && grep -qx '#SBATCH --partition=debug' "$S"
   bad "script content: $(cat "$S")"
 grep -qF -- "--spp 8 --resolution 96x54 --seed 7" "$S" && ok "render's flags passed through" ||
   bad "render flags missing in $S"
+# render's --adaptive too (checked here: a bad threshold fails before any script).
+mkdir -p "$T/out_ad"
+"$WATERCAST" farm "$T/scene.json" -o "$T/out_ad/f.####.png" --tasks 2 "${R[@]}" --adaptive 0.02 \
+  >"$T/gen_ad.out" 2>&1 && grep -qF -- "--seed 7 --adaptive 0.02" "$T/out_ad/f.farm.sh" &&
+  ok "--adaptive passed through" || bad "--adaptive not passed: $(cat "$T/gen_ad.out")"
+expect_error 2 "--adaptive" -- "$WATERCAST" farm "$T/scene.json" -o "$T/out_ad2/f.####.png" --adaptive 3
 # The recon cache of this process is the tasks' (author/source_recon.h): the variable, else the default.
 grep -qx "export WATERCAST_RECON_CACHE=${WATERCAST_RECON_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/watercast/recon}" "$S" &&
   ok "the recon cache folder exported to every task" || bad "no WATERCAST_RECON_CACHE export in $S"

@@ -33,7 +33,7 @@ struct RenderSettings {
   std::uint64_t seed = 0;
   double exposure = 0.0;  // stops
   double shutter = 0.5;   // fraction of a frame, centred on the frame's time
-  Caustics caustics = Caustics::Off;
+  Caustics caustics = Caustics::Manifold;  // the photoreal default (docs/rendering.md "Caustics")
   bool exr_half = false;
   ViewTransform view_transform = ViewTransform::Standard;
   PixelFilter filter = PixelFilter::BlackmanHarris;

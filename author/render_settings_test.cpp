@@ -24,7 +24,7 @@ TEST(RenderSettings, DefaultsWhenAbsent) {
   EXPECT_EQ(r.spp, 16);
   EXPECT_EQ(r.style, "photoreal");
   EXPECT_DOUBLE_EQ(r.shutter, 0.5);
-  EXPECT_EQ(r.caustics, Caustics::Off);
+  EXPECT_EQ(r.caustics, Caustics::Manifold);  // the photoreal default since 25 Dec
   EXPECT_EQ(r.view_transform, ViewTransform::Standard);
   EXPECT_EQ(r.sampler, SamplerChoice::Style);
   EXPECT_DOUBLE_EQ(r.clamp, 0.0);

@@ -23,7 +23,7 @@ make_real_scene() {
   "camera": {"position": [0.3, -3.0, 2.4], "look_at": [0, 0, 0], "fov": 40},
   "lights": [{"type": "sun", "direction": [-0.4, 0.6, -1], "intensity": 3, "angle": 2}],
   "environment": {"ground": false},
-  "render": {"resolution": [96, 64], "spp": 4},
+  "render": {"resolution": [96, 64], "spp": 4, "caustics": "off"},
   "export": {"vdb_voxel_size": 0.02, "vdb_depth": 0.3, "exr_resolution": [64, 40]}
 }
 JSON

@@ -7,6 +7,7 @@
 
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "render/adaptive.h"
 #include "render/bsdf.h"
 #include "render/camera.h"
 #include "render/geometry.h"
@@ -35,12 +36,11 @@ Rgb clamp_contribution(const Rgb& c, float limit) {
 
 constexpr int kCameraDraws = 3, kVertexDraws = 6;
 
-Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
-               std::uint64_t& rays, const SurfaceHit* camera_hit) {
-  const World& world = view.world;
-  const RenderSettings& rs = view.settings;
-  const WaterOptics& water = view.water;
-  Rgb L, beta{1, 1, 1};
+namespace {
+
+// A path's state between two vertices.
+struct PathState {
+  Rgb beta{1, 1, 1};
   bool specular = true;   // the last bounce was a delta lobe (or the camera)
   float last_pdf = 0.f;   // solid-angle pdf of the last BSDF sample
   bool in_water = false;  // the camera is in the air
@@ -51,9 +51,51 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
   // per exit): Russian roulette reads beta * eta_scale, the throughput without it (pbrt-v4's
   // etaScale, Mitsuba 3's eta), so a path under water is not cut for the 1/eta^2 that the
   // n-squared law puts on its radiance and that it gets back on its way out.
+  // Also 1 / the lobe's probability of a split (continue_path: both lobes of the water
+  // followed at the camera's hit), so a branch is rouletted as the path that chose it.
   float eta_scale = 1.f;
+};
+
+// The state after a BSDF sample `bs` at `hit` (scaled by `scale`: the lobe's probability when
+// both lobes of the water are followed), the next ray in `ray`; false: the path ends (Russian
+// roulette).
+bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const SurfaceHit& hit,
+                   bool interface, int depth, const RenderSettings& rs, float ior, Sampler& sampler,
+                   Ray& ray) {
+  s.beta = mul(s.beta, bs.weight) * scale;
+  s.eta_scale /= scale;
+  s.specular = bs.specular;
+  s.last_pdf = bs.pdf;
+  if (interface && bs.transmitted) {
+    s.in_water = dot(bs.wi, hit.sp.ng) < 0.f;
+    s.body = s.in_water ? hit.surface : -1;
+    s.eta_scale *= s.in_water ? ior * ior : 1.f / (ior * ior);
+    if (s.any_diffuse) s.crossed = true;
+  }
+  if (!bs.specular) {
+    s.any_diffuse = true;
+    s.crossed = false;
+  }
+  if (depth + 1 >= rs.rr_depth) {  // Russian roulette
+    const float q = std::max(0.05f, 1.f - max_component(s.beta) * s.eta_scale);
+    if (sampler.get1d() < q) return false;
+    s.beta *= 1.f / (1.f - q);
+  }
+  ray.o = offset_origin(hit.sp, bs.wi);
+  ray.d = bs.wi;
+  ray.tmax = std::numeric_limits<float>::infinity();
+  return true;
+}
+
+// The radiance along `ray` from vertex `depth` on, the path's state `s` before it.
+Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
+                  std::uint64_t& rays, const SurfaceHit* camera_hit, PathState s, int depth0) {
+  const World& world = view.world;
+  const RenderSettings& rs = view.settings;
+  const WaterOptics& water = view.water;
+  Rgb L;
   const float limit = float(rs.clamp);
-  for (int depth = 0;; ++depth) {
+  for (int depth = depth0;; ++depth) {
     // Each vertex's draws (foam, light choice, light point, lobe, direction, roulette) from
     // its own fixed range of dimensions, after the camera's (render_pixel).
     sampler.seek(std::uint32_t(kCameraDraws + depth * kVertexDraws));
@@ -62,33 +104,33 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     SurfaceHit hit = depth > 0    ? world.intersect_shading(ray)
                      : camera_hit ? *camera_hit
                                   : world.intersect(ray);
-    if (in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
+    if (s.in_water) {  // a segment that leaves the footprint sideways (render/water_edge.h)
       const SegmentEnd what = !hit.valid                       ? SegmentEnd::Nothing
                               : hit.kind != SurfaceKind::Water ? SegmentEnd::Opaque
                               : dot(ray.d, hit.sp.ng) > 0.f    ? SegmentEnd::LeavesWater
                                                                : SegmentEnd::EntersWater;
-      const float rest = water.rest_level_of(body);
+      const float rest = water.rest_level_of(s.body);
       const EdgeCrossing e = water_edge_exit(ray.o, ray.d, rest, hit.distance, what);
       if (e.kind == EdgeExit::Continuation)
-        hit = continuation_hit(ray, e.t, rest, body, world.rest_z());
+        hit = continuation_hit(ray, e.t, rest, s.body, world.rest_z());
       else if (e.kind == EdgeExit::Air)
-        in_water = false;
+        s.in_water = false;
     }
-    if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
+    if (s.in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
       L += clamp_contribution(
-          mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
-      beta = mul(beta, t);
+          mul(mul(s.beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
+      s.beta = mul(s.beta, t);
     }
     if (depth == 0) first.hit = hit;
     if (!hit.valid) {
-      const bool counted = !crossed || view.direct.counts_light_through_water();
+      const bool counted = !s.crossed || view.direct.counts_light_through_water();
       if (counted && !view.lights.empty()) {
         // Each light weighted against the BSDF sample by NEE's density for it (the one
         // strategy, LightSet::strategy_pdf).
-        Rgb le = view.lights.escaped_mis(ray.d, last_pdf, specular);
-        if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        L += clamp_contribution(mul(beta, le), limit);
+        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular);
+        if (s.in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
+        L += clamp_contribution(mul(s.beta, le), limit);
       }
       break;
     }
@@ -102,35 +144,45 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     if (!bsdf.is_specular()) {
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
-      const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
-      L += clamp_contribution(mul(beta, d), limit);
+      const Rgb d =
+          view.direct.estimate({hit, bsdf, wo, ray.time, s.in_water, s.body}, us, ul, rays);
+      L += clamp_contribution(mul(s.beta, d), limit);
     }
     const float uc = sampler.get1d();
-    const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, sampler.get2d());
+    const Vec2f u2 = sampler.get2d();
+    if (depth == 0 && interface) {
+      // The camera's first hit on the water: both lobes followed, each weighted by its
+      // probability (Fresnel's F and 1 - F), instead of one chosen with that probability —
+      // the expectation over the choice, so unbiased, without the variance of a pixel's
+      // samples being either the reflected sky or the bed seen through the water.
+      const BsdfSample r = bsdf.sample(wo, hit.sp, 0.f, u2);
+      const BsdfSample t = bsdf.sample(wo, hit.sp, std::nextafter(1.f, 0.f), u2);
+      if (r.transmitted != t.transmitted) {    // both lobes exist (not total reflection)
+        if (r.valid && !is_black(r.weight)) {  // the reflection, on a copy of the sampler
+          PathState sr = s;
+          Ray rr = ray;
+          Sampler su = sampler;
+          if (follow_sample(sr, r, r.pdf, hit, interface, depth, rs, water.ior, su, rr))
+            L += continue_path(view, rr, su, first, rays, nullptr, sr, depth + 1);
+        }
+        if (!t.valid || is_black(t.weight)) break;
+        // The refraction goes on as a path of its own, with the draws it would have had.
+        if (!follow_sample(s, t, t.pdf, hit, interface, depth, rs, water.ior, sampler, ray)) break;
+        continue;
+      }
+    }
+    const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, u2);
     if (!bs.valid || is_black(bs.weight)) break;
-    beta = mul(beta, bs.weight);
-    specular = bs.specular;
-    last_pdf = bs.pdf;
-    if (interface && bs.transmitted) {
-      in_water = dot(bs.wi, hit.sp.ng) < 0.f;
-      body = in_water ? hit.surface : -1;
-      eta_scale *= in_water ? water.ior * water.ior : 1.f / (water.ior * water.ior);
-      if (any_diffuse) crossed = true;
-    }
-    if (!bs.specular) {
-      any_diffuse = true;
-      crossed = false;
-    }
-    if (depth + 1 >= rs.rr_depth) {  // Russian roulette
-      const float q = std::max(0.05f, 1.f - max_component(beta) * eta_scale);
-      if (sampler.get1d() < q) break;
-      beta *= 1.f / (1.f - q);
-    }
-    ray.o = offset_origin(hit.sp, bs.wi);
-    ray.d = bs.wi;
-    ray.tmax = std::numeric_limits<float>::infinity();
+    if (!follow_sample(s, bs, 1.f, hit, interface, depth, rs, water.ior, sampler, ray)) break;
   }
   return L;
+}
+
+}  // namespace
+
+Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first,
+               std::uint64_t& rays, const SurfaceHit* camera_hit) {
+  return continue_path(view, ray, sampler, first, rays, camera_hit, PathState{}, 0);
 }
 
 namespace {
@@ -151,8 +203,10 @@ Vec2f screen_motion(const Camera& cam, const SurfaceHit& h, double fps) {
   return {x1 - x0, y1 - y0};
 }
 
-void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y, Film& film,
-                  std::uint64_t& rays) {
+// Renders pixel (x, y) into the film; returns the samples it took (render.spp, or fewer under
+// render.adaptive: checked at next_adaptive_check's counts, the packets cut to end there).
+int render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y, Film& film,
+                 std::uint64_t& rays) {
   const RenderSettings& rs = v.settings;
   const bool primary = v.style.kind() == StyleKind::PrimaryHit;
   const bool sobol = rs.sampler == SamplerChoice::Sobol ||
@@ -170,8 +224,16 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   Sampler samplers[kPacket];
   Ray cam[kPacket];
   SurfaceHit cam_hit[kPacket];
-  for (int i0 = 0; i0 < rs.spp; i0 += packet) {
-    const int batch = std::min(packet, rs.spp - i0);
+  const bool adaptive = rs.adaptive_threshold > 0;
+  PixelError err;
+  int taken = 0, check = adaptive ? next_adaptive_check(0, rs.adaptive_min_spp, rs.spp) : rs.spp;
+  for (int i0 = 0, batch = 0; i0 < rs.spp; i0 += batch) {
+    if (adaptive && i0 == check) {
+      if (adaptive_converged(err, rs.adaptive_threshold, rs.adaptive_min_spp)) break;
+      check = next_adaptive_check(i0, rs.adaptive_min_spp, rs.spp);
+    }
+    batch = std::min({packet, rs.spp - i0, check - i0});
+    taken = i0 + batch;
     for (int j = 0; j < batch; ++j) {
       // The camera's draws first: the pixel position and the lens as 2-D pairs, the time as
       // a 1-D one, so under Sobol the first bounce is stratified in each.
@@ -208,6 +270,7 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
         acc.beauty += L;
         acc.cover += first.hit.valid ? 1.f : 0.f;
         ++good;
+        if (adaptive) err.add(L);
       }
       const SurfaceHit& h = first.hit;
       if (h.valid) {
@@ -222,8 +285,12 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
       }
     }
   }
-  const float inv = 1.f / float(rs.spp);
+  const float inv = 1.f / float(taken);
   const std::size_t k = film.index(x, y);
+  if (adaptive) {
+    film.samples[k] = float(taken);
+    film.error[k] = float(relative_error(err));
+  }
   film.beauty[k] = good ? acc.beauty * (1.f / float(good)) : Rgb{};
   film.alpha[k] = !rs.transparent_background ? 1.f : good ? acc.cover / float(good) : 0.f;
   film.z[k] = acc.z;
@@ -231,6 +298,7 @@ void render_pixel(const FrameView& v, const FilterSampler& filter, int x, int y,
   film.albedo[k] = acc.albedo * inv;
   film.foam[k] = acc.foam * inv;
   film.motion[k] = {acc.mx * inv, acc.my * inv};
+  return taken;
 }
 
 }  // namespace
@@ -240,11 +308,15 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
   const RenderSettings& rs = v.settings;
   film = Film(rs.width, rs.height);
   film.transparent = rs.transparent_background;
+  if (rs.adaptive_threshold > 0) {
+    film.samples.assign(film.beauty.size(), 0.f);
+    film.error.assign(film.beauty.size(), 0.f);
+  }
   const FilterSampler filter(rs.filter, float(rs.filter_radius));
   const int T = std::max(1, rs.tile);
   const int tx = (rs.width + T - 1) / T, ty = (rs.height + T - 1) / T;
   const int tiles = tx * ty;
-  std::atomic<std::uint64_t> rays{0};
+  std::atomic<std::uint64_t> rays{0}, samples{0};
   std::unique_ptr<Progress> progress;
   if (!title.empty())
     progress = std::make_unique<Progress>(title, tiles, ProgressOptions{"tiles", "Mrays/s", 1e-6});
@@ -252,12 +324,13 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
       0, tiles,
       [&](int t0, int t1) {
         for (int t = t0; t < t1; ++t) {
-          std::uint64_t local = 0;
+          std::uint64_t local = 0, taken = 0;
           const int x0 = (t % tx) * T, y0 = (t / tx) * T;
           for (int y = y0; y < std::min(y0 + T, rs.height); ++y)
             for (int x = x0; x < std::min(x0 + T, rs.width); ++x)
-              render_pixel(v, filter, x, y, film, local);
+              taken += std::uint64_t(render_pixel(v, filter, x, y, film, local));
           rays += local;
+          samples += taken;
           if (progress) progress->update(1, local);
         }
       },
@@ -268,7 +341,7 @@ RenderStats render_tiles(const FrameView& v, Film& film, const std::string& titl
   RenderStats st;
   st.seconds = sw.seconds();
   st.rays = rays.load();
-  st.samples = std::uint64_t(rs.width) * rs.height * rs.spp;
+  st.samples = samples.load();
   st.tiles = tiles;
   return st;
 }

@@ -169,16 +169,17 @@ def water_material(m, s, here):
 
 
 def caustics_off_lighting(scene):
-    """render.caustics "off" (the default before "manifold"; the comparison scenes set it): the
-    suns and points light what lies under the water only through shadow rays that pass the
-    surface (water_material), never through paths refracted by it; so a sun is invisible to transmission rays (Cycles then counts it
-    under the water by its shadow rays alone, not also by a path that hits its disc after a
-    refraction; reflected paths, the glint, and diffuse ones still see it, with MIS) and
-    the sky is not sampled as a light (its shadow rays would pass the water too, and count
-    the sky once more besides the paths that refract out to it, which Cycles weights 1 after
-    a sharp refraction). The sky then lights everything through the paths: under the water
-    through the refraction, which with the n^2 scaling gives a flat surface's bed the same
-    (1 - F) times the sky's irradiance that watercast's shadow rays give."""
+    """render.caustics "off" (the default before "manifold"; the comparison scenes set it):
+    the suns and points light what lies under the water only through shadow rays that pass
+    the surface (water_material), never through paths refracted by it; so a sun is invisible
+    to transmission rays (Cycles then counts it under the water by its shadow rays alone, not
+    also by a path that hits its disc after a refraction; reflected paths, the glint, and
+    diffuse ones still see it, with MIS) and the sky is not sampled as a light (its shadow
+    rays would pass the water too, and count the sky once more besides the paths that refract
+    out to it, which Cycles weights 1 after a sharp refraction). The sky then lights
+    everything through the paths: under the water through the refraction, which with the n^2
+    scaling gives a flat surface's bed the same (1 - F) times the sky's irradiance that
+    watercast's shadow rays give."""
     scene.world.cycles.sampling_method = "NONE"
     for obj in scene.objects:
         if obj.type == "LIGHT" and obj.data.type == "SUN":

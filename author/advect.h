@@ -13,10 +13,6 @@
 
 namespace wc {
 
-struct Vec2d {
-  double x = 0, y = 0;
-};
-
 // How the grid's velocities move a point: the grid's size and, for a disc or ring, the polar
 // layout (from the base: BaseGrid::wrap_x, radius0_rows).
 struct GridMotion {

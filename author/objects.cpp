@@ -9,33 +9,6 @@
 
 namespace wc {
 
-Quat quat_mul(const Quat& a, const Quat& b) {
-  return {
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
-Vec3d quat_rotate(const Quat& q, const Vec3d& v) {
-  const Vec3d u{q.x, q.y, q.z};
-  const Vec3d t = cross(u, v) * 2.0;
-  return v + t * q.w + cross(u, t);
-}
-
-Quat quat_axis_angle(const Vec3d& a, double rad) {
-  const double s = std::sin(rad / 2);
-  return {std::cos(rad / 2), a.x * s, a.y * s, a.z * s};
-}
-
-Quat quat_from_to(const Vec3d& a, const Vec3d& b) {
-  const double d = std::clamp(dot(a, b), -1.0, 1.0);
-  Vec3d axis = cross(a, b);
-  if (length(axis) < 1e-12) {
-    if (d > 0) return {};
-    axis = std::fabs(a.x) < 0.9 ? cross(a, Vec3d{1, 0, 0}) : cross(a, Vec3d{0, 1, 0});
-  }
-  return quat_axis_angle(normalize(axis), std::acos(d));
-}
-
 namespace {
 
 // Bilinear interpolation of per-sample vectors (columns wrap on closed grids).

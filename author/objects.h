@@ -64,15 +64,6 @@ struct ObjectSpec {
 void spring_from_response(double response, double fps, double& natural_frequency_hz,
                           double& damping_ratio);
 
-struct Quat {
-  double w = 1, x = 0, y = 0, z = 0;
-};
-Quat quat_mul(const Quat& a, const Quat& b);
-Vec3d quat_rotate(const Quat& q, const Vec3d& v);
-Quat quat_axis_angle(const Vec3d& unit_axis, double radians);
-// The shortest rotation taking unit vector a to unit vector b.
-Quat quat_from_to(const Vec3d& a, const Vec3d& b);
-
 struct ObjectPose {
   Vec2d grid;      // position on the grid
   Vec3d position;  // world

@@ -12,6 +12,7 @@
 #include "author/operations.h"
 #include "author/scene_file_path.h"
 #include "author/scene_loops.h"
+#include "author/scene_values.h"
 #include "author/source_parse.h"
 #include "author/subdivide.h"
 #include "core/error.h"
@@ -24,7 +25,7 @@ namespace wc {
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace scene_json {
 
 Vec3d vec3(const JsonView& v) {
   if (v.size() != 3) v.fail("expected [x, y, z]");
@@ -37,6 +38,13 @@ Vec3d color(const JsonView& v) {
   return {v.at(std::size_t(0)).number(0, 1e6), v.at(std::size_t(1)).number(0, 1e6),
           v.at(std::size_t(2)).number(0, 1e6)};
 }
+
+}  // namespace scene_json
+
+namespace {
+
+using scene_json::color;
+using scene_json::vec3;
 
 // [w, h] of positive integers.
 void size2(const JsonView& v, int& w, int& h) {
@@ -301,22 +309,6 @@ void parse_camera(const JsonView& v, CameraSettings& c) {
   if (v.has("fov")) c.fov_deg = v.at("fov").number(1, 179);
   if (v.has("aperture")) c.aperture = v.at("aperture").number(0, 1e6);
   if (v.has("focus_distance")) c.focus_distance = v.at("focus_distance").number(0, 1e9);
-}
-
-LightSettings parse_light(const JsonView& v) {
-  v.allow_keys({"type", "direction", "position", "color", "intensity", "angle"});
-  LightSettings l;
-  l.type = v.string_or("type", "sun");
-  if (l.type != "sun" && l.type != "point") v.at("type").fail("expected \"sun\" or \"point\"");
-  if (v.has("direction")) {
-    l.direction = vec3(v.at("direction"));
-    if (length(l.direction) < 1e-12) v.at("direction").fail("must not be zero");
-  }
-  if (v.has("position")) l.position = vec3(v.at("position"));
-  if (v.has("color")) l.color = color(v.at("color"));
-  if (v.has("intensity")) l.intensity = v.at("intensity").number(0, 1e9);
-  if (v.has("angle")) l.angle_deg = v.at("angle").number(0, 90);
-  return l;
 }
 
 void parse_environment(const JsonView& v, const fs::path& dir, EnvironmentSettings& e) {

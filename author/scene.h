@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "author/light_settings.h"
 #include "author/objects.h"
 #include "author/shape.h"
 #include "core/frame_range.h"
@@ -54,15 +55,6 @@ struct CameraSettings {
   double fov_deg = 45;        // vertical field of view
   double aperture = 0;        // lens radius (0: pinhole)
   double focus_distance = 0;  // 0: the look_at distance
-};
-
-struct LightSettings {
-  std::string type = "sun";         // sun | point
-  Vec3d direction{-0.3, -0.5, -1};  // sun: the direction light travels
-  Vec3d position{0, 0, 10};         // point
-  Vec3d color{1, 1, 1};
-  double intensity = 1.0;
-  double angle_deg = 0.5;  // sun: apparent diameter (soft shadows)
 };
 
 struct EnvironmentSettings {

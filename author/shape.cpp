@@ -11,34 +11,6 @@
 
 namespace wc {
 
-Vec3d Mat3::operator*(const Vec3d& v) const {
-  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-          m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
-}
-
-Mat3 Mat3::operator*(const Mat3& o) const {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      r.m[i][j] = 0;
-      for (int k = 0; k < 3; ++k) r.m[i][j] += m[i][k] * o.m[k][j];
-    }
-  return r;
-}
-
-Mat3 euler_xyz_degrees(const Vec3d& deg) {
-  const double k = M_PI / 180.0;
-  const double cx = std::cos(deg.x * k), sx = std::sin(deg.x * k);
-  const double cy = std::cos(deg.y * k), sy = std::sin(deg.y * k);
-  const double cz = std::cos(deg.z * k), sz = std::sin(deg.z * k);
-  Mat3 rx, ry, rz;
-  rx.m[1][1] = cx, rx.m[1][2] = -sx, rx.m[2][1] = sx, rx.m[2][2] = cx;
-  ry.m[0][0] = cy, ry.m[0][2] = sy, ry.m[2][0] = -sy, ry.m[2][2] = cy;
-  rz.m[0][0] = cz, rz.m[0][1] = -sz, rz.m[1][0] = sz, rz.m[1][1] = cz;
-  return rz * (ry * rx);
-}
-
 BaseGrid make_base_grid(const BaseSpec& spec, int width, int height, const std::string& what) {
   if (width < 2 || height < 2)
     throw Error(what + ": the patch must be at least 2×2 samples to carry a surface, got " +

@@ -14,17 +14,9 @@
 #include "core/field.h"
 #include "core/mesh.h"
 #include "core/patch.h"
+#include "core/vecmath.h"
 
 namespace wc {
-
-// A 3×3 rotation.
-struct Mat3 {
-  double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  Vec3d operator*(const Vec3d& v) const;
-  Mat3 operator*(const Mat3& o) const;
-};
-// Euler angles in degrees, Blender's "XYZ Euler": R = Rz(z) Ry(y) Rx(x).
-Mat3 euler_xyz_degrees(const Vec3d& deg);
 
 // Where a surface or object sits in the world: p_world = position + R (scale p_local).
 struct Placement {

@@ -38,7 +38,7 @@ class Ggx final : public Bsdf {
   }
 
   Rgb albedo(const SurfacePoint& sp) const override {
-    return map_ ? mul(albedo_, map_->lookup(sp.uv)) : albedo_;
+    return map_ ? albedo_ * map_->lookup(sp.uv) : albedo_;
   }
 
   Rgb f(const Vec3f& wo, const Vec3f& wi, const SurfacePoint& sp) const override {
@@ -110,8 +110,7 @@ class Ggx final : public Bsdf {
     return schlick(f0_, dot(o, h)) * (d(h) * g2 / (4.f * o.z * i.z));
   }
   Rgb diffuse_f(const Vec3f& o, const Vec3f& i, const SurfacePoint& sp) const {
-    const Rgb one{1.f, 1.f, 1.f};
-    return mul(mul(one - schlick(f0_, o.z), one - schlick(f0_, i.z)), albedo(sp)) * kInvPi;
+    return (1.f - schlick(f0_, o.z)) * (1.f - schlick(f0_, i.z)) * albedo(sp) * kInvPi;
   }
 
   // The visible-normal density D_o(h) = G1(o) max(0, o.h) D(h) / o.z, turned into the density

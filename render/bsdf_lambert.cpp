@@ -30,7 +30,7 @@ class Lambert final : public Bsdf {
       : albedo_(albedo), map_(std::move(map)) {}
 
   Rgb albedo(const SurfacePoint& sp) const override {
-    return map_ ? mul(albedo_, map_->lookup(sp.uv)) : albedo_;
+    return map_ ? albedo_ * map_->lookup(sp.uv) : albedo_;
   }
 
   Rgb f(const Vec3f& wo, const Vec3f& wi, const SurfacePoint& sp) const override {

@@ -67,7 +67,7 @@ Rgb NextEvent::estimate_one(std::size_t i, const ShadingVertex& v, Vec2f u,
   const Rgb tr = transmittance(v, ls.wi, ls.distance, crossed, rays);
   if (is_black(tr)) return {};
   const float cos = std::fabs(dot(ls.wi, v.hit.sp.n));
-  Rgb c = mul(mul(f, ls.L), tr) * (cos / ls.pdf);
+  Rgb c = f * ls.L * tr * (cos / ls.pdf);
   // Light through the water is found by this strategy alone ("off"): no MIS there.
   if (!ls.delta && !crossed) c *= power_heuristic(ls.pdf, v.bsdf.pdf(v.wo, ls.wi, v.hit.sp));
   return c;
@@ -155,7 +155,7 @@ Rgb NextEvent::through_surface(Rgb t, float c, float len, bool inside) const {
     // unbent segment (exact for a flat surface).
     const float sin2_w = (1.f - c * c) / (water_.ior * water_.ior);
     const float cos_w = std::sqrt(std::max(1e-12f, 1.f - sin2_w));
-    t = mul(t, absorb(water_.sigma_a, len * (c / cos_w)));
+    t *= absorb(water_.sigma_a, len * (c / cos_w));
   }
   return t * (1.f - fresnel_dielectric(c, water_.ior));
 }
@@ -164,7 +164,7 @@ Rgb NextEvent::through_surface(Rgb t, float c, float len, bool inside) const {
 // the length, and its radiance is the environment's times ior^2 (the basic radiance L / n^2
 // is what is conserved; docs/rendering.md "Water").
 Rgb NextEvent::inside_light(const Rgb& t, float d) const {
-  return mul(t, absorb(water_.sigma_a, d)) * (water_.ior * water_.ior);
+  return t * absorb(water_.sigma_a, d) * (water_.ior * water_.ior);
 }
 
 std::unique_ptr<DirectLight> make_direct_light(Caustics mode, const World& world,

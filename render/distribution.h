@@ -5,7 +5,7 @@
 #pragma once
 #include <vector>
 
-#include "core/mesh.h"
+#include "core/vecmath.h"
 
 namespace wc {
 

@@ -49,39 +49,6 @@ Quat nlerp_extrapolated(const Quat& prev, const Quat& cur, double k) {
 
 }  // namespace
 
-Vec3f Affine::point(const Vec3f& p) const {
-  return {m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3],
-          m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3],
-          m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3]};
-}
-Vec3f Affine::vector(const Vec3f& v) const {
-  return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-          m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-          m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
-}
-Affine Affine::from_pose(const Vec3d& position, const Quat& q, double scale) {
-  Affine a;
-  const Vec3d c[3] = {quat_rotate(q, {1, 0, 0}), quat_rotate(q, {0, 1, 0}),
-                      quat_rotate(q, {0, 0, 1})};  // the columns
-  for (int k = 0; k < 3; ++k) {
-    a.m[0][k] = float(c[k].x * scale);
-    a.m[1][k] = float(c[k].y * scale);
-    a.m[2][k] = float(c[k].z * scale);
-  }
-  a.m[0][3] = float(position.x), a.m[1][3] = float(position.y), a.m[2][3] = float(position.z);
-  return a;
-}
-Affine Affine::from_euler(const Vec3d& position, const Vec3d& rotation_deg, double scale) {
-  const Mat3 R = euler_xyz_degrees(rotation_deg);
-  Affine a;
-  const double t[3] = {position.x, position.y, position.z};
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) a.m[r][k] = float(R.m[r][k] * scale);
-    a.m[r][3] = float(t[r]);
-  }
-  return a;
-}
-
 struct World::Model {
   ObjModel obj;
   std::vector<const Bsdf*> material;  // per triangle
@@ -128,7 +95,7 @@ std::vector<const Bsdf*> World::obj_materials(
   std::vector<const Bsdf*> out;
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     const ObjMaterial& om = m.materials[i];
-    out.push_back(own_material(make_material({om.kd, om.ks, om.roughness, textures[i]})));
+    out.push_back(own_material(make_material({Rgb(om.kd), Rgb(om.ks), om.roughness, textures[i]})));
   }
   return out;
 }
@@ -174,7 +141,8 @@ void World::add_set(const Scene& scene) {
     if (const std::optional<SetMaterial>& sm = it.material) {
       std::shared_ptr<const Texture> tex;
       if (!sm->texture.empty()) tex = std::make_shared<Texture>(sm->texture);
-      mats.push_back(own_material(make_material({sm->color, sm->specular, sm->roughness, tex})));
+      mats.push_back(
+          own_material(make_material({Rgb(sm->color), Rgb(sm->specular), sm->roughness, tex})));
     } else {
       mats = obj_materials(m, textures);
     }

@@ -14,6 +14,7 @@
 #include "author/objects.h"
 #include "author/scene.h"
 #include "core/obj_model.h"
+#include "core/vecmath.h"
 #include "render/device.h"
 #include "render/hit.h"
 #include "render/water_geometry.h"
@@ -27,15 +28,6 @@ struct WaterCrossings;
 // The Embree ray of r (tnear 0, every mask; id and flags 0), as World traces it
 // (bench/render_bench replays the renderer's rays through bare Embree with it).
 void to_embree(const Ray& r, RTCRay& e);
-
-// A 3x4 affine transform, rows (linear part | translation).
-struct Affine {
-  float m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
-  Vec3f point(const Vec3f& p) const;
-  Vec3f vector(const Vec3f& v) const;
-  static Affine from_pose(const Vec3d& position, const Quat& q, double scale);
-  static Affine from_euler(const Vec3d& position, const Vec3d& rotation_deg, double scale);
-};
 
 struct WorldOptions {
   bool refit = true;  // false: rebuild the water's BVH every frame (for the measurement)

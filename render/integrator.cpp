@@ -76,9 +76,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
     }
     if (in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
-      L += clamp_contribution(
-          mul(mul(beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
-      beta = mul(beta, t);
+      L += clamp_contribution(beta * (1.f - t) * (water.deep_colour * water.ambient), limit);
+      beta *= t;
     }
     if (depth == 0) first.hit = hit;
     if (!hit.valid) {
@@ -88,7 +87,7 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
         // strategy, LightSet::strategy_pdf).
         Rgb le = view.lights.escaped_mis(ray.d, last_pdf, specular);
         if (in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        L += clamp_contribution(mul(beta, le), limit);
+        L += clamp_contribution(beta * le, limit);
       }
       break;
     }
@@ -103,12 +102,12 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
       const float us = sampler.get1d();
       const Vec2f ul = sampler.get2d();
       const Rgb d = view.direct.estimate({hit, bsdf, wo, ray.time, in_water, body}, us, ul, rays);
-      L += clamp_contribution(mul(beta, d), limit);
+      L += clamp_contribution(beta * d, limit);
     }
     const float uc = sampler.get1d();
     const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, sampler.get2d());
     if (!bs.valid || is_black(bs.weight)) break;
-    beta = mul(beta, bs.weight);
+    beta *= bs.weight;
     specular = bs.specular;
     last_pdf = bs.pdf;
     if (interface && bs.transmitted) {
@@ -136,7 +135,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
 namespace {
 
 struct PixelAcc {
-  Rgb beauty, normal, albedo;
+  Rgb beauty, albedo;
+  Vec3f normal;
   float cover = 0;  // samples (of the finite ones) whose camera ray hit geometry
   float foam = 0, z = kNoHitZ;
   float mx = 0, my = 0;

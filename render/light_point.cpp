@@ -54,7 +54,7 @@ std::unique_ptr<Light> make_point(const Vec3f& position, const Rgb& intensity,
 // power() sized by its distance to camera.look_at.
 std::unique_ptr<Light> make_light_point(const LightSettings& l, const Scene& scene) {
   const float ref = float(length(l.position - scene.camera.look_at));
-  return make_point(Vec3f(l.position), Vec3f(l.color) * float(l.intensity), std::max(ref, 1e-3f));
+  return make_point(Vec3f(l.position), Rgb(l.color) * float(l.intensity), std::max(ref, 1e-3f));
 }
 
 }  // namespace wc

@@ -1,7 +1,7 @@
 // The lights of a scene and light selection for next-event estimation; THE table of light
 // types: one line per type, each made by its own file (light_NAME.cpp, make_light_NAME from the
-// entry's LightSettings, author/scene.h). Adding a light: write light_NAME.cpp, declare its
-// make_light_NAME and add its line here.
+// entry's LightSettings, author/light_settings.h). Adding a light: write light_NAME.cpp, declare
+// its make_light_NAME and add its line here (its keys: a line in author/light_settings.cpp).
 // Scene keys:
 //   lights       every entry (light_sun.cpp, light_point.cpp); an EMPTY list means no light
 //                but the environment (a scene without the key has one default sun, as
@@ -27,10 +27,6 @@ std::unique_ptr<Light> make_light_point(const LightSettings& l, const Scene& sce
 
 namespace {
 
-Vec3f f3(const Vec3d& v) {
-  return Vec3f(v);
-}
-
 struct LightEntry {
   const char* type;  // lights[i].type
   std::unique_ptr<Light> (*make)(const LightSettings& l, const Scene& scene);
@@ -55,7 +51,7 @@ std::vector<std::unique_ptr<Light>> scene_lights(const Scene& scene) {
     auto map = std::make_shared<const Texture>(e.hdri);
     out.push_back(make_hdri(std::move(map), float(e.hdri_strength), float(e.hdri_rotation_deg)));
   } else {
-    out.push_back(make_sky(f3(e.sky_zenith), f3(e.sky_horizon)));
+    out.push_back(make_sky(Rgb(e.sky_zenith), Rgb(e.sky_horizon)));
   }
   return out;
 }

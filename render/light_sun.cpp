@@ -76,7 +76,7 @@ std::unique_ptr<Light> make_sun(const Vec3f& direction, const Rgb& irradiance, f
 // lights[i] of type "sun" (light_set.cpp's table): its keys as author/scene.cpp read them.
 std::unique_ptr<Light> make_light_sun(const LightSettings& l, const Scene& scene) {
   (void)scene;
-  return make_sun(Vec3f(l.direction), Vec3f(l.color) * float(l.intensity), float(l.angle_deg));
+  return make_sun(Vec3f(l.direction), Rgb(l.color) * float(l.intensity), float(l.angle_deg));
 }
 
 }  // namespace wc

@@ -234,7 +234,7 @@ class ManifoldLight final : public DirectLight {
     b.tmax = l.t.directional ? INFINITY : float(length(l.t.y - Vec3d(b.o))) * (1.f - 1e-4f);
     ++rays;
     if (world_.occluded(b)) return {};
-    return mul(mul(f, l.Le), absorb(water_.sigma_a, dist)) * float(T * G);
+    return f * l.Le * absorb(water_.sigma_a, dist) * float(T * G);
   }
 
   const World& world_;

@@ -9,7 +9,7 @@
 // continuation of a body beyond its footprint (render/water_edge.h) is a plane with g = (x, y).
 // The derivatives are exact per triangle (position and unnormalised normal are affine there).
 #pragma once
-#include "core/mesh.h"
+#include "core/vecmath.h"
 
 namespace wc {
 

@@ -4,14 +4,38 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/mesh.h"
+#include "core/vecmath.h"
 
 namespace wc {
 
-using Rgb = Vec3f;  // linear RGB radiance, irradiance or reflectance
-
-inline Rgb mul(const Rgb& a, const Rgb& b) {
-  return {a.x * b.x, a.y * b.y, a.z * b.z};
+// Linear RGB radiance, irradiance or reflectance: x red, y green, z blue. Its own type, not a
+// Vec3f: a colour read from the scene (Vec3d) or an OBJ/MTL (Vec3f) becomes one through the
+// explicit constructor, a vector shown as a colour (the normals style) likewise.
+struct Rgb {
+  float x = 0, y = 0, z = 0;
+  constexpr Rgb() = default;
+  constexpr Rgb(float r, float g, float b) : x(r), y(g), z(b) {}
+  constexpr explicit Rgb(const Vec3f& v) : x(v.x), y(v.y), z(v.z) {}
+  constexpr explicit Rgb(const Vec3d& v) : x(float(v.x)), y(float(v.y)), z(float(v.z)) {}
+  // Component-wise.
+  constexpr Rgb operator+(const Rgb& o) const { return {x + o.x, y + o.y, z + o.z}; }
+  constexpr Rgb operator-(const Rgb& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  constexpr Rgb operator-() const { return {-x, -y, -z}; }
+  constexpr Rgb operator*(const Rgb& o) const { return {x * o.x, y * o.y, z * o.z}; }
+  constexpr Rgb operator/(const Rgb& o) const { return {x / o.x, y / o.y, z / o.z}; }
+  constexpr Rgb operator*(float s) const { return {x * s, y * s, z * s}; }
+  constexpr Rgb operator/(float s) const { return {x / s, y / s, z / s}; }
+  Rgb& operator+=(const Rgb& o) { return *this = *this + o; }
+  Rgb& operator-=(const Rgb& o) { return *this = *this - o; }
+  Rgb& operator*=(const Rgb& o) { return *this = *this * o; }
+  Rgb& operator*=(float s) { return *this = *this * s; }
+  Rgb& operator/=(float s) { return *this = *this / s; }
+};
+constexpr Rgb operator*(float s, const Rgb& c) {
+  return {s * c.x, s * c.y, s * c.z};
+}
+constexpr Rgb operator-(float s, const Rgb& c) {  // 1.f - t: {1 - t.x, 1 - t.y, 1 - t.z}
+  return {s - c.x, s - c.y, s - c.z};
 }
 inline float max_component(const Rgb& a) { return std::max(a.x, std::max(a.y, a.z)); }
 inline float luminance(const Rgb& a) { return 0.2126f * a.x + 0.7152f * a.y + 0.0722f * a.z; }

@@ -11,7 +11,7 @@
 #pragma once
 #include <cstdint>
 
-#include "core/mesh.h"
+#include "core/vecmath.h"
 
 namespace wc {
 

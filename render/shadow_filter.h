@@ -11,7 +11,7 @@
 #pragma once
 #include <embree3/rtcore.h>
 
-#include "core/mesh.h"
+#include "core/vecmath.h"
 #include "render/water_grid.h"
 
 namespace wc {

@@ -15,7 +15,7 @@ class Normals final : public Style {
     // Two-sided surfaces (the set, objects) show the side the camera sees.
     Vec3f n = hit.sp.n;
     if (hit.kind != SurfaceKind::Water && dot(n, ray.d) > 0) n = -n;
-    return (n + Vec3f(1, 1, 1)) * 0.5f;
+    return Rgb((n + Vec3f(1, 1, 1)) * 0.5f);
   }
 };
 }  // namespace

@@ -103,6 +103,12 @@ scene dup_key "{ $src, \"surface\": {\"source\": \"a\"}, \"surface\": {\"source\
 rm -rf "$T/out_dup"
 scene light_zero "{ $src, \"surface\": {\"source\": \"a\"}, \"lights\": [{\"direction\": [0, 0, 0]}] }"
 bad_scene light_zero "lights[0].direction: must not be zero"
+# Each light type allows its own keys (author/light_settings.cpp's table): a sun's angle on a
+# point light is refused, as is a type the table does not have.
+scene light_point_angle "{ $src, \"surface\": {\"source\": \"a\"}, \"lights\": [{\"type\": \"point\", \"angle\": 2}] }"
+bad_scene light_point_angle "lights[0].angle: unknown key"
+scene light_type "{ $src, \"surface\": {\"source\": \"a\"}, \"lights\": [{\"type\": \"spot\"}] }"
+bad_scene light_type "lights[0].type: expected \"sun\" or \"point\""
 scene model_dir "{ $src, \"surface\": {\"source\": \"a\"}, \"objects\": [{\"type\": \"floating\", \"model\": \"p\", \"start\": [1, 1]}] }"
 bad_scene model_dir "objects[0].model: "
 scene patch_is_file '{"sources": {"a": "a.json"}, "surface": {"source": "a"}}'

@@ -52,7 +52,7 @@ std::string type_names() {
   const std::size_t n = std::size(kLightKeys);
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0) s += k + 1 == n ? " or " : ", ";
-    s += "\"" + std::string(kLightKeys[k].type) + "\"";
+    s.append(1, '"').append(kLightKeys[k].type).append(1, '"');
   }
   return s;
 }

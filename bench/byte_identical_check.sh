@@ -8,10 +8,13 @@
 # 2 spp; one export per target (exr, vdb, pov, blender; frames 1-2) of the test scene. Each
 # program runs in the same folder (so the absolute paths written into files are the same), with
 # its own shot cache (its entries are keyed by the program); the recon cache is shared.
-# Compared: every file with `cmp`, the export folders with `diff -r`. Left out, and why:
-# .watercast-frames.json (the resume record: it names the program's and the inputs' identity,
-# mtimes included); in patch.json and author.json the run times ("seconds", "stage_seconds"),
-# which are compared with those keys removed. Exit 0 when everything matches.
+# The test scene's patch each program reconstructs is compared (recon/lake.patch); the scene
+# is rendered and exported from one copy of BEFORE's, its mtimes set to 0 (an image's settings
+# hash names its inputs' size and mtime). Compared: every file with `cmp`, the export folders
+# with `diff -r`. Left out, and why: .watercast-frames.json (the resume record: it names the
+# program's and the inputs' identity); in patch.json and author.json the run times ("seconds",
+# "stage_seconds"): compared without them; in a .vdb file bytes 22-57, the random UUID OpenVDB
+# writes into every file's header: the rest is compared. Exit 0 when everything matches.
 # KEEP=DIR keeps the outputs there (and reuses DIR/before when it is complete).
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 BEFORE AFTER (two watercast programs)" >&2; exit 2; }
@@ -19,12 +22,14 @@ BEFORE=$(realpath "$1") AFTER=$(realpath "$2")
 cd "$(dirname "$0")/.."
 export SOURCE_DIR="$PWD"
 W=${KEEP:-$(mktemp -d)}
+T=$W  # same_file's scratch files
 mkdir -p "$W"
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$W"' EXIT
 bad() { echo "FAIL: $*" >&2; return 1; }
 . tests/cli/render_refs.bash
 . tests/cli/scene_level0.bash
 . tests/cli/render_lib.bash
+. tests/cli/resume_lib.bash  # same_file: cmp, patch.json and author.json without their run times
 cp -r scenes "$W/scenes.tmp" 2>/dev/null || true
 [ -d "$W/scenes" ] || { mv "$W/scenes.tmp" "$W/scenes"; for f in "$W"/scenes/*.json; do scene_level0 "$f"; done; }
 rm -rf "$W/scenes.tmp"
@@ -36,7 +41,9 @@ outputs() {  # outputs PROGRAM DIR: all outputs of PROGRAM, made in $W/run, move
   [ -f "$2/.done" ] && return
   rm -rf "$d" "$2" && mkdir -p "$d/refs" "$d/author" "$d/scenes" "$d/export"
   render_scene "$d/s"
-  touch -d @0 "$d"/s/*.obj "$d"/s/*.mtl
+  mkdir -p "$d/recon" && mv "$d/s/lake.patch" "$d/recon/"
+  [ -d "$W/lake.patch" ] || { cp -r "$d/recon/lake.patch" "$W/" && touch -d @0 "$W/lake.patch"/*; }
+  cp -a "$W/lake.patch" "$d/s/" && touch -d @0 "$d"/s/*.obj "$d"/s/*.mtl
   for line in "${REF_STYLES[@]}"; do
     read -r style _ <<<"$line"
     render_ref "$d/s/scene.json" "$style" "$d/refs/$style.png"
@@ -54,19 +61,6 @@ outputs() {  # outputs PROGRAM DIR: all outputs of PROGRAM, made in $W/run, move
   touch "$d/.done"
   mv "$d" "$2"
 }
-same_json() {  # same_json A B: equal but for the run times
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-def strip(j):
-    if isinstance(j, dict):
-        return {k: strip(v) for k, v in j.items() if k not in ("seconds", "stage_seconds")}
-    if isinstance(j, list):
-        return [strip(v) for v in j]
-    return j
-a, b = (strip(json.load(open(f))) for f in sys.argv[1:3])
-sys.exit(0 if a == b else 1)
-PY
-}
 t0=$(date +%s)
 outputs "$BEFORE" "$W/before"
 t1=$(date +%s)
@@ -78,16 +72,21 @@ fails=0 n=0
 list() { (cd "$1" && find . -type f ! -name .watercast-frames.json ! -path './export/*' ! -path './shot/*' | sort); }
 while IFS= read -r rel; do
   n=$((n + 1))
-  case $rel in
-    */patch.json | */author.json) same_json "$W/before/$rel" "$W/after/$rel" ;;
-    *) cmp -s "$W/before/$rel" "$W/after/$rel" ;;
-  esac || { bad "$rel differs" || true; fails=$((fails + 1)); }
+  same_file "$W/before/$rel" "$W/after/$rel" || { bad "$rel differs" || true; fails=$((fails + 1)); }
 done < <(list "$W/before")
 [ "$(list "$W/before")" = "$(list "$W/after")" ] ||
   { bad "the two programs wrote different files" || true; fails=$((fails + 1)); }
 echo "cmp: $n files (images, meshes, foam, objects, set pieces, the patch), $fails differ"
 for to in exr vdb pov blender; do
-  if diff -r -x .watercast-frames.json "$W/before/export/$to" "$W/after/export/$to" >"$W/diff_$to" 2>&1; then
+  ok=1
+  diff -r -x .watercast-frames.json -x '*.vdb' "$W/before/export/$to" "$W/after/export/$to" \
+    >"$W/diff_$to" 2>&1 || ok=0
+  for f in "$W/before/export/$to"/*.vdb; do  # all but the UUID (bytes 22-57)
+    [ -e "$f" ] || continue
+    g="$W/after/export/$to/$(basename "$f")"
+    { cmp -s -n 21 "$f" "$g" && cmp -s -i 57 "$f" "$g"; } || { echo "$f differs" >>"$W/diff_$to"; ok=0; }
+  done
+  if [ $ok = 1 ]; then
     echo "diff -r export/$to: identical ($(find "$W/before/export/$to" -type f | wc -l) files)"
   else
     bad "export/$to differs: $(head -3 "$W/diff_$to" | tr '\n' ' ')" || true

@@ -13,8 +13,13 @@
 # hash names its inputs' size and mtime). Compared: every file with `cmp`, the export folders
 # with `diff -r`. Left out, and why: .watercast-frames.json (the resume record: it names the
 # program's and the inputs' identity); in patch.json and author.json the run times ("seconds",
-# "stage_seconds"): compared without them; in a .vdb file bytes 22-57, the random UUID OpenVDB
-# writes into every file's header: the rest is compared. Exit 0 when everything matches.
+# "stage_seconds"): compared without them; in author.json the names of the recon cache's
+# entries (keyed by the program: each program reconstructs the scenes' footage itself, and its
+# frames are compared through the authored meshes); in a PNG the settings hash (the text chunks
+# "watercast:settings" and "Description": the hash covers the program, so that a resumed render
+# never mixes two programs' frames): every other chunk, the pixels included, is compared; in a
+# .vdb file bytes 22-57, the random UUID OpenVDB writes into each file's header. Exit 0 when
+# everything matches.
 # KEEP=DIR keeps the outputs there (and reuses DIR/before when it is complete).
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 BEFORE AFTER (two watercast programs)" >&2; exit 2; }
@@ -68,11 +73,37 @@ outputs "$AFTER" "$W/after"
 t2=$(date +%s)
 echo "outputs: before $((t1 - t0)) s, after $((t2 - t1)) s (in $W)"
 
+# same_output A B: same_file, but for a PNG's settings hash and author.json's recon cache names.
+same_output() {
+  case $1 in
+    *.png | */author.json) python3 - "$1" "$2" <<'PY' ;;
+import json, re, struct, sys
+def png(f):  # the chunks but the settings hash's
+    d, out = open(f, "rb").read(), []
+    i = 8
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        t, c = d[i + 4:i + 8], d[i + 8:i + 8 + n]
+        if not (t == b"tEXt" and c.split(b"\0")[0] in (b"watercast:settings", b"Description")):
+            out.append((t, c))
+        i += 12 + n
+    return [d[:8]] + out
+def author(f):  # without run times and the recon cache's keys
+    t = re.sub(r"-[0-9a-f]{16}\.patch", "-KEY.patch", open(f).read())
+    j = json.loads(t)
+    j.pop("seconds", None)
+    return j
+get = png if sys.argv[1].endswith(".png") else author
+sys.exit(0 if get(sys.argv[1]) == get(sys.argv[2]) else 1)
+PY
+    *) same_file "$1" "$2" ;;
+  esac
+}
 fails=0 n=0
 list() { (cd "$1" && find . -type f ! -name .watercast-frames.json ! -path './export/*' ! -path './shot/*' | sort); }
 while IFS= read -r rel; do
   n=$((n + 1))
-  same_file "$W/before/$rel" "$W/after/$rel" || { bad "$rel differs" || true; fails=$((fails + 1)); }
+  same_output "$W/before/$rel" "$W/after/$rel" || { bad "$rel differs" || true; fails=$((fails + 1)); }
 done < <(list "$W/before")
 [ "$(list "$W/before")" = "$(list "$W/after")" ] ||
   { bad "the two programs wrote different files" || true; fails=$((fails + 1)); }

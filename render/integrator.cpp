@@ -62,7 +62,7 @@ struct PathState {
 bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const SurfaceHit& hit,
                    bool interface, int depth, const RenderSettings& rs, float ior, Sampler& sampler,
                    Ray& ray) {
-  s.beta = mul(s.beta, bs.weight) * scale;
+  s.beta = s.beta * bs.weight * scale;
   s.eta_scale /= scale;
   s.specular = bs.specular;
   s.last_pdf = bs.pdf;
@@ -118,9 +118,8 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
     }
     if (s.in_water) {  // Beer–Lambert over the segment, and the deep water's in-scattering
       const Rgb t = absorb(water.sigma_a, hit.distance);
-      L += clamp_contribution(
-          mul(mul(s.beta, Rgb{1, 1, 1} - t), mul(water.deep_colour, water.ambient)), limit);
-      s.beta = mul(s.beta, t);
+      L += clamp_contribution(s.beta * (1.f - t) * (water.deep_colour * water.ambient), limit);
+      s.beta *= t;
     }
     if (depth == 0) first.hit = hit;
     if (!hit.valid) {
@@ -130,7 +129,7 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
         // strategy, LightSet::strategy_pdf).
         Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular);
         if (s.in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
-        L += clamp_contribution(mul(s.beta, le), limit);
+        L += clamp_contribution(s.beta * le, limit);
       }
       break;
     }
@@ -146,7 +145,7 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
       const Vec2f ul = sampler.get2d();
       const Rgb d =
           view.direct.estimate({hit, bsdf, wo, ray.time, s.in_water, s.body}, us, ul, rays);
-      L += clamp_contribution(mul(s.beta, d), limit);
+      L += clamp_contribution(s.beta * d, limit);
     }
     const float uc = sampler.get1d();
     const Vec2f u2 = sampler.get2d();
@@ -188,7 +187,8 @@ Rgb trace_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& first
 namespace {
 
 struct PixelAcc {
-  Rgb beauty, normal, albedo;
+  Rgb beauty, albedo;
+  Vec3f normal;
   float cover = 0;  // samples (of the finite ones) whose camera ray hit geometry
   float foam = 0, z = kNoHitZ;
   float mx = 0, my = 0;

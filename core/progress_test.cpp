@@ -5,8 +5,8 @@
 #include <pty.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -49,6 +49,54 @@ TEST(Progress, CountsUpdatesFromManyThreads) {
   EXPECT_EQ(p.count(), 80000);
 }
 
+// Reads `what` at `i` (advancing past it) or fails.
+bool take(const std::string& s, std::size_t& i, const std::string& what) {
+  if (s.compare(i, what.size(), what) != 0) return false;
+  i += what.size();
+  return true;
+}
+// Reads N.Ns (one or more digits, a point, one digit, "s").
+bool take_seconds(const std::string& s, std::size_t& i) {
+  const std::size_t start = i;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+  return i > start && take(s, i, ".") && i < s.size() &&
+         std::isdigit(static_cast<unsigned char>(s[i++])) && take(s, i, "s");
+}
+// Reads c repeated: at least `least` times, exactly `exactly` times when it is not -1.
+bool take_run(const std::string& s, std::size_t& i, char c, int least, int exactly = -1) {
+  int n = 0;
+  while (i < s.size() && s[i] == c) ++i, ++n;
+  return n >= least && (exactly < 0 || n == exactly);
+}
+// The bar's lines: "\rframes [   ] 0/4 T\e[K" first, then any number of
+// "\rframes [==  ] k/4 T( ETA T)?\e[K" (k 1-4), and last "\rframes [30 x =] 4/4 T\e[K" with
+// the end of the line ("\r?\n"); T seconds with one decimal.
+bool bar_lines_match(const std::string& s) {
+  std::size_t i = 0;
+  if (!(take(s, i, "\rframes [") && take_run(s, i, ' ', 0) && take(s, i, "] 0/4 ") &&
+        take_seconds(s, i) && take(s, i, "\x1b[K")))
+    return false;
+  for (;;) {
+    const std::size_t line = i;
+    std::size_t j = i;
+    // The last line: a full bar at 4/4 and the end of the output.
+    if (take(s, j, "\rframes [") && take_run(s, j, '=', 30, 30) && take(s, j, "] 4/4 ") &&
+        take_seconds(s, j) && take(s, j, "\x1b[K")) {
+      std::size_t k = j;
+      take(s, k, "\r");  // optional before the newline
+      if (take(s, k, "\n") && k == s.size()) return true;
+    }
+    i = line;
+    if (!(take(s, i, "\rframes [") && take_run(s, i, '=', 1) && take_run(s, i, ' ', 0) &&
+          take(s, i, "] ") && i < s.size() && s[i] >= '1' && s[i] <= '4' && (++i, true) &&
+          take(s, i, "/4 ") && take_seconds(s, i)))
+      return false;
+    std::size_t e = i;
+    if (take(s, e, " ETA ") && take_seconds(s, e)) i = e;
+    if (!take(s, i, "\x1b[K")) return false;
+  }
+}
+
 TEST(Progress, DrawsTheBarOnATerminal) {
   const bool was_quiet = Progress::quiet();
   Progress::set_quiet(false);
@@ -61,10 +109,7 @@ TEST(Progress, DrawsTheBarOnATerminal) {
   Progress::set_quiet(was_quiet);
   // The first draw (at construction), a draw for each update at the total (with an ETA until
   // the last), the final line; each line clears the rest of the terminal line.
-  const std::regex line(R"(\rframes \[( *)\] 0/4 \d+\.\ds\x1b\[K)"
-                        R"((\rframes \[=+ *\] [1-4]/4 \d+\.\ds( ETA \d+\.\ds)?\x1b\[K)*)"
-                        R"(\rframes \[={30}\] 4/4 \d+\.\ds\x1b\[K\r?\n)");
-  EXPECT_TRUE(std::regex_match(out, line)) << out;
+  EXPECT_TRUE(bar_lines_match(out)) << out;
   EXPECT_NE(out.find("\rframes [==============================] 4/4 "), std::string::npos);
 }
 

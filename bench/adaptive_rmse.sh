@@ -24,15 +24,8 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 export WATERCAST="$wc_bin" SOURCE_DIR="$PWD"
 . tests/cli/render_lib.bash
-render_scene "$T/s" >/dev/null
-python3 - "$T/s/scene.json" <<'PY'
-import json, sys
-p = sys.argv[1]
-s = json.load(open(p))
-s["lights"] = []
-s["render"]["max_depth"] = 8
-json.dump(s, open(p, "w"))
-PY
+. bench/sky_lit_lake.bash
+sky_lit_lake "$T/s"
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg); $res"
 render() {  # NAME SPP SEED [--adaptive T]: the frame's seconds and mean spp into $T/runs
   local name=$1 spp=$2 seed=$3
@@ -55,13 +48,8 @@ for t in "$@"; do render "adaptive$t" "$cap" 7 --adaptive "$t"; done
 python3 - "$T" <<'PY'
 import math, sys
 T = sys.argv[1]
-def lum(path):
-    out = []
-    for line in open(path):
-        if "Pixel (" in line:
-            v = line.split(":", 1)[1].split()
-            out.append(0.2126 * float(v[0]) + 0.7152 * float(v[1]) + 0.0722 * float(v[2]))
-    return out
+sys.path.insert(0, "bench")
+from dump_luminance import luminance as lum
 runs = [l.split() for l in open(f"{T}/runs")]
 ref = lum(f"{T}/ref.txt")
 mean = sum(ref) / len(ref)

@@ -24,16 +24,8 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 export WATERCAST="$wc_bin" SOURCE_DIR="$PWD"
 . tests/cli/render_lib.bash
-render_scene "$T/s" >/dev/null
-# The same scene under the sky alone (the default sky colours), photoreal, max_depth 8.
-python3 - "$T/s/scene.json" <<'PY'
-import json, sys
-p = sys.argv[1]
-s = json.load(open(p))
-s["lights"] = []
-s["render"]["max_depth"] = 8
-json.dump(s, open(p, "w"))
-PY
+. bench/sky_lit_lake.bash
+sky_lit_lake "$T/s"
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 render() {  # SAMPLER SPP SEED OUT: prints the wall seconds
   local f="$T/s/scene.$1.json"

@@ -28,14 +28,14 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 export WATERCAST="$wc_bin" SOURCE_DIR="$PWD"
 . tests/cli/render_lib.bash
-render_scene "$T/s" >/dev/null
+. bench/sky_lit_lake.bash
+sky_lit_lake "$T/s"
 for seed in 1 2; do
   python3 - "$T/s/scene.json" "$T/s/sky$seed.json" "$seed" "$res" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-s["lights"] = []
 w, h = sys.argv[4].split("x")
-s["render"].update({"max_depth": 8, "seed": int(sys.argv[3]), "resolution": [int(w), int(h)]})
+s["render"].update({"seed": int(sys.argv[3]), "resolution": [int(w), int(h)]})
 json.dump(s, open(sys.argv[2], "w"))
 PY
   "$wc_bin" --quiet export "$T/s/sky$seed.json" --to blender -o "$T/cy$seed" --frames 2-2 >/dev/null
@@ -74,13 +74,8 @@ done
 python3 - "$T" "$rounds" <<'PY'
 import math, sys
 T, R = sys.argv[1], int(sys.argv[2])
-def lum(path):
-    out = []
-    for line in open(path):
-        if "Pixel (" in line:
-            v = line.split(":", 1)[1].split()
-            out.append(0.2126 * float(v[0]) + 0.7152 * float(v[1]) + 0.0722 * float(v[2]))
-    return out
+sys.path.insert(0, "bench")
+from dump_luminance import luminance as lum
 def rel(prefix, tag):
     a, b = lum(f"{T}/{prefix}{tag}.1.txt"), lum(f"{T}/{prefix}{tag}.2.txt")
     mean = (sum(a) + sum(b)) / (2 * len(a))

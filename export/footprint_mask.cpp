@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "author/shape.h"
+#include "export/render_conventions.h"
 
 namespace wc {
 
@@ -59,16 +59,13 @@ void dilate(FootprintMask& m) {
 }  // namespace
 
 FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side) {
-  const SurfaceSettings& ss = scene.surface_at(k);
-  const BaseGrid b = make_base_grid(ss.base, ss.source->width(), ss.source->height(),
-                                    scene.file.string() + ": " + ss.field + ".base");
-  const Placement& pl = ss.shape.placement;
-  const Mat3 R = pl.rotation();
-  std::vector<P2> p(b.point.size());
+  const PlacedBase placed = placed_base(scene, k);
+  const BaseGrid& b = placed.grid;
+  std::vector<P2> p(placed.world.size());
   FootprintMask m;
   m.x0 = m.y0 = INFINITY, m.x1 = m.y1 = -INFINITY;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3d w = pl.position + R * (b.point[i] * pl.scale);
+    const Vec3d& w = placed.world[i];
     p[i] = {w.x, w.y};
     m.x0 = std::min(m.x0, w.x), m.x1 = std::max(m.x1, w.x);
     m.y0 = std::min(m.y0, w.y), m.y1 = std::max(m.y1, w.y);

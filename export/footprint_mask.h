@@ -18,10 +18,10 @@ struct FootprintMask {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // world bounds of the image
 };
 
-// Surface k's base at rest, placed (as export/render_conventions.cpp's ground_height places
-// it), its grid's quads rasterised in world x-y at pixel centres into at most `max_side`
-// pixels along the longer side, dilated by one pixel (the waves' sideways motion on a tilted
-// base), with two pixels of margin round the base's bounding box.
+// Surface k's base at rest, placed (render_conventions.h placed_base), its grid's quads
+// rasterised in world x-y at pixel centres into at most `max_side` pixels along the longer
+// side, dilated by one pixel (the waves' sideways motion on a tilted base), with two pixels
+// of margin round the base's bounding box.
 FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side = 512);
 
 }  // namespace wc

@@ -4,22 +4,27 @@
 #include <algorithm>
 #include <cmath>
 
-#include "author/shape.h"
 #include "core/error.h"
 
 namespace wc {
 
+PlacedBase placed_base(const Scene& scene, std::size_t k) {
+  const SurfaceSettings& ss = scene.surface_at(k);
+  PlacedBase b{make_base_grid(ss.base, ss.source->width(), ss.source->height(),
+                              scene.file.string() + ": " + ss.field + ".base"),
+               {}};
+  const Placement& pl = ss.shape.placement;
+  const Mat3 R = pl.rotation();
+  b.world.resize(b.grid.point.size());
+  for (std::size_t i = 0; i < b.world.size(); ++i)
+    b.world[i] = pl.position + R * (b.grid.point[i] * pl.scale);
+  return b;
+}
+
 double ground_height(const Scene& scene) {
   double z = INFINITY;
-  for (std::size_t k = 0; k < scene.surface_count(); ++k) {
-    const SurfaceSettings& ss = scene.surface_at(k);
-    const BaseGrid b = make_base_grid(ss.base, ss.source->width(), ss.source->height(),
-                                      scene.file.string() + ": " + ss.field + ".base");
-    const Placement& pl = ss.shape.placement;
-    const Mat3 R = pl.rotation();
-    for (std::size_t i = 0; i < b.point.size(); ++i)
-      z = std::min(z, pl.position.z + (R * (b.point[i] * pl.scale)).z);
-  }
+  for (std::size_t k = 0; k < scene.surface_count(); ++k)
+    for (const Vec3d& p : placed_base(scene, k).world) z = std::min(z, p.z);
   if (!std::isfinite(z)) z = scene.surface.shape.placement.position.z;
   return z - scene.environment.ground_depth;
 }

@@ -1,10 +1,21 @@
 // Values of watercast's renderer that the Blender and POV-Ray exports carry (docs/rendering.md
 // "Water, ground and absorption"), computed as render/ computes them.
 #pragma once
+#include <vector>
+
 #include "author/scene.h"
+#include "author/shape.h"
 #include "core/mesh.h"
 
 namespace wc {
+
+// Surface k's base at rest (its grid, before subdivision) and its points placed in the world
+// (the surface's position, rotation and scale), as render/render_run.cpp places them.
+struct PlacedBase {
+  BaseGrid grid;
+  std::vector<Vec3d> world;  // per grid point
+};
+PlacedBase placed_base(const Scene& scene, std::size_t k);
 
 // The bed's height: environment.ground_depth below the lowest point of every surface's water
 // at rest (its placed base), as render/render_run.cpp places it.

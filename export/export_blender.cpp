@@ -124,7 +124,7 @@ Json surfaces_json(const ExportContext& ctx, std::uintmax_t& vertices, std::uint
                                        ctx.sub.vertex_count(), ctx.sub.triangle_count())
                                  : written_counts(ctx.dir, f, ctx.range.first);
     vertices += n, triangles += tri;
-    const FootprintMask fm = footprint_mask(ctx.scene, k);
+    const FootprintMask fm = footprint_bounds(ctx.scene, k);
     out.push_back({{"object", f.object},
                    {"footprint",
                     {{"image", f.footprint},

@@ -58,15 +58,17 @@ void dilate(FootprintMask& m) {
 
 }  // namespace
 
-FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side) {
-  const PlacedBase placed = placed_base(scene, k);
-  const BaseGrid& b = placed.grid;
-  std::vector<P2> p(placed.world.size());
+namespace {
+
+// The image's size and world bounds for surface k's placed base (no pixels set), with the
+// base's world x-y points in `p` when it is not null.
+FootprintMask footprint_frame(const PlacedBase& placed, int max_side, std::vector<P2>* p) {
   FootprintMask m;
   m.x0 = m.y0 = INFINITY, m.x1 = m.y1 = -INFINITY;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  if (p) p->resize(placed.world.size());
+  for (std::size_t i = 0; i < placed.world.size(); ++i) {
     const Vec3d& w = placed.world[i];
-    p[i] = {w.x, w.y};
+    if (p) (*p)[i] = {w.x, w.y};
     m.x0 = std::min(m.x0, w.x), m.x1 = std::max(m.x1, w.x);
     m.y0 = std::min(m.y0, w.y), m.y1 = std::max(m.y1, w.y);
   }
@@ -77,6 +79,20 @@ FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side) {
   const double cx = 0.5 * (m.x0 + m.x1), cy = 0.5 * (m.y0 + m.y1);
   m.x0 = cx - 0.5 * m.width * px, m.x1 = cx + 0.5 * m.width * px;
   m.y0 = cy - 0.5 * m.height * px, m.y1 = cy + 0.5 * m.height * px;
+  return m;
+}
+
+}  // namespace
+
+FootprintMask footprint_bounds(const Scene& scene, std::size_t k, int max_side) {
+  return footprint_frame(placed_base(scene, k), max_side, nullptr);
+}
+
+FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side) {
+  const PlacedBase placed = placed_base(scene, k);
+  const BaseGrid& b = placed.grid;
+  std::vector<P2> p;
+  FootprintMask m = footprint_frame(placed, max_side, &p);
   m.pixels.assign(std::size_t(m.width) * m.height, 0);
   const int cols = b.wrap_x ? b.width : b.width - 1;
   for (int y = 0; y + 1 < b.height; ++y)

@@ -24,4 +24,7 @@ struct FootprintMask {
 // of margin round the base's bounding box.
 FootprintMask footprint_mask(const Scene& scene, std::size_t k, int max_side = 512);
 
+// footprint_mask's width, height and world bounds without rasterising (pixels empty).
+FootprintMask footprint_bounds(const Scene& scene, std::size_t k, int max_side = 512);
+
 }  // namespace wc

@@ -17,10 +17,13 @@ struct Masks {
   TempDir dir{"footprint_mask"};
   Masks() { test::write_wave_patch(dir.path / "p", 30, 24, 2, 10); }
   FootprintMask of(const char* base, const char* placement) const {
+    return footprint_mask(scene(base, placement), 0, 256);
+  }
+  Scene scene(const char* base, const char* placement) const {
     const Json j =
         Json::parse(std::string(R"({"sources": {"a": "p"}, "surface": {"source": "a", "base": )") +
                     base + placement + "}}");
-    return footprint_mask(parse_scene(j, dir.path / "s.json", dir.path), 0, 256);
+    return parse_scene(j, dir.path / "s.json", dir.path);
   }
 };
 
@@ -64,6 +67,23 @@ TEST(FootprintMask, ARectangleAndADiscCoverTheirAreaWhereThePlacementPutsThem) {
     EXPECT_TRUE(inside(m, 0, 1.45));
     EXPECT_FALSE(inside(m, 1.2, 1.2));  // outside the circle (1.70 from the centre)
   }
+}
+
+// blender.json's bounds (footprint_bounds) are the image's (footprint_mask), for a placed,
+// rotated base.
+TEST(FootprintMask, BoundsWithoutPixelsAreTheMasks) {
+  const Masks ms;
+  const Scene sc = ms.scene(R"({"type": "rectangle", "size": [3, 1]})",
+                            R"(, "position": [2, 1, 0], "rotation": [0, 0, 30])");
+  const FootprintMask m = footprint_mask(sc, 0), b = footprint_bounds(sc, 0);
+  EXPECT_TRUE(b.pixels.empty());
+  EXPECT_EQ(b.width, m.width);
+  EXPECT_EQ(b.height, m.height);
+  EXPECT_EQ(b.x0, m.x0);
+  EXPECT_EQ(b.y0, m.y0);
+  EXPECT_EQ(b.x1, m.x1);
+  EXPECT_EQ(b.y1, m.y1);
+  EXPECT_GT(m.height, 0.6 * m.width);  // rotated 30 degrees: 2.37 by 3.10, not 1 by 3
 }
 
 }  // namespace

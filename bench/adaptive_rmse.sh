@@ -67,6 +67,10 @@ for name, t, n in runs:
 # and log error: Sobol's error falls faster than 1/sqrt(spp) at these counts, so no fixed rate
 # is assumed. The reference's own noise is in every error alike (added in quadrature).
 fx = sorted((v for k, v in rows.items() if k.startswith("fixed")), key=lambda v: v[0])
+times = [v[0] for v in rows.values()]
+if min(times) <= 0 or len({v[0] for v in fx}) < len(fx):
+    sys.exit("adaptive_rmse: renders too quick to time apart (the summary line's seconds are "
+             f"{' '.join(f'{t:.2f}' for t in times)}): use a larger WxH")
 def fixed_at(t):
     a, b = (fx[0], fx[1]) if t <= fx[0][0] else (fx[-2], fx[-1])
     for i in range(len(fx) - 1):

@@ -109,5 +109,7 @@ if "cycles" in res:
     print(f"variance cycles / manifold: {res['cycles'][0] / res['manifold'][0]:.1f}x (water pixels {res['cycles'][1] / res['manifold'][1]:.1f}x)")
 print(f"time a sample manifold / off: {sum(times['manifold']) / sum(times['off']):.2f}x; path / off: {sum(times['path']) / sum(times['off']):.2f}x")
 PY
-awk '{c += $4; sol += $6 * $4; st += $9 * $4; cv += $14 * $4; tr += $18 * $4; cut += substr($24, 2)}
-  END {if (c > 0) printf "manifold solver: %.0f connections a frame, %.3f solutions each, %.2f Newton steps a solve, %.1f%% of solves converged, %.3f Bernoulli trials a connection, %d cut\n", c / NR, sol / c, st / c, cv / c, tr / c, cut}' "$T/solver"
+# The line: "frame 2: manifold N connections, S solutions each, I Newton steps a solve, R% of
+# solves converged, B Bernoulli trials a connection (K cut); F% of first seeds converged".
+awk '{c += $4; sol += $6 * $4; st += $9 * $4; cv += $14 * $4; tr += $18 * $4; cut += substr($23, 2); fs += $25 * $4}
+  END {if (c > 0) printf "manifold solver: %.0f connections a frame, %.3f solutions each, %.2f Newton steps a solve, %.1f%% of solves converged, %.3f Bernoulli trials a connection, %d cut, %.1f%% of first seeds converged\n", c / NR, sol / c, st / c, cv / c, tr / c, cut, fs / c}' "$T/solver"

@@ -37,7 +37,7 @@ std::uint64_t mix(std::uint64_t h, float f) {
 
 struct Counts {
   std::uint64_t connections = 0, solves = 0, converged = 0, iterations = 0, solutions = 0,
-                trials = 0, capped = 0;
+                trials = 0, capped = 0, first = 0, first_converged = 0;
 };
 
 class ManifoldLight final : public DirectLight {
@@ -69,7 +69,7 @@ class ManifoldLight final : public DirectLight {
     ManifoldStats s;
     s.connections = c_[0].load(), s.solves = c_[1].load(), s.converged = c_[2].load();
     s.iterations = c_[3].load(), s.solutions = c_[4].load(), s.trials = c_[5].load();
-    s.capped = c_[6].load();
+    s.capped = c_[6].load(), s.first = c_[7].load(), s.first_converged = c_[8].load();
     return s;
   }
 
@@ -81,9 +81,9 @@ class ManifoldLight final : public DirectLight {
   };
 
   void add(const Counts& n) const {
-    const std::uint64_t v[7] = {n.connections, n.solves, n.converged, n.iterations,
-                                n.solutions,   n.trials, n.capped};
-    for (int i = 0; i < 7; ++i)
+    const std::uint64_t v[9] = {n.connections, n.solves, n.converged, n.iterations,     n.solutions,
+                                n.trials,      n.capped, n.first,     n.first_converged};
+    for (int i = 0; i < 9; ++i)
       if (v[i]) c_[i].fetch_add(v[i], std::memory_order_relaxed);
   }
 
@@ -95,6 +95,15 @@ class ManifoldLight final : public DirectLight {
         solve_manifold(s, x, l.t, water_.ior, seed, out, it) && is_refraction(out.at, x, l.t);
     n.iterations += std::uint64_t(it);
     n.converged += ok ? 1 : 0;
+    return ok;
+  }
+
+  // The deterministic seed's solve, also counted apart.
+  bool solve_first(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
+                   ManifoldSolution& out, Counts& n) const {
+    ++n.first;
+    const bool ok = solve(s, x, l, seed, out, n);
+    n.first_converged += ok ? 1 : 0;
     return ok;
   }
 
@@ -142,7 +151,7 @@ class ManifoldLight final : public DirectLight {
       ++n.connections;
       const PlaneManifold plane(rest);
       const Vec3f q = r.o + ws * e.t;
-      if (!solve(plane, x, l, {q.x, q.y}, s0, n)) return {};
+      if (!solve_first(plane, x, l, {q.x, q.y}, s0, n)) return {};
       ++n.solutions;
       return connect(s0.at, x, l, v, rays);
     }
@@ -157,7 +166,7 @@ class ManifoldLight final : public DirectLight {
     const GridManifold s(wg, v.time);
     const GridCoords g0 = s.coords(h.prim_id, h.bary.x, h.bary.y);
     Rgb sum{};
-    const bool have0 = solve(s, x, l, g0, s0, n);
+    const bool have0 = solve_first(s, x, l, g0, s0, n);
     if (have0) {
       ++n.solutions;
       sum += connect(s0.at, x, l, v, rays);
@@ -241,7 +250,7 @@ class ManifoldLight final : public DirectLight {
   const LightSet& lights_;
   WaterOptics water_;
   NextEvent off_;
-  mutable std::atomic<std::uint64_t> c_[7] = {};
+  mutable std::atomic<std::uint64_t> c_[9] = {};
 };
 
 }  // namespace

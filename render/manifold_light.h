@@ -44,6 +44,8 @@ struct ManifoldStats {
   std::uint64_t solutions = 0;    // solutions counted (s0, and s1 != s0)
   std::uint64_t trials = 0;       // Bernoulli trials
   std::uint64_t capped = 0;       // Bernoulli estimates cut at kMaxTrials
+  std::uint64_t first = 0;        // of the solves, those from the deterministic seed g0
+  std::uint64_t first_converged = 0;
 };
 
 std::unique_ptr<DirectLight> make_manifold_light(const World& world, const LightSet& lights,

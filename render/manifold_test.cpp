@@ -365,6 +365,66 @@ TEST(Manifold, AgreesWithPathTracingWhereTheCausticFolds) {
                  std::to_string(double(st.trials) / double(st.connections)));
 }
 
+// (5) A curved grid like the demo's (scenes/demo.json: a strip on a Catmull-Rom S-curve, here
+// its path scaled by 0.6, 0.96 wide over a 141 x 31 patch): waves of amplitude 0.03 and
+// wavelength 0.8 along and across the strip (slopes up to 0.24, focusing 2 units down: no
+// folds at the bed 0.3 below), a sun 50 degrees from the zenith (the seed ray 35 degrees from
+// the vertical, crossing 6 cells) of 20 degrees (so that "path" converges: its bed mean spreads
+// by 0.7% over four seeds at 4096 spp; with a 10 degree sun by 3%), the camera looking down at
+// the first bend, where the grid's cells are sheared and 0.7-1.3 times as long on its inside
+// and outside; every pixel's bed point lies under the strip (beyond its footprint the bed is
+// dry: a shadow ray from there passes under the strip's surface, as no bank closes the water).
+// Manifold and path agree on the bed's mean within 2% (measured: 0.1752 against 0.1767,
+// 0.1771, 0.1748, 0.1757 for four path seeds; "off", without the caustic pattern, 0.1843).
+Scene sunlit_curved_strip() {
+  constexpr int nx = 141, ny = 31;
+  const double length = 5.0, width = 0.96, lambda = 0.8;
+  const double a = 0.03;
+  Scene sc = water_scene(4.0, 0, 1, 8, 0.3);
+  PatchFrame f(nx, ny);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const double s = length * x / (nx - 1), t = width * y / (ny - 1);
+      f.height(x, y) = float(a * std::sin(2 * kPiD * s / lambda) * std::cos(2 * kPiD * t / lambda));
+    }
+  std::vector<PatchFrame> frames;
+  frames.push_back(std::move(f));
+  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
+  BaseSpec& b = sc.surface.base;
+  b.kind = BaseKind::Strip;
+  b.curve = CurveKind::CatmullRom;
+  b.width = width;
+  b.path = {{-2.4, 0, 0}, {-0.9, 0.42, 0}, {0.9, -0.42, 0}, {2.4, 0, 0}};
+  sc.environment.water_absorption = {0.3, 0.1, 0.05};
+  sc.environment.ground_color = {0.5, 0.5, 0.5};
+  sc.lights = {sun(50, 3, 20)};
+  sc.lights[0].direction = {-0.5417, -0.5417, -0.6428};  // 50 degrees, from the (+x, +y) side
+  test::look(sc, {-0.85, 0.42, 2.2}, {-0.85, 0.42, -0.3}, 14, {0, 1, 0});
+  return sc;
+}
+
+TEST(Manifold, AgreesWithPathTracingOnACurvedGrid) {
+  const Scene sc = sunlit_curved_strip();
+  RenderSettings rs = test::tiny(16, 16, 4096, Caustics::Manifold, 12, 5);
+  rs.sampler = SamplerChoice::Sobol;
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  const double m = mean_luminance(film.beauty);
+  const double p = mean_luminance(frame(sc, Caustics::Path, 4096, 6, true));
+  const double o = mean_luminance(frame(sc, Caustics::Off, 256, 7, true));
+  EXPECT_NEAR(m, p, 0.02 * p);
+  const ManifoldStats st = manifold_stats(fr.direct_light());
+  EXPECT_GT(st.connections, 0u);
+  EXPECT_EQ(st.capped, 0u);
+  RecordProperty("bed_mean_manifold", std::to_string(m));
+  RecordProperty("bed_mean_path", std::to_string(p));
+  RecordProperty("bed_mean_off", std::to_string(o));
+  RecordProperty("converged", std::to_string(double(st.converged) / double(st.solves)));
+  RecordProperty("solutions_per_connection",
+                 std::to_string(double(st.solutions) / double(st.connections)));
+}
+
 TEST(Manifold, RmseAgainstPathTracingFallsAsOneOverSqrtSpp) {
   const Scene sc = sunlit_waves();
   const int spp[3] = {16, 64, 256};

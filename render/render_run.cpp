@@ -40,10 +40,13 @@ void print_manifold_stats(int t, const ManifoldStats& a, const ManifoldStats& b)
   if (!(c > 0) || !(n > 0)) return;
   std::printf(
       "frame %d: manifold %.0f connections, %.2f solutions each, %.2f Newton steps a solve, "
-      "%.1f%% of solves converged, %.2f Bernoulli trials a connection (%llu cut)\n",
+      "%.1f%% of solves converged, %.2f Bernoulli trials a connection (%llu cut); %.1f%% of "
+      "first seeds converged\n",
       t, c, double(a.solutions - b.solutions) / c, double(a.iterations - b.iterations) / n,
       100.0 * double(a.converged - b.converged) / n, double(a.trials - b.trials) / c,
-      static_cast<unsigned long long>(a.capped - b.capped));
+      static_cast<unsigned long long>(a.capped - b.capped),
+      100.0 * double(a.first_converged - b.first_converged) /
+          double(std::max<std::uint64_t>(1, a.first - b.first)));
 }
 
 // The lowest point of surface k's water at rest (its placed base), where the bed's depth

@@ -61,6 +61,14 @@ class DirectLight {
   // Whether light a BSDF-sampled path reaches after crossing the water (since its last
   // non-specular vertex) is counted.
   virtual bool counts_light_through_water() const = 0;
+  // Whether next-event estimation at a diffuse vertex in the air (not on the water) already
+  // connects the compact lights (Light::is_compact) through one reflection off `water`'s air
+  // side ("manifold"): a BSDF-sampled path from such a vertex whose one specular bounce is
+  // that reflection then counts only the other lights when it escapes.
+  virtual bool connects_reflection_off(const SurfaceHit& water) const {
+    (void)water;
+    return false;
+  }
 };
 
 std::unique_ptr<DirectLight> make_direct_light(Caustics mode, const World& world,

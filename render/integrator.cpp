@@ -47,6 +47,11 @@ struct PathState {
   int body = -1;          // in the water: the surface whose water it is (render/water_edge.h)
   bool crossed = false;   // crossed the water by refraction since the last diffuse vertex
   bool any_diffuse = false;
+  // The specular bounces since the last diffuse vertex: 0 none, 1 exactly one, a reflection
+  // off the water's air side that next-event estimation at that vertex connects the compact
+  // lights through (DirectLight::connects_reflection_off, caustics "manifold"), 2 others.
+  int reflection_chain = 0;
+  bool air_vertex = false;  // the last diffuse vertex lies in the air, not on the water
   // The radiance scaling of the refractions so far (eta^2 per entry into the water, 1/eta^2
   // per exit): Russian roulette reads beta * eta_scale, the throughput without it (pbrt-v4's
   // etaScale, Mitsuba 3's eta), so a path under water is not cut for the 1/eta^2 that the
@@ -59,13 +64,18 @@ struct PathState {
 // The state after a BSDF sample `bs` at `hit` (scaled by `scale`: the lobe's probability when
 // both lobes of the water are followed), the next ray in `ray`; false: the path ends (Russian
 // roulette).
+// connected_reflection: a reflection here off the water's air side would be one that
+// next-event estimation at an air vertex connects (DirectLight::connects_reflection_off).
 bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const SurfaceHit& hit,
                    bool interface, int depth, const RenderSettings& rs, float ior, Sampler& sampler,
-                   Ray& ray) {
+                   Ray& ray, bool connected_reflection = false) {
+  const bool was_in_water = s.in_water;
   s.beta = s.beta * bs.weight * scale;
   s.eta_scale /= scale;
   s.specular = bs.specular;
   s.last_pdf = bs.pdf;
+  if (bs.specular && s.any_diffuse)
+    s.reflection_chain = s.reflection_chain == 0 && connected_reflection && !bs.transmitted ? 1 : 2;
   if (interface && bs.transmitted) {
     s.in_water = dot(bs.wi, hit.sp.ng) < 0.f;
     s.body = s.in_water ? hit.surface : -1;
@@ -75,6 +85,8 @@ bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const Surfac
   if (!bs.specular) {
     s.any_diffuse = true;
     s.crossed = false;
+    s.reflection_chain = 0;
+    s.air_vertex = !was_in_water && !interface && hit.kind != SurfaceKind::Water;
   }
   if (depth + 1 >= rs.rr_depth) {  // Russian roulette
     const float q = std::max(0.05f, 1.f - max_component(s.beta) * s.eta_scale);
@@ -126,8 +138,9 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
       const bool counted = !s.crossed || view.direct.counts_light_through_water();
       if (counted && !view.lights.empty()) {
         // Each light weighted against the BSDF sample by NEE's density for it (the one
-        // strategy, LightSet::strategy_pdf).
-        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular);
+        // strategy, LightSet::strategy_pdf); after one reflection off the water that NEE
+        // connects, the compact lights are NEE's alone.
+        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular, s.reflection_chain != 1);
         if (s.in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
         L += clamp_contribution(s.beta * le, limit);
       }
@@ -172,7 +185,10 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
     }
     const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, u2);
     if (!bs.valid || is_black(bs.weight)) break;
-    if (!follow_sample(s, bs, 1.f, hit, interface, depth, rs, water.ior, sampler, ray)) break;
+    const bool connected = s.air_vertex && !s.in_water && interface && dot(wo, hit.sp.ng) > 0.f &&
+                           view.direct.connects_reflection_off(hit);
+    if (!follow_sample(s, bs, 1.f, hit, interface, depth, rs, water.ior, sampler, ray, connected))
+      break;
   }
   return L;
 }

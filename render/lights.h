@@ -94,8 +94,10 @@ class LightSet {
   }
   // What a BSDF-sampled ray escaping along wi receives from every light, each weighted by the
   // power heuristic of the BSDF's density `bsdf_pdf` against strategy_pdf (1 after a specular
-  // bounce, which NEE cannot produce).
-  Rgb escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular) const;
+  // bounce, which NEE cannot produce). compact false: the lights that are not compact only
+  // (a path whose reflection off the water caustics "manifold" connects the compact ones
+  // through: integrator.cpp).
+  Rgb escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular, bool compact = true) const;
 
   // Selection by power (the downwelling estimate, tests): picks one light with u_select in
   // proportion to power() and samples it; pdf includes the selection probability.

@@ -47,11 +47,30 @@ class ManifoldLight final : public DirectLight {
 
   bool counts_light_through_water() const override { return false; }
 
+  bool connects_reflection_off(const SurfaceHit& water) const override {
+    return water.kind == SurfaceKind::Water && water.surface >= 0 &&
+           water.surface < world_.water_surfaces() &&
+           world_.water_geometry(water.surface).grid() != nullptr;
+  }
+
   Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
                std::uint64_t& rays) const override {
     const bool below = v.in_water && v.hit.kind != SurfaceKind::Water && v.body >= 0 &&
                        v.body < world_.water_surfaces();
-    if (!below) return off_.estimate(v, u_select, u, rays);
+    if (!below) {
+      if (v.in_water || v.hit.kind == SurfaceKind::Water)
+        return off_.estimate(v, u_select, u, rays);
+      // A vertex in the air: every light as "off" does, and the compact ones also through one
+      // reflection off the water (render/manifold_reflection.cpp).
+      Counts n;
+      Rgb sum{};
+      for (std::size_t i = 0; i < lights_.lights().size(); ++i) {
+        sum += off_.estimate_one(i, v, u, rays);
+        if (lights_.lights()[i]->is_compact()) sum += off_surface(i, v, u_select, u, n, rays);
+      }
+      if (n.connections) add(n, r_);
+      return sum;
+    }
     Counts n;
     Rgb sum{};
     // The one strategy (LightSet::strategy_pmf): every light once, the compact ones through
@@ -61,15 +80,17 @@ class ManifoldLight final : public DirectLight {
       sum += light.is_compact() ? through_surface(i, v, u_select, u, n, rays)
                                 : off_.estimate_one(i, v, u, rays);
     }
-    if (n.connections) add(n);
+    if (n.connections) add(n, c_);
     return sum;
   }
 
-  ManifoldStats stats() const {
+  // The refraction connections' (reflection false) or the reflection connections' statistics.
+  ManifoldStats stats(bool reflection) const {
+    const std::atomic<std::uint64_t>* c = reflection ? r_ : c_;
     ManifoldStats s;
-    s.connections = c_[0].load(), s.solves = c_[1].load(), s.converged = c_[2].load();
-    s.iterations = c_[3].load(), s.solutions = c_[4].load(), s.trials = c_[5].load();
-    s.capped = c_[6].load(), s.first = c_[7].load(), s.first_converged = c_[8].load();
+    s.connections = c[0].load(), s.solves = c[1].load(), s.converged = c[2].load();
+    s.iterations = c[3].load(), s.solutions = c[4].load(), s.trials = c[5].load();
+    s.capped = c[6].load(), s.first = c[7].load(), s.first_converged = c[8].load();
     return s;
   }
 
@@ -80,19 +101,36 @@ class ManifoldLight final : public DirectLight {
     float distance;
   };
 
-  void add(const Counts& n) const {
+  static Target target(const LightSample& ls, const Vec3d& x) {
+    Target l;
+    l.t.directional = !std::isfinite(ls.distance);
+    l.t.w = Vec3d(ls.wi);
+    l.distance = ls.distance;
+    if (l.t.directional) {
+      l.Le = ls.L / ls.pdf;
+    } else {
+      l.t.y = x + Vec3d(ls.wi) * double(ls.distance);
+      l.Le = ls.L * (ls.distance * ls.distance / ls.pdf);
+    }
+    return l;
+  }
+
+  void add(const Counts& n, std::atomic<std::uint64_t>* c) const {
     const std::uint64_t v[9] = {n.connections, n.solves, n.converged, n.iterations,     n.solutions,
                                 n.trials,      n.capped, n.first,     n.first_converged};
     for (int i = 0; i < 9; ++i)
-      if (v[i]) c_[i].fetch_add(v[i], std::memory_order_relaxed);
+      if (v[i]) c[i].fetch_add(v[i], std::memory_order_relaxed);
   }
 
+  // Newton from `seed`: a refraction (reflect false) or a reflection off the air side.
   bool solve(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
-             ManifoldSolution& out, Counts& n) const {
+             ManifoldSolution& out, Counts& n, bool reflect = false) const {
     int it = 0;
     ++n.solves;
     const bool ok =
-        solve_manifold(s, x, l.t, water_.ior, seed, out, it) && is_refraction(out.at, x, l.t);
+        reflect
+            ? solve_manifold(s, x, l.t, 1.0, seed, out, it) && is_reflection(out.at, x, l.t)
+            : solve_manifold(s, x, l.t, water_.ior, seed, out, it) && is_refraction(out.at, x, l.t);
     n.iterations += std::uint64_t(it);
     n.converged += ok ? 1 : 0;
     return ok;
@@ -100,9 +138,9 @@ class ManifoldLight final : public DirectLight {
 
   // The deterministic seed's solve, also counted apart.
   bool solve_first(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
-                   ManifoldSolution& out, Counts& n) const {
+                   ManifoldSolution& out, Counts& n, bool reflect = false) const {
     ++n.first;
-    const bool ok = solve(s, x, l, seed, out, n);
+    const bool ok = solve(s, x, l, seed, out, n, reflect);
     n.first_converged += ok ? 1 : 0;
     return ok;
   }
@@ -117,16 +155,7 @@ class ManifoldLight final : public DirectLight {
     if (!(ls.pdf > 0.f) || is_black(ls.L) || !(ls.wi.z > 0.f)) return {};
     const float eta = water_.ior;
     const Vec3d x(sp.p);
-    Target l;
-    l.t.directional = !std::isfinite(ls.distance);
-    l.t.w = Vec3d(ls.wi);
-    l.distance = ls.distance;
-    if (l.t.directional) {
-      l.Le = ls.L / ls.pdf;
-    } else {
-      l.t.y = x + Vec3d(ls.wi) * double(ls.distance);
-      l.Le = ls.L * (ls.distance * ls.distance / ls.pdf);
-    }
+    const Target l = target(ls, x);
     // The seed ray: the flat surface's refraction of the sun's direction, the straight line
     // to a point light.
     Vec3f ws = ls.wi;
@@ -184,6 +213,18 @@ class ManifoldLight final : public DirectLight {
     const double theta0 = std::acos(std::clamp(double(ws.z), -1.0, 1.0));
     const double radius = seed_disc_radius(wg.max_z(), wg.min_z(), x.z, theta0, wg.max_slope()) /
                           s.spacing(g0.x, g0.y);
+    return sum + other_solutions(s, x, l, g0, radius, have0 ? &s0 : nullptr, u_select, u, v, n,
+                                 rays, false);
+  }
+
+  // The random part of a connection (taken where u_select < kRandomPart): one seed uniform on
+  // the disc of `radius` (grid units) about g0; where it converges to a solution s1 other than
+  // s0 (nullptr: none), s1 weighted by K / kRandomPart, K the Bernoulli trials until a seed of
+  // the same disc converges to s1 again (SMS's unbiased estimate of 1 / p(s1)).
+  Rgb other_solutions(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords g0,
+                      double radius, const ManifoldSolution* s0, float u_select, Vec2f u,
+                      const ShadingVertex& v, Counts& n, std::uint64_t& rays, bool reflect) const {
+    const SurfacePoint& sp = v.hit.sp;
     std::uint64_t key =
         mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / kRandomPart), u.x), u.y), v.time);
     key = mix(key, sp.p.x + sp.p.y);
@@ -196,17 +237,19 @@ class ManifoldLight final : public DirectLight {
       return std::fabs(a.g.x - b.g.x) < 1e-3 && std::fabs(a.g.y - b.g.y) < 1e-3;
     };
     ManifoldSolution s1;
-    if (!solve(s, x, l, draw(), s1, n) || (have0 && same(s1, s0))) return sum;
+    if (!solve(s, x, l, draw(), s1, n, reflect) || (s0 && same(s1, *s0))) return {};
     ++n.solutions;
-    const Rgb c1 = connect(s1.at, x, l, v, rays);
-    if (is_black(c1)) return sum;
+    const Rgb c1 =
+        reflect ? connect_reflected(s1.at, x, l, v, rays) : connect(s1.at, x, l, v, rays);
+    if (is_black(c1)) return {};
     for (int k = 1; k <= kMaxTrials; ++k) {
       ++n.trials;
       ManifoldSolution t;
-      if (solve(s, x, l, draw(), t, n) && same(t, s1)) return sum + c1 * (float(k) / kRandomPart);
+      if (solve(s, x, l, draw(), t, n, reflect) && same(t, s1))
+        return c1 * (float(k) / kRandomPart);
     }
     ++n.capped;
-    return sum;
+    return {};
   }
 
   // The contribution of the solution at m: f L T G absorption, if both segments are clear.
@@ -246,11 +289,123 @@ class ManifoldLight final : public DirectLight {
     return f * l.Le * absorb(water_.sigma_a, dist) * float(T * G);
   }
 
+  // Light i reflected off a water surface onto v, a vertex in the air: the seed ray from x
+  // towards the light's mirror image in the flat water (for the sun the mirrored direction,
+  // for a point light its image in the rest plane of each surface) gives g0 where it meets
+  // the surface from above; Newton on the reflection constraint (eta = 1) from there, the
+  // other solutions by the same random part as a refraction's, within the disc
+  // reflection_disc_radius bounds.
+  Rgb off_surface(std::size_t i, const ShadingVertex& v, float u_select, Vec2f u, Counts& n,
+                  std::uint64_t& rays) const {
+    const SurfacePoint& sp = v.hit.sp;
+    LightSample ls = lights_.lights()[i]->sample(sp.p, u);
+    ls.pdf *= lights_.strategy_pmf(i);
+    if (!(ls.pdf > 0.f) || is_black(ls.L) || !(ls.wi.z > 0.f)) return {};
+    const Vec3d x(sp.p);
+    const Target l = target(ls, x);
+    Rgb sum{};
+    // One seed ray per surface whose water x is above (for the sun one for all: the mirrored
+    // direction does not depend on the level).
+    for (int k = 0; k < world_.water_surfaces(); ++k) {
+      const WaterGeometry& wg = world_.water_geometry(k);
+      if (!wg.grid() || !(x.z > double(wg.min_z()))) continue;
+      Vec3f ws{ls.wi.x, ls.wi.y, -ls.wi.z};
+      if (!l.t.directional) {
+        const float rest = water_.rest_level_of(k);
+        if (!(sp.p.z > rest)) continue;
+        const Vec3f y(l.t.y);
+        ws = normalize(Vec3f{y.x, y.y, 2.f * rest - y.z} - sp.p);
+      }
+      if (!(dot(ws, sp.ng) > 0.f)) continue;  // the mirror ray goes into x's own surface
+      Ray r;
+      r.o = offset_origin(sp, ws);
+      r.d = ws;
+      r.time = v.time;
+      ++rays;
+      const SurfaceHit h = world_.intersect_shape(r);
+      if (l.t.directional) {  // the one ray: the surface it meets
+        if (!h.valid || h.kind != SurfaceKind::Water || h.surface < 0 ||
+            h.surface >= world_.water_surfaces())
+          break;
+        const WaterGeometry& hg = world_.water_geometry(h.surface);
+        if (hg.grid() && x.z > double(hg.min_z()) && dot(ws, h.sp.ng) < 0.f)
+          sum += reflected(hg, h, ws, x, l, u_select, u, v, n, rays);
+        break;
+      }
+      if (h.valid && h.kind == SurfaceKind::Water && h.surface == k && dot(ws, h.sp.ng) < 0.f)
+        sum += reflected(wg, h, ws, x, l, u_select, u, v, n, rays);
+    }
+    return sum;
+  }
+
+  // The solutions of one reflection connection seeded by the mirror ray's hit h on wg.
+  Rgb reflected(const WaterGeometry& wg, const SurfaceHit& h, const Vec3f& ws, const Vec3d& x,
+                const Target& l, float u_select, Vec2f u, const ShadingVertex& v, Counts& n,
+                std::uint64_t& rays) const {
+    ++n.connections;
+    const GridManifold s(wg, v.time);
+    const GridCoords g0 = s.coords(h.prim_id, h.bary.x, h.bary.y);
+    ManifoldSolution s0;
+    Rgb sum{};
+    const bool have0 = solve_first(s, x, l, g0, s0, n, true);
+    if (have0) {
+      ++n.solutions;
+      sum += connect_reflected(s0.at, x, l, v, rays);
+    }
+    if (u_select >= kRandomPart) return sum;
+    const double theta0 = std::acos(std::clamp(double(-ws.z), -1.0, 1.0));
+    const double radius =
+        reflection_disc_radius(wg.max_z(), wg.min_z(), x.z, theta0, wg.max_slope()) /
+        s.spacing(g0.x, g0.y);
+    return sum + other_solutions(s, x, l, g0, radius, have0 ? &s0 : nullptr, u_select, u, v, n,
+                                 rays, true);
+  }
+
+  // The contribution of the reflection at m: f L F (1 - foam) G, if x - p and p - light are
+  // clear (no absorption: both in the air). F is Fresnel's reflectance at the light's angle
+  // to the smooth normal; the foam layer takes its share of the surface as in the path
+  // tracer (integrator.cpp water_material).
+  Rgb connect_reflected(const ManifoldPoint& m, const Vec3d& x, const Target& l,
+                        const ShadingVertex& v, std::uint64_t& rays) const {
+    const SurfacePoint& sp = v.hit.sp;
+    const Vec3f p(m.p);
+    const Vec3f to_p = p - sp.p;
+    const float dist = length(to_p);
+    if (!(dist > 0.f)) return {};
+    const Vec3f wi = to_p / dist;
+    const Rgb f = v.bsdf.f(v.wo, wi, sp);
+    if (is_black(f)) return {};
+    const Vec3d wl = l.t.directional ? l.t.w : normalize(l.t.y - m.p);
+    const float cos_a = float(dot(wl, normalize(m.n)));
+    const float R =
+        fresnel_dielectric(cos_a, water_.ior) * float(1.0 - std::clamp(m.foam, 0.0, 1.0));
+    const ShadingFrame fr(sp.ng);
+    const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, 1.0);
+    if (!(G > 0.0) || !std::isfinite(G) || !(R > 0.f)) return {};
+    Ray a;
+    a.o = offset_origin(sp, wi);
+    a.d = wi;
+    a.time = v.time;
+    a.tmax = length(p - a.o) * (1.f - 1e-3f);
+    ++rays;
+    if (world_.occluded(a)) return {};
+    Ray b;
+    const float scale = std::max({1.f, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    b.o = p + Vec3f(m.ng) * (1e-4f * scale);
+    b.d = Vec3f(wl);
+    b.time = v.time;
+    b.tmax = l.t.directional ? INFINITY : float(length(l.t.y - Vec3d(b.o))) * (1.f - 1e-4f);
+    ++rays;
+    if (world_.occluded(b)) return {};
+    return f * l.Le * float(R * G);
+  }
+
   const World& world_;
   const LightSet& lights_;
   WaterOptics water_;
   NextEvent off_;
-  mutable std::atomic<std::uint64_t> c_[9] = {};
+  mutable std::atomic<std::uint64_t> c_[9] = {};  // refraction
+  mutable std::atomic<std::uint64_t> r_[9] = {};  // reflection
 };
 
 }  // namespace
@@ -261,7 +416,12 @@ std::unique_ptr<DirectLight> make_manifold_light(const World& world, const Light
 }
 
 ManifoldStats manifold_stats(const DirectLight& d) {
-  if (const auto* m = dynamic_cast<const ManifoldLight*>(&d)) return m->stats();
+  if (const auto* m = dynamic_cast<const ManifoldLight*>(&d)) return m->stats(false);
+  return {};
+}
+
+ManifoldStats manifold_reflection_stats(const DirectLight& d) {
+  if (const auto* m = dynamic_cast<const ManifoldLight*>(&d)) return m->stats(true);
   return {};
 }
 

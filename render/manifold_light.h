@@ -51,7 +51,9 @@ struct ManifoldStats {
 std::unique_ptr<DirectLight> make_manifold_light(const World& world, const LightSet& lights,
                                                  const WaterOptics& water);
 
-// The statistics of a light made by make_manifold_light (all zero for any other).
+// The statistics of a light made by make_manifold_light (all zero for any other): of its
+// refraction connections (below the water), and of its reflection connections (above it).
 ManifoldStats manifold_stats(const DirectLight& d);
+ManifoldStats manifold_reflection_stats(const DirectLight& d);
 
 }  // namespace wc

@@ -49,6 +49,38 @@ double norm2(const double C[2]) {
 }  // namespace
 
 bool manifold_constraint(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l,
+                         double eta, double C[2], double* J);
+
+namespace {
+
+// Full Newton steps after convergence, while they shrink |C|, to |C| < 1e-12 (at most 4:
+// quadratic convergence takes 1e-5 there in two). The tolerance is in slope units, and a
+// slope error dC moves g by J^-1 dC: where x is far from the surface in grid units (a wall a
+// metre from the water it sees, a deep bed on a fine grid) |J| is small and 1e-5 leaves g
+// uncertain by more than the 1e-3 by which the random part tells two solutions apart
+// (manifold_light.cpp), so the same solution reached from two seeds counted as two.
+void polish(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarget& l, double eta,
+            GridCoords& g, ManifoldPoint& m, double C[2], double J[4], int& iterations) {
+  for (int k = 0; k < 4 && norm2(C) > 1e-24; ++k) {
+    const double det = J[0] * J[3] - J[1] * J[2];
+    if (!(std::fabs(det) > 1e-300)) return;
+    const GridCoords n{g.x - (J[3] * C[0] - J[1] * C[1]) / det,
+                       g.y - (-J[2] * C[0] + J[0] * C[1]) / det};
+    ManifoldPoint mn;
+    double Cn[2], Jn[4];
+    if (!s.eval(n.x, n.y, mn) || !manifold_constraint(mn, x, l, eta, Cn, Jn) ||
+        !(norm2(Cn) < norm2(C)))
+      return;
+    ++iterations;
+    g = n, m = mn;
+    C[0] = Cn[0], C[1] = Cn[1];
+    for (int i = 0; i < 4; ++i) J[i] = Jn[i];
+  }
+}
+
+}  // namespace
+
+bool manifold_constraint(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l,
                          double eta, double C[2], double* J) {
   Chain c;
   if (!chain(m, x, l, eta, c)) return false;
@@ -80,6 +112,7 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
   const double tol2 = o.tolerance * o.tolerance;
   while (iterations < o.max_iterations) {
     if (norm2(C) < tol2) {
+      polish(s, x, l, eta, g, m, C, J, iterations);
       out.g = g;
       out.at = m;
       out.iterations = iterations;
@@ -110,6 +143,7 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
     if (!taken) return false;
   }
   if (norm2(C) < tol2) {
+    polish(s, x, l, eta, g, m, C, J, iterations);
     out.g = g;
     out.at = m;
     out.iterations = iterations;
@@ -129,6 +163,20 @@ bool is_refraction(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget&
   const Vec3d wl = l.directional ? l.w : l.y - m.p;
   return dot(wl, m.ng) > 0.0 && dot(x - m.p, m.ng) < 0.0 && dot(wl, m.n) > 0.0 &&
          dot(x - m.p, m.n) < 0.0;
+}
+
+bool is_reflection(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l) {
+  const Vec3d wl = l.directional ? l.w : l.y - m.p;
+  return dot(wl, m.ng) > 0.0 && dot(x - m.p, m.ng) > 0.0 && dot(wl, m.n) > 0.0 &&
+         dot(x - m.p, m.n) > 0.0;
+}
+
+double reflection_disc_radius(double top, double bottom, double xz, double theta0,
+                              double max_slope) {
+  const double D = std::max(0.0, xz - bottom);
+  const double spread = std::min(theta0 + 2.0 * std::atan(max_slope), 1.45);
+  const double t0 = std::tan(std::min(theta0, 1.45));
+  return (top - bottom) * t0 + D * (std::tan(spread) - t0) + 0.02 * D;
 }
 
 double manifold_geometry(const ManifoldPoint& m, const Vec3d& x, const Vec3d& e1, const Vec3d& e2,

@@ -57,6 +57,22 @@ double seed_disc_radius(double top, double bottom, double xz, double theta0, dou
 // triangle and x below it.
 bool is_refraction(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l);
 
+// Reflection off the surface's air side (light reflected onto a point x above the water):
+// the same constraint with eta = 1 (the tangential parts of w_x and w_l cancel: h = w_x + w_l
+// parallel to n), the same solver and geometry term. Whether a solution is such a reflection:
+// the light and x both above the triangle, on the side of its normal.
+bool is_reflection(const ManifoldPoint& m, const Vec3d& x, const ManifoldTarget& l);
+
+// The seed disc's radius for a reflection (world units, horizontal, about the mirror ray's
+// point on the surface), for x at height xz above a surface between heights bottom and top
+// whose normals tilt at most atan(max_slope), the mirror ray at theta0 from the downward
+// vertical: a normal tilted by alpha turns the reflected direction by at most 2 alpha, so a
+// solution's direction from x lies within 2 alpha_max of the mirror ray's, above the bottom:
+// (top - bottom) tan theta0 + D (tan(theta0 + 2 alpha_max) - tan theta0) + 0.02 D,
+// D = xz - bottom (theta0 + 2 alpha_max capped at 1.45 rad: grazing light is cut there).
+double reflection_disc_radius(double top, double bottom, double xz, double theta0,
+                              double max_slope);
+
 // The generalised geometry term of the chain x - p - light: how the light's end spreads over
 // the area around x. For x moved in its tangent plane (unit e1, e2), p follows the solution
 // (dg/de = -J^-1 dC/de, the implicit function theorem), and the term is |(dp/de1 x dp/de2) .

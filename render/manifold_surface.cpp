@@ -51,6 +51,11 @@ bool GridManifold::eval(double gx, double gy, ManifoldPoint& o) const {
   o.dn[1] = (nc - na) * s;
   o.ng = normalize(cross(o.dp[0], o.dp[1]), Vec3d{0, 0, 1});
   if (dot(o.ng, o.n) < 0.0) o.ng = -o.ng;
+  auto foam = [&](int x, int y) {
+    return double(sh[std::size_t(y) * std::size_t(w_) + std::size_t(x)].foam);
+  };
+  const double fa = foam(ax, ay);
+  o.foam = fa + (foam(bx, ay) - fa) * u + (foam(ax, cyy) - fa) * v;
   return true;
 }
 

@@ -16,9 +16,10 @@ namespace wc {
 class WaterGeometry;
 
 struct ManifoldPoint {
-  Vec3d p, dp[2];  // position and its derivatives along gx, gy
-  Vec3d n, dn[2];  // the interpolated vertex normal (not normalised) and its derivatives
-  Vec3d ng;        // the triangle's geometric normal, unit, on the side of n
+  Vec3d p, dp[2];   // position and its derivatives along gx, gy
+  Vec3d n, dn[2];   // the interpolated vertex normal (not normalised) and its derivatives
+  Vec3d ng;         // the triangle's geometric normal, unit, on the side of n
+  double foam = 0;  // the interpolated vertex foam (the share the foam layer takes)
 };
 
 struct GridCoords {

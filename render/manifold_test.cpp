@@ -20,6 +20,7 @@
 #include "author/scene.h"
 #include "author/surface_author.h"
 #include "core/patch_source.h"
+#include "render/bsdf.h"
 #include "render/device.h"
 #include "render/geometry.h"
 #include "render/manifold_light.h"
@@ -122,6 +123,78 @@ TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheRefractionPoint) {
     EXPECT_NEAR(G, Gfd, 1e-4 * Gfd) << i;
   }
   EXPECT_LE(worst, 8);
+}
+
+// (1c) Reflection (eta = 1, x above the water): on a wave of amplitude 0.02 (slopes to 0.13),
+// x 0.2 above the point along the reflected ray of a sun up to 60 degrees from the zenith or
+// a point light 3 units up (at most 0.4 away along it; a crest's mirror focuses 0.63 away: one
+// solution), Newton from the mirror ray's seed
+// converges to the known reflection point, and G equals the finite difference of re-solved
+// chains (through flat water G = cos theta at x).
+TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheReflectionPoint) {
+  const WavySurface s(0.02, 2 * kPiD);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> U(0, 1);
+  int worst = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double gx = 2 * U(rng), gy = 2 * U(rng);
+    ManifoldPoint at;
+    ASSERT_TRUE(s.eval(gx, gy, at));
+    const Vec3d n = normalize(at.n);
+    ManifoldTarget l;
+    l.directional = i % 2 == 0;
+    if (l.directional) {
+      const double th = 60.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
+      l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    } else {
+      l.y = at.p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
+    }
+    const Vec3d wl = l.directional ? l.w : normalize(l.y - at.p);
+    const Vec3d up = n * (2 * dot(n, wl)) - wl;  // the mirrored direction
+    const Vec3d x = at.p + up * (0.2 / up.z);
+    // The seed: the mirror ray from x (the sun's direction mirrored, or the line to the point
+    // light's image in z = 0) to z = 0.
+    const Vec3d img = l.directional ? Vec3d{0, 0, 0} : Vec3d{l.y.x, l.y.y, -l.y.z};
+    const Vec3d ws = l.directional ? Vec3d{wl.x, wl.y, -wl.z} : normalize(img - x);
+    const Vec3d q = x + ws * (-x.z / ws.z);
+    ManifoldSolution sol;
+    int it = 0;
+    ASSERT_TRUE(solve_manifold(s, x, l, 1.0, {q.x, q.y}, sol, it)) << i;
+    EXPECT_TRUE(is_reflection(sol.at, x, l));
+    EXPECT_FALSE(is_refraction(sol.at, x, l));
+    EXPECT_NEAR(sol.g.x, gx, 1e-5) << i;
+    EXPECT_NEAR(sol.g.y, gy, 1e-5) << i;
+    worst = std::max(worst, it);
+    const Vec3d e1{1, 0, 0}, e2{0, 1, 0};
+    const double G = manifold_geometry(sol.at, x, e1, e2, l, 1.0);
+    const double h = 1e-5;
+    Vec3d dp[2];
+    const Vec3d e[2] = {e1, e2};
+    for (int k = 0; k < 2; ++k) {
+      ManifoldSolution a, b;
+      ManifoldSolverOptions tight;
+      tight.tolerance = 1e-12;
+      ASSERT_TRUE(solve_manifold(s, x + e[k] * h, l, 1.0, sol.g, a, it, tight));
+      ASSERT_TRUE(solve_manifold(s, x - e[k] * h, l, 1.0, sol.g, b, it, tight));
+      dp[k] = (a.at.p - b.at.p) * (0.5 / h);
+    }
+    double Gfd = std::fabs(dot(cross(dp[0], dp[1]), wl));
+    if (!l.directional) Gfd /= dot(l.y - sol.at.p, l.y - sol.at.p);
+    EXPECT_NEAR(G, Gfd, 1e-4 * Gfd) << i;
+  }
+  EXPECT_LE(worst, 10);
+  // Flat water: a point 0.5 above it, a sun 65 degrees from the zenith: G = cos theta at x
+  // for a surface element facing the reflected light's horizontal part (a wall).
+  const PlaneManifold plane(0.0);
+  const Vec3d x{2, 0, 0.5};
+  ManifoldTarget l;
+  const double t = 65 * kPiD / 180;
+  l.w = {-std::sin(t), 0, std::cos(t)};
+  ManifoldSolution sol;
+  int it = 0;
+  ASSERT_TRUE(solve_manifold(plane, x, l, 1.0, {1, 0}, sol, it));
+  EXPECT_NEAR(sol.at.p.x, 2 - 0.5 * std::tan(t), 1e-9);
+  EXPECT_NEAR(manifold_geometry(sol.at, x, {0, 1, 0}, {0, 0, 1}, l, 1.0), std::sin(t), 1e-9);
 }
 
 // (1b) The seed disc holds every solution: over waves that fold (amplitude 0.04, wavelength
@@ -446,6 +519,56 @@ TEST(Manifold, RmseAgainstPathTracingFallsAsOneOverSqrtSpp) {
                           << rmse[k + 1];
     EXPECT_LT(ratio, 2.5) << spp[k] << " -> " << spp[k + 1] << " spp";
   }
+}
+
+}  // namespace
+}  // namespace wc
+
+namespace wc {
+namespace {
+
+// (6) Reflection caustics on the set: a wall (a free-standing pillar of radius 3, white,
+// its face at the lake's edge x = 2) beside wavy water (amplitude 0.02, wavelength 2: slopes
+// up to 0.063, a crest's mirror focusing 2.5 away, so the wall, 0.3-2 from the water it
+// sees reflected, lies before the folds), a black bed and sky, a 10 degree sun 65 degrees
+// from the zenith shining towards the wall; the camera over the water looks at the wall
+// only. The wall gets the sun directly and reflected off the water (Fresnel about 0.1 at
+// that angle): "path" by BSDF sampling, "manifold" by its reflection connections (its BSDF
+// paths that reflect off the water to the sun not counted).
+Scene wall_by_the_lake(double ior) {
+  Scene sc = water_scene(4.0, 0.02, 2.0, 81, 0.5);
+  sc.environment.ground_color = {0, 0, 0};
+  sc.environment.water_ior = ior;
+  sc.set = Json::parse(R"([{"type": "pillar", "position": [5, 0], "radius": 3, "top": 1.2,
+                           "bottom": -1, "segments": 256, "color": [0.8, 0.8, 0.8],
+                           "color2": [0.8, 0.8, 0.8]}])");
+  sc.lights = {sun(65, 3, 10)};
+  test::look(sc, {0, 0, 0.55}, {2, 0, 0.5}, 20, {0, 0, 1});
+  return sc;
+}
+
+TEST(Manifold, ReflectionOntoAWallAgreesWithPathTracing) {
+  const Scene sc = wall_by_the_lake(kEta);
+  RenderSettings rs = test::tiny(16, 16, 1024, Caustics::Manifold, 6, 5);
+  rs.sampler = SamplerChoice::Sobol;
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  const double m = mean_luminance(film.beauty);
+  const double p = mean_luminance(frame(sc, Caustics::Path, 4096, 6, true));
+  // The wall without the reflected light: water of index 1 reflects nothing (the bed is black).
+  const double direct =
+      mean_luminance(frame(wall_by_the_lake(1.0), Caustics::Manifold, 64, 7, true));
+  EXPECT_NEAR(m, p, 0.02 * p);
+  EXPECT_GT((p - direct) / p, 0.05);  // the reflected light's share: well past the tolerance
+  const ManifoldStats st = manifold_reflection_stats(fr.direct_light());
+  EXPECT_GT(st.connections, 0u);
+  RecordProperty("wall_mean_manifold", std::to_string(m));
+  RecordProperty("wall_mean_path", std::to_string(p));
+  RecordProperty("wall_mean_direct", std::to_string(direct));
+  RecordProperty("reflection_solutions_per_connection",
+                 std::to_string(double(st.solutions) / double(st.connections)));
+  RecordProperty("reflection_converged", std::to_string(double(st.converged) / double(st.solves)));
 }
 
 }  // namespace

@@ -35,14 +35,16 @@ namespace fs = std::filesystem;
 namespace {
 
 // Caustics "manifold": one line a frame on what the solver did (the counts since `b`).
-void print_manifold_stats(int t, const ManifoldStats& a, const ManifoldStats& b) {
+// `what`: "" for the refraction connections, " reflection" for the reflection ones.
+void print_manifold_stats(int t, const ManifoldStats& a, const ManifoldStats& b,
+                          const char* what = "") {
   const double c = double(a.connections - b.connections), n = double(a.solves - b.solves);
   if (!(c > 0) || !(n > 0)) return;
   std::printf(
-      "frame %d: manifold %.0f connections, %.2f solutions each, %.2f Newton steps a solve, "
+      "frame %d: manifold%s %.0f connections, %.2f solutions each, %.2f Newton steps a solve, "
       "%.1f%% of solves converged, %.2f Bernoulli trials a connection (%llu cut); %.1f%% of "
       "first seeds converged\n",
-      t, c, double(a.solutions - b.solutions) / c, double(a.iterations - b.iterations) / n,
+      t, what, c, double(a.solutions - b.solutions) / c, double(a.iterations - b.iterations) / n,
       100.0 * double(a.converged - b.converged) / n, double(a.trials - b.trials) / c,
       static_cast<unsigned long long>(a.capped - b.capped),
       100.0 * double(a.first_converged - b.first_converged) /
@@ -280,8 +282,9 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
   RenderRunResult r;
   r.frames = range;
   r.setup_seconds = total.seconds();
-  std::vector<int> kept;  // for the --resume line (core/frame_range.h)
-  ManifoldStats before;   // caustics "manifold": the solver's counts before this frame
+  std::vector<int> kept;            // for the --resume line (core/frame_range.h)
+  ManifoldStats before;             // caustics "manifold": the solver's counts before this frame
+  ManifoldStats before_reflection;  // of its reflection connections
   for (int t = range.first; t <= range.last; ++t) {
     const fs::path target = expand_frame_pattern(job.pattern, t);
     if (job.resume && read_settings_hash(target) == fr.settings_hash()) {
@@ -330,6 +333,9 @@ RenderRunResult render_scene(const Scene& scene, const RenderSettings& settings,
       const ManifoldStats now = manifold_stats(fr.direct_light());
       print_manifold_stats(t, now, before);
       before = now;
+      const ManifoldStats now_r = manifold_reflection_stats(fr.direct_light());
+      print_manifold_stats(t, now_r, before_reflection, " reflection");
+      before_reflection = now_r;
     }
     std::fflush(stdout);
     if (job.on_frame) job.on_frame(ft);

@@ -123,14 +123,17 @@ class ManifoldLight final : public DirectLight {
   }
 
   // Newton from `seed`: a refraction (reflect false) or a reflection off the air side.
+  // polish: to |C| < 1e-12 (ManifoldSolverOptions::polish), where the solution is compared.
   bool solve(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
-             ManifoldSolution& out, Counts& n, bool reflect = false) const {
+             ManifoldSolution& out, Counts& n, bool reflect = false, bool polish = true) const {
     int it = 0;
     ++n.solves;
+    ManifoldSolverOptions o;
+    o.polish = polish;
     const bool ok =
-        reflect
-            ? solve_manifold(s, x, l.t, 1.0, seed, out, it) && is_reflection(out.at, x, l.t)
-            : solve_manifold(s, x, l.t, water_.ior, seed, out, it) && is_refraction(out.at, x, l.t);
+        reflect ? solve_manifold(s, x, l.t, 1.0, seed, out, it, o) && is_reflection(out.at, x, l.t)
+                : solve_manifold(s, x, l.t, water_.ior, seed, out, it, o) &&
+                      is_refraction(out.at, x, l.t);
     n.iterations += std::uint64_t(it);
     n.converged += ok ? 1 : 0;
     return ok;
@@ -140,7 +143,7 @@ class ManifoldLight final : public DirectLight {
   bool solve_first(const ManifoldSurface& s, const Vec3d& x, const Target& l, GridCoords seed,
                    ManifoldSolution& out, Counts& n, bool reflect = false) const {
     ++n.first;
-    const bool ok = solve(s, x, l, seed, out, n, reflect);
+    const bool ok = solve(s, x, l, seed, out, n, reflect, false);
     n.first_converged += ok ? 1 : 0;
     return ok;
   }
@@ -236,8 +239,15 @@ class ManifoldLight final : public DirectLight {
     auto same = [](const ManifoldSolution& a, const ManifoldSolution& b) {
       return std::fabs(a.g.x - b.g.x) < 1e-3 && std::fabs(a.g.y - b.g.y) < 1e-3;
     };
+    // s0 (solved without polishing) polished where it is compared: Newton from itself.
+    ManifoldSolution p0;
+    if (s0) {
+      int it = 0;
+      if (!solve_manifold(s, x, l.t, reflect ? 1.0 : water_.ior, s0->g, p0, it)) p0 = *s0;
+      n.iterations += std::uint64_t(it);
+    }
     ManifoldSolution s1;
-    if (!solve(s, x, l, draw(), s1, n, reflect) || (s0 && same(s1, *s0))) return {};
+    if (!solve(s, x, l, draw(), s1, n, reflect) || (s0 && same(s1, p0))) return {};
     ++n.solutions;
     const Rgb c1 =
         reflect ? connect_reflected(s1.at, x, l, v, rays) : connect(s1.at, x, l, v, rays);

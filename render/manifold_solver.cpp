@@ -58,7 +58,8 @@ namespace {
 // slope error dC moves g by J^-1 dC: where x is far from the surface in grid units (a wall a
 // metre from the water it sees, a deep bed on a fine grid) |J| is small and 1e-5 leaves g
 // uncertain by more than the 1e-3 by which the random part tells two solutions apart
-// (manifold_light.cpp), so the same solution reached from two seeds counted as two.
+// (manifold_light.cpp): without it a wall 1-2 units from flat water got up to 1.9 times its
+// reflected light, the one solution reached from two seeds counted as two.
 void polish(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarget& l, double eta,
             GridCoords& g, ManifoldPoint& m, double C[2], double J[4], int& iterations) {
   for (int k = 0; k < 4 && norm2(C) > 1e-24; ++k) {
@@ -112,7 +113,7 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
   const double tol2 = o.tolerance * o.tolerance;
   while (iterations < o.max_iterations) {
     if (norm2(C) < tol2) {
-      polish(s, x, l, eta, g, m, C, J, iterations);
+      if (o.polish) polish(s, x, l, eta, g, m, C, J, iterations);
       out.g = g;
       out.at = m;
       out.iterations = iterations;
@@ -143,7 +144,7 @@ bool solve_manifold(const ManifoldSurface& s, const Vec3d& x, const ManifoldTarg
     if (!taken) return false;
   }
   if (norm2(C) < tol2) {
-    polish(s, x, l, eta, g, m, C, J, iterations);
+    if (o.polish) polish(s, x, l, eta, g, m, C, J, iterations);
     out.g = g;
     out.at = m;
     out.iterations = iterations;

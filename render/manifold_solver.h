@@ -25,6 +25,11 @@ struct ManifoldTarget {
 struct ManifoldSolverOptions {
   int max_iterations = 20;
   double tolerance = 1e-5;  // |C| (slope units: radians near the zenith) to stop at
+  // After converging, full Newton steps while they shrink |C|, to 1e-12 (at most 4): needed
+  // where two solves' solutions are compared (manifold_light.cpp's random part), since 1e-5 in
+  // slope units can leave g uncertain by more than the 1e-3 that tells two solutions apart
+  // where x is far from the surface in grid units (|J| small).
+  bool polish = true;
 };
 
 struct ManifoldSolution {

@@ -14,6 +14,8 @@
 # (the per-frame lines of `watercast render` in manifold mode).
 # Usage: bench/manifold_reflection_bench.sh [WATERCAST] [SPP] [SEEDS] [WxH]
 #        (defaults: build/bin/watercast, 16, 4, 240x135)
+# STILL=DIR: instead, frame 2 of the scene at SPP and WxH in "manifold" and in "path" (exposure
+# -1.3) into DIR/reflection_manifold.png and DIR/reflection_path.png (docs/rendering.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 wc_bin=$(realpath "${1:-build/bin/watercast}")
@@ -43,6 +45,15 @@ s["render"] = {"max_depth": 8, "caustics": sys.argv[3]}
 json.dump(s, open(sys.argv[2], "w"))
 PY
 done
+if [ -n "${STILL:-}" ]; then
+  mkdir -p "$STILL"
+  for mode in manifold path; do
+    python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); s["render"]["exposure"] = -1.3; json.dump(s, open(sys.argv[1], "w"))' "$T/s/$mode.json"
+    "$wc_bin" render "$T/s/$mode.json" -o "$T/still_$mode.####.png" --frames 2 --resolution "$res" --spp "$spp"
+    cp "$T/still_$mode.0002.png" "$STILL/reflection_$mode.png"
+  done
+  exit 0
+fi
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg); $res, $spp spp, $seeds seeds"
 for seed in $(seq 1 "$seeds"); do
   for mode in $modes; do

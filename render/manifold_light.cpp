@@ -25,6 +25,8 @@ constexpr int kMaxTrials = 1000;
 // The probability of the random part of a connection (manifold_light.h), drawn with the
 // vertex's light-choice number (u_select, unused otherwise), which then seeds its draws.
 constexpr float kRandomPart = 0.25f;
+// The same for a reflection connection (render/manifold_light.h): taken every time.
+constexpr float kRandomPartReflection = 1.0f;
 
 std::uint64_t mix(std::uint64_t h, float f) {
   std::uint32_t b;
@@ -228,8 +230,9 @@ class ManifoldLight final : public DirectLight {
                       double radius, const ManifoldSolution* s0, float u_select, Vec2f u,
                       const ShadingVertex& v, Counts& n, std::uint64_t& rays, bool reflect) const {
     const SurfacePoint& sp = v.hit.sp;
+    const float q = reflect ? kRandomPartReflection : kRandomPart;
     std::uint64_t key =
-        mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / kRandomPart), u.x), u.y), v.time);
+        mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / q), u.x), u.y), v.time);
     key = mix(key, sp.p.x + sp.p.y);
     Sampler rng(key, 0, 0, 0);
     auto draw = [&] {
@@ -256,7 +259,7 @@ class ManifoldLight final : public DirectLight {
       ++n.trials;
       ManifoldSolution t;
       if (solve(s, x, l, draw(), t, n, reflect) && same(t, s1))
-        return c1 * (float(k) / kRandomPart);
+        return c1 * (float(k) / q);
     }
     ++n.capped;
     return {};
@@ -362,7 +365,7 @@ class ManifoldLight final : public DirectLight {
       ++n.solutions;
       sum += connect_reflected(s0.at, x, l, v, rays);
     }
-    if (u_select >= kRandomPart) return sum;
+    if (u_select >= kRandomPartReflection) return sum;
     const double theta0 = std::acos(std::clamp(double(-ws.z), -1.0, 1.0));
     const double radius =
         reflection_disc_radius(wg.max_z(), wg.min_z(), x.z, theta0, wg.max_slope()) /

@@ -63,7 +63,7 @@ class ManifoldLight final : public DirectLight {
       if (v.in_water || v.hit.kind == SurfaceKind::Water)
         return off_.estimate(v, u_select, u, rays);
       // A vertex in the air: every light as "off" does, and the compact ones also through one
-      // reflection off the water (render/manifold_reflection.cpp).
+      // reflection off the water (off_surface below).
       Counts n;
       Rgb sum{};
       for (std::size_t i = 0; i < lights_.lights().size(); ++i) {

@@ -231,8 +231,7 @@ class ManifoldLight final : public DirectLight {
                       const ShadingVertex& v, Counts& n, std::uint64_t& rays, bool reflect) const {
     const SurfacePoint& sp = v.hit.sp;
     const float q = reflect ? kRandomPartReflection : kRandomPart;
-    std::uint64_t key =
-        mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / q), u.x), u.y), v.time);
+    std::uint64_t key = mix(mix(mix(mix(0x6d616e69666f6c64ull, u_select / q), u.x), u.y), v.time);
     key = mix(key, sp.p.x + sp.p.y);
     Sampler rng(key, 0, 0, 0);
     auto draw = [&] {
@@ -258,8 +257,7 @@ class ManifoldLight final : public DirectLight {
     for (int k = 1; k <= kMaxTrials; ++k) {
       ++n.trials;
       ManifoldSolution t;
-      if (solve(s, x, l, draw(), t, n, reflect) && same(t, s1))
-        return c1 * (float(k) / q);
+      if (solve(s, x, l, draw(), t, n, reflect) && same(t, s1)) return c1 * (float(k) / q);
     }
     ++n.capped;
     return {};
@@ -313,7 +311,10 @@ class ManifoldLight final : public DirectLight {
     const SurfacePoint& sp = v.hit.sp;
     LightSample ls = lights_.lights()[i]->sample(sp.p, u);
     ls.pdf *= lights_.strategy_pmf(i);
-    if (!(ls.pdf > 0.f) || is_black(ls.L) || !(ls.wi.z > 0.f)) return {};
+    // A sun below the horizon reflects nothing up; a point light need only be above the water
+    // (is_reflection), not above x.
+    if (!(ls.pdf > 0.f) || is_black(ls.L) || (!std::isfinite(ls.distance) && !(ls.wi.z > 0.f)))
+      return {};
     const Vec3d x(sp.p);
     const Target l = target(ls, x);
     Rgb sum{};

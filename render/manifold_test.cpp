@@ -571,5 +571,47 @@ TEST(Manifold, ReflectionOntoAWallAgreesWithPathTracing) {
   RecordProperty("reflection_converged", std::to_string(double(st.converged) / double(st.solves)));
 }
 
+// (6b) A point light reflected off flat water onto the wall, which no path tracer finds (a
+// delta light seen through a specular bounce): the light of intensity I at (0.5, 0, 0.35),
+// the wall point x = (2, 0, 0.5) seen through a 0.05 degree view, max_depth 1 (the wall's
+// next-event estimate only). The wall gets E = I cos_d / r^2 directly and I F(theta) cos_r /
+// r'^2 reflected (r' the distance to the light's mirror image, theta the incidence at the
+// reflection point): L = albedo / pi (E_direct + E_reflected) within 0.3% (measured 0.231912
+// against 0.231932); the reflected share is 4.0% (with the light below x, as here, a first
+// version that asked the light to be above x as a refraction does had none of it).
+TEST(Manifold, PointLightReflectedOffFlatWaterGivesTheClosedForm) {
+  Scene sc = wall_by_the_lake(kEta);
+  sc.surface.source = water_scene(4.0, 0, 1, 16, 0.5).surface.source;
+  LightSettings pt;
+  pt.type = "point";
+  pt.position = {0.5, 0, 0.35};
+  pt.intensity = 2;
+  sc.lights = {pt};
+  test::look(sc, {0, 0, 0.5}, {2, 0, 0.5}, 0.05, {0, 0, 1});
+  FrameRenderer fr(sc, test::tiny(4, 4, 16, Caustics::Manifold, 1));
+  Film film;
+  fr.render(1, film);
+  double L = 0, albedo = 0;
+  for (std::size_t i = 0; i < film.beauty.size(); ++i) {
+    L += luminance(film.beauty[i]) / double(film.beauty.size());
+    albedo += luminance(film.albedo[i]) / double(film.beauty.size());
+  }
+  const Vec3d x{2, 0, 0.5}, y{0.5, 0, 0.35}, img{0.5, 0, -0.35};
+  const Vec3d to_l = y - x, to_i = img - x;
+  const double Ed = 2 * (-to_l.x / length(to_l)) / dot(to_l, to_l);
+  const Vec3d p = x + to_i * (x.z / (x.z - img.z));  // the reflection point on z = 0
+  const double theta = std::acos(dot(normalize(y - p), Vec3d{0, 0, 1}));
+  const double Er =
+      2 * test::fresnel_reference(theta, kEta) * (-to_i.x / length(to_i)) / dot(to_i, to_i);
+  const double expected = albedo / kPiD * (Ed + Er);
+  EXPECT_NEAR(L, expected, 0.003 * expected);
+  EXPECT_GT(Er / (Ed + Er), 0.01);  // the reflected share, past the tolerance
+  const ManifoldStats st = manifold_reflection_stats(fr.direct_light());
+  EXPECT_EQ(st.solutions, st.connections);  // one solution each
+  RecordProperty("reflected_share", std::to_string(Er / (Ed + Er)));
+  RecordProperty("wall_radiance", std::to_string(L));
+  RecordProperty("expected", std::to_string(expected));
+}
+
 }  // namespace
 }  // namespace wc

@@ -20,10 +20,12 @@
 #include "author/scene.h"
 #include "author/surface_author.h"
 #include "core/patch_source.h"
+#include "render/bsdf.h"
 #include "render/device.h"
 #include "render/geometry.h"
 #include "render/manifold_light.h"
 #include "render/manifold_solver.h"
+#include "render/manifold_test_scenes.h"
 #include "render/render.h"
 #include "render/render_test_util.h"
 #include "render/water_geometry.h"
@@ -31,8 +33,12 @@
 namespace wc {
 namespace {
 
-constexpr double kPiD = std::numbers::pi;
-constexpr double kEta = 1.333;
+using manifold_test::frame;
+using manifold_test::kEta;
+using manifold_test::kPiD;
+using manifold_test::mean_luminance;
+using manifold_test::sun;
+using manifold_test::water_scene;
 
 // z = A sin(k x) cos(k y), g = (x, y), exact derivatives and normal.
 class WavySurface final : public ManifoldSurface {
@@ -124,6 +130,78 @@ TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheRefractionPoint) {
   EXPECT_LE(worst, 8);
 }
 
+// (1c) Reflection (eta = 1, x above the water): on a wave of amplitude 0.02 (slopes to 0.13),
+// x 0.2 above the point along the reflected ray of a sun up to 60 degrees from the zenith or
+// a point light 3 units up (at most 0.4 away along it; a crest's mirror focuses 0.63 away: one
+// solution), Newton from the mirror ray's seed
+// converges to the known reflection point, and G equals the finite difference of re-solved
+// chains (through flat water G = cos theta at x).
+TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheReflectionPoint) {
+  const WavySurface s(0.02, 2 * kPiD);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> U(0, 1);
+  int worst = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double gx = 2 * U(rng), gy = 2 * U(rng);
+    ManifoldPoint at;
+    ASSERT_TRUE(s.eval(gx, gy, at));
+    const Vec3d n = normalize(at.n);
+    ManifoldTarget l;
+    l.directional = i % 2 == 0;
+    if (l.directional) {
+      const double th = 60.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
+      l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+    } else {
+      l.y = at.p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
+    }
+    const Vec3d wl = l.directional ? l.w : normalize(l.y - at.p);
+    const Vec3d up = n * (2 * dot(n, wl)) - wl;  // the mirrored direction
+    const Vec3d x = at.p + up * (0.2 / up.z);
+    // The seed: the mirror ray from x (the sun's direction mirrored, or the line to the point
+    // light's image in z = 0) to z = 0.
+    const Vec3d img = l.directional ? Vec3d{0, 0, 0} : Vec3d{l.y.x, l.y.y, -l.y.z};
+    const Vec3d ws = l.directional ? Vec3d{wl.x, wl.y, -wl.z} : normalize(img - x);
+    const Vec3d q = x + ws * (-x.z / ws.z);
+    ManifoldSolution sol;
+    int it = 0;
+    ASSERT_TRUE(solve_manifold(s, x, l, 1.0, {q.x, q.y}, sol, it)) << i;
+    EXPECT_TRUE(is_reflection(sol.at, x, l));
+    EXPECT_FALSE(is_refraction(sol.at, x, l));
+    EXPECT_NEAR(sol.g.x, gx, 1e-5) << i;
+    EXPECT_NEAR(sol.g.y, gy, 1e-5) << i;
+    worst = std::max(worst, it);
+    const Vec3d e1{1, 0, 0}, e2{0, 1, 0};
+    const double G = manifold_geometry(sol.at, x, e1, e2, l, 1.0);
+    const double h = 1e-5;
+    Vec3d dp[2];
+    const Vec3d e[2] = {e1, e2};
+    for (int k = 0; k < 2; ++k) {
+      ManifoldSolution a, b;
+      ManifoldSolverOptions tight;
+      tight.tolerance = 1e-12;
+      ASSERT_TRUE(solve_manifold(s, x + e[k] * h, l, 1.0, sol.g, a, it, tight));
+      ASSERT_TRUE(solve_manifold(s, x - e[k] * h, l, 1.0, sol.g, b, it, tight));
+      dp[k] = (a.at.p - b.at.p) * (0.5 / h);
+    }
+    double Gfd = std::fabs(dot(cross(dp[0], dp[1]), wl));
+    if (!l.directional) Gfd /= dot(l.y - sol.at.p, l.y - sol.at.p);
+    EXPECT_NEAR(G, Gfd, 1e-4 * Gfd) << i;
+  }
+  EXPECT_LE(worst, 10);
+  // Flat water: a point 0.5 above it, a sun 65 degrees from the zenith: G = cos theta at x
+  // for a surface element facing the reflected light's horizontal part (a wall).
+  const PlaneManifold plane(0.0);
+  const Vec3d x{2, 0, 0.5};
+  ManifoldTarget l;
+  const double t = 65 * kPiD / 180;
+  l.w = {-std::sin(t), 0, std::cos(t)};
+  ManifoldSolution sol;
+  int it = 0;
+  ASSERT_TRUE(solve_manifold(plane, x, l, 1.0, {1, 0}, sol, it));
+  EXPECT_NEAR(sol.at.p.x, 2 - 0.5 * std::tan(t), 1e-9);
+  EXPECT_NEAR(manifold_geometry(sol.at, x, {0, 1, 0}, {0, 0, 1}, l, 1.0), std::sin(t), 1e-9);
+}
+
 // (1b) The seed disc holds every solution: over waves that fold (amplitude 0.04, wavelength
 // 0.5, slopes up to 0.5; x 1 below, past the focus) every solution that Newton finds from a
 // dense lattice of seeds over 3 x 3 units lies within seed_disc_radius of the seed point, for
@@ -207,26 +285,6 @@ TEST(Manifold, GridSurfaceIsWhatTheRaysHitAtTheirTime) {
     EXPECT_GT(dot(Vec3f(normalize(at.n)), h.sp.n), 1.f - 1e-5f) << i;
   }
   EXPECT_GT(hits, 150);
-}
-
-// A square water surface of side `size` centred on the origin, heights amplitude * sin * cos
-// on an n x n patch, a bed `depth` below (white), a black sky, no absorption unless set.
-Scene water_scene(double size, double amplitude, double wavelength, int n, double depth) {
-  Scene sc = test::wavy_water_scene("manifold", size, amplitude, wavelength, n, kEta);
-  EnvironmentSettings& e = sc.environment;
-  e.ground = true;
-  e.ground_depth = depth;
-  e.ground_color = {1, 1, 1};
-  return sc;
-}
-
-LightSettings sun(double theta_deg, double intensity, double angle_deg) {
-  LightSettings s;
-  const double t = theta_deg * kPiD / 180;
-  s.direction = {std::sin(t), 0, -std::cos(t)};
-  s.intensity = intensity;
-  s.angle_deg = angle_deg;
-  return s;
 }
 
 // (2) Flat water, depth 1 over a white bed, absorbing (0.4, 0.1, 0) per unit, a delta sun of
@@ -313,22 +371,6 @@ Scene sunlit_waves(double wavelength = 1.0, double depth = 0.3) {
   return sc;
 }
 
-std::vector<Rgb> frame(const Scene& sc, Caustics c, int spp, std::uint64_t seed, bool sobol,
-                       int size = 16) {
-  RenderSettings rs = test::tiny(size, size, spp, c, 12, seed);
-  if (sobol) rs.sampler = SamplerChoice::Sobol;
-  FrameRenderer fr(sc, rs);
-  Film film;
-  fr.render(1, film);
-  return film.beauty;
-}
-
-double mean_luminance(const std::vector<Rgb>& v) {
-  double m = 0;
-  for (const Rgb& p : v) m += luminance(p) / double(v.size());
-  return m;
-}
-
 TEST(Manifold, AgreesWithPathTracingOnTheBedMean) {
   const Scene sc = sunlit_waves();
   const double m = mean_luminance(frame(sc, Caustics::Manifold, 4096, 5, true));
@@ -363,6 +405,66 @@ TEST(Manifold, AgreesWithPathTracingWhereTheCausticFolds) {
   RecordProperty("bed_mean_path", std::to_string(p));
   RecordProperty("trials_per_connection",
                  std::to_string(double(st.trials) / double(st.connections)));
+}
+
+// (5) A curved grid like the demo's (scenes/demo.json: a strip on a Catmull-Rom S-curve, here
+// its path scaled by 0.6, 0.96 wide over a 141 x 31 patch): waves of amplitude 0.03 and
+// wavelength 0.8 along and across the strip (slopes up to 0.24, focusing 2 units down: no
+// folds at the bed 0.3 below), a sun 50 degrees from the zenith (the seed ray 35 degrees from
+// the vertical, crossing 6 cells) of 20 degrees (so that "path" converges: its bed mean spreads
+// by 0.7% over four seeds at 4096 spp; with a 10 degree sun by 3%), the camera looking down at
+// the first bend, where the grid's cells are sheared and 0.7-1.3 times as long on its inside
+// and outside; every pixel's bed point lies under the strip (beyond its footprint the bed is
+// dry: a shadow ray from there passes under the strip's surface, as no bank closes the water).
+// Manifold and path agree on the bed's mean within 2% (measured: 0.1752 against 0.1767,
+// 0.1771, 0.1748, 0.1757 for four path seeds; "off", without the caustic pattern, 0.1843).
+Scene sunlit_curved_strip() {
+  constexpr int nx = 141, ny = 31;
+  const double length = 5.0, width = 0.96, lambda = 0.8;
+  const double a = 0.03;
+  Scene sc = water_scene(4.0, 0, 1, 8, 0.3);
+  PatchFrame f(nx, ny);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const double s = length * x / (nx - 1), t = width * y / (ny - 1);
+      f.height(x, y) = float(a * std::sin(2 * kPiD * s / lambda) * std::cos(2 * kPiD * t / lambda));
+    }
+  std::vector<PatchFrame> frames;
+  frames.push_back(std::move(f));
+  sc.surface.source = std::make_shared<MemoryPatchSource>(std::move(frames), 25.0);
+  BaseSpec& b = sc.surface.base;
+  b.kind = BaseKind::Strip;
+  b.curve = CurveKind::CatmullRom;
+  b.width = width;
+  b.path = {{-2.4, 0, 0}, {-0.9, 0.42, 0}, {0.9, -0.42, 0}, {2.4, 0, 0}};
+  sc.environment.water_absorption = {0.3, 0.1, 0.05};
+  sc.environment.ground_color = {0.5, 0.5, 0.5};
+  sc.lights = {sun(50, 3, 20)};
+  sc.lights[0].direction = {-0.5417, -0.5417, -0.6428};  // 50 degrees, from the (+x, +y) side
+  test::look(sc, {-0.85, 0.42, 2.2}, {-0.85, 0.42, -0.3}, 14, {0, 1, 0});
+  return sc;
+}
+
+TEST(Manifold, AgreesWithPathTracingOnACurvedGrid) {
+  const Scene sc = sunlit_curved_strip();
+  RenderSettings rs = test::tiny(16, 16, 4096, Caustics::Manifold, 12, 5);
+  rs.sampler = SamplerChoice::Sobol;
+  FrameRenderer fr(sc, rs);
+  Film film;
+  fr.render(1, film);
+  const double m = mean_luminance(film.beauty);
+  const double p = mean_luminance(frame(sc, Caustics::Path, 4096, 6, true));
+  const double o = mean_luminance(frame(sc, Caustics::Off, 256, 7, true));
+  EXPECT_NEAR(m, p, 0.02 * p);
+  const ManifoldStats st = manifold_stats(fr.direct_light());
+  EXPECT_GT(st.connections, 0u);
+  EXPECT_EQ(st.capped, 0u);
+  RecordProperty("bed_mean_manifold", std::to_string(m));
+  RecordProperty("bed_mean_path", std::to_string(p));
+  RecordProperty("bed_mean_off", std::to_string(o));
+  RecordProperty("converged", std::to_string(double(st.converged) / double(st.solves)));
+  RecordProperty("solutions_per_connection",
+                 std::to_string(double(st.solutions) / double(st.connections)));
 }
 
 TEST(Manifold, RmseAgainstPathTracingFallsAsOneOverSqrtSpp) {

@@ -61,13 +61,16 @@ class DirectLight {
   // Whether light a BSDF-sampled path reaches after crossing the water (since its last
   // non-specular vertex) is counted.
   virtual bool counts_light_through_water() const = 0;
-  // Whether next-event estimation at a diffuse vertex in the air (not on the water) already
-  // connects the compact lights (Light::is_compact) through one reflection off `water`'s air
-  // side ("manifold"): a BSDF-sampled path from such a vertex whose one specular bounce is
-  // that reflection then counts only the other lights when it escapes.
-  virtual bool connects_reflection_off(const SurfaceHit& water) const {
-    (void)water;
-    return false;
+  // The lights (bit i: light i of the LightSet) that next-event estimation at `x`, a diffuse
+  // vertex in the air (not on the water), connects through one reflection off `water`'s air
+  // side, every solution on that surface ("manifold"); a BSDF-sampled path from x whose one
+  // specular bounce is that reflection then leaves them out when it escapes. The choice
+  // depends on x and the ray time alone, not on a light sample, so the two techniques split
+  // each light's reflected paths between them without bias.
+  virtual std::uint64_t reflection_connected_lights(const SurfaceHit& water, const SurfacePoint& x,
+                                                    float time) const {
+    (void)water, (void)x, (void)time;
+    return 0;
   }
 };
 

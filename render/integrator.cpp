@@ -48,10 +48,13 @@ struct PathState {
   bool crossed = false;   // crossed the water by refraction since the last diffuse vertex
   bool any_diffuse = false;
   // The specular bounces since the last diffuse vertex: 0 none, 1 exactly one, a reflection
-  // off the water's air side that next-event estimation at that vertex connects the compact
-  // lights through (DirectLight::connects_reflection_off, caustics "manifold"), 2 others.
+  // off the water's air side through which next-event estimation at that vertex connects the
+  // lights in `leave_out` (DirectLight::reflection_connected_lights, caustics "manifold"),
+  // 2 others.
   int reflection_chain = 0;
-  bool air_vertex = false;  // the last diffuse vertex lies in the air, not on the water
+  std::uint64_t leave_out = 0;  // with reflection_chain 1: bit i, light i is NEE's alone
+  bool air_vertex = false;      // the last diffuse vertex lies in the air, not on the water
+  SurfacePoint air_point;       // that vertex (with air_vertex)
   // The radiance scaling of the refractions so far (eta^2 per entry into the water, 1/eta^2
   // per exit): Russian roulette reads beta * eta_scale, the throughput without it (pbrt-v4's
   // etaScale, Mitsuba 3's eta), so a path under water is not cut for the 1/eta^2 that the
@@ -64,18 +67,20 @@ struct PathState {
 // The state after a BSDF sample `bs` at `hit` (scaled by `scale`: the lobe's probability when
 // both lobes of the water are followed), the next ray in `ray`; false: the path ends (Russian
 // roulette).
-// connected_reflection: a reflection here off the water's air side would be one that
-// next-event estimation at an air vertex connects (DirectLight::connects_reflection_off).
+// connected: the lights that next-event estimation at the last (air) vertex connects through
+// a reflection here off the water's air side (DirectLight::reflection_connected_lights).
 bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const SurfaceHit& hit,
                    bool interface, int depth, const RenderSettings& rs, float ior, Sampler& sampler,
-                   Ray& ray, bool connected_reflection = false) {
+                   Ray& ray, std::uint64_t connected = 0) {
   const bool was_in_water = s.in_water;
   s.beta = s.beta * bs.weight * scale;
   s.eta_scale /= scale;
   s.specular = bs.specular;
   s.last_pdf = bs.pdf;
-  if (bs.specular && s.any_diffuse)
-    s.reflection_chain = s.reflection_chain == 0 && connected_reflection && !bs.transmitted ? 1 : 2;
+  if (bs.specular && s.any_diffuse) {
+    s.reflection_chain = s.reflection_chain == 0 && connected != 0 && !bs.transmitted ? 1 : 2;
+    s.leave_out = s.reflection_chain == 1 ? connected : 0;
+  }
   if (interface && bs.transmitted) {
     s.in_water = dot(bs.wi, hit.sp.ng) < 0.f;
     s.body = s.in_water ? hit.surface : -1;
@@ -86,7 +91,9 @@ bool follow_sample(PathState& s, const BsdfSample& bs, float scale, const Surfac
     s.any_diffuse = true;
     s.crossed = false;
     s.reflection_chain = 0;
+    s.leave_out = 0;
     s.air_vertex = !was_in_water && !interface && hit.kind != SurfaceKind::Water;
+    s.air_point = hit.sp;
   }
   if (depth + 1 >= rs.rr_depth) {  // Russian roulette
     const float q = std::max(0.05f, 1.f - max_component(s.beta) * s.eta_scale);
@@ -139,8 +146,9 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
       if (counted && !view.lights.empty()) {
         // Each light weighted against the BSDF sample by NEE's density for it (the one
         // strategy, LightSet::strategy_pdf); after one reflection off the water that NEE
-        // connects, the compact lights are NEE's alone.
-        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular, s.reflection_chain != 1);
+        // connects a light through, that light is NEE's alone.
+        Rgb le = view.lights.escaped_mis(ray.d, s.last_pdf, s.specular,
+                                         s.reflection_chain == 1 ? s.leave_out : 0);
         if (s.in_water) le *= water.ior * water.ior;  // radiance / n^2 is conserved
         L += clamp_contribution(s.beta * le, limit);
       }
@@ -185,8 +193,11 @@ Rgb continue_path(const FrameView& view, Ray ray, Sampler& sampler, FirstHit& fi
     }
     const BsdfSample bs = bsdf.sample(wo, hit.sp, uc, u2);
     if (!bs.valid || is_black(bs.weight)) break;
-    const bool connected = s.air_vertex && !s.in_water && interface && dot(wo, hit.sp.ng) > 0.f &&
-                           view.direct.connects_reflection_off(hit);
+    const std::uint64_t connected =
+        s.air_vertex && s.reflection_chain == 0 && !s.in_water && interface && bs.specular &&
+                !bs.transmitted && dot(wo, hit.sp.ng) > 0.f
+            ? view.direct.reflection_connected_lights(hit, s.air_point, ray.time)
+            : 0;
     if (!follow_sample(s, bs, 1.f, hit, interface, depth, rs, water.ior, sampler, ray, connected))
       break;
   }

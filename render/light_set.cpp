@@ -84,10 +84,11 @@ LightSample LightSet::sample(const Vec3f& p, float u_select, Vec2f u) const {
   return s;
 }
 
-Rgb LightSet::escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular, bool compact) const {
+Rgb LightSet::escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular,
+                          std::uint64_t leave_out) const {
   Rgb le{};
   for (std::size_t i = 0; i < lights_.size(); ++i) {
-    if (!compact && lights_[i]->is_compact()) continue;
+    if (i < 64 && (leave_out >> i & 1)) continue;
     const Rgb e = lights_[i]->eval_escaped(wi);
     if (!is_black(e)) le += e * (specular ? 1.f : power_heuristic(bsdf_pdf, strategy_pdf(i, wi)));
   }

@@ -5,6 +5,7 @@
 // eval_escaped() and pdf() so the integrator can weight BSDF-sampled rays by MIS. Caustics
 // "manifold" (render/manifold_light.h) samples the compact ones (is_compact) through the surface.
 #pragma once
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -97,7 +98,9 @@ class LightSet {
   // bounce, which NEE cannot produce). compact false: the lights that are not compact only
   // (a path whose reflection off the water caustics "manifold" connects the compact ones
   // through: integrator.cpp).
-  Rgb escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular, bool compact = true) const;
+  // Lights whose bit is set in `leave_out` (light i: bit i) are not counted.
+  Rgb escaped_mis(const Vec3f& wi, float bsdf_pdf, bool specular,
+                  std::uint64_t leave_out = 0) const;
 
   // Selection by power (the downwelling estimate, tests): picks one light with u_select in
   // proportion to power() and samples it; pdf includes the selection probability.

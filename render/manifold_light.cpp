@@ -49,10 +49,24 @@ class ManifoldLight final : public DirectLight {
 
   bool counts_light_through_water() const override { return false; }
 
-  bool connects_reflection_off(const SurfaceHit& water) const override {
-    return water.kind == SurfaceKind::Water && water.surface >= 0 &&
-           water.surface < world_.water_surfaces() &&
-           world_.water_geometry(water.surface).grid() != nullptr;
+  std::uint64_t reflection_connected_lights(const SurfaceHit& water, const SurfacePoint& x,
+                                            float time) const override {
+    if (water.kind != SurfaceKind::Water || water.surface < 0 ||
+        water.surface >= world_.water_surfaces() || !world_.water_geometry(water.surface).grid())
+      return 0;
+    std::uint64_t m = 0;
+    const std::size_t n = std::min<std::size_t>(lights_.lights().size(), 64);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Light& light = *lights_.lights()[i];
+      if (!light.is_compact() || !(lights_.strategy_pmf(i) > 0.f)) continue;
+      // Only a sun can be reached by a BSDF-sampled ray (a point light is a delta).
+      const LightSample c = light.sample(x.p, Vec2f{0.f, 0.f});
+      if (std::isfinite(c.distance)) continue;
+      SurfaceHit h;
+      if (sun_mirror_hit(c.wi, x, time, h) && h.surface == water.surface)
+        m |= std::uint64_t(1) << i;
+    }
+    return m;
   }
 
   Rgb estimate(const ShadingVertex& v, float u_select, Vec2f u,
@@ -317,19 +331,27 @@ class ManifoldLight final : public DirectLight {
       return {};
     const Vec3d x(sp.p);
     const Target l = target(ls, x);
+    if (l.t.directional) {
+      // The seed ray towards the mirror image of the sun's centre (u = 0: the cone's axis),
+      // not of the sampled direction, so that whether a connection is made depends on x alone
+      // (reflection_connected_lights: the BSDF-sampled paths take the sun where none is).
+      const Vec3f centre = lights_.lights()[i]->sample(sp.p, Vec2f{0.f, 0.f}).wi;
+      SurfaceHit h;
+      ++rays;
+      if (!sun_mirror_hit(centre, sp, v.time, h)) return {};
+      const Vec3f ws{centre.x, centre.y, -centre.z};
+      return reflected(world_.water_geometry(h.surface), h, ws, x, l, u_select, u, v, n, rays);
+    }
     Rgb sum{};
-    // One seed ray per surface whose water x is above (for the sun one for all: the mirrored
-    // direction does not depend on the level).
+    // One seed ray per surface whose water x is above, towards the light's image in its rest
+    // plane.
     for (int k = 0; k < world_.water_surfaces(); ++k) {
       const WaterGeometry& wg = world_.water_geometry(k);
       if (!wg.grid() || !(x.z > double(wg.min_z()))) continue;
-      Vec3f ws{ls.wi.x, ls.wi.y, -ls.wi.z};
-      if (!l.t.directional) {
-        const float rest = water_.rest_level_of(k);
-        if (!(sp.p.z > rest)) continue;
-        const Vec3f y(l.t.y);
-        ws = normalize(Vec3f{y.x, y.y, 2.f * rest - y.z} - sp.p);
-      }
+      const float rest = water_.rest_level_of(k);
+      if (!(sp.p.z > rest)) continue;
+      const Vec3f y(l.t.y);
+      const Vec3f ws = normalize(Vec3f{y.x, y.y, 2.f * rest - y.z} - sp.p);
       if (!(dot(ws, sp.ng) > 0.f)) continue;  // the mirror ray goes into x's own surface
       Ray r;
       r.o = offset_origin(sp, ws);
@@ -337,19 +359,36 @@ class ManifoldLight final : public DirectLight {
       r.time = v.time;
       ++rays;
       const SurfaceHit h = world_.intersect_shape(r);
-      if (l.t.directional) {  // the one ray: the surface it meets
-        if (!h.valid || h.kind != SurfaceKind::Water || h.surface < 0 ||
-            h.surface >= world_.water_surfaces())
-          break;
-        const WaterGeometry& hg = world_.water_geometry(h.surface);
-        if (hg.grid() && x.z > double(hg.min_z()) && dot(ws, h.sp.ng) < 0.f)
-          sum += reflected(hg, h, ws, x, l, u_select, u, v, n, rays);
-        break;
-      }
       if (h.valid && h.kind == SurfaceKind::Water && h.surface == k && dot(ws, h.sp.ng) < 0.f)
         sum += reflected(wg, h, ws, x, l, u_select, u, v, n, rays);
     }
     return sum;
+  }
+
+  // Where the ray from x towards the mirror image of the sun direction `to_sun` in flat water
+  // first meets something: true with that hit in h when it is the air side of a water surface
+  // that is a grid and has water below x (the one surface next-event estimation connects the
+  // sun through by reflection, for both it and reflection_connected_lights).
+  bool sun_mirror_hit(const Vec3f& to_sun, const SurfacePoint& sp, float time,
+                      SurfaceHit& h) const {
+    if (!(to_sun.z > 0.f)) return false;  // a sun below the horizon reflects nothing up
+    bool any = false;
+    for (int k = 0; k < world_.water_surfaces() && !any; ++k) {
+      const WaterGeometry& wg = world_.water_geometry(k);
+      any = wg.grid() && double(sp.p.z) > double(wg.min_z());
+    }
+    const Vec3f ws{to_sun.x, to_sun.y, -to_sun.z};
+    if (!any || !(dot(ws, sp.ng) > 0.f)) return false;  // none below, or into x's own surface
+    Ray r;
+    r.o = offset_origin(sp, ws);
+    r.d = ws;
+    r.time = time;
+    h = world_.intersect_shape(r);
+    if (!h.valid || h.kind != SurfaceKind::Water || h.surface < 0 ||
+        h.surface >= world_.water_surfaces())
+      return false;
+    const WaterGeometry& hg = world_.water_geometry(h.surface);
+    return hg.grid() && double(sp.p.z) > double(hg.min_z()) && dot(ws, h.sp.ng) < 0.f;
   }
 
   // The solutions of one reflection connection seeded by the mirror ray's hit h on wg.

@@ -28,11 +28,12 @@
 // Above the water (a diffuse vertex in the air, not on the water): every light as "off", and
 // each compact light also through one reflection off the air side of a water surface that is
 // a grid: the same solver with eta = 1 (h = w_x + w_l parallel to n), seeded by the ray
-// towards the light's mirror image in the flat water, its contribution f L F (1 - foam) G
-// (Fresnel's reflectance, no absorption), both segments checked; the random part taken at
-// every such connection (weight K). A BSDF-sampled path from such a vertex that reflects once
-// off such a surface and escapes counts only the lights that are not compact
-// (connects_reflection_off). The sky and HDRI, and surfaces that are no grid (discs), are
+// towards the light's mirror image in the flat water (the sun's centre's: a choice by x
+// alone), its contribution f L F (1 - foam) G (Fresnel's reflectance, no absorption), both
+// segments checked; the random part taken at every such connection (weight K). A
+// BSDF-sampled path from such a vertex that reflects once off such a surface and escapes
+// leaves out the lights next-event estimation connected through that surface
+// (reflection_connected_lights: the same mirror ray), and counts the others. The sky and HDRI, and surfaces that are no grid (discs), are
 // sampled as in "off".
 #pragma once
 #include <atomic>

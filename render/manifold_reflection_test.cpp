@@ -28,13 +28,13 @@ using manifold_test::water_scene;
 // only. The wall gets the sun directly and reflected off the water (Fresnel about 0.1 at
 // that angle): "path" by BSDF sampling, "manifold" by its reflection connections (its BSDF
 // paths that reflect off the water to the sun not counted).
-Scene wall_by_the_lake(double ior) {
+Scene wall_by_the_lake(double ior, double top = 1.2) {
   Scene sc = water_scene(4.0, 0.02, 2.0, 81, 0.5);
   sc.environment.ground_color = {0, 0, 0};
   sc.environment.water_ior = ior;
-  sc.set = Json::parse(R"([{"type": "pillar", "position": [5, 0], "radius": 3, "top": 1.2,
-                           "bottom": -1, "segments": 256, "color": [0.8, 0.8, 0.8],
-                           "color2": [0.8, 0.8, 0.8]}])");
+  sc.set = Json::parse(R"([{"type": "pillar", "position": [5, 0], "radius": 3, "top": )" +
+                       std::to_string(top) + R"(, "bottom": -1, "segments": 256,
+                           "color": [0.8, 0.8, 0.8], "color2": [0.8, 0.8, 0.8]}])");
   sc.lights = {sun(65, 3, 10)};
   test::look(sc, {0, 0, 0.55}, {2, 0, 0.5}, 20, {0, 0, 1});
   return sc;
@@ -62,6 +62,31 @@ TEST(Manifold, ReflectionOntoAWallAgreesWithPathTracing) {
   RecordProperty("reflection_solutions_per_connection",
                  std::to_string(double(st.solutions) / double(st.connections)));
   RecordProperty("reflection_converged", std::to_string(double(st.converged) / double(st.solves)));
+}
+
+// (6a) The wall above the mirror's reach: a taller wall (top 3) seen at heights 1.9-2.4,
+// where the ray towards the sun's mirror image lands beyond the water's far edge (x = -2: a
+// wall point at z > 1.87) and meets the black ground, so next-event estimation makes no
+// reflection connection there; the light the waves near that edge still reflect up to it (slopes
+// to 0.063 turn the reflection by up to 7 degrees) is then the BSDF-sampled paths' to count
+// (reflection_connected_lights: none), and "manifold" agrees with "path". Counting neither
+// (the BSDF paths' sun left out wherever they reflect off a grid, as first built) lost it.
+TEST(Manifold, ReflectionBeyondTheMirrorsReachCountedByTheBsdfPaths) {
+  Scene sc = wall_by_the_lake(kEta, 3.0);
+  test::look(sc, {0, 0, 0.55}, {2, 0, 1.97}, 6, {0, 0, 1});
+  const double m = mean_luminance(frame(sc, Caustics::Manifold, 2048, 8, true));
+  const double p = mean_luminance(frame(sc, Caustics::Path, 2048, 9, true));
+  Scene dry = wall_by_the_lake(1.0, 3.0);
+  test::look(dry, {0, 0, 0.55}, {2, 0, 1.97}, 6, {0, 0, 1});
+  const double direct = mean_luminance(frame(dry, Caustics::Manifold, 64, 7, true));
+  // Measured (seeds 8/9, 21/22, 31/32): manifold 0.22%, 0.25%, 0.09% under path; the
+  // reflected share 1.77%, so leaving it out (manifold as the direct light alone, as first built)
+  // fails by 3.5 tolerances.
+  EXPECT_NEAR(m, p, 0.005 * p);
+  EXPECT_GT((p - direct) / p, 0.015);  // the reflected light's share: 3x the tolerance
+  RecordProperty("wall_mean_manifold", std::to_string(m));
+  RecordProperty("wall_mean_path", std::to_string(p));
+  RecordProperty("wall_mean_direct", std::to_string(direct));
 }
 
 // (6b) A point light reflected off flat water onto the wall, which no path tracer finds (a

@@ -18,10 +18,10 @@
 
 #include "core/error.h"
 #include "core/field_buffer.h"
-#include "core/parallel.h"
 #include "core/thread_buffer.h"
 #include "recon/derivatives.h"
 #include "recon/mass_flow_solver.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -104,7 +104,7 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   ScopedThreadBuffer<Field> c_buffer;  // taken here: the workers below use the caller's
   Field& c = c_buffer.get();
   ensure_size(c, w, h);
-  parallel_for(0, h, [&](int y0, int y1) {
+  solver_rows(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *r0 = h0.row(y), *r1 = h1.row(y);
       const float *up = h0.row(std::max(y - 1, 0)), *dn = h0.row(std::min(y + 1, h - 1));
@@ -121,7 +121,7 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   });
   // Pass 2: P and f. w_zx, w_zy are the differences of the field w_z (method.md), adjoint at
   // the border for the energy discretisation.
-  parallel_for(0, h, [&](int y0, int y1) {
+  solver_rows(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *pc = c.row(y), *cu = c.row(std::max(y - 1, 0));
       const float* cd = c.row(std::min(y + 1, h - 1));
@@ -355,7 +355,7 @@ float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, c
   std::vector<std::uint32_t> row_change(std::size_t(h), 0);
   for (int phase = 0; phase < 2; ++phase) {
     const int cy = reverse ? 1 - phase : phase;
-    parallel_for(0, (h - cy + 1) / 2, [&](int i0, int i1) {
+    solver_rows(0, (h - cy + 1) / 2, [&](int i0, int i1) {
       RowBuffers t(w);
       for (int n = i0; n < i1; ++n) {
         const int y = 2 * n + cy;
@@ -391,7 +391,7 @@ template <bool Adv, bool G, FlowLayout L>
 void operator_t(const FlowSystem& s, const Field& u, const Field& v, const Field* gu,
                 const Field* gv, Field& ou, Field& ov) {
   const Weights k = weights(s);
-  parallel_for(0, s.height, [&](int y0, int y1) {
+  solver_rows(0, s.height, [&](int y0, int y1) {
     RowBuffers t(s.width);
     for (int y = y0; y < y1; ++y) {
       const RowView r = row_view(s, u, v, gu, gv, y);
@@ -422,7 +422,7 @@ double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& 
   ensure_size(u_out, s.width, s.height);
   ensure_size(v_out, s.width, s.height);
   std::vector<float> chunk_change(std::size_t(s.height), 0.0f);
-  parallel_for(0, s.height, [&](int y0, int y1) {
+  solver_rows(0, s.height, [&](int y0, int y1) {
     chunk_change[std::size_t(y0)] = s.advection ? jacobi_rows<true>(s, u, v, u_out, v_out, y0, y1)
                                                 : jacobi_rows<false>(s, u, v, u_out, v_out, y0, y1);
   });

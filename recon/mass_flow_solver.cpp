@@ -26,9 +26,9 @@
 
 #include "core/error.h"
 #include "core/field_buffer.h"
-#include "core/parallel.h"
 #include "core/thread_buffer.h"
 #include "recon/cg_vectors.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -259,7 +259,7 @@ class MultigridWorkspace {
     const int ne = (w + 1) / 2, cne = (cw + 1) / 2, lo = 1, hi = (w - 3) / 2;
     const int je0 = (lo + 1) / 2, je1 = hi >= 0 ? hi / 2 + 1 : 0;  // even i = 2j interior
     const int jo0 = 0, jo1 = hi >= 1 ? (hi - 1) / 2 + 1 : 0;       // odd i = 2j + 1 interior
-    parallel_for(0, h, [&](int y0, int y1) {
+    solver_rows(0, h, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         const float* __restrict in = f.row(y);
         const float* __restrict od = in + ne;
@@ -282,7 +282,7 @@ class MultigridWorkspace {
         }
       }
     });
-    parallel_for(0, ch, [&](int j0, int j1) {
+    solver_rows(0, ch, [&](int j0, int j1) {
       for (int j = j0; j < j1; ++j) {
         float* o = c.row(j);
         std::fill(o, o + cw, 0.0f);
@@ -300,7 +300,7 @@ class MultigridWorkspace {
   // fine += P coarse.
   static void prolong_add(const MultigridLevel& L, const Field& coarse, Field& fine) {
     const int w = fine.width(), cw = coarse.width();
-    parallel_for(0, fine.height(), [&](int y0, int y1) {
+    solver_rows(0, fine.height(), [&](int y0, int y1) {
       std::vector<float> row(static_cast<std::size_t>(cw));
       for (int y = y0; y < y1; ++y) {
         const Tap& k = L.ty[std::size_t(y)];

@@ -24,6 +24,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -241,23 +242,19 @@ LayerFlow solve_layer(const std::vector<Field>& target, const std::vector<Field>
   std::mutex progress_mutex;
   int done = 0;
   const Field none;
-  parallel_for(
-      0, runs,
-      [&](int r0, int r1) {
-        for (int r = r0; r < r1; ++r)
-          for (int t = r * run; t < std::min(pairs, (r + 1) * run); ++t) {
-            const std::size_t k = std::size_t(t);
-            const Field& e0 = params.brightness ? brightness[k] : none;
-            const Field& e1 = params.brightness ? brightness[k + 1] : none;
-            const FlowResult* warm = t % run ? &flow[k - 1] : nullptr;
-            flow[k] = solve_mass_flow(e0, e1, target[k], target[k + 1], params, warm);
-            if (progress) {
-              const std::lock_guard<std::mutex> lock(progress_mutex);
-              progress(++done);
-            }
-          }
-      },
-      1);
+  solve_units(runs, [&](int r) {
+    for (int t = r * run; t < std::min(pairs, (r + 1) * run); ++t) {
+      const std::size_t k = std::size_t(t);
+      const Field& e0 = params.brightness ? brightness[k] : none;
+      const Field& e1 = params.brightness ? brightness[k + 1] : none;
+      const FlowResult* warm = t % run ? &flow[k - 1] : nullptr;
+      flow[k] = solve_mass_flow(e0, e1, target[k], target[k + 1], params, warm);
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(++done);
+      }
+    }
+  });
   LayerFlow L;
   L.rebuilt.reserve(target.size());
   L.rebuilt.push_back(target[0]);

@@ -11,9 +11,9 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/parallel.h"
 #include "recon/derivatives.h"
 #include "recon/mass_flow.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -29,7 +29,7 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
   // operations as a depth field, central_dx_at / central_dy_at and Field::sample).
   const auto depth = [&](int x, int y) { return std::max(h0 + h(x, y), dmin); };
   Field out(w, ht);
-  parallel_for(0, ht, [&](int y0, int y1) {
+  solver_rows(0, ht, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *pu = u.row(y), *pv = v.row(y), *ph = h.row(y);
       const float *vn = v.row(std::max(y - 1, 0)), *vs = v.row(std::min(y + 1, ht - 1));

@@ -1,9 +1,9 @@
 // Velocities over a sliding window of frames (velocity_stream.h): the per-frame work of
 // recon/velocity_clip.cpp and recon/multilayer.cpp (solve_layer, multilayer_flow) cut into
-// windows of W frame pairs. Per window and level: the pairs solved in parallel (as
-// solve_layer does over the clip), the heights rebuilt in order (eq. 3.40), the next level's
-// targets halve(target - rebuilt); then per frame the ED (eq. 3.46) of every partial sum of
-// the levels, as multilayer_flow judges its candidate layers.
+// windows of W frame pairs. Per window and level: the pairs solved in parallel, each on one
+// thread (recon/solve_rows.h; as solve_layer does over the clip), the heights rebuilt in order
+// (eq. 3.40), the next level's targets halve(target - rebuilt); then per frame the ED (eq. 3.46) of
+// every partial sum of the levels, as multilayer_flow judges its candidate layers.
 #include "recon/velocity_stream.h"
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "core/parallel.h"
 #include "recon/horn_schunck.h"
 #include "recon/nakajima.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -56,28 +57,24 @@ std::vector<FlowResult> solve_pairs(const std::vector<Field>& tgt, const std::ve
   hs.scales = 1;  // the original single-scale method of Horn & Schunck (1981)
   hs.warps = 1;
   const NakajimaParams nk;
-  parallel_for(
-      0, units,
-      [&](int r0, int r1) {
-        for (int r = r0; r < r1; ++r)
-          for (int k = r * run; k < std::min(n, (r + 1) * run); ++k) {
-            const std::size_t i = std::size_t(k);
-            if (is_baseline(method)) {
-              FlowField f = method == ReconMethod::HornSchunck ? horn_schunck(e[i], e[i + 1], hs)
-                                                               : nakajima_flow(e[i], e[i + 1], nk);
-              flow[i].u = std::move(f.u);
-              flow[i].v = std::move(f.v);
-              flow[i].iterations = 0;
-            } else {
-              const Field& e0 = p.brightness ? e[i] : none;
-              const Field& e1 = p.brightness ? e[i + 1] : none;
-              const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
-              flow[i] = solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm);
-            }
-            if (pair_done) pair_done();
-          }
-      },
-      1);
+  solve_units(units, [&](int r) {
+    for (int k = r * run; k < std::min(n, (r + 1) * run); ++k) {
+      const std::size_t i = std::size_t(k);
+      if (is_baseline(method)) {
+        FlowField f = method == ReconMethod::HornSchunck ? horn_schunck(e[i], e[i + 1], hs)
+                                                         : nakajima_flow(e[i], e[i + 1], nk);
+        flow[i].u = std::move(f.u);
+        flow[i].v = std::move(f.v);
+        flow[i].iterations = 0;
+      } else {
+        const Field& e0 = p.brightness ? e[i] : none;
+        const Field& e1 = p.brightness ? e[i + 1] : none;
+        const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
+        flow[i] = solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm);
+      }
+      if (pair_done) pair_done();
+    }
+  });
   return flow;
 }
 

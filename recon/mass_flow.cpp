@@ -499,16 +499,25 @@ constexpr float kFastStepFactor = 10.0f;
 
 FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
                            const MassFlowParams& params, const FlowResult* warm) {
+  FlowResult r;
+  solve_mass_flow(e0, e1, h0, h1, params, warm, r);
+  return r;
+}
+
+void solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
+                     const MassFlowParams& params, const FlowResult* warm, FlowResult& r) {
+  if (warm == &r) throw Error("internal: mass flow warm-started from its own output");
   ScopedThreadBuffer<FlowSystem> buffer;  // storage reused by the frames of a clip
   FlowSystem& s = buffer.get();
   build_flow_system(e0, e1, h0, h1, params, s);
-  FlowResult r;
   if (warm && warm->u.same_size(h0) && warm->v.same_size(h0)) {
     r.u = warm->u;
     r.v = warm->v;
   } else {
-    r.u = Field(s.width, s.height);
-    r.v = Field(s.width, s.height);
+    ensure_size(r.u, s.width, s.height);
+    ensure_size(r.v, s.width, s.height);
+    r.u.fill(0.0f);
+    r.v.fill(0.0f);
   }
   SolveStats st;
   if (params.solver == FlowSolverKind::Jacobi) {
@@ -529,7 +538,6 @@ FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, co
   r.iterations = st.sweeps;
   r.cycles = st.cycles;
   r.last_change = st.last_change;
-  return r;
 }
 
 }  // namespace wc

@@ -46,11 +46,18 @@ struct FlowResult {
 // params.brightness is false); h0, h1: normalised SFS heights. warm: optional initial guess.
 FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
                            const MassFlowParams& params, const FlowResult* warm = nullptr);
+// The same into `out`, reusing its fields' storage when they have the frames' size (a clip's
+// pairs then allocate nothing); warm must not be &out.
+void solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
+                     const MassFlowParams& params, const FlowResult* warm, FlowResult& out);
 
 // Eq. 3.40 (with the advection term when params.advection, stepped semi-Lagrangian/upwind):
 // heights at t+1 from heights at t and the velocity. Works on depth d = H0 + h internally.
 Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
                           const MassFlowParams& params);
+// The same into `out` (its storage reused at the same size; not one of h, u, v).
+void rebuild_height_step(const Field& h, const Field& u, const Field& v,
+                         const MassFlowParams& params, Field& out);
 
 // Eq. 3.46: mean absolute difference.
 double height_error(const Field& sfs, const Field& model);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/field_buffer.h"
 #include "core/parallel.h"
 #include "recon/solve_rows.h"
 
@@ -45,8 +46,14 @@ void check_clip(const std::vector<Field>& frames, const char* what) {
 // halve(a - b) without forming the difference: the same float operations (each 2x2 cell
 // averages the four differences in the same order).
 Field halve_difference(const Field& a, const Field& b) {
+  Field c;
+  halve_difference(a, b, c);
+  return c;
+}
+
+void halve_difference(const Field& a, const Field& b, Field& c) {
   const int w = a.width(), h = a.height(), cw = (w + 1) / 2, ch = (h + 1) / 2;
-  Field c(cw, ch);
+  ensure_size(c, cw, ch);  // every cell is written below
   for (int j = 0; j < ch; ++j) {
     const int y0 = 2 * j, y1 = std::min(2 * j + 1, h - 1);
     const float *a0 = a.row(y0), *a1 = a.row(y1), *b0 = b.row(y0), *b1 = b.row(y1);
@@ -56,7 +63,6 @@ Field halve_difference(const Field& a, const Field& b) {
           0.25f * ((a0[x0] - b0[x0]) + (a0[x1] - b0[x1]) + (a1[x0] - b1[x0]) + (a1[x1] - b1[x1]));
     }
   }
-  return c;
 }
 
 namespace {

@@ -39,6 +39,8 @@ Field upsample(const Field& coarse, int w, int h);
 // (recon/velocity_stream.cpp). sizes: every level's size, finest first; b at `level`.
 // halve(a - b) without forming the difference (the same float operations).
 Field halve_difference(const Field& a, const Field& b);
+// The same into `out` (its storage reused at the same size).
+void halve_difference(const Field& a, const Field& b, Field& out);
 // Eq. 3.46 of a + up(b) against sfs without forming it: the same sum as height_error.
 double height_error_of_sum(const Field& sfs, const Field& a, const Field& b, int level,
                            const std::vector<std::pair<int, int>>& sizes);

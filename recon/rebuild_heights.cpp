@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/field_buffer.h"
 #include "recon/derivatives.h"
 #include "recon/mass_flow.h"
 #include "recon/solve_rows.h"
@@ -19,6 +20,15 @@ namespace wc {
 
 Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
                           const MassFlowParams& params) {
+  Field out;
+  rebuild_height_step(h, u, v, params, out);
+  return out;
+}
+
+void rebuild_height_step(const Field& h, const Field& u, const Field& v,
+                         const MassFlowParams& params, Field& out) {
+  if (&out == &h || &out == &u || &out == &v)
+    throw Error("internal: rebuild heights into one of its inputs");
   if (h.empty() || !h.same_size(u) || !h.same_size(v))
     throw Error("rebuild heights: heights and velocities must be non-empty and the same size");
   if (!(params.base_depth > 0) || !(params.min_depth > 0))
@@ -28,7 +38,7 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
   // One pass, no temporaries: d, u_x and v_y are formed where they are read (the same float
   // operations as a depth field, central_dx_at / central_dy_at and Field::sample).
   const auto depth = [&](int x, int y) { return std::max(h0 + h(x, y), dmin); };
-  Field out(w, ht);
+  ensure_size(out, w, ht);  // every pixel is written below
   solver_rows(0, ht, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *pu = u.row(y), *pv = v.row(y), *ph = h.row(y);
@@ -55,7 +65,6 @@ Field rebuild_height_step(const Field& h, const Field& u, const Field& v,
       }
     }
   });
-  return out;
 }
 
 double height_error(const Field& sfs, const Field& model) {

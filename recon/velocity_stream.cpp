@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/thread_buffer.h"
 #include "recon/horn_schunck.h"
 #include "recon/nakajima.h"
 #include "recon/solve_rows.h"
@@ -44,13 +45,13 @@ Json iterations_json(const std::vector<int>& it) {
 // unless read). Runs of `run` pairs are warm-started along themselves (Jacobi), as
 // solve_layer cuts them: from global pair numbers, so the window (a multiple of 16) never
 // cuts one.
-std::vector<FlowResult> solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e,
-                                    int a, ReconMethod method, const MassFlowParams& p,
-                                    const std::function<void()>& pair_done) {
+void solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e, int a,
+                 ReconMethod method, const MassFlowParams& p,
+                 const std::function<void()>& pair_done, std::vector<FlowResult>& flow) {
   const int n = int(tgt.size()) - 1;
   const int run = p.solver == FlowSolverKind::Jacobi ? 16 : 1;
   if (a % run) throw Error("internal: velocity window starts inside a warm-started run");
-  std::vector<FlowResult> flow(static_cast<std::size_t>(n));
+  flow.resize(static_cast<std::size_t>(n));  // the last window's fields are reused
   const int units = (n + run - 1) / run;
   const Field none;
   HornSchunckParams hs;
@@ -70,12 +71,11 @@ std::vector<FlowResult> solve_pairs(const std::vector<Field>& tgt, const std::ve
         const Field& e0 = p.brightness ? e[i] : none;
         const Field& e1 = p.brightness ? e[i + 1] : none;
         const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
-        flow[i] = solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm);
+        solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm, flow[i]);
       }
       if (pair_done) pair_done();
     }
   });
-  return flow;
 }
 
 }  // namespace
@@ -140,17 +140,19 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     const std::lock_guard<std::mutex> lock(progress_mutex);
     progress(++pairs_done);
   };
+  // The window's frames, kept from one window to the next: every field is overwritten in
+  // place (fresh pages cost a fault and the kernel's zeroing each).
+  std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
+  std::vector<std::vector<FlowResult>> flow(tgt.size());
+  std::vector<Field> e;
   while (st.next < T) {
     const int a = st.next, b = std::min(a + W, T - 1), n = b - a;
     const std::size_t nn = std::size_t(n);
-    std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
-    std::vector<std::vector<FlowResult>> flow(tgt.size());
-    std::vector<Field> e;
     tgt[0].resize(nn + 1);
-    tgt[0][0] = std::move(carry_target[0]);
+    std::swap(tgt[0][0], carry_target[0]);
     if (bright) {
       e.resize(nn + 1);
-      e[0] = std::move(carry_e);
+      std::swap(e[0], carry_e);
     }
     parallel_for(
         1, n + 1,
@@ -166,18 +168,19 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
       const std::size_t li = std::size_t(i);
       if (i > 0) {
         tgt[li].resize(nn + 1);
-        tgt[li][0] = std::move(carry_target[li]);
+        std::swap(tgt[li][0], carry_target[li]);
         parallel_for(
             1, n + 1,
             [&](int k0, int k1) {
-              for (int k = k0; k < k1; ++k)
-                tgt[li][std::size_t(k)] =
-                    halve_difference(tgt[li - 1][std::size_t(k)], reb[li - 1][std::size_t(k)]);
+              for (int k = k0; k < k1; ++k) {
+                const std::size_t kk = std::size_t(k);
+                halve_difference(tgt[li - 1][kk], reb[li - 1][kk], tgt[li][kk]);
+              }
             },
             1);
       }
       try {
-        flow[li] = solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr);
+        solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr, flow[li]);
       } catch (const Error& err) {
         if (i == 0) throw;
         st.failed_level = active = i;
@@ -185,9 +188,9 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
         break;
       }
       reb[li].resize(nn + 1);
-      reb[li][0] = std::move(st.rebuilt[li]);
+      reb[li][0] = st.rebuilt[li];  // a copy: the state stays whole until the window is done
       for (std::size_t k = 0; k < nn; ++k) {
-        reb[li][k + 1] = rebuild_height_step(reb[li][k], flow[li][k].u, flow[li][k].v, p);
+        rebuild_height_step(reb[li][k], flow[li][k].u, flow[li][k].v, p, reb[li][k + 1]);
         st.iterations[li][std::size_t(a) + k] = flow[li][k].iterations;
       }
     }
@@ -200,7 +203,9 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             const Field& sfs = tgt[0][kk];
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
-            Field sum = reb[0][kk];
+            ScopedThreadBuffer<Field> sum_buffer;
+            Field& sum = sum_buffer.get();
+            sum = reb[0][kk];
             for (int i = 1; i < active; ++i)  // sum += level i, and its ED, in one pass
               st.ed[std::size_t(i)][t] =
                   add_full_and_error(sfs, sum, reb[std::size_t(i)][kk], i, sizes);
@@ -237,10 +242,10 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
           st.rebuilt[li] = Field(sizes[li].first, sizes[li].second);
         continue;
       }
-      carry_target[li] = std::move(tgt[li][nn]);
-      st.rebuilt[li] = std::move(reb[li][nn]);
+      std::swap(carry_target[li], tgt[li][nn]);
+      st.rebuilt[li] = reb[li][nn];
     }
-    if (bright) carry_e = std::move(e[nn]);
+    if (bright) std::swap(carry_e, e[nn]);
     st.next = last ? T : b;
     if (sink.checkpoint) sink.checkpoint(st);
   }

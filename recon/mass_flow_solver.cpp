@@ -28,6 +28,7 @@
 #include "core/field_buffer.h"
 #include "core/thread_buffer.h"
 #include "recon/cg_vectors.h"
+#include "recon/multigrid_transfer.h"
 #include "recon/solve_rows.h"
 
 namespace wc {
@@ -47,69 +48,6 @@ void check_shape(const FlowSystem& s, const Field& u, const Field& v) {
 
 inline std::uint32_t abs_bits(float d) {
   return std::bit_cast<std::uint32_t>(d) & 0x7fffffffu;
-}
-
-// Position of column x in a split row of width w.
-inline int split_pos(int x, int w) {
-  return (x & 1) ? (w + 1) / 2 + x / 2 : x / 2;
-}
-
-// Average of each 2x2 cell (a missing last row / column repeats the one before), split layout.
-void restrict_cells(const Field& f, Field& c) {
-  const int w = f.width(), h = f.height(), cw = (w + 1) / 2, ch = (h + 1) / 2;
-  ensure_size(c, cw, ch);
-  for (int j = 0; j < ch; ++j) {
-    const float *r0 = f.row(2 * j), *r1 = f.row(std::min(2 * j + 1, h - 1));
-    float* o = c.row(j);
-    for (int i = 0; i < cw; ++i) {
-      const int q0 = split_pos(2 * i, w), q1 = split_pos(std::min(2 * i + 1, w - 1), w);
-      o[split_pos(i, cw)] = 0.25f * (r0[q0] + r0[q1] + r1[q0] + r1[q1]);
-    }
-  }
-}
-
-// Bilinear taps of fine index i (position q) on a coarse axis of n cells: coarse coordinate
-// i/2 - 1/4 (cell centres), clamped; i0, i1 are coarse positions.
-struct Tap {
-  int i0, i1;
-  float w0, w1;
-};
-std::vector<Tap> taps(int fine, int coarse, bool split) {
-  std::vector<Tap> t(static_cast<std::size_t>(fine));
-  for (int i = 0; i < fine; ++i) {
-    const float x = std::clamp(0.5f * float(i) - 0.25f, 0.0f, float(coarse - 1));
-    const int i0 = std::min(int(x), coarse - 1), i1 = std::min(i0 + 1, coarse - 1);
-    const float w1 = x - float(i0);
-    const int q = split ? split_pos(i, fine) : i;
-    t[std::size_t(q)] = {split ? split_pos(i0, coarse) : i0, split ? split_pos(i1, coarse) : i1,
-                         1.0f - w1, w1};
-  }
-  return t;
-}
-
-// The row taps inverted for the restriction c = Pᵀ f: coarse position c gathers w[k] f[q[k]]
-// for k < n, in increasing q (the order a scatter over q would add them, so the sums are the
-// same floats); a gather has no store-to-load chains and runs ~2x faster than the scatter.
-struct Gather {
-  static constexpr int kMax = 8;
-  int n = 0;
-  int q[kMax];
-  float w[kMax];
-};
-std::vector<Gather> invert_taps(const std::vector<Tap>& t, int coarse) {
-  std::vector<Gather> g(static_cast<std::size_t>(coarse));
-  const auto add = [&](int c, int q, float w) {
-    Gather& e = g[std::size_t(c)];
-    if (e.n == Gather::kMax) throw Error("internal: multigrid restriction with too many taps");
-    e.q[e.n] = q;
-    e.w[e.n] = w;
-    ++e.n;
-  };
-  for (std::size_t q = 0; q < t.size(); ++q) {
-    add(t[q].i0, int(q), t[q].w0);
-    add(t[q].i1, int(q), t[q].w1);
-  }
-  return g;
 }
 
 // Dense solve of the coarsest level: the matrix probed column by column.
@@ -153,8 +91,7 @@ class DenseLevel {
 struct MultigridLevel {
   FlowSystem sys;
   Field eu, ev, gu, gv, ru, rv, tmp;
-  std::vector<Tap> tx, ty;
-  std::vector<Gather> gx;  // tx inverted: the fine positions each coarse position gathers
+  TransferTaps taps;  // into the coarser level
   double weight = 1;
 };
 
@@ -178,9 +115,7 @@ class MultigridWorkspace {
       for (Field* f : {&L.eu, &L.ev, &L.gu, &L.gv, &L.ru, &L.rv}) ensure_size(*f, w, h);
       L.weight = double(w) * h / (double(fine.width) * fine.height);
       if (w * h <= std::max(p.coarsest_pixels, 1) || (w == 1 && h == 1)) break;
-      L.tx = taps(w, (w + 1) / 2, true);
-      L.gx = invert_taps(L.tx, (w + 1) / 2);
-      L.ty = taps(h, (h + 1) / 2, false);
+      transfer_taps(w, h, L.taps);
       ensure_size(L.tmp, (w + 1) / 2, h);
     }
     levels.resize(n + 1);
@@ -202,11 +137,11 @@ class MultigridWorkspace {
     flow_operator(L.sys, eu, ev, &gu, &gv, L.ru, L.rv, S);
     work += L.weight * (p.pre_smooth + p.post_smooth + 1);
     MultigridLevel& C = levels[l + 1];
-    restrict_transpose(L, L.ru, C.gu);
-    restrict_transpose(L, L.rv, C.gv);
+    restrict_transpose(L.taps, L.tmp, L.ru, C.gu);
+    restrict_transpose(L.taps, L.tmp, L.rv, C.gv);
     vcycle(l + 1, C.eu, C.ev, C.gu, C.gv, p, false);
-    prolong_add(L, C.eu, eu);
-    prolong_add(L, C.ev, ev);
+    prolong_add(L.taps, C.eu, eu);
+    prolong_add(L.taps, C.ev, ev);
     for (int i = 0; i < p.post_smooth; ++i) gauss_seidel_sweep(L.sys, eu, ev, gu, gv, true, S);
   }
 
@@ -247,100 +182,6 @@ class MultigridWorkspace {
     c.height = c.p11.height();
     ensure_size(c.fu, c.width, c.height);
     ensure_size(c.fv, c.width, c.height);
-  }
-
-  // c = Pᵀ f / 4 (P: bilinear prolongation from the coarser level).
-  static void restrict_transpose(MultigridLevel& L, const Field& f, Field& c) {
-    const int w = f.width(), h = f.height(), cw = L.tmp.width(), ch = (h + 1) / 2;
-    // Coarse column i (natural) gathers the fine columns 2i-1..2i+2 with weights ¼ ¾ ¾ ¼; away
-    // from the borders (1 <= i <= (w-3)/2) that is written out, in the gather's order (fine
-    // positions increasing: even columns 2i, 2i+2, then odd 2i-1, 2i+1), so the sums are the
-    // same floats, and the loops over even and odd i vectorise. The border columns gather.
-    const int ne = (w + 1) / 2, cne = (cw + 1) / 2, lo = 1, hi = (w - 3) / 2;
-    const int je0 = (lo + 1) / 2, je1 = hi >= 0 ? hi / 2 + 1 : 0;  // even i = 2j interior
-    const int jo0 = 0, jo1 = hi >= 1 ? (hi - 1) / 2 + 1 : 0;       // odd i = 2j + 1 interior
-    solver_rows(0, h, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        const float* __restrict in = f.row(y);
-        const float* __restrict od = in + ne;
-        float* __restrict t = L.tmp.row(y);
-        for (int i = 0; i < cw; ++i) {
-          if (i >= lo && i <= hi) continue;
-          const int p = split_pos(i, cw);
-          const Gather& g = L.gx[std::size_t(p)];
-          float sum = 0.0f;
-          for (int k = 0; k < g.n; ++k) sum += g.w[k] * in[g.q[k]];
-          t[p] = sum;
-        }
-        for (int j = je0; j < je1; ++j) {
-          const int i = 2 * j;
-          t[j] = 0.75f * in[i] + 0.25f * in[i + 1] + 0.25f * od[i - 1] + 0.75f * od[i];
-        }
-        for (int j = jo0; j < jo1; ++j) {
-          const int i = 2 * j + 1;
-          t[cne + j] = 0.75f * in[i] + 0.25f * in[i + 1] + 0.25f * od[i - 1] + 0.75f * od[i];
-        }
-      }
-    });
-    solver_rows(0, ch, [&](int j0, int j1) {
-      for (int j = j0; j < j1; ++j) {
-        float* o = c.row(j);
-        std::fill(o, o + cw, 0.0f);
-        for (int y = std::max(2 * j - 1, 0); y <= std::min(2 * j + 2, h - 1); ++y) {
-          const Tap& k = L.ty[std::size_t(y)];
-          const float wy = 0.25f * ((k.i0 == j ? k.w0 : 0.0f) + (k.i1 == j ? k.w1 : 0.0f));
-          if (wy == 0.0f) continue;
-          const float* t = L.tmp.row(y);
-          for (int i = 0; i < cw; ++i) o[i] += wy * t[i];
-        }
-      }
-    });
-  }
-
-  // fine += P coarse.
-  static void prolong_add(const MultigridLevel& L, const Field& coarse, Field& fine) {
-    const int w = fine.width(), cw = coarse.width();
-    solver_rows(0, fine.height(), [&](int y0, int y1) {
-      std::vector<float> row(static_cast<std::size_t>(cw));
-      for (int y = y0; y < y1; ++y) {
-        const Tap& k = L.ty[std::size_t(y)];
-        const float *c0 = coarse.row(k.i0), *c1 = coarse.row(k.i1);
-        for (int i = 0; i < cw; ++i) row[std::size_t(i)] = k.w0 * c0[i] + k.w1 * c1[i];
-        add_prolonged_row(L.tx, row.data(), cw, fine.row(y), w);
-      }
-    });
-  }
-
-  // o += the row taps of `row` (coarse, split layout) at every fine position. Away from the
-  // borders the taps follow the half-pixel pattern: natural fine columns 4k..4k+3 read the
-  // coarse columns 2k-1..2k+2, i.e. the split halves E (even) and O (odd) at k-1, k, k+1,
-  // with the weights 0.25 and 0.75 (the taps' own 1 - w1 and w1): written out so the loop
-  // vectorises, the same floats in the same order; the border columns use the taps.
-  static void add_prolonged_row(const std::vector<Tap>& tx, const float* __restrict row, int cw,
-                                float* __restrict o, int w) {
-    const auto by_taps = [&](int i) {
-      const Tap& t = tx[std::size_t(split_pos(i, w))];
-      o[split_pos(i, w)] += t.w0 * row[std::size_t(t.i0)] + t.w1 * row[std::size_t(t.i1)];
-    };
-    // Interior groups k: 1 <= k, fine 4k + 3 < w and coarse 2k + 2 <= cw - 1 (no clamping).
-    const int k1 = cw >= 3 ? std::min((cw - 3) / 2, (w - 4) / 4) : 0;
-    if (k1 < 1) {
-      for (int i = 0; i < w; ++i) by_taps(i);
-      return;
-    }
-    const int ne = (w + 1) / 2, cne = (cw + 1) / 2;
-    const float* __restrict E = row;
-    const float* __restrict O = row + cne;
-    float* __restrict oe = o;       // fine even columns 2m at m
-    float* __restrict oo = o + ne;  // fine odd columns 2m + 1 at m
-    for (int i = 0; i < 4; ++i) by_taps(i);
-    for (int k = 1; k <= k1; ++k) {
-      oe[2 * k] += 0.25f * O[k - 1] + 0.75f * E[k];      // fine 4k
-      oe[2 * k + 1] += 0.25f * E[k] + 0.75f * O[k];      // fine 4k + 2
-      oo[2 * k] += 0.75f * E[k] + 0.25f * O[k];          // fine 4k + 1
-      oo[2 * k + 1] += 0.75f * O[k] + 0.25f * E[k + 1];  // fine 4k + 3
-    }
-    for (int i = 4 * (k1 + 1); i < w; ++i) by_taps(i);
   }
 };
 

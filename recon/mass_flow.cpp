@@ -25,6 +25,16 @@
 
 namespace wc {
 
+// The interior loops below write only to their own rows: no iteration reads what another
+// writes, which the compiler cannot prove for the many row pointers.
+#if defined(__clang__)
+#define WC_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define WC_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define WC_INDEPENDENT_ITERATIONS
+#endif
+
 BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1) {
   if (e0.empty() || !e0.same_size(e1))
     throw Error("mass flow: the two brightness frames must be non-empty and the same size");
@@ -62,6 +72,65 @@ void check_params(const MassFlowParams& p) {
   if (p.max_iterations < 1) bad("max_iterations", p.max_iterations);
   if (!(p.base_depth > 0)) bad("base_depth", p.base_depth);
   if (!(p.min_depth > 0)) bad("min_depth", p.min_depth);
+}
+
+// P and f at pixel x of row y (pass 2 of build_flow_system). w_zx, w_zy are the differences
+// of the field w_z = c (method.md), adjoint at the border for the energy discretisation: sl,
+// sr, su, sd are -1 there. Edge: x may be a border column (clamped neighbours, signs).
+template <bool Adv, bool Bright, bool Edge>
+[[gnu::always_inline]] inline void system_at(FlowSystem& s, const float* __restrict pc,
+                                             const float* __restrict cu, const float* __restrict cd,
+                                             const float* a0, const float* b0, const float* a1,
+                                             const float* b1, int x, int w, int y, float su,
+                                             float sd, bool energy) {
+  const float b2 = s.beta2;
+  const int xm = Edge ? std::max(x - 1, 0) : x - 1, xp = Edge ? std::min(x + 1, w - 1) : x + 1;
+  const float sl = Edge && energy && x == 0 ? -1.0f : 1.0f;
+  const float sr = Edge && energy && x == w - 1 ? -1.0f : 1.0f;
+  float fu = b2 * 0.5f * (sr * pc[xp] - sl * pc[xm]);
+  float fv = b2 * 0.5f * (sd * cd[x] - su * cu[x]);
+  float p11 = 0, p12 = 0, p22 = 0;
+  if constexpr (Adv) {
+    const float a = s.a.row(y)[x], b = s.b.row(y)[x];
+    p11 += b2 * a * a;
+    p12 += b2 * a * b;
+    p22 += b2 * b * b;
+    fu -= b2 * a * pc[x];
+    fv -= b2 * b * pc[x];
+  }
+  if constexpr (Bright) {
+    // Eqs. 3.11-3.13 on the cube x..x+1, y..y+1, t..t+1.
+    const auto [ex, ey, et] = cube_derivatives_at(a0, b0, a1, b1, x, xp);
+    p11 += ex * ex;
+    p12 += ex * ey;
+    p22 += ey * ey;
+    fu -= ex * et;
+    fv -= ey * et;
+  }
+  s.p11.row(y)[x] = p11;
+  s.p12.row(y)[x] = p12;
+  s.p22.row(y)[x] = p22;
+  s.fu.row(y)[x] = fu;
+  s.fv.row(y)[x] = fv;
+}
+
+// Row y of pass 2: the border columns with their clamps and signs, the interior columns
+// without (a factor 1 is exact, so these are the same floats) in a loop that vectorises.
+template <bool Adv, bool Bright>
+void system_row(FlowSystem& s, const Field& c, const Field& e0, const Field& e1, int y,
+                bool energy) {
+  const int w = s.width, h = s.height;
+  const float *pc = c.row(y), *cu = c.row(std::max(y - 1, 0)), *cd = c.row(std::min(y + 1, h - 1));
+  const float su = energy && y == 0 ? -1.0f : 1.0f, sd = energy && y == h - 1 ? -1.0f : 1.0f;
+  const int yp = std::min(y + 1, h - 1);
+  const float *a0 = nullptr, *b0 = nullptr, *a1 = nullptr, *b1 = nullptr;
+  if constexpr (Bright) a0 = e0.row(y), b0 = e0.row(yp), a1 = e1.row(y), b1 = e1.row(yp);
+  system_at<Adv, Bright, true>(s, pc, cu, cd, a0, b0, a1, b1, 0, w, y, su, sd, energy);
+  WC_INDEPENDENT_ITERATIONS
+  for (int x = 1; x < w - 1; ++x)
+    system_at<Adv, Bright, false>(s, pc, cu, cd, a0, b0, a1, b1, x, w, y, su, sd, energy);
+  if (w > 1)
+    system_at<Adv, Bright, true>(s, pc, cu, cd, a0, b0, a1, b1, w - 1, w, y, su, sd, energy);
 }
 
 }  // namespace
@@ -119,44 +188,17 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
       }
     }
   });
-  // Pass 2: P and f. w_zx, w_zy are the differences of the field w_z (method.md), adjoint at
-  // the border for the energy discretisation.
+  // Pass 2: P and f (system_row).
+  const Field none;
+  const Field &ea = params.brightness ? e0 : none, &eb = params.brightness ? e1 : none;
   solver_rows(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float *pc = c.row(y), *cu = c.row(std::max(y - 1, 0));
-      const float* cd = c.row(std::min(y + 1, h - 1));
-      const float su = energy && y == 0 ? -1.0f : 1.0f, sd = energy && y == h - 1 ? -1.0f : 1.0f;
-      for (int x = 0; x < w; ++x) {
-        const int xm = std::max(x - 1, 0), xp = std::min(x + 1, w - 1);
-        const float sl = energy && x == 0 ? -1.0f : 1.0f, sr = energy && x == w - 1 ? -1.0f : 1.0f;
-        float fu = b2 * 0.5f * (sr * pc[xp] - sl * pc[xm]);
-        float fv = b2 * 0.5f * (sd * cd[x] - su * cu[x]);
-        float p11 = 0, p12 = 0, p22 = 0;
-        if (params.advection) {
-          const float a = s.a(x, y), b = s.b(x, y);
-          p11 += b2 * a * a;
-          p12 += b2 * a * b;
-          p22 += b2 * b * b;
-          fu -= b2 * a * pc[x];
-          fv -= b2 * b * pc[x];
-        }
-        if (params.brightness) {
-          // Eqs. 3.11-3.13 on the cube x..x+1, y..y+1, t..t+1.
-          const int yp = std::min(y + 1, h - 1);
-          const float *a0 = e0.row(y), *b0 = e0.row(yp), *a1 = e1.row(y), *b1 = e1.row(yp);
-          const auto [ex, ey, et] = cube_derivatives_at(a0, b0, a1, b1, x, xp);
-          p11 += ex * ex;
-          p12 += ex * ey;
-          p22 += ey * ey;
-          fu -= ex * et;
-          fv -= ey * et;
-        }
-        s.p11(x, y) = p11;
-        s.p12(x, y) = p12;
-        s.p22(x, y) = p22;
-        s.fu(x, y) = fu;
-        s.fv(x, y) = fv;
-      }
+      if (params.advection)
+        params.brightness ? system_row<true, true>(s, c, ea, eb, y, energy)
+                          : system_row<true, false>(s, c, ea, eb, y, energy);
+      else
+        params.brightness ? system_row<false, true>(s, c, ea, eb, y, energy)
+                          : system_row<false, false>(s, c, ea, eb, y, energy);
     }
   });
 }
@@ -265,16 +307,6 @@ template <bool Adv, bool G, bool Edge>
 inline std::uint32_t abs_bits(float d) {
   return std::bit_cast<std::uint32_t>(d) & 0x7fffffffu;
 }
-
-// The interior loops below write only to their own row buffers: no iteration reads what
-// another writes, which the compiler cannot prove for the many row pointers.
-#if defined(__clang__)
-#define WC_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
-#define WC_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#else
-#define WC_INDEPENDENT_ITERATIONS
-#endif
 
 // g + N(u, v) at the columns x ≡ parity (mod 2) of the row (parity -1: every column) into
 // (tu, tv)[i - first], i the column's position: x in the natural layout; x/2 for even x and

@@ -103,8 +103,10 @@ void pair(benchmark::State& state, bool advection) {
   wc::set_thread_count(1);
   wc::FlowResult r;
   for (auto _ : state) {
-    r = p.brightness ? wc::solve_mass_flow(c.light[0], c.light[1], c.sfs[0], c.sfs[1], p)
-                     : wc::solve_mass_flow(none, none, c.sfs[0], c.sfs[1], p);
+    if (p.brightness)
+      wc::solve_mass_flow(c.light[0], c.light[1], c.sfs[0], c.sfs[1], p, nullptr, r);
+    else
+      wc::solve_mass_flow(none, none, c.sfs[0], c.sfs[1], p, nullptr, r);
     benchmark::DoNotOptimize(r.u.data());
   }
   wc::set_thread_count(2);

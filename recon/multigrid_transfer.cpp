@@ -116,14 +116,17 @@ void restrict_transpose(const TransferTaps& L, Field& tmp, const Field& f, Field
       const float* __restrict in = f.row(y);
       const float* __restrict od = in + ne;
       float* __restrict t = tmp.row(y);
-      for (int i = 0; i < cw; ++i) {
-        if (i >= lo && i <= hi) continue;
+      const auto gather = [&](int i) {
         const int p = split_pos(i, cw);
         const TransferGather& g = L.gx[std::size_t(p)];
         float sum = 0.0f;
         for (int k = 0; k < g.n; ++k) sum += g.w[k] * in[g.q[k]];
         t[p] = sum;
-      }
+      };
+      // Only the border columns (i < lo, i > hi): a loop over every column that skipped the
+      // interior cost as much as the rest of the restriction.
+      for (int i = 0; i < std::min(lo, cw); ++i) gather(i);
+      for (int i = std::max(hi + 1, lo); i < cw; ++i) gather(i);
       for (int j = je0; j < je1; ++j) {
         const int i = 2 * j;
         t[j] = 0.75f * in[i] + 0.25f * in[i + 1] + 0.25f * od[i - 1] + 0.75f * od[i];

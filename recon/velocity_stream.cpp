@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <numeric>
 #include <string>
@@ -47,7 +48,7 @@ Json iterations_json(const std::vector<int>& it) {
 // cuts one.
 void solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e, int a,
                  ReconMethod method, const MassFlowParams& p,
-                 const std::function<void()>& pair_done, std::vector<FlowResult>& flow) {
+                 const std::function<void(int)>& pair_done, std::vector<FlowResult>& flow) {
   const int n = int(tgt.size()) - 1;
   const int run = p.solver == FlowSolverKind::Jacobi ? 16 : 1;
   if (a % run) throw Error("internal: velocity window starts inside a warm-started run");
@@ -73,10 +74,57 @@ void solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e, int
         const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
         solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm, flow[i]);
       }
-      if (pair_done) pair_done();
+      pair_done(k);
     }
   });
 }
+
+// Eq. 3.40 along a window's pairs while they are solved: frame k+1 is rebuilt from frame k and
+// pair k's velocity as soon as both exist, by whichever thread has just solved a pair (one at a
+// time: the chain is sequential), so no core waits for the whole chain after the last pair.
+// The same rebuilds in the same order as a loop after the solves.
+class RebuildChain {
+ public:
+  RebuildChain(std::vector<Field>& reb, const std::vector<FlowResult>& flow,
+               const MassFlowParams& p)
+      : reb_(reb), flow_(flow), p_(p), solved_(reb.size() - 1, 0) {}
+  // Pair k is solved (its velocity is final).
+  void solved(int k) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    solved_[std::size_t(k)] = 1;
+    if (busy_) return;  // the thread advancing the chain sees pair k when it gets there
+    busy_ = true;
+    while (!error_ && next_ < solved_.size() && solved_[next_]) {
+      const std::size_t j = next_;
+      lock.unlock();
+      try {
+        rebuild_height_step(reb_[j], flow_[j].u, flow_[j].v, p_, reb_[j + 1]);
+      } catch (...) {
+        lock.lock();
+        error_ = std::current_exception();  // rethrown by finish(), not taken for the solver's
+        break;
+      }
+      lock.lock();
+      ++next_;
+    }
+    busy_ = false;
+  }
+  // After the pairs: the rebuild's own error, if any; every frame rebuilt.
+  void finish() const {
+    if (error_) std::rethrow_exception(error_);
+    if (next_ != solved_.size()) throw Error("internal: heights not rebuilt for every pair");
+  }
+
+ private:
+  std::vector<Field>& reb_;
+  const std::vector<FlowResult>& flow_;
+  const MassFlowParams& p_;
+  std::mutex mutex_;
+  std::vector<char> solved_;
+  std::size_t next_ = 0;
+  bool busy_ = false;
+  std::exception_ptr error_;
+};
 
 }  // namespace
 
@@ -179,20 +227,26 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
             },
             1);
       }
+      reb[li].resize(nn + 1);
+      reb[li][0] = st.rebuilt[li];  // a copy: the state stays whole until the window is done
+      RebuildChain chain(reb[li], flow[li], p);
       try {
-        solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr, flow[li]);
+        solve_pairs(
+            tgt[li], e, a, method, p,
+            [&](int k) {
+              chain.solved(k);
+              if (i == 0) pair_done();
+            },
+            flow[li]);
       } catch (const Error& err) {
         if (i == 0) throw;
         st.failed_level = active = i;
         st.failed_what = err.what();
         break;
       }
-      reb[li].resize(nn + 1);
-      reb[li][0] = st.rebuilt[li];  // a copy: the state stays whole until the window is done
-      for (std::size_t k = 0; k < nn; ++k) {
-        rebuild_height_step(reb[li][k], flow[li][k].u, flow[li][k].v, p, reb[li][k + 1]);
+      chain.finish();
+      for (std::size_t k = 0; k < nn; ++k)
         st.iterations[li][std::size_t(a) + k] = flow[li][k].iterations;
-      }
     }
     // ED of every partial sum of the levels, frames a+1..b.
     parallel_for(

@@ -31,6 +31,6 @@ if(WATERCAST_HAVE_AVX2)
   else()
     set(flow_simd -mavx2)
   endif()
-  set_source_files_properties(mass_flow.cpp derivatives.cpp cg_vectors.cpp multigrid_transfer.cpp
+  set_source_files_properties(mass_flow.cpp derivatives.cpp cg_vectors.cpp multigrid_transfer.cpp rebuild_heights.cpp
                               PROPERTIES COMPILE_OPTIONS "${flow_simd};-ffp-contract=off")
 endif()

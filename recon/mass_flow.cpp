@@ -379,12 +379,14 @@ float jacobi_rows(const FlowSystem& s, const Field& u, const Field& v, Field& uo
 
 // A Gauss-Seidel sweep for A z = g: rows of one parity in parallel, each row's even then odd
 // columns (the colour order (0,0), (1,0), (0,1), (1,1)); reverse runs the colours backwards.
-template <bool Adv, FlowLayout L>
+// Without Change the largest change is not formed (0 is returned): the multigrid's smoothing
+// does not read it, and it cost a load, a subtraction and a maximum per unknown.
+template <bool Adv, FlowLayout L, bool Change>
 float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
                      bool reverse) {
   const Weights k = weights(s);
   const int w = s.width, h = s.height, ne = (w + 1) / 2;
-  std::vector<std::uint32_t> row_change(std::size_t(h), 0);
+  std::vector<std::uint32_t> row_change(Change ? std::size_t(h) : 0, 0);
   for (int phase = 0; phase < 2; ++phase) {
     const int cy = reverse ? 1 - phase : phase;
     solver_rows(0, (h - cy + 1) / 2, [&](int i0, int i1) {
@@ -406,15 +408,17 @@ float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, c
           for (int i = first; i < end; i += step) {
             float nu, nv;
             solve_at(k, r, i, t.u[std::size_t(i - off)], t.v[std::size_t(i - off)], nu, nv);
-            change = std::max(change, std::max(abs_bits(nu - pu[i]), abs_bits(nv - pv[i])));
+            if constexpr (Change)
+              change = std::max(change, std::max(abs_bits(nu - pu[i]), abs_bits(nv - pv[i])));
             pu[i] = nu;
             pv[i] = nv;
           }
         }
-        row_change[std::size_t(y)] = std::max(row_change[std::size_t(y)], change);
+        if constexpr (Change) row_change[std::size_t(y)] = change;
       }
     });
   }
+  if constexpr (!Change) return 0.0f;
   return std::bit_cast<float>(*std::max_element(row_change.begin(), row_change.end()));
 }
 
@@ -462,13 +466,17 @@ double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& 
 }
 
 float gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                         bool reverse, FlowLayout layout) {
+                         bool reverse, FlowLayout layout, bool change) {
   check_shape(s, u, v);
-  if (layout == FlowLayout::Split)
-    return s.advection ? gauss_seidel_t<true, FlowLayout::Split>(s, u, v, gu, gv, reverse)
-                       : gauss_seidel_t<false, FlowLayout::Split>(s, u, v, gu, gv, reverse);
-  return s.advection ? gauss_seidel_t<true, FlowLayout::Natural>(s, u, v, gu, gv, reverse)
-                     : gauss_seidel_t<false, FlowLayout::Natural>(s, u, v, gu, gv, reverse);
+  constexpr FlowLayout N = FlowLayout::Natural, S = FlowLayout::Split;
+  if (layout == S && !change)
+    return s.advection ? gauss_seidel_t<true, S, false>(s, u, v, gu, gv, reverse)
+                       : gauss_seidel_t<false, S, false>(s, u, v, gu, gv, reverse);
+  if (layout == S)
+    return s.advection ? gauss_seidel_t<true, S, true>(s, u, v, gu, gv, reverse)
+                       : gauss_seidel_t<false, S, true>(s, u, v, gu, gv, reverse);
+  return s.advection ? gauss_seidel_t<true, N, true>(s, u, v, gu, gv, reverse)
+                     : gauss_seidel_t<false, N, true>(s, u, v, gu, gv, reverse);
 }
 
 double gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v) {

@@ -133,7 +133,9 @@ class MultigridWorkspace {
     }
     if (!keep) eu.fill(0.0f), ev.fill(0.0f);
     constexpr FlowLayout S = FlowLayout::Split;
-    for (int i = 0; i < p.pre_smooth; ++i) gauss_seidel_sweep(L.sys, eu, ev, gu, gv, false, S);
+    // The smoothing sweeps' largest change is not read: not formed.
+    for (int i = 0; i < p.pre_smooth; ++i)
+      gauss_seidel_sweep(L.sys, eu, ev, gu, gv, false, S, false);
     flow_operator(L.sys, eu, ev, &gu, &gv, L.ru, L.rv, S);
     work += L.weight * (p.pre_smooth + p.post_smooth + 1);
     MultigridLevel& C = levels[l + 1];
@@ -142,7 +144,8 @@ class MultigridWorkspace {
     vcycle(l + 1, C.eu, C.ev, C.gu, C.gv, p, false);
     prolong_add(L.taps, C.eu, eu);
     prolong_add(L.taps, C.ev, ev);
-    for (int i = 0; i < p.post_smooth; ++i) gauss_seidel_sweep(L.sys, eu, ev, gu, gv, true, S);
+    for (int i = 0; i < p.post_smooth; ++i)
+      gauss_seidel_sweep(L.sys, eu, ev, gu, gv, true, S, false);
   }
 
  private:

@@ -63,9 +63,10 @@ void flow_residual(const FlowSystem& s, const Field& u, const Field& v, Field& r
 enum class FlowLayout { Natural, Split };
 void to_split(const Field& in, Field& out);
 void from_split(const Field& in, Field& out);
-// Gauss-Seidel sweep for A z = g (colours backwards when reverse); returns the largest change.
+// Gauss-Seidel sweep for A z = g (colours backwards when reverse); returns the largest change
+// (0 without `change`: not formed, in the split layout).
 float gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                         bool reverse, FlowLayout layout);
+                         bool reverse, FlowLayout layout, bool change = true);
 // out = g - A z, or out = A z when gu and gv are null.
 void flow_operator(const FlowSystem& s, const Field& u, const Field& v, const Field* gu,
                    const Field* gv, Field& out_u, Field& out_v, FlowLayout layout);

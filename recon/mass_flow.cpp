@@ -380,10 +380,12 @@ float jacobi_rows(const FlowSystem& s, const Field& u, const Field& v, Field& uo
 // A Gauss-Seidel sweep for A z = g: rows of one parity in parallel, each row's even then odd
 // columns (the colour order (0,0), (1,0), (0,1), (1,1)); reverse runs the colours backwards.
 // Without Change the largest change is not formed (0 is returned): the multigrid's smoothing
-// does not read it, and it cost a load, a subtraction and a maximum per unknown.
+// does not read it, and it cost a load, a subtraction and a maximum per unknown. With zero
+// (z = 0 on entry) the first colour's neighbours are all zero, and g + N(0) is g + 0 to the
+// bit (every term of N is a product of a finite weight and +-0, and +0 + -0 = +0): not formed.
 template <bool Adv, FlowLayout L, bool Change>
 float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                     bool reverse) {
+                     bool reverse, bool zero) {
   const Weights k = weights(s);
   const int w = s.width, h = s.height, ne = (w + 1) / 2;
   std::vector<std::uint32_t> row_change(Change ? std::size_t(h) : 0, 0);
@@ -402,8 +404,15 @@ float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, c
           const bool split = L == FlowLayout::Split;
           const int first = split ? (parity ? ne : 0) : parity;
           const int end = split ? (parity ? w : ne) : w, step = split ? 1 : 2;
-          rhs_columns<Adv, true, L>(k, r, w, parity, split ? first : 0, t.u.data(), t.v.data());
           const int off = split ? first : 0;
+          if (zero && phase == 0 && pass == 0) {
+            for (int i = first; i < end; i += step) {
+              t.u[std::size_t(i - off)] = r.gu[i] + 0.0f;
+              t.v[std::size_t(i - off)] = r.gv[i] + 0.0f;
+            }
+          } else {
+            rhs_columns<Adv, true, L>(k, r, w, parity, off, t.u.data(), t.v.data());
+          }
           WC_INDEPENDENT_ITERATIONS
           for (int i = first; i < end; i += step) {
             float nu, nv;
@@ -466,17 +475,18 @@ double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& 
 }
 
 float gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                         bool reverse, FlowLayout layout, bool change) {
+                         bool reverse, FlowLayout layout, bool change, bool zero) {
   check_shape(s, u, v);
   constexpr FlowLayout N = FlowLayout::Natural, S = FlowLayout::Split;
+  const bool a = s.advection;
   if (layout == S && !change)
-    return s.advection ? gauss_seidel_t<true, S, false>(s, u, v, gu, gv, reverse)
-                       : gauss_seidel_t<false, S, false>(s, u, v, gu, gv, reverse);
+    return a ? gauss_seidel_t<true, S, false>(s, u, v, gu, gv, reverse, zero)
+             : gauss_seidel_t<false, S, false>(s, u, v, gu, gv, reverse, zero);
   if (layout == S)
-    return s.advection ? gauss_seidel_t<true, S, true>(s, u, v, gu, gv, reverse)
-                       : gauss_seidel_t<false, S, true>(s, u, v, gu, gv, reverse);
-  return s.advection ? gauss_seidel_t<true, N, true>(s, u, v, gu, gv, reverse)
-                     : gauss_seidel_t<false, N, true>(s, u, v, gu, gv, reverse);
+    return a ? gauss_seidel_t<true, S, true>(s, u, v, gu, gv, reverse, zero)
+             : gauss_seidel_t<false, S, true>(s, u, v, gu, gv, reverse, zero);
+  return a ? gauss_seidel_t<true, N, true>(s, u, v, gu, gv, reverse, zero)
+           : gauss_seidel_t<false, N, true>(s, u, v, gu, gv, reverse, zero);
 }
 
 double gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v) {

@@ -135,7 +135,7 @@ class MultigridWorkspace {
     constexpr FlowLayout S = FlowLayout::Split;
     // The smoothing sweeps' largest change is not read: not formed.
     for (int i = 0; i < p.pre_smooth; ++i)
-      gauss_seidel_sweep(L.sys, eu, ev, gu, gv, false, S, false);
+      gauss_seidel_sweep(L.sys, eu, ev, gu, gv, false, S, false, i == 0 && !keep);
     flow_operator(L.sys, eu, ev, &gu, &gv, L.ru, L.rv, S);
     work += L.weight * (p.pre_smooth + p.post_smooth + 1);
     MultigridLevel& C = levels[l + 1];

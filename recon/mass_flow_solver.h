@@ -64,9 +64,10 @@ enum class FlowLayout { Natural, Split };
 void to_split(const Field& in, Field& out);
 void from_split(const Field& in, Field& out);
 // Gauss-Seidel sweep for A z = g (colours backwards when reverse); returns the largest change
-// (0 without `change`: not formed, in the split layout).
+// (0 without `change`: not formed, in the split layout). zero: z is 0 on entry (the first
+// colour's update is then M⁻¹ g, taken without the stencil: the same floats).
 float gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                         bool reverse, FlowLayout layout, bool change = true);
+                         bool reverse, FlowLayout layout, bool change = true, bool zero = false);
 // out = g - A z, or out = A z when gu and gv are null.
 void flow_operator(const FlowSystem& s, const Field& u, const Field& v, const Field* gu,
                    const Field* gv, Field& out_u, Field& out_v, FlowLayout layout);

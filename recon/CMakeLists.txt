@@ -4,7 +4,9 @@ watercast_module(recon DEPS watercast_core Eigen3::Eigen)
 # machine has it (top-level CMakeLists.txt, WATERCAST_AVX2): the same floats as the SSE2
 # build (no FMA; GCC does not reorder float sums), measured bit-identical on the pot. Only
 # these files (derivatives.cpp: the cube stencil mass_flow.cpp shares; cg_vectors.cpp: the
-# conjugate gradients' vector operations): Eigen, in mass_flow_solver.cpp, picks other kernels (other roundings) with AVX.
+# conjugate gradients' vector operations; multigrid_transfer.cpp: the multigrid's restriction
+# and prolongation; rebuild_heights.cpp: eq. 3.40): Eigen, in mass_flow_solver.cpp, picks
+# other kernels (other roundings) with AVX.
 # Where the build machine also runs AVX-512 (F, VL, BW, DQ), the same files use it with 512-bit
 # vectors: each lane computes what it computed before (no FMA: -ffp-contract=off, as the ISO
 # mode already implies), measured bit-identical on the pot and the lake clip
@@ -31,6 +33,6 @@ if(WATERCAST_HAVE_AVX2)
   else()
     set(flow_simd -mavx2)
   endif()
-  set_source_files_properties(mass_flow.cpp derivatives.cpp cg_vectors.cpp multigrid_transfer.cpp rebuild_heights.cpp
-                              PROPERTIES COMPILE_OPTIONS "${flow_simd};-ffp-contract=off")
+  set_source_files_properties(mass_flow.cpp derivatives.cpp cg_vectors.cpp multigrid_transfer.cpp
+                              rebuild_heights.cpp PROPERTIES COMPILE_OPTIONS "${flow_simd};-ffp-contract=off")
 endif()

@@ -12,10 +12,10 @@
 #include <mutex>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/parallel.h"
-#include "core/thread_buffer.h"
 #include "recon/horn_schunck.h"
 #include "recon/nakajima.h"
 #include "recon/solve_rows.h"
@@ -189,7 +189,9 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     progress(++pairs_done);
   };
   // The window's frames, kept from one window to the next: every field is overwritten in
-  // place (fresh pages cost a fault and the kernel's zeroing each).
+  // place (fresh pages cost a fault and the kernel's zeroing each), but the carried frame,
+  // moved in and out (a swap would keep a stale frame per level beside the window), each
+  // moved-from field reset to empty (a moved-from Field keeps its size, not its storage).
   std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
   std::vector<std::vector<FlowResult>> flow(tgt.size());
   std::vector<Field> e;
@@ -197,10 +199,10 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     const int a = st.next, b = std::min(a + W, T - 1), n = b - a;
     const std::size_t nn = std::size_t(n);
     tgt[0].resize(nn + 1);
-    std::swap(tgt[0][0], carry_target[0]);
+    tgt[0][0] = std::exchange(carry_target[0], Field());
     if (bright) {
       e.resize(nn + 1);
-      std::swap(e[0], carry_e);
+      e[0] = std::exchange(carry_e, Field());
     }
     parallel_for(
         1, n + 1,
@@ -216,7 +218,7 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
       const std::size_t li = std::size_t(i);
       if (i > 0) {
         tgt[li].resize(nn + 1);
-        std::swap(tgt[li][0], carry_target[li]);
+        tgt[li][0] = std::exchange(carry_target[li], Field());
         parallel_for(
             1, n + 1,
             [&](int k0, int k1) {
@@ -248,24 +250,24 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
       for (std::size_t k = 0; k < nn; ++k)
         st.iterations[li][std::size_t(a) + k] = flow[li][k].iterations;
     }
-    // ED of every partial sum of the levels, frames a+1..b.
+    // ED of every partial sum of the levels, frames a+1..b; a partial sum per chunk of frames
+    // (a chunk per thread: no fresh field per frame, and none kept past this pass).
     parallel_for(
         1, n + 1,
         [&](int k0, int k1) {
+          Field sum;
           for (int k = k0; k < k1; ++k) {
             const std::size_t kk = std::size_t(k), t = std::size_t(a + k);
             const Field& sfs = tgt[0][kk];
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
-            ScopedThreadBuffer<Field> sum_buffer;
-            Field& sum = sum_buffer.get();
             sum = reb[0][kk];
             for (int i = 1; i < active; ++i)  // sum += level i, and its ED, in one pass
               st.ed[std::size_t(i)][t] =
                   add_full_and_error(sfs, sum, reb[std::size_t(i)][kk], i, sizes);
           }
         },
-        1);
+        std::max(1, (n + thread_count() - 1) / thread_count()));
     const bool last = b == T - 1;
     // Levels not solved (after a failure): zeros of their size, never summed.
     std::vector<Field> unused;
@@ -296,12 +298,19 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
           st.rebuilt[li] = Field(sizes[li].first, sizes[li].second);
         continue;
       }
-      std::swap(carry_target[li], tgt[li][nn]);
+      carry_target[li] = std::exchange(tgt[li][nn], Field());
       st.rebuilt[li] = reb[li][nn];
     }
-    if (bright) std::swap(carry_e, e[nn]);
+    if (bright) carry_e = std::exchange(e[nn], Field());
     st.next = last ? T : b;
     if (sink.checkpoint) sink.checkpoint(st);
+    // Only the image's level keeps its fields for the next window: the residual levels' (a
+    // third of the window's fields between them) would be held through the next window's
+    // image-level solves, beside the solver's largest workspace.
+    for (int i = 1; i < L; ++i) {
+      const std::size_t li = std::size_t(i);
+      tgt[li].clear(), reb[li].clear(), flow[li].clear();
+    }
   }
 }
 

@@ -18,12 +18,22 @@
 
 #include "core/error.h"
 #include "core/field_buffer.h"
-#include "core/parallel.h"
 #include "core/thread_buffer.h"
 #include "recon/derivatives.h"
 #include "recon/mass_flow_solver.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
+
+// The interior loops below write only to their own rows: no iteration reads what another
+// writes, which the compiler cannot prove for the many row pointers.
+#if defined(__clang__)
+#define WC_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define WC_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define WC_INDEPENDENT_ITERATIONS
+#endif
 
 BrightnessDerivatives brightness_derivatives(const Field& e0, const Field& e1) {
   if (e0.empty() || !e0.same_size(e1))
@@ -62,6 +72,65 @@ void check_params(const MassFlowParams& p) {
   if (p.max_iterations < 1) bad("max_iterations", p.max_iterations);
   if (!(p.base_depth > 0)) bad("base_depth", p.base_depth);
   if (!(p.min_depth > 0)) bad("min_depth", p.min_depth);
+}
+
+// P and f at pixel x of row y (pass 2 of build_flow_system). w_zx, w_zy are the differences
+// of the field w_z = c (method.md), adjoint at the border for the energy discretisation: sl,
+// sr, su, sd are -1 there. Edge: x may be a border column (clamped neighbours, signs).
+template <bool Adv, bool Bright, bool Edge>
+[[gnu::always_inline]] inline void system_at(FlowSystem& s, const float* __restrict pc,
+                                             const float* __restrict cu, const float* __restrict cd,
+                                             const float* a0, const float* b0, const float* a1,
+                                             const float* b1, int x, int w, int y, float su,
+                                             float sd, bool energy) {
+  const float b2 = s.beta2;
+  const int xm = Edge ? std::max(x - 1, 0) : x - 1, xp = Edge ? std::min(x + 1, w - 1) : x + 1;
+  const float sl = Edge && energy && x == 0 ? -1.0f : 1.0f;
+  const float sr = Edge && energy && x == w - 1 ? -1.0f : 1.0f;
+  float fu = b2 * 0.5f * (sr * pc[xp] - sl * pc[xm]);
+  float fv = b2 * 0.5f * (sd * cd[x] - su * cu[x]);
+  float p11 = 0, p12 = 0, p22 = 0;
+  if constexpr (Adv) {
+    const float a = s.a.row(y)[x], b = s.b.row(y)[x];
+    p11 += b2 * a * a;
+    p12 += b2 * a * b;
+    p22 += b2 * b * b;
+    fu -= b2 * a * pc[x];
+    fv -= b2 * b * pc[x];
+  }
+  if constexpr (Bright) {
+    // Eqs. 3.11-3.13 on the cube x..x+1, y..y+1, t..t+1.
+    const auto [ex, ey, et] = cube_derivatives_at(a0, b0, a1, b1, x, xp);
+    p11 += ex * ex;
+    p12 += ex * ey;
+    p22 += ey * ey;
+    fu -= ex * et;
+    fv -= ey * et;
+  }
+  s.p11.row(y)[x] = p11;
+  s.p12.row(y)[x] = p12;
+  s.p22.row(y)[x] = p22;
+  s.fu.row(y)[x] = fu;
+  s.fv.row(y)[x] = fv;
+}
+
+// Row y of pass 2: the border columns with their clamps and signs, the interior columns
+// without (a factor 1 is exact, so these are the same floats) in a loop that vectorises.
+template <bool Adv, bool Bright>
+void system_row(FlowSystem& s, const Field& c, const Field& e0, const Field& e1, int y,
+                bool energy) {
+  const int w = s.width, h = s.height;
+  const float *pc = c.row(y), *cu = c.row(std::max(y - 1, 0)), *cd = c.row(std::min(y + 1, h - 1));
+  const float su = energy && y == 0 ? -1.0f : 1.0f, sd = energy && y == h - 1 ? -1.0f : 1.0f;
+  const int yp = std::min(y + 1, h - 1);
+  const float *a0 = nullptr, *b0 = nullptr, *a1 = nullptr, *b1 = nullptr;
+  if constexpr (Bright) a0 = e0.row(y), b0 = e0.row(yp), a1 = e1.row(y), b1 = e1.row(yp);
+  system_at<Adv, Bright, true>(s, pc, cu, cd, a0, b0, a1, b1, 0, w, y, su, sd, energy);
+  WC_INDEPENDENT_ITERATIONS
+  for (int x = 1; x < w - 1; ++x)
+    system_at<Adv, Bright, false>(s, pc, cu, cd, a0, b0, a1, b1, x, w, y, su, sd, energy);
+  if (w > 1)
+    system_at<Adv, Bright, true>(s, pc, cu, cd, a0, b0, a1, b1, w - 1, w, y, su, sd, energy);
 }
 
 }  // namespace
@@ -104,7 +173,7 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
   ScopedThreadBuffer<Field> c_buffer;  // taken here: the workers below use the caller's
   Field& c = c_buffer.get();
   ensure_size(c, w, h);
-  parallel_for(0, h, [&](int y0, int y1) {
+  solver_rows(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float *r0 = h0.row(y), *r1 = h1.row(y);
       const float *up = h0.row(std::max(y - 1, 0)), *dn = h0.row(std::min(y + 1, h - 1));
@@ -119,44 +188,17 @@ void build_flow_system(const Field& e0, const Field& e1, const Field& h0, const 
       }
     }
   });
-  // Pass 2: P and f. w_zx, w_zy are the differences of the field w_z (method.md), adjoint at
-  // the border for the energy discretisation.
-  parallel_for(0, h, [&](int y0, int y1) {
+  // Pass 2: P and f (system_row).
+  const Field none;
+  const Field &ea = params.brightness ? e0 : none, &eb = params.brightness ? e1 : none;
+  solver_rows(0, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const float *pc = c.row(y), *cu = c.row(std::max(y - 1, 0));
-      const float* cd = c.row(std::min(y + 1, h - 1));
-      const float su = energy && y == 0 ? -1.0f : 1.0f, sd = energy && y == h - 1 ? -1.0f : 1.0f;
-      for (int x = 0; x < w; ++x) {
-        const int xm = std::max(x - 1, 0), xp = std::min(x + 1, w - 1);
-        const float sl = energy && x == 0 ? -1.0f : 1.0f, sr = energy && x == w - 1 ? -1.0f : 1.0f;
-        float fu = b2 * 0.5f * (sr * pc[xp] - sl * pc[xm]);
-        float fv = b2 * 0.5f * (sd * cd[x] - su * cu[x]);
-        float p11 = 0, p12 = 0, p22 = 0;
-        if (params.advection) {
-          const float a = s.a(x, y), b = s.b(x, y);
-          p11 += b2 * a * a;
-          p12 += b2 * a * b;
-          p22 += b2 * b * b;
-          fu -= b2 * a * pc[x];
-          fv -= b2 * b * pc[x];
-        }
-        if (params.brightness) {
-          // Eqs. 3.11-3.13 on the cube x..x+1, y..y+1, t..t+1.
-          const int yp = std::min(y + 1, h - 1);
-          const float *a0 = e0.row(y), *b0 = e0.row(yp), *a1 = e1.row(y), *b1 = e1.row(yp);
-          const auto [ex, ey, et] = cube_derivatives_at(a0, b0, a1, b1, x, xp);
-          p11 += ex * ex;
-          p12 += ex * ey;
-          p22 += ey * ey;
-          fu -= ex * et;
-          fv -= ey * et;
-        }
-        s.p11(x, y) = p11;
-        s.p12(x, y) = p12;
-        s.p22(x, y) = p22;
-        s.fu(x, y) = fu;
-        s.fv(x, y) = fv;
-      }
+      if (params.advection)
+        params.brightness ? system_row<true, true>(s, c, ea, eb, y, energy)
+                          : system_row<true, false>(s, c, ea, eb, y, energy);
+      else
+        params.brightness ? system_row<false, true>(s, c, ea, eb, y, energy)
+                          : system_row<false, false>(s, c, ea, eb, y, energy);
     }
   });
 }
@@ -266,16 +308,6 @@ inline std::uint32_t abs_bits(float d) {
   return std::bit_cast<std::uint32_t>(d) & 0x7fffffffu;
 }
 
-// The interior loops below write only to their own row buffers: no iteration reads what
-// another writes, which the compiler cannot prove for the many row pointers.
-#if defined(__clang__)
-#define WC_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
-#define WC_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#else
-#define WC_INDEPENDENT_ITERATIONS
-#endif
-
 // g + N(u, v) at the columns x ≡ parity (mod 2) of the row (parity -1: every column) into
 // (tu, tv)[i - first], i the column's position: x in the natural layout; x/2 for even x and
 // ceil(w/2) + x/2 for odd x in the split layout. Border columns clamp; the interior loops do
@@ -347,15 +379,19 @@ float jacobi_rows(const FlowSystem& s, const Field& u, const Field& v, Field& uo
 
 // A Gauss-Seidel sweep for A z = g: rows of one parity in parallel, each row's even then odd
 // columns (the colour order (0,0), (1,0), (0,1), (1,1)); reverse runs the colours backwards.
-template <bool Adv, FlowLayout L>
+// Without Change the largest change is not formed (0 is returned): the multigrid's smoothing
+// does not read it, and it cost a load, a subtraction and a maximum per unknown. With zero
+// (z = 0 on entry) the first colour's neighbours are all zero, and g + N(0) is g + 0 to the
+// bit (every term of N is a product of a finite weight and +-0, and +0 + -0 = +0): not formed.
+template <bool Adv, FlowLayout L, bool Change>
 float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                     bool reverse) {
+                     bool reverse, bool zero) {
   const Weights k = weights(s);
   const int w = s.width, h = s.height, ne = (w + 1) / 2;
-  std::vector<std::uint32_t> row_change(std::size_t(h), 0);
+  std::vector<std::uint32_t> row_change(Change ? std::size_t(h) : 0, 0);
   for (int phase = 0; phase < 2; ++phase) {
     const int cy = reverse ? 1 - phase : phase;
-    parallel_for(0, (h - cy + 1) / 2, [&](int i0, int i1) {
+    solver_rows(0, (h - cy + 1) / 2, [&](int i0, int i1) {
       RowBuffers t(w);
       for (int n = i0; n < i1; ++n) {
         const int y = 2 * n + cy;
@@ -368,21 +404,30 @@ float gauss_seidel_t(const FlowSystem& s, Field& u, Field& v, const Field& gu, c
           const bool split = L == FlowLayout::Split;
           const int first = split ? (parity ? ne : 0) : parity;
           const int end = split ? (parity ? w : ne) : w, step = split ? 1 : 2;
-          rhs_columns<Adv, true, L>(k, r, w, parity, split ? first : 0, t.u.data(), t.v.data());
           const int off = split ? first : 0;
+          if (zero && phase == 0 && pass == 0) {
+            for (int i = first; i < end; i += step) {
+              t.u[std::size_t(i - off)] = r.gu[i] + 0.0f;
+              t.v[std::size_t(i - off)] = r.gv[i] + 0.0f;
+            }
+          } else {
+            rhs_columns<Adv, true, L>(k, r, w, parity, off, t.u.data(), t.v.data());
+          }
           WC_INDEPENDENT_ITERATIONS
           for (int i = first; i < end; i += step) {
             float nu, nv;
             solve_at(k, r, i, t.u[std::size_t(i - off)], t.v[std::size_t(i - off)], nu, nv);
-            change = std::max(change, std::max(abs_bits(nu - pu[i]), abs_bits(nv - pv[i])));
+            if constexpr (Change)
+              change = std::max(change, std::max(abs_bits(nu - pu[i]), abs_bits(nv - pv[i])));
             pu[i] = nu;
             pv[i] = nv;
           }
         }
-        row_change[std::size_t(y)] = std::max(row_change[std::size_t(y)], change);
+        if constexpr (Change) row_change[std::size_t(y)] = change;
       }
     });
   }
+  if constexpr (!Change) return 0.0f;
   return std::bit_cast<float>(*std::max_element(row_change.begin(), row_change.end()));
 }
 
@@ -391,7 +436,7 @@ template <bool Adv, bool G, FlowLayout L>
 void operator_t(const FlowSystem& s, const Field& u, const Field& v, const Field* gu,
                 const Field* gv, Field& ou, Field& ov) {
   const Weights k = weights(s);
-  parallel_for(0, s.height, [&](int y0, int y1) {
+  solver_rows(0, s.height, [&](int y0, int y1) {
     RowBuffers t(s.width);
     for (int y = y0; y < y1; ++y) {
       const RowView r = row_view(s, u, v, gu, gv, y);
@@ -422,7 +467,7 @@ double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& 
   ensure_size(u_out, s.width, s.height);
   ensure_size(v_out, s.width, s.height);
   std::vector<float> chunk_change(std::size_t(s.height), 0.0f);
-  parallel_for(0, s.height, [&](int y0, int y1) {
+  solver_rows(0, s.height, [&](int y0, int y1) {
     chunk_change[std::size_t(y0)] = s.advection ? jacobi_rows<true>(s, u, v, u_out, v_out, y0, y1)
                                                 : jacobi_rows<false>(s, u, v, u_out, v_out, y0, y1);
   });
@@ -430,13 +475,18 @@ double jacobi_sweep(const FlowSystem& s, const Field& u, const Field& v, Field& 
 }
 
 float gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v, const Field& gu, const Field& gv,
-                         bool reverse, FlowLayout layout) {
+                         bool reverse, FlowLayout layout, bool change, bool zero) {
   check_shape(s, u, v);
-  if (layout == FlowLayout::Split)
-    return s.advection ? gauss_seidel_t<true, FlowLayout::Split>(s, u, v, gu, gv, reverse)
-                       : gauss_seidel_t<false, FlowLayout::Split>(s, u, v, gu, gv, reverse);
-  return s.advection ? gauss_seidel_t<true, FlowLayout::Natural>(s, u, v, gu, gv, reverse)
-                     : gauss_seidel_t<false, FlowLayout::Natural>(s, u, v, gu, gv, reverse);
+  constexpr FlowLayout N = FlowLayout::Natural, S = FlowLayout::Split;
+  const bool a = s.advection;
+  if (layout == S && !change)
+    return a ? gauss_seidel_t<true, S, false>(s, u, v, gu, gv, reverse, zero)
+             : gauss_seidel_t<false, S, false>(s, u, v, gu, gv, reverse, zero);
+  if (layout == S)
+    return a ? gauss_seidel_t<true, S, true>(s, u, v, gu, gv, reverse, zero)
+             : gauss_seidel_t<false, S, true>(s, u, v, gu, gv, reverse, zero);
+  return a ? gauss_seidel_t<true, N, true>(s, u, v, gu, gv, reverse, zero)
+           : gauss_seidel_t<false, N, true>(s, u, v, gu, gv, reverse, zero);
 }
 
 double gauss_seidel_sweep(const FlowSystem& s, Field& u, Field& v) {
@@ -499,16 +549,25 @@ constexpr float kFastStepFactor = 10.0f;
 
 FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
                            const MassFlowParams& params, const FlowResult* warm) {
+  FlowResult r;
+  solve_mass_flow(e0, e1, h0, h1, params, warm, r);
+  return r;
+}
+
+void solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, const Field& h1,
+                     const MassFlowParams& params, const FlowResult* warm, FlowResult& r) {
+  if (warm == &r) throw Error("internal: mass flow warm-started from its own output");
   ScopedThreadBuffer<FlowSystem> buffer;  // storage reused by the frames of a clip
   FlowSystem& s = buffer.get();
   build_flow_system(e0, e1, h0, h1, params, s);
-  FlowResult r;
   if (warm && warm->u.same_size(h0) && warm->v.same_size(h0)) {
     r.u = warm->u;
     r.v = warm->v;
   } else {
-    r.u = Field(s.width, s.height);
-    r.v = Field(s.width, s.height);
+    ensure_size(r.u, s.width, s.height);
+    ensure_size(r.v, s.width, s.height);
+    r.u.fill(0.0f);
+    r.v.fill(0.0f);
   }
   SolveStats st;
   if (params.solver == FlowSolverKind::Jacobi) {
@@ -529,7 +588,6 @@ FlowResult solve_mass_flow(const Field& e0, const Field& e1, const Field& h0, co
   r.iterations = st.sweeps;
   r.cycles = st.cycles;
   r.last_change = st.last_change;
-  return r;
 }
 
 }  // namespace wc

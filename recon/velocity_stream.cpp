@@ -1,21 +1,24 @@
 // Velocities over a sliding window of frames (velocity_stream.h): the per-frame work of
 // recon/velocity_clip.cpp and recon/multilayer.cpp (solve_layer, multilayer_flow) cut into
-// windows of W frame pairs. Per window and level: the pairs solved in parallel (as
-// solve_layer does over the clip), the heights rebuilt in order (eq. 3.40), the next level's
-// targets halve(target - rebuilt); then per frame the ED (eq. 3.46) of every partial sum of
-// the levels, as multilayer_flow judges its candidate layers.
+// windows of W frame pairs. Per window and level: the pairs solved in parallel, each on one
+// thread (recon/solve_rows.h; as solve_layer does over the clip), the heights rebuilt in order
+// (eq. 3.40), the next level's targets halve(target - rebuilt); then per frame the ED (eq. 3.46) of
+// every partial sum of the levels, as multilayer_flow judges its candidate layers.
 #include "recon/velocity_stream.h"
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/parallel.h"
 #include "recon/horn_schunck.h"
 #include "recon/nakajima.h"
+#include "recon/solve_rows.h"
 
 namespace wc {
 
@@ -43,43 +46,85 @@ Json iterations_json(const std::vector<int>& it) {
 // unless read). Runs of `run` pairs are warm-started along themselves (Jacobi), as
 // solve_layer cuts them: from global pair numbers, so the window (a multiple of 16) never
 // cuts one.
-std::vector<FlowResult> solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e,
-                                    int a, ReconMethod method, const MassFlowParams& p,
-                                    const std::function<void()>& pair_done) {
+void solve_pairs(const std::vector<Field>& tgt, const std::vector<Field>& e, int a,
+                 ReconMethod method, const MassFlowParams& p,
+                 const std::function<void(int)>& pair_done, std::vector<FlowResult>& flow) {
   const int n = int(tgt.size()) - 1;
   const int run = p.solver == FlowSolverKind::Jacobi ? 16 : 1;
   if (a % run) throw Error("internal: velocity window starts inside a warm-started run");
-  std::vector<FlowResult> flow(static_cast<std::size_t>(n));
+  flow.resize(static_cast<std::size_t>(n));  // the last window's fields are reused
   const int units = (n + run - 1) / run;
   const Field none;
   HornSchunckParams hs;
   hs.scales = 1;  // the original single-scale method of Horn & Schunck (1981)
   hs.warps = 1;
   const NakajimaParams nk;
-  parallel_for(
-      0, units,
-      [&](int r0, int r1) {
-        for (int r = r0; r < r1; ++r)
-          for (int k = r * run; k < std::min(n, (r + 1) * run); ++k) {
-            const std::size_t i = std::size_t(k);
-            if (is_baseline(method)) {
-              FlowField f = method == ReconMethod::HornSchunck ? horn_schunck(e[i], e[i + 1], hs)
-                                                               : nakajima_flow(e[i], e[i + 1], nk);
-              flow[i].u = std::move(f.u);
-              flow[i].v = std::move(f.v);
-              flow[i].iterations = 0;
-            } else {
-              const Field& e0 = p.brightness ? e[i] : none;
-              const Field& e1 = p.brightness ? e[i + 1] : none;
-              const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
-              flow[i] = solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm);
-            }
-            if (pair_done) pair_done();
-          }
-      },
-      1);
-  return flow;
+  solve_units(units, [&](int r) {
+    for (int k = r * run; k < std::min(n, (r + 1) * run); ++k) {
+      const std::size_t i = std::size_t(k);
+      if (is_baseline(method)) {
+        FlowField f = method == ReconMethod::HornSchunck ? horn_schunck(e[i], e[i + 1], hs)
+                                                         : nakajima_flow(e[i], e[i + 1], nk);
+        flow[i].u = std::move(f.u);
+        flow[i].v = std::move(f.v);
+        flow[i].iterations = 0;
+      } else {
+        const Field& e0 = p.brightness ? e[i] : none;
+        const Field& e1 = p.brightness ? e[i + 1] : none;
+        const FlowResult* warm = k % run ? &flow[i - 1] : nullptr;
+        solve_mass_flow(e0, e1, tgt[i], tgt[i + 1], p, warm, flow[i]);
+      }
+      pair_done(k);
+    }
+  });
 }
+
+// Eq. 3.40 along a window's pairs while they are solved: frame k+1 is rebuilt from frame k and
+// pair k's velocity as soon as both exist, by whichever thread has just solved a pair (one at a
+// time: the chain is sequential), so no core waits for the whole chain after the last pair.
+// The same rebuilds in the same order as a loop after the solves.
+class RebuildChain {
+ public:
+  RebuildChain(std::vector<Field>& reb, const std::vector<FlowResult>& flow,
+               const MassFlowParams& p)
+      : reb_(reb), flow_(flow), p_(p), solved_(reb.size() - 1, 0) {}
+  // Pair k is solved (its velocity is final).
+  void solved(int k) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    solved_[std::size_t(k)] = 1;
+    if (busy_) return;  // the thread advancing the chain sees pair k when it gets there
+    busy_ = true;
+    while (!error_ && next_ < solved_.size() && solved_[next_]) {
+      const std::size_t j = next_;
+      lock.unlock();
+      try {
+        rebuild_height_step(reb_[j], flow_[j].u, flow_[j].v, p_, reb_[j + 1]);
+      } catch (...) {
+        lock.lock();
+        error_ = std::current_exception();  // rethrown by finish(), not taken for the solver's
+        break;
+      }
+      lock.lock();
+      ++next_;
+    }
+    busy_ = false;
+  }
+  // After the pairs: the rebuild's own error, if any; every frame rebuilt.
+  void finish() const {
+    if (error_) std::rethrow_exception(error_);
+    if (next_ != solved_.size()) throw Error("internal: heights not rebuilt for every pair");
+  }
+
+ private:
+  std::vector<Field>& reb_;
+  const std::vector<FlowResult>& flow_;
+  const MassFlowParams& p_;
+  std::mutex mutex_;
+  std::vector<char> solved_;
+  std::size_t next_ = 0;
+  bool busy_ = false;
+  std::exception_ptr error_;
+};
 
 }  // namespace
 
@@ -143,17 +188,21 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     const std::lock_guard<std::mutex> lock(progress_mutex);
     progress(++pairs_done);
   };
+  // The window's frames, kept from one window to the next: every field is overwritten in
+  // place (fresh pages cost a fault and the kernel's zeroing each), but the carried frame,
+  // moved in and out (a swap would keep a stale frame per level beside the window), each
+  // moved-from field reset to empty (a moved-from Field keeps its size, not its storage).
+  std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
+  std::vector<std::vector<FlowResult>> flow(tgt.size());
+  std::vector<Field> e;
   while (st.next < T) {
     const int a = st.next, b = std::min(a + W, T - 1), n = b - a;
     const std::size_t nn = std::size_t(n);
-    std::vector<std::vector<Field>> tgt(static_cast<std::size_t>(L)), reb(tgt.size());
-    std::vector<std::vector<FlowResult>> flow(tgt.size());
-    std::vector<Field> e;
     tgt[0].resize(nn + 1);
-    tgt[0][0] = std::move(carry_target[0]);
+    tgt[0][0] = std::exchange(carry_target[0], Field());
     if (bright) {
       e.resize(nn + 1);
-      e[0] = std::move(carry_e);
+      e[0] = std::exchange(carry_e, Field());
     }
     parallel_for(
         1, n + 1,
@@ -169,47 +218,56 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
       const std::size_t li = std::size_t(i);
       if (i > 0) {
         tgt[li].resize(nn + 1);
-        tgt[li][0] = std::move(carry_target[li]);
+        tgt[li][0] = std::exchange(carry_target[li], Field());
         parallel_for(
             1, n + 1,
             [&](int k0, int k1) {
-              for (int k = k0; k < k1; ++k)
-                tgt[li][std::size_t(k)] =
-                    halve_difference(tgt[li - 1][std::size_t(k)], reb[li - 1][std::size_t(k)]);
+              for (int k = k0; k < k1; ++k) {
+                const std::size_t kk = std::size_t(k);
+                halve_difference(tgt[li - 1][kk], reb[li - 1][kk], tgt[li][kk]);
+              }
             },
             1);
       }
+      reb[li].resize(nn + 1);
+      reb[li][0] = st.rebuilt[li];  // a copy: the state stays whole until the window is done
+      RebuildChain chain(reb[li], flow[li], p);
       try {
-        flow[li] = solve_pairs(tgt[li], e, a, method, p, i == 0 ? pair_done : nullptr);
+        solve_pairs(
+            tgt[li], e, a, method, p,
+            [&](int k) {
+              chain.solved(k);
+              if (i == 0) pair_done();
+            },
+            flow[li]);
       } catch (const Error& err) {
         if (i == 0) throw;
         st.failed_level = active = i;
         st.failed_what = err.what();
         break;
       }
-      reb[li].resize(nn + 1);
-      reb[li][0] = std::move(st.rebuilt[li]);
-      for (std::size_t k = 0; k < nn; ++k) {
-        reb[li][k + 1] = rebuild_height_step(reb[li][k], flow[li][k].u, flow[li][k].v, p);
+      chain.finish();
+      for (std::size_t k = 0; k < nn; ++k)
         st.iterations[li][std::size_t(a) + k] = flow[li][k].iterations;
-      }
     }
-    // ED of every partial sum of the levels, frames a+1..b.
+    // ED of every partial sum of the levels, frames a+1..b; a partial sum per chunk of frames
+    // (a chunk per thread: no fresh field per frame, and none kept past this pass).
     parallel_for(
         1, n + 1,
         [&](int k0, int k1) {
+          Field sum;
           for (int k = k0; k < k1; ++k) {
             const std::size_t kk = std::size_t(k), t = std::size_t(a + k);
             const Field& sfs = tgt[0][kk];
             st.ed[0][t] = height_error(sfs, reb[0][kk]);
             if (L == 1) continue;
-            Field sum = reb[0][kk];
+            sum = reb[0][kk];
             for (int i = 1; i < active; ++i)  // sum += level i, and its ED, in one pass
               st.ed[std::size_t(i)][t] =
                   add_full_and_error(sfs, sum, reb[std::size_t(i)][kk], i, sizes);
           }
         },
-        1);
+        std::max(1, (n + thread_count() - 1) / thread_count()));
     const bool last = b == T - 1;
     // Levels not solved (after a failure): zeros of their size, never summed.
     std::vector<Field> unused;
@@ -240,12 +298,19 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
           st.rebuilt[li] = Field(sizes[li].first, sizes[li].second);
         continue;
       }
-      carry_target[li] = std::move(tgt[li][nn]);
-      st.rebuilt[li] = std::move(reb[li][nn]);
+      carry_target[li] = std::exchange(tgt[li][nn], Field());
+      st.rebuilt[li] = reb[li][nn];
     }
-    if (bright) carry_e = std::move(e[nn]);
+    if (bright) carry_e = std::exchange(e[nn], Field());
     st.next = last ? T : b;
     if (sink.checkpoint) sink.checkpoint(st);
+    // Only the image's level keeps its fields for the next window: the residual levels' (a
+    // third of the window's fields between them) would be held through the next window's
+    // image-level solves, beside the solver's largest workspace.
+    for (int i = 1; i < L; ++i) {
+      const std::size_t li = std::size_t(i);
+      tgt[li].clear(), reb[li].clear(), flow[li].clear();
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/exr_write_plain.h"
 #include "core/input_file.h"
 
 namespace wc {
@@ -66,6 +67,10 @@ void write_exr(const std::filesystem::path& path, int width, int height,
                ExrCompression compression) {
   if (channels.empty()) throw Error(path.string() + ": no channels to write");
   if (width <= 0 || height <= 0) throw Error(path.string() + ": empty image");
+  // Uncompressed: the same bytes in a few system calls (core/exr_write_plain.h).
+  if (compression == ExrCompression::None && strings.empty() &&
+      write_exr_plain(path, width, height, channels))
+    return;
   Imf::Header header(width, height);
   header.compression() = imf_compression(compression);
   for (const auto& [name, value] : strings) header.insert(name, Imf::StringAttribute(value));

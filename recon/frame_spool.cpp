@@ -2,9 +2,11 @@
 #include "recon/frame_spool.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <string>
@@ -39,7 +41,13 @@ FrameSpool::FrameSpool(std::filesystem::path path, std::size_t record_bytes, int
   if (fd_ < 0) throw Error(path_.string() + ": cannot open (" + why() + ")");
   const int have = complete_records(path_, record_);
   frames_ = keep < have ? (keep > 0 ? keep : 0) : have;
-  if (::ftruncate(fd_, off_t(std::uintmax_t(frames_) * record_)) != 0) {
+  // Cut only a file of another size: ext4 marks a file truncated to 0 bytes (even an empty one)
+  // for writing back when it is closed, which started writing every spool of a run to the disk
+  // just before it was removed.
+  const std::uintmax_t size = std::uintmax_t(frames_) * record_;
+  struct stat st {};
+  if ((::fstat(fd_, &st) != 0 || std::uintmax_t(st.st_size) != size) &&
+      ::ftruncate(fd_, off_t(size)) != 0) {
     const std::string w = why();
     ::close(fd_);
     fd_ = -1;
@@ -68,12 +76,18 @@ FrameSpool& FrameSpool::operator=(FrameSpool&& o) noexcept {
   return *this;
 }
 
+// Bytes a write call hands the kernel, each call ending at a multiple of it in the file: larger
+// calls make the page cache take large folios, which cost this 2-core box's kernel five times
+// the CPU (core/exr_write_plain.cpp, kChunk; docs/recon_pipeline.md "Speed").
+constexpr std::uintmax_t kChunk = 256 * 1024;
+
 void FrameSpool::write_record(int k, const void* data) const {
   const char* p = static_cast<const char*>(data);
   std::size_t left = record_;
   off_t at = off_t(std::uintmax_t(k) * record_);
   while (left > 0) {
-    const ssize_t n = ::pwrite(fd_, p, left, at);
+    const std::size_t part = std::min<std::uintmax_t>(left, kChunk - std::uintmax_t(at) % kChunk);
+    const ssize_t n = ::pwrite(fd_, p, part, at);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw Error(path_.string() + ": cannot write (" + why() + "; disk full?)");
     p += n, left -= std::size_t(n), at += n;

@@ -42,6 +42,7 @@ TEST(FrameSpool, ParallelAppendsLandInOrderAfterSingleOnes) {
   // Reopened keeping 10 (what a checkpoint counted): the rest is dropped and appended anew.
   FrameSpool s(path, bytes, 10);
   EXPECT_EQ(s.frames(), 10);
+  EXPECT_EQ(FrameSpool::complete_records(path, bytes), 10);  // the file cut to them
   s.append_parallel(2, [&](int i, char* r) {
     const std::vector<char> want = record(100 + i, bytes);
     std::memcpy(r, want.data(), bytes);
@@ -52,6 +53,29 @@ TEST(FrameSpool, ParallelAppendsLandInOrderAfterSingleOnes) {
   s.read(11, got.data());
   EXPECT_EQ(got, record(101, bytes));
   EXPECT_EQ(s.frames(), 12);
+}
+
+// Records larger than the 256 KiB a write call takes (written in parts ending on its multiples):
+// every byte back, a reopened file keeping them all as they are.
+TEST(FrameSpool, LargeRecordsWrittenInPartsReadBackWhole) {
+  test_support::TempDir dir;
+  const std::size_t bytes = 3 * 256 * 1024 + 12345;
+  const auto path = dir.path / "spool";
+  {
+    FrameSpool s(path, bytes);
+    for (int k = 0; k < 2; ++k) s.append(record(k, bytes).data());
+    s.append_parallel(3, [&](int i, char* r) {
+      const std::vector<char> want = record(2 + i, bytes);
+      std::memcpy(r, want.data(), bytes);
+    });
+  }
+  FrameSpool s(path, bytes, 5);
+  EXPECT_EQ(s.frames(), 5);
+  std::vector<char> got(bytes);
+  for (int k = 0; k < 5; ++k) {
+    s.read(k, got.data());
+    EXPECT_EQ(got, record(k, bytes)) << "record " << k;
+  }
 }
 
 }  // namespace

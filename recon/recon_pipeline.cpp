@@ -14,6 +14,8 @@
 #include <malloc.h>
 #endif
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -198,7 +200,16 @@ ClipCheckpoint decode_pass(VideoReader& video, const FrameGeometry& geo, const R
   sp.depth = FrameSpool(out.state_path("depth"), px * sizeof(float), have);
   sp.input = FrameSpool(out.state_path("input"), px, have);
   if (light) sp.light = FrameSpool(out.state_path("light"), px * sizeof(float), have);
+  // The first pass of the normalisation's range, gathered as the frames are decoded (each
+  // thread its own histogram); the frames an interrupted run spooled are read back for it.
+  tbb::enumerable_thread_specific<HighHistogram> high;
+  const FrameReader raw = [&](int k, Field& f) {
+    if (f.width() != geo.width || f.height() != geo.height) f = Field(geo.width, geo.height);
+    sp.depth.read(k, f.data());
+  };
+  if (have > 0) high.local() = high_histogram(have, raw);
   const auto png = [&](DecodedFrame& f) {
+    add_high_histogram(f.depth, high.local());
     if (!opt.write_inputs) return;
     const std::string name = input_name(f.index + 1);
     if (out.resumed() && out.has(name)) return;
@@ -216,12 +227,11 @@ ClipCheckpoint decode_pass(VideoReader& video, const FrameGeometry& geo, const R
   Stopwatch t;
   ClipCheckpoint c;
   c.frames = sp.depth.frames();
-  const FrameReader raw = [&](int k, Field& f) {
-    if (f.width() != geo.width || f.height() != geo.height) f = Field(geo.width, geo.height);
-    sp.depth.read(k, f.data());
-  };
+  HighHistogram all;
+  high.combine_each([&](const HighHistogram& h) { merge_high_histogram(all, h); });
+  if (all.empty()) all = high_histogram(0, raw);  // no frame decoded: the empty histogram
   c.norm = streaming_normalisation(c.frames, raw, opt.range_lo_percent, opt.range_hi_percent,
-                                   opt.temporal_mean);
+                                   opt.temporal_mean, &all);
   tm.normalise = t.seconds();
   c.meta["frames"] = {range.first, range.last};
   return c;
@@ -255,10 +265,10 @@ struct ClipFrames {
   const ClipSpools& sp;
   const ClipCheckpoint& clip;
   int width, height;
-  void sfs(int t, Field& f) const {
-    Field raw(width, height);
-    sp.depth.read(t, raw.data());
-    clip.norm.apply(raw, t, f);
+  void sfs(int t, Field& f) const {  // the raw depths read into f, normalised in place
+    if (f.width() != width || f.height() != height) f = Field(width, height);
+    sp.depth.read(t, f.data());
+    clip.norm.apply(f, t, f);
   }
   void light(int t, Field& f) const {
     if (f.width() != width || f.height() != height) f = Field(width, height);

@@ -55,27 +55,11 @@ void over_frames(int frames, const FrameReader& read, const Local& init, const B
       4);
 }
 
-using Histogram = std::vector<std::int64_t>;
+using Histogram = HighHistogram;
 
 void add_into(Histogram& a, const Histogram& b) {
   if (a.empty()) a.assign(b.size(), 0);
   for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
-}
-
-Histogram high_histogram(int frames, const FrameReader& read) {
-  Histogram high;
-  over_frames(
-      frames, read, Histogram(),
-      [](const Field& f, Histogram& l) {
-        if (l.empty()) l.assign(kBins, 0);
-        for (std::size_t i = 0; i < f.size(); ++i) {
-          const float v = f.data()[i];
-          if (std::isfinite(v)) ++l[key_of(v) >> 16];
-        }
-      },
-      [&](const Histogram& l) { add_into(high, l); });
-  if (high.empty()) high.assign(kBins, 0);
-  return high;
 }
 
 // The value at each 0-based rank (ascending, < the count) of the sorted finite values, given
@@ -95,6 +79,7 @@ std::vector<float> values_at_ranks(int frames, const FrameReader& read, const Hi
   std::vector<std::uint32_t> wanted;
   for (const std::uint32_t b : bin_of)
     if (wanted.empty() || wanted.back() != b) wanted.push_back(b);
+  const std::uint32_t first = wanted.front(), span = wanted.back() - first;
   using Lows = std::vector<Histogram>;
   Lows low(wanted.size(), Histogram(kBins, 0));
   over_frames(
@@ -105,6 +90,7 @@ std::vector<float> values_at_ranks(int frames, const FrameReader& read, const Hi
           const float v = f.data()[i];
           if (!std::isfinite(v)) continue;
           const std::uint32_t k = key_of(v), hb = k >> 16;
+          if (hb - first > span) continue;  // outside every wanted bin (most values)
           for (std::size_t w = 0; w < wanted.size(); ++w)
             if (hb == wanted[w]) ++l[w][k & 0xffffu];
         }
@@ -137,21 +123,50 @@ void rescale(const Field& raw, const HeightRange& r, Field& out) {
     out.fill(0.5f);
     return;
   }
-  const double inv = 1.0 / span;
+  const double inv = 1.0 / span, lo = r.lo;
   const float* in = raw.data();
   float* o = out.data();
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    o[i] = float(std::clamp((double(in[i]) - r.lo) * inv, 0.0, 1.0));
+  // std::clamp(x, 0.0, 1.0) written as the two selects it is (NaN and -0.0 pass through as
+  // there), which the compiler vectorises.
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    double x = (double(in[i]) - lo) * inv;
+    x = x < 0.0 ? 0.0 : x;
+    x = 1.0 < x ? 1.0 : x;
+    o[i] = float(x);
+  }
 }
 
 }  // namespace
 
+void add_high_histogram(const Field& f, HighHistogram& h) {
+  if (h.empty()) h.assign(kBins, 0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const float v = f.data()[i];
+    if (std::isfinite(v)) ++h[key_of(v) >> 16];
+  }
+}
+
+void merge_high_histogram(HighHistogram& into, const HighHistogram& h) {
+  if (!h.empty()) add_into(into, h);
+}
+
+HighHistogram high_histogram(int frames, const FrameReader& read) {
+  Histogram high;
+  over_frames(
+      frames, read, Histogram(), [](const Field& f, Histogram& l) { add_high_histogram(f, l); },
+      [&](const Histogram& l) { merge_high_histogram(high, l); });
+  if (high.empty()) high.assign(kBins, 0);
+  return high;
+}
+
 HeightRange streaming_robust_range(int frames, const FrameReader& read, double lo_percent,
-                                   double hi_percent) {
+                                   double hi_percent, const HighHistogram* gathered) {
   if (!(lo_percent >= 0 && lo_percent <= hi_percent && hi_percent <= 100))
     throw Error("height range percentiles " + std::to_string(lo_percent) + ", " +
                 std::to_string(hi_percent) + ": expected 0 <= lo <= hi <= 100");
-  const Histogram high = high_histogram(frames, read);
+  if (gathered && gathered->size() != std::size_t(kBins))
+    throw Error("internal: a depth histogram of " + std::to_string(gathered->size()) + " bins");
+  const Histogram high = gathered ? *gathered : high_histogram(frames, read);
   std::int64_t count = 0;
   for (std::int64_t c : high) count += c;
   if (count == 0) throw Error("height range: no finite height values in the clip");
@@ -173,45 +188,69 @@ HeightRange streaming_robust_range(int frames, const FrameReader& read, double l
 }
 
 void ClipNormalisation::apply(const Field& raw, int t, Field& out) const {
-  rescale(raw, range, out);
+  rescale(raw, range, out);  // out may be raw
   const float m = frame_mean[std::size_t(t)];
   float* o = out.data();
-  for (std::size_t i = 0; i < out.size(); ++i) o[i] -= m;  // eq. 3.8
-  if (temporal_mean.empty()) return;
+  if (temporal_mean.empty()) {
+    for (std::size_t i = 0; i < out.size(); ++i) o[i] -= m;  // eq. 3.8
+    return;
+  }
   const double* tm = temporal_mean.data();
-  for (std::size_t i = 0; i < out.size(); ++i) o[i] = float(o[i] - tm[i]);  // eq. 3.9
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const float h = o[i] - m;  // eq. 3.8
+    o[i] = float(h - tm[i]);   // eq. 3.9
+  }
 }
 
 ClipNormalisation streaming_normalisation(int frames, const FrameReader& read, double lo_percent,
-                                          double hi_percent, bool temporal_mean) {
+                                          double hi_percent, bool temporal_mean,
+                                          const HighHistogram* gathered) {
   ClipNormalisation c;
-  c.range = streaming_robust_range(frames, read, lo_percent, hi_percent);
+  c.range = streaming_robust_range(frames, read, lo_percent, hi_percent, gathered);
   c.frame_mean.assign(std::size_t(frames), 0.0f);
-  // Frame means in parallel (each a serial sum, as mean() takes it); the temporal sums in
-  // frame order per pixel (as remove_temporal_mean adds them), rows in parallel.
+  // kBatch frames at a time: each read, rescaled and its mean taken (a serial sum, as mean()
+  // takes it) on one thread, the frames in parallel; then the batch's temporal sums per pixel
+  // in frame order (as remove_temporal_mean adds them), pixels in parallel.
+  constexpr int kBatch = 8;
+  std::vector<Field> batch(std::size_t(std::min(kBatch, std::max(frames, 0))));
   std::vector<double> sum;
-  Field raw, r;
-  for (int t = 0; t < frames; ++t) {
-    read(t, raw);
-    if (t == 0) {
-      c.width = raw.width(), c.height = raw.height();
-      if (temporal_mean) sum.assign(raw.size(), 0.0);
-    } else if (raw.width() != c.width || raw.height() != c.height) {
-      throw Error("temporal mean: frames differ in size (" + size_text(raw) + " vs " +
-                  size_text(c.width, c.height) + ")");
+  for (int t0 = 0; t0 < frames; t0 += kBatch) {
+    const int n = std::min(kBatch, frames - t0);
+    parallel_for(
+        0, n,
+        [&](int k0, int k1) {
+          for (int k = k0; k < k1; ++k) read(t0 + k, batch[std::size_t(k)]);
+        },
+        1);
+    for (int k = 0; k < n; ++k) {
+      const Field& raw = batch[std::size_t(k)];
+      if (t0 + k == 0) {
+        c.width = raw.width(), c.height = raw.height();
+        if (temporal_mean) sum.assign(raw.size(), 0.0);
+      } else if (raw.width() != c.width || raw.height() != c.height) {
+        throw Error("temporal mean: frames differ in size (" + size_text(raw) + " vs " +
+                    size_text(c.width, c.height) + ")");
+      }
     }
-    rescale(raw, c.range, r);
-    const float m = float(mean(r));
-    c.frame_mean[std::size_t(t)] = m;
+    parallel_for(
+        0, n,
+        [&](int k0, int k1) {
+          for (int k = k0; k < k1; ++k) {
+            Field& r = batch[std::size_t(k)];
+            rescale(r, c.range, r);
+            c.frame_mean[std::size_t(t0 + k)] = float(mean(r));
+          }
+        },
+        1);
     if (!temporal_mean) continue;
-    float* p = r.data();
+    const std::size_t px = sum.size();
     double* s = sum.data();
-    const std::size_t n = r.size();
-    parallel_for(0, int((n + 4095) / 4096), [&](int b0, int b1) {
-      const std::size_t i1 = std::min(n, std::size_t(b1) * 4096);
-      for (std::size_t i = std::size_t(b0) * 4096; i < i1; ++i) {
-        p[i] -= m;
-        s[i] += p[i];
+    parallel_for(0, int((px + 4095) / 4096), [&](int b0, int b1) {
+      const std::size_t i0 = std::size_t(b0) * 4096, i1 = std::min(px, std::size_t(b1) * 4096);
+      for (int k = 0; k < n; ++k) {
+        const float* p = batch[std::size_t(k)].data();
+        const float m = c.frame_mean[std::size_t(t0 + k)];
+        for (std::size_t i = i0; i < i1; ++i) s[i] += double(p[i] - m);
       }
     });
   }

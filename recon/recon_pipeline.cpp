@@ -331,8 +331,9 @@ void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& m
               const VelocityFrame& f = frames[std::size_t(i)];
               mp.fc.speed[std::size_t(f.t)] = mean_speed(*f.u[0], *f.v[0]);
               if (frame_done(out, f.t)) continue;
-              cf.sfs(f.t, sfs);
-              write_frame(out, opt, mask, f.t, *f.rebuilt[0], sfs, *f.u[0], *f.v[0], cf.input(f.t));
+              if (!f.sfs) cf.sfs(f.t, sfs);
+              write_frame(out, opt, mask, f.t, *f.rebuilt[0], f.sfs ? *f.sfs : sfs, *f.u[0],
+                          *f.v[0], cf.input(f.t));
             }
           },
           1);

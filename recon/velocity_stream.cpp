@@ -219,6 +219,7 @@ void stream_velocities(const VelocityInput& in, ReconMethod method, const MassFl
     for (std::size_t k = 0; k < out.size(); ++k) {
       VelocityFrame& f = out[k];
       f.t = a + int(k);
+      f.sfs = &tgt[0][k];
       const std::size_t pair = std::min(k, nn - 1);
       for (int i = 0; i < L; ++i) {
         const std::size_t li = std::size_t(i);

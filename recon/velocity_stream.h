@@ -56,6 +56,7 @@ struct VelocityState {
 struct VelocityFrame {
   int t = 0;
   std::vector<const Field*> rebuilt, u, v;
+  const Field* sfs = nullptr;  // the normalised SFS heights of frame t (level 0's target)
 };
 
 struct VelocitySink {

@@ -49,12 +49,15 @@ constexpr std::int32_t kMagic = 20000630;
 constexpr std::int32_t kVersion = 2;
 constexpr std::int32_t kHalf = 1, kFloat = 2;  // Imf::PixelType
 constexpr std::size_t kShortName = 31;         // longer names set OpenEXR's long-names flag
-// Bytes a write call hands the kernel. OpenEXR's one scanline a call (6,344 bytes for a patch
-// frame) costs 0.41-0.57 s of kernel CPU for 250 such frames (457 MB) on the 2-core box; 256
-// KiB calls 0.11-0.14 s; whole-file (1.8 MB) calls 0.66-0.79 s, the page cache's large folios
-// taking memory the host had reclaimed, each page zeroed (init_on_alloc) (4 runs each, 3 s
-// apart, docs/recon_pipeline.md "Speed").
-constexpr std::uint64_t kChunk = 256 * 1024;
+// Bytes a write call hands the kernel. The page cache takes folios of about a call's size, and
+// on the 2-core box (a virtual machine whose host takes back free memory, every page zeroed on
+// allocation) large folios often come from memory the host has taken back: 457 MB (250 patch
+// frames) written in calls of 16 KiB cost 0.15-0.32 s of kernel CPU whether or not 386 MB of
+// spool were written just before; 256 KiB calls 0.11-0.14 s alone but 0.92 s after the spool;
+// whole-file (1.8 MB) calls 0.57-0.79 s; OpenEXR's one scanline a call (6,344 bytes)
+// 0.35-0.57 s (a C program timing each way 3-4 times, 3 s apart; docs/recon_pipeline.md
+// "Speed").
+constexpr std::uint64_t kChunk = 16 * 1024;
 
 // The header of a default Imf::Header(width, height) with NO_COMPRESSION and these channels
 // (sorted by name), up to and including its closing NUL.

@@ -2,8 +2,8 @@
 // OpenEXR 3's Imf::OutputFile with NO_COMPRESSION and a default Header(width, height) (the
 // header's attributes in name order, the line offset table, one chunk per scanline: y, byte
 // count, the channels' rows in name order), handed to the kernel straight from the channels'
-// memory in writev calls of 256 KiB. OpenEXR writes such a file one scanline a call (~6 KB for
-// a 352x288 patch frame), which costs the kernel about four times the CPU (exr_write_plain.cpp,
+// memory in writev calls of 16 KiB. OpenEXR writes such a file one scanline a call (~6 KB for
+// a 352x288 patch frame), which costs the kernel about twice the CPU (exr_write_plain.cpp,
 // kChunk). core/exr_write_plain_test.cpp compares the bytes with OpenEXR's own.
 #pragma once
 #include <filesystem>

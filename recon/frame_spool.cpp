@@ -76,10 +76,11 @@ FrameSpool& FrameSpool::operator=(FrameSpool&& o) noexcept {
   return *this;
 }
 
-// Bytes a write call hands the kernel, each call ending at a multiple of it in the file: larger
-// calls make the page cache take large folios, which cost this 2-core box's kernel five times
-// the CPU (core/exr_write_plain.cpp, kChunk; docs/recon_pipeline.md "Speed").
-constexpr std::uintmax_t kChunk = 256 * 1024;
+// Bytes a write call hands the kernel, each call ending at a multiple of it in the file:
+// larger calls make the page cache take large folios, which on the 2-core box often cost its
+// kernel several times the CPU (core/exr_write_plain.cpp, kChunk; docs/recon_pipeline.md
+// "Speed").
+constexpr std::uintmax_t kChunk = 16 * 1024;
 
 void FrameSpool::write_record(int k, const void* data) const {
   const char* p = static_cast<const char*>(data);

@@ -55,11 +55,11 @@ TEST(FrameSpool, ParallelAppendsLandInOrderAfterSingleOnes) {
   EXPECT_EQ(s.frames(), 12);
 }
 
-// Records larger than the 256 KiB a write call takes (written in parts ending on its multiples):
+// Records larger than the 16 KiB a write call takes (written in parts ending on its multiples):
 // every byte back, a reopened file keeping them all as they are.
 TEST(FrameSpool, LargeRecordsWrittenInPartsReadBackWhole) {
   test_support::TempDir dir;
-  const std::size_t bytes = 3 * 256 * 1024 + 12345;
+  const std::size_t bytes = 3 * 16 * 1024 + 12345;
   const auto path = dir.path / "spool";
   {
     FrameSpool s(path, bytes);

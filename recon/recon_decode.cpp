@@ -148,7 +148,8 @@ FrameRange decode_frames(VideoReader& video, const FrameGeometry& geo, const Rec
   };
   const auto process = [&](FrameJob* job) -> FrameJob* {
     Stopwatch t0;
-    const Field f = geo.apply(job->luminance);
+    // The whole frame (no --roi, no --rectify) is the luminance itself: moved, not copied.
+    const Field f = geo.roi || geo.map ? geo.apply(job->luminance) : std::move(job->luminance);
     job->luminance = Field();
     job->out.input = to_grey_bytes(f);
     job->out.lowpassed = gaussian_lowpass(f, opt.sigma);

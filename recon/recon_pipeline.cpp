@@ -407,6 +407,23 @@ Json compare_curves(const ClipFrames& cf, const ReconOptions& opt, const Resumab
   return by_method;
 }
 
+// Before the commit: the checkpoints, then the spools two at a time (freeing their pages in
+// the page cache, hundreds of MB, was most of the commit's time on one thread). A run killed
+// in between finds no checkpoint and recomputes what it needs, as a fresh run would.
+void remove_state(const ResumableDir& out) {
+  std::error_code ec;
+  for (const char* checkpoint : {"flow", "clip"}) fs::remove(out.state_path(checkpoint), ec);
+  const std::vector<fs::path> spools = {out.state_path("layers"), out.state_path("depth"),
+                                        out.state_path("light"), out.state_path("input")};
+  parallel_for(
+      0, int(spools.size()),
+      [&](int i0, int i1) {
+        std::error_code e;
+        for (int i = i0; i < i1; ++i) fs::remove(spools[std::size_t(i)], e);
+      },
+      1);
+}
+
 }  // namespace
 
 MassFlowParams flow_params_for(ReconMethod method, MassFlowParams p) {
@@ -543,6 +560,7 @@ ReconReport run_recon(const ReconOptions& opt) {
   write_json_file(out.dir() / "patch.json", patch_info_to_json(info));
   sp = ClipSpools();
   mp.layers = FrameSpool();
+  remove_state(out);
   out.commit();
   release_free_memory();
   return rep;

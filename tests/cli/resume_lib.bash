@@ -42,7 +42,9 @@ kill_midway() {
         [ ! -e "$out" ] && return 0
         break  # finished between the count and the kill
       fi
-      sleep 0.02
+      # Every 5 ms: recon writes the lake's 36 small frames in ~20 ms, a window a 20 ms poll
+      # missed in every try now and then.
+      sleep 0.005
     done
     wait "$pid" 2>/dev/null
   done

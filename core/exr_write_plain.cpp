@@ -9,6 +9,7 @@
 
 #include <fcntl.h>
 #include <half.h>
+#include <immintrin.h>
 #include <sys/uio.h>
 #include <unistd.h>
 
@@ -132,6 +133,34 @@ void write_all(int fd, std::vector<iovec>& iov, const std::filesystem::path& pat
   }
 }
 
+// n floats (stride apart) to halves as Imath's half(float) rounds them (nearest, ties to
+// even). With F16C, 8 at a time: the same bits for every float but the signalling NaNs
+// (compared over all 2^32 bit patterns; Imath itself converts with F16C when built for it), so a
+// block of 8 holding a NaN goes through half().
+__attribute__((target("avx,f16c"))) void to_half_f16c(const float* src, std::size_t stride,
+                                                      std::size_t n, half* dst) {
+  std::size_t i = 0;
+  alignas(32) float block[8];
+  for (; i + 8 <= n; i += 8) {
+    for (std::size_t k = 0; k < 8; ++k) block[k] = src[(i + k) * stride];
+    const __m256 v = _mm256_load_ps(block);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(v, v, _CMP_UNORD_Q)) != 0) {
+      for (std::size_t k = 0; k < 8; ++k) dst[i + k] = half(block[k]);
+      continue;
+    }
+    const __m128i h = _mm256_cvtps_ph(v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), h);
+  }
+  for (; i < n; ++i) dst[i] = half(src[i * stride]);
+}
+
+void to_half(const float* src, std::size_t stride, std::size_t n, half* dst) {
+  static const bool f16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  static_assert(sizeof(half) == 2);
+  if (f16c) return to_half_f16c(src, stride, n, dst);
+  for (std::size_t i = 0; i < n; ++i) dst[i] = half(src[i * stride]);
+}
+
 }  // namespace
 
 bool write_exr_plain(const std::filesystem::path& path, int width, int height,
@@ -163,9 +192,7 @@ bool write_exr_plain(const std::filesystem::path& path, int width, int height,
     if (ch[k]->type != ChannelType::Half) continue;
     std::vector<half>& hv = halves[k];
     hv.resize(w * h);
-    const float* src = ch[k]->base;
-    const std::size_t s = ch[k]->stride;
-    for (std::size_t i = 0; i < hv.size(); ++i) hv[i] = half(src[i * s]);
+    to_half(ch[k]->base, ch[k]->stride, hv.size(), hv.data());
   }
 
   Bytes head;

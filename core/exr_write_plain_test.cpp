@@ -13,6 +13,8 @@
 #include <half.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -141,6 +143,29 @@ TEST(ExrWritePlain, OrderStridedHalvesAndLongestShortNames) {
                           {m31, rgb.data() + 2, 3, ChannelType::Half},
                           {"A", a.data(), 1, ChannelType::Half}});
   expect_same_as_openexr(tmp.path, "one", 1, 1, {{"Y", a.data(), 1, ChannelType::Float}});
+}
+
+// A half channel of floats of every kind: every 65,537th bit pattern of the 2^32 (signs,
+// zeros, half denormals and below, values that round to half's largest or overflow, infinities,
+// quiet and signalling NaNs), converted as OpenEXR is given them (Imath's half(float)).
+TEST(ExrWritePlain, HalvesOfEveryKindOfFloat) {
+  test_support::TempDir tmp("exr_plain");
+  const int W = 256, H = 256;
+  std::vector<float> v(std::size_t(W) * H + 1);  // "s" starts one float in
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::uint32_t bits = std::uint32_t(i * 65537u + 12345u);
+    std::memcpy(&v[i], &bits, sizeof bits);
+  }
+  v[0] = 65504.0f, v[1] = 65519.99f, v[2] = 65520.0f, v[3] = -65520.0f;  // half's largest, edges
+  v[4] = std::numeric_limits<float>::infinity(), v[5] = -v[4];
+  v[6] = std::numeric_limits<float>::quiet_NaN(),
+  v[7] = std::numeric_limits<float>::signaling_NaN();
+  v[9] = 5.9604645e-8f, v[10] = 2.9802322e-8f, v[11] = 2.9802326e-8f;  // half's smallest, halfway
+  expect_same_as_openexr(
+      tmp.path, "kinds", W, H,
+      {{"h", v.data(), 1, ChannelType::Half}, {"s", v.data() + 1, 1, ChannelType::Half}});
+  // Strided (every third float), a tail shorter than 8.
+  expect_same_as_openexr(tmp.path, "kinds3", 7, 3, {{"h", v.data(), 3, ChannelType::Half}});
 }
 
 TEST(ExrWritePlain, LeavesToOpenExrWhatItDoesNotTake) {

@@ -14,6 +14,8 @@
 #include <malloc.h>
 #endif
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -198,7 +200,16 @@ ClipCheckpoint decode_pass(VideoReader& video, const FrameGeometry& geo, const R
   sp.depth = FrameSpool(out.state_path("depth"), px * sizeof(float), have);
   sp.input = FrameSpool(out.state_path("input"), px, have);
   if (light) sp.light = FrameSpool(out.state_path("light"), px * sizeof(float), have);
+  // The first pass of the normalisation's range, gathered as the frames are decoded (each
+  // thread its own histogram); the frames an interrupted run spooled are read back for it.
+  tbb::enumerable_thread_specific<HighHistogram> high;
+  const FrameReader raw = [&](int k, Field& f) {
+    if (f.width() != geo.width || f.height() != geo.height) f = Field(geo.width, geo.height);
+    sp.depth.read(k, f.data());
+  };
+  if (have > 0) high.local() = high_histogram(have, raw);
   const auto png = [&](DecodedFrame& f) {
+    add_high_histogram(f.depth, high.local());
     if (!opt.write_inputs) return;
     const std::string name = input_name(f.index + 1);
     if (out.resumed() && out.has(name)) return;
@@ -216,12 +227,11 @@ ClipCheckpoint decode_pass(VideoReader& video, const FrameGeometry& geo, const R
   Stopwatch t;
   ClipCheckpoint c;
   c.frames = sp.depth.frames();
-  const FrameReader raw = [&](int k, Field& f) {
-    if (f.width() != geo.width || f.height() != geo.height) f = Field(geo.width, geo.height);
-    sp.depth.read(k, f.data());
-  };
+  HighHistogram all;
+  high.combine_each([&](const HighHistogram& h) { merge_high_histogram(all, h); });
+  if (all.empty()) all = high_histogram(0, raw);  // no frame decoded: the empty histogram
   c.norm = streaming_normalisation(c.frames, raw, opt.range_lo_percent, opt.range_hi_percent,
-                                   opt.temporal_mean);
+                                   opt.temporal_mean, &all);
   tm.normalise = t.seconds();
   c.meta["frames"] = {range.first, range.last};
   return c;
@@ -255,10 +265,10 @@ struct ClipFrames {
   const ClipSpools& sp;
   const ClipCheckpoint& clip;
   int width, height;
-  void sfs(int t, Field& f) const {
-    Field raw(width, height);
-    sp.depth.read(t, raw.data());
-    clip.norm.apply(raw, t, f);
+  void sfs(int t, Field& f) const {  // the raw depths read into f, normalised in place
+    if (f.width() != width || f.height() != height) f = Field(width, height);
+    sp.depth.read(t, f.data());
+    clip.norm.apply(f, t, f);
   }
   void light(int t, Field& f) const {
     if (f.width() != width || f.height() != height) f = Field(width, height);
@@ -321,8 +331,9 @@ void velocity_pass(const ClipFrames& cf, const ReconOptions& opt, const Field& m
               const VelocityFrame& f = frames[std::size_t(i)];
               mp.fc.speed[std::size_t(f.t)] = mean_speed(*f.u[0], *f.v[0]);
               if (frame_done(out, f.t)) continue;
-              cf.sfs(f.t, sfs);
-              write_frame(out, opt, mask, f.t, *f.rebuilt[0], sfs, *f.u[0], *f.v[0], cf.input(f.t));
+              if (!f.sfs) cf.sfs(f.t, sfs);
+              write_frame(out, opt, mask, f.t, *f.rebuilt[0], f.sfs ? *f.sfs : sfs, *f.u[0],
+                          *f.v[0], cf.input(f.t));
             }
           },
           1);
@@ -394,6 +405,23 @@ Json compare_curves(const ClipFrames& cf, const ReconOptions& opt, const Resumab
     write_flow_checkpoint(out.state_path("flow"), mp.fc);
   }
   return by_method;
+}
+
+// Before the commit: the checkpoints, then the spools two at a time (freeing their pages in
+// the page cache, hundreds of MB, was most of the commit's time on one thread). A run killed
+// in between finds no checkpoint and recomputes what it needs, as a fresh run would.
+void remove_state(const ResumableDir& out) {
+  std::error_code ec;
+  for (const char* checkpoint : {"flow", "clip"}) fs::remove(out.state_path(checkpoint), ec);
+  const std::vector<fs::path> spools = {out.state_path("layers"), out.state_path("depth"),
+                                        out.state_path("light"), out.state_path("input")};
+  parallel_for(
+      0, int(spools.size()),
+      [&](int i0, int i1) {
+        std::error_code e;
+        for (int i = i0; i < i1; ++i) fs::remove(spools[std::size_t(i)], e);
+      },
+      1);
 }
 
 }  // namespace
@@ -532,6 +560,7 @@ ReconReport run_recon(const ReconOptions& opt) {
   write_json_file(out.dir() / "patch.json", patch_info_to_json(info));
   sp = ClipSpools();
   mp.layers = FrameSpool();
+  remove_state(out);
   out.commit();
   release_free_memory();
   return rep;

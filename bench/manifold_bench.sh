@@ -34,21 +34,8 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 export WATERCAST="$wc_bin" SOURCE_DIR="$PWD"
 . tests/cli/render_lib.bash
-render_scene "$T/s" >/dev/null
-for mode in off path manifold; do
-  python3 - "$T/s/scene.json" "$T/s/$mode.json" "$mode" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-for k in ("objects", "set"):
-    s.pop(k, None)
-s["surface"]["base"] = {"type": "rectangle", "size": [5, 5]}
-s["camera"] = {"position": [0, -3.4, 0.8], "look_at": [0, 0, -0.25], "fov": 50}
-s["lights"] = [{"type": "sun", "direction": [-0.4, 0.6, -1], "intensity": 3, "angle": 0.53}]
-s["environment"] = {"ground_depth": 0.3, "ground_color": [0.76, 0.66, 0.48]}
-s["render"] = {"max_depth": 8, "caustics": sys.argv[3]}
-json.dump(s, open(sys.argv[2], "w"))
-PY
-done
+. bench/sun_lit_lake.bash
+for mode in off path manifold; do sun_lit_lake "$T/s" "$mode"; done
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg); $res, $spp spp, $seeds seeds"
 for seed in $(seq 1 "$seeds"); do
   for mode in $modes; do

@@ -50,7 +50,7 @@ if [ -n "${STILL:-}" ]; then
   for mode in manifold path; do
     python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); s["render"]["exposure"] = -1.3; json.dump(s, open(sys.argv[1], "w"))' "$T/s/$mode.json"
     "$wc_bin" render "$T/s/$mode.json" -o "$T/still_$mode.####.png" --frames 2 --resolution "$res" --spp "$spp"
-    cp "$T/still_$mode.0002.png" "$STILL/reflection_$mode.png"
+    cp "$T/still_$mode.0002.png" "$STILL/caustics_reflection_$mode.png"
   done
   exit 0
 fi

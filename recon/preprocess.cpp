@@ -32,6 +32,30 @@ std::vector<float> gaussian_kernel(float sigma) {
   return k;
 }
 
+// One row of the low-pass's horizontal pass: each output the sum, in the kernel's order from
+// 0, of k[i] times the input i - radius columns away (clamped at the borders). The interior
+// columns (no clamping) are summed a kernel tap at a time over the whole span, so the loop over
+// columns vectorises and each column still adds the same products in the same order.
+void horizontal_row(const std::vector<float>& k, const float* __restrict src, float* __restrict dst,
+                    int w) {
+  const int radius = int(k.size() / 2);
+  const int x0 = std::min(radius, w), x1 = std::max(x0, w - radius);
+  const auto border = [&](int x) {
+    float s = 0;
+    for (int i = -radius; i <= radius; ++i)
+      s += k[std::size_t(i + radius)] * src[std::clamp(x + i, 0, w - 1)];
+    dst[x] = s;
+  };
+  for (int x = 0; x < x0; ++x) border(x);
+  std::fill(dst + x0, dst + x1, 0.0f);
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const float ki = k[i];
+    const float* p = src + (int(i) - radius);
+    for (int x = x0; x < x1; ++x) dst[x] += ki * p[x];
+  }
+  for (int x = x1; x < w; ++x) border(x);
+}
+
 }  // namespace
 
 Roi parse_roi(const std::string& text, const std::string& flag) {
@@ -71,21 +95,7 @@ Field gaussian_lowpass(const Field& f, float sigma) {
   Field tmp(w, h), out(w, h);
   // Horizontal pass.
   parallel_for(0, h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* src = f.row(y);
-      float* dst = tmp.row(y);
-      for (int x = 0; x < w; ++x) {
-        float s = 0;
-        if (x >= radius && x + radius < w) {
-          const float* p = src + x - radius;
-          for (std::size_t i = 0; i < k.size(); ++i) s += k[i] * p[i];
-        } else {
-          for (int i = -radius; i <= radius; ++i)
-            s += k[std::size_t(i + radius)] * src[std::clamp(x + i, 0, w - 1)];
-        }
-        dst[x] = s;
-      }
-    }
+    for (int y = y0; y < y1; ++y) horizontal_row(k, f.row(y), tmp.row(y), w);
   });
   // Vertical pass, one row of output at a time (rows of the kernel's span, clamped).
   parallel_for(0, h, [&](int y0, int y1) {

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "core/error.h"
 #include "recon/video_reader.h"
@@ -61,6 +63,55 @@ TEST(Preprocess, LowpassKeepsConstantsAndSigmaZeroIsIdentity) {
   n(4, 4) = 1;
   const Field same = gaussian_lowpass(n, 0.0f);
   for (std::size_t i = 0; i < n.size(); ++i) EXPECT_EQ(same.data()[i], n.data()[i]);
+}
+
+// The separable sum written out per pixel, as the low-pass was first written: each output the
+// sum from 0 of the kernel's taps in order, borders clamped; the horizontal pass then the
+// vertical one. The kernel is rebuilt here the same way (sampled exp, normalised in double).
+Field reference_lowpass(const Field& f, float sigma) {
+  const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
+  std::vector<float> k(std::size_t(2 * radius + 1));
+  double sum = 0;
+  for (int i = -radius; i <= radius; ++i) {
+    const double w = std::exp(-double(i) * i / (2.0 * double(sigma) * sigma));
+    k[std::size_t(i + radius)] = float(w);
+    sum += w;
+  }
+  for (float& w : k) w = float(w / sum);
+  const int w = f.width(), h = f.height();
+  Field tmp(w, h), out(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float s = 0;
+      for (int i = -radius; i <= radius; ++i)
+        s += k[std::size_t(i + radius)] * f(std::clamp(x + i, 0, w - 1), y);
+      tmp(x, y) = s;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float s = 0;
+      for (int i = -radius; i <= radius; ++i)
+        s += k[std::size_t(i + radius)] * tmp(x, std::clamp(y + i, 0, h - 1));
+      out(x, y) = s;
+    }
+  return out;
+}
+
+TEST(Preprocess, LowpassEqualsThePerPixelSumBitForBit) {
+  // Widths narrower than the kernel, just wider, odd, and the pot's; noise with a sign.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> d(-1.0f, 1.0f);
+  for (float sigma : {0.7f, 1.0f, 2.5f})
+    for (int w : {1, 2, 5, 7, 8, 16, 17, 61, 352}) {
+      Field f(w, 9);
+      for (std::size_t i = 0; i < f.size(); ++i) f.data()[i] = d(rng);
+      const Field g = gaussian_lowpass(f, sigma), r = reference_lowpass(f, sigma);
+      ASSERT_TRUE(g.same_size(r));
+      for (std::size_t i = 0; i < g.size(); ++i)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(g.data()[i]),
+                  std::bit_cast<std::uint32_t>(r.data()[i]))
+            << "sigma " << sigma << ", width " << w << ", pixel " << i;
+    }
 }
 
 TEST(Preprocess, LowpassImpulseResponseIsAUnitGaussianOfTheGivenSigma) {

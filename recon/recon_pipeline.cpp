@@ -24,6 +24,9 @@
 #include <initializer_list>
 #include <system_error>
 #include <utility>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -102,12 +105,28 @@ void check_finite(const Field& f, const char* channel, int t) {
 double mean_speed(const Field& u, const Field& v) {
   double s = 0;
   // sqrt of the squares in double: the values are pixels per frame, far from overflow, and
-  // std::hypot's care for it cost ~3 % of the write stage.
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    const double a = u.data()[i], b = v.data()[i];
+  // std::hypot's care for it cost ~3 % of the write stage. The speeds two at a time (SSE2's
+  // conversions, products, sum and square root are the scalar ones, lane by lane; GCC keeps
+  // std::sqrt scalar for errno), still added to s one by one in pixel order: the same double.
+  const float *pu = u.data(), *pv = v.data();
+  const std::size_t n = u.size();
+  std::size_t i = 0;
+#ifdef __SSE2__
+  for (; i + 2 <= n; i += 2) {
+    const __m128d a = _mm_cvtps_pd(
+                      _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pu + i)))),
+                  b = _mm_cvtps_pd(
+                      _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pv + i))));
+    const __m128d r = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b)));
+    s += _mm_cvtsd_f64(r);
+    s += _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
+  }
+#endif
+  for (; i < n; ++i) {
+    const double a = pu[i], b = pv[i];
     s += std::sqrt(a * a + b * b);
   }
-  return u.size() ? s / double(u.size()) : 0.0;
+  return n ? s / double(n) : 0.0;
 }
 
 std::string input_name(int t) {

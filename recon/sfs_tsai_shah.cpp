@@ -19,7 +19,9 @@
 #include "core/field_buffer.h"
 #include "core/parallel.h"
 
-#if defined(__SSE2__)
+#if defined(__AVX2__) || defined(__AVX512F__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -60,27 +62,59 @@ inline float max_of(float a, float b) {
   return std::max(a, b);
 }
 
-#if defined(__SSE2__)
-// Four floats. GCC can't vectorise std::sqrt without -fno-math-errno (it keeps a scalar errno
-// path, ~5× slower), hence this small explicit type: _mm_sqrt_ps is the IEEE square root.
-struct F4 {
+// kLanes floats: AVX-512's 16 or AVX2's 8 where this file is built for them
+// (recon/CMakeLists.txt), else SSE2's 4. GCC can't vectorise std::sqrt without
+// -fno-math-errno (it keeps a scalar errno path, ~5× slower), hence this small explicit type:
+// the vector square root is the IEEE one, lane by lane, as are + − × ÷.
+#if defined(__AVX512F__)
+struct FV {
+  __m512 v;
+  friend FV operator+(FV a, FV b) { return {_mm512_add_ps(a.v, b.v)}; }
+  friend FV operator-(FV a, FV b) { return {_mm512_sub_ps(a.v, b.v)}; }
+  friend FV operator*(FV a, FV b) { return {_mm512_mul_ps(a.v, b.v)}; }
+  friend FV operator/(FV a, FV b) { return {_mm512_div_ps(a.v, b.v)}; }
+  // The masked forms with every lane set (the plain ones pass GCC 12 an "undefined" source it
+  // warns about): the same instructions.
+  friend FV sqrt_of(FV a) { return {_mm512_mask_sqrt_ps(a.v, __mmask16(0xffff), a.v)}; }
+  // max_of(0, NaN) is 0 like std::max(0.0f, NaN): the max returns its second operand then.
+  friend FV max_of(FV a, FV b) { return {_mm512_mask_max_ps(a.v, __mmask16(0xffff), b.v, a.v)}; }
+  static FV splat(float f) { return {_mm512_set1_ps(f)}; }
+  static FV load(const float* p) { return {_mm512_loadu_ps(p)}; }
+  void store(float* p) const { _mm512_storeu_ps(p, v); }
+};
+constexpr int kLanes = 16;
+#elif defined(__AVX2__)
+struct FV {
+  __m256 v;
+  friend FV operator+(FV a, FV b) { return {_mm256_add_ps(a.v, b.v)}; }
+  friend FV operator-(FV a, FV b) { return {_mm256_sub_ps(a.v, b.v)}; }
+  friend FV operator*(FV a, FV b) { return {_mm256_mul_ps(a.v, b.v)}; }
+  friend FV operator/(FV a, FV b) { return {_mm256_div_ps(a.v, b.v)}; }
+  friend FV sqrt_of(FV a) { return {_mm256_sqrt_ps(a.v)}; }
+  friend FV max_of(FV a, FV b) { return {_mm256_max_ps(b.v, a.v)}; }
+  static FV splat(float f) { return {_mm256_set1_ps(f)}; }
+  static FV load(const float* p) { return {_mm256_loadu_ps(p)}; }
+  void store(float* p) const { _mm256_storeu_ps(p, v); }
+};
+constexpr int kLanes = 8;
+#elif defined(__SSE2__)
+struct FV {
   __m128 v;
-  friend F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
-  friend F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
-  friend F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
-  friend F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
-  friend F4 sqrt_of(F4 a) { return {_mm_sqrt_ps(a.v)}; }
-  // max_of(0, NaN) is 0 like std::max(0.0f, NaN): _mm_max_ps returns its second operand then.
-  friend F4 max_of(F4 a, F4 b) { return {_mm_max_ps(b.v, a.v)}; }
-  static F4 splat(float f) { return {_mm_set1_ps(f)}; }
-  static F4 load(const float* p) { return {_mm_loadu_ps(p)}; }
+  friend FV operator+(FV a, FV b) { return {_mm_add_ps(a.v, b.v)}; }
+  friend FV operator-(FV a, FV b) { return {_mm_sub_ps(a.v, b.v)}; }
+  friend FV operator*(FV a, FV b) { return {_mm_mul_ps(a.v, b.v)}; }
+  friend FV operator/(FV a, FV b) { return {_mm_div_ps(a.v, b.v)}; }
+  friend FV sqrt_of(FV a) { return {_mm_sqrt_ps(a.v)}; }
+  friend FV max_of(FV a, FV b) { return {_mm_max_ps(b.v, a.v)}; }
+  static FV splat(float f) { return {_mm_set1_ps(f)}; }
+  static FV load(const float* p) { return {_mm_loadu_ps(p)}; }
   void store(float* p) const { _mm_storeu_ps(p, v); }
 };
 constexpr int kLanes = 4;
 #endif
 
-// The update of one pixel, written once for a scalar T = float and for T = F4 (four pixels
-// in an SSE register). Every operation is an IEEE one (+ − × ÷ √ max), so both give the same
+// The update of one pixel, written once for a scalar T = float and for T = FV (kLanes pixels
+// in a vector register). Every operation is an IEEE one (+ − × ÷ √ max), so both give the same
 // bits. Inputs: gradient (p, q), brightness e, iterate n−1's z and s; outputs z_next and s.
 template <typename T>
 struct PixelMath {
@@ -115,14 +149,14 @@ void sweep_row(int x0, int w, const float* e, const float* z, const float* up, f
                const SfsLight& l) {
   int x = x0;
 #if defined(__SSE2__)
-  const PixelMath<F4> m4 = pixel_math<F4>(l, F4::splat);
-  const F4 zero = F4::splat(0.0f);
+  const PixelMath<FV> m4 = pixel_math<FV>(l, FV::splat);
+  const FV zero = FV::splat(0.0f);
   for (; x + kLanes <= w; x += kLanes) {
-    const F4 zc = F4::load(z + x);
-    const F4 p = flat ? zero : zc - F4::load(z + x - 1);
-    const F4 q = flat ? zero : zc - F4::load(up + x);
-    F4 sv = F4::load(s + x), out;
-    m4.update(p, q, F4::load(e + x), zc, sv, out);
+    const FV zc = FV::load(z + x);
+    const FV p = flat ? zero : zc - FV::load(z + x - 1);
+    const FV q = flat ? zero : zc - FV::load(up + x);
+    FV sv = FV::load(s + x), out;
+    m4.update(p, q, FV::load(e + x), zc, sv, out);
     sv.store(s + x);
     out.store(zn + x);
   }

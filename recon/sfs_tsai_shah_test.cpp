@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -117,6 +119,44 @@ TEST(SfsTsaiShah, FrontalLightIsNudged) {
   const SfsLight l = sfs_light({1, 0.0f, 0.0f, 2.0f});
   EXPECT_FLOAT_EQ(l.ps, 0.005f);
   EXPECT_FLOAT_EQ(l.qs, 0.005f);
+}
+
+TEST(SfsTsaiShah, VectorLanesEqualTheScalarUpdateBitForBit) {
+  // One sweep over a 53-pixel-wide image (16-, 8- or 4-float vectors and a scalar tail),
+  // random brightness, iterate and variance, steep enough that some reflectances clamp at 0.
+  // Each interior pixel is then swept alone: a 2x2 image whose (1,1) holds it and its two
+  // neighbours, which only the scalar update reaches. The same bits, pixel by pixel.
+  const SfsLight l = sfs_light({1, -0.6f, 0.4f, 0.8f});
+  const int w = 53, h = 5;
+  Field e(w, h), z0(w, h), z1(w, h), s(w, h);
+  unsigned seed = 12345;
+  const auto next = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return float(seed >> 8) / float(1u << 24);
+  };
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    e.data()[i] = next();
+    z0.data()[i] = 6.0f * next() - 3.0f;
+    s.data()[i] = 0.001f + 0.02f * next();
+  }
+  const Field s0 = s;
+  sfs_iterate(e, l, z0, z1, s);
+  int clamped = 0;
+  for (int y = 1; y < h; ++y)
+    for (int x = 1; x < w; ++x) {
+      Field pe(2, 2, e(x, y)), pz(2, 2, 0.0f), pn(2, 2), ps(2, 2, s0(x, y));
+      pz(0, 1) = z0(x - 1, y);
+      pz(1, 0) = z0(x, y - 1);
+      pz(1, 1) = z0(x, y);
+      sfs_iterate(pe, l, pz, pn, ps);
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(pn(1, 1)), std::bit_cast<std::uint32_t>(z1(x, y)))
+          << x << "," << y;
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(ps(1, 1)), std::bit_cast<std::uint32_t>(s(x, y)))
+          << x << "," << y;
+      const float p = z0(x, y) - z0(x - 1, y), q = z0(x, y) - z0(x, y - 1);
+      clamped += 1.0f + p * l.ps + q * l.qs < 0.0f;
+    }
+  EXPECT_GT(clamped, 10);  // the clamp's lanes are exercised
 }
 
 TEST(SfsTsaiShah, ReflectanceClampedAtZero) {

@@ -6,6 +6,7 @@
 #include "recon/streaming_normalise.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -62,6 +63,21 @@ void add_into(Histogram& a, const Histogram& b) {
   for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
 }
 
+constexpr std::size_t kScanBlock = 16;
+
+// Whether the high bin of one of the n values is one of `bins`. A non-finite value may answer
+// yes (the caller skips it).
+bool any_in_bins(const float* d, std::size_t n, const std::array<std::uint32_t, 4>& bins) {
+  const std::uint32_t b0 = bins[0], b1 = bins[1], b2 = bins[2], b3 = bins[3];
+  std::uint32_t hit = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t hb = key_of(d[i]) >> 16;
+    hit |= std::uint32_t(hb == b0) | std::uint32_t(hb == b1) | std::uint32_t(hb == b2) |
+           std::uint32_t(hb == b3);
+  }
+  return hit != 0;
+}
+
 // The value at each 0-based rank (ascending, < the count) of the sorted finite values, given
 // the histogram of the high halves: one more pass over the frames.
 std::vector<float> values_at_ranks(int frames, const FrameReader& read, const Histogram& high,
@@ -80,19 +96,28 @@ std::vector<float> values_at_ranks(int frames, const FrameReader& read, const Hi
   for (const std::uint32_t b : bin_of)
     if (wanted.empty() || wanted.back() != b) wanted.push_back(b);
   const std::uint32_t first = wanted.front(), span = wanted.back() - first;
+  std::array<std::uint32_t, 4> bins4;  // the wanted bins, the last repeated to four
+  for (std::size_t w = 0; w < bins4.size(); ++w) bins4[w] = wanted[std::min(w, wanted.size() - 1)];
   using Lows = std::vector<Histogram>;
   Lows low(wanted.size(), Histogram(kBins, 0));
   over_frames(
       frames, read, Lows(),
       [&](const Field& f, Lows& l) {
         if (l.empty()) l.assign(wanted.size(), Histogram(kBins, 0));
-        for (std::size_t i = 0; i < f.size(); ++i) {
-          const float v = f.data()[i];
-          if (!std::isfinite(v)) continue;
-          const std::uint32_t k = key_of(v), hb = k >> 16;
-          if (hb - first > span) continue;  // outside every wanted bin (most values)
-          for (std::size_t w = 0; w < wanted.size(); ++w)
-            if (hb == wanted[w]) ++l[w][k & 0xffffu];
+        // Most values lie in none of the (at most four) wanted bins: a block of them is first
+        // scanned for one that does (a loop that vectorises), and only such blocks are counted.
+        const float* d = f.data();
+        for (std::size_t b0 = 0; b0 < f.size(); b0 += kScanBlock) {
+          const std::size_t b1 = std::min(f.size(), b0 + kScanBlock);
+          if (!any_in_bins(d + b0, b1 - b0, bins4)) continue;
+          for (std::size_t i = b0; i < b1; ++i) {
+            const float v = d[i];
+            if (!std::isfinite(v)) continue;
+            const std::uint32_t k = key_of(v), hb = k >> 16;
+            if (hb - first > span) continue;  // outside every wanted bin
+            for (std::size_t w = 0; w < wanted.size(); ++w)
+              if (hb == wanted[w]) ++l[w][k & 0xffffu];
+          }
         }
       },
       [&](const Lows& l) {

@@ -6,8 +6,8 @@ watercast_module(recon DEPS watercast_core Eigen3::Eigen)
 # these files (derivatives.cpp: the cube stencil mass_flow.cpp shares; cg_vectors.cpp: the
 # conjugate gradients' vector operations; multigrid_transfer.cpp: the multigrid's restriction
 # and prolongation; rebuild_heights.cpp: eq. 3.40; preprocess.cpp: the low-pass;
-# sfs_tsai_shah.cpp: its explicit vector type takes the widest of the three): Eigen, in mass_flow_solver.cpp, picks
-# other kernels (other roundings) with AVX.
+# sfs_tsai_shah.cpp: its explicit vector type takes the widest of the three): Eigen, in
+# mass_flow_solver.cpp, picks other kernels (other roundings) with AVX.
 # Where the build machine also runs AVX-512 (F, VL, BW, DQ), the same files use it with 512-bit
 # vectors: each lane computes what it computed before (no FMA: -ffp-contract=off, as the ISO
 # mode already implies), measured bit-identical on the pot and the lake clip
@@ -35,5 +35,6 @@ if(WATERCAST_HAVE_AVX2)
     set(flow_simd -mavx2)
   endif()
   set_source_files_properties(mass_flow.cpp derivatives.cpp cg_vectors.cpp multigrid_transfer.cpp
-                              rebuild_heights.cpp preprocess.cpp sfs_tsai_shah.cpp PROPERTIES COMPILE_OPTIONS "${flow_simd};-ffp-contract=off")
+                              rebuild_heights.cpp preprocess.cpp sfs_tsai_shah.cpp
+                              PROPERTIES COMPILE_OPTIONS "${flow_simd};-ffp-contract=off")
 endif()

@@ -4,7 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "core/error.h"
 #include "core/number_list.h"
@@ -115,7 +121,32 @@ Field gaussian_lowpass(const Field& f, float sigma) {
 std::vector<std::uint8_t> to_grey_bytes(const Field& f) {
   std::vector<std::uint8_t> b(f.size());
   const float* d = f.data();
-  for (std::size_t i = 0; i < f.size(); ++i) {
+  std::size_t i = 0;
+#if defined(__AVX512F__)
+  // 16 at a time, the loop below lane by lane (GCC leaves it scalar): the clamp's two selects,
+  // the truncation, the half-step test, and NaN (the lanes failing x >= 0) given lround's byte.
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512 scale = _mm512_set1_ps(255.0f), half = _mm512_set1_ps(0.5f);
+  const __m512i nan_byte =
+      _mm512_set1_epi32(std::uint8_t(std::lround(std::numeric_limits<float>::quiet_NaN())));
+  const __m512i step = _mm512_set1_epi32(1);
+  const __mmask16 all = 0xffff;  // the masked forms: the plain ones pass GCC 12 an "undefined"
+                                 // source it warns about (the same instructions)
+  for (; i + 16 <= f.size(); i += 16) {
+    __m512 c = _mm512_loadu_ps(d + i);
+    c = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(c, zero, _CMP_LT_OQ), c, zero);
+    c = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(one, c, _CMP_LT_OQ), c, one);
+    const __m512 x = _mm512_mul_ps(c, scale);
+    const __mmask16 number = _mm512_cmp_ps_mask(x, zero, _CMP_GE_OQ);
+    const __m512 xs = _mm512_mask_blend_ps(number, zero, x);
+    __m512i r = _mm512_maskz_cvttps_epi32(all, xs);
+    const __m512 rest = _mm512_sub_ps(xs, _mm512_maskz_cvtepi32_ps(all, r));
+    r = _mm512_mask_add_epi32(r, _mm512_cmp_ps_mask(rest, half, _CMP_GE_OQ), r, step);
+    r = _mm512_mask_blend_epi32(number, nan_byte, r);
+    _mm512_mask_cvtepi32_storeu_epi8(b.data() + i, all, r);
+  }
+#endif
+  for (; i < f.size(); ++i) {
     const float x = std::clamp(d[i], 0.0f, 1.0f) * 255.0f;
     // std::lround (halves away from zero) without the library call: for 0 <= x <= 255, x - r
     // is exact, so r + (x - r >= 0.5) is lround's result; NaN keeps lround's own.

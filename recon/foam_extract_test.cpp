@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
 #include "core/error.h"
 #include "core/image_io.h"
 
@@ -36,6 +41,38 @@ TEST(FoamExtract, MaskRestrictsToRegion) {
       EXPECT_NEAR(f(x, y), inside ? 0.8f : 0.0f, 1e-6) << x << "," << y;
     }
   EXPECT_THROW(extract_foam(e, {0.5f}, Field(3, 2)), Error);
+}
+
+TEST(FoamExtract, EveryPixelAsItsDefinitionBitForBit) {
+  // 37x3 (vector lanes and a tail), luminance in [-0.2, 1.3] with NaN and infinities, masked
+  // and not, thresholds inside (0, 1) and at 1: each pixel against the definition written as
+  // a branch, (E − T)/(1 − T) capped at 1 where E > T and the mask > 0.5.
+  Field e(37, 3), mask(37, 3);
+  unsigned seed = 99;
+  const auto next = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return float(seed >> 8) / float(1u << 24);
+  };
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    e.data()[i] = -0.2f + 1.5f * next();
+    mask.data()[i] = next();
+  }
+  e(3, 0) = std::nanf("");
+  e(20, 1) = INFINITY;
+  e(21, 1) = -INFINITY;
+  for (float t : {0.3f, 0.7f, 1.0f})
+    for (bool masked : {false, true}) {
+      const Field f = extract_foam(e, {t}, masked ? mask : Field());
+      const float inv = t < 1.0f ? 1.0f / (1.0f - t) : 0.0f;
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        const float v = e.data()[i];
+        float want = 0.0f;
+        if (v > t && (!masked || mask.data()[i] > 0.5f))
+          want = t < 1.0f ? std::min(1.0f, (v - t) * inv) : 1.0f;
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(f.data()[i]), std::bit_cast<std::uint32_t>(want))
+            << "t " << t << (masked ? " masked" : "") << ", pixel " << i;
+      }
+    }
 }
 
 TEST(FoamExtract, ThresholdLimits) {

@@ -294,23 +294,7 @@ class ManifoldLight final : public DirectLight {
     const ShadingFrame fr(sp.ng);
     const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, water_.ior);
     if (!(G > 0.0) || !std::isfinite(G) || !(T > 0.f)) return {};
-    // x to p: nothing in between, the water's surface included (one refraction).
-    Ray a;
-    a.o = offset_origin(sp, wi);
-    a.d = wi;
-    a.time = v.time;
-    a.tmax = length(p - a.o) * (1.f - 1e-3f);
-    ++rays;
-    if (world_.occluded(a)) return {};
-    // p to the light, from just above the surface.
-    Ray b;
-    const float scale = std::max({1.f, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    b.o = p + Vec3f(m.ng) * (1e-4f * scale);
-    b.d = Vec3f(wl);
-    b.time = v.time;
-    b.tmax = l.t.directional ? INFINITY : float(length(l.t.y - Vec3d(b.o))) * (1.f - 1e-4f);
-    ++rays;
-    if (world_.occluded(b)) return {};
+    if (!segments_clear(sp, wi, m, wl, l, v.time, rays)) return {};
     return f * l.Le * absorb(water_.sigma_a, dist) * float(T * G);
   }
 
@@ -435,22 +419,31 @@ class ManifoldLight final : public DirectLight {
     const ShadingFrame fr(sp.ng);
     const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, 1.0);
     if (!(G > 0.0) || !std::isfinite(G) || !(R > 0.f)) return {};
+    if (!segments_clear(sp, wi, m, wl, l, v.time, rays)) return {};
+    return f * l.Le * float(R * G);
+  }
+
+  // The chain's two segments clear: x (sp) to the surface point m along wi, nothing in
+  // between (the water's surface included: one refraction or reflection), and m to the light
+  // along wl, from just off the surface on its normal's side (above it: the light's side).
+  bool segments_clear(const SurfacePoint& sp, const Vec3f& wi, const ManifoldPoint& m,
+                      const Vec3d& wl, const Target& l, float time, std::uint64_t& rays) const {
+    const Vec3f p(m.p);
     Ray a;
     a.o = offset_origin(sp, wi);
     a.d = wi;
-    a.time = v.time;
+    a.time = time;
     a.tmax = length(p - a.o) * (1.f - 1e-3f);
     ++rays;
-    if (world_.occluded(a)) return {};
+    if (world_.occluded(a)) return false;
     Ray b;
     const float scale = std::max({1.f, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     b.o = p + Vec3f(m.ng) * (1e-4f * scale);
     b.d = Vec3f(wl);
-    b.time = v.time;
+    b.time = time;
     b.tmax = l.t.directional ? INFINITY : float(length(l.t.y - Vec3d(b.o))) * (1.f - 1e-4f);
     ++rays;
-    if (world_.occluded(b)) return {};
-    return f * l.Le * float(R * G);
+    return !world_.occluded(b);
   }
 
   const World& world_;

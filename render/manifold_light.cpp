@@ -265,8 +265,7 @@ class ManifoldLight final : public DirectLight {
     ManifoldSolution s1;
     if (!solve(s, x, l, draw(), s1, n, reflect) || (s0 && same(s1, p0))) return {};
     ++n.solutions;
-    const Rgb c1 =
-        reflect ? connect_reflected(s1.at, x, l, v, rays) : connect(s1.at, x, l, v, rays);
+    const Rgb c1 = connect(s1.at, x, l, v, rays, reflect);
     if (is_black(c1)) return {};
     for (int k = 1; k <= kMaxTrials; ++k) {
       ++n.trials;
@@ -277,9 +276,14 @@ class ManifoldLight final : public DirectLight {
     return {};
   }
 
-  // The contribution of the solution at m: f L T G absorption, if both segments are clear.
+  // The contribution of the solution at m, if both segments x - p and p - light are clear:
+  // a refraction f L T G exp(-sigma |x - p|), T = 1 - F; a reflection (reflect) f L F
+  // (1 - foam) G, no absorption (both segments in the air), the foam layer taking its share
+  // of the surface as in the path tracer (integrator.cpp water_material). F is Fresnel's
+  // reflectance at the light's angle to the smooth normal; G the chain's geometry term with
+  // the refraction's eta, or 1 for a reflection.
   Rgb connect(const ManifoldPoint& m, const Vec3d& x, const Target& l, const ShadingVertex& v,
-              std::uint64_t& rays) const {
+              std::uint64_t& rays, bool reflect = false) const {
     const SurfacePoint& sp = v.hit.sp;
     const Vec3f p(m.p);
     const Vec3f to_p = p - sp.p;
@@ -289,13 +293,15 @@ class ManifoldLight final : public DirectLight {
     const Rgb f = v.bsdf.f(v.wo, wi, sp);
     if (is_black(f)) return {};
     const Vec3d wl = l.t.directional ? l.t.w : normalize(l.t.y - m.p);
-    const float cos_a = float(dot(wl, normalize(m.n)));
-    const float T = 1.f - fresnel_dielectric(cos_a, water_.ior);
+    const float F = fresnel_dielectric(float(dot(wl, normalize(m.n))), water_.ior);
+    const float share = reflect ? F * float(1.0 - std::clamp(m.foam, 0.0, 1.0)) : 1.f - F;
     const ShadingFrame fr(sp.ng);
-    const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, water_.ior);
-    if (!(G > 0.0) || !std::isfinite(G) || !(T > 0.f)) return {};
+    const double G =
+        manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, reflect ? 1.0 : water_.ior);
+    if (!(G > 0.0) || !std::isfinite(G) || !(share > 0.f)) return {};
     if (!segments_clear(sp, wi, m, wl, l, v.time, rays)) return {};
-    return f * l.Le * absorb(water_.sigma_a, dist) * float(T * G);
+    if (reflect) return f * l.Le * float(share * G);
+    return f * l.Le * absorb(water_.sigma_a, dist) * float(share * G);
   }
 
   // Light i reflected off a water surface onto v, a vertex in the air: the seed ray from x
@@ -387,7 +393,7 @@ class ManifoldLight final : public DirectLight {
     const bool have0 = solve_first(s, x, l, g0, s0, n, true);
     if (have0) {
       ++n.solutions;
-      sum += connect_reflected(s0.at, x, l, v, rays);
+      sum += connect(s0.at, x, l, v, rays, true);
     }
     if (u_select >= kRandomPartReflection) return sum;
     const double theta0 = std::acos(std::clamp(double(-ws.z), -1.0, 1.0));
@@ -396,31 +402,6 @@ class ManifoldLight final : public DirectLight {
         s.spacing(g0.x, g0.y);
     return sum + other_solutions(s, x, l, g0, radius, have0 ? &s0 : nullptr, u_select, u, v, n,
                                  rays, true);
-  }
-
-  // The contribution of the reflection at m: f L F (1 - foam) G, if x - p and p - light are
-  // clear (no absorption: both in the air). F is Fresnel's reflectance at the light's angle
-  // to the smooth normal; the foam layer takes its share of the surface as in the path
-  // tracer (integrator.cpp water_material).
-  Rgb connect_reflected(const ManifoldPoint& m, const Vec3d& x, const Target& l,
-                        const ShadingVertex& v, std::uint64_t& rays) const {
-    const SurfacePoint& sp = v.hit.sp;
-    const Vec3f p(m.p);
-    const Vec3f to_p = p - sp.p;
-    const float dist = length(to_p);
-    if (!(dist > 0.f)) return {};
-    const Vec3f wi = to_p / dist;
-    const Rgb f = v.bsdf.f(v.wo, wi, sp);
-    if (is_black(f)) return {};
-    const Vec3d wl = l.t.directional ? l.t.w : normalize(l.t.y - m.p);
-    const float cos_a = float(dot(wl, normalize(m.n)));
-    const float R =
-        fresnel_dielectric(cos_a, water_.ior) * float(1.0 - std::clamp(m.foam, 0.0, 1.0));
-    const ShadingFrame fr(sp.ng);
-    const double G = manifold_geometry(m, x, Vec3d(fr.s), Vec3d(fr.t), l.t, 1.0);
-    if (!(G > 0.0) || !std::isfinite(G) || !(R > 0.f)) return {};
-    if (!segments_clear(sp, wi, m, wl, l, v.time, rays)) return {};
-    return f * l.Le * float(R * G);
   }
 
   // The chain's two segments clear: x (sp) to the surface point m along wi, nothing in

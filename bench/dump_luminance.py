@@ -1,5 +1,6 @@
 # The per-pixel luminance (Rec. 709) of an `oiiotool --dumpdata` listing ("Pixel (x, y): R G B
-# ..." a line), for the bench scripts' error figures (adaptive_rmse.sh, time_to_quality.sh).
+# ..." a line), for the bench scripts' error figures (adaptive_rmse.sh, time_to_quality.sh,
+# manifold_bench.sh).
 def luminance(path):
     out = []
     for line in open(path):

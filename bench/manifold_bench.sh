@@ -60,13 +60,8 @@ done
 python3 - "$T" "$seeds" $modes <<'PY'
 import sys
 T, S, modes = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
-def read_dump(path):  # oiiotool --dumpdata: "Pixel (x, y): R G B A ...", row by row
-    out = []
-    for line in open(path):
-        if "Pixel (" in line:
-            v = line.split(":", 1)[1].split()
-            out.append(0.2126 * float(v[0]) + 0.7152 * float(v[1]) + 0.0722 * float(v[2]))
-    return out
+sys.path.insert(0, "bench")
+from dump_luminance import luminance as read_dump
 img = {m: [read_dump(f"{T}/{m}.{s}.txt") for s in range(1, S + 1)] for m in modes}
 times = {}
 for line in open(f"{T}/times"):

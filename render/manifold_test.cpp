@@ -71,6 +71,21 @@ Vec3d refract_down(const Vec3d& d, const Vec3d& n, double eta) {
   return normalize(d * r + n * (r * c - std::sqrt(k)));
 }
 
+// A light for the Newton tests: a sun up to max_deg from the zenith in any azimuth
+// (directional), else a point light 3 units above p, up to half a unit off sideways.
+ManifoldTarget random_light(std::mt19937& rng, std::uniform_real_distribution<double>& U,
+                            bool directional, double max_deg, const Vec3d& p) {
+  ManifoldTarget l;
+  l.directional = directional;
+  if (directional) {
+    const double th = max_deg * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
+    l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+  } else {
+    l.y = p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
+  }
+  return l;
+}
+
 // (1) Random points on a wave of slope up to 0.31 (amplitude 0.05, wavelength 1), lit by a sun
 // up to 40 degrees from the zenith or a point light 3 units up; x 0.3 below the point along the
 // refracted ray (well inside the waves' focal distance of about 2: one solution).
@@ -84,14 +99,7 @@ TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheRefractionPoint) {
     ManifoldPoint at;
     ASSERT_TRUE(s.eval(gx, gy, at));
     const Vec3d n = normalize(at.n);
-    ManifoldTarget l;
-    l.directional = i % 2 == 0;
-    if (l.directional) {
-      const double th = 40.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
-      l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-    } else {
-      l.y = at.p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
-    }
+    const ManifoldTarget l = random_light(rng, U, i % 2 == 0, 40.0, at.p);
     const Vec3d wl = l.directional ? l.w : normalize(l.y - at.p);
     const Vec3d down = refract_down(-wl, n, kEta);
     const Vec3d x = at.p + down * (0.3 / -down.z);
@@ -146,14 +154,7 @@ TEST(Manifold, NewtonConvergesOnAWavySurfaceToTheReflectionPoint) {
     ManifoldPoint at;
     ASSERT_TRUE(s.eval(gx, gy, at));
     const Vec3d n = normalize(at.n);
-    ManifoldTarget l;
-    l.directional = i % 2 == 0;
-    if (l.directional) {
-      const double th = 60.0 * kPiD / 180 * U(rng), ph = 2 * kPiD * U(rng);
-      l.w = {std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
-    } else {
-      l.y = at.p + Vec3d{U(rng) - 0.5, U(rng) - 0.5, 3.0};
-    }
+    const ManifoldTarget l = random_light(rng, U, i % 2 == 0, 60.0, at.p);
     const Vec3d wl = l.directional ? l.w : normalize(l.y - at.p);
     const Vec3d up = n * (2 * dot(n, wl)) - wl;  // the mirrored direction
     const Vec3d x = at.p + up * (0.2 / up.z);
